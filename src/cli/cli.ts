@@ -1,0 +1,155 @@
+/** The animation-playground command: validate, inspect, evaluate and convert scene files. */
+import { readFileSync, statSync, writeFileSync } from 'node:fs';
+import { parseArgs } from 'node:util';
+import { Evaluator } from '../core/Evaluator.js';
+import type { Scene } from '../core/Scene.js';
+import { CHANNEL_TYPES } from '../core/types.js';
+import { DEFAULT_MAX_BYTES } from '../io/fileFormat.js';
+import { readScene } from '../io/readScene.js';
+import { SceneFileError } from '../io/SceneFileError.js';
+import { writeScene } from '../io/writeScene.js';
+
+export const USAGE = `usage: animation-playground COMMAND ...
+  validate FILE                 check a scene file; prints a summary, exit 1 with the error
+  info FILE                     objects, their channels and key counts, frame range
+  eval FILE [--frames START:END:STEP] [--object ID ...]
+                                evaluated channels as JSON (END included; default: the scene's range, step 1)
+  convert IN OUT                rewrite a scene file in the current version
+options: --max-bytes N          refuse files larger than N bytes (default ${DEFAULT_MAX_BYTES})`;
+
+export class UsageError extends Error {}
+
+export function main(argv: string[], out: (text: string) => void = (t) => process.stdout.write(t)): number {
+  const { values, positionals } = parseArgs({
+    args: argv,
+    allowPositionals: true,
+    allowNegative: false,
+    options: {
+      frames: { type: 'string' },
+      object: { type: 'string', multiple: true },
+      'max-bytes': { type: 'string' },
+      help: { type: 'boolean', short: 'h' },
+    },
+  });
+  const [command, ...files] = positionals;
+  if (values.help || !command) {
+    out(`${USAGE}\n`);
+    return values.help ? 0 : 2;
+  }
+  const maxBytes = values['max-bytes'] === undefined ? DEFAULT_MAX_BYTES : Number(values['max-bytes']);
+  const load = (file: string | undefined): Scene => {
+    if (!file) throw new UsageError(`${command} needs a FILE`);
+    return loadScene(file, maxBytes);
+  };
+
+  switch (command) {
+    case 'validate': {
+      const scene = load(files[0]);
+      out(`${files[0]}: valid, ${summary(scene)}\n`);
+      return 0;
+    }
+    case 'info':
+      out(info(load(files[0])));
+      return 0;
+    case 'eval': {
+      const scene = load(files[0]);
+      const frames = parseFrames(values.frames, scene);
+      const ids = values.object?.map(Number);
+      out(`${JSON.stringify(evaluateFrames(scene, frames, ids))}\n`);
+      return 0;
+    }
+    case 'convert': {
+      const [input, output] = files;
+      if (!output) throw new UsageError('convert needs IN and OUT');
+      writeFileSync(output, writeScene(load(input)));
+      out(`${input} → ${output}\n`);
+      return 0;
+    }
+    case 'demo': {
+      // What `npm start` shows of the example until a browser is at hand.
+      const scene = load(files[0]);
+      out(info(scene));
+      const evaluator = new Evaluator(scene);
+      const values = new Float64Array(evaluator.outputLength);
+      out('\nframe  ' + scene.objects.map((o) => `${o.name} (x, y, z)`).join('   ') + '\n');
+      for (let f = scene.time.frameStart; f <= scene.time.frameEnd; f += 4) {
+        evaluator.evaluate(f, values);
+        const cells = scene.objects.map((_, i) =>
+          [0, 1, 2].map((c) => values[i * 9 + c]!.toFixed(2).padStart(6)).join(' '),
+        );
+        out(`${String(f).padStart(5)}  ${cells.join('   ')}\n`);
+      }
+      return 0;
+    }
+    default:
+      throw new UsageError(`unknown command "${command}"`);
+  }
+}
+
+function loadScene(file: string, maxBytes: number): Scene {
+  // Refuse an oversized file before reading it into memory.
+  const size = statSync(file).size;
+  if (size > maxBytes) throw new SceneFileError(`the file is larger than the limit of ${maxBytes} bytes`, 1, 0, null);
+  return readScene(readFileSync(file, 'utf8'), { maxBytes });
+}
+
+function summary(scene: Scene): string {
+  let keys = 0;
+  for (const o of scene.objects) for (const c of o.channels) keys += c.keys.length;
+  const { frameStart, frameEnd, framesPerSecond } = scene.time;
+  return `${scene.objects.length} objects, ${keys} keys, frames ${frameStart}..${frameEnd} at ${framesPerSecond} fps`;
+}
+
+function info(scene: Scene): string {
+  const lines = [summary(scene)];
+  for (const o of scene.objects) {
+    const target = o.target === null ? '' : `, looks at ${o.target}`;
+    lines.push(`${o.id} ${o.type} "${o.name}"${o.visible ? '' : ' (hidden)'}${target}`);
+    for (const c of o.channels) {
+      if (c.keys.length === 0) continue;
+      const first = c.keys[0]!.frame;
+      const last = c.keys[c.keys.length - 1]!.frame;
+      lines.push(`  ${c.type.padEnd(12)} ${c.keys.length} keys, frames ${first}..${last}`);
+    }
+  }
+  return `${lines.join('\n')}\n`;
+}
+
+/** "START:END:STEP", END included; accepts negative and fractional frames. */
+export function parseFrames(spec: string | undefined, scene: Scene): number[] {
+  const { frameStart, frameEnd } = scene.time;
+  if (spec === undefined) return frameList(frameStart, frameEnd, 1);
+  const parts = spec.split(':').map(Number);
+  if (parts.length !== 3 || !parts.every(Number.isFinite) || !(parts[2]! > 0) || parts[1]! < parts[0]!) {
+    throw new UsageError(`--frames wants START:END:STEP with START <= END and STEP > 0, not "${spec}"`);
+  }
+  return frameList(parts[0]!, parts[1]!, parts[2]!);
+}
+
+function frameList(start: number, end: number, step: number): number[] {
+  // Multiply instead of accumulating, so that no rounding error builds up over many steps.
+  const count = Math.floor((end - start) / step + 1e-9) + 1;
+  if (count > 10_000_000) throw new UsageError(`--frames asks for ${count} frames; 10,000,000 at most`);
+  return Array.from({ length: count }, (_, i) => start + i * step);
+}
+
+export function evaluateFrames(scene: Scene, frames: readonly number[], objectIds?: readonly number[]) {
+  const evaluator = new Evaluator(scene);
+  const ids = objectIds ?? scene.objects.map((o) => o.id);
+  const indices = ids.map((id) => {
+    const index = evaluator.objectIds.indexOf(id);
+    if (index < 0) throw new UsageError(`--object ${id}: no object with that id`);
+    return index;
+  });
+  const values = new Float64Array(evaluator.outputLength);
+  const objects: Record<string, Record<string, number[]>> = {};
+  for (const id of ids) objects[id] = Object.fromEntries(CHANNEL_TYPES.map((c) => [c, [] as number[]]));
+  for (const frame of frames) {
+    evaluator.evaluate(frame, values);
+    ids.forEach((id, i) => {
+      const channels = objects[id]!;
+      CHANNEL_TYPES.forEach((c, k) => channels[c]!.push(values[indices[i]! * 9 + k]!));
+    });
+  }
+  return { frames, objects };
+}

@@ -1,0 +1,149 @@
+import type { Command } from './commands/Command.js';
+import type { Scene } from './Scene.js';
+
+/**
+ * The undo and redo stacks of a scene. Every change of the document goes through `execute` or a drag, so undo,
+ * autosave and the unsaved-changes mark all follow from here.
+ */
+export class History {
+  private readonly done: Command[] = [];
+  private readonly undone: Command[] = [];
+  private readonly listeners = new Set<() => void>();
+  private activeDrag: Drag | null = null;
+  /** Depth of the undo stack when the document was last saved; -1 when that state is no longer reachable. */
+  private savedDepth = 0;
+
+  constructor(readonly scene: Scene) {}
+
+  get canUndo(): boolean {
+    return this.done.length > 0;
+  }
+
+  get canRedo(): boolean {
+    return this.undone.length > 0;
+  }
+
+  get undoLabel(): string | undefined {
+    return this.done.at(-1)?.label;
+  }
+
+  get redoLabel(): string | undefined {
+    return this.undone.at(-1)?.label;
+  }
+
+  /** True when the scene differs from what was last saved (or loaded). */
+  get isModified(): boolean {
+    return this.done.length !== this.savedDepth;
+  }
+
+  markSaved(): void {
+    this.savedDepth = this.done.length;
+    this.notify();
+  }
+
+  subscribe(listener: () => void): () => void {
+    this.listeners.add(listener);
+    return () => this.listeners.delete(listener);
+  }
+
+  /** Applies a command and puts it on the undo stack; a command that throws leaves scene and history unchanged. */
+  execute(command: Command): void {
+    this.assertNoDrag();
+    command.apply(this.scene);
+    this.push(command);
+  }
+
+  undo(): boolean {
+    this.assertNoDrag();
+    const command = this.done.pop();
+    if (!command) return false;
+    command.revert(this.scene);
+    this.undone.push(command);
+    this.notify();
+    return true;
+  }
+
+  redo(): boolean {
+    this.assertNoDrag();
+    const command = this.undone.pop();
+    if (!command) return false;
+    command.apply(this.scene);
+    this.done.push(command);
+    this.notify();
+    return true;
+  }
+
+  /**
+   * Starts an interactive edit (a drag) that becomes one undo step. Each `update` replaces the previous update's
+   * command, so build every update from the state at the start of the drag.
+   */
+  beginDrag(): Drag {
+    this.assertNoDrag();
+    const drag = new Drag(this.scene, (command) => {
+      this.activeDrag = null;
+      if (command) this.push(command);
+    });
+    this.activeDrag = drag;
+    return drag;
+  }
+
+  private push(command: Command): void {
+    if (this.savedDepth > this.done.length) this.savedDepth = -1;
+    this.done.push(command);
+    this.undone.length = 0;
+    this.notify();
+  }
+
+  private assertNoDrag(): void {
+    if (this.activeDrag) throw new Error('a drag is in progress: commit or cancel it first');
+  }
+
+  private notify(): void {
+    for (const listener of this.listeners) listener();
+  }
+}
+
+/** A drag in progress: its current command is applied to the scene, the history sees it only on commit. */
+export class Drag {
+  private current: Command | null = null;
+  private ended = false;
+
+  constructor(
+    private readonly scene: Scene,
+    private readonly finish: (command: Command | null) => void,
+  ) {}
+
+  /** Shows `command` instead of the previous update. If it throws, the previous update stays in place. */
+  update(command: Command): void {
+    this.assertOpen();
+    const previous = this.current;
+    previous?.revert(this.scene);
+    try {
+      command.apply(this.scene);
+    } catch (error) {
+      previous?.apply(this.scene);
+      throw error;
+    }
+    this.current = command;
+  }
+
+  /** Ends the drag; its last update becomes one step on the undo stack. */
+  commit(): void {
+    this.assertOpen();
+    this.ended = true;
+    this.finish(this.current);
+  }
+
+  /** Ends the drag and restores the scene as it was at its start. */
+  cancel(): void {
+    this.assertOpen();
+    this.current?.revert(this.scene);
+    this.current = null;
+    this.ended = true;
+    this.finish(null);
+  }
+
+  private assertOpen(): void {
+    if (this.ended) throw new Error('this drag has ended');
+  }
+}

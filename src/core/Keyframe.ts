@@ -1,0 +1,41 @@
+import type { HandleType, Interpolation, Tangent } from './types.js';
+
+/**
+ * One key of a channel: a value at a frame, its two tangents, its handle type and the interpolation of the segment
+ * to its right. Keyframes are immutable values: an edit replaces the key, so a command can keep the old one for undo.
+ */
+export interface Keyframe {
+  readonly id: number;
+  /** Fractional and negative frames are allowed, and keys may lie outside the scene's frame range. */
+  readonly frame: number;
+  readonly value: number;
+  /** Offset to the left control point; x <= 0. */
+  readonly inTangent: Tangent;
+  /** Offset to the right control point; x >= 0. */
+  readonly outTangent: Tangent;
+  readonly handle: HandleType;
+  readonly interpolation: Interpolation;
+}
+
+export const DEFAULT_HANDLE: HandleType = 'AUTO_CLAMPED';
+export const DEFAULT_INTERPOLATION: Interpolation = 'BEZIER';
+
+const FLAT: Tangent = { x: 0, y: 0 };
+
+/** A new key with Blender's defaults for inserted keys; its auto handles are computed when it joins a channel. */
+export function createKeyframe(
+  id: number,
+  frame: number,
+  value: number,
+  fields: Partial<Omit<Keyframe, 'id' | 'frame' | 'value'>> = {},
+): Keyframe {
+  return {
+    id,
+    frame,
+    value,
+    inTangent: fields.inTangent ?? FLAT,
+    outTangent: fields.outTangent ?? FLAT,
+    handle: fields.handle ?? DEFAULT_HANDLE,
+    interpolation: fields.interpolation ?? DEFAULT_INTERPOLATION,
+  };
+}

@@ -1,0 +1,160 @@
+import type { Channel } from './Channel.js';
+import { type ObjectProperties, SceneObject, channelIndex, isRotationOrScale } from './SceneObject.js';
+
+export interface SceneTime {
+  readonly frameStart: number;
+  readonly frameEnd: number;
+  readonly framesPerSecond: number;
+}
+
+/** What changed, so views and the Evaluator update only what they must. */
+export type SceneChange =
+  | { readonly kind: 'objects' }
+  | { readonly kind: 'object'; readonly id: number }
+  | { readonly kind: 'channel'; readonly id: number; readonly channel: number }
+  | { readonly kind: 'time' }
+  | { readonly kind: 'frame' };
+
+export type SceneListener = (change: SceneChange) => void;
+
+export class SceneError extends Error {
+  constructor(message: string) {
+    super(message);
+    this.name = 'SceneError';
+  }
+}
+
+export const DEFAULT_TIME: SceneTime = { frameStart: 0, frameEnd: 48, framesPerSecond: 24 };
+
+/**
+ * The document: frame range, frames per second, current frame and the objects in their order. Its methods are the
+ * only mutations of the model; each checks the scene's rules first and changes nothing when one is broken, then
+ * tells its listeners. Commands call them; everything else reads.
+ */
+export class Scene {
+  private readonly objectList: SceneObject[] = [];
+  private readonly byId = new Map<number, SceneObject>();
+  private readonly listeners = new Set<SceneListener>();
+  private timeSettings: SceneTime = DEFAULT_TIME;
+  private currentFrame = 0;
+  /** Ids are unique across objects and keyframes (the seed's factories). */
+  private nextFreeId = 1;
+
+  get objects(): readonly SceneObject[] {
+    return this.objectList;
+  }
+
+  get time(): SceneTime {
+    return this.timeSettings;
+  }
+
+  /** The frame shown; saved with the file but, as in Blender, changing it is not an undoable edit. */
+  get frameCurrent(): number {
+    return this.currentFrame;
+  }
+
+  object(id: number): SceneObject | undefined {
+    return this.byId.get(id);
+  }
+
+  requireObject(id: number): SceneObject {
+    const object = this.byId.get(id);
+    if (!object) throw new SceneError(`no object with id ${id}`);
+    return object;
+  }
+
+  indexOf(id: number): number {
+    return this.objectList.indexOf(this.requireObject(id));
+  }
+
+  allocateId(): number {
+    return this.nextFreeId++;
+  }
+
+  /** Makes sure ids up to `id` are never handed out again (after loading, or when a command restores an id). */
+  reserveId(id: number): void {
+    if (id >= this.nextFreeId) this.nextFreeId = id + 1;
+  }
+
+  subscribe(listener: SceneListener): () => void {
+    this.listeners.add(listener);
+    return () => this.listeners.delete(listener);
+  }
+
+  insertObject(object: SceneObject, index = this.objectList.length): void {
+    if (this.byId.has(object.id)) throw new SceneError(`object id ${object.id} is already used`);
+    this.checkTarget(object, object.target);
+    this.objectList.splice(index, 0, object);
+    this.byId.set(object.id, object);
+    this.reserveId(object.id);
+    for (const channel of object.channels) for (const key of channel.keys) this.reserveId(key.id);
+    this.emit({ kind: 'objects' });
+  }
+
+  /** Removes an object and returns its index. Cameras that look at it must have been retargeted first. */
+  removeObject(id: number): number {
+    const object = this.requireObject(id);
+    const watcher = this.objectList.find((o) => o.target === id);
+    if (watcher) throw new SceneError(`object ${id} is the target of camera ${watcher.id}`);
+    const index = this.objectList.indexOf(object);
+    this.objectList.splice(index, 1);
+    this.byId.delete(id);
+    this.emit({ kind: 'objects' });
+    return index;
+  }
+
+  setObjectProperties(id: number, properties: Partial<ObjectProperties>): void {
+    const object = this.requireObject(id);
+    if (properties.target !== undefined) this.checkTarget(object, properties.target);
+    Object.assign(object, properties);
+    this.emit({ kind: 'object', id });
+  }
+
+  setChannel(id: number, channel: Channel): void {
+    const object = this.requireObject(id);
+    if (channel.keys.length > 0 && !object.usesRotationAndScale && isRotationOrScale(channel.type)) {
+      throw new SceneError(`a ${object.type} has no ${channel.type} channel to key`);
+    }
+    const index = channelIndex(channel.type);
+    object.channels[index] = channel;
+    for (const key of channel.keys) this.reserveId(key.id);
+    this.emit({ kind: 'channel', id, channel: index });
+  }
+
+  setTime(time: SceneTime): void {
+    checkTime(time);
+    this.timeSettings = time;
+    this.emit({ kind: 'time' });
+  }
+
+  setFrameCurrent(frame: number): void {
+    if (!Number.isFinite(frame)) throw new SceneError(`the current frame must be a finite number, not ${frame}`);
+    if (frame === this.currentFrame) return;
+    this.currentFrame = frame;
+    this.emit({ kind: 'frame' });
+  }
+
+  private checkTarget(object: SceneObject, target: number | null): void {
+    if (target === null) return;
+    if (object.type !== 'Camera') throw new SceneError(`only a Camera has a target, not ${object.type} ${object.id}`);
+    const locator = this.byId.get(target);
+    if (!locator || locator.type !== 'Locator') {
+      throw new SceneError(`camera ${object.id} targets ${target}, which is no Locator`);
+    }
+  }
+
+  private emit(change: SceneChange): void {
+    for (const listener of this.listeners) listener(change);
+  }
+}
+
+export function checkTime(time: SceneTime): void {
+  const { frameStart, frameEnd, framesPerSecond } = time;
+  if (!Number.isFinite(frameStart) || !Number.isFinite(frameEnd)) {
+    throw new SceneError('the frame range must be finite numbers');
+  }
+  if (frameEnd < frameStart) throw new SceneError(`the end frame ${frameEnd} lies before the start ${frameStart}`);
+  if (!(framesPerSecond > 0) || !Number.isFinite(framesPerSecond)) {
+    throw new SceneError(`frames per second must be a positive number, not ${framesPerSecond}`);
+  }
+}

@@ -1,0 +1,104 @@
+import type { Keyframe } from './Keyframe.js';
+
+/**
+ * A segment is the piece of a channel's curve between two neighbouring keys. Its shape is compiled into a few
+ * numbers stored in a flat Float64Array (SEGMENT_STRIDE numbers per segment) so the Evaluator can walk thousands
+ * of them without touching objects.
+ *
+ * Layout at `offset`: duration L, start value y0, then the power-basis coefficients of the Bezier relative to the
+ * start key: x(u) - x0 = ((cx3·u + cx2)·u + cx1)·u and y(u) - y0 = ((cy3·u + cy2)·u + cy1)·u, u in [0, 1].
+ */
+export const SEGMENT_STRIDE = 8;
+
+export const SegmentKind = {
+  /** Holds the start value (CONSTANT interpolation, or a Bezier whose four values are equal). */
+  Constant: 0,
+  Linear: 1,
+  Bezier: 2,
+} as const;
+export type SegmentKind = (typeof SegmentKind)[keyof typeof SegmentKind];
+
+/** Stop Newton when x(u) is this close to t (frames): well below the 1e-9 frames the curves are specified to. */
+const SOLVE_TOLERANCE = 1e-11;
+const MAX_SOLVE_STEPS = 80;
+
+/** Compiles the segment from `start` to `end` into `out` at `offset` and returns its kind. */
+export function compileSegment(start: Keyframe, end: Keyframe, out: Float64Array, offset: number): SegmentKind {
+  const duration = end.frame - start.frame;
+  out[offset] = duration;
+  out[offset + 1] = start.value;
+  for (let i = 2; i < SEGMENT_STRIDE; i++) out[offset + i] = 0;
+
+  if (start.interpolation === 'CONSTANT') return SegmentKind.Constant;
+  if (start.interpolation === 'LINEAR') {
+    out[offset + 5] = end.value - start.value;
+    return SegmentKind.Linear;
+  }
+
+  // Control points relative to the start key.
+  let x1 = start.outTangent.x;
+  let y1 = start.outTangent.y;
+  let x2 = duration + end.inTangent.x;
+  let y2 = end.value - start.value + end.inTangent.y;
+  const y3 = end.value - start.value;
+  if (y1 === 0 && y2 === 0 && y3 === 0) return SegmentKind.Constant;
+
+  // Blender's correction at evaluation time: a handle reaching past the other key is shortened along its own
+  // direction until its time offset equals the segment's duration. The stored tangents stay as they are.
+  const outReach = Math.abs(x1);
+  const inReach = Math.abs(end.inTangent.x);
+  if (outReach > duration) {
+    const f = duration / outReach;
+    x1 *= f;
+    y1 *= f;
+  }
+  if (inReach > duration) {
+    const f = duration / inReach;
+    x2 = duration + end.inTangent.x * f;
+    y2 = y3 + end.inTangent.y * f;
+  }
+
+  out[offset + 2] = 3 * x1;
+  out[offset + 3] = 3 * (x2 - 2 * x1);
+  out[offset + 4] = duration + 3 * (x1 - x2);
+  out[offset + 5] = 3 * y1;
+  out[offset + 6] = 3 * (y2 - 2 * y1);
+  out[offset + 7] = y3 + 3 * (y1 - y2);
+  return SegmentKind.Bezier;
+}
+
+/** The value of a compiled segment at `dt` frames after its start key (0 <= dt <= duration). */
+export function evaluateSegment(seg: Float64Array, offset: number, kind: SegmentKind, dt: number): number {
+  const y0 = seg[offset + 1]!;
+  if (kind === SegmentKind.Constant) return y0;
+  const duration = seg[offset]!;
+  if (kind === SegmentKind.Linear) return y0 + seg[offset + 5]! * (dt / duration);
+  const u = solveBezierX(seg[offset + 2]!, seg[offset + 3]!, seg[offset + 4]!, dt, duration);
+  return y0 + ((seg[offset + 7]! * u + seg[offset + 6]!) * u + seg[offset + 5]!) * u;
+}
+
+/**
+ * Solves x(u) = dt for u in [0, 1], where x(u) = ((c3·u + c2)·u + c1)·u. With both handles inside the segment
+ * (guaranteed by the correction above) x is monotonic on [0, 1], so the root is unique: Newton's method from the
+ * linear guess, kept inside a shrinking bracket and falling back to bisection whenever a step would leave it.
+ */
+export function solveBezierX(c1: number, c2: number, c3: number, dt: number, duration: number): number {
+  if (dt <= 0) return 0;
+  if (dt >= duration) return 1;
+  let lo = 0;
+  let hi = 1;
+  let u = dt / duration;
+  for (let step = 0; step < MAX_SOLVE_STEPS; step++) {
+    const f = ((c3 * u + c2) * u + c1) * u - dt;
+    if (Math.abs(f) <= SOLVE_TOLERANCE) return u;
+    if (f < 0) lo = u;
+    else hi = u;
+    const slope = (3 * c3 * u + 2 * c2) * u + c1;
+    let next = u - f / slope;
+    // Also catches a zero slope (next is ±Infinity or NaN).
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (next === u) return u;
+    u = next;
+  }
+  return u;
+}

@@ -1,0 +1,149 @@
+import type { Scene } from '../Scene.js';
+import { type ObjectProperties, SceneObject } from '../SceneObject.js';
+import { createChannel } from '../Channel.js';
+import type { ObjectType } from '../types.js';
+import type { Command } from './Command.js';
+
+/** Creates one object at the end of the list. Its id is taken when the command is made, so callers can select it. */
+export class CreateObjectCommand implements Command {
+  readonly label: string;
+  readonly objectId: number;
+  private readonly object: SceneObject;
+
+  constructor(scene: Scene, type: ObjectType, properties: Partial<ObjectProperties> = {}) {
+    this.objectId = scene.allocateId();
+    this.object = new SceneObject(this.objectId, type, properties);
+    this.label = `Create ${type}`;
+  }
+
+  apply(scene: Scene): void {
+    scene.insertObject(this.object);
+  }
+
+  revert(scene: Scene): void {
+    scene.removeObject(this.objectId);
+  }
+}
+
+/**
+ * Deletes objects. A camera that looked at a deleted locator keeps its place and loses its target, as a Blender
+ * constraint loses its target; undo gives it back.
+ */
+export class DeleteObjectsCommand implements Command {
+  readonly label: string;
+  private removed: { object: SceneObject; index: number }[] = [];
+  private retargeted: { id: number; target: number }[] = [];
+
+  constructor(private readonly ids: readonly number[]) {
+    this.label = ids.length === 1 ? 'Delete object' : `Delete ${ids.length} objects`;
+  }
+
+  apply(scene: Scene): void {
+    const doomed = new Set(this.ids);
+    for (const id of doomed) scene.requireObject(id);
+    this.retargeted = scene.objects
+      .filter((o) => o.target !== null && doomed.has(o.target) && !doomed.has(o.id))
+      .map((o) => ({ id: o.id, target: o.target! }));
+    for (const { id } of this.retargeted) scene.setObjectProperties(id, { target: null });
+    // Cameras first, so no removed locator is still a removed camera's target.
+    const ids = [...doomed];
+    const isCamera = (id: number) => scene.object(id)!.type === 'Camera';
+    const order = [...ids.filter(isCamera), ...ids.filter((id) => !isCamera(id))];
+    this.removed = order.map((id) => ({ object: scene.object(id)!, index: scene.removeObject(id) }));
+  }
+
+  revert(scene: Scene): void {
+    for (let i = this.removed.length - 1; i >= 0; i--) {
+      const { object, index } = this.removed[i]!;
+      scene.insertObject(object, index);
+    }
+    for (const { id, target } of this.retargeted) scene.setObjectProperties(id, { target });
+  }
+}
+
+/** Copies an object with its keys, with new ids, right after the original; the copy is named as Blender names it. */
+export class DuplicateObjectCommand implements Command {
+  readonly label = 'Duplicate object';
+  readonly objectId: number;
+  private readonly copy: SceneObject;
+
+  constructor(
+    scene: Scene,
+    private readonly sourceId: number,
+  ) {
+    const source = scene.requireObject(sourceId);
+    this.objectId = scene.allocateId();
+    const channels = source.channels.map((channel) =>
+      createChannel(
+        channel.type,
+        channel.keys.map((key) => ({ ...key, id: scene.allocateId() })),
+        channel.extrapolation,
+      ),
+    );
+    const name = uniqueCopyName(scene, source.name);
+    this.copy = new SceneObject(this.objectId, source.type, { ...source.properties(), name }, channels);
+  }
+
+  apply(scene: Scene): void {
+    scene.insertObject(this.copy, scene.indexOf(this.sourceId) + 1);
+  }
+
+  revert(scene: Scene): void {
+    scene.removeObject(this.objectId);
+  }
+}
+
+/** "Ball" → "Ball.001", "Ball.001" → "Ball.002", skipping names in use. */
+function uniqueCopyName(scene: Scene, name: string): string {
+  const base = name.replace(/\.\d{3,}$/, '');
+  const used = new Set(scene.objects.map((o) => o.name));
+  for (let n = 1; ; n++) {
+    const candidate = `${base}.${String(n).padStart(3, '0')}`;
+    if (!used.has(candidate)) return candidate;
+  }
+}
+
+/** Sets any of an object's static properties (name, colour, visibility, pivot, transform, rotation order, target). */
+export class SetObjectPropertiesCommand implements Command {
+  readonly label: string;
+  private before: Partial<ObjectProperties> | null = null;
+
+  constructor(
+    private readonly objectId: number,
+    private readonly properties: Partial<ObjectProperties>,
+    label?: string,
+  ) {
+    this.label = label ?? `Set ${Object.keys(properties).join(', ')}`;
+  }
+
+  apply(scene: Scene): void {
+    const object = scene.requireObject(this.objectId);
+    const current = object.properties();
+    const before: Partial<ObjectProperties> = {};
+    for (const key of Object.keys(this.properties) as (keyof ObjectProperties)[]) {
+      (before as Record<string, unknown>)[key] = current[key];
+    }
+    checkProperties(this.properties);
+    scene.setObjectProperties(this.objectId, this.properties);
+    this.before = before;
+  }
+
+  revert(scene: Scene): void {
+    scene.setObjectProperties(this.objectId, this.before!);
+  }
+}
+
+function checkProperties(p: Partial<ObjectProperties>): void {
+  const vectors = [p.pivot, p.translation, p.rotation, p.scale].filter((v) => v !== undefined);
+  for (const v of vectors) {
+    if (![v.x, v.y, v.z].every(Number.isFinite)) throw new RangeError('a vector component is not a finite number');
+  }
+  if (p.color && ![p.color.r, p.color.g, p.color.b].every((c) => c >= 0 && c <= 1)) {
+    throw new RangeError('colour components lie between 0 and 1');
+  }
+  // Tab, line feed and carriage return are the only control characters an XML attribute can carry.
+  // eslint-disable-next-line no-control-regex
+  if (p.name !== undefined && /[\u0000-\u0008\u000b\u000c\u000e-\u001f\ufffe\uffff]/.test(p.name)) {
+    throw new RangeError('a name may not contain control characters');
+  }
+}

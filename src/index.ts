@@ -1,0 +1,23 @@
+/** The animation core and file formats: everything that runs without a browser. */
+export * from './core/types.js';
+export { type Keyframe, createKeyframe, DEFAULT_HANDLE, DEFAULT_INTERPOLATION } from './core/Keyframe.js';
+export { type Channel, ChannelError, createChannel, keyIndexAtFrame } from './core/Channel.js';
+export { recalculateHandles } from './core/handles.js';
+export { SceneObject, type ObjectProperties, channelIndex } from './core/SceneObject.js';
+export { Scene, SceneError, type SceneTime, type SceneChange, DEFAULT_TIME } from './core/Scene.js';
+export { Evaluator, endSlope } from './core/Evaluator.js';
+export { History, Drag } from './core/History.js';
+export { type Command, CompositeCommand } from './core/commands/Command.js';
+export { ChannelCommand } from './core/commands/ChannelCommand.js';
+export {
+  CreateObjectCommand,
+  DeleteObjectsCommand,
+  DuplicateObjectCommand,
+  SetObjectPropertiesCommand,
+} from './core/commands/ObjectCommands.js';
+export { SetTimeCommand } from './core/commands/SetTimeCommand.js';
+export * as keyEdits from './core/keyEdits.js';
+export { readScene, type ReadOptions } from './io/readScene.js';
+export { writeScene } from './io/writeScene.js';
+export { SceneFileError } from './io/SceneFileError.js';
+export { FILE_VERSION, DEFAULT_MAX_BYTES } from './io/fileFormat.js';

@@ -1,0 +1,11 @@
+/** Facts of the scene file format shared by its reader and writer. */
+
+/** The version this program writes. Version 1 is the seed's format, which had no Version attribute. */
+export const FILE_VERSION = 2;
+
+/** Files larger than this are refused unless the caller raises the limit. */
+export const DEFAULT_MAX_BYTES = 512 * 1024 * 1024;
+
+/** The element holding each static vector of an object, in file order. */
+export const VECTOR_ELEMENTS = ['CurrentTransformation', 'CurrentRotation', 'CurrentScale', 'Pivot'] as const;
+export type VectorElement = (typeof VECTOR_ELEMENTS)[number];

@@ -1,0 +1,434 @@
+import { SaxesParser, type SaxesTagPlain } from 'saxes';
+import { ChannelError, createChannel, type Channel } from '../core/Channel.js';
+import type { Keyframe } from '../core/Keyframe.js';
+import { Scene, SceneError, checkTime } from '../core/Scene.js';
+import { type ObjectProperties, SceneObject, channelIndex, isRotationOrScale } from '../core/SceneObject.js';
+import {
+  CHANNEL_TYPES,
+  EXTRAPOLATIONS,
+  HANDLE_TYPES,
+  INTERPOLATIONS,
+  OBJECT_TYPES,
+  ROTATION_ORDERS,
+  isOneOf,
+  type ChannelType,
+  type Color,
+  type Extrapolation,
+  type HandleType,
+  type Interpolation,
+  type ObjectType,
+  type Tangent,
+  type Vec3,
+} from '../core/types.js';
+import { DEFAULT_MAX_BYTES, FILE_VERSION, VECTOR_ELEMENTS } from './fileFormat.js';
+import { migrationSteps } from './migrations.js';
+import { SceneFileError } from './SceneFileError.js';
+
+export interface ReadOptions {
+  /** Refuse files larger than this many bytes (UTF-8). Default 512 MB. */
+  maxBytes?: number;
+}
+
+/**
+ * Reads a scene file. Returns a new Scene, or throws a SceneFileError that names the line, the element and what is
+ * wrong; nothing of a broken file is ever applied anywhere. DOCTYPE and entity declarations are refused, so no
+ * entity is ever expanded. Files of older versions are migrated; a newer version is refused.
+ */
+export function readScene(text: string, options: ReadOptions = {}): Scene {
+  const maxBytes = options.maxBytes ?? DEFAULT_MAX_BYTES;
+  if (text.length > maxBytes || (text.length * 3 > maxBytes && utf8Length(text) > maxBytes)) {
+    throw new SceneFileError(`the file is larger than the limit of ${maxBytes} bytes`, 1, 0, null);
+  }
+  return new SceneFileReader().read(text);
+}
+
+/** Which children each element may have; those not in REPEATED appear at most once. */
+const CHILDREN: Record<string, readonly string[]> = {
+  '': ['AnimationPlaygroundFile'],
+  AnimationPlaygroundFile: ['Scene'],
+  Scene: ['Time', 'ObjectIndex'],
+  Time: [],
+  ObjectIndex: ['Object'],
+  Object: ['Color', ...VECTOR_ELEMENTS, 'KeyframeIndex'],
+  Color: [],
+  CurrentTransformation: ['Vector3D'],
+  CurrentRotation: ['Vector3D'],
+  CurrentScale: ['Vector3D'],
+  Pivot: ['Vector3D'],
+  Vector3D: [],
+  KeyframeIndex: ['Channel'],
+  Channel: ['Keyframe'],
+  Keyframe: ['InTangent', 'OutTangent'],
+  InTangent: [],
+  OutTangent: [],
+};
+const REPEATED = new Set(['Object', 'Channel', 'Keyframe']);
+const REQUIRED_CHILDREN: Record<string, readonly string[]> = {
+  '': ['AnimationPlaygroundFile'],
+  AnimationPlaygroundFile: ['Scene'],
+  Scene: ['Time'],
+  CurrentTransformation: ['Vector3D'],
+  CurrentRotation: ['Vector3D'],
+  CurrentScale: ['Vector3D'],
+  Pivot: ['Vector3D'],
+};
+/** The attributes of each element in the current version; anything else is an error. */
+const ATTRIBUTES: Record<string, ReadonlySet<string>> = {
+  AnimationPlaygroundFile: new Set(['Version']),
+  Time: new Set(['FrameStart', 'FrameEnd', 'FrameCurrent', 'FramesPerSecond']),
+  Object: new Set(['Type', 'Id', 'Name', 'Visible', 'RotationOrder', 'Target']),
+  Color: new Set(['r', 'g', 'b']),
+  Vector3D: new Set(['x', 'y', 'z']),
+  Channel: new Set(['Type', 'Extrapolation']),
+  Keyframe: new Set(['Id', 'Frame', 'Value', 'Handle', 'Interpolation']),
+  InTangent: new Set(['x', 'y']),
+  OutTangent: new Set(['x', 'y']),
+};
+const NO_ATTRIBUTES: ReadonlySet<string> = new Set();
+
+/** A decimal number as XML writers write it: no hex, no Infinity or NaN, no empty string. */
+const NUMBER = /^[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?$/;
+const INTEGER = /^\d+$/;
+
+interface OpenElement {
+  name: string;
+  line: number;
+  seen: string[];
+}
+
+interface ObjectDraft {
+  line: number;
+  id: number;
+  type: ObjectType;
+  properties: Partial<ObjectProperties>;
+  target: number | null;
+  channels: (Channel | null)[];
+}
+
+interface ChannelDraft {
+  line: number;
+  type: ChannelType;
+  extrapolation: Extrapolation;
+  keys: Keyframe[];
+  keyLines: number[];
+}
+
+interface KeyframeDraft {
+  id: number;
+  frame: number;
+  value: number;
+  handle: HandleType;
+  interpolation: Interpolation;
+  inTangent: Tangent;
+  outTangent: Tangent;
+}
+
+const FLAT: Tangent = Object.freeze({ x: 0, y: 0 });
+
+class SceneFileReader {
+  private readonly parser = new SaxesParser({ xmlns: false, position: true });
+  private readonly stack: OpenElement[] = [{ name: '', line: 1, seen: [] }];
+  private migrations: ((element: string, attributes: Record<string, string>) => Record<string, string>)[] = [];
+  private time = { frameStart: 0, frameEnd: 48, framesPerSecond: 24 };
+  private frameCurrent = 0;
+  private readonly objects: ObjectDraft[] = [];
+  private readonly ids = new Set<number>();
+  private object: ObjectDraft | null = null;
+  private channel: ChannelDraft | null = null;
+  private keyframe: KeyframeDraft | null = null;
+
+  read(text: string): Scene {
+    const parser = this.parser;
+    parser.on('doctype', () => this.fail('a DOCTYPE is not allowed (no entities are expanded)'));
+    parser.on('text', (t) => {
+      if (!isWhitespace(t)) this.fail(`unexpected text "${t.trim().slice(0, 40)}"`);
+    });
+    parser.on('cdata', () => this.fail('unexpected CDATA section'));
+    parser.on('opentag', (tag) => this.open(tag));
+    parser.on('closetag', (tag) => this.close(tag.name));
+    parser.on('error', (error) => {
+      // saxes prefixes its messages with "line:column: "; the SceneFileError says where itself.
+      this.fail(error.message.replace(/^\d+:\d+: /, ''));
+    });
+    parser.write(text).close();
+    this.checkRequiredChildren(this.stack[0]!);
+    return this.buildScene();
+  }
+
+  private fail(reason: string, line = this.parser.line, element = this.current()?.name): never {
+    throw new SceneFileError(reason, line, this.parser.column, element || null);
+  }
+
+  private current(): OpenElement | undefined {
+    return this.stack[this.stack.length - 1];
+  }
+
+  private open(tag: SaxesTagPlain): void {
+    const name = tag.name;
+    const parent = this.current()!;
+    const allowed = CHILDREN[parent.name]!;
+    if (!(name in CHILDREN)) this.fail(`unknown element <${name}>`, this.parser.line, name);
+    if (!allowed.includes(name)) {
+      this.fail(`<${name}> is not allowed inside ${parent.name ? `<${parent.name}>` : 'the document'}`, this.parser.line, name);
+    }
+    if (!REPEATED.has(name)) {
+      if (parent.seen.includes(name)) this.fail(`a second <${name}> inside <${parent.name}>`, this.parser.line, name);
+      parent.seen.push(name);
+    }
+    this.stack.push({ name, line: this.parser.line, seen: [] });
+
+    let attributes = tag.attributes;
+    if (name === 'AnimationPlaygroundFile') this.readVersion(attributes);
+    for (const step of this.migrations) attributes = step(name, attributes);
+    const known = ATTRIBUTES[name] ?? NO_ATTRIBUTES;
+    for (const attribute in attributes) {
+      if (!known.has(attribute)) this.fail(`unknown attribute ${attribute}`);
+    }
+
+    switch (name) {
+      case 'Keyframe':
+        this.openKeyframe(attributes);
+        break;
+      case 'InTangent':
+      case 'OutTangent': {
+        const tangent = { x: this.number(attributes, 'x'), y: this.number(attributes, 'y') };
+        if (name === 'InTangent') this.keyframe!.inTangent = tangent;
+        else this.keyframe!.outTangent = tangent;
+        break;
+      }
+      case 'Channel':
+        this.openChannel(attributes);
+        break;
+      case 'Object':
+        this.openObject(attributes);
+        break;
+      case 'Vector3D':
+        this.readVector(attributes);
+        break;
+      case 'Color':
+        this.object!.properties.color = this.readColor(attributes);
+        break;
+      case 'Time':
+        this.readTime(attributes);
+        break;
+      default:
+        break;
+    }
+  }
+
+  private close(name: string): void {
+    const element = this.stack.pop()!;
+    this.checkRequiredChildren(element);
+    switch (name) {
+      case 'Keyframe': {
+        const k = this.keyframe!;
+        this.channel!.keys.push(k);
+        this.channel!.keyLines.push(element.line);
+        this.keyframe = null;
+        break;
+      }
+      case 'Channel':
+        this.closeChannel();
+        break;
+      case 'Object':
+        this.objects.push(this.object!);
+        this.object = null;
+        break;
+      default:
+        break;
+    }
+  }
+
+  private checkRequiredChildren(element: OpenElement): void {
+    for (const child of REQUIRED_CHILDREN[element.name] ?? []) {
+      if (!element.seen.includes(child)) {
+        this.fail(`<${child}> is missing`, element.line, element.name || child);
+      }
+    }
+  }
+
+  private readVersion(attributes: Record<string, string>): void {
+    const text = attributes.Version;
+    if (text === undefined) return;
+    if (!INTEGER.test(text) || Number(text) < 1) this.fail(`Version must be a whole number from 1, not "${text}"`);
+    const version = Number(text);
+    if (version > FILE_VERSION) {
+      this.fail(`the file is of version ${version}, newer than this program reads (up to ${FILE_VERSION}): update it`);
+    }
+    this.migrations = migrationSteps(version);
+  }
+
+  private readTime(a: Record<string, string>): void {
+    this.time = {
+      frameStart: this.number(a, 'FrameStart', 0),
+      frameEnd: this.number(a, 'FrameEnd', 48),
+      framesPerSecond: this.number(a, 'FramesPerSecond', 24),
+    };
+    this.frameCurrent = this.number(a, 'FrameCurrent', this.time.frameStart);
+    try {
+      checkTime(this.time);
+    } catch (error) {
+      this.fail((error as Error).message);
+    }
+  }
+
+  private openObject(a: Record<string, string>): void {
+    const type = this.choice(a, 'Type', OBJECT_TYPES);
+    const id = this.id(a);
+    const properties: Partial<ObjectProperties> = {};
+    if (a.Name !== undefined) properties.name = a.Name;
+    if (a.Visible !== undefined) properties.visible = this.boolean(a, 'Visible');
+    if (a.RotationOrder !== undefined) properties.rotationOrder = this.choice(a, 'RotationOrder', ROTATION_ORDERS);
+    let target: number | null = null;
+    if (a.Target !== undefined) {
+      if (type !== 'Camera') this.fail(`only a Camera has a Target, not a ${type}`);
+      target = this.integer(a, 'Target');
+    }
+    this.object = { line: this.parser.line, id, type, properties, target, channels: CHANNEL_TYPES.map(() => null) };
+  }
+
+  private readVector(a: Record<string, string>): void {
+    const v: Vec3 = { x: this.number(a, 'x'), y: this.number(a, 'y'), z: this.number(a, 'z') };
+    const properties = this.object!.properties;
+    const holder = this.stack[this.stack.length - 2]!.name;
+    if (holder === 'CurrentTransformation') properties.translation = v;
+    else if (holder === 'CurrentRotation') properties.rotation = v;
+    else if (holder === 'CurrentScale') properties.scale = v;
+    else properties.pivot = v;
+  }
+
+  private readColor(a: Record<string, string>): Color {
+    const color = { r: this.number(a, 'r'), g: this.number(a, 'g'), b: this.number(a, 'b') };
+    for (const c of [color.r, color.g, color.b]) {
+      if (c < 0 || c > 1) this.fail(`colour components lie between 0 and 1, not ${c}`);
+    }
+    return color;
+  }
+
+  private openChannel(a: Record<string, string>): void {
+    const type = this.choice(a, 'Type', CHANNEL_TYPES);
+    if (this.object!.channels[channelIndex(type)] !== null) this.fail(`a second ${type} channel`);
+    const extrapolation = a.Extrapolation === undefined ? 'CONSTANT' : this.choice(a, 'Extrapolation', EXTRAPOLATIONS);
+    this.channel = { line: this.parser.line, type, extrapolation, keys: [], keyLines: [] };
+  }
+
+  private closeChannel(): void {
+    const draft = this.channel!;
+    const object = this.object!;
+    if (draft.keys.length > 0 && isRotationOrScale(draft.type) && (object.type === 'Camera' || object.type === 'Locator')) {
+      this.fail(`a ${object.type} has no ${draft.type} channel to key`, draft.line);
+    }
+    try {
+      object.channels[channelIndex(draft.type)] = createChannel(draft.type, draft.keys, draft.extrapolation);
+    } catch (error) {
+      if (!(error instanceof ChannelError)) throw error;
+      // Point at the second key on the frame in question.
+      const index = draft.keys.findLastIndex((k) => k.frame === error.frame);
+      this.fail(error.message, index >= 0 ? draft.keyLines[index]! : draft.line, 'Keyframe');
+    }
+    this.channel = null;
+  }
+
+  private openKeyframe(a: Record<string, string>): void {
+    this.keyframe = {
+      id: this.id(a),
+      frame: this.number(a, 'Frame'),
+      value: this.number(a, 'Value'),
+      handle: a.Handle === undefined ? 'AUTO_CLAMPED' : this.choice(a, 'Handle', HANDLE_TYPES),
+      interpolation: a.Interpolation === undefined ? 'BEZIER' : this.choice(a, 'Interpolation', INTERPOLATIONS),
+      inTangent: FLAT,
+      outTangent: FLAT,
+    };
+  }
+
+  private id(a: Record<string, string>): number {
+    const id = this.integer(a, 'Id');
+    if (id < 1) this.fail('Id must be at least 1');
+    if (this.ids.has(id)) this.fail(`Id ${id} is used twice`);
+    this.ids.add(id);
+    return id;
+  }
+
+  private number(a: Record<string, string>, name: string, fallback?: number): number {
+    const text = a[name];
+    if (text === undefined) {
+      if (fallback === undefined) this.fail(`attribute ${name} is missing`);
+      return fallback;
+    }
+    if (!NUMBER.test(text)) this.fail(`${name}="${text.slice(0, 40)}" is not a finite number`);
+    const n = Number(text);
+    if (!Number.isFinite(n)) this.fail(`${name}="${text.slice(0, 40)}" is not a finite number`);
+    return n;
+  }
+
+  private integer(a: Record<string, string>, name: string): number {
+    const text = a[name];
+    if (text === undefined) this.fail(`attribute ${name} is missing`);
+    const n = Number(text);
+    if (!INTEGER.test(text) || !Number.isSafeInteger(n)) this.fail(`${name}="${text.slice(0, 40)}" is not a whole number`);
+    return n;
+  }
+
+  private boolean(a: Record<string, string>, name: string): boolean {
+    const text = a[name];
+    if (text === '1' || text === 'true') return true;
+    if (text === '0' || text === 'false') return false;
+    this.fail(`${name} must be 1 or 0, not "${text}"`);
+  }
+
+  private choice<T extends string>(a: Record<string, string>, name: string, list: readonly T[]): T {
+    const text = a[name];
+    if (text === undefined) this.fail(`attribute ${name} is missing`);
+    if (!isOneOf(list, text)) this.fail(`unknown ${name} "${text.slice(0, 40)}" (expected ${list.join(', ')})`);
+    return text;
+  }
+
+  private buildScene(): Scene {
+    const byId = new Map(this.objects.map((o) => [o.id, o]));
+    for (const o of this.objects) {
+      if (o.target === null) continue;
+      const target = byId.get(o.target);
+      if (!target || target.type !== 'Locator') {
+        this.fail(`camera ${o.id} targets ${o.target}, which is no Locator`, o.line, 'Object');
+      }
+    }
+    const scene = new Scene();
+    try {
+      scene.setTime(this.time);
+      scene.setFrameCurrent(this.frameCurrent);
+      for (const o of this.objects) {
+        const channels = o.channels.map((c, i) => c ?? createChannel(CHANNEL_TYPES[i]!, [], 'CONSTANT'));
+        scene.insertObject(new SceneObject(o.id, o.type, o.properties, channels));
+      }
+      for (const o of this.objects) if (o.target !== null) scene.setObjectProperties(o.id, { target: o.target });
+      for (const id of this.ids) scene.reserveId(id);
+    } catch (error) {
+      // Every rule is checked above with its line; this only catches a rule the reader missed.
+      if (error instanceof SceneError) this.fail(error.message, this.parser.line, 'AnimationPlaygroundFile');
+      throw error;
+    }
+    return scene;
+  }
+}
+
+function isWhitespace(text: string): boolean {
+  for (let i = 0; i < text.length; i++) {
+    const c = text.charCodeAt(i);
+    if (c !== 0x20 && c !== 0x0a && c !== 0x0d && c !== 0x09) return false;
+  }
+  return true;
+}
+
+function utf8Length(text: string): number {
+  let bytes = 0;
+  for (let i = 0; i < text.length; i++) {
+    const c = text.charCodeAt(i);
+    if (c < 0x80) bytes += 1;
+    else if (c < 0x800) bytes += 2;
+    else if (c >= 0xd800 && c < 0xdc00) {
+      bytes += 4;
+      i++;
+    } else bytes += 3;
+  }
+  return bytes;
+}
