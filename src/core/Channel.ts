@@ -27,7 +27,9 @@ export function createChannel(type: ChannelType, keys: readonly Keyframe[], extr
   let sorted = true;
   for (let i = 0; i < keys.length; i++) {
     const key = keys[i]!;
-    checkFinite(type, key);
+    if (!Number.isFinite(key.frame) || !Number.isFinite(key.value)) {
+      throw new ChannelError(`${type}: key ${key.id} has a frame or value that is not a finite number`);
+    }
     if (i > 0 && keys[i - 1]!.frame >= key.frame) sorted = false;
   }
   const ordered = sorted ? keys : keys.slice().sort((a, b) => a.frame - b.frame);
@@ -36,14 +38,15 @@ export function createChannel(type: ChannelType, keys: readonly Keyframe[], extr
       throw new ChannelError(`${type}: two keys on frame ${ordered[i]!.frame}`, ordered[i]!.frame);
     }
   }
-  return { type, extrapolation, keys: recalculateHandles(ordered, extrapolation) };
-}
-
-function checkFinite(type: ChannelType, key: Keyframe): void {
-  const numbers = [key.frame, key.value, key.inTangent.x, key.inTangent.y, key.outTangent.x, key.outTangent.y];
-  for (const n of numbers) {
-    if (!Number.isFinite(n)) throw new ChannelError(`${type}: key ${key.id} has a number that is not finite (${n})`);
+  const result = recalculateHandles(ordered, extrapolation);
+  // Checked after the handle rules, which replace derived tangents and could overflow on absurd magnitudes.
+  for (const key of result) {
+    const { inTangent: a, outTangent: b } = key;
+    if (!Number.isFinite(a.x + a.y + b.x + b.y)) {
+      throw new ChannelError(`${type}: key ${key.id} has a tangent that is not a finite number`, key.frame);
+    }
   }
+  return { type, extrapolation, keys: result };
 }
 
 /** Index of the key on exactly this frame, or -1. Binary search: channels can hold many keys. */

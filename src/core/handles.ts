@@ -6,6 +6,10 @@ import type { Extrapolation, Tangent } from './types.js';
  * channel's sorted keys. Stored tangents of AUTO, AUTO_CLAMPED and VECTOR keys are only a record: they are derived
  * here from the neighbouring keys. FREE and ALIGNED tangents are the user's, only kept from pointing backwards in
  * time, and ALIGNED pairs are made collinear.
+ *
+ * The rules are idempotent (applying them to their own result changes nothing), which keeps save → load → save
+ * byte-identical. That is why everything is computed on offsets from the key, never on absolute positions, whose
+ * sums with a large frame or value would lose digits.
  */
 
 /** Blender's auto-handle length constant: an x offset of about 0.39 of the neighbour distance. */
@@ -14,11 +18,12 @@ const AUTO_HANDLE_FACTOR = 2.5614;
 const AUTO_HANDLE_MAX_RATIO = 5;
 const ALIGN_EPSILON = 1e-5;
 
-interface MutableHandles {
-  leftX: number;
-  leftY: number;
-  rightX: number;
-  rightY: number;
+/** The two tangents of a key being worked on, as offsets from the key. */
+interface TangentPair {
+  inX: number;
+  inY: number;
+  outX: number;
+  outY: number;
 }
 
 /** Returns the keys with their tangents made consistent; keys whose tangents did not change are reused. */
@@ -32,116 +37,118 @@ export function recalculateHandles(keys: readonly Keyframe[], extrapolation: Ext
     const swapped = key.inTangent.x > 0 && key.outTangent.x < 0;
     const left = swapped ? key.outTangent : key.inTangent;
     const right = swapped ? key.inTangent : key.outTangent;
-    const h: MutableHandles = {
-      leftX: key.frame + Math.min(left.x, 0),
-      leftY: key.value + left.y,
-      rightX: key.frame + Math.max(right.x, 0),
-      rightY: key.value + right.y,
-    };
-    computeKeyHandles(key, i > 0 ? keys[i - 1]! : null, i < count - 1 ? keys[i + 1]! : null, h);
+    const t: TangentPair = { inX: Math.min(left.x, 0), inY: left.y, outX: Math.max(right.x, 0), outY: right.y };
+    computeKeyHandles(key, i > 0 ? keys[i - 1]! : null, i < count - 1 ? keys[i + 1]! : null, t);
 
     const isAuto = key.handle === 'AUTO' || key.handle === 'AUTO_CLAMPED';
     if (isAuto && (i === 0 || i === count - 1) && extrapolation === 'CONSTANT') {
       // Ease in and out at the ends of a curve that holds its end values.
-      h.leftY = key.value;
-      h.rightY = key.value;
+      t.inY = 0;
+      t.outY = 0;
     }
-    result[i] = withHandles(key, h);
+    result[i] = withTangents(key, t);
   }
   return result;
 }
 
-function computeKeyHandles(key: Keyframe, prev: Keyframe | null, next: Keyframe | null, h: MutableHandles): void {
+function computeKeyHandles(key: Keyframe, prev: Keyframe | null, next: Keyframe | null, t: TangentPair): void {
   if (key.handle === 'FREE') return;
   if (key.handle === 'ALIGNED') {
-    alignInToOut(key, h);
+    // Repeat until nothing changes: in degenerate cases (a denormal tangent rounds to zero length) one pass of
+    // Blender's rule yields a pair that a second pass would change again.
+    for (let pass = 0; pass < 4; pass++) {
+      const { inX, inY, outX, outY } = t;
+      alignInToOut(t);
+      if (t.inX === inX && t.inY === inY && t.outX === outX && t.outY === outY) break;
+    }
     return;
   }
   if (prev === null && next === null) {
     // A lone key has no neighbour to derive a direction from: flat handles one frame long, as Blender inserts them.
-    h.leftX = key.frame - 1;
-    h.rightX = key.frame + 1;
-    h.leftY = h.rightY = key.value;
+    t.inX = -1;
+    t.outX = 1;
+    t.inY = t.outY = 0;
     return;
   }
-  // A missing neighbour at an end is mirrored through the key.
-  const prevFrame = prev ? prev.frame : 2 * key.frame - next!.frame;
-  const prevValue = prev ? prev.value : 2 * key.value - next!.value;
-  const nextFrame = next ? next.frame : 2 * key.frame - prevFrame;
-  const nextValue = next ? next.value : 2 * key.value - prevValue;
-  const ax = key.frame - prevFrame;
-  const ay = key.value - prevValue;
-  const bx = nextFrame - key.frame;
-  const by = nextValue - key.value;
+  // Distances to the neighbours; a missing neighbour at an end is mirrored through the key.
+  const ax = prev ? key.frame - prev.frame : next!.frame - key.frame;
+  const ay = prev ? key.value - prev.value : next!.value - key.value;
+  const bx = next ? next.frame - key.frame : ax;
+  const by = next ? next.value - key.value : ay;
 
   if (key.handle === 'VECTOR') {
-    h.leftX = key.frame - ax / 3;
-    h.leftY = key.value - ay / 3;
-    h.rightX = key.frame + bx / 3;
-    h.rightY = key.value + by / 3;
+    t.inX = -ax / 3;
+    t.inY = -ay / 3;
+    t.outX = bx / 3;
+    t.outY = by / 3;
     return;
   }
 
   // AUTO and AUTO_CLAMPED: the direction is the sum of the unit-time slopes of both sides.
-  const slope = ay / ax + by / bx;
+  let slope = ay / ax + by / bx;
+  // Keys a denormal distance apart would give an infinite slope; keep the handles flat (and finite) instead.
+  if (!Number.isFinite(slope)) slope = 0;
   const length = 2 * AUTO_HANDLE_FACTOR;
   const leftReach = Math.min(ax, AUTO_HANDLE_MAX_RATIO * bx) / length;
   const rightReach = Math.min(bx, AUTO_HANDLE_MAX_RATIO * ax) / length;
-  h.leftX = key.frame - 2 * leftReach;
-  h.leftY = key.value - slope * leftReach;
-  h.rightX = key.frame + 2 * rightReach;
-  h.rightY = key.value + slope * rightReach;
+  t.inX = -2 * leftReach;
+  t.inY = -slope * leftReach;
+  t.outX = 2 * rightReach;
+  t.outY = slope * rightReach;
 
-  if (key.handle === 'AUTO_CLAMPED' && prev && next) clampAutoHandles(key, prev, next, h);
+  if (key.handle === 'AUTO_CLAMPED' && prev && next) clampAutoHandles(key, prev, next, t);
 }
 
 /** AUTO_CLAMPED: flat at an extreme, and otherwise no handle passes the value of the neighbour on its side. */
-function clampAutoHandles(key: Keyframe, prev: Keyframe, next: Keyframe, h: MutableHandles): void {
+function clampAutoHandles(key: Keyframe, prev: Keyframe, next: Keyframe, t: TangentPair): void {
   const prevDiff = prev.value - key.value;
   const nextDiff = next.value - key.value;
   if ((prevDiff <= 0 && nextDiff <= 0) || (prevDiff >= 0 && nextDiff >= 0)) {
-    h.leftY = key.value;
-    h.rightY = key.value;
+    t.inY = 0;
+    t.outY = 0;
     return;
   }
   let leftViolates = false;
   let rightViolates = false;
-  if (prevDiff <= 0 ? prev.value > h.leftY : prev.value < h.leftY) {
-    h.leftY = prev.value;
+  if (prevDiff <= 0 ? prevDiff > t.inY : prevDiff < t.inY) {
+    t.inY = prevDiff;
     leftViolates = true;
   }
-  if (prevDiff <= 0 ? next.value < h.rightY : next.value > h.rightY) {
-    h.rightY = next.value;
+  if (prevDiff <= 0 ? nextDiff < t.outY : nextDiff > t.outY) {
+    t.outY = nextDiff;
     rightViolates = true;
   }
   // Keep the pair collinear: the clamped side wins (the left one if both were clamped, as in Blender).
-  if (leftViolates) {
-    h.rightY = key.value + ((key.value - h.leftY) / (h.leftX - key.frame)) * (key.frame - h.rightX);
-  } else if (rightViolates) {
-    h.leftY = key.value + ((key.value - h.rightY) / (key.frame - h.rightX)) * (h.leftX - key.frame);
-  }
+  if (leftViolates) t.outY = (t.inY / t.inX) * t.outX;
+  else if (rightViolates) t.inY = (t.outY / t.outX) * t.inX;
 }
 
-/** ALIGNED: the in-tangent turns to point opposite the out-tangent, keeping its own length. */
-function alignInToOut(key: Keyframe, h: MutableHandles): void {
-  let inLength = Math.hypot(h.leftX - key.frame, h.leftY - key.value);
-  let outLength = Math.hypot(h.rightX - key.frame, h.rightY - key.value);
+/** ALIGNED: the in-tangent turns to point opposite the out-tangent, keeping its own length (Blender's order). */
+function alignInToOut(t: TangentPair): void {
+  // A pair that is already opposite is left alone, so that the rule is idempotent: re-aligning an aligned pair
+  // would change its last digits each time.
+  const cross = t.inX * t.outY - t.inY * t.outX;
+  const dot = t.inX * t.outX + t.inY * t.outY;
+  if (dot < 0 && Math.abs(cross) <= 1e-12 * -dot) return;
+  let inLength = Math.hypot(t.inX, t.inY);
+  let outLength = Math.hypot(t.outX, t.outY);
+  // Blender's guard against zero lengths: a zero-length out-tangent collapses the in-tangent onto the key.
   if (inLength === 0) inLength = 1;
   if (outLength === 0) outLength = 1;
   const ratio = inLength / outLength;
   if (outLength > ALIGN_EPSILON) {
-    h.leftX = key.frame + ratio * (key.frame - h.rightX);
-    h.leftY = key.value + ratio * (key.value - h.rightY);
+    t.inX = -ratio * t.outX;
+    t.inY = -ratio * t.outY;
   }
   if (inLength > ALIGN_EPSILON) {
-    h.rightX = key.frame + (1 / ratio) * (key.frame - h.leftX);
-    h.rightY = key.value + (1 / ratio) * (key.value - h.leftY);
+    t.outX = -t.inX / ratio;
+    t.outY = -t.inY / ratio;
   }
 }
 
-function withHandles(key: Keyframe, h: MutableHandles): Keyframe {
-  const inTangent = tangent(key.inTangent, h.leftX - key.frame, h.leftY - key.value);
-  const outTangent = tangent(key.outTangent, h.rightX - key.frame, h.rightY - key.value);
+function withTangents(key: Keyframe, t: TangentPair): Keyframe {
+  const inTangent = tangent(key.inTangent, t.inX, t.inY);
+  const outTangent = tangent(key.outTangent, t.outX, t.outY);
   if (inTangent === key.inTangent && outTangent === key.outTangent) return key;
   return { ...key, inTangent, outTangent };
 }

@@ -15,7 +15,7 @@ export function writeScene(scene: Scene): string {
     '<?xml version="1.0" encoding="UTF-8"?>\n',
     `<AnimationPlaygroundFile Version="${FILE_VERSION}">\n`,
     '  <Scene>\n',
-    `    <Time FrameStart="${frameStart}" FrameEnd="${frameEnd}" FrameCurrent="${scene.frameCurrent}" FramesPerSecond="${framesPerSecond}"/>\n`,
+    `    <Time FrameStart="${n(frameStart)}" FrameEnd="${n(frameEnd)}" FrameCurrent="${n(scene.frameCurrent)}" FramesPerSecond="${n(framesPerSecond)}"/>\n`,
     '    <ObjectIndex>\n',
   ];
   for (const object of scene.objects) parts.push(writeObject(object));
@@ -28,7 +28,7 @@ function writeObject(o: SceneObject): string {
   let s =
     `      <Object Type="${o.type}" Id="${o.id}" Name="${escapeAttribute(o.name)}" Visible="${o.visible ? 1 : 0}" ` +
     `RotationOrder="${o.rotationOrder}"${target}>\n` +
-    `        <Color r="${o.color.r}" g="${o.color.g}" b="${o.color.b}"/>\n` +
+    `        <Color r="${n(o.color.r)}" g="${n(o.color.g)}" b="${n(o.color.b)}"/>\n` +
     vector('CurrentTransformation', o.translation) +
     vector('CurrentRotation', o.rotation) +
     vector('CurrentScale', o.scale) +
@@ -39,7 +39,7 @@ function writeObject(o: SceneObject): string {
 }
 
 function vector(element: string, v: Vec3): string {
-  return `        <${element}><Vector3D x="${v.x}" y="${v.y}" z="${v.z}"/></${element}>\n`;
+  return `        <${element}><Vector3D x="${n(v.x)}" y="${n(v.y)}" z="${n(v.z)}"/></${element}>\n`;
 }
 
 function writeChannel(channel: Channel): string {
@@ -52,10 +52,15 @@ function writeChannel(channel: Channel): string {
 
 function writeKeyframe(k: Keyframe): string {
   return (
-    `            <Keyframe Id="${k.id}" Frame="${k.frame}" Value="${k.value}" Handle="${k.handle}" Interpolation="${k.interpolation}">\n` +
-    `              <InTangent x="${k.inTangent.x}" y="${k.inTangent.y}"/><OutTangent x="${k.outTangent.x}" y="${k.outTangent.y}"/>\n` +
+    `            <Keyframe Id="${k.id}" Frame="${n(k.frame)}" Value="${n(k.value)}" Handle="${k.handle}" Interpolation="${k.interpolation}">\n` +
+    `              <InTangent x="${n(k.inTangent.x)}" y="${n(k.inTangent.y)}"/><OutTangent x="${n(k.outTangent.x)}" y="${n(k.outTangent.y)}"/>\n` +
     '            </Keyframe>\n'
   );
+}
+
+/** Shortest round-trip form; also keeps the sign of -0, which String() drops. */
+function n(value: number): string {
+  return value === 0 && 1 / value < 0 ? '-0' : String(value);
 }
 
 const SPECIAL = /[&<>"\t\n\r]/;

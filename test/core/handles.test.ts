@@ -1,3 +1,4 @@
+import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { createChannel } from '../../src/core/Channel.js';
 import { createKeyframe } from '../../src/core/Keyframe.js';
@@ -103,6 +104,37 @@ describe('channel rules', () => {
   });
 
   it('refuses numbers that are not finite', () => {
-    expect(() => channel('AUTO', [[0, Number.NaN]])).toThrow(/not finite/);
+    expect(() => channel('AUTO', [[0, Number.NaN]])).toThrow(/not a finite number/);
+  });
+});
+
+describe('the handle rules are idempotent, so files read back to the same numbers', () => {
+  it('holds for random keys of every handle type, including tiny and huge tangents', () => {
+    const num = fc.oneof(
+      fc.double({ min: -1e9, max: 1e9, noNaN: true }),
+      fc.double({ min: -1e-6, max: 1e-6, noNaN: true }),
+      fc.constant(0),
+    );
+    const key = fc.record({
+      frame: fc.double({ min: -1e6, max: 1e6, noNaN: true }),
+      value: num,
+      handle: fc.constantFrom('FREE', 'ALIGNED', 'VECTOR', 'AUTO', 'AUTO_CLAMPED' as const),
+      t: fc.tuple(num, num, num, num),
+    });
+    fc.assert(
+      fc.property(fc.uniqueArray(key, { minLength: 1, maxLength: 5, selector: (k) => k.frame }), fc.boolean(), (specs, linear) => {
+        const keys = specs.map((s, i) =>
+          createKeyframe(i + 1, s.frame, s.value, {
+            handle: s.handle,
+            inTangent: { x: s.t[0], y: s.t[1] },
+            outTangent: { x: s.t[2], y: s.t[3] },
+          }),
+        );
+        const once = createChannel('TRANSLATE_X', keys, linear ? 'LINEAR' : 'CONSTANT');
+        const twice = createChannel('TRANSLATE_X', once.keys, once.extrapolation);
+        expect(twice.keys).toEqual(once.keys);
+      }),
+      { numRuns: 20_000 },
+    );
   });
 });

@@ -1,0 +1,134 @@
+/**
+ * Builds the example scenes through the same commands the editor uses, and writes them to examples/.
+ * Run: node --import tsx scripts/examples.ts
+ */
+import { writeFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { ChannelCommand } from '../src/core/commands/ChannelCommand.js';
+import { CreateObjectCommand } from '../src/core/commands/ObjectCommands.js';
+import { SetTimeCommand } from '../src/core/commands/SetTimeCommand.js';
+import { History } from '../src/core/History.js';
+import { createKeyframe } from '../src/core/Keyframe.js';
+import { Scene } from '../src/core/Scene.js';
+import type { ObjectProperties } from '../src/core/SceneObject.js';
+import { createChannel } from '../src/core/Channel.js';
+import type { ChannelType, Extrapolation, HandleType, Interpolation, ObjectType, Tangent } from '../src/core/types.js';
+import { writeScene } from '../src/io/writeScene.js';
+
+interface KeySpec {
+  frame: number;
+  value: number;
+  handle?: HandleType;
+  interpolation?: Interpolation;
+  inTangent?: Tangent;
+  outTangent?: Tangent;
+}
+
+class SceneBuilder {
+  readonly scene = new Scene();
+  readonly history = new History(this.scene);
+
+  create(type: ObjectType, properties: Partial<ObjectProperties>): number {
+    const command = new CreateObjectCommand(this.scene, type, properties);
+    this.history.execute(command);
+    return command.objectId;
+  }
+
+  keys(objectId: number, channel: ChannelType, specs: KeySpec[], extrapolation: Extrapolation = 'CONSTANT'): void {
+    this.history.execute(
+      new ChannelCommand(`Key ${channel}`, objectId, channel, (_, scene) =>
+        createChannel(
+          channel,
+          specs.map(({ frame, value, ...fields }) => createKeyframe(scene.allocateId(), frame, value, fields)),
+          extrapolation,
+        ),
+      ),
+    );
+  }
+}
+
+/**
+ * A ball bouncing across a floor, after the animation principles of the seed (4.2): a constant horizontal speed
+ * with eased heights draws arcs; slow in and out at the tops; broken tangents give the sharp change of direction at
+ * each contact; squash at contact and stretch just before and after it, about a pivot at the ball's bottom.
+ * A camera follows a locator that tracks the ball.
+ */
+export function bouncingBall(): Scene {
+  const b = new SceneBuilder();
+  b.history.execute(new SetTimeCommand({ frameStart: 0, frameEnd: 48, framesPerSecond: 24 }));
+  b.create('Plane', { name: 'Floor', scale: { x: 16, y: 1, z: 6 }, color: { r: 0.35, g: 0.37, b: 0.4 } });
+  const ball = b.create('Sphere', {
+    name: 'Ball',
+    color: { r: 1, g: 0.5, b: 0 },
+    pivot: { x: 0, y: -0.5, z: 0 },
+    translation: { x: -6, y: 4, z: 0 },
+  });
+  const linear = { interpolation: 'LINEAR' as const };
+  b.keys(ball, 'TRANSLATE_X', [{ frame: 0, value: -6, ...linear }, { frame: 48, value: 6, ...linear }], 'LINEAR');
+  // Falling h in 12 frames ends with speed 2h/12 per frame; the contact tangents (a third of 12 frames) carry it.
+  const contact = (frame: number, fall: number, rise: number): KeySpec => ({
+    frame,
+    value: 0.5,
+    handle: 'FREE',
+    inTangent: { x: -4, y: (8 * fall) / 12 },
+    outTangent: { x: 4, y: (8 * rise) / 12 },
+  });
+  b.keys(ball, 'TRANSLATE_Y', [
+    { frame: 0, value: 4 },
+    contact(12, 3.5, 2.5),
+    { frame: 24, value: 3 },
+    contact(36, 2.5, 1.5),
+    { frame: 48, value: 2 },
+  ]);
+  const squash = (frame: number, y: number): [KeySpec, KeySpec] => {
+    // Keep the volume: the other two axes scale by 1/sqrt(y).
+    const xz = Math.round((1 / Math.sqrt(y)) * 1000) / 1000;
+    return [
+      { frame, value: y },
+      { frame, value: xz },
+    ];
+  };
+  const scaleFrames: [number, number][] = [
+    [0, 1], [9, 1.18], [12, 0.6], [15, 1.15], [19, 1], [33, 1.12], [36, 0.7], [39, 1.1], [43, 1],
+  ];
+  const pairs = scaleFrames.map(([f, y]) => squash(f, y));
+  b.keys(ball, 'SCALE_Y', pairs.map((p) => p[0]));
+  b.keys(ball, 'SCALE_X', pairs.map((p) => p[1]));
+  b.keys(ball, 'SCALE_Z', pairs.map((p) => p[1]));
+  b.keys(ball, 'ROTATE_Z', [{ frame: 0, value: 0, ...linear }, { frame: 48, value: -720, ...linear }], 'LINEAR');
+
+  const locator = b.create('Locator', { name: 'Camera target', translation: { x: -3, y: 1.5, z: 0 } });
+  b.keys(locator, 'TRANSLATE_X', [{ frame: 0, value: -3 }, { frame: 48, value: 3 }]);
+  const camera = b.create('Camera', { name: 'Camera', translation: { x: -2, y: 3.5, z: 12 }, target: locator });
+  b.keys(camera, 'TRANSLATE_X', [{ frame: 0, value: -2 }, { frame: 48, value: 2 }]);
+  return b.scene;
+}
+
+/** A teapot on a turntable, seen by a camera that circles a locator at the teapot: rotation and look-at. */
+export function teapotTurntable(): Scene {
+  const b = new SceneBuilder();
+  b.history.execute(new SetTimeCommand({ frameStart: 1, frameEnd: 96, framesPerSecond: 24 }));
+  const pot = b.create('Teapot', { name: 'Teapot', color: { r: 0.85, g: 0.2, b: 0.25 }, translation: { x: 0, y: 0.75, z: 0 } });
+  b.keys(pot, 'ROTATE_Y', [
+    { frame: 1, value: 0, interpolation: 'LINEAR' },
+    { frame: 96, value: 360, interpolation: 'LINEAR' },
+  ], 'LINEAR');
+  b.create('Cube', { name: 'Turntable', scale: { x: 3, y: 0.2, z: 3 }, translation: { x: 0, y: 0.1, z: 0 } });
+  const locator = b.create('Locator', { name: 'Look here', translation: { x: 0, y: 1, z: 0 } });
+  const camera = b.create('Camera', { name: 'Orbit camera', translation: { x: 0, y: 3, z: 8 }, target: locator });
+  b.keys(camera, 'TRANSLATE_X', [{ frame: 1, value: -6 }, { frame: 48, value: 6 }, { frame: 96, value: -6 }]);
+  b.keys(camera, 'TRANSLATE_Y', [{ frame: 1, value: 2 }, { frame: 48, value: 4 }, { frame: 96, value: 2 }]);
+  return b.scene;
+}
+
+export const EXAMPLES: Record<string, () => Scene> = {
+  'bouncing-ball.apg.xml': bouncingBall,
+  'teapot-turntable.apg.xml': teapotTurntable,
+};
+
+if (process.argv[1] === fileURLToPath(import.meta.url)) {
+  for (const [file, build] of Object.entries(EXAMPLES)) {
+    writeFileSync(new URL(`../examples/${file}`, import.meta.url), writeScene(build()));
+    console.log(`wrote examples/${file}`);
+  }
+}

@@ -1,0 +1,90 @@
+import fc from 'fast-check';
+import { createChannel } from '../../src/core/Channel.js';
+import { createKeyframe } from '../../src/core/Keyframe.js';
+import { Scene } from '../../src/core/Scene.js';
+import { SceneObject } from '../../src/core/SceneObject.js';
+import {
+  CHANNEL_TYPES,
+  EXTRAPOLATIONS,
+  HANDLE_TYPES,
+  INTERPOLATIONS,
+  ROTATION_ORDERS,
+  type ObjectType,
+} from '../../src/core/types.js';
+
+/** Any finite double, including the awkward ones (-0, subnormals, 1e300), to prove numbers survive exactly. */
+const anyNumber = fc.double({ noNaN: true, noDefaultInfinity: true });
+const vec3 = fc.record({ x: anyNumber, y: anyNumber, z: anyNumber });
+const unit = fc.double({ min: 0, max: 1, noNaN: true });
+
+/** Key values span animation's range and beyond, from tiny to a billion; static properties take any double. */
+const keyValue = fc.oneof(fc.double({ min: -1e9, max: 1e9, noNaN: true }), fc.double({ min: -1e-6, max: 1e-6, noNaN: true }));
+
+const keySpec = fc.record({
+  frame: fc.oneof(fc.integer({ min: -500, max: 500 }), fc.double({ min: -1e6, max: 1e6, noNaN: true })),
+  value: keyValue,
+  handle: fc.constantFrom(...HANDLE_TYPES),
+  interpolation: fc.constantFrom(...INTERPOLATIONS),
+  inX: fc.double({ min: -100, max: 0, noNaN: true }),
+  inY: fc.double({ min: -100, max: 100, noNaN: true }),
+  outX: fc.double({ min: 0, max: 100, noNaN: true }),
+  outY: fc.double({ min: -100, max: 100, noNaN: true }),
+});
+
+const objectSpec = fc.record({
+  type: fc.constantFrom<ObjectType>('Cube', 'Sphere', 'Teapot', 'Plane', 'Locator'),
+  name: fc.string({ unit: 'grapheme', maxLength: 12 }).map((s) => s.replace(/[\u0000-\u0008\u000b\u000c\u000e-\u001f\ufffe\uffff]/g, '')),
+  color: fc.record({ r: unit, g: unit, b: unit }),
+  visible: fc.boolean(),
+  rotationOrder: fc.constantFrom(...ROTATION_ORDERS),
+  pivot: vec3,
+  translation: vec3,
+  rotation: vec3,
+  scale: vec3,
+  channels: fc.array(
+    fc.record({
+      channel: fc.integer({ min: 0, max: 8 }),
+      extrapolation: fc.constantFrom(...EXTRAPOLATIONS),
+      keys: fc.uniqueArray(keySpec, { maxLength: 6, selector: (k) => k.frame }),
+    }),
+    { maxLength: 4 },
+  ),
+});
+
+/** Random scenes: objects of every type (cameras aim at locators), keys with every handle and interpolation. */
+export const randomScene = fc
+  .record({
+    frameStart: fc.integer({ min: -100, max: 100 }),
+    length: fc.integer({ min: 0, max: 500 }),
+    fps: fc.constantFrom(24, 25, 30, 60, 23.976),
+    objects: fc.array(objectSpec, { maxLength: 5 }),
+    cameras: fc.integer({ min: 0, max: 2 }),
+  })
+  .map((spec) => {
+    const scene = new Scene();
+    scene.setTime({ frameStart: spec.frameStart, frameEnd: spec.frameStart + spec.length, framesPerSecond: spec.fps });
+    const locators: number[] = [];
+    for (const o of spec.objects) {
+      const id = scene.allocateId();
+      const object = new SceneObject(id, o.type, o);
+      for (const c of o.channels) {
+        const type = CHANNEL_TYPES[o.type === 'Locator' ? c.channel % 3 : c.channel]!;
+        const keys = c.keys.map((k) =>
+          createKeyframe(scene.allocateId(), k.frame, k.value, {
+            handle: k.handle,
+            interpolation: k.interpolation,
+            inTangent: { x: k.inX, y: k.inY },
+            outTangent: { x: k.outX, y: k.outY },
+          }),
+        );
+        object.channels[CHANNEL_TYPES.indexOf(type)] = createChannel(type, keys, c.extrapolation);
+      }
+      scene.insertObject(object);
+      if (o.type === 'Locator') locators.push(id);
+    }
+    for (let i = 0; i < spec.cameras; i++) {
+      const target = locators[i % Math.max(1, locators.length)] ?? null;
+      scene.insertObject(new SceneObject(scene.allocateId(), 'Camera', { target }));
+    }
+    return scene;
+  });
