@@ -128,7 +128,8 @@ const FLAT: Tangent = Object.freeze({ x: 0, y: 0 });
 class SceneFileReader {
   private readonly parser = new SaxesParser({ xmlns: false, position: true });
   private readonly stack: OpenElement[] = [{ name: '', line: 1, seen: [] }];
-  private migrations: ((element: string, attributes: Record<string, string>) => Record<string, string>)[] = [];
+  /** A file without Version is the seed's, version 1. */
+  private migrations = migrationSteps(1);
   private time = { frameStart: 0, frameEnd: 48, framesPerSecond: 24 };
   private frameCurrent = 0;
   private readonly objects: ObjectDraft[] = [];
@@ -136,6 +137,7 @@ class SceneFileReader {
   private object: ObjectDraft | null = null;
   private channel: ChannelDraft | null = null;
   private keyframe: KeyframeDraft | null = null;
+  private lastClosed = '';
 
   read(text: string): Scene {
     const parser = this.parser;
@@ -148,7 +150,12 @@ class SceneFileReader {
     parser.on('closetag', (tag) => this.close(tag.name));
     parser.on('error', (error) => {
       // saxes prefixes its messages with "line:column: "; the SceneFileError says where itself.
-      this.fail(error.message.replace(/^\d+:\d+: /, ''));
+      const message = error.message.replace(/^\d+:\d+: /, '');
+      if (message.startsWith('unexpected close tag')) {
+        // saxes has just closed the element whose end tag was expected here.
+        this.fail(`the closing tag does not match <${this.lastClosed}>`, this.parser.line, this.lastClosed);
+      }
+      this.fail(message);
     });
     parser.write(text).close();
     this.checkRequiredChildren(this.stack[0]!);
@@ -218,6 +225,7 @@ class SceneFileReader {
 
   private close(name: string): void {
     const element = this.stack.pop()!;
+    this.lastClosed = name;
     this.checkRequiredChildren(element);
     switch (name) {
       case 'Keyframe': {
@@ -316,7 +324,7 @@ class SceneFileReader {
     const draft = this.channel!;
     const object = this.object!;
     if (draft.keys.length > 0 && isRotationOrScale(draft.type) && (object.type === 'Camera' || object.type === 'Locator')) {
-      this.fail(`a ${object.type} has no ${draft.type} channel to key`, draft.line);
+      this.fail(`a ${object.type} has no ${draft.type} channel to key`, draft.line, 'Channel');
     }
     try {
       object.channels[channelIndex(draft.type)] = createChannel(draft.type, draft.keys, draft.extrapolation);

@@ -1,0 +1,152 @@
+import { readFileSync } from 'node:fs';
+import { describe, expect, it } from 'vitest';
+import { readScene } from '../../src/io/readScene.js';
+import { SceneFileError } from '../../src/io/SceneFileError.js';
+import { writeScene } from '../../src/io/writeScene.js';
+
+const BALL = readFileSync('examples/bouncing-ball.apg.xml', 'utf8');
+
+/** Replaces the first match in the example and returns the broken file. */
+function broken(search: string | RegExp, replacement: string): string {
+  const text = BALL.replace(search, replacement);
+  expect(text).not.toBe(BALL);
+  return text;
+}
+
+function lineOf(text: string, needle: string): number {
+  return text.slice(0, text.indexOf(needle)).split('\n').length;
+}
+
+function readError(text: string, options = {}): SceneFileError {
+  try {
+    readScene(text, options);
+  } catch (error) {
+    expect(error).toBeInstanceOf(SceneFileError);
+    return error as SceneFileError;
+  }
+  throw new Error('the file was accepted');
+}
+
+describe('a broken file gives an error that says what and where', () => {
+  const cases: [string, string, RegExp, string | null][] = [
+    ['not well-formed', broken('</Scene>', '</Scen>'), /mismatched|closing tag|Scen/, null],
+    ['an unknown element', broken('<Pivot>', '<Pivot><Wobble/>'), /unknown element <Wobble>/, 'Wobble'],
+    ['an unknown object type', broken('Type="Sphere"', 'Type="Donut"'), /unknown Type "Donut"/, 'Object'],
+    ['an unknown channel type', broken('Type="TRANSLATE_Y"', 'Type="TRANSLATE_W"'), /unknown Type "TRANSLATE_W"/, 'Channel'],
+    ['an unknown attribute', broken('Visible="1"', 'Visible="1" Glow="3"'), /unknown attribute Glow/, 'Object'],
+    ['a missing id', broken('<Keyframe Id="5" ', '<Keyframe '), /attribute Id is missing/, 'Keyframe'],
+    ['a duplicate id', broken('Keyframe Id="5"', 'Keyframe Id="3"'), /Id 3 is used twice/, 'Keyframe'],
+    ['NaN', broken('Value="4"', 'Value="NaN"'), /Value="NaN" is not a finite number/, 'Keyframe'],
+    ['Infinity', broken('y="-0.5"', 'y="Infinity"'), /y="Infinity" is not a finite number/, 'Vector3D'],
+    ['a hex number', broken('Value="4"', 'Value="0x4"'), /not a finite number/, 'Keyframe'],
+    ['an empty number', broken('Value="4"', 'Value=""'), /not a finite number/, 'Keyframe'],
+    ['two keys on one frame', broken('Frame="12" Value="0.5"', 'Frame="0" Value="0.5"'), /two keys on frame 0/, 'Keyframe'],
+    ['a camera target that is no locator', broken(/Target="\d+"/, 'Target="2"'), /targets 2, which is no Locator/, 'Object'],
+    ['a camera target that does not exist', broken(/Target="\d+"/, 'Target="999"'), /targets 999, which is no Locator/, 'Object'],
+    ['an element in the wrong place', broken('<Color r="1"', '<Time/><Color r="1"'), /<Time> is not allowed inside <Object>/, 'Time'],
+    ['a second Time', broken('<ObjectIndex>', '<Time/><ObjectIndex>'), /a second <Time>/, 'Time'],
+    ['a colour out of range', broken('<Color r="1"', '<Color r="2"'), /between 0 and 1/, 'Color'],
+    ['text content', broken('<ObjectIndex>', '<ObjectIndex>hello'), /unexpected text "hello"/, 'ObjectIndex'],
+    ['an end before the start', broken('FrameEnd="48"', 'FrameEnd="-5"'), /end frame -5 lies before the start 0/, 'Time'],
+    ['a keyed rotation of a camera', broken(/(<Object Type="Camera"[\s\S]*?)<Channel Type="ROTATE_X" Extrapolation="CONSTANT"\/>/, '$1<Channel Type="ROTATE_X"><Keyframe Id="9000" Frame="1" Value="2"/></Channel>'), /a Camera has no ROTATE_X channel/, 'Channel'],
+  ];
+
+  for (const [what, text, message, element] of cases) {
+    it(`names ${what}`, () => {
+      const error = readError(text);
+      expect(error.message).toMatch(message);
+      expect(error.message).toMatch(/^line \d+/);
+      if (element) expect(error.element).toBe(element);
+    });
+  }
+
+  it('names the line of the offending element', () => {
+    const text = broken('Keyframe Id="5" Frame="0" Value="4"', 'Keyframe Id="5" Frame="0" Value="four"');
+    expect(readError(text).line).toBe(lineOf(text, 'Value="four"'));
+  });
+
+  it('names the line of the second key on a frame', () => {
+    const text = broken('Frame="12" Value="0.5"', 'Frame="0" Value="0.5"');
+    expect(readError(text).line).toBe(lineOf(text, 'Frame="0" Value="0.5"'));
+  });
+});
+
+describe('hostile files', () => {
+  it('refuses a DOCTYPE without expanding anything (billion laughs)', () => {
+    const laughs =
+      '<?xml version="1.0"?>\n<!DOCTYPE lolz [<!ENTITY lol "lol"><!ENTITY lol2 "&lol;&lol;&lol;&lol;&lol;&lol;&lol;&lol;">]>\n' +
+      '<AnimationPlaygroundFile><Scene><Time FrameStart="0" FrameEnd="1"/><ObjectIndex>' +
+      '<Object Type="Cube" Id="1" Name="&lol2;"/></ObjectIndex></Scene></AnimationPlaygroundFile>';
+    const error = readError(laughs);
+    expect(error.message).toMatch(/DOCTYPE is not allowed/);
+    expect(error.line).toBe(2);
+  });
+
+  it('refuses an external entity', () => {
+    const text = '<!DOCTYPE x [<!ENTITY e SYSTEM "file:///etc/passwd">]><AnimationPlaygroundFile/>';
+    expect(readError(text).message).toMatch(/DOCTYPE/);
+  });
+
+  it('refuses an undefined entity reference', () => {
+    expect(readError(broken('Name="Ball"', 'Name="&secret;"')).message).toMatch(/entity/);
+  });
+
+  it('refuses a file over the size limit, and the limit can be set', () => {
+    expect(readError(BALL, { maxBytes: 1000 }).message).toMatch(/larger than the limit of 1000 bytes/);
+    expect(() => readScene(BALL, { maxBytes: BALL.length })).not.toThrow();
+    // Multi-byte characters count as the bytes they take in UTF-8.
+    const wide = BALL.replace('Name="Ball"', `Name="${'ä'.repeat(600)}"`);
+    expect(readError(wide, { maxBytes: wide.length + 300 }).message).toMatch(/larger than the limit/);
+  });
+});
+
+describe('versions', () => {
+  it('reads the seed file of figure 28 (no Version) with the seed defaults', () => {
+    const seed = `<?xml version="1.0" ?>
+<AnimationPlaygroundFile>
+  <Scene>
+    <Time FrameStart="0" FrameEnd="24" FrameCurrent="24" />
+    <ObjectIndex>
+      <Object Type="Plane" Id="1">
+        <CurrentTransformation><Vector3D x="0.000000" y="0.000000" z="0.000000" /></CurrentTransformation>
+        <CurrentRotation><Vector3D x="0.000000" y="0.000000" z="0.000000" /></CurrentRotation>
+        <CurrentScale><Vector3D x="8.000000" y="8.000000" z="8.000000" /></CurrentScale>
+        <Pivot><Vector3D x="0.000000" y="0.000000" z="0.000000" /></Pivot>
+        <KeyframeIndex>
+          <Channel Type="TRANSLATE_X" />
+          <Channel Type="TRANSLATE_Y">
+            <Keyframe Id="2" Frame="0" Value="0" />
+            <Keyframe Id="3" Frame="24" Value="2" Locked="1"><InTangent x="-8" y="-1"/><OutTangent x="8" y="0"/></Keyframe>
+          </Channel>
+        </KeyframeIndex>
+      </Object>
+    </ObjectIndex>
+  </Scene>
+</AnimationPlaygroundFile>`;
+    const scene = readScene(seed);
+    expect(scene.time).toEqual({ frameStart: 0, frameEnd: 24, framesPerSecond: 24 });
+    expect(scene.frameCurrent).toBe(24);
+    const plane = scene.objects[0]!;
+    expect(plane.name).toBe('Plane 1');
+    expect(plane.scale).toEqual({ x: 8, y: 8, z: 8 });
+    const [ease, locked] = plane.channel('TRANSLATE_Y').keys;
+    expect(ease!.handle).toBe('AUTO_CLAMPED');
+    expect(locked!.handle).toBe('ALIGNED');
+    // Locked tangents are collinear after loading: the in-tangent turns to the out-tangent.
+    expect(locked!.inTangent.y / locked!.inTangent.x).toBeCloseTo(locked!.outTangent.y / locked!.outTangent.x, 12);
+    // Written in the current version, and read back the same.
+    const text = writeScene(scene);
+    expect(text).toContain('Version="2"');
+    expect(writeScene(readScene(text))).toBe(text);
+  });
+
+  it('refuses a newer version with a clear message', () => {
+    const error = readError(BALL.replace('Version="2"', 'Version="3"'));
+    expect(error.message).toMatch(/version 3, newer than this program reads \(up to 2\)/);
+    expect(error.line).toBe(2);
+  });
+
+  it('refuses a version that is no whole number', () => {
+    expect(readError(BALL.replace('Version="2"', 'Version="2.5"')).message).toMatch(/Version must be a whole number/);
+  });
+});
