@@ -1,0 +1,230 @@
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import { ChannelCommand } from '../../src/core/commands/ChannelCommand.js';
+import { type Command, CompositeCommand } from '../../src/core/commands/Command.js';
+import {
+  CreateObjectCommand,
+  DeleteObjectsCommand,
+  DuplicateObjectCommand,
+  SetObjectPropertiesCommand,
+} from '../../src/core/commands/ObjectCommands.js';
+import { SetTimeCommand } from '../../src/core/commands/SetTimeCommand.js';
+import { History } from '../../src/core/History.js';
+import * as edits from '../../src/core/keyEdits.js';
+import type { Scene } from '../../src/core/Scene.js';
+import { CHANNEL_TYPES, HANDLE_TYPES, INTERPOLATIONS, OBJECT_TYPES } from '../../src/core/types.js';
+import { writeScene } from '../../src/io/writeScene.js';
+import { randomScene } from '../support/randomScene.js';
+
+/**
+ * A step of a random editing session. Indices pick an object or key modulo what exists when the step runs, so
+ * every generated sequence is meaningful whatever happened before it.
+ */
+const small = fc.integer({ min: 0, max: 1000 });
+const num = fc.double({ min: -1000, max: 1000, noNaN: true });
+const step = fc.oneof(
+  fc.record({ kind: fc.constant('create' as const), type: fc.constantFrom(...OBJECT_TYPES.filter((t) => t !== 'Camera')) }),
+  fc.record({ kind: fc.constant('createCamera' as const) }),
+  fc.record({ kind: fc.constant('delete' as const), object: small, count: fc.integer({ min: 1, max: 2 }) }),
+  fc.record({ kind: fc.constant('duplicate' as const), object: small }),
+  fc.record({
+    kind: fc.constant('setProperty' as const),
+    object: small,
+    field: fc.constantFrom('translation', 'rotation', 'scale', 'pivot', 'name', 'visible', 'color'),
+    value: num,
+  }),
+  fc.record({ kind: fc.constant('insertKey' as const), object: small, channel: small, frame: fc.integer({ min: -50, max: 150 }), value: num }),
+  fc.record({ kind: fc.constant('moveKeys' as const), object: small, channel: small, key: small, frame: fc.integer({ min: -20, max: 20 }), value: num }),
+  fc.record({ kind: fc.constant('deleteKey' as const), object: small, channel: small, key: small }),
+  fc.record({ kind: fc.constant('setTangent' as const), object: small, channel: small, key: small, side: fc.constantFrom('in' as const, 'out' as const), x: num, y: num }),
+  fc.record({ kind: fc.constant('setHandle' as const), object: small, channel: small, key: small, handle: fc.constantFrom(...HANDLE_TYPES) }),
+  fc.record({ kind: fc.constant('setInterpolation' as const), object: small, channel: small, key: small, interpolation: fc.constantFrom(...INTERPOLATIONS) }),
+  fc.record({ kind: fc.constant('setExtrapolation' as const), object: small, channel: small, linear: fc.boolean() }),
+  fc.record({ kind: fc.constant('setTime' as const), start: fc.integer({ min: -10, max: 10 }), end: fc.integer({ min: -5, max: 200 }), fps: fc.constantFrom(12, 24, 30) }),
+  fc.record({ kind: fc.constant('undo' as const) }),
+  fc.record({ kind: fc.constant('redo' as const) }),
+);
+type Step = typeof step extends fc.Arbitrary<infer T> ? T : never;
+
+function commandFor(scene: Scene, s: Step): Command | 'undo' | 'redo' | null {
+  if (s.kind === 'undo' || s.kind === 'redo') return s.kind;
+  if (s.kind === 'create') return new CreateObjectCommand(scene, s.type);
+  if (s.kind === 'createCamera') {
+    const locator = new CreateObjectCommand(scene, 'Locator');
+    const camera = new CreateObjectCommand(scene, 'Camera', { target: locator.objectId });
+    return new CompositeCommand('Create camera', [locator, camera]);
+  }
+  if (s.kind === 'setTime') return new SetTimeCommand({ frameStart: s.start, frameEnd: s.end, framesPerSecond: s.fps });
+  const objects = scene.objects;
+  if (objects.length === 0) return null;
+  const object = objects[s.object % objects.length]!;
+  switch (s.kind) {
+    case 'delete':
+      return new DeleteObjectsCommand(objects.slice(s.object % objects.length, (s.object % objects.length) + s.count).map((o) => o.id));
+    case 'duplicate':
+      return new DuplicateObjectCommand(scene, object.id);
+    case 'setProperty': {
+      const v = { x: s.value, y: -s.value, z: s.value / 2 };
+      const value =
+        s.field === 'name' ? `name ${s.value}` : s.field === 'visible' ? s.value > 0 : s.field === 'color' ? { r: Math.abs(s.value) / 1000, g: 0.5, b: 1 } : v;
+      return new SetObjectPropertiesCommand(object.id, { [s.field]: value });
+    }
+    default:
+      break;
+  }
+  const channel = CHANNEL_TYPES[s.channel % (object.usesRotationAndScale ? 9 : 3)]!;
+  const keys = object.channel(channel).keys;
+  if (s.kind === 'insertKey') {
+    return new ChannelCommand('Insert key', object.id, channel, (c, sc) => edits.insertKey(c, sc.allocateId(), s.frame, s.value));
+  }
+  if (s.kind === 'setExtrapolation') {
+    return new ChannelCommand('Extrapolation', object.id, channel, (c) => edits.setExtrapolation(c, s.linear ? 'LINEAR' : 'CONSTANT'));
+  }
+  if (keys.length === 0) return null;
+  const key = keys[s.key % keys.length]!;
+  const ids = new Set([key.id]);
+  switch (s.kind) {
+    case 'moveKeys':
+      return new ChannelCommand('Move keys', object.id, channel, (c) => edits.moveKeys(c, ids, s.frame, s.value));
+    case 'deleteKey':
+      return new ChannelCommand('Delete keys', object.id, channel, (c) => edits.deleteKeys(c, ids));
+    case 'setTangent':
+      return new ChannelCommand('Tangent', object.id, channel, (c) => edits.setTangent(c, key.id, s.side, { x: s.x, y: s.y }));
+    case 'setHandle':
+      return new ChannelCommand('Handle type', object.id, channel, (c) => edits.setHandleType(c, ids, s.handle));
+    case 'setInterpolation':
+      return new ChannelCommand('Interpolation', object.id, channel, (c) => edits.setInterpolation(c, ids, s.interpolation));
+  }
+}
+
+describe('History', () => {
+  it('1,000 random sessions of up to 200 commands: undo all gives the start file, redo all the end file', () => {
+    let executed = 0;
+    let refused = 0;
+    fc.assert(
+      fc.property(randomScene, fc.array(step, { maxLength: 200, size: 'max' }), (scene, steps) => {
+        const history = new History(scene);
+        const start = writeScene(scene);
+        for (const s of steps) {
+          const command = commandFor(scene, s);
+          if (command === 'undo') history.undo();
+          else if (command === 'redo') history.redo();
+          else if (command) {
+            const before = history.canUndo ? null : writeScene(scene);
+            try {
+              history.execute(command);
+              executed++;
+            } catch {
+              // A refused command (two keys on a frame, a camera's rotation...) changes nothing.
+              refused++;
+              if (before !== null) expect(writeScene(scene)).toBe(before);
+            }
+          }
+        }
+        const end = writeScene(scene);
+        let depth = 0;
+        while (history.undo()) depth++;
+        expect(writeScene(scene)).toBe(start);
+        // Redo as many steps as were undone (the session may itself have left some undone steps to redo).
+        for (let i = 0; i < depth; i++) history.redo();
+        expect(writeScene(scene)).toBe(end);
+      }),
+      { numRuns: 1000 },
+    );
+    expect(executed).toBeGreaterThan(50_000);
+    expect(refused).toBeGreaterThan(0);
+  });
+
+  it('a refused command leaves scene and history as they were', () => {
+    fc.assert(
+      fc.property(randomScene, fc.array(step, { maxLength: 60 }), (scene, steps) => {
+        const history = new History(scene);
+        for (const s of steps) {
+          const command = commandFor(scene, s);
+          if (!command || typeof command === 'string') continue;
+          const before = writeScene(scene);
+          const depth = history.undoLabel;
+          try {
+            history.execute(command);
+          } catch {
+            expect(writeScene(scene)).toBe(before);
+            expect(history.undoLabel).toBe(depth);
+          }
+        }
+      }),
+      { numRuns: 200 },
+    );
+  });
+
+  it('a drag is one step: updates replace each other, commit pushes one command, cancel restores', () => {
+    const scene = fc.sample(randomScene, { numRuns: 1, seed: 7 })[0]!;
+    const history = new History(scene);
+    const create = new CreateObjectCommand(scene, 'Cube');
+    history.execute(create);
+    const start = writeScene(scene);
+    const move = (x: number) => new SetObjectPropertiesCommand(create.objectId, { translation: { x, y: 0, z: 0 } });
+
+    const drag = history.beginDrag();
+    for (let x = 1; x <= 10; x++) drag.update(move(x));
+    expect(scene.object(create.objectId)!.translation.x).toBe(10);
+    expect(() => history.undo()).toThrow(/drag is in progress/);
+    drag.commit();
+    expect(history.undoLabel).toBe('Set translation');
+    history.undo();
+    expect(writeScene(scene)).toBe(start);
+    history.redo();
+    expect(scene.object(create.objectId)!.translation.x).toBe(10);
+
+    const cancelled = history.beginDrag();
+    cancelled.update(move(99));
+    cancelled.cancel();
+    expect(scene.object(create.objectId)!.translation.x).toBe(10);
+    expect(history.undoLabel).toBe('Set translation');
+  });
+
+  it('tracks unsaved changes', () => {
+    const scene = fc.sample(randomScene, { numRuns: 1, seed: 3 })[0]!;
+    const history = new History(scene);
+    expect(history.isModified).toBe(false);
+    history.execute(new CreateObjectCommand(scene, 'Cube'));
+    expect(history.isModified).toBe(true);
+    history.markSaved();
+    expect(history.isModified).toBe(false);
+    history.undo();
+    expect(history.isModified).toBe(true);
+    history.redo();
+    expect(history.isModified).toBe(false);
+    history.undo();
+    history.execute(new CreateObjectCommand(scene, 'Sphere'));
+    expect(history.isModified).toBe(true);
+  });
+});
+
+describe('object commands', () => {
+  it('deleting a locator drops the target of its camera, and undo restores it', () => {
+    const scene = fc.sample(randomScene, { numRuns: 1, seed: 11 })[0]!;
+    const history = new History(scene);
+    const locator = new CreateObjectCommand(scene, 'Locator');
+    const camera = new CreateObjectCommand(scene, 'Camera', { target: locator.objectId });
+    history.execute(new CompositeCommand('Create camera', [locator, camera]));
+    history.execute(new DeleteObjectsCommand([locator.objectId]));
+    expect(scene.object(camera.objectId)!.target).toBeNull();
+    history.undo();
+    expect(scene.object(camera.objectId)!.target).toBe(locator.objectId);
+  });
+
+  it('duplicate gives new ids to the object and its keys, and a Blender-style name', () => {
+    const scene = fc.sample(randomScene, { numRuns: 1, seed: 5 })[0]!;
+    const history = new History(scene);
+    const cube = new CreateObjectCommand(scene, 'Cube', { name: 'Box' });
+    history.execute(cube);
+    history.execute(new ChannelCommand('Key', cube.objectId, 'TRANSLATE_X', (c, s) => edits.insertKey(c, s.allocateId(), 1, 2)));
+    const dup = new DuplicateObjectCommand(scene, cube.objectId);
+    history.execute(dup);
+    const copy = scene.object(dup.objectId)!;
+    expect(copy.name).toBe('Box.001');
+    expect(scene.indexOf(dup.objectId)).toBe(scene.indexOf(cube.objectId) + 1);
+    const ids = scene.objects.flatMap((o) => [o.id, ...o.channels.flatMap((c) => c.keys.map((k) => k.id))]);
+    expect(new Set(ids).size).toBe(ids.length);
+  });
+});
