@@ -10,7 +10,6 @@ import {
   INTERPOLATIONS,
   OBJECT_TYPES,
   ROTATION_ORDERS,
-  isOneOf,
   type ChannelType,
   type Color,
   type Extrapolation,
@@ -42,58 +41,58 @@ export function readScene(text: string, options: ReadOptions = {}): Scene {
   return new SceneFileReader().read(text);
 }
 
-/** Which children each element may have; those not in REPEATED appear at most once. */
-const CHILDREN: Record<string, readonly string[]> = {
-  '': ['AnimationPlaygroundFile'],
-  AnimationPlaygroundFile: ['Scene'],
-  Scene: ['Time', 'ObjectIndex'],
-  Time: [],
-  ObjectIndex: ['Object'],
-  Object: ['Color', ...VECTOR_ELEMENTS, 'KeyframeIndex'],
-  Color: [],
-  CurrentTransformation: ['Vector3D'],
-  CurrentRotation: ['Vector3D'],
-  CurrentScale: ['Vector3D'],
-  Pivot: ['Vector3D'],
-  Vector3D: [],
-  KeyframeIndex: ['Channel'],
-  Channel: ['Keyframe'],
-  Keyframe: ['InTangent', 'OutTangent'],
-  InTangent: [],
-  OutTangent: [],
-};
-const REPEATED = new Set(['Object', 'Channel', 'Keyframe']);
-const REQUIRED_CHILDREN: Record<string, readonly string[]> = {
-  '': ['AnimationPlaygroundFile'],
-  AnimationPlaygroundFile: ['Scene'],
-  Scene: ['Time'],
-  CurrentTransformation: ['Vector3D'],
-  CurrentRotation: ['Vector3D'],
-  CurrentScale: ['Vector3D'],
-  Pivot: ['Vector3D'],
-};
-/** The attributes of each element in the current version; anything else is an error. */
-const ATTRIBUTES: Record<string, ReadonlySet<string>> = {
-  AnimationPlaygroundFile: new Set(['Version']),
-  Time: new Set(['FrameStart', 'FrameEnd', 'FrameCurrent', 'FramesPerSecond']),
-  Object: new Set(['Type', 'Id', 'Name', 'Visible', 'RotationOrder', 'Target']),
-  Color: new Set(['r', 'g', 'b']),
-  Vector3D: new Set(['x', 'y', 'z']),
-  Channel: new Set(['Type', 'Extrapolation']),
-  Keyframe: new Set(['Id', 'Frame', 'Value', 'Handle', 'Interpolation']),
-  InTangent: new Set(['x', 'y']),
-  OutTangent: new Set(['x', 'y']),
-};
-const NO_ATTRIBUTES: ReadonlySet<string> = new Set();
+/** What an element may hold: its attributes in the current version, and its children. */
+interface ElementRule {
+  readonly name: string;
+  readonly attributes: readonly string[];
+  /** Each allowed child with its bit in a parent's `seen` mask. */
+  readonly children: Map<string, { readonly bit: number; readonly rule: ElementRule }>;
+  /** Children that may appear more than once (other children at most once). */
+  repeated: number;
+  /** Children that must appear. */
+  required: number;
+}
 
-/** A decimal number as XML writers write it: no hex, no Infinity or NaN, no empty string. */
-const NUMBER = /^[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?$/;
+/** The file's grammar: element, attributes, children (a trailing * repeats, a trailing ! is required). */
+const GRAMMAR: [string, string[], string[]][] = [
+  ['', [], ['AnimationPlaygroundFile!']],
+  ['AnimationPlaygroundFile', ['Version'], ['Scene!']],
+  ['Scene', [], ['Time!', 'ObjectIndex']],
+  ['Time', ['FrameStart', 'FrameEnd', 'FrameCurrent', 'FramesPerSecond'], []],
+  ['ObjectIndex', [], ['Object*']],
+  ['Object', ['Type', 'Id', 'Name', 'Visible', 'RotationOrder', 'Target'], ['Color', ...VECTOR_ELEMENTS, 'KeyframeIndex']],
+  ['Color', ['r', 'g', 'b'], []],
+  ...VECTOR_ELEMENTS.map((name): [string, string[], string[]] => [name, [], ['Vector3D!']]),
+  ['Vector3D', ['x', 'y', 'z'], []],
+  ['KeyframeIndex', [], ['Channel*']],
+  ['Channel', ['Type', 'Extrapolation'], ['Keyframe*']],
+  ['Keyframe', ['Id', 'Frame', 'Value', 'Handle', 'Interpolation'], ['InTangent', 'OutTangent']],
+  ['InTangent', ['x', 'y'], []],
+  ['OutTangent', ['x', 'y'], []],
+];
+
+const RULES = new Map<string, ElementRule>(
+  GRAMMAR.map(([name, attributes]) => [name, { name, attributes, children: new Map(), repeated: 0, required: 0 }]),
+);
+for (const [name, , children] of GRAMMAR) {
+  const rule = RULES.get(name)!;
+  children.forEach((spec, i) => {
+    const child = spec.replace(/[*!]$/, '');
+    const bit = 1 << i;
+    rule.children.set(child, { bit, rule: RULES.get(child)! });
+    if (spec.endsWith('*')) rule.repeated |= bit;
+    if (spec.endsWith('!')) rule.required |= bit;
+  });
+}
+const DOCUMENT = RULES.get('')!;
+
 const INTEGER = /^\d+$/;
 
+/** An open element; the frames of the stack are reused, since a file opens millions of elements. */
 interface OpenElement {
-  name: string;
+  rule: ElementRule;
   line: number;
-  seen: string[];
+  seen: number;
 }
 
 interface ObjectDraft {
@@ -127,17 +126,21 @@ const FLAT: Tangent = Object.freeze({ x: 0, y: 0 });
 
 class SceneFileReader {
   private readonly parser = new SaxesParser({ xmlns: false, position: true });
-  private readonly stack: OpenElement[] = [{ name: '', line: 1, seen: [] }];
+  private readonly stack: OpenElement[] = [{ rule: DOCUMENT, line: 1, seen: 0 }];
+  private depth = 0;
   /** A file without Version is the seed's, version 1. */
   private migrations = migrationSteps(1);
   private time = { frameStart: 0, frameEnd: 48, framesPerSecond: 24 };
   private frameCurrent = 0;
   private readonly objects: ObjectDraft[] = [];
-  private readonly ids = new Set<number>();
+  private readonly ids = new IdSet();
   private object: ObjectDraft | null = null;
   private channel: ChannelDraft | null = null;
   private keyframe: KeyframeDraft | null = null;
   private lastClosed = '';
+  private maxId = 0;
+  /** Attributes of the tag being opened, as saxes reported them. */
+  private attributeCount = 0;
 
   read(text: string): Scene {
     const parser = this.parser;
@@ -146,6 +149,7 @@ class SceneFileReader {
       if (!isWhitespace(t)) this.fail(`unexpected text "${t.trim().slice(0, 40)}"`);
     });
     parser.on('cdata', () => this.fail('unexpected CDATA section'));
+    parser.on('attribute', () => this.attributeCount++);
     parser.on('opentag', (tag) => this.open(tag));
     parser.on('closetag', (tag) => this.close(tag.name));
     parser.on('error', (error) => {
@@ -162,35 +166,37 @@ class SceneFileReader {
     return this.buildScene();
   }
 
-  private fail(reason: string, line = this.parser.line, element = this.current()?.name): never {
+  private fail(reason: string, line = this.parser.line, element = this.stack[this.depth]!.rule.name): never {
     throw new SceneFileError(reason, line, this.parser.column, element || null);
-  }
-
-  private current(): OpenElement | undefined {
-    return this.stack[this.stack.length - 1];
   }
 
   private open(tag: SaxesTagPlain): void {
     const name = tag.name;
-    const parent = this.current()!;
-    const allowed = CHILDREN[parent.name]!;
-    if (!(name in CHILDREN)) this.fail(`unknown element <${name}>`, this.parser.line, name);
-    if (!allowed.includes(name)) {
-      this.fail(`<${name}> is not allowed inside ${parent.name ? `<${parent.name}>` : 'the document'}`, this.parser.line, name);
+    const parent = this.stack[this.depth]!;
+    const child = parent.rule.children.get(name);
+    if (child === undefined) {
+      if (!RULES.has(name)) this.fail(`unknown element <${name}>`, this.parser.line, name);
+      const where = parent.rule.name ? `<${parent.rule.name}>` : 'the document';
+      this.fail(`<${name}> is not allowed inside ${where}`, this.parser.line, name);
     }
-    if (!REPEATED.has(name)) {
-      if (parent.seen.includes(name)) this.fail(`a second <${name}> inside <${parent.name}>`, this.parser.line, name);
-      parent.seen.push(name);
+    if ((parent.rule.repeated & child.bit) === 0) {
+      if (parent.seen & child.bit) this.fail(`a second <${name}> inside <${parent.rule.name}>`, this.parser.line, name);
+      parent.seen |= child.bit;
     }
-    this.stack.push({ name, line: this.parser.line, seen: [] });
+    const depth = ++this.depth;
+    const frame = this.stack[depth];
+    if (frame) {
+      frame.rule = child.rule;
+      frame.line = this.parser.line;
+      frame.seen = 0;
+    } else {
+      this.stack.push({ rule: child.rule, line: this.parser.line, seen: 0 });
+    }
 
     let attributes = tag.attributes;
     if (name === 'AnimationPlaygroundFile') this.readVersion(attributes);
-    for (const step of this.migrations) attributes = step(name, attributes);
-    const known = ATTRIBUTES[name] ?? NO_ATTRIBUTES;
-    for (const attribute in attributes) {
-      if (!known.has(attribute)) this.fail(`unknown attribute ${attribute}`);
-    }
+    if (this.migrations.length > 0) for (const step of this.migrations) attributes = step(name, attributes);
+    this.checkAttributeNames(child.rule, attributes);
 
     switch (name) {
       case 'Keyframe':
@@ -223,8 +229,24 @@ class SceneFileReader {
     }
   }
 
+  /**
+   * Refuses an attribute the element does not have. Counting is cheaper than enumerating saxes's attribute
+   * dictionaries: saxes reports each attribute as it parses it, and the element's known ones are looked up by name.
+   */
+  private checkAttributeNames(rule: ElementRule, attributes: Record<string, string>): void {
+    const count = this.attributeCount;
+    this.attributeCount = 0;
+    if (count === 0) return;
+    let known = 0;
+    for (const name of rule.attributes) if (attributes[name] !== undefined) known++;
+    if (known === count) return;
+    for (const name in attributes) {
+      if (!rule.attributes.includes(name)) this.fail(`unknown attribute ${name}`);
+    }
+  }
+
   private close(name: string): void {
-    const element = this.stack.pop()!;
+    const element = this.stack[this.depth--]!;
     this.lastClosed = name;
     this.checkRequiredChildren(element);
     switch (name) {
@@ -248,10 +270,10 @@ class SceneFileReader {
   }
 
   private checkRequiredChildren(element: OpenElement): void {
-    for (const child of REQUIRED_CHILDREN[element.name] ?? []) {
-      if (!element.seen.includes(child)) {
-        this.fail(`<${child}> is missing`, element.line, element.name || child);
-      }
+    const { rule, seen } = element;
+    if ((rule.required & seen) === rule.required) return;
+    for (const [child, { bit }] of rule.children) {
+      if (rule.required & bit && !(seen & bit)) this.fail(`<${child}> is missing`, element.line, rule.name || child);
     }
   }
 
@@ -298,7 +320,7 @@ class SceneFileReader {
   private readVector(a: Record<string, string>): void {
     const v: Vec3 = { x: this.number(a, 'x'), y: this.number(a, 'y'), z: this.number(a, 'z') };
     const properties = this.object!.properties;
-    const holder = this.stack[this.stack.length - 2]!.name;
+    const holder = this.stack[this.depth - 1]!.rule.name;
     if (holder === 'CurrentTransformation') properties.translation = v;
     else if (holder === 'CurrentRotation') properties.rotation = v;
     else if (holder === 'CurrentScale') properties.scale = v;
@@ -352,8 +374,8 @@ class SceneFileReader {
   private id(a: Record<string, string>): number {
     const id = this.integer(a, 'Id');
     if (id < 1) this.fail('Id must be at least 1');
-    if (this.ids.has(id)) this.fail(`Id ${id} is used twice`);
-    this.ids.add(id);
+    if (!this.ids.add(id)) this.fail(`Id ${id} is used twice`);
+    if (id > this.maxId) this.maxId = id;
     return id;
   }
 
@@ -363,9 +385,8 @@ class SceneFileReader {
       if (fallback === undefined) this.fail(`attribute ${name} is missing`);
       return fallback;
     }
-    if (!NUMBER.test(text)) this.fail(`${name}="${text.slice(0, 40)}" is not a finite number`);
-    const n = Number(text);
-    if (!Number.isFinite(n)) this.fail(`${name}="${text.slice(0, 40)}" is not a finite number`);
+    const n = parseDecimal(text);
+    if (Number.isNaN(n)) this.fail(`${name}="${text.slice(0, 40)}" is not a finite number`);
     return n;
   }
 
@@ -387,8 +408,10 @@ class SceneFileReader {
   private choice<T extends string>(a: Record<string, string>, name: string, list: readonly T[]): T {
     const text = a[name];
     if (text === undefined) this.fail(`attribute ${name} is missing`);
-    if (!isOneOf(list, text)) this.fail(`unknown ${name} "${text.slice(0, 40)}" (expected ${list.join(', ')})`);
-    return text;
+    const index = list.indexOf(text as T);
+    if (index < 0) this.fail(`unknown ${name} "${text.slice(0, 40)}" (expected ${list.join(', ')})`);
+    // The list's own string, not the parser's copy: a million keys should not each keep a string alive.
+    return list[index]!;
   }
 
   private buildScene(): Scene {
@@ -409,13 +432,63 @@ class SceneFileReader {
         scene.insertObject(new SceneObject(o.id, o.type, o.properties, channels));
       }
       for (const o of this.objects) if (o.target !== null) scene.setObjectProperties(o.id, { target: o.target });
-      for (const id of this.ids) scene.reserveId(id);
+      scene.reserveId(this.maxId);
     } catch (error) {
       // Every rule is checked above with its line; this only catches a rule the reader missed.
       if (error instanceof SceneError) this.fail(error.message, this.parser.line, 'AnimationPlaygroundFile');
       throw error;
     }
     return scene;
+  }
+}
+
+/**
+ * A decimal number as XML writers write it, or NaN: no hex, binary or octal prefix, no Infinity, no surrounding
+ * whitespace, no empty string (all of which Number() would take). Checked by character codes, not a regular
+ * expression: it runs for every number of a file.
+ */
+function parseDecimal(text: string): number {
+  const length = text.length;
+  if (length === 0) return Number.NaN;
+  const first = text.charCodeAt(0);
+  const last = text.charCodeAt(length - 1);
+  const firstOk = (first >= 0x30 && first <= 0x39) || first === 0x2d || first === 0x2b || first === 0x2e;
+  const lastOk = (last >= 0x30 && last <= 0x39) || last === 0x2e;
+  if (!firstOk || !lastOk) return Number.NaN;
+  if (first === 0x30 && length > 1) {
+    const second = text.charCodeAt(1) | 0x20;
+    if (second === 0x78 || second === 0x62 || second === 0x6f) return Number.NaN; // 0x, 0b, 0o
+  }
+  const n = Number(text);
+  return Number.isFinite(n) ? n : Number.NaN;
+}
+
+/**
+ * The ids seen so far, to refuse a duplicate. A bit set for the usual dense ids (up to 2^27), a Set beyond:
+ * a Set of a million numbers costs more than the rest of reading their keys.
+ */
+class IdSet {
+  private bits = new Uint32Array(1024);
+  private readonly sparse = new Set<number>();
+  private static readonly DENSE_LIMIT = 1 << 27;
+
+  /** Adds an id; false if it was there already. */
+  add(id: number): boolean {
+    if (id >= IdSet.DENSE_LIMIT) {
+      if (this.sparse.has(id)) return false;
+      this.sparse.add(id);
+      return true;
+    }
+    const word = id >>> 5;
+    if (word >= this.bits.length) {
+      const grown = new Uint32Array(Math.max(this.bits.length * 2, word + 1));
+      grown.set(this.bits);
+      this.bits = grown;
+    }
+    const mask = 1 << (id & 31);
+    if (this.bits[word]! & mask) return false;
+    this.bits[word]! |= mask;
+    return true;
   }
 }
 

@@ -44,7 +44,7 @@ describe('auto handles (Blender 3.4, smoothing None)', () => {
   it('AUTO_CLAMPED keeps a handle from passing the neighbour value, and the pair collinear', () => {
     // Key 2 is barely above key 1 but far below key 3: its steep left handle would dip under key 1.
     const h = handles(channel('AUTO_CLAMPED', [[0, 8.9], [10, 9], [11, 20], [20, 30]]));
-    const [lx, ly, rx, ry] = h[1]!;
+    const [lx, ly, rx, ry] = h[1]! as [number, number, number, number];
     expect(ly).toBe(8.9);
     expect((ry - 9) / (rx - 10)).toBeCloseTo((9 - ly) / (10 - lx), 12);
   });

@@ -1,0 +1,102 @@
+/**
+ * Evaluation benchmark: 10,000 objects × 9 channels × 10 Bezier keys, all channels at 240 successive frames
+ * (playback) and at 240 random frames (scrubbing). The reference, measured in the same process: the same key times
+ * and values in three.js's AnimationMixer with InterpolateSmooth tracks.
+ *
+ * Run: npm run bench:evaluate  (or node --import tsx bench/evaluate.ts [objects])
+ */
+import { AnimationClip, AnimationMixer, InterpolateSmooth, NumberKeyframeTrack, Object3D } from 'three';
+import { createChannel } from '../src/core/Channel.js';
+import { Evaluator } from '../src/core/Evaluator.js';
+import { createKeyframe } from '../src/core/Keyframe.js';
+import { Scene } from '../src/core/Scene.js';
+import { SceneObject } from '../src/core/SceneObject.js';
+import { CHANNEL_TYPES } from '../src/core/types.js';
+import { format, median, random } from './stats.js';
+
+const OBJECTS = Number(process.argv[2] ?? 10_000);
+const KEYS = 10;
+const FRAMES = 240;
+const ROUNDS = 5;
+const FPS = 24;
+const KEY_SPACING = 24;
+const CHANNELS = OBJECTS * 9;
+
+const rand = random(2006);
+const keyFrames = Array.from({ length: KEYS }, (_, i) => i * KEY_SPACING);
+/** values[o][c][k] */
+const values = Array.from({ length: OBJECTS }, () => CHANNEL_TYPES.map(() => keyFrames.map(() => rand() * 20 - 10)));
+
+function buildScene(): Scene {
+  const scene = new Scene();
+  for (let o = 0; o < OBJECTS; o++) {
+    const id = scene.allocateId();
+    const channels = CHANNEL_TYPES.map((type, c) =>
+      createChannel(type, keyFrames.map((f, k) => createKeyframe(scene.allocateId(), f, values[o]![c]![k]!)), 'CONSTANT'),
+    );
+    scene.insertObject(new SceneObject(id, 'Cube', {}, channels));
+  }
+  return scene;
+}
+
+function buildMixer(): AnimationMixer {
+  const root = new Object3D();
+  const properties = ['position', 'rotation', 'scale'];
+  const tracks: NumberKeyframeTrack[] = [];
+  for (let o = 0; o < OBJECTS; o++) {
+    const child = new Object3D();
+    child.name = `o${o}`;
+    root.add(child);
+    CHANNEL_TYPES.forEach((_, c) => {
+      const name = `o${o}.${properties[Math.floor(c / 3)]}[${'xyz'[c % 3]}]`;
+      const times = keyFrames.map((f) => f / FPS);
+      tracks.push(new NumberKeyframeTrack(name, times, values[o]![c]!, InterpolateSmooth));
+    });
+  }
+  const mixer = new AnimationMixer(root);
+  mixer.clipAction(new AnimationClip('bench', -1, tracks)).play();
+  return mixer;
+}
+
+const successive = Array.from({ length: FRAMES }, (_, i) => i * 0.9);
+const scattered = Array.from({ length: FRAMES }, () => rand() * (KEYS - 1) * KEY_SPACING);
+
+/** Median milliseconds per frame of `evaluate` over ROUNDS passes through `frames`. */
+function measure(frames: readonly number[], evaluate: (frame: number) => void): number {
+  for (const f of frames) evaluate(f); // warm-up
+  const times: number[] = [];
+  for (let r = 0; r < ROUNDS; r++) {
+    for (const f of frames) {
+      const t0 = performance.now();
+      evaluate(f);
+      times.push(performance.now() - t0);
+    }
+  }
+  return median(times);
+}
+
+const scene = buildScene();
+const evaluator = new Evaluator(scene);
+const out = new Float64Array(evaluator.outputLength);
+const mixer = buildMixer();
+
+let checksum = 0;
+const ours = (f: number) => {
+  evaluator.evaluate(f, out);
+  checksum += out[OBJECTS]!;
+};
+const three = (f: number) => {
+  mixer.setTime(f / FPS);
+};
+
+console.log(`Evaluation: ${OBJECTS} objects × 9 channels × ${KEYS} Bezier keys, ${FRAMES} frames × ${ROUNDS} rounds`);
+console.log('mode       ours ms/frame  three.js ms/frame  ours evals/s   three evals/s  ratio');
+for (const [mode, frames] of [['playback', successive], ['scrubbing', scattered]] as const) {
+  const a = measure(frames, ours);
+  const b = measure(frames, three);
+  const rate = (ms: number) => ((CHANNELS / ms) * 1000).toExponential(2);
+  console.log(
+    `${mode.padEnd(10)} ${format(a).padStart(13)}  ${format(b).padStart(17)}  ${rate(a).padStart(12)}  ${rate(b).padStart(14)}  ${(b / a).toFixed(1)}×`,
+  );
+}
+if (!Number.isFinite(checksum)) throw new Error('evaluation produced a non-finite value');

@@ -1,0 +1,99 @@
+/**
+ * File benchmark: a scene of 1,000 objects × 9 channels × 100 keys (900,000 keys, about 165 MB of XML).
+ * Reading (parse, build, validate) is compared with saxes alone tokenizing the same text in the same run;
+ * writing is reported in MB/s.
+ *
+ * Run: npm run bench:file  (or node --expose-gc --max-old-space-size=8192 --import tsx bench/file.ts [objects] [keys])
+ */
+import { SaxesParser } from 'saxes';
+import { createChannel } from '../src/core/Channel.js';
+import { createKeyframe } from '../src/core/Keyframe.js';
+import { Scene } from '../src/core/Scene.js';
+import { SceneObject } from '../src/core/SceneObject.js';
+import { CHANNEL_TYPES, HANDLE_TYPES } from '../src/core/types.js';
+import { readScene } from '../src/io/readScene.js';
+import { writeScene, writeSceneBytes } from '../src/io/writeScene.js';
+import { format, median, random } from './stats.js';
+
+const OBJECTS = Number(process.argv[2] ?? 1000);
+const KEYS = Number(process.argv[3] ?? 100);
+const ROUNDS = 5;
+
+const round = (x: number) => Math.round(x * 1000) / 1000;
+
+function buildScene(): Scene {
+  const rand = random(28);
+  const scene = new Scene();
+  for (let o = 0; o < OBJECTS; o++) {
+    const id = scene.allocateId();
+    const channels = CHANNEL_TYPES.map((type) =>
+      createChannel(
+        type,
+        Array.from({ length: KEYS }, (_, k) =>
+          // As an animator's keys are: whole frames, values from a numeric field (three decimals), every handle
+          // type. The tangents of AUTO, AUTO_CLAMPED and VECTOR keys are derived, so they carry all their digits.
+          createKeyframe(scene.allocateId(), k * 3, round(rand() * 200 - 100), {
+            handle: HANDLE_TYPES[k % HANDLE_TYPES.length]!,
+            inTangent: { x: round(-rand()), y: round(rand() - 0.5) },
+            outTangent: { x: round(rand()), y: round(rand() - 0.5) },
+          }),
+        ),
+        'CONSTANT',
+      ),
+    );
+    scene.insertObject(new SceneObject(id, 'Sphere', { name: `Ball ${o}` }, channels));
+  }
+  return scene;
+}
+
+function time<T>(work: () => T): { ms: number; result: T } {
+  const t0 = performance.now();
+  const result = work();
+  return { ms: performance.now() - t0, result };
+}
+
+function tokenize(text: string): number {
+  // saxes doing only its own work: the tokens are produced and dropped.
+  let tags = 0;
+  const parser = new SaxesParser({ xmlns: false, position: true });
+  parser.on('opentag', () => tags++);
+  parser.write(text).close();
+  return tags;
+}
+
+/** Collects garbage between runs (node --expose-gc), so one run does not pay for the previous one's heap. */
+const collect = (globalThis as { gc?: () => void }).gc ?? (() => {});
+
+const scene = buildScene();
+let text = writeScene(scene);
+const megabytes = Buffer.byteLength(text) / 1e6;
+const writes: number[] = [];
+const textWrites: number[] = [];
+const tokenizing: number[] = [];
+const reading: number[] = [];
+// Interleaved rounds, so that a slow phase of the machine touches reference and subject alike.
+for (let r = 0; r < ROUNDS; r++) {
+  collect();
+  // Saving writes bytes; the text form (one more decoding pass) is what readScene takes.
+  writes.push(time(() => writeSceneBytes(scene)).ms);
+  collect();
+  const written = time(() => writeScene(scene));
+  textWrites.push(written.ms);
+  text = written.result;
+  collect();
+  tokenizing.push(time(() => tokenize(text)).ms);
+  collect();
+  const run = time(() => readScene(text));
+  reading.push(run.ms);
+  if (run.result.objects.length !== OBJECTS) throw new Error('the scene did not read back');
+}
+
+const write = median(writes);
+const tokens = median(tokenizing);
+const read = median(reading);
+console.log(`Files: ${OBJECTS} objects × 9 channels × ${KEYS} keys = ${OBJECTS * 9 * KEYS} keys, ${megabytes.toFixed(1)} MB`);
+const textWrite = median(textWrites);
+console.log(`write (bytes)    ${format(write).padStart(8)} ms  ${(megabytes / (write / 1000)).toFixed(0)} MB/s`);
+console.log(`write (text)     ${format(textWrite).padStart(8)} ms  ${(megabytes / (textWrite / 1000)).toFixed(0)} MB/s`);
+console.log(`saxes tokenize   ${format(tokens).padStart(8)} ms  ${(megabytes / (tokens / 1000)).toFixed(0)} MB/s  (reference)`);
+console.log(`readScene        ${format(read).padStart(8)} ms  ${(megabytes / (read / 1000)).toFixed(0)} MB/s  ${(read / tokens).toFixed(2)}× saxes`);
