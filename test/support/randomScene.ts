@@ -33,6 +33,8 @@ const keySpec = fc.record({
 
 const objectSpec = fc.record({
   type: fc.constantFrom<ObjectType>('Cube', 'Sphere', 'Teapot', 'Plane', 'Locator'),
+  // Control characters other than tab and newlines cannot be written in XML, and the model refuses them in names.
+  // eslint-disable-next-line no-control-regex
   name: fc.string({ unit: 'grapheme', maxLength: 12 }).map((s) => s.replace(/[\u0000-\u0008\u000b\u000c\u000e-\u001f\ufffe\uffff]/g, '')),
   color: fc.record({ r: unit, g: unit, b: unit }),
   visible: fc.boolean(),
