@@ -56,14 +56,7 @@
           <Channel Type="TRANSLATE_Z" Extrapolation="CONSTANT"/>
           <Channel Type="ROTATE_X" Extrapolation="CONSTANT"/>
           <Channel Type="ROTATE_Y" Extrapolation="CONSTANT"/>
-          <Channel Type="ROTATE_Z" Extrapolation="LINEAR">
-            <Keyframe Id="37" Frame="0" Value="0" Handle="AUTO_CLAMPED" Interpolation="LINEAR">
-              <InTangent x="-18.73975169829" y="281.09627547435"/><OutTangent x="18.73975169829" y="-281.09627547435"/>
-            </Keyframe>
-            <Keyframe Id="38" Frame="48" Value="-720" Handle="AUTO_CLAMPED" Interpolation="LINEAR">
-              <InTangent x="-18.73975169829" y="281.09627547435"/><OutTangent x="18.73975169829" y="-281.09627547435"/>
-            </Keyframe>
-          </Channel>
+          <Channel Type="ROTATE_Z" Extrapolation="CONSTANT"/>
           <Channel Type="SCALE_X" Extrapolation="CONSTANT">
             <Keyframe Id="19" Frame="0" Value="1" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
               <InTangent x="-3.5137034434293746" y="0"/><OutTangent x="3.5137034434293746" y="0"/>
@@ -153,7 +146,7 @@
           </Channel>
         </KeyframeIndex>
       </Object>
-      <Object Type="Locator" Id="39" Name="Camera target" Visible="1" RotationOrder="XYZ">
+      <Object Type="Locator" Id="37" Name="Camera target" Visible="1" RotationOrder="XYZ">
         <Color r="1" g="1" b="0"/>
         <CurrentTransformation><Vector3D x="-3" y="1.5" z="0"/></CurrentTransformation>
         <CurrentRotation><Vector3D x="0" y="0" z="0"/></CurrentRotation>
@@ -161,10 +154,10 @@
         <Pivot><Vector3D x="0" y="0" z="0"/></Pivot>
         <KeyframeIndex>
           <Channel Type="TRANSLATE_X" Extrapolation="CONSTANT">
-            <Keyframe Id="40" Frame="0" Value="-3" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
+            <Keyframe Id="38" Frame="0" Value="-3" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
               <InTangent x="-18.73975169829" y="0"/><OutTangent x="18.73975169829" y="0"/>
             </Keyframe>
-            <Keyframe Id="41" Frame="48" Value="3" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
+            <Keyframe Id="39" Frame="48" Value="3" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
               <InTangent x="-18.73975169829" y="0"/><OutTangent x="18.73975169829" y="0"/>
             </Keyframe>
           </Channel>
@@ -178,7 +171,7 @@
           <Channel Type="SCALE_Z" Extrapolation="CONSTANT"/>
         </KeyframeIndex>
       </Object>
-      <Object Type="Camera" Id="42" Name="Camera" Visible="1" RotationOrder="XYZ" Target="39">
+      <Object Type="Camera" Id="40" Name="Camera" Visible="1" RotationOrder="XYZ" Target="37">
         <Color r="0.2" g="0.2" b="0.2"/>
         <CurrentTransformation><Vector3D x="-2" y="3.5" z="12"/></CurrentTransformation>
         <CurrentRotation><Vector3D x="0" y="0" z="0"/></CurrentRotation>
@@ -186,10 +179,10 @@
         <Pivot><Vector3D x="0" y="0" z="0"/></Pivot>
         <KeyframeIndex>
           <Channel Type="TRANSLATE_X" Extrapolation="CONSTANT">
-            <Keyframe Id="43" Frame="0" Value="-2" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
+            <Keyframe Id="41" Frame="0" Value="-2" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
               <InTangent x="-18.73975169829" y="0"/><OutTangent x="18.73975169829" y="0"/>
             </Keyframe>
-            <Keyframe Id="44" Frame="48" Value="2" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
+            <Keyframe Id="42" Frame="48" Value="2" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
               <InTangent x="-18.73975169829" y="0"/><OutTangent x="18.73975169829" y="0"/>
             </Keyframe>
           </Channel>

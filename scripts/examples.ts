@@ -50,7 +50,8 @@ class SceneBuilder {
 /**
  * A ball bouncing across a floor, after the animation principles of the seed (4.2): a constant horizontal speed
  * with eased heights draws arcs; slow in and out at the tops; broken tangents give the sharp change of direction at
- * each contact; squash at contact and stretch just before and after it, about a pivot at the ball's bottom.
+ * each contact; squash at contact and stretch just before and after it, about a pivot at the ball's bottom
+ * (so the ball stays on the floor while it squashes).
  * A camera follows a locator that tracks the ball.
  */
 export function bouncingBall(): Scene {
@@ -95,7 +96,6 @@ export function bouncingBall(): Scene {
   b.keys(ball, 'SCALE_Y', pairs.map((p) => p[0]));
   b.keys(ball, 'SCALE_X', pairs.map((p) => p[1]));
   b.keys(ball, 'SCALE_Z', pairs.map((p) => p[1]));
-  b.keys(ball, 'ROTATE_Z', [{ frame: 0, value: 0, ...linear }, { frame: 48, value: -720, ...linear }], 'LINEAR');
 
   const locator = b.create('Locator', { name: 'Camera target', translation: { x: -3, y: 1.5, z: 0 } });
   b.keys(locator, 'TRANSLATE_X', [{ frame: 0, value: -3 }, { frame: 48, value: 3 }]);

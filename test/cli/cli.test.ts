@@ -24,7 +24,7 @@ describe('animation-playground command', () => {
   it('validate: exit 0 with a one-line summary', () => {
     const r = run('validate', BALL);
     expect(r.code).toBe(0);
-    expect(r.stdout).toMatch(/^examples\/bouncing-ball\.apg\.xml: valid, 4 objects, 40 keys, frames 0\.\.48 at 24 fps\n$/);
+    expect(r.stdout).toMatch(/^examples\/bouncing-ball\.apg\.xml: valid, 4 objects, 38 keys, frames 0\.\.48 at 24 fps\n$/);
   });
 
   it('validate: exit 1 with the error, naming line and element', () => {

@@ -1,0 +1,262 @@
+import { CompositeCommand } from '../core/commands/Command.js';
+import { CreateObjectCommand, DeleteObjectsCommand, DuplicateObjectCommand } from '../core/commands/ObjectCommands.js';
+import type { ObjectType } from '../core/types.js';
+import type { Viewport } from '../viewport/Viewport.js';
+import type { FileService } from './FileService.js';
+import type { EditorSession, Tool } from './session/EditorSession.js';
+import type { Playback } from './session/Playback.js';
+
+/** What actions work on. */
+export interface AppContext {
+  session: EditorSession;
+  viewport: Viewport | null;
+  files: FileService;
+  playback: Playback;
+  showHelp(): void;
+  showExport(): void;
+}
+
+/**
+ * One user action: its name, menu, shortcuts and what it does. Menus, the tool bar, the keyboard and the help overlay
+ * are all generated from ACTIONS, so they never disagree.
+ */
+export interface Action {
+  id: string;
+  label: string;
+  menu: 'File' | 'Edit' | 'Create' | 'View' | 'Playback' | 'Render' | 'Help';
+  /** "Ctrl+Shift+Z", "Shift+D", "Space", "?"; Ctrl also matches Cmd. The first is the one shown. */
+  shortcuts?: string[];
+  /** Shown in the tool bar, with this short text. */
+  toolbar?: string;
+  run(app: AppContext): void;
+  enabled?(app: AppContext): boolean;
+  /** For toggles: whether it is on. */
+  checked?(app: AppContext): boolean;
+}
+
+const hasSelection = (app: AppContext) => app.session.selection.all.length > 0;
+
+function create(type: ObjectType): Action {
+  return {
+    id: `create-${type.toLowerCase()}`,
+    label: type === 'Camera' ? 'Camera (with locator)' : type,
+    menu: 'Create',
+    run: ({ session, viewport }) => {
+      const at = viewport?.navigator.target;
+      const translation = at ? { x: round(at.x), y: type === 'Plane' ? 0 : round(at.y), z: round(at.z) } : undefined;
+      if (type === 'Camera') {
+        const locator = new CreateObjectCommand(session.scene, 'Locator', { translation });
+        const camera = new CreateObjectCommand(session.scene, 'Camera', {
+          target: locator.objectId,
+          translation: translation && { x: translation.x, y: translation.y + 2, z: translation.z + 8 },
+        });
+        session.execute(new CompositeCommand('Create camera', [locator, camera]));
+        session.select([camera.objectId]);
+        return;
+      }
+      const command = new CreateObjectCommand(session.scene, type, { translation });
+      session.execute(command);
+      session.select([command.objectId]);
+    },
+  };
+}
+
+function tool(id: Tool, label: string, key: string, short: string): Action {
+  return {
+    id: `tool-${id}`,
+    label,
+    menu: 'Edit',
+    shortcuts: [key],
+    toolbar: short,
+    run: ({ session }) => session.setTool(id),
+    checked: ({ session }) => session.tool === id,
+  };
+}
+
+function round(x: number): number {
+  return Math.round(x * 1000) / 1000;
+}
+
+/** All keys of the selected objects (or of all objects), sorted and unique. */
+function keyFrames(app: AppContext): number[] {
+  const objects = app.session.selectedObjects();
+  const source = objects.length > 0 ? objects : app.session.scene.objects;
+  const frames = new Set<number>();
+  for (const o of source) for (const c of o.channels) for (const k of c.keys) frames.add(k.frame);
+  return [...frames].sort((a, b) => a - b);
+}
+
+export const ACTIONS: Action[] = [
+  { id: 'new', label: 'New', menu: 'File', run: ({ files }) => files.newScene() },
+  { id: 'open', label: 'Open…', menu: 'File', shortcuts: ['Ctrl+O'], run: ({ files }) => void files.open() },
+  { id: 'save', label: 'Save', menu: 'File', shortcuts: ['Ctrl+S'], run: ({ files }) => void files.save() },
+  { id: 'save-as', label: 'Save As…', menu: 'File', shortcuts: ['Ctrl+Shift+S'], run: ({ files }) => void files.saveAs() },
+
+  {
+    id: 'undo',
+    label: 'Undo',
+    menu: 'Edit',
+    shortcuts: ['Ctrl+Z'],
+    run: ({ session }) => session.history.undo(),
+    enabled: ({ session }) => session.history.canUndo,
+  },
+  {
+    id: 'redo',
+    label: 'Redo',
+    menu: 'Edit',
+    shortcuts: ['Ctrl+Shift+Z', 'Ctrl+Y'],
+    run: ({ session }) => session.history.redo(),
+    enabled: ({ session }) => session.history.canRedo,
+  },
+  {
+    id: 'delete',
+    label: 'Delete',
+    menu: 'Edit',
+    shortcuts: ['Delete', 'Backspace'],
+    run: ({ session }) => session.execute(new DeleteObjectsCommand(session.selection.all)),
+    enabled: hasSelection,
+  },
+  {
+    id: 'duplicate',
+    label: 'Duplicate',
+    menu: 'Edit',
+    shortcuts: ['Shift+D', 'Ctrl+D'],
+    run: ({ session }) => {
+      const commands = session.selection.all.map((id) => new DuplicateObjectCommand(session.scene, id));
+      session.execute(new CompositeCommand('Duplicate', commands));
+      session.select(commands.map((c) => c.objectId));
+    },
+    enabled: hasSelection,
+  },
+  {
+    id: 'select-all',
+    label: 'Select All',
+    menu: 'Edit',
+    shortcuts: ['Ctrl+A'],
+    run: ({ session }) => session.select(session.scene.objects.map((o) => o.id)),
+  },
+  tool('select', 'Select', 'Q', 'Select'),
+  tool('translate', 'Move', 'W', 'Move'),
+  tool('rotate', 'Rotate', 'E', 'Rotate'),
+  tool('scale', 'Scale', 'R', 'Scale'),
+  tool('pivot', 'Move Pivot', 'D', 'Pivot'),
+  {
+    id: 'key-selected',
+    label: 'Key Selected',
+    menu: 'Edit',
+    shortcuts: ['K'],
+    run: ({ session }) => {
+      for (const o of session.selectedObjects()) session.keyChannels(o.id, o.usesRotationAndScale ? [0, 1, 2, 3, 4, 5, 6, 7, 8] : [0, 1, 2]);
+    },
+    enabled: hasSelection,
+  },
+  {
+    id: 'auto-key',
+    label: 'Auto Key',
+    menu: 'Edit',
+    shortcuts: ['Shift+K'],
+    toolbar: '● Auto key',
+    run: ({ session }) => session.setAutoKey(!session.autoKey),
+    checked: ({ session }) => session.autoKey,
+  },
+
+  ...(['Cube', 'Sphere', 'Teapot', 'Plane', 'Camera', 'Locator'] as const).map(create),
+
+  { id: 'frame-selected', label: 'Frame Selected', menu: 'View', shortcuts: ['F'], run: ({ viewport }) => viewport?.frameObjects(false) },
+  { id: 'frame-all', label: 'Frame All', menu: 'View', shortcuts: ['A', 'Home'], run: ({ viewport }) => viewport?.frameObjects(true) },
+  { id: 'view-perspective', label: 'Perspective', menu: 'View', shortcuts: ['5'], run: ({ viewport }) => viewport?.setView('perspective') },
+  { id: 'view-front', label: 'Front', menu: 'View', shortcuts: ['1'], run: ({ viewport }) => viewport?.setView('front') },
+  { id: 'view-side', label: 'Side', menu: 'View', shortcuts: ['3'], run: ({ viewport }) => viewport?.setView('side') },
+  { id: 'view-top', label: 'Top', menu: 'View', shortcuts: ['7'], run: ({ viewport }) => viewport?.setView('top') },
+  {
+    id: 'look-through',
+    label: 'Look Through Camera',
+    menu: 'View',
+    shortcuts: ['0'],
+    run: ({ session, viewport }) => {
+      if (!viewport) return;
+      if (viewport.lookThrough !== null) {
+        viewport.setLookThrough(null);
+      } else {
+        const selected = session.selectedObjects().find((o) => o.type === 'Camera');
+        const camera = selected ?? session.scene.objects.find((o) => o.type === 'Camera');
+        if (camera) viewport.setLookThrough(camera.id);
+      }
+      session.changed();
+    },
+    checked: ({ viewport }) => viewport?.lookThrough != null,
+    enabled: ({ session }) => session.scene.objects.some((o) => o.type === 'Camera'),
+  },
+
+  { id: 'play', label: 'Play / Pause', menu: 'Playback', shortcuts: ['Space'], toolbar: '▶', run: ({ playback }) => playback.toggle() },
+  { id: 'stop', label: 'Stop and Return to Start', menu: 'Playback', shortcuts: ['Shift+Space'], run: ({ playback }) => playback.stop() },
+  {
+    id: 'step-back',
+    label: 'Previous Frame',
+    menu: 'Playback',
+    shortcuts: ['ArrowLeft', ','],
+    run: ({ session }) => session.setFrame(Math.max(session.viewRange.start, Math.ceil(session.frame) - 1)),
+  },
+  {
+    id: 'step-forward',
+    label: 'Next Frame',
+    menu: 'Playback',
+    shortcuts: ['ArrowRight', '.'],
+    run: ({ session }) => session.setFrame(Math.min(session.viewRange.end, Math.floor(session.frame) + 1)),
+  },
+  {
+    id: 'previous-key',
+    label: 'Previous Key',
+    menu: 'Playback',
+    shortcuts: ['ArrowDown'],
+    run: (app) => {
+      const before = keyFrames(app).filter((f) => f < app.session.frame);
+      if (before.length > 0) app.session.setFrame(before.at(-1)!);
+    },
+  },
+  {
+    id: 'next-key',
+    label: 'Next Key',
+    menu: 'Playback',
+    shortcuts: ['ArrowUp'],
+    run: (app) => {
+      const after = keyFrames(app).find((f) => f > app.session.frame);
+      if (after !== undefined) app.session.setFrame(after);
+    },
+  },
+  {
+    id: 'loop',
+    label: 'Loop',
+    menu: 'Playback',
+    shortcuts: ['L'],
+    run: ({ session }) => {
+      session.loop = !session.loop;
+      session.changed();
+    },
+    checked: ({ session }) => session.loop,
+  },
+
+  { id: 'export-frames', label: 'Export Frames…', menu: 'Render', shortcuts: ['Ctrl+Shift+E'], run: ({ showExport }) => showExport() },
+  { id: 'help', label: 'Keyboard Shortcuts', menu: 'Help', shortcuts: ['?'], run: ({ showHelp }) => showHelp() },
+];
+
+export const MENUS = ['File', 'Edit', 'Create', 'View', 'Playback', 'Render', 'Help'] as const;
+
+/** Whether a key event is one of an action's shortcuts. */
+export function matchesShortcut(shortcut: string, event: KeyboardEvent): boolean {
+  const parts = shortcut.split('+');
+  const key = parts.pop()!;
+  const ctrl = parts.includes('Ctrl');
+  const shift = parts.includes('Shift');
+  const alt = parts.includes('Alt');
+  if (ctrl !== (event.ctrlKey || event.metaKey) || alt !== event.altKey) return false;
+  if (key === '?') return event.key === '?';
+  if (shift !== event.shiftKey) return false;
+  if (key === 'Space') return event.code === 'Space';
+  return key.length === 1 ? event.key.toLowerCase() === key.toLowerCase() : event.key === key;
+}
+
+/** The action a key event triggers, if any. */
+export function actionForKey(event: KeyboardEvent): Action | undefined {
+  return ACTIONS.find((a) => a.shortcuts?.some((s) => matchesShortcut(s, event)));
+}

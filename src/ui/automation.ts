@@ -1,0 +1,51 @@
+import { channelIndex } from '../core/SceneObject.js';
+import { CHANNEL_TYPES, type ChannelType } from '../core/types.js';
+import { writeScene } from '../io/writeScene.js';
+import type { AppContext } from './actions.js';
+
+/**
+ * `window.playground`: a small scripting handle on the running editor, for tests and for users who script it
+ * from the console. Everything goes through the same session and commands as the mouse.
+ */
+export interface PlaygroundHandle {
+  /** The open scene as a file. */
+  getSceneXML(): string;
+  /** Opens scene text; returns false (and shows the error) when it cannot be read, keeping the open scene. */
+  loadSceneXML(text: string, name?: string): boolean;
+  setFrame(frame: number): void;
+  getFrame(): number;
+  selectedIds(): number[];
+  select(ids: number[]): void;
+  /** A channel's value at a frame, as the Evaluator gives it (without unkeyed changes). */
+  evaluate(id: number, channel: ChannelType, frame: number): number;
+  /** The value a channel shows now, with unkeyed changes. */
+  shownValue(id: number, channel: ChannelType): number;
+  /** Where an object's pivot is on screen, in page pixels. */
+  screenPosition(id: number): { x: number; y: number } | null;
+  isModified(): boolean;
+  isPlaying(): boolean;
+  /** Milliseconds of the last viewport frame: evaluation plus update, and rendering. */
+  frameTiming(): { update: number; render: number };
+  channels: readonly ChannelType[];
+}
+
+export function installAutomation(app: AppContext): PlaygroundHandle {
+  const { session } = app;
+  const handle: PlaygroundHandle = {
+    getSceneXML: () => writeScene(session.scene),
+    loadSceneXML: (text, name = 'script.apg.xml') => app.files.openText(text, name),
+    setFrame: (frame) => session.setFrame(frame),
+    getFrame: () => session.frame,
+    selectedIds: () => [...session.selection.all],
+    select: (ids) => session.select(ids),
+    evaluate: (id, channel, frame) => session.evaluator.evaluateChannel(id, channel, frame),
+    shownValue: (id, channel) => session.channelValue(id, channelIndex(channel)),
+    screenPosition: (id) => app.viewport?.screenPosition(id) ?? null,
+    isModified: () => session.history.isModified,
+    isPlaying: () => session.playing,
+    frameTiming: () => ({ ...(app.viewport?.timing ?? { update: 0, render: 0 }) }),
+    channels: CHANNEL_TYPES,
+  };
+  (window as unknown as { playground: PlaygroundHandle }).playground = handle;
+  return handle;
+}

@@ -1,0 +1,120 @@
+import { useCallback, useEffect, useMemo, useRef, useState } from 'react';
+import { Viewport } from '../../viewport/Viewport.js';
+import { actionForKey, type AppContext } from '../actions.js';
+import { installAutomation } from '../automation.js';
+import { FileService } from '../FileService.js';
+import type { EditorSession } from '../session/EditorSession.js';
+import { Playback } from '../session/Playback.js';
+import { Dialog } from './Dialog.js';
+import { ExportDialog } from './ExportDialog.js';
+import { HelpOverlay } from './HelpOverlay.js';
+import { MenuBar } from './MenuBar.js';
+import { ObjectPanel } from './ObjectPanel.js';
+import { Timeline } from './Timeline.js';
+import { ToolBar } from './ToolBar.js';
+import { useFrame, useSession } from './useSession.js';
+
+/** The scene editor: menu, tool bar, viewport, object panel, timeline. */
+export function App({ session }: { session: EditorSession }) {
+  const [error, setError] = useState<{ title: string; message: string } | null>(null);
+  const [help, setHelp] = useState(false);
+  const [exporting, setExporting] = useState(false);
+  const viewportHost = useRef<HTMLDivElement>(null);
+  const [viewport, setViewport] = useState<Viewport | null>(null);
+
+  const app: AppContext = useMemo(() => {
+    const files = new FileService(session, (title, message) => setError({ title, message }));
+    return {
+      session,
+      viewport: null,
+      files,
+      playback: new Playback(session),
+      showHelp: () => setHelp(true),
+      showExport: () => setExporting(true),
+    };
+  }, [session]);
+  app.viewport = viewport;
+
+  useEffect(() => {
+    const v = new Viewport(viewportHost.current!, session);
+    setViewport(v);
+    return () => v.dispose();
+  }, [session]);
+
+  useEffect(() => {
+    installAutomation(app);
+  }, [app]);
+
+  useEffect(() => {
+    const onKey = (e: KeyboardEvent) => {
+      const target = e.target as HTMLElement;
+      if (target.closest('input, select, textarea, dialog')) return;
+      const action = actionForKey(e);
+      if (!action || action.enabled?.(app) === false) return;
+      e.preventDefault();
+      action.run(app);
+    };
+    const beforeUnload = (e: BeforeUnloadEvent) => {
+      if (session.history.isModified) e.preventDefault();
+    };
+    window.addEventListener('keydown', onKey);
+    window.addEventListener('beforeunload', beforeUnload);
+    return () => {
+      window.removeEventListener('keydown', onKey);
+      window.removeEventListener('beforeunload', beforeUnload);
+    };
+  }, [app, session]);
+
+  useSession(session);
+  useEffect(() => {
+    document.title = `${session.fileName ?? 'Untitled'}${session.history.isModified ? ' •' : ''} — Animation Playground`;
+  });
+
+  const onDrop = useCallback(
+    (e: React.DragEvent) => {
+      e.preventDefault();
+      const file = e.dataTransfer.files[0];
+      if (file && app.files.confirmDiscard()) void app.files.openFile(file);
+    },
+    [app],
+  );
+
+  return (
+    <div className="app" onDragOver={(e) => e.preventDefault()} onDrop={onDrop}>
+      <MenuBar app={app} />
+      <ToolBar app={app} />
+      <main className="viewport" aria-label="Viewport">
+        <div className="viewport-host" ref={viewportHost} />
+        <ViewportCorner app={app} />
+      </main>
+      <ObjectPanel session={session} />
+      <Timeline app={app} />
+      {help && <HelpOverlay onClose={() => setHelp(false)} />}
+      {exporting && <ExportDialog app={app} onClose={() => setExporting(false)} />}
+      {error && (
+        <Dialog title={error.title} onClose={() => setError(null)}>
+          <p role="alert" className="error-message">
+            {error.message}
+          </p>
+          <form method="dialog">
+            <button type="submit">OK</button>
+          </form>
+        </Dialog>
+      )}
+    </div>
+  );
+}
+
+/** Frame counter and the camera being looked through; the only view that follows every played frame. */
+function ViewportCorner({ app }: { app: AppContext }) {
+  const frame = useFrame(app.session);
+  useSession(app.session);
+  const id = app.viewport?.lookThrough ?? null;
+  const camera = id === null ? 'Perspective' : (app.session.scene.object(id)?.name ?? 'Camera');
+  return (
+    <div className="corner" aria-live="off">
+      <span aria-label="Frame counter">Frame {Math.round(frame)}</span>
+      <span aria-label="Active camera">{camera}</span>
+    </div>
+  );
+}

@@ -1,0 +1,115 @@
+import { useRef, useState } from 'react';
+import type { AppContext } from '../actions.js';
+import { exportFrames, zipFrames } from '../exportFrames.js';
+import { download } from '../FileService.js';
+import { Dialog } from './Dialog.js';
+
+interface DirectoryPicker {
+  showDirectoryPicker?: (options: object) => Promise<FileSystemDirectoryHandle>;
+}
+
+/** Render → Export frames: range, size, camera, file names; progress with cancel; a .zip or a chosen folder. */
+export function ExportDialog({ app, onClose }: { app: AppContext; onClose: () => void }) {
+  const { session } = app;
+  const cameras = session.scene.objects.filter((o) => o.type === 'Camera');
+  const [start, setStart] = useState(session.viewRange.start);
+  const [end, setEnd] = useState(session.viewRange.end);
+  const [width, setWidth] = useState(640);
+  const [height, setHeight] = useState(360);
+  const [camera, setCamera] = useState<string>(cameras[0] ? String(cameras[0].id) : 'view');
+  const [pattern, setPattern] = useState(`${(session.fileName ?? 'scene').replace(/\.apg\.xml$|\.xml$/, '')}_####.png`);
+  const [progress, setProgress] = useState<{ done: number; total: number } | null>(null);
+  const [error, setError] = useState<string | null>(null);
+  const abort = useRef<AbortController | null>(null);
+  const canPickFolder = typeof (window as DirectoryPicker).showDirectoryPicker === 'function';
+
+  const run = async (target: 'zip' | 'folder') => {
+    if (!app.viewport) return;
+    setError(null);
+    let folder: FileSystemDirectoryHandle | null = null;
+    if (target === 'folder') {
+      try {
+        folder = await (window as DirectoryPicker).showDirectoryPicker!({ mode: 'readwrite' });
+      } catch {
+        return;
+      }
+    }
+    abort.current = new AbortController();
+    setProgress({ done: 0, total: end - start + 1 });
+    try {
+      const options = { start, end, width, height, pattern, cameraId: camera === 'view' ? null : Number(camera) };
+      const files = await exportFrames(app.viewport, options, (done, total) => setProgress({ done, total }), abort.current.signal);
+      if (folder) {
+        for (const [name, bytes] of Object.entries(files)) {
+          const writable = await (await folder.getFileHandle(name, { create: true })).createWritable();
+          await writable.write(bytes as BufferSource);
+          await writable.close();
+        }
+      } else {
+        download(new Blob([zipFrames(files) as BlobPart], { type: 'application/zip' }), pattern.replace(/_?#+.*$/, '') + '.zip');
+      }
+      onClose();
+    } catch (e) {
+      if ((e as DOMException).name !== 'AbortError') setError(String((e as Error).message));
+      setProgress(null);
+    }
+  };
+
+  const number = (label: string, value: number, set: (n: number) => void, min = -100000) => (
+    <label className="row">
+      <span>{label}</span>
+      <input type="number" aria-label={label} value={value} min={min} onChange={(e) => set(Number(e.target.value))} />
+    </label>
+  );
+
+  return (
+    <Dialog title="Export frames" onClose={() => abort.current?.abort() ?? onClose()}>
+      {number('First frame', start, setStart)}
+      {number('Last frame', end, setEnd)}
+      {number('Width', width, setWidth, 16)}
+      {number('Height', height, setHeight, 16)}
+      <label className="row">
+        <span>Camera</span>
+        <select aria-label="Camera" value={camera} onChange={(e) => setCamera(e.target.value)}>
+          {cameras.map((c) => (
+            <option key={c.id} value={c.id}>
+              {c.name}
+            </option>
+          ))}
+          <option value="view">Current view</option>
+        </select>
+      </label>
+      <label className="row">
+        <span>File names</span>
+        <input aria-label="File names" value={pattern} onChange={(e) => setPattern(e.target.value)} />
+      </label>
+      {progress && (
+        <progress aria-label="Export progress" max={progress.total} value={progress.done}>
+          {progress.done} / {progress.total}
+        </progress>
+      )}
+      {error && <p role="alert">{error}</p>}
+      <div className="buttons">
+        {progress ? (
+          <button type="button" onClick={() => abort.current?.abort()}>
+            Cancel
+          </button>
+        ) : (
+          <>
+            <button type="button" disabled={end < start} onClick={() => void run('zip')}>
+              Export .zip
+            </button>
+            {canPickFolder && (
+              <button type="button" disabled={end < start} onClick={() => void run('folder')}>
+                Export to folder…
+              </button>
+            )}
+            <button type="button" onClick={onClose}>
+              Close
+            </button>
+          </>
+        )}
+      </div>
+    </Dialog>
+  );
+}

@@ -1,0 +1,41 @@
+import { ACTIONS, MENUS } from '../actions.js';
+import { Dialog } from './Dialog.js';
+
+/** Every action with its shortcuts, from ACTIONS; plus the mouse. */
+export function HelpOverlay({ onClose }: { onClose: () => void }) {
+  return (
+    <Dialog title="Keyboard shortcuts" onClose={onClose}>
+      <div className="help-columns">
+        {MENUS.map((menu) => (
+          <table key={menu}>
+            <caption>{menu}</caption>
+            <tbody>
+              {ACTIONS.filter((a) => a.menu === menu && a.shortcuts).map((a) => (
+                <tr key={a.id}>
+                  <td>{a.label}</td>
+                  <td>
+                    {a.shortcuts!.map((s) => (
+                      <kbd key={s}>{s}</kbd>
+                    ))}
+                  </td>
+                </tr>
+              ))}
+            </tbody>
+          </table>
+        ))}
+        <table>
+          <caption>Mouse in the viewport</caption>
+          <tbody>
+            <tr><td>Select / add or remove</td><td><kbd>Click</kbd> <kbd>Shift+Click</kbd></td></tr>
+            <tr><td>Orbit</td><td><kbd>Alt+Left</kbd> <kbd>Middle</kbd></td></tr>
+            <tr><td>Pan</td><td><kbd>Alt+Middle</kbd> <kbd>Shift+Middle</kbd></td></tr>
+            <tr><td>Dolly</td><td><kbd>Alt+Right</kbd> <kbd>Wheel</kbd></td></tr>
+          </tbody>
+        </table>
+      </div>
+      <form method="dialog">
+        <button type="submit">Close</button>
+      </form>
+    </Dialog>
+  );
+}

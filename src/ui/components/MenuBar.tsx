@@ -1,0 +1,85 @@
+import { useEffect, useState } from 'react';
+import { ACTIONS, type AppContext, MENUS } from '../actions.js';
+import { type RecentFile, recentFiles } from '../recentFiles.js';
+import { useSession } from './useSession.js';
+
+/** The menu bar, generated from ACTIONS. */
+export function MenuBar({ app }: { app: AppContext }) {
+  useSession(app.session);
+  const [open, setOpen] = useState<string | null>(null);
+  const [recent, setRecent] = useState<RecentFile[]>([]);
+
+  useEffect(() => {
+    if (open === 'File') void recentFiles().then(setRecent);
+    if (!open) return;
+    const close = (e: PointerEvent) => {
+      if (!(e.target as Element).closest('.menubar')) setOpen(null);
+    };
+    window.addEventListener('pointerdown', close);
+    return () => window.removeEventListener('pointerdown', close);
+  }, [open]);
+
+  return (
+    <nav className="menubar" role="menubar" aria-label="Main menu">
+      {MENUS.map((menu) => (
+        <div className="menu" key={menu}>
+          <button
+            type="button"
+            role="menuitem"
+            aria-haspopup="menu"
+            aria-expanded={open === menu}
+            onClick={() => setOpen(open === menu ? null : menu)}
+            onPointerEnter={() => open && setOpen(menu)}
+          >
+            {menu}
+          </button>
+          {open === menu && (
+            <div className="dropdown" role="menu" aria-label={menu}>
+              {ACTIONS.filter((a) => a.menu === menu).map((a) => {
+                const enabled = a.enabled?.(app) ?? true;
+                const checked = a.checked?.(app);
+                return (
+                  <button
+                    type="button"
+                    key={a.id}
+                    role={checked === undefined ? 'menuitem' : 'menuitemcheckbox'}
+                    aria-checked={checked}
+                    disabled={!enabled}
+                    onClick={() => {
+                      setOpen(null);
+                      a.run(app);
+                    }}
+                  >
+                    <span className="check">{checked ? '✓' : ''}</span>
+                    <span className="label">{a.label}</span>
+                    <span className="shortcut">{a.shortcuts?.[0] ?? ''}</span>
+                  </button>
+                );
+              })}
+              {menu === 'File' && recent.length > 0 && (
+                <>
+                  <div className="separator" role="separator" />
+                  {recent.map((r) => (
+                    <button
+                      type="button"
+                      role="menuitem"
+                      key={r.name}
+                      aria-label={`Open recent ${r.name}`}
+                      onClick={() => {
+                        setOpen(null);
+                        void app.files.openRecent(r);
+                      }}
+                    >
+                      <span className="check" />
+                      <span className="label">{r.name}</span>
+                    </button>
+                  ))}
+                </>
+              )}
+            </div>
+          )}
+        </div>
+      ))}
+    </nav>
+  );
+}

@@ -1,0 +1,108 @@
+import { useEffect, useRef, useState } from 'react';
+
+interface Props {
+  label: string;
+  value: number;
+  /** Shown as a mark and read by screen readers: 'static' | 'animated' | 'keyed' | 'changed'. */
+  state?: string;
+  step?: number;
+  disabled?: boolean;
+  /** A value while scrubbing; `final` is true when the drag ends. */
+  onScrub?: (value: number, phase: 'start' | 'move' | 'end' | 'cancel') => void;
+  onCommit: (value: number) => void;
+}
+
+const STATE_TEXT: Record<string, string> = {
+  static: 'not animated',
+  animated: 'animated',
+  keyed: 'key on this frame',
+  changed: 'changed, not keyed',
+};
+
+/**
+ * A numeric field as in 3D tools: type a value and press Enter, drag the grip to scrub, arrow keys step
+ * (Shift: ten steps). Escape restores the value.
+ */
+export function NumberField({ label, value, state = 'static', step = 0.1, disabled, onScrub, onCommit }: Props) {
+  const [text, setText] = useState(format(value));
+  const [editing, setEditing] = useState(false);
+  const scrub = useRef<{ x: number; start: number; moved: boolean } | null>(null);
+
+  useEffect(() => {
+    if (!editing) setText(format(value));
+  }, [value, editing]);
+
+  const commitText = () => {
+    setEditing(false);
+    const parsed = Number(text.trim());
+    if (text.trim() !== '' && Number.isFinite(parsed) && parsed !== value) onCommit(parsed);
+    else setText(format(value));
+  };
+
+  return (
+    <span className={`number-field state-${state}`}>
+      <span
+        className="grip"
+        aria-hidden="true"
+        title="Drag to scrub"
+        onPointerDown={(e) => {
+          if (disabled) return;
+          e.currentTarget.setPointerCapture(e.pointerId);
+          scrub.current = { x: e.clientX, start: value, moved: false };
+          onScrub?.(value, 'start');
+        }}
+        onPointerMove={(e) => {
+          const s = scrub.current;
+          if (!s) return;
+          s.moved = true;
+          const next = s.start + Math.round((e.clientX - s.x) / 2) * step * (e.shiftKey ? 10 : 1);
+          onScrub?.(round(next), 'move');
+        }}
+        onPointerUp={() => {
+          if (!scrub.current) return;
+          scrub.current = null;
+          onScrub?.(value, 'end');
+        }}
+      />
+      <input
+        type="text"
+        inputMode="decimal"
+        role="spinbutton"
+        aria-label={label}
+        aria-valuenow={value}
+        aria-description={STATE_TEXT[state]}
+        data-state={state}
+        disabled={disabled}
+        value={text}
+        onFocus={(e) => {
+          setEditing(true);
+          e.currentTarget.select();
+        }}
+        onChange={(e) => setText(e.target.value)}
+        onBlur={commitText}
+        onKeyDown={(e) => {
+          if (e.key === 'Enter') e.currentTarget.blur();
+          else if (e.key === 'Escape') {
+            setText(format(value));
+            setEditing(false);
+            e.currentTarget.blur();
+          } else if (e.key === 'ArrowUp' || e.key === 'ArrowDown') {
+            e.preventDefault();
+            const next = round(value + (e.key === 'ArrowUp' ? 1 : -1) * step * (e.shiftKey ? 10 : 1));
+            onCommit(next);
+            setText(format(next));
+          }
+          e.stopPropagation();
+        }}
+      />
+    </span>
+  );
+}
+
+function round(x: number): number {
+  return Math.round(x * 1e6) / 1e6;
+}
+
+function format(x: number): string {
+  return String(Math.round(x * 1000) / 1000);
+}

@@ -1,0 +1,212 @@
+import { useRef } from 'react';
+import { SetObjectPropertiesCommand } from '../../core/commands/ObjectCommands.js';
+import type { ObjectProperties, SceneObject } from '../../core/SceneObject.js';
+import { ROTATION_ORDERS, type RotationOrder, type Vec3 } from '../../core/types.js';
+import type { EditDrag, EditorSession } from '../session/EditorSession.js';
+import { NumberField } from './NumberField.js';
+import { useSession } from './useSession.js';
+
+const VECTORS = [
+  { name: 'Translate', first: 0, step: 0.1 },
+  { name: 'Rotate', first: 3, step: 1 },
+  { name: 'Scale', first: 6, step: 0.05 },
+] as const;
+const AXES = ['X', 'Y', 'Z'] as const;
+
+/** The outliner and the properties of the active object, with a key button per channel and per vector. */
+export function ObjectPanel({ session }: { session: EditorSession }) {
+  useSession(session);
+  const active = session.selection.active === null ? undefined : session.scene.object(session.selection.active);
+  return (
+    <aside className="panel" aria-label="Object panel">
+      <Outliner session={session} />
+      {active ? <Properties session={session} object={active} /> : <p className="hint">Select an object to edit it.</p>}
+    </aside>
+  );
+}
+
+function Outliner({ session }: { session: EditorSession }) {
+  return (
+    <section>
+      <h2>Objects</h2>
+      <ul className="outliner" role="listbox" aria-label="Objects" aria-multiselectable="true">
+        {session.scene.objects.map((o) => (
+          <li
+            key={o.id}
+            role="option"
+            aria-selected={session.selection.has(o.id)}
+            className={`${session.selection.has(o.id) ? 'selected' : ''} ${o.visible ? '' : 'hidden-object'}`}
+            onClick={(e) => session.select([o.id], e.shiftKey ? 'toggle' : 'replace')}
+          >
+            <span className="type">{o.type}</span> {o.name}
+          </li>
+        ))}
+      </ul>
+    </section>
+  );
+}
+
+function Properties({ session, object }: { session: EditorSession; object: SceneObject }) {
+  const set = (properties: Partial<ObjectProperties>, label: string) => {
+    try {
+      session.execute(new SetObjectPropertiesCommand(object.id, properties, label));
+    } catch (error) {
+      window.alert(String((error as Error).message));
+    }
+  };
+  const { r, g, b } = object.color;
+  const locators = session.scene.objects.filter((o) => o.type === 'Locator');
+  return (
+    <section aria-label="Properties">
+      <h2>
+        {object.type} <span className="id">#{object.id}</span>
+      </h2>
+      <label className="row">
+        <span>Name</span>
+        <input
+          aria-label="Name"
+          key={`name-${object.id}-${object.name}`}
+          defaultValue={object.name}
+          onBlur={(e) => e.target.value !== object.name && set({ name: e.target.value }, 'Rename')}
+          onKeyDown={(e) => {
+            if (e.key === 'Enter') e.currentTarget.blur();
+            e.stopPropagation();
+          }}
+        />
+      </label>
+      <label className="row">
+        <span>Colour</span>
+        <input
+          type="color"
+          aria-label="Colour"
+          value={toHex(r, g, b)}
+          onChange={(e) => set({ color: fromHex(e.target.value) }, 'Set colour')}
+        />
+      </label>
+      <label className="row">
+        <span>Visible</span>
+        <input type="checkbox" aria-label="Visible" checked={object.visible} onChange={(e) => set({ visible: e.target.checked }, 'Set visibility')} />
+      </label>
+      {object.type === 'Camera' && (
+        <label className="row">
+          <span>Target</span>
+          <select
+            aria-label="Target"
+            value={object.target ?? ''}
+            onChange={(e) => set({ target: e.target.value === '' ? null : Number(e.target.value) }, 'Set target')}
+          >
+            <option value="">none</option>
+            {locators.map((l) => (
+              <option key={l.id} value={l.id}>
+                {l.name}
+              </option>
+            ))}
+          </select>
+        </label>
+      )}
+      {VECTORS.map((v) =>
+        v.first === 0 || object.usesRotationAndScale ? <VectorRow key={v.name} session={session} object={object} {...v} /> : null,
+      )}
+      {object.usesRotationAndScale && (
+        <>
+          <label className="row">
+            <span>Rotation order</span>
+            <select
+              aria-label="Rotation order"
+              value={object.rotationOrder}
+              onChange={(e) => set({ rotationOrder: e.target.value as RotationOrder }, 'Set rotation order')}
+            >
+              {ROTATION_ORDERS.map((o) => (
+                <option key={o}>{o}</option>
+              ))}
+            </select>
+          </label>
+          <PivotRow object={object} set={(pivot) => set({ pivot }, 'Set pivot')} />
+        </>
+      )}
+    </section>
+  );
+}
+
+function VectorRow({ session, object, name, first, step }: { session: EditorSession; object: SceneObject; name: string; first: number; step: number }) {
+  const drag = useRef<EditDrag | null>(null);
+  const channels = [first, first + 1, first + 2];
+  const states = channels.map((c) => session.channelState(object.id, c));
+  const allKeyed = states.every((s) => s === 'keyed');
+  return (
+    <div className="vector" role="group" aria-label={name}>
+      <div className="vector-head">
+        <span>{name}</span>
+        <button
+          type="button"
+          className={`key-button ${allKeyed ? 'on' : ''}`}
+          aria-label={allKeyed ? `Remove ${name} keys` : `Key ${name}`}
+          aria-pressed={allKeyed}
+          title={allKeyed ? `Remove the ${name} keys at this frame` : `Key ${name} X, Y and Z at this frame`}
+          onClick={() => (allKeyed ? session.unkeyChannels(object.id, channels) : session.keyChannels(object.id, channels))}
+        >
+          ◆
+        </button>
+      </div>
+      {channels.map((c, i) => {
+        const label = `${name} ${AXES[i]}`;
+        const keyed = states[i] === 'keyed';
+        return (
+          <div className={`channel axis-${AXES[i]!.toLowerCase()}`} key={c}>
+            <span className="axis">{AXES[i]}</span>
+            <NumberField
+              label={label}
+              value={session.channelValue(object.id, c)}
+              state={states[i]}
+              step={step}
+              onCommit={(value) => session.edit([{ id: object.id, channel: c, value }], `Set ${label}`)}
+              onScrub={(value, phase) => {
+                if (phase === 'start') drag.current = session.beginEdit(`Set ${label}`);
+                else if (phase === 'move') drag.current?.update([{ id: object.id, channel: c, value }]);
+                else {
+                  drag.current?.commit();
+                  drag.current = null;
+                }
+              }}
+            />
+            <button
+              type="button"
+              className={`key-button small ${keyed ? 'on' : ''}`}
+              aria-label={keyed ? `Remove key ${label}` : `Key ${label}`}
+              aria-pressed={keyed}
+              onClick={() => (keyed ? session.unkeyChannels(object.id, [c]) : session.keyChannels(object.id, [c]))}
+            >
+              ◆
+            </button>
+          </div>
+        );
+      })}
+    </div>
+  );
+}
+
+function PivotRow({ object, set }: { object: SceneObject; set: (pivot: Vec3) => void }) {
+  const axes = ['x', 'y', 'z'] as const;
+  return (
+    <div className="vector" role="group" aria-label="Pivot">
+      <div className="vector-head">
+        <span>Pivot</span>
+      </div>
+      {axes.map((a, i) => (
+        <div className={`channel axis-${a}`} key={a}>
+          <span className="axis">{AXES[i]}</span>
+          <NumberField label={`Pivot ${AXES[i]}`} value={object.pivot[a]} step={0.1} onCommit={(v) => set({ ...object.pivot, [a]: v })} />
+        </div>
+      ))}
+    </div>
+  );
+}
+
+function toHex(r: number, g: number, b: number): string {
+  return `#${[r, g, b].map((c) => Math.round(c * 255).toString(16).padStart(2, '0')).join('')}`;
+}
+
+function fromHex(hex: string) {
+  const n = Number.parseInt(hex.slice(1), 16);
+  return { r: ((n >> 16) & 255) / 255, g: ((n >> 8) & 255) / 255, b: (n & 255) / 255 };
+}

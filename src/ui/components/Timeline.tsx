@@ -1,0 +1,172 @@
+import { useEffect, useRef } from 'react';
+import { SetTimeCommand } from '../../core/commands/SetTimeCommand.js';
+import type { AppContext } from '../actions.js';
+import { ACTIONS } from '../actions.js';
+import type { EditorSession } from '../session/EditorSession.js';
+import { NumberField } from './NumberField.js';
+import { useSession } from './useSession.js';
+
+const CONTROLS: [string, string][] = [
+  ['stop', '⏮'],
+  ['previous-key', '◆◀'],
+  ['step-back', '◀'],
+  ['play', '▶'],
+  ['step-forward', '▶'],
+  ['next-key', '▶◆'],
+];
+
+/**
+ * Frame ruler with the current-frame marker (drag to scrub) and the key ticks of the selected objects, drawn on a
+ * canvas that follows the frame without re-rendering React; play controls; scene range, visible range and fps.
+ */
+export function Timeline({ app }: { app: AppContext }) {
+  const { session, playback } = app;
+  useSession(session);
+  const { frameStart, frameEnd, framesPerSecond } = session.scene.time;
+  const setTime = (time: Partial<typeof session.scene.time>) => {
+    try {
+      session.execute(new SetTimeCommand(time));
+    } catch (error) {
+      window.alert((error as Error).message);
+    }
+  };
+  const setView = (start: number, end: number) => {
+    session.viewRange = { start: Math.max(frameStart, Math.min(start, end)), end: Math.min(frameEnd, Math.max(start, end)) };
+    session.changed();
+  };
+  const action = (id: string) => ACTIONS.find((a) => a.id === id)!;
+  return (
+    <footer className="timeline" aria-label="Timeline">
+      <div className="timeline-controls" role="toolbar" aria-label="Playback">
+        {CONTROLS.map(([id, glyph]) => {
+          const a = action(id);
+          const label = id === 'play' ? (playback.playing ? 'Pause' : 'Play') : a.label;
+          return (
+            <button type="button" key={id} aria-label={label} title={`${label} (${a.shortcuts?.[0] ?? ''})`} onClick={() => a.run(app)}>
+              {id === 'play' && playback.playing ? '⏸' : glyph}
+            </button>
+          );
+        })}
+        <button type="button" aria-label="Loop" aria-pressed={session.loop} className={session.loop ? 'on' : ''} onClick={() => action('loop').run(app)}>
+          ⟳
+        </button>
+        <label>
+          Frame <NumberField label="Current frame" value={session.frame} step={1} onCommit={(f) => session.setFrame(f)} />
+        </label>
+        <label>
+          Start <NumberField label="Start frame" value={frameStart} step={1} onCommit={(f) => setTime({ frameStart: f })} />
+        </label>
+        <label>
+          End <NumberField label="End frame" value={frameEnd} step={1} onCommit={(f) => setTime({ frameEnd: f })} />
+        </label>
+        <label>
+          View <NumberField label="Visible start" value={session.viewRange.start} step={1} onCommit={(f) => setView(f, session.viewRange.end)} />
+          <NumberField label="Visible end" value={session.viewRange.end} step={1} onCommit={(f) => setView(session.viewRange.start, f)} />
+        </label>
+        <label>
+          FPS <NumberField label="Frames per second" value={framesPerSecond} step={1} onCommit={(fps) => setTime({ framesPerSecond: fps })} />
+        </label>
+      </div>
+      <Ruler session={session} />
+    </footer>
+  );
+}
+
+function Ruler({ session }: { session: EditorSession }) {
+  const canvas = useRef<HTMLCanvasElement>(null);
+
+  useEffect(() => {
+    const element = canvas.current!;
+    const draw = () => drawRuler(element, session);
+    const observer = new ResizeObserver(draw);
+    observer.observe(element);
+    const offFrame = session.subscribeFrame(draw);
+    const offSession = session.subscribe(draw);
+    draw();
+    return () => {
+      observer.disconnect();
+      offFrame();
+      offSession();
+    };
+  }, [session]);
+
+  const frameAt = (clientX: number) => {
+    const rect = canvas.current!.getBoundingClientRect();
+    const { start, end } = session.viewRange;
+    const t = (clientX - rect.left - PAD) / Math.max(1, rect.width - 2 * PAD);
+    return Math.round(Math.min(end, Math.max(start, start + t * (end - start))));
+  };
+
+  return (
+    <canvas
+      ref={canvas}
+      className="ruler"
+      role="slider"
+      aria-label="Time ruler"
+      aria-valuemin={session.viewRange.start}
+      aria-valuemax={session.viewRange.end}
+      aria-valuenow={session.frame}
+      tabIndex={0}
+      onPointerDown={(e) => {
+        e.currentTarget.setPointerCapture(e.pointerId);
+        session.setFrame(frameAt(e.clientX));
+      }}
+      onPointerMove={(e) => {
+        if (e.buttons & 1) session.setFrame(frameAt(e.clientX));
+      }}
+    />
+  );
+}
+
+const PAD = 12;
+
+function drawRuler(canvas: HTMLCanvasElement, session: EditorSession): void {
+  const ratio = window.devicePixelRatio || 1;
+  const width = canvas.clientWidth;
+  const height = canvas.clientHeight;
+  if (canvas.width !== Math.round(width * ratio) || canvas.height !== Math.round(height * ratio)) {
+    canvas.width = Math.round(width * ratio);
+    canvas.height = Math.round(height * ratio);
+  }
+  const g = canvas.getContext('2d')!;
+  g.setTransform(ratio, 0, 0, ratio, 0, 0);
+  g.clearRect(0, 0, width, height);
+  const { start, end } = session.viewRange;
+  const span = Math.max(1, end - start);
+  const x = (f: number) => PAD + ((f - start) / span) * (width - 2 * PAD);
+
+  // Ticks every 1, 2, 5, 10… frames, whichever keeps labels about 50 px apart.
+  const steps = [1, 2, 5, 10, 20, 50, 100, 200, 500, 1000];
+  const step = steps.find((s) => (s / span) * (width - 2 * PAD) >= 50) ?? 1000;
+  g.font = '11px system-ui, sans-serif';
+  g.textAlign = 'center';
+  for (let f = Math.ceil(start / step) * step; f <= end; f += step) {
+    g.fillStyle = '#5b616b';
+    g.fillRect(Math.round(x(f)), 0, 1, 8);
+    g.fillStyle = '#aab0b8';
+    g.fillText(String(f), x(f), 20);
+  }
+
+  // Keys of the selected objects.
+  g.fillStyle = '#f2c14e';
+  for (const object of session.selectedObjects()) {
+    for (const channel of object.channels) {
+      for (const key of channel.keys) {
+        if (key.frame < start || key.frame > end) continue;
+        const kx = x(key.frame);
+        g.beginPath();
+        g.moveTo(kx, height - 14);
+        g.lineTo(kx + 4, height - 9);
+        g.lineTo(kx, height - 4);
+        g.lineTo(kx - 4, height - 9);
+        g.fill();
+      }
+    }
+  }
+
+  const frame = session.frame;
+  if (frame >= start && frame <= end) {
+    g.fillStyle = '#4c9aff';
+    g.fillRect(Math.round(x(frame)) - 1, 0, 2, height);
+  }
+}

@@ -1,0 +1,166 @@
+import { Euler, Group, Matrix4, Quaternion, type Camera, type Scene as ThreeScene, Vector3 } from 'three';
+import { TransformControls } from 'three/examples/jsm/controls/TransformControls.js';
+import type { ChannelEdit, EditDrag, EditorSession, Tool } from '../ui/session/EditorSession.js';
+import type { Vec3 } from '../core/types.js';
+import type { ObjectView } from './ObjectView.js';
+import { DEGREES, threeOrder } from './rotation.js';
+
+interface StartState {
+  id: number;
+  translation: Vector3;
+  /** Degrees. */
+  rotation: Vector3;
+  scale: Vector3;
+  pivot: Vec3;
+  /** World position of the pivot point. */
+  pivotWorld: Vector3;
+  quaternion: Quaternion;
+}
+
+/**
+ * Translate, rotate, scale and pivot handles for the selection (three.js TransformControls on a proxy at the
+ * active object's pivot). A drag is one edit of the session: every pointer move replaces the previous update,
+ * and releasing commits one undo step. With several objects selected all of them move.
+ */
+export class Manipulator {
+  readonly controls: TransformControls;
+  private readonly proxy = new Group();
+  private start: { states: StartState[]; position: Vector3; quaternion: Quaternion; edit: EditDrag } | null = null;
+
+  constructor(
+    camera: Camera,
+    element: HTMLElement,
+    scene: ThreeScene,
+    private readonly session: EditorSession,
+    private readonly views: Map<number, ObjectView>,
+    private readonly onChange: () => void,
+  ) {
+    this.controls = new TransformControls(camera, element);
+    this.controls.setSize(0.9);
+    scene.add(this.proxy);
+    scene.add(this.controls.getHelper());
+    this.controls.addEventListener('change', () => this.onChange());
+    this.controls.addEventListener('mouseDown', () => this.begin());
+    this.controls.addEventListener('objectChange', () => this.update());
+    this.controls.addEventListener('mouseUp', () => this.end());
+  }
+
+  get dragging(): boolean {
+    return this.controls.dragging || this.controls.axis !== null;
+  }
+
+  setCamera(camera: Camera): void {
+    this.controls.camera = camera;
+  }
+
+  /** Puts the handles on the active object, in the session's tool, or hides them. */
+  sync(): void {
+    if (this.start) return;
+    const objects = this.session.selectedObjects().filter((o) => o.visible);
+    const tool: Tool = this.session.tool;
+    const active = objects.at(-1);
+    const usable = active && tool !== 'select' && (tool === 'translate' || tool === 'pivot' || active.usesRotationAndScale);
+    if (!usable) {
+      this.controls.detach();
+      return;
+    }
+    const view = this.views.get(active.id);
+    if (!view) return;
+    view.root.updateMatrixWorld(true);
+    this.proxy.position.copy(pivotWorld(view));
+    this.proxy.quaternion.copy(view.root.getWorldQuaternion(new Quaternion()));
+    this.proxy.scale.set(1, 1, 1);
+    this.proxy.updateMatrixWorld();
+    this.controls.setMode(tool === 'pivot' || tool === 'translate' ? 'translate' : tool);
+    this.controls.setSpace(tool === 'translate' || objects.length > 1 ? 'world' : 'local');
+    if (this.controls.object !== this.proxy) this.controls.attach(this.proxy);
+  }
+
+  private begin(): void {
+    const states: StartState[] = this.session.selectedObjects().map((o) => {
+      const value = (c: number) => this.session.channelValue(o.id, c);
+      const view = this.views.get(o.id)!;
+      return {
+        id: o.id,
+        translation: new Vector3(value(0), value(1), value(2)),
+        rotation: new Vector3(value(3), value(4), value(5)),
+        scale: new Vector3(value(6), value(7), value(8)),
+        pivot: o.pivot,
+        pivotWorld: pivotWorld(view),
+        quaternion: view.root.getWorldQuaternion(new Quaternion()),
+      };
+    });
+    const label = { translate: 'Move', rotate: 'Rotate', scale: 'Scale', pivot: 'Move pivot', select: 'Edit' }[this.session.tool];
+    this.start = {
+      states,
+      position: this.proxy.position.clone(),
+      quaternion: this.proxy.quaternion.clone(),
+      edit: this.session.beginEdit(label),
+    };
+  }
+
+  private update(): void {
+    const start = this.start;
+    if (!start) return;
+    const tool = this.session.tool;
+    const edits: ChannelEdit[] = [];
+    const push = (id: number, first: number, v: Vector3) => {
+      edits.push({ id, channel: first, value: v.x }, { id, channel: first + 1, value: v.y }, { id, channel: first + 2, value: v.z });
+    };
+    if (tool === 'translate') {
+      const delta = this.proxy.position.clone().sub(start.position);
+      for (const s of start.states) push(s.id, 0, s.translation.clone().add(delta));
+    } else if (tool === 'rotate') {
+      const turn = this.proxy.quaternion.clone().multiply(start.quaternion.clone().invert());
+      for (const s of start.states) {
+        const object = this.session.scene.requireObject(s.id);
+        const q = turn.clone().multiply(s.quaternion);
+        const euler = new Euler().setFromQuaternion(q, threeOrder(object.rotationOrder));
+        const degrees = new Vector3(euler.x, euler.y, euler.z).divideScalar(DEGREES);
+        push(s.id, 3, nearestAngles(degrees, s.rotation));
+        // Several objects turn about the active one's pivot: their pivots move around it.
+        const moved = s.pivotWorld.clone().sub(start.position).applyQuaternion(turn).add(start.position);
+        if (start.states.length > 1) push(s.id, 0, s.translation.clone().add(moved.sub(s.pivotWorld)));
+      }
+    } else if (tool === 'scale') {
+      const factor = this.proxy.scale;
+      for (const s of start.states) {
+        push(s.id, 6, s.scale.clone().multiply(factor));
+        if (start.states.length > 1) {
+          const moved = s.pivotWorld.clone().sub(start.position).multiply(factor).add(start.position);
+          push(s.id, 0, s.translation.clone().add(moved.sub(s.pivotWorld)));
+        }
+      }
+    } else if (tool === 'pivot') {
+      const delta = this.proxy.position.clone().sub(start.position);
+      const s = start.states.at(-1)!;
+      // The pivot lives in the object's frame: undo its rotation and scale, and keep the object where it is.
+      const view = this.views.get(s.id)!;
+      const linear = new Matrix4().extractRotation(view.root.matrixWorld).multiply(new Matrix4().makeScale(s.scale.x, s.scale.y, s.scale.z));
+      const local = delta.clone().applyMatrix4(linear.clone().invert());
+      const pivot = { x: s.pivot.x + local.x, y: s.pivot.y + local.y, z: s.pivot.z + local.z };
+      const translation = s.translation.clone().sub(local).add(delta);
+      push(s.id, 0, translation);
+      start.edit.update(edits, [{ id: s.id, properties: { pivot } }]);
+      return;
+    }
+    start.edit.update(edits);
+  }
+
+  private end(): void {
+    const start = this.start;
+    this.start = null;
+    if (start) start.edit.commit();
+    this.sync();
+  }
+}
+
+function pivotWorld(view: ObjectView): Vector3 {
+  return view.root.getWorldPosition(new Vector3());
+}
+
+/** Each angle shifted by whole turns to lie nearest the angle it started from, so a rotation never jumps 360°. */
+function nearestAngles(angles: Vector3, reference: Vector3): Vector3 {
+  const near = (a: number, r: number) => a + 360 * Math.round((r - a) / 360);
+  return new Vector3(near(angles.x, reference.x), near(angles.y, reference.y), near(angles.z, reference.z));
+}

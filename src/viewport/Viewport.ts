@@ -1,0 +1,313 @@
+import {
+  AmbientLight,
+  AxesHelper,
+  BufferGeometry,
+  type Camera,
+  Color,
+  DirectionalLight,
+  GridHelper,
+  HemisphereLight,
+  Line,
+  LineBasicMaterial,
+  Matrix4,
+  PerspectiveCamera,
+  Raycaster,
+  Scene as ThreeScene,
+  Sphere,
+  Box3,
+  Vector2,
+  Vector3,
+  WebGLRenderer,
+} from 'three';
+import type { Scene } from '../core/Scene.js';
+import type { EditorSession } from '../ui/session/EditorSession.js';
+import { CameraNavigator, type ViewName } from './CameraNavigator.js';
+import { Manipulator } from './Manipulator.js';
+import { ObjectView } from './ObjectView.js';
+
+/** Milliseconds of the last frame's work, for the benchmark and the curious. */
+export interface FrameTiming {
+  /** Evaluator plus writing the values into the three.js objects. */
+  update: number;
+  render: number;
+}
+
+/**
+ * The 3D view of the session's scene. Each frame takes every value from the core's Evaluator in one call and writes
+ * it into the three.js objects; React is not involved per frame. Renders on demand (a change, a frame, a drag).
+ */
+export class Viewport {
+  readonly renderer: WebGLRenderer;
+  readonly scene3d = new ThreeScene();
+  readonly views = new Map<number, ObjectView>();
+  readonly navigator: CameraNavigator;
+  readonly manipulator: Manipulator;
+  readonly timing: FrameTiming = { update: 0, render: 0 };
+  /** A scene camera to look through, or null for the viewport's own camera. */
+  lookThrough: number | null = null;
+  private readonly sceneCamera = new PerspectiveCamera(40, 1, 0.05, 2000);
+  private readonly targetLines = new Map<number, Line>();
+  private values = new Float64Array(0);
+  private boundScene: Scene | null = null;
+  private renderQueued = false;
+  private readonly unsubscribe: (() => void)[] = [];
+  private readonly resizeObserver: ResizeObserver;
+
+  constructor(
+    readonly container: HTMLElement,
+    private readonly session: EditorSession,
+  ) {
+    this.renderer = new WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+    this.renderer.domElement.setAttribute('aria-label', '3D viewport');
+    this.renderer.domElement.setAttribute('role', 'img');
+    this.renderer.domElement.tabIndex = 0;
+    container.appendChild(this.renderer.domElement);
+    this.scene3d.background = new Color(0x2a2d33);
+    this.addStage();
+    this.navigator = new CameraNavigator(this.renderer.domElement, () => this.requestRender());
+    this.manipulator = new Manipulator(this.navigator.camera, this.renderer.domElement, this.scene3d, session, this.views, () => this.requestRender());
+    this.listenForPicks();
+    this.unsubscribe.push(
+      session.subscribe(() => this.sync()),
+      session.subscribeFrame(() => this.requestRender()),
+    );
+    this.resizeObserver = new ResizeObserver(() => this.resize());
+    this.resizeObserver.observe(container);
+    this.resize();
+    this.sync();
+  }
+
+  dispose(): void {
+    this.unsubscribe.forEach((u) => u());
+    this.resizeObserver.disconnect();
+    this.renderer.dispose();
+    this.renderer.domElement.remove();
+  }
+
+  get activeCamera(): Camera {
+    return this.lookThrough !== null && this.views.has(this.lookThrough) ? this.sceneCamera : this.navigator.camera;
+  }
+
+  setView(view: ViewName): void {
+    this.lookThrough = null;
+    this.navigator.setView(view);
+    this.manipulator.setCamera(this.navigator.camera);
+  }
+
+  setLookThrough(cameraId: number | null): void {
+    this.lookThrough = cameraId;
+    this.requestRender();
+  }
+
+  /** Frames the selected objects, or all when none is selected or `all` is set. */
+  frameObjects(all: boolean): void {
+    const ids = all || this.session.selection.all.length === 0 ? [...this.views.keys()] : this.session.selection.all;
+    const box = new Box3();
+    for (const id of ids) {
+      const view = this.views.get(id);
+      if (view?.root.visible) box.expandByObject(view.root);
+    }
+    if (box.isEmpty()) return;
+    this.navigator.frame(box.getBoundingSphere(new Sphere()));
+  }
+
+  requestRender(): void {
+    if (this.renderQueued) return;
+    this.renderQueued = true;
+    requestAnimationFrame(() => {
+      this.renderQueued = false;
+      this.renderNow();
+    });
+  }
+
+  /** Brings the scene to the current frame and draws it. */
+  renderNow(): void {
+    const t0 = performance.now();
+    this.applyFrame(this.session.frame);
+    const t1 = performance.now();
+    this.manipulator.sync();
+    this.renderer.render(this.scene3d, this.activeCamera);
+    const t2 = performance.now();
+    this.timing.update = t1 - t0;
+    this.timing.render = t2 - t1;
+  }
+
+  /** A renderer for stills (frame export), separate from the one on screen; the caller disposes it. */
+  createStillRenderer(width: number, height: number): WebGLRenderer {
+    const renderer = new WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    renderer.setPixelRatio(1);
+    renderer.setSize(width, height, false);
+    return renderer;
+  }
+
+  /** Renders `frame` with `renderer`, from a scene camera or the current view, without selection or handles. */
+  renderStill(renderer: WebGLRenderer, frame: number, cameraId: number | null): void {
+    const { width, height } = renderer.domElement;
+    this.applyFrame(frame);
+    const camera = cameraId === null ? this.navigator.perspective.clone() : this.sceneCamera.clone();
+    camera.aspect = width / height;
+    camera.updateProjectionMatrix();
+    if (cameraId !== null) this.placeSceneCamera(cameraId, camera);
+    const helper = this.manipulator.controls.getHelper();
+    helper.visible = false;
+    const selected = this.session.selection.all;
+    const highlight = (on: boolean) => {
+      for (const id of selected) this.views.get(id)?.updateProperties(this.session.scene.requireObject(id), on);
+    };
+    highlight(false);
+    renderer.render(this.scene3d, camera);
+    highlight(true);
+    helper.visible = true;
+    this.applyFrame(this.session.frame);
+    this.requestRender();
+  }
+
+  /** Evaluates every channel at `frame` and writes the values into the three.js objects. */
+  applyFrame(frame: number): void {
+    const evaluator = this.session.evaluator;
+    if (this.values.length !== evaluator.outputLength) this.values = new Float64Array(evaluator.outputLength);
+    const values = this.values;
+    evaluator.evaluate(frame, values);
+    if (frame === this.session.frame) this.session.applyOverrides(values);
+    const ids = evaluator.objectIds;
+    const objects = this.session.scene.objects;
+    for (let i = 0; i < ids.length; i++) {
+      this.views.get(ids[i]!)?.applyChannels(values, i * 9, objects[i]!.usesRotationAndScale);
+    }
+    this.aimCameras();
+  }
+
+  /** Makes the three.js scene match the session's objects and their properties. */
+  private sync(): void {
+    const scene = this.session.scene;
+    if (scene !== this.boundScene) {
+      for (const view of this.views.values()) this.removeView(view);
+      this.boundScene = scene;
+    }
+    const present = new Set(scene.objects.map((o) => o.id));
+    for (const view of [...this.views.values()]) if (!present.has(view.id)) this.removeView(view);
+    for (const object of scene.objects) {
+      let view = this.views.get(object.id);
+      if (!view) {
+        view = new ObjectView(object.id, object.type);
+        this.views.set(object.id, view);
+        this.scene3d.add(view.root);
+      }
+      view.updateProperties(object, this.session.selection.has(object.id));
+      if (object.type === 'Camera') this.ensureTargetLine(object.id);
+    }
+    for (const [id, line] of this.targetLines) {
+      if (!present.has(id)) {
+        this.scene3d.remove(line);
+        line.geometry.dispose();
+        this.targetLines.delete(id);
+      }
+    }
+    this.requestRender();
+  }
+
+  private removeView(view: ObjectView): void {
+    this.scene3d.remove(view.root);
+    view.dispose();
+    this.views.delete(view.id);
+  }
+
+  private ensureTargetLine(id: number): void {
+    if (this.targetLines.has(id)) return;
+    const line = new Line(new BufferGeometry().setFromPoints([new Vector3(), new Vector3()]), new LineBasicMaterial({ color: 0x9aa0a6 }));
+    line.frustumCulled = false;
+    this.targetLines.set(id, line);
+    this.scene3d.add(line);
+  }
+
+  /** Turns every camera towards its locator and draws the line between them. */
+  private aimCameras(): void {
+    for (const object of this.session.scene.objects) {
+      if (object.type !== 'Camera') continue;
+      const view = this.views.get(object.id);
+      const target = object.target === null ? undefined : this.views.get(object.target);
+      const line = this.targetLines.get(object.id);
+      if (!view || !line) continue;
+      line.visible = !!target && object.visible;
+      if (!target) continue;
+      const eye = view.root.position;
+      const at = target.root.position;
+      view.root.quaternion.setFromRotationMatrix(new Matrix4().lookAt(eye, at, UP));
+      line.geometry.attributes.position!.setXYZ(0, eye.x, eye.y, eye.z);
+      line.geometry.attributes.position!.setXYZ(1, at.x, at.y, at.z);
+      line.geometry.attributes.position!.needsUpdate = true;
+    }
+    if (this.lookThrough !== null) this.placeSceneCamera(this.lookThrough, this.sceneCamera);
+  }
+
+  private placeSceneCamera(id: number, camera: PerspectiveCamera): void {
+    const view = this.views.get(id);
+    if (!view) return;
+    camera.position.copy(view.root.position);
+    camera.quaternion.copy(view.root.quaternion);
+    camera.updateMatrixWorld();
+  }
+
+  private listenForPicks(): void {
+    const element = this.renderer.domElement;
+    let down: { x: number; y: number } | null = null;
+    element.addEventListener('pointerdown', (e) => {
+      down = e.button === 0 && !e.altKey && !this.manipulator.dragging ? { x: e.clientX, y: e.clientY } : null;
+    });
+    element.addEventListener('pointerup', (e) => {
+      if (!down || Math.hypot(e.clientX - down.x, e.clientY - down.y) > 4 || this.navigator.navigating) return;
+      down = null;
+      const id = this.pick(e.clientX, e.clientY);
+      if (e.shiftKey) {
+        if (id !== null) this.session.select([id], 'toggle');
+      } else {
+        this.session.select(id === null ? [] : [id], 'replace');
+      }
+    });
+  }
+
+  /** The id of the nearest visible object under a client position, or null. */
+  pick(clientX: number, clientY: number): number | null {
+    const rect = this.renderer.domElement.getBoundingClientRect();
+    const pointer = new Vector2(((clientX - rect.left) / rect.width) * 2 - 1, -((clientY - rect.top) / rect.height) * 2 + 1);
+    const raycaster = new Raycaster();
+    raycaster.params.Line = { threshold: 0.1 };
+    raycaster.setFromCamera(pointer, this.activeCamera);
+    const candidates = [...this.views.values()].filter((v) => v.root.visible).flatMap((v) => v.pickables);
+    const hit = raycaster.intersectObjects(candidates, false)[0];
+    return hit ? (hit.object.userData.objectId as number) : null;
+  }
+
+  /** Where an object's pivot is drawn, in client pixels (for tests and tooltips). */
+  screenPosition(id: number): { x: number; y: number } | null {
+    const view = this.views.get(id);
+    if (!view) return null;
+    const p = view.root.getWorldPosition(new Vector3()).project(this.activeCamera);
+    const rect = this.renderer.domElement.getBoundingClientRect();
+    return { x: rect.left + ((p.x + 1) / 2) * rect.width, y: rect.top + ((1 - p.y) / 2) * rect.height };
+  }
+
+  private addStage(): void {
+    const grid = new GridHelper(40, 40, 0x5a5f68, 0x3a3e45);
+    this.scene3d.add(grid, new AxesHelper(1.5));
+    this.scene3d.add(new HemisphereLight(0xdde6ff, 0x30302a, 0.9), new AmbientLight(0xffffff, 0.15));
+    const sun = new DirectionalLight(0xffffff, 1.3);
+    sun.position.set(6, 12, 8);
+    this.scene3d.add(sun);
+  }
+
+  private resize(): void {
+    const width = this.container.clientWidth || 1;
+    const height = this.container.clientHeight || 1;
+    this.renderer.setSize(width, height, false);
+    this.renderer.domElement.style.width = '100%';
+    this.renderer.domElement.style.height = '100%';
+    this.navigator.setAspect(width / height);
+    this.sceneCamera.aspect = width / height;
+    this.sceneCamera.updateProjectionMatrix();
+    this.requestRender();
+  }
+}
+
+const UP = new Vector3(0, 1, 0);
