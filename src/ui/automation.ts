@@ -22,6 +22,8 @@ export interface PlaygroundHandle {
   shownValue(id: number, channel: ChannelType): number;
   /** Where an object's pivot is on screen, in page pixels. */
   screenPosition(id: number): { x: number; y: number } | null;
+  /** Where to grab a handle of the manipulator ('X', 'Y', 'Z'), in page pixels; null when none is shown. */
+  handlePosition(axis: string): { x: number; y: number } | null;
   isModified(): boolean;
   isPlaying(): boolean;
   /** Milliseconds of the last viewport frame: evaluation plus update, and rendering. */
@@ -41,6 +43,7 @@ export function installAutomation(app: AppContext): PlaygroundHandle {
     evaluate: (id, channel, frame) => session.evaluator.evaluateChannel(id, channel, frame),
     shownValue: (id, channel) => session.channelValue(id, channelIndex(channel)),
     screenPosition: (id) => app.viewport?.screenPosition(id) ?? null,
+    handlePosition: (axis) => app.viewport?.handleScreenPosition(axis) ?? null,
     isModified: () => session.history.isModified,
     isPlaying: () => session.playing,
     frameTiming: () => ({ ...(app.viewport?.timing ?? { update: 0, render: 0 }) }),

@@ -1,4 +1,4 @@
-import { Euler, Group, Matrix4, Quaternion, type Camera, type Scene as ThreeScene, Vector3 } from 'three';
+import { Box3, Euler, Group, Matrix4, type Object3D, Quaternion, type Camera, type Scene as ThreeScene, Vector3 } from 'three';
 import { TransformControls } from 'three/examples/jsm/controls/TransformControls.js';
 import type { ChannelEdit, EditDrag, EditorSession, Tool } from '../ui/session/EditorSession.js';
 import type { Vec3 } from '../core/types.js';
@@ -47,6 +47,25 @@ export class Manipulator {
 
   get dragging(): boolean {
     return this.controls.dragging || this.controls.axis !== null;
+  }
+
+  /**
+   * The world centre of the grab area of one handle ('X', 'Y', 'Z' and the like) of the current tool, or null when
+   * the handles are hidden: where a script or a test puts the pointer to drag it. Read from TransformControls'
+   * own picker shapes, so it is where a click really grabs.
+   */
+  handleCentre(axis: string): Vector3 | null {
+    if (!this.controls.object) return null;
+    const gizmo = (this.controls as unknown as { _gizmo: { picker: Record<string, Object3D> } })._gizmo;
+    const pickers = gizmo.picker[this.controls.mode]?.children.filter((c) => c.name === axis) ?? [];
+    if (pickers.length === 0) return null;
+    this.controls.getHelper().updateMatrixWorld(true);
+    // An axis has a grab area on each side; take the one on its positive side.
+    const direction = new Vector3(axis === 'X' ? 1 : 0, axis === 'Y' ? 1 : 0, axis === 'Z' ? 1 : 0);
+    if (this.controls.space === 'local') direction.applyQuaternion(this.proxy.quaternion);
+    const centres = pickers.map((p) => new Box3().setFromObject(p).getCenter(new Vector3()));
+    const reach = (c: Vector3) => c.clone().sub(this.proxy.position).dot(direction);
+    return centres.reduce((best, c) => (reach(c) > reach(best) ? c : best));
   }
 
   setCamera(camera: Camera): void {

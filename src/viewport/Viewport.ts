@@ -279,11 +279,21 @@ export class Viewport {
     return hit ? (hit.object.userData.objectId as number) : null;
   }
 
-  /** Where an object's pivot is drawn, in client pixels (for tests and tooltips). */
+  /** Where an object's pivot is drawn, in client pixels (for scripts, tests and tooltips). */
   screenPosition(id: number): { x: number; y: number } | null {
     const view = this.views.get(id);
-    if (!view) return null;
-    const p = view.root.getWorldPosition(new Vector3()).project(this.activeCamera);
+    return view ? this.project(view.root.getWorldPosition(new Vector3())) : null;
+  }
+
+  /** Where to grab a manipulator handle ('X', 'Y', 'Z', 'XY', …), in client pixels; null when none is shown. */
+  handleScreenPosition(axis: string): { x: number; y: number } | null {
+    this.renderNow();
+    const centre = this.manipulator.handleCentre(axis);
+    return centre ? this.project(centre) : null;
+  }
+
+  private project(world: Vector3): { x: number; y: number } {
+    const p = world.clone().project(this.activeCamera);
     const rect = this.renderer.domElement.getBoundingClientRect();
     return { x: rect.left + ((p.x + 1) / 2) * rect.width, y: rect.top + ((1 - p.y) / 2) * rect.height };
   }

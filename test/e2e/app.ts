@@ -1,0 +1,82 @@
+import type { Browser, Page } from 'playwright-core';
+import type { PlaygroundHandle } from '../../src/ui/automation.js';
+import { launchBrowser, serveApp } from './browser.js';
+
+/**
+ * One browser and one served app per test file. Pages start without the File System Access pickers, whose native
+ * dialogs a headless browser cannot answer: the editor then saves by download and opens by upload, which the tests
+ * drive (the picker path shares everything after the picker).
+ */
+export async function startApp(port: number) {
+  const server = await serveApp(port);
+  const browser: Browser = await launchBrowser();
+  const errors: string[] = [];
+
+  async function open(options: { pickers?: boolean } = {}): Promise<Page> {
+    const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, acceptDownloads: true });
+    if (!options.pickers) {
+      await context.addInitScript(() => {
+        const w = window as unknown as Record<string, unknown>;
+        delete w.showOpenFilePicker;
+        delete w.showSaveFilePicker;
+      });
+    }
+    const page = await context.newPage();
+    page.on('pageerror', (e) => errors.push(e.message));
+    page.on('console', (m) => {
+      if (m.type() === 'error' && !m.text().includes('favicon') && !m.text().includes('404')) errors.push(m.text());
+    });
+    await page.goto(server.url);
+    await page.waitForFunction(() => 'playground' in window);
+    return page;
+  }
+
+  return {
+    url: server.url,
+    open,
+    errors,
+    async stop() {
+      await browser.close();
+      server.stop();
+    },
+  };
+}
+
+/** Calls the editor's automation handle in the page. */
+export function pg<T>(page: Page, call: (playground: PlaygroundHandle) => T): Promise<T> {
+  return page.evaluate(`(${call.toString()})(window.playground)`) as Promise<T>;
+}
+
+/** The colour the viewport drew at a page position, read from its canvas. */
+export async function pixelAt(page: Page, x: number, y: number): Promise<[number, number, number]> {
+  return page.evaluate(
+    ([px, py]) => {
+      const canvas = document.querySelector('.viewport-host canvas') as HTMLCanvasElement;
+      const rect = canvas.getBoundingClientRect();
+      const scale = canvas.width / rect.width;
+      const copy = document.createElement('canvas');
+      copy.width = canvas.width;
+      copy.height = canvas.height;
+      const g = copy.getContext('2d')!;
+      g.drawImage(canvas, 0, 0);
+      const d = g.getImageData(Math.round((px! - rect.left) * scale), Math.round((py! - rect.top) * scale), 1, 1).data;
+      return [d[0]!, d[1]!, d[2]!] as [number, number, number];
+    },
+    [x, y],
+  );
+}
+
+/** Waits until the viewport has drawn the current state (two animation frames). */
+export async function settle(page: Page): Promise<void> {
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+}
+
+/** Drags with the left button from one point to another in steps, as a hand would. */
+export async function drag(page: Page, from: { x: number; y: number }, to: { x: number; y: number }, modifiers: string[] = []): Promise<void> {
+  for (const m of modifiers) await page.keyboard.down(m);
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  for (let i = 1; i <= 10; i++) await page.mouse.move(from.x + ((to.x - from.x) * i) / 10, from.y + ((to.y - from.y) * i) / 10);
+  await page.mouse.up();
+  for (const m of modifiers) await page.keyboard.up(m);
+}
