@@ -1,4 +1,4 @@
-import { Box3, Euler, Group, Matrix4, type Object3D, Quaternion, type Camera, type Scene as ThreeScene, Vector3 } from 'three';
+import { Box3, type Camera, Euler, Group, Matrix4, type Object3D, Quaternion, Raycaster, type Scene as ThreeScene, Vector3 } from 'three';
 import { TransformControls } from 'three/examples/jsm/controls/TransformControls.js';
 import type { ChannelEdit, EditDrag, EditorSession, Tool } from '../ui/session/EditorSession.js';
 import type { Vec3 } from '../core/types.js';
@@ -60,6 +60,19 @@ export class Manipulator {
     const pickers = gizmo.picker[this.controls.mode]?.children.filter((c) => c.name === axis) ?? [];
     if (pickers.length === 0) return null;
     this.controls.getHelper().updateMatrixWorld(true);
+    if (this.controls.mode === 'rotate') {
+      // A ring (radius 0.5 in its own plane): the first point around it that a click reaches before other rings.
+      const all = gizmo.picker.rotate!.children;
+      const raycaster = new Raycaster();
+      const eye = this.controls.camera.getWorldPosition(new Vector3());
+      for (let k = 0; k < 32; k++) {
+        const angle = ((k + 0.5) / 32) * 2 * Math.PI;
+        const point = pickers[0]!.localToWorld(new Vector3(0.5 * Math.cos(angle), 0.5 * Math.sin(angle), 0));
+        raycaster.set(eye, point.clone().sub(eye).normalize());
+        if (raycaster.intersectObjects(all, false)[0]?.object.name === axis) return point;
+      }
+      return null;
+    }
     // An axis has a grab area on each side; take the one on its positive side.
     const direction = new Vector3(axis === 'X' ? 1 : 0, axis === 'Y' ? 1 : 0, axis === 'Z' ? 1 : 0);
     if (this.controls.space === 'local') direction.applyQuaternion(this.proxy.quaternion);

@@ -204,6 +204,8 @@ export class Viewport {
         this.targetLines.delete(id);
       }
     }
+    // At once, not at the next frame: a click right after a selection change must meet the right handles.
+    this.manipulator.sync();
     this.requestRender();
   }
 
