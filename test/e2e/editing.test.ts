@@ -150,6 +150,62 @@ describe('manipulators', () => {
   });
 });
 
+describe('navigation', () => {
+  it('orbits, pans and dollies in the Maya and the Blender scheme', async () => {
+    const page = await app.open();
+    await settle(page);
+    const centre = { x: 450, y: 380 };
+    const where = async () => {
+      await settle(page);
+      const a = await screen(page, BALL);
+      const b = await screen(page, FLOOR);
+      return { a, b, spread: Math.hypot(a.x - b.x, a.y - b.y) };
+    };
+    const moved = (p: { a: { x: number; y: number } }, q: { a: { x: number; y: number } }) => Math.hypot(p.a.x - q.a.x, p.a.y - q.a.y);
+
+    let before = await where();
+    await drag(page, centre, { x: centre.x + 120, y: centre.y }, ['Alt']); // Maya orbit
+    let after = await where();
+    expect(moved(before, after)).toBeGreaterThan(20);
+    expect(await pg(page, (p) => p.selectedIds())).toEqual([]);
+
+    before = after;
+    await page.mouse.move(centre.x, centre.y);
+    await page.mouse.wheel(0, 400); // dolly out
+    after = await where();
+    expect(after.spread).toBeLessThan(before.spread * 0.9);
+
+    before = after;
+    await page.keyboard.down('Shift');
+    await page.mouse.move(centre.x, centre.y);
+    await page.mouse.down({ button: 'middle' });
+    await page.mouse.move(centre.x + 100, centre.y + 50, { steps: 5 });
+    await page.mouse.up({ button: 'middle' });
+    await page.keyboard.up('Shift');
+    after = await where(); // Blender pan: everything follows the mouse (nearer things more: perspective)
+    for (const k of ['a', 'b'] as const) {
+      expect(after[k].x - before[k].x).toBeGreaterThan(30);
+      expect(after[k].y - before[k].y).toBeGreaterThan(10);
+    }
+
+    before = after;
+    await page.mouse.move(centre.x, centre.y);
+    await page.mouse.down({ button: 'middle' });
+    await page.mouse.move(centre.x, centre.y - 80, { steps: 5 });
+    await page.mouse.up({ button: 'middle' });
+    after = await where(); // Blender orbit
+    expect(moved(before, after)).toBeGreaterThan(10);
+
+    await page.keyboard.press('1'); // front view, orthographic
+    await settle(page);
+    const floor = await screen(page, FLOOR);
+    const ball = await screen(page, BALL);
+    expect(ball.y).toBeLessThan(floor.y);
+    await page.keyboard.press('a'); // frame all
+    await settle(page);
+  });
+});
+
 describe('camera', () => {
   it('a camera always looks at its locator: looking through it puts the locator at the centre', async () => {
     const page = await app.open();

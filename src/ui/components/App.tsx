@@ -10,6 +10,7 @@ import { ExportDialog } from './ExportDialog.js';
 import { HelpOverlay } from './HelpOverlay.js';
 import { MenuBar } from './MenuBar.js';
 import { ObjectPanel } from './ObjectPanel.js';
+import { Splitter } from './Splitter.js';
 import { Timeline } from './Timeline.js';
 import { ToolBar } from './ToolBar.js';
 import { useFrame, useSession } from './useSession.js';
@@ -21,6 +22,7 @@ export function App({ session }: { session: EditorSession }) {
   const [exporting, setExporting] = useState(false);
   const viewportHost = useRef<HTMLDivElement>(null);
   const [viewport, setViewport] = useState<Viewport | null>(null);
+  const [panelWidth, setPanelWidth] = useState(300);
 
   const app: AppContext = useMemo(() => {
     const files = new FileService(session, (title, message) => setError({ title, message }));
@@ -80,13 +82,19 @@ export function App({ session }: { session: EditorSession }) {
   );
 
   return (
-    <div className="app" onDragOver={(e) => e.preventDefault()} onDrop={onDrop}>
+    <div
+      className="app"
+      style={{ '--panel-width': `${panelWidth}px` } as React.CSSProperties}
+      onDragOver={(e) => e.preventDefault()}
+      onDrop={onDrop}
+    >
       <MenuBar app={app} />
       <ToolBar app={app} />
       <main className="viewport" aria-label="Viewport">
         <div className="viewport-host" ref={viewportHost} />
         <ViewportCorner app={app} />
       </main>
+      <Splitter label="Resize object panel" orientation="vertical" size={panelWidth} min={220} max={640} onResize={setPanelWidth} />
       <ObjectPanel session={session} />
       <Timeline app={app} />
       {help && <HelpOverlay onClose={() => setHelp(false)} />}

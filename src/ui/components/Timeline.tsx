@@ -7,7 +7,7 @@ import { NumberField } from './NumberField.js';
 import { useSession } from './useSession.js';
 
 const CONTROLS: [string, string][] = [
-  ['stop', '⏮'],
+  ['stop', '■'],
   ['previous-key', '◆◀'],
   ['step-back', '◀'],
   ['play', '▶'],
@@ -43,7 +43,7 @@ export function Timeline({ app }: { app: AppContext }) {
           const label = id === 'play' ? (playback.playing ? 'Pause' : 'Play') : a.label;
           return (
             <button type="button" key={id} aria-label={label} title={`${label} (${a.shortcuts?.[0] ?? ''})`} onClick={() => a.run(app)}>
-              {id === 'play' && playback.playing ? '⏸' : glyph}
+              {id === 'play' && playback.playing ? '❚❚' : glyph}
             </button>
           );
         })}
