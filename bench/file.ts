@@ -12,6 +12,10 @@ import { Scene } from '../src/core/Scene.js';
 import { SceneObject } from '../src/core/SceneObject.js';
 import { CHANNEL_TYPES, HANDLE_TYPES } from '../src/core/types.js';
 import { readScene } from '../src/io/readScene.js';
+import { mkdtempSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { writeSceneFile } from '../src/cli/writeSceneFile.js';
 import { writeScene, writeSceneBytes } from '../src/io/writeScene.js';
 import { format, median, random } from './stats.js';
 
@@ -67,14 +71,19 @@ const collect = (globalThis as { gc?: () => void }).gc ?? (() => {});
 const scene = buildScene();
 let text = writeScene(scene);
 const megabytes = Buffer.byteLength(text) / 1e6;
+const saves: number[] = [];
 const writes: number[] = [];
 const textWrites: number[] = [];
+const folder = mkdtempSync(join(tmpdir(), 'apg-bench-'));
 const tokenizing: number[] = [];
 const reading: number[] = [];
 // Interleaved rounds, so that a slow phase of the machine touches reference and subject alike.
 for (let r = 0; r < ROUNDS; r++) {
   collect();
-  // Saving writes bytes; the text form (one more decoding pass) is what readScene takes.
+  // Saving streams chunks through a small buffer into the file (what `convert` does).
+  saves.push(time(() => writeSceneFile(scene, join(folder, 'scene.apg.xml'))).ms);
+  collect();
+  // The whole file in one buffer, and as one string (what readScene takes).
   writes.push(time(() => writeSceneBytes(scene)).ms);
   collect();
   const written = time(() => writeScene(scene));
@@ -92,7 +101,10 @@ const write = median(writes);
 const tokens = median(tokenizing);
 const read = median(reading);
 console.log(`Files: ${OBJECTS} objects × 9 channels × ${KEYS} keys = ${OBJECTS * 9 * KEYS} keys, ${megabytes.toFixed(1)} MB`);
+rmSync(folder, { recursive: true, force: true });
+const save = median(saves);
 const textWrite = median(textWrites);
+console.log(`save to a file   ${format(save).padStart(8)} ms  ${(megabytes / (save / 1000)).toFixed(0)} MB/s  (streamed)`);
 console.log(`write (bytes)    ${format(write).padStart(8)} ms  ${(megabytes / (write / 1000)).toFixed(0)} MB/s`);
 console.log(`write (text)     ${format(textWrite).padStart(8)} ms  ${(megabytes / (textWrite / 1000)).toFixed(0)} MB/s`);
 console.log(`saxes tokenize   ${format(tokens).padStart(8)} ms  ${(megabytes / (tokens / 1000)).toFixed(0)} MB/s  (reference)`);

@@ -1,5 +1,5 @@
 /** The animation-playground command: validate, inspect, evaluate and convert scene files. */
-import { readFileSync, statSync, writeFileSync } from 'node:fs';
+import { readFileSync, statSync } from 'node:fs';
 import { parseArgs } from 'node:util';
 import { Evaluator } from '../core/Evaluator.js';
 import type { Scene } from '../core/Scene.js';
@@ -7,7 +7,7 @@ import { CHANNEL_TYPES } from '../core/types.js';
 import { DEFAULT_MAX_BYTES } from '../io/fileFormat.js';
 import { readScene } from '../io/readScene.js';
 import { SceneFileError } from '../io/SceneFileError.js';
-import { writeScene } from '../io/writeScene.js';
+import { writeSceneFile } from './writeSceneFile.js';
 
 export const USAGE = `usage: animation-playground COMMAND ...
   validate FILE                 check a scene file; prints a summary, exit 1 with the error
@@ -61,7 +61,7 @@ export function main(argv: string[], out: (text: string) => void = (t) => proces
     case 'convert': {
       const [input, output] = files;
       if (!output) throw new UsageError('convert needs IN and OUT');
-      writeFileSync(output, writeScene(load(input)));
+      writeSceneFile(load(input), output);
       out(`${input} → ${output}\n`);
       return 0;
     }

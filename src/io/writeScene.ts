@@ -12,22 +12,26 @@ import { formatNumber as n } from './formatNumber.js';
  */
 export function writeScene(scene: Scene): string {
   const chunks: string[] = [];
-  writeChunks(scene, (chunk) => chunks.push(chunk));
+  writeSceneChunks(scene, (chunk) => chunks.push(chunk));
   return chunks.join('');
 }
 
-/** The file as UTF-8 bytes, as a save writes it: encoded chunk by chunk, without one big string in between. */
+/** The file as UTF-8 bytes in one buffer. To save a large scene, stream writeSceneChunks instead. */
 export function writeSceneBytes(scene: Scene): Uint8Array {
-  const bytes = new ByteWriter();
-  writeChunks(scene, (chunk) => bytes.text(chunk));
+  let keys = 0;
+  for (const o of scene.objects) for (const c of o.channels) keys += c.keys.length;
+  // About what a key and an object take, so that the buffer rarely has to grow (and copy).
+  const bytes = new ByteWriter(1024 + scene.objects.length * 1600 + keys * 260);
+  writeSceneChunks(scene, (chunk) => bytes.text(chunk));
   return bytes.bytes();
 }
 
 /**
- * Emits the file in chunks of a channel or so: concatenating a few hundred pieces into one string and handing it on
- * is cheaper than handling every piece, and the chunks stay small enough not to need one giant string.
+ * Emits the file in chunks of about a channel, in order. The fastest way to save: each chunk can be encoded into a
+ * small reused buffer and written out, and no string or buffer of the whole file is ever built, which for hundreds
+ * of megabytes costs more than the writing itself.
  */
-function writeChunks(scene: Scene, emit: (chunk: string) => void): void {
+export function writeSceneChunks(scene: Scene, emit: (chunk: string) => void): void {
   const { frameStart, frameEnd, framesPerSecond } = scene.time;
   emit(
     `<?xml version="1.0" encoding="UTF-8"?>\n<AnimationPlaygroundFile Version="${FILE_VERSION}">\n  <Scene>\n` +

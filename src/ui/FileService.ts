@@ -1,7 +1,7 @@
 import { Scene } from '../core/Scene.js';
 import { readScene } from '../io/readScene.js';
 import { SceneFileError } from '../io/SceneFileError.js';
-import { writeSceneBytes } from '../io/writeScene.js';
+import { writeSceneChunks } from '../io/writeScene.js';
 import { type RecentFile, rememberFile } from './recentFiles.js';
 import type { EditorSession } from './session/EditorSession.js';
 
@@ -114,7 +114,7 @@ export class FileService {
       this.handle = handle;
       return;
     }
-    download(new Blob([writeSceneBytes(this.session.scene) as BlobPart], { type: 'application/xml' }), suggested);
+    download(sceneBlob(this.session), suggested);
     this.saved(suggested);
   }
 
@@ -122,7 +122,7 @@ export class FileService {
     // The writable stream replaces the file only when it closes: a failed save never leaves half a file.
     const writable = await handle.createWritable();
     try {
-      await writable.write(writeSceneBytes(this.session.scene) as BufferSource);
+      await writable.write(sceneBlob(this.session));
       await writable.close();
     } catch (error) {
       await writable.abort();
@@ -137,6 +137,13 @@ export class FileService {
     this.session.fileName = name;
     this.session.history.markSaved();
   }
+}
+
+/** The file as a Blob built from the writer's chunks: the browser encodes them, no whole-file string is made. */
+function sceneBlob(session: EditorSession): Blob {
+  const chunks: string[] = [];
+  writeSceneChunks(session.scene, (chunk) => chunks.push(chunk));
+  return new Blob(chunks, { type: 'application/xml' });
 }
 
 export function download(blob: Blob, name: string): void {

@@ -290,6 +290,19 @@ describe('files', () => {
     expect(await pg(page, (p) => p.getSceneXML())).not.toContain('<Object ');
   });
 
+  it('opens a file dropped onto the window', async () => {
+    const page = await app.open();
+    const text = (await pg(page, (p) => p.getSceneXML())).replace('Name="Ball"', 'Name="Dropped ball"');
+    await page.evaluate((content) => {
+      const data = new DataTransfer();
+      data.items.add(new File([content], 'dropped.apg.xml', { type: 'application/xml' }));
+      document.querySelector('.app')!.dispatchEvent(new DragEvent('drop', { dataTransfer: data, bubbles: true, cancelable: true }));
+    }, text);
+    await page.waitForFunction(() => document.title.startsWith('dropped.apg.xml'));
+    expect(await pg(page, (p) => p.getSceneXML())).toContain('Name="Dropped ball"');
+    await expect.poll(() => page.getByRole('option', { name: /Dropped ball/ }).count()).toBe(1);
+  });
+
   it('a broken file shows what and where, and the open scene stays as it was', async () => {
     const page = await app.open();
     const before = await pg(page, (p) => p.getSceneXML());
