@@ -12,6 +12,8 @@ export class History {
   private activeDrag: Drag | null = null;
   /** Depth of the undo stack when the document was last saved; -1 when that state is no longer reachable. */
   private savedDepth = 0;
+  /** Counts every step done, undone, redone or saved: tells watchers (autosave) that the document changed. */
+  revision = 0;
 
   constructor(readonly scene: Scene) {}
 
@@ -38,6 +40,12 @@ export class History {
 
   markSaved(): void {
     this.savedDepth = this.done.length;
+    this.notify();
+  }
+
+  /** Marks the document as holding unsaved changes (a scene restored from an autosave, say). */
+  markUnsaved(): void {
+    this.savedDepth = -1;
     this.notify();
   }
 
@@ -99,6 +107,7 @@ export class History {
   }
 
   private notify(): void {
+    this.revision++;
     for (const listener of this.listeners) listener();
   }
 }

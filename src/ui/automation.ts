@@ -2,6 +2,7 @@ import { channelIndex } from '../core/SceneObject.js';
 import { CHANNEL_TYPES, type ChannelType } from '../core/types.js';
 import { writeScene } from '../io/writeScene.js';
 import type { AppContext } from './actions.js';
+import { type Autosave, autosaves } from './autosave.js';
 
 /**
  * `window.playground`: a small scripting handle on the running editor, for tests and for users who script it
@@ -28,10 +29,13 @@ export interface PlaygroundHandle {
   isPlaying(): boolean;
   /** Milliseconds of the last viewport frame: evaluation plus update, and rendering. */
   frameTiming(): { update: number; render: number };
+  /** Writes the autosave now and resolves when it is stored; the newest autosave's scene file. */
+  autosaveNow(): Promise<void>;
+  newestAutosave(): Promise<string | null>;
   channels: readonly ChannelType[];
 }
 
-export function installAutomation(app: AppContext): PlaygroundHandle {
+export function installAutomation(app: AppContext, autosave: Autosave): PlaygroundHandle {
   const { session } = app;
   const handle: PlaygroundHandle = {
     getSceneXML: () => writeScene(session.scene),
@@ -47,6 +51,8 @@ export function installAutomation(app: AppContext): PlaygroundHandle {
     isModified: () => session.history.isModified,
     isPlaying: () => session.playing,
     frameTiming: () => ({ ...(app.viewport?.timing ?? { update: 0, render: 0 }) }),
+    autosaveNow: () => autosave.saveNow(),
+    newestAutosave: async () => (await autosaves())[0]?.text ?? null,
     channels: CHANNEL_TYPES,
   };
   (window as unknown as { playground: PlaygroundHandle }).playground = handle;

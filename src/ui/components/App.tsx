@@ -2,6 +2,7 @@ import { useCallback, useEffect, useMemo, useRef, useState } from 'react';
 import { Viewport } from '../../viewport/Viewport.js';
 import { actionForKey, type AppContext } from '../actions.js';
 import { installAutomation } from '../automation.js';
+import { Autosave, type AutosaveEntry, autosaves } from '../autosave.js';
 import { FileService } from '../FileService.js';
 import type { EditorSession } from '../session/EditorSession.js';
 import { Playback } from '../session/Playback.js';
@@ -10,6 +11,7 @@ import { ExportDialog } from './ExportDialog.js';
 import { HelpOverlay } from './HelpOverlay.js';
 import { MenuBar } from './MenuBar.js';
 import { ObjectPanel } from './ObjectPanel.js';
+import { RecoveryDialog } from './RecoveryDialog.js';
 import { Splitter } from './Splitter.js';
 import { Timeline } from './Timeline.js';
 import { ToolBar } from './ToolBar.js';
@@ -23,6 +25,7 @@ export function App({ session }: { session: EditorSession }) {
   const viewportHost = useRef<HTMLDivElement>(null);
   const [viewport, setViewport] = useState<Viewport | null>(null);
   const [panelWidth, setPanelWidth] = useState(300);
+  const [recovery, setRecovery] = useState<AutosaveEntry[] | null>(null);
 
   const app: AppContext = useMemo(() => {
     const files = new FileService(session, (title, message) => setError({ title, message }));
@@ -44,8 +47,14 @@ export function App({ session }: { session: EditorSession }) {
   }, [session]);
 
   useEffect(() => {
-    installAutomation(app);
-  }, [app]);
+    const autosave = new Autosave(session);
+    installAutomation(app, autosave);
+    // Work left unsaved by a crash, a killed browser or a closed tab: offer it back.
+    void autosaves().then((entries) => {
+      if (entries[0]?.unsaved) setRecovery(entries);
+    });
+    return () => autosave.dispose();
+  }, [app, session]);
 
   useEffect(() => {
     const onKey = (e: KeyboardEvent) => {
@@ -98,6 +107,16 @@ export function App({ session }: { session: EditorSession }) {
       <ObjectPanel session={session} />
       <Timeline app={app} />
       {help && <HelpOverlay onClose={() => setHelp(false)} />}
+      {recovery && (
+        <RecoveryDialog
+          entries={recovery}
+          onDecline={() => setRecovery(null)}
+          onRestore={(entry) => {
+            setRecovery(null);
+            if (app.files.openText(entry.text, entry.fileName)) session.history.markUnsaved();
+          }}
+        />
+      )}
       {exporting && <ExportDialog app={app} onClose={() => setExporting(false)} />}
       {error && (
         <Dialog title={error.title} onClose={() => setError(null)}>

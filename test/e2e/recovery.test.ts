@@ -1,0 +1,115 @@
+import { type ChildProcess, spawn } from 'node:child_process';
+import { mkdtempSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { type Browser, chromium, type Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { CHROMIUM, launchBrowser, serveApp } from './browser.js';
+import { pg } from './app.js';
+
+/**
+ * Crash recovery with a real profile: Chromium started by hand (so it can be killed like a crashing browser),
+ * driven over the DevTools protocol, killed with SIGKILL, and started again on the same profile.
+ */
+let server: Awaited<ReturnType<typeof serveApp>>;
+beforeAll(async () => {
+  server = await serveApp(4313);
+  // Fail early and clearly when there is no browser, as the other browser tests do.
+  await (await launchBrowser()).close();
+});
+afterAll(() => server?.stop());
+
+async function startChromium(profile: string, port: number): Promise<{ process: ChildProcess; browser: Browser }> {
+  const child = spawn(CHROMIUM, [
+    '--headless',
+    `--remote-debugging-port=${port}`,
+    `--user-data-dir=${profile}`,
+    '--no-sandbox',
+    '--disable-gpu',
+    '--disable-quic',
+    '--no-first-run',
+    '--disable-background-networking',
+    '--disable-component-update',
+    '--disable-sync',
+    '--use-angle=swiftshader',
+    '--enable-unsafe-swiftshader',
+    'about:blank',
+  ], { stdio: 'ignore' });
+  for (let i = 0; i < 100; i++) {
+    try {
+      if ((await fetch(`http://127.0.0.1:${port}/json/version`)).ok) break;
+    } catch {
+      // not up yet
+    }
+    await new Promise((r) => setTimeout(r, 100));
+  }
+  const browser = await chromium.connectOverCDP(`http://127.0.0.1:${port}`);
+  return { process: child, browser };
+}
+
+async function openEditor(browser: Browser): Promise<Page> {
+  const page = await browser.contexts()[0]!.newPage();
+  await page.setViewportSize({ width: 1280, height: 800 });
+  await page.goto(server.url);
+  await page.waitForFunction(() => 'playground' in window);
+  return page;
+}
+
+async function setField(page: Page, name: string, value: number): Promise<void> {
+  const field = page.getByRole('spinbutton', { name, exact: true });
+  await field.fill(String(value));
+  await field.press('Enter');
+}
+
+describe('autosave and recovery', () => {
+  it('after the browser is killed, restores the scene as it was, losing at most the last 2 seconds', async () => {
+    const profile = mkdtempSync(join(tmpdir(), 'apg-profile-'));
+    let run = await startChromium(profile, 9341);
+    let page = await openEditor(run.browser);
+    await pg(page, (p) => p.select([2]));
+    await setField(page, 'Translate Z', 3);
+    await setField(page, 'Pivot X', 0.25);
+    await page.getByRole('menuitem', { name: 'Create' }).click();
+    await page.getByRole('menuitem', { name: 'Teapot' }).click();
+    await setField(page, 'Rotate Y', 45);
+    await page.waitForTimeout(2500);
+    const settled = await pg(page, (p) => p.getSceneXML());
+    // One more edit right before the crash: it may or may not have been saved.
+    await setField(page, 'Rotate Y', 90);
+    const final = await pg(page, (p) => p.getSceneXML());
+    run.process.kill('SIGKILL');
+    await new Promise((r) => run.process.once('exit', r));
+
+    run = await startChromium(profile, 9342);
+    page = await openEditor(run.browser);
+    const dialog = page.getByRole('dialog', { name: 'Restore unsaved work?' });
+    await expect.poll(() => dialog.isVisible(), { timeout: 10_000 }).toBe(true);
+    expect(await dialog.textContent()).toMatch(/autosaved \d+ (second|minute)s? ago/);
+    await dialog.getByRole('button', { name: /^Restore / }).first().click();
+    const restored = await pg(page, (p) => p.getSceneXML());
+    expect([settled, final]).toContain(restored);
+    // Restored work is unsaved work.
+    expect(await pg(page, (p) => p.isModified())).toBe(true);
+    await run.browser.close();
+    run.process.kill('SIGKILL');
+  });
+
+  it('declining keeps the autosave until the next change', async () => {
+    const profile = mkdtempSync(join(tmpdir(), 'apg-profile-'));
+    const run = await startChromium(profile, 9343);
+    let page = await openEditor(run.browser);
+    await pg(page, (p) => p.select([2]));
+    await setField(page, 'Translate Z', -2);
+    await pg(page, (p) => p.autosaveNow());
+    await page.close();
+    page = await openEditor(run.browser);
+    const dialog = page.getByRole('dialog', { name: 'Restore unsaved work?' });
+    await expect.poll(() => dialog.isVisible()).toBe(true);
+    await dialog.getByRole('button', { name: 'Start without restoring' }).click();
+    await page.reload();
+    await page.waitForFunction(() => 'playground' in window);
+    await expect.poll(() => page.getByRole('dialog', { name: 'Restore unsaved work?' }).isVisible()).toBe(true);
+    await run.browser.close();
+    run.process.kill('SIGKILL');
+  });
+});
