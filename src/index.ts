@@ -17,7 +17,7 @@ export {
 } from './core/commands/ObjectCommands.js';
 export { SetTimeCommand } from './core/commands/SetTimeCommand.js';
 export * as keyEdits from './core/keyEdits.js';
-export { readScene, type ReadOptions } from './io/readScene.js';
+export { readScene, type ReadOptions, DEFAULT_MAX_OBJECTS, DEFAULT_MAX_KEYS } from './io/readScene.js';
 export { writeScene } from './io/writeScene.js';
 export { SceneFileError } from './io/SceneFileError.js';
 export { FILE_VERSION, DEFAULT_MAX_BYTES } from './io/fileFormat.js';

@@ -26,7 +26,14 @@ import { SceneFileError } from './SceneFileError.js';
 export interface ReadOptions {
   /** Refuse files larger than this many bytes (UTF-8). Default 512 MB. */
   maxBytes?: number;
+  /** Refuse scenes with more objects than this. Default 100,000. */
+  maxObjects?: number;
+  /** Refuse scenes with more keys than this, all channels together. Default 20,000,000. */
+  maxKeys?: number;
 }
+
+export const DEFAULT_MAX_OBJECTS = 100_000;
+export const DEFAULT_MAX_KEYS = 20_000_000;
 
 /**
  * Reads a scene file. Returns a new Scene, or throws a SceneFileError that names the line, the element and what is
@@ -38,7 +45,7 @@ export function readScene(text: string, options: ReadOptions = {}): Scene {
   if (text.length > maxBytes || (text.length * 3 > maxBytes && utf8Length(text) > maxBytes)) {
     throw new SceneFileError(`the file is larger than the limit of ${maxBytes} bytes`, 1, 0, null);
   }
-  return new SceneFileReader().read(text);
+  return new SceneFileReader(options.maxObjects ?? DEFAULT_MAX_OBJECTS, options.maxKeys ?? DEFAULT_MAX_KEYS).read(text);
 }
 
 /** What an element may hold: its attributes in the current version, and its children. */
@@ -125,6 +132,13 @@ interface KeyframeDraft {
 const FLAT: Tangent = Object.freeze({ x: 0, y: 0 });
 
 class SceneFileReader {
+  private keyCount = 0;
+
+  constructor(
+    private readonly maxObjects: number,
+    private readonly maxKeys: number,
+  ) {}
+
   private readonly parser = new SaxesParser({ xmlns: false, position: true });
   private readonly stack: OpenElement[] = [{ rule: DOCUMENT, line: 1, seen: 0 }];
   private depth = 0;
@@ -303,6 +317,7 @@ class SceneFileReader {
   }
 
   private openObject(a: Record<string, string>): void {
+    if (this.objects.length >= this.maxObjects) this.fail(`the scene has more objects than the limit of ${this.maxObjects}`);
     const type = this.choice(a, 'Type', OBJECT_TYPES);
     const id = this.id(a);
     const properties: Partial<ObjectProperties> = {};
@@ -360,6 +375,7 @@ class SceneFileReader {
   }
 
   private openKeyframe(a: Record<string, string>): void {
+    if (++this.keyCount > this.maxKeys) this.fail(`the scene has more keys than the limit of ${this.maxKeys}`);
     this.keyframe = {
       id: this.id(a),
       frame: this.number(a, 'Frame'),

@@ -11,7 +11,8 @@ interface FilePickers {
   showOpenFilePicker?: (options: object) => Promise<FileSystemFileHandle[]>;
   showSaveFilePicker?: (options: object) => Promise<FileSystemFileHandle>;
 }
-const pickers = window as unknown as FilePickers;
+/** The browser's File System Access pickers, where it has them. */
+const pickers = (): FilePickers => window as unknown as FilePickers;
 
 /**
  * New, open, save and save as: through the File System Access API where the browser has it, otherwise by upload
@@ -38,10 +39,10 @@ export class FileService {
 
   async open(): Promise<void> {
     if (!this.confirmDiscard()) return;
-    if (pickers.showOpenFilePicker) {
+    if (pickers().showOpenFilePicker) {
       let handle: FileSystemFileHandle;
       try {
-        [handle] = (await pickers.showOpenFilePicker({ types: FILE_TYPES })) as [FileSystemFileHandle];
+        [handle] = (await pickers().showOpenFilePicker!({ types: FILE_TYPES })) as [FileSystemFileHandle];
       } catch {
         return; // cancelled
       }
@@ -103,10 +104,10 @@ export class FileService {
 
   async saveAs(): Promise<void> {
     const suggested = this.session.fileName ?? 'scene.apg.xml';
-    if (pickers.showSaveFilePicker) {
+    if (pickers().showSaveFilePicker) {
       let handle: FileSystemFileHandle;
       try {
-        handle = await pickers.showSaveFilePicker({ suggestedName: suggested, types: FILE_TYPES });
+        handle = await pickers().showSaveFilePicker!({ suggestedName: suggested, types: FILE_TYPES });
       } catch {
         return;
       }

@@ -100,6 +100,14 @@ describe('hostile files', () => {
   });
 });
 
+describe('limits', () => {
+  it('refuses a scene over the object or key limit, naming the limit', () => {
+    expect(readError(BALL, { maxObjects: 3 }).message).toMatch(/more objects than the limit of 3/);
+    expect(readError(BALL, { maxKeys: 10 }).message).toMatch(/more keys than the limit of 10/);
+    expect(() => readScene(BALL, { maxObjects: 4, maxKeys: 38 })).not.toThrow();
+  });
+});
+
 describe('versions', () => {
   it('reads the seed file of figure 28 (no Version) with the seed defaults', () => {
     const seed = `<?xml version="1.0" ?>

@@ -1,0 +1,101 @@
+/**
+ * Mutations of scene files for fuzzing: what broken disks, bad tools and hostile senders produce. Deterministic for
+ * a given random source, so a failing case can be reproduced from its seed.
+ */
+export type Random = () => number;
+
+export function mulberry32(seed: number): Random {
+  let a = seed >>> 0;
+  return () => {
+    a = (a + 0x6d2b79f5) >>> 0;
+    let t = a;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+
+const pick = <T>(r: Random, list: readonly T[]): T => list[Math.floor(r() * list.length)]!;
+const NUMBER = /"(-?\d[\d.eE+-]*)"/g;
+const ATTRIBUTE = / [A-Za-z]+="[^"]*"/g;
+const STRANGE_NUMBERS = ['1e308', '-1e308', '1e-320', '1e400', '-1e999', 'NaN', 'Infinity', '-0', '0x1F', '1_0', '', ' 1', '9007199254740993', '.5', '5.', '+3'];
+const STRANGE_TEXT = ['&', '<', '&lol;', '&#0;', '&#x110000;', ']]>', '\u0000', '\uFFFE', '<!DOCTYPE x>', '<?pi?>', '<!-- -->', '<![CDATA[x]]>'];
+
+export const MUTATIONS: Record<string, (text: string, r: Random) => string> = {
+  flipBytes(text, r) {
+    const chars = text.split('');
+    const count = 1 + Math.floor(r() * 4);
+    for (let i = 0; i < count; i++) chars[Math.floor(r() * chars.length)] = String.fromCharCode(Math.floor(r() * 128));
+    return chars.join('');
+  },
+  truncate(text, r) {
+    return text.slice(0, Math.floor(r() * text.length));
+  },
+  duplicateLine(text, r) {
+    const lines = text.split('\n');
+    const i = Math.floor(r() * lines.length);
+    lines.splice(i, 0, lines[i]!);
+    return lines.join('\n');
+  },
+  removeLine(text, r) {
+    const lines = text.split('\n');
+    lines.splice(Math.floor(r() * lines.length), 1);
+    return lines.join('\n');
+  },
+  removeAttribute(text, r) {
+    const matches = [...text.matchAll(ATTRIBUTE)];
+    if (matches.length === 0) return text;
+    const m = pick(r, matches);
+    return text.slice(0, m.index) + text.slice(m.index! + m[0].length);
+  },
+  duplicateAttribute(text, r) {
+    const matches = [...text.matchAll(ATTRIBUTE)];
+    if (matches.length === 0) return text;
+    const m = pick(r, matches);
+    return text.slice(0, m.index! + m[0].length) + m[0] + text.slice(m.index! + m[0].length);
+  },
+  swapNumbers(text, r) {
+    const matches = [...text.matchAll(NUMBER)];
+    if (matches.length < 2) return text;
+    const [a, b] = [pick(r, matches), pick(r, matches)].sort((x, y) => x.index! - y.index!);
+    if (a!.index === b!.index) return text;
+    return (
+      text.slice(0, a!.index) + b![0] + text.slice(a!.index! + a![0].length, b!.index) + a![0] + text.slice(b!.index! + b![0].length)
+    );
+  },
+  strangeNumber(text, r) {
+    const matches = [...text.matchAll(NUMBER)];
+    if (matches.length === 0) return text;
+    const m = pick(r, matches);
+    return `${text.slice(0, m.index)}"${pick(r, STRANGE_NUMBERS)}"${text.slice(m.index! + m[0].length)}`;
+  },
+  strangeText(text, r) {
+    const at = Math.floor(r() * text.length);
+    return text.slice(0, at) + pick(r, STRANGE_TEXT) + text.slice(at);
+  },
+  deepNesting(text, r) {
+    const depth = 1000 + Math.floor(r() * 20000);
+    const tag = pick(r, ['Object', 'KeyframeIndex', 'a', 'Channel']);
+    const at = text.indexOf('<ObjectIndex>');
+    const inner = `<${tag}>`.repeat(depth) + `</${tag}>`.repeat(r() < 0.5 ? depth : Math.floor(depth / 2));
+    return at < 0 ? inner + text : text.slice(0, at + 13) + inner + text.slice(at + 13);
+  },
+  manyObjects(text, r) {
+    const match = /<Object [\s\S]*?<\/Object>\n/.exec(text);
+    if (!match) return text;
+    return text.replace(match[0], match[0].repeat(2 + Math.floor(r() * 50)));
+  },
+};
+
+/** One to three mutations in a row. */
+export function mutate(text: string, r: Random): { text: string; applied: string[] } {
+  const names = Object.keys(MUTATIONS);
+  const applied: string[] = [];
+  const count = 1 + Math.floor(r() * 3);
+  for (let i = 0; i < count; i++) {
+    const name = pick(r, names);
+    text = MUTATIONS[name]!(text, r);
+    applied.push(name);
+  }
+  return { text, applied };
+}
