@@ -33,7 +33,7 @@ describe('fuzzing the scene reader (fixed seed)', () => {
         outcome = 'valid';
       } catch (error) {
         if (!(error instanceof SceneFileError)) {
-          throw new Error(`case ${i} (${applied.join(', ')}) threw ${String(error)}`);
+          throw new Error(`case ${i} (${applied.join(', ')}) threw ${String(error)}`, { cause: error });
         }
         expect(error.message).toMatch(/^line \d+/);
         outcome = 'refused';
