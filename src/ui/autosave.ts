@@ -36,7 +36,9 @@ export class Autosave {
       if (session.history === history && session.history.revision === revision) return;
       history = session.history;
       revision = history.revision;
-      this.schedule();
+      // Just saved to a file: record that at once, so a reload right after it offers no work to restore.
+      if (!history.isModified) void this.saveNow();
+      else this.schedule();
     });
     // Hidden or closed: write what is pending at once. Nothing pending, nothing written, so an autosave the user
     // declined to restore stays the newest until the next change.

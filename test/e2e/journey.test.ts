@@ -110,9 +110,12 @@ describe("a new user's journey", () => {
     expect(readFileSync(saved, 'utf8')).toBe(keyed);
     expect(await page.title()).not.toContain('•');
 
-    // Reload, open the saved file: the animation is intact.
+    // Reload, open the saved file: the animation is intact. (Saved work is not offered for recovery.)
+    await pg(page, (p) => p.autosaveNow());
     await page.reload();
     await page.waitForFunction(() => 'playground' in window);
+    await page.waitForTimeout(300);
+    expect(await page.getByRole('dialog', { name: 'Restore unsaved work?' }).count()).toBe(0);
     await page.getByRole('menuitem', { name: 'File' }).click();
     const [chooser] = await Promise.all([page.waitForEvent('filechooser'), page.getByRole('menuitem', { name: 'Open…' }).click()]);
     await chooser.setFiles(saved);
