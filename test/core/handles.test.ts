@@ -122,7 +122,7 @@ describe('the handle rules are idempotent, so files read back to the same number
       t: fc.tuple(num, num, num, num),
     });
     fc.assert(
-      fc.property(fc.uniqueArray(key, { minLength: 1, maxLength: 5, selector: (k) => k.frame }), fc.boolean(), (specs, linear) => {
+      fc.property(fc.uniqueArray(key, { minLength: 1, maxLength: 5, selector: (k) => k.frame, comparator: 'SameValueZero' }), fc.boolean(), (specs, linear) => {
         const keys = specs.map((s, i) =>
           createKeyframe(i + 1, s.frame, s.value, {
             handle: s.handle,

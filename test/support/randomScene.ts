@@ -47,7 +47,7 @@ const objectSpec = fc.record({
     fc.record({
       channel: fc.integer({ min: 0, max: 8 }),
       extrapolation: fc.constantFrom(...EXTRAPOLATIONS),
-      keys: fc.uniqueArray(keySpec, { maxLength: 6, selector: (k) => k.frame }),
+      keys: fc.uniqueArray(keySpec, { maxLength: 6, selector: (k) => k.frame, comparator: 'SameValueZero' }),
     }),
     { maxLength: 4 },
   ),
