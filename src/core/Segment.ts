@@ -35,16 +35,31 @@ export function compileSegment(start: Keyframe, end: Keyframe, out: Float64Array
     return SegmentKind.Linear;
   }
 
-  // Control points relative to the start key.
+  const [x1, y1, x2, y2] = bezierControlPoints(start, end);
+  const y3 = end.value - start.value;
+  if (y1 === 0 && y2 === 0 && y3 === 0) return SegmentKind.Constant;
+
+  out[offset + 2] = 3 * x1;
+  out[offset + 3] = 3 * (x2 - 2 * x1);
+  out[offset + 4] = duration + 3 * (x1 - x2);
+  out[offset + 5] = 3 * y1;
+  out[offset + 6] = 3 * (y2 - 2 * y1);
+  out[offset + 7] = y3 + 3 * (y1 - y2);
+  return SegmentKind.Bezier;
+}
+
+/**
+ * The inner control points of the Bezier from `start` to `end`, relative to the start key, as evaluation uses them:
+ * a handle that reaches past the other key is shortened along its own direction until its time offset equals the
+ * segment's duration (Blender's correction at evaluation time; the stored tangents stay as they are). Drawing a curve
+ * with these points draws exactly what is evaluated.
+ */
+export function bezierControlPoints(start: Keyframe, end: Keyframe): [number, number, number, number] {
+  const duration = end.frame - start.frame;
   let x1 = start.outTangent.x;
   let y1 = start.outTangent.y;
   let x2 = duration + end.inTangent.x;
   let y2 = end.value - start.value + end.inTangent.y;
-  const y3 = end.value - start.value;
-  if (y1 === 0 && y2 === 0 && y3 === 0) return SegmentKind.Constant;
-
-  // Blender's correction at evaluation time: a handle reaching past the other key is shortened along its own
-  // direction until its time offset equals the segment's duration. The stored tangents stay as they are.
   const outReach = Math.abs(x1);
   const inReach = Math.abs(end.inTangent.x);
   if (outReach > duration) {
@@ -55,16 +70,9 @@ export function compileSegment(start: Keyframe, end: Keyframe, out: Float64Array
   if (inReach > duration) {
     const f = duration / inReach;
     x2 = duration + end.inTangent.x * f;
-    y2 = y3 + end.inTangent.y * f;
+    y2 = end.value - start.value + end.inTangent.y * f;
   }
-
-  out[offset + 2] = 3 * x1;
-  out[offset + 3] = 3 * (x2 - 2 * x1);
-  out[offset + 4] = duration + 3 * (x1 - x2);
-  out[offset + 5] = 3 * y1;
-  out[offset + 6] = 3 * (y2 - 2 * y1);
-  out[offset + 7] = y3 + 3 * (y1 - y2);
-  return SegmentKind.Bezier;
+  return [x1, y1, x2, y2];
 }
 
 /** The value of a compiled segment at `dt` frames after its start key (0 <= dt <= duration). */
