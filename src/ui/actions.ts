@@ -14,6 +14,8 @@ export interface AppContext {
   playback: Playback;
   showHelp(): void;
   showExport(): void;
+  graphEditorOpen: boolean;
+  toggleGraphEditor(): void;
 }
 
 /**
@@ -162,6 +164,15 @@ export const ACTIONS: Action[] = [
 
   ...(['Cube', 'Sphere', 'Teapot', 'Plane', 'Camera', 'Locator'] as const).map(create),
 
+  {
+    id: 'graph-editor',
+    label: 'Graph Editor',
+    menu: 'View',
+    shortcuts: ['G'],
+    toolbar: 'Graph',
+    run: (app) => app.toggleGraphEditor(),
+    checked: (app) => app.graphEditorOpen,
+  },
   { id: 'frame-selected', label: 'Frame Selected', menu: 'View', shortcuts: ['F'], run: ({ viewport }) => viewport?.frameObjects(false) },
   { id: 'frame-all', label: 'Frame All', menu: 'View', shortcuts: ['A', 'Home'], run: ({ viewport }) => viewport?.frameObjects(true) },
   { id: 'view-perspective', label: 'Perspective', menu: 'View', shortcuts: ['5'], run: ({ viewport }) => viewport?.setView('perspective') },

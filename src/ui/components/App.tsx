@@ -8,6 +8,7 @@ import type { EditorSession } from '../session/EditorSession.js';
 import { Playback } from '../session/Playback.js';
 import { Dialog } from './Dialog.js';
 import { ExportDialog } from './ExportDialog.js';
+import { GraphEditor } from './GraphEditor.js';
 import { HelpOverlay } from './HelpOverlay.js';
 import { MenuBar } from './MenuBar.js';
 import { ObjectPanel } from './ObjectPanel.js';
@@ -26,6 +27,7 @@ export function App({ session }: { session: EditorSession }) {
   const [viewport, setViewport] = useState<Viewport | null>(null);
   const [panelWidth, setPanelWidth] = useState(300);
   const [recovery, setRecovery] = useState<AutosaveEntry[] | null>(null);
+  const [graphOpen, setGraphOpen] = useState(false);
 
   const app: AppContext = useMemo(() => {
     const files = new FileService(session, (title, message) => setError({ title, message }));
@@ -36,9 +38,12 @@ export function App({ session }: { session: EditorSession }) {
       playback: new Playback(session),
       showHelp: () => setHelp(true),
       showExport: () => setExporting(true),
+      graphEditorOpen: false,
+      toggleGraphEditor: () => setGraphOpen((open) => !open),
     };
   }, [session]);
   app.viewport = viewport;
+  app.graphEditorOpen = graphOpen;
 
   useEffect(() => {
     const v = new Viewport(viewportHost.current!, session);
@@ -105,6 +110,7 @@ export function App({ session }: { session: EditorSession }) {
       </main>
       <Splitter label="Resize object panel" orientation="vertical" size={panelWidth} min={220} max={640} onResize={setPanelWidth} />
       <ObjectPanel session={session} />
+      {graphOpen && <GraphEditor session={session} />}
       <Timeline app={app} />
       {help && <HelpOverlay onClose={() => setHelp(false)} />}
       {recovery && (
