@@ -150,7 +150,8 @@ export function GraphEditor({ session }: { session: EditorSession }) {
           box.current = null;
           const inside = keysInBox(curves, v, b);
           if (mode === 'replace') selection.current = new Set(inside);
-          else for (const name of inside) mode === 'add' ? selection.current.add(name) : selection.current.delete(name);
+          else if (mode === 'add') for (const name of inside) selection.current.add(name);
+          else for (const name of inside) selection.current.delete(name);
           redraw();
         },
       );
