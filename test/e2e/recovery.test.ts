@@ -4,7 +4,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { type Browser, chromium, type Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { CHROMIUM, launchBrowser, serveApp } from './browser.js';
+import { CHROMIUM, CHROMIUM_FLAGS, launchBrowser, serveApp } from './browser.js';
 import { pg } from './app.js';
 
 /**
@@ -20,21 +20,8 @@ beforeAll(async () => {
 afterAll(() => server?.stop());
 
 async function startChromium(profile: string, port: number): Promise<{ process: ChildProcess; browser: Browser }> {
-  const child = spawn(CHROMIUM, [
-    '--headless',
-    `--remote-debugging-port=${port}`,
-    `--user-data-dir=${profile}`,
-    '--no-sandbox',
-    '--disable-gpu',
-    '--disable-quic',
-    '--no-first-run',
-    '--disable-background-networking',
-    '--disable-component-update',
-    '--disable-sync',
-    '--use-angle=swiftshader',
-    '--enable-unsafe-swiftshader',
-    'about:blank',
-  ], { stdio: 'ignore' });
+  const args = ['--headless', `--remote-debugging-port=${port}`, `--user-data-dir=${profile}`, ...CHROMIUM_FLAGS, 'about:blank'];
+  const child = spawn(CHROMIUM, args, { stdio: 'ignore' });
   for (let i = 0; i < 100; i++) {
     try {
       if ((await fetch(`http://127.0.0.1:${port}/json/version`)).ok) break;

@@ -3,6 +3,7 @@ import { describe, expect, it } from 'vitest';
 import { readScene } from '../../src/io/readScene.js';
 import { SceneFileError } from '../../src/io/SceneFileError.js';
 import { writeScene } from '../../src/io/writeScene.js';
+import { SEED_FILE } from '../support/fuzzCorpus.js';
 
 const BALL = readFileSync('examples/bouncing-ball.apg.xml', 'utf8');
 
@@ -110,27 +111,7 @@ describe('limits', () => {
 
 describe('versions', () => {
   it('reads the seed file of figure 28 (no Version) with the seed defaults', () => {
-    const seed = `<?xml version="1.0" ?>
-<AnimationPlaygroundFile>
-  <Scene>
-    <Time FrameStart="0" FrameEnd="24" FrameCurrent="24" />
-    <ObjectIndex>
-      <Object Type="Plane" Id="1">
-        <CurrentTransformation><Vector3D x="0.000000" y="0.000000" z="0.000000" /></CurrentTransformation>
-        <CurrentRotation><Vector3D x="0.000000" y="0.000000" z="0.000000" /></CurrentRotation>
-        <CurrentScale><Vector3D x="8.000000" y="8.000000" z="8.000000" /></CurrentScale>
-        <Pivot><Vector3D x="0.000000" y="0.000000" z="0.000000" /></Pivot>
-        <KeyframeIndex>
-          <Channel Type="TRANSLATE_X" />
-          <Channel Type="TRANSLATE_Y">
-            <Keyframe Id="2" Frame="0" Value="0" />
-            <Keyframe Id="3" Frame="24" Value="2" Locked="1"><InTangent x="-8" y="-1"/><OutTangent x="8" y="0"/></Keyframe>
-          </Channel>
-        </KeyframeIndex>
-      </Object>
-    </ObjectIndex>
-  </Scene>
-</AnimationPlaygroundFile>`;
+    const seed = SEED_FILE;
     const scene = readScene(seed);
     expect(scene.time).toEqual({ frameStart: 0, frameEnd: 24, framesPerSecond: 24 });
     expect(scene.frameCurrent).toBe(24);

@@ -10,6 +10,7 @@ import { CHANNEL_TYPES, type ChannelType } from '../../core/types.js';
 import { GraphView, tickStep } from '../graph/GraphView.js';
 import type { EditorSession } from '../session/EditorSession.js';
 import { useSession } from './useSession.js';
+import { crispCanvas } from './crispCanvas.js';
 
 const AXIS_COLOURS = ['#e5534b', '#57ab5a', '#539bf5'];
 const GROUPS = ['Translate', 'Rotate', 'Scale'] as const;
@@ -335,19 +336,11 @@ function drawGraph(
   thirds: boolean,
   box: { x0: number; y0: number; x1: number; y1: number } | null,
 ): void {
-  const ratio = window.devicePixelRatio || 1;
-  const width = canvas.clientWidth;
-  const height = canvas.clientHeight;
-  if (canvas.width !== Math.round(width * ratio) || canvas.height !== Math.round(height * ratio)) {
-    canvas.width = Math.round(width * ratio);
-    canvas.height = Math.round(height * ratio);
-  }
+  const { g, width, height } = crispCanvas(canvas);
   v.width = Math.max(1, width);
   v.height = Math.max(1, height);
   // The window shown, for scripts and tests that need to find a key on screen.
   canvas.dataset.view = [v.frameStart, v.frameEnd, v.valueMin, v.valueMax].join(',');
-  const g = canvas.getContext('2d')!;
-  g.setTransform(ratio, 0, 0, ratio, 0, 0);
   g.fillStyle = '#1f2125';
   g.fillRect(0, 0, width, height);
 

@@ -4,6 +4,7 @@ import type { AppContext } from '../actions.js';
 import { ACTIONS } from '../actions.js';
 import type { EditorSession } from '../session/EditorSession.js';
 import { NumberField } from './NumberField.js';
+import { crispCanvas } from './crispCanvas.js';
 import { useSession } from './useSession.js';
 
 const CONTROLS: [string, string][] = [
@@ -121,15 +122,7 @@ function Ruler({ session }: { session: EditorSession }) {
 const PAD = 12;
 
 function drawRuler(canvas: HTMLCanvasElement, session: EditorSession): void {
-  const ratio = window.devicePixelRatio || 1;
-  const width = canvas.clientWidth;
-  const height = canvas.clientHeight;
-  if (canvas.width !== Math.round(width * ratio) || canvas.height !== Math.round(height * ratio)) {
-    canvas.width = Math.round(width * ratio);
-    canvas.height = Math.round(height * ratio);
-  }
-  const g = canvas.getContext('2d')!;
-  g.setTransform(ratio, 0, 0, ratio, 0, 0);
+  const { g, width, height } = crispCanvas(canvas);
   g.clearRect(0, 0, width, height);
   const { start, end } = session.viewRange;
   const span = Math.max(1, end - start);
