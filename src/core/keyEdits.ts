@@ -1,5 +1,6 @@
 import { type Channel, ChannelError, createChannel, keyIndexAtFrame } from './Channel.js';
 import { type Keyframe, createKeyframe } from './Keyframe.js';
+import { bezierControlPoints, solveBezierX } from './Segment.js';
 import type { Extrapolation, HandleType, Interpolation, Tangent } from './types.js';
 
 /**
@@ -94,4 +95,74 @@ function requireKeys(channel: Channel, ids: ReadonlySet<number>): void {
   for (const id of ids) {
     if (!present.has(id)) throw new ChannelError(`${channel.type} has no key with id ${id}`);
   }
+}
+
+/**
+ * Inserts a key on the curve at `frame` without changing its shape: the Bezier segment there is split exactly (de
+ * Casteljau at the parameter whose x is the frame). The new key and its two neighbours become ALIGNED (FREE where
+ * they were FREE or VECTOR), so the split handles stay as computed instead of being re-derived. On a linear or
+ * constant segment, or outside the keys, the key takes the curve's value there and its left neighbour's segment kind.
+ * Between the first and the last key the curve is unchanged; beyond them a LINEAR end key follows the chord to its
+ * new neighbour, as in Blender.
+ */
+export function insertKeyOnCurve(channel: Channel, id: number, frame: number, valueAt: (frame: number) => number): Channel {
+  const keys = channel.keys;
+  const index = keys.findIndex((k) => k.frame > frame);
+  if (keyIndexAtFrame(channel, frame) >= 0) return channel;
+  const start = index > 0 ? keys[index - 1]! : null;
+  const end = index > 0 ? keys[index]! : null;
+  if (!start || !end || start.interpolation !== 'BEZIER') {
+    const key = createKeyframe(id, frame, valueAt(frame), {
+      interpolation: start?.interpolation ?? 'BEZIER',
+      handle: start?.interpolation === 'BEZIER' || !start ? 'AUTO_CLAMPED' : 'VECTOR',
+    });
+    // The neighbours keep their handles as they are, so the segments beside them keep their shape.
+    const next = keys.map((k) => (k === start || k === end ? { ...k, handle: alignedOrFree(k.handle) } : k));
+    return createChannel(channel.type, [...next, key], channel.extrapolation);
+  }
+  const [x1, y1, x2, y2] = bezierControlPoints(start, end);
+  const duration = end.frame - start.frame;
+  const y3 = end.value - start.value;
+  const u = solveBezierX(3 * x1, 3 * (x2 - 2 * x1), duration + 3 * (x1 - x2), frame - start.frame, duration);
+  const lerp = (a: number, b: number) => a + (b - a) * u;
+  // de Casteljau in coordinates relative to the start key.
+  const [ax, ay] = [lerp(0, x1), lerp(0, y1)];
+  const [bx, by] = [lerp(x1, x2), lerp(y1, y2)];
+  const [cx, cy] = [lerp(x2, duration), lerp(y2, y3)];
+  const [dx, dy] = [lerp(ax, bx), lerp(ay, by)];
+  const [ex, ey] = [lerp(bx, cx), lerp(by, cy)];
+  const [px, py] = [lerp(dx, ex), lerp(dy, ey)];
+  const inTangent = { x: dx - px, y: dy - py };
+  const outTangent = { x: ex - px, y: ey - py };
+  const split = createKeyframe(id, start.frame + px, start.value + py, {
+    handle: keepsShapeAligned(inTangent, outTangent) ? 'ALIGNED' : 'FREE',
+    interpolation: 'BEZIER',
+    inTangent,
+    outTangent,
+  });
+  const leftOut = { x: ax, y: ay };
+  const rightIn = { x: cx - duration, y: cy - y3 };
+  const left = { ...start, handle: splitNeighbourHandle(start.handle, start.inTangent, leftOut), outTangent: leftOut };
+  const right = { ...end, handle: splitNeighbourHandle(end.handle, rightIn, end.outTangent), inTangent: rightIn };
+  const next = keys.map((k) => (k === start ? left : k === end ? right : k));
+  return createChannel(channel.type, [...next, split], channel.extrapolation);
+}
+
+/** A neighbour of an inserted key keeps its tangents as they are: derived handles become user handles. */
+function alignedOrFree(handle: HandleType): HandleType {
+  return handle === 'FREE' || handle === 'VECTOR' ? 'FREE' : 'ALIGNED';
+}
+
+/**
+ * ALIGNED keeps a pair as it is only when both tangents are clearly longer than the aligning rule's guard (1e-5):
+ * below it the rule turns or lengthens a tangent (a zero-length one gets unit length, as in Blender), which would
+ * bend the curve. Such a pair stays FREE.
+ */
+function keepsShapeAligned(inTangent: Tangent, outTangent: Tangent): boolean {
+  return Math.hypot(inTangent.x, inTangent.y) > 1e-4 && Math.hypot(outTangent.x, outTangent.y) > 1e-4;
+}
+
+function splitNeighbourHandle(handle: HandleType, inTangent: Tangent, outTangent: Tangent): HandleType {
+  const kept = alignedOrFree(handle);
+  return kept === 'ALIGNED' && !keepsShapeAligned(inTangent, outTangent) ? 'FREE' : kept;
 }

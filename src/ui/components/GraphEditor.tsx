@@ -2,7 +2,7 @@ import { useEffect, useRef, useState } from 'react';
 import { ChannelCommand } from '../../core/commands/ChannelCommand.js';
 import { CompositeCommand } from '../../core/commands/Command.js';
 import type { Drag } from '../../core/History.js';
-import { moveKeys, setTangent } from '../../core/keyEdits.js';
+import { insertKeyOnCurve, moveKeys, setTangent } from '../../core/keyEdits.js';
 import { bezierControlPoints } from '../../core/Segment.js';
 import { endSlope } from '../../core/Evaluator.js';
 import type { SceneObject } from '../../core/SceneObject.js';
@@ -35,7 +35,8 @@ const keyName = (objectId: number, channel: number, keyId: number) => `${objectI
  * The interpolation editor: the value-time curves of the selected objects' channels, drawn on a canvas exactly from
  * their Bezier segments (the control points evaluation uses), with keys and the handles of selected keys.
  * Click selects, Shift+click adds, a drag on empty space box-selects; dragging keys moves them (whole frames unless
- * snapping is off; Shift keeps to one axis); dragging a handle sets its tangent. Middle drag or Alt+drag pans, the
+ * snapping is off; Shift keeps to one axis); dragging a handle sets its tangent; Ctrl+click on a curve inserts a key
+ * without changing its shape. Middle drag or Alt+drag pans, the
  * wheel zooms (Ctrl: frames only, Shift: values only), Home frames all.
  */
 export function GraphEditor({ session }: { session: EditorSession }) {
@@ -135,6 +136,22 @@ export function GraphEditor({ session }: { session: EditorSession }) {
     }
     if (e.button !== 0) return;
     const hit = hitTest(x0, y0);
+
+    if (!hit && (e.ctrlKey || e.metaKey)) {
+      // Ctrl+click on a curve: a key there, without changing the curve's shape.
+      const frame = v.frameAt(x0);
+      const near = curves.find((c) => Math.abs(v.y(session.evaluator.evaluateChannel(c.object.id, CHANNEL_TYPES[c.channel]!, frame)) - y0) <= 6);
+      if (near) {
+        const type = CHANNEL_TYPES[near.channel]!;
+        const at = Math.round(frame * 1000) / 1000;
+        session.execute(
+          new ChannelCommand('Insert key', near.object.id, type, (c, scene) =>
+            insertKeyOnCurve(c, scene.allocateId(), snap ? Math.round(at) : at, (f) => session.evaluator.evaluateChannel(near.object.id, type, f)),
+          ),
+        );
+        return;
+      }
+    }
 
     if (!hit) {
       // Box select: Shift adds, Ctrl removes.

@@ -1,0 +1,58 @@
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import { createChannel } from '../../src/core/Channel.js';
+import { Evaluator } from '../../src/core/Evaluator.js';
+import { createKeyframe } from '../../src/core/Keyframe.js';
+import { insertKeyOnCurve } from '../../src/core/keyEdits.js';
+import { Scene } from '../../src/core/Scene.js';
+import { SceneObject } from '../../src/core/SceneObject.js';
+import { HANDLE_TYPES, INTERPOLATIONS } from '../../src/core/types.js';
+
+/** Animation magnitudes: denormal tangents (1e-320) are a different story, checked by the handle tests. */
+const tidy = (x: number) => (Math.abs(x) < 1e-6 ? 0 : x);
+const key = fc.record({
+  value: fc.double({ min: -50, max: 50, noNaN: true }).map(tidy),
+  handle: fc.constantFrom(...HANDLE_TYPES),
+  interpolation: fc.constantFrom(...INTERPOLATIONS),
+  t: fc
+    .tuple(fc.double({ min: -30, max: 0, noNaN: true }), fc.double({ min: -30, max: 30, noNaN: true }), fc.double({ min: 0, max: 30, noNaN: true }), fc.double({ min: -30, max: 30, noNaN: true }))
+    .map((t) => t.map(tidy) as [number, number, number, number]),
+});
+
+function sceneOf(channel: ReturnType<typeof createChannel>): { scene: Scene; evaluator: Evaluator } {
+  const scene = new Scene();
+  const object = new SceneObject(1, 'Cube');
+  object.channels[0] = channel;
+  scene.insertObject(object);
+  return { scene, evaluator: new Evaluator(scene) };
+}
+
+describe('inserting a key on a curve', () => {
+  it('keeps the curve: values at 50 frames between the keys are unchanged, for every handle type and overshooting tangents', () => {
+    fc.assert(
+      fc.property(fc.array(key, { minLength: 2, maxLength: 5 }), fc.double({ min: 0.01, max: 0.99, noNaN: true }), fc.nat(), (specs, where, pickSegment) => {
+        const keys = specs.map((s, i) =>
+          createKeyframe(i + 1, i * 10, s.value, {
+            handle: s.handle,
+            interpolation: s.interpolation,
+            inTangent: { x: s.t[0], y: s.t[1] },
+            outTangent: { x: s.t[2], y: s.t[3] },
+          }),
+        );
+        const channel = createChannel('TRANSLATE_X', keys, 'LINEAR');
+        const segment = pickSegment % (keys.length - 1);
+        const frame = segment * 10 + where * 10;
+        const before = sceneOf(channel).evaluator;
+        const after = sceneOf(insertKeyOnCurve(channel, 99, frame, (f) => before.evaluateChannel(1, 'TRANSLATE_X', f))).evaluator;
+        const scale = Math.max(1, ...specs.map((s) => Math.abs(s.value)), ...specs.flatMap((s) => s.t.map(Math.abs)));
+        // Between the first and the last key. (Beyond them a LINEAR end key follows the chord to its neighbour, as in
+        // Blender, and a new neighbour changes that chord.)
+        for (let i = 0; i <= 50; i++) {
+          const f = (i / 50) * (keys.length - 1) * 10;
+          expect(Math.abs(after.evaluateChannel(1, 'TRANSLATE_X', f) - before.evaluateChannel(1, 'TRANSLATE_X', f))).toBeLessThan(1e-9 * scale);
+        }
+      }),
+      { numRuns: 500 },
+    );
+  });
+});
