@@ -80,8 +80,8 @@ export class SceneObject implements ObjectProperties {
   }
 }
 
-export const ZERO: Vec3 = Object.freeze({ x: 0, y: 0, z: 0 });
-export const ONE: Vec3 = Object.freeze({ x: 1, y: 1, z: 1 });
+const ZERO: Vec3 = Object.freeze({ x: 0, y: 0, z: 0 });
+const ONE: Vec3 = Object.freeze({ x: 1, y: 1, z: 1 });
 
 const DEFAULT_COLORS: Record<ObjectType, Color> = {
   Cube: { r: 0.8, g: 0.8, b: 0.8 },

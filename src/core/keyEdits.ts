@@ -36,16 +36,6 @@ export function moveKeys(channel: Channel, ids: ReadonlySet<number>, frameOffset
   }));
 }
 
-/** Sets frame and/or value of one key, as its numeric fields do. */
-export function setKeyPosition(channel: Channel, id: number, position: { frame?: number; value?: number }): Channel {
-  requireKeys(channel, new Set([id]));
-  return editKeys(channel, new Set([id]), (key) => ({
-    ...key,
-    frame: position.frame ?? key.frame,
-    value: position.value ?? key.value,
-  }));
-}
-
 /**
  * Sets one tangent of a key, as dragging its handle does. An ALIGNED key turns its other tangent to stay
  * collinear, keeping that tangent's length. As in Blender, an edited AUTO or AUTO_CLAMPED key becomes ALIGNED and

@@ -50,7 +50,3 @@ export interface Tangent {
   readonly x: number;
   readonly y: number;
 }
-
-export function isOneOf<T extends string>(list: readonly T[], value: string): value is T {
-  return (list as readonly string[]).includes(value);
-}

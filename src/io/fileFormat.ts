@@ -8,4 +8,3 @@ export const DEFAULT_MAX_BYTES = 512 * 1024 * 1024;
 
 /** The element holding each static vector of an object, in file order. */
 export const VECTOR_ELEMENTS = ['CurrentTransformation', 'CurrentRotation', 'CurrentScale', 'Pivot'] as const;
-export type VectorElement = (typeof VECTOR_ELEMENTS)[number];

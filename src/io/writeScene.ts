@@ -89,6 +89,6 @@ const ESCAPES: Record<string, string> = {
   '\r': '&#13;',
 };
 
-export function escapeAttribute(text: string): string {
+function escapeAttribute(text: string): string {
   return SPECIAL.test(text) ? text.replace(/[&<>"\t\n\r]/g, (c) => ESCAPES[c]!) : text;
 }

@@ -235,7 +235,7 @@ export class Viewport {
       if (!target) continue;
       const eye = view.root.position;
       const at = target.root.position;
-      view.root.quaternion.setFromRotationMatrix(new Matrix4().lookAt(eye, at, UP));
+      view.root.quaternion.setFromRotationMatrix(AIM.lookAt(eye, at, UP));
       line.geometry.attributes.position!.setXYZ(0, eye.x, eye.y, eye.z);
       line.geometry.attributes.position!.setXYZ(1, at.x, at.y, at.z);
       line.geometry.attributes.position!.needsUpdate = true;
@@ -323,3 +323,5 @@ export class Viewport {
 }
 
 const UP = new Vector3(0, 1, 0);
+/** Scratch for aiming cameras, reused every frame. */
+const AIM = new Matrix4();

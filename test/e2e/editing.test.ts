@@ -1,6 +1,6 @@
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { drag, pg, settle, startApp } from './app.js';
+import { drag, pg, pixelAt, settle, startApp } from './app.js';
 
 let app: Awaited<ReturnType<typeof startApp>>;
 beforeAll(async () => {
@@ -132,21 +132,27 @@ describe('manipulators', () => {
     await page.keyboard.press('d');
     await settle(page);
     const grab = (await pg(page, (p) => p.handlePosition('X')))!;
-    const before = await screen(page, cube!);
-    await drag(page, grab, { x: grab.x + (grab.x - before.x), y: grab.y + (grab.y - before.y) });
-    const pivot = Number((await page.getByRole('spinbutton', { name: 'Pivot X' }).inputValue()));
-    expect(pivot).toBeGreaterThan(0.2);
+    const centre = await screen(page, cube!);
+    await drag(page, grab, { x: grab.x + (grab.x - centre.x), y: grab.y + (grab.y - centre.y) });
+    const pivot = Number(await page.getByRole('spinbutton', { name: 'Pivot X' }).inputValue());
+    // Far enough that a half turn moves the cube (half a unit wide) off its old centre.
+    expect(pivot).toBeGreaterThan(0.3);
+    // The object stays: its translation is unchanged, and its centre is still drawn where it was.
     expect(await shown(page, cube!, 'TRANSLATE_X')).toBeCloseTo(0, 6);
-    // The cube itself did not move: its centre is still drawn where it was.
-    const xml = await pg(page, (p) => p.getSceneXML());
-    expect(xml).toMatch(/<Pivot><Vector3D x="0\.\d+|<Pivot><Vector3D x="[1-9]/);
-    // Turning 90° about Z now swings the cube around the pivot: its centre moves by about pivot·√2.
-    const field = page.getByRole('spinbutton', { name: 'Rotate Z' });
-    await field.fill('90');
-    await field.press('Enter');
+    expect(Math.hypot((await screen(page, cube!)).x - centre.x, (await screen(page, cube!)).y - centre.y)).toBeGreaterThan(5);
+    await page.mouse.click(40, 120); // clear the selection: no handles over the cube
     await settle(page);
-    const pivotScreen = await screen(page, cube!);
-    expect(Math.hypot(pivotScreen.x - before.x, pivotScreen.y - before.y)).toBeGreaterThan(5);
+    const lit = (p: [number, number, number]) => p[0] + p[1] + p[2];
+    const background = lit(await pixelAt(page, 40, 120));
+    expect(lit(await pixelAt(page, centre.x, centre.y))).toBeGreaterThan(background + 60);
+    // Turning 180° about Z swings the cube around the pivot: it is drawn 2 × pivot away, no longer at its centre.
+    await page.evaluate((id) => (window as never as { playground: { select(i: number[]): void } }).playground.select([id]), cube!);
+    const field = page.getByRole('spinbutton', { name: 'Rotate Z' });
+    await field.fill('180');
+    await field.press('Enter');
+    await page.mouse.click(40, 120);
+    await settle(page);
+    expect(lit(await pixelAt(page, centre.x, centre.y))).toBeLessThan(background + 20);
   });
 });
 

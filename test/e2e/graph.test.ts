@@ -18,13 +18,19 @@ async function graphPoint(page: Page, frame: number, value: number): Promise<{ x
   return { x: box.x + ((frame - f0) / (f1 - f0)) * box.width, y: box.y + box.height - ((value - v0) / (v1 - v0)) * box.height };
 }
 
+/** The editor with the ball selected and the graph editor showing its height curve alone. */
+async function ballHeightCurve(): Promise<Page> {
+  const page = await app.open();
+  await pg(page, (p) => p.select([2]));
+  await page.keyboard.press('g');
+  await page.getByRole('treeitem', { name: 'Ball Translate Y' }).click();
+  await settle(page);
+  return page;
+}
+
 describe('graph editor', () => {
   it('shows the selected object’s curves; dragging a key moves it in value, on its whole frame; undo restores', async () => {
-    const page = await app.open();
-    await pg(page, (p) => p.select([2]));
-    await page.keyboard.press('g');
-    await page.getByRole('treeitem', { name: 'Ball Translate Y' }).click();
-    await settle(page);
+    const page = await ballHeightCurve();
     const before = await pg(page, (p) => p.evaluate(2, 'TRANSLATE_Y', 24));
     expect(before).toBe(3);
     const key = await graphPoint(page, 24, 3);
@@ -39,11 +45,7 @@ describe('graph editor', () => {
   });
 
   it('box-selects keys and drags a handle: an auto key turns aligned and the curve stays a function of time', async () => {
-    const page = await app.open();
-    await pg(page, (p) => p.select([2]));
-    await page.keyboard.press('g');
-    await page.getByRole('treeitem', { name: 'Ball Translate Y' }).click();
-    await settle(page);
+    const page = await ballHeightCurve();
     // Select the key at frame 24 with a box around it.
     const key = await graphPoint(page, 24, 3);
     await drag(page, { x: key.x - 15, y: key.y - 15 }, { x: key.x + 15, y: key.y + 15 });

@@ -64,16 +64,18 @@ export function GraphEditor({ session }: { session: EditorSession }) {
     drawGraph(element, view.current, session, curves, selection.current, thirds, box.current);
   };
 
+  // Resizes and played frames redraw with the latest render's state, without re-subscribing on every render.
+  const latestDraw = useRef(draw);
+  latestDraw.current = draw;
   useEffect(() => {
-    const element = canvas.current!;
-    const observer = new ResizeObserver(() => draw());
-    observer.observe(element);
-    const off = session.subscribeFrame(() => draw());
+    const observer = new ResizeObserver(() => latestDraw.current());
+    observer.observe(canvas.current!);
+    const off = session.subscribeFrame(() => latestDraw.current());
     return () => {
       observer.disconnect();
       off();
     };
-  });
+  }, [session]);
   useEffect(() => draw());
 
   const frameAll = () => {
