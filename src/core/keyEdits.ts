@@ -44,8 +44,7 @@ export function moveKeys(channel: Channel, ids: ReadonlySet<number>, frameOffset
 export function setTangent(channel: Channel, id: number, side: 'in' | 'out', tangent: Tangent): Channel {
   requireKeys(channel, new Set([id]));
   return editKeys(channel, new Set([id]), (key) => {
-    const handle: HandleType =
-      key.handle === 'AUTO' || key.handle === 'AUTO_CLAMPED' ? 'ALIGNED' : key.handle === 'VECTOR' ? 'FREE' : key.handle;
+    const handle = userHandle(key.handle);
     const own: Tangent = side === 'in' ? { x: Math.min(tangent.x, 0), y: tangent.y } : { x: Math.max(tangent.x, 0), y: tangent.y };
     let other = side === 'in' ? key.outTangent : key.inTangent;
     if (handle === 'ALIGNED') {
@@ -61,6 +60,70 @@ export function setTangent(channel: Channel, id: number, side: 'in' | 'out', tan
   });
 }
 
+/** Sets the frame and/or the value of keys, as the value panel does; two keys of the channel may not end on one frame. */
+export function setKeyFields(channel: Channel, ids: ReadonlySet<number>, fields: { frame?: number; value?: number }): Channel {
+  requireKeys(channel, ids);
+  return editKeys(channel, ids, (key) => ({ ...key, frame: fields.frame ?? key.frame, value: fields.value ?? key.value }));
+}
+
+/**
+ * Flat tangents: both handles level with their key, each keeping its length in time. Derived handles become user
+ * handles (AUTO and AUTO_CLAMPED turn ALIGNED, VECTOR turns FREE), or the handle rules would recompute them.
+ */
+export function flattenTangents(channel: Channel, ids: ReadonlySet<number>): Channel {
+  requireKeys(channel, ids);
+  return editKeys(channel, ids, (key) => ({
+    ...key,
+    handle: userHandle(key.handle),
+    inTangent: { x: key.inTangent.x, y: 0 },
+    outTangent: { x: key.outTangent.x, y: 0 },
+  }));
+}
+
+/** Moves keys to the nearest whole frame. Two keys that would land on one frame refuse the edit. */
+export function snapKeys(channel: Channel, ids: ReadonlySet<number>): Channel {
+  requireKeys(channel, ids);
+  return editKeys(channel, ids, (key) => ({ ...key, frame: Math.round(key.frame) }));
+}
+
+/**
+ * Pastes copies of keys, shifted by `frameOffset`, with fresh ids from `allocateId`; a key already on a pasted frame
+ * is replaced, as pasting over keys does in Blender and Maya. Returns the channel and the new keys' ids.
+ */
+export function pasteKeys(
+  channel: Channel,
+  keys: readonly Keyframe[],
+  frameOffset: number,
+  allocateId: () => number,
+): { channel: Channel; ids: number[] } {
+  const pasted = keys.map((key) => ({ ...key, id: allocateId(), frame: key.frame + frameOffset }));
+  const frames = new Set(pasted.map((key) => key.frame));
+  const kept = channel.keys.filter((key) => !frames.has(key.frame));
+  return { channel: createChannel(channel.type, [...kept, ...pasted], channel.extrapolation), ids: pasted.map((k) => k.id) };
+}
+
+/**
+ * How far the keys `ids` may move in time together without reaching or passing a key that stays: the open interval
+ * (min, max) of frame offsets. Unbounded sides are infinite.
+ */
+export function frameShiftLimits(channel: Channel, ids: ReadonlySet<number>): { min: number; max: number } {
+  let min = -Infinity;
+  let max = Infinity;
+  const keys = channel.keys;
+  let lastFixed: Keyframe | null = null;
+  for (const key of keys) {
+    if (!ids.has(key.id)) lastFixed = key;
+    else if (lastFixed) min = Math.max(min, lastFixed.frame - key.frame);
+  }
+  let nextFixed: Keyframe | null = null;
+  for (let i = keys.length - 1; i >= 0; i--) {
+    const key = keys[i]!;
+    if (!ids.has(key.id)) nextFixed = key;
+    else if (nextFixed) max = Math.min(max, nextFixed.frame - key.frame);
+  }
+  return { min, max };
+}
+
 export function setHandleType(channel: Channel, ids: ReadonlySet<number>, handle: HandleType): Channel {
   requireKeys(channel, ids);
   return editKeys(channel, ids, (key) => ({ ...key, handle }));
@@ -73,6 +136,11 @@ export function setInterpolation(channel: Channel, ids: ReadonlySet<number>, int
 
 export function setExtrapolation(channel: Channel, extrapolation: Extrapolation): Channel {
   return createChannel(channel.type, channel.keys, extrapolation);
+}
+
+/** The handle type an edited tangent keeps: derived handles become user handles, as in Blender. */
+function userHandle(handle: HandleType): HandleType {
+  return handle === 'AUTO' || handle === 'AUTO_CLAMPED' ? 'ALIGNED' : handle === 'VECTOR' ? 'FREE' : handle;
 }
 
 function editKeys(channel: Channel, ids: ReadonlySet<number>, edit: (key: Keyframe) => Keyframe): Channel {
