@@ -1,8 +1,9 @@
 import { CompositeCommand } from '../core/commands/Command.js';
 import { CreateObjectCommand, DeleteObjectsCommand, DuplicateObjectCommand } from '../core/commands/ObjectCommands.js';
-import type { ObjectType } from '../core/types.js';
+import type { Extrapolation, HandleType, Interpolation, ObjectType } from '../core/types.js';
 import type { Viewport } from '../viewport/Viewport.js';
 import type { FileService } from './FileService.js';
+import type { GraphSession } from './graph/GraphSession.js';
 import type { EditorSession, Tool } from './session/EditorSession.js';
 import type { Playback } from './session/Playback.js';
 
@@ -16,6 +17,9 @@ export interface AppContext {
   showExport(): void;
   graphEditorOpen: boolean;
   toggleGraphEditor(): void;
+  graph: GraphSession;
+  /** A menu of some actions at the pointer, as Blender's T and V menus are. */
+  showPopup(title: string, actionIds: readonly string[]): void;
 }
 
 /**
@@ -25,7 +29,9 @@ export interface AppContext {
 export interface Action {
   id: string;
   label: string;
-  menu: 'File' | 'Edit' | 'Create' | 'View' | 'Playback' | 'Render' | 'Help';
+  menu: (typeof MENUS)[number];
+  /** 'graph': the shortcuts work while the pointer or the focus is in the graph editor, and win there. */
+  scope?: 'graph';
   /** "Ctrl+Shift+Z", "Shift+D", "Space", "?"; Ctrl also matches Cmd. The first is the one shown. */
   shortcuts?: string[];
   /** Shown in the tool bar, with this short text. */
@@ -36,7 +42,34 @@ export interface Action {
   checked?(app: AppContext): boolean;
 }
 
+export const MENUS = ['File', 'Edit', 'Create', 'View', 'Keys', 'Playback', 'Render', 'Help'] as const;
+
 const hasSelection = (app: AppContext) => app.session.selection.all.length > 0;
+const graphOpen = (app: AppContext) => app.graphEditorOpen;
+const hasSelectedKeys = (app: AppContext) => app.graphEditorOpen && app.graph.selectedKeys().length > 0;
+
+/** A Keys menu action: works on the graph editor, enabled while it is open (and, by default, has selected keys). */
+function keys(id: string, label: string, run: (graph: GraphSession, app: AppContext) => void, extra: Partial<Action> = {}): Action {
+  return { id: `keys-${id}`, label, menu: 'Keys', scope: 'graph', enabled: hasSelectedKeys, run: (app) => run(app.graph, app), ...extra };
+}
+
+const INTERPOLATION_ACTIONS = (['BEZIER', 'LINEAR', 'CONSTANT'] as const).map((i: Interpolation) =>
+  keys(`interpolation-${i.toLowerCase()}`, `Interpolation: ${i[0]}${i.slice(1).toLowerCase()}`, (g) => g.setInterpolation(i)),
+);
+const HANDLE_ACTIONS = (
+  [
+    ['FREE', 'Free'],
+    ['ALIGNED', 'Aligned'],
+    ['VECTOR', 'Vector'],
+    ['AUTO', 'Auto'],
+    ['AUTO_CLAMPED', 'Auto Clamped'],
+  ] as const
+).map(([h, label]: readonly [HandleType, string]) => keys(`handle-${h.toLowerCase().replace('_', '-')}`, `Handle: ${label}`, (g) => g.setHandleType(h)));
+const EXTRAPOLATION_ACTIONS = (['CONSTANT', 'LINEAR'] as const).map((e: Extrapolation) =>
+  keys(`extrapolation-${e.toLowerCase()}`, `Extrapolation: ${e[0]}${e.slice(1).toLowerCase()}`, (g) => g.setExtrapolation(e), {
+    enabled: (app) => app.graphEditorOpen && app.graph.curves().length > 0,
+  }),
+);
 
 function create(type: ObjectType): Action {
   return {
@@ -199,6 +232,35 @@ export const ACTIONS: Action[] = [
     enabled: ({ session }) => session.scene.objects.some((o) => o.type === 'Camera'),
   },
 
+  keys('frame-all', 'Frame All Curves', (g) => g.frameAll(), { shortcuts: ['Home', 'A'], enabled: graphOpen }),
+  keys('frame-selected', 'Frame Selected Keys', (g) => g.frameSelected(), { shortcuts: ['F'], enabled: graphOpen }),
+  keys('normalise', 'Normalised View', (g) => g.set('normalised', !g.normalised), {
+    shortcuts: ['N'],
+    enabled: graphOpen,
+    checked: (app) => app.graph.normalised,
+  }),
+  keys('select-all', 'Select All Keys', (g) => g.select(g.curves().flatMap((c) => c.object.channels[c.channel]!.keys.map((k) => k.id)), 'replace'), {
+    shortcuts: ['Ctrl+A'],
+    enabled: graphOpen,
+  }),
+  keys('delete', 'Delete Keys', (g) => g.deleteSelected(), { shortcuts: ['Delete', 'Backspace', 'X'] }),
+  keys('copy', 'Copy Keys', (g) => g.copy(), { shortcuts: ['Ctrl+C'] }),
+  keys('paste', 'Paste Keys at Current Frame', (g) => g.paste(), { shortcuts: ['Ctrl+V'], enabled: (app) => app.graphEditorOpen && app.graph.canPaste }),
+  keys('interpolation', 'Interpolation…', (_, app) => app.showPopup('Interpolation', INTERPOLATION_ACTIONS.map((a) => a.id)), { shortcuts: ['T'] }),
+  ...INTERPOLATION_ACTIONS,
+  keys('handle', 'Handle Type…', (_, app) => app.showPopup('Handle type', HANDLE_ACTIONS.map((a) => a.id)), { shortcuts: ['V'] }),
+  ...HANDLE_ACTIONS,
+  keys('flatten', 'Flatten Tangents', (g) => g.flatten()),
+  keys('snap', 'Snap Keys to Frames', (g) => g.snapSelected(), { shortcuts: ['Shift+S'] }),
+  keys('euler-filter', 'Euler Filter', (g) => g.eulerFilter(), {
+    enabled: (app) => app.graphEditorOpen && app.graph.curves().some((c) => c.channel >= 3 && c.channel < 6),
+  }),
+  keys('extrapolation', 'Extrapolation…', (_, app) => app.showPopup('Extrapolation', EXTRAPOLATION_ACTIONS.map((a) => a.id)), {
+    shortcuts: ['Shift+E'],
+    enabled: EXTRAPOLATION_ACTIONS[0]!.enabled!,
+  }),
+  ...EXTRAPOLATION_ACTIONS,
+
   { id: 'play', label: 'Play / Pause', menu: 'Playback', shortcuts: ['Space'], toolbar: '▶', run: ({ playback }) => playback.toggle() },
   { id: 'stop', label: 'Stop and Return to Start', menu: 'Playback', shortcuts: ['Shift+Space'], run: ({ playback }) => playback.stop() },
   {
@@ -251,7 +313,6 @@ export const ACTIONS: Action[] = [
   { id: 'help', label: 'Keyboard Shortcuts', menu: 'Help', shortcuts: ['?'], run: ({ showHelp }) => showHelp() },
 ];
 
-export const MENUS = ['File', 'Edit', 'Create', 'View', 'Playback', 'Render', 'Help'] as const;
 
 /** Whether a key event is one of an action's shortcuts. */
 export function matchesShortcut(shortcut: string, event: KeyboardEvent): boolean {
@@ -267,7 +328,11 @@ export function matchesShortcut(shortcut: string, event: KeyboardEvent): boolean
   return key.length === 1 ? event.key.toLowerCase() === key.toLowerCase() : event.key === key;
 }
 
-/** The action a key event triggers, if any. */
-export function actionForKey(event: KeyboardEvent): Action | undefined {
-  return ACTIONS.find((a) => a.shortcuts?.some((s) => matchesShortcut(s, event)));
+/**
+ * The action a key event triggers, if any. In the graph editor its own actions win (F frames keys there, objects in
+ * the viewport); elsewhere they do not answer.
+ */
+export function actionForKey(event: KeyboardEvent, inGraph = false): Action | undefined {
+  const matching = ACTIONS.filter((a) => a.shortcuts?.some((s) => matchesShortcut(s, event)));
+  return inGraph ? (matching.find((a) => a.scope === 'graph') ?? matching[0]) : matching.find((a) => a.scope !== 'graph');
 }

@@ -3,6 +3,7 @@ import { CHANNEL_TYPES, type ChannelType } from '../core/types.js';
 import { writeScene } from '../io/writeScene.js';
 import type { AppContext } from './actions.js';
 import { type Autosave, autosaves } from './autosave.js';
+import { drawGraph } from './graph/drawGraph.js';
 
 /**
  * `window.playground`: a small scripting handle on the running editor, for tests and for users who script it
@@ -32,6 +33,14 @@ export interface PlaygroundHandle {
   /** Writes the autosave now and resolves when it is stored; the newest autosave's scene file. */
   autosaveNow(): Promise<void>;
   newestAutosave(): Promise<string | null>;
+  /** Ids of the keys selected in the graph editor. */
+  selectedKeys(): number[];
+  undo(): boolean;
+  /**
+   * Redraws the graph editor now and returns the milliseconds it took, rasterising included (a one-pixel read
+   * forces the canvas to finish); -1 when it is closed.
+   */
+  redrawGraph(): number;
   channels: readonly ChannelType[];
 }
 
@@ -53,6 +62,16 @@ export function installAutomation(app: AppContext, autosave: Autosave): Playgrou
     frameTiming: () => ({ ...(app.viewport?.timing ?? { update: 0, render: 0 }) }),
     autosaveNow: () => autosave.saveNow(),
     newestAutosave: async () => (await autosaves())[0]?.text ?? null,
+    selectedKeys: () => [...app.graph.selection],
+    undo: () => session.history.undo(),
+    redrawGraph: () => {
+      const canvas = document.querySelector<HTMLCanvasElement>('canvas.graph-canvas');
+      if (!canvas) return -1;
+      const start = performance.now();
+      drawGraph(canvas, app.graph, app.graph.curves(), null);
+      canvas.getContext('2d')!.getImageData(0, 0, 1, 1);
+      return performance.now() - start;
+    },
     channels: CHANNEL_TYPES,
   };
   (window as unknown as { playground: PlaygroundHandle }).playground = handle;

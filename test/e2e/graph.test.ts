@@ -12,10 +12,32 @@ afterAll(async () => {
 
 /** Where a (frame, value) point of the curves is on the page, from the window the graph editor shows. */
 async function graphPoint(page: Page, frame: number, value: number): Promise<{ x: number; y: number }> {
+  await settle(page);
   const canvas = page.getByRole('application', { name: 'Curves' });
   const box = (await canvas.boundingBox())!;
   const [f0, f1, v0, v1] = (await canvas.getAttribute('data-view'))!.split(',').map(Number) as [number, number, number, number];
   return { x: box.x + ((frame - f0) / (f1 - f0)) * box.width, y: box.y + box.height - ((value - v0) / (v1 - v0)) * box.height };
+}
+
+type Point = { x: number; y: number };
+
+/** Values of the ball's height at 50 frames across the animation. */
+async function heightSamples(page: Page): Promise<number[]> {
+  return page.evaluate(() => {
+    const p = (window as never as { playground: { evaluate(i: number, c: string, f: number): number } }).playground;
+    return Array.from({ length: 50 }, (_, i) => p.evaluate(2, 'TRANSLATE_Y', 0.3 + i * 0.95));
+  });
+}
+
+async function ctrlClick(page: Page, at: Point): Promise<void> {
+  await page.keyboard.down('Control');
+  await page.mouse.click(at.x, at.y);
+  await page.keyboard.up('Control');
+}
+
+/** Box-selects the keys around a point of the curves (±size pixels). */
+async function boxSelect(page: Page, at: Point, size = 15): Promise<void> {
+  await drag(page, { x: at.x - size, y: at.y - size }, { x: at.x + size, y: at.y + size });
 }
 
 /** The editor with the ball selected and the graph editor showing its height curve alone. */
@@ -67,5 +89,166 @@ describe('graph editor', () => {
     for (let f = 24; f <= 36; f += 0.5) {
       expect(Number.isFinite(await page.evaluate((t) => (window as never as { playground: { evaluate(i: number, c: string, x: number): number } }).playground.evaluate(2, 'TRANSLATE_Y', t), f))).toBe(true);
     }
+  });
+});
+
+describe('graph editor editing', () => {
+  it('inserts, sets linear, pastes and deletes keys; undoing everything gives the start file', async () => {
+    const page = await ballHeightCurve();
+    const start = await pg(page, (p) => p.getSceneXML());
+    const samples = await heightSamples(page);
+
+    // Ctrl+click on the curve at frame 18: a key there, the curve unchanged at 50 frames.
+    const onCurve = await graphPoint(page, 18, await pg(page, (p) => p.evaluate(2, 'TRANSLATE_Y', 18)));
+    await ctrlClick(page, onCurve);
+    const withKey = await pg(page, (p) => p.getSceneXML());
+    expect(withKey).toMatch(/<Keyframe Id="\d+" Frame="18" /);
+    const after = await heightSamples(page);
+    for (let i = 0; i < samples.length; i++) expect(after[i]).toBeCloseTo(samples[i]!, 9);
+
+    // Select the key at frame 12 and make its segment linear through the T menu: the midpoint is the average.
+    await page.mouse.click((await graphPoint(page, 12, 0.5)).x, (await graphPoint(page, 12, 0.5)).y);
+    expect(await pg(page, (p) => p.selectedKeys())).toEqual([6]);
+    await page.keyboard.press('t');
+    await page.getByRole('menu', { name: 'Interpolation' }).getByRole('menuitem', { name: 'Linear' }).click();
+    const value18 = await pg(page, (p) => p.evaluate(2, 'TRANSLATE_Y', 18));
+    expect(await pg(page, (p) => p.evaluate(2, 'TRANSLATE_Y', 15))).toBeCloseTo((0.5 + value18) / 2, 9);
+
+    // Copy the keys at 24 and 36, paste them at frame 60 (outside the scene's range, as Blender allows).
+    const k24 = await graphPoint(page, 24, 3);
+    const k36 = await graphPoint(page, 36, 0.5);
+    await drag(page, { x: k24.x - 8, y: k24.y - 8 }, { x: k36.x + 8, y: k36.y + 8 });
+    expect((await pg(page, (p) => p.selectedKeys())).sort()).toEqual([7, 8]);
+    await page.keyboard.press('Control+c');
+    await pg(page, (p) => p.setFrame(60));
+    await page.keyboard.press('Control+v');
+    expect(await pg(page, (p) => p.evaluate(2, 'TRANSLATE_Y', 60))).toBe(3);
+    expect(await pg(page, (p) => p.evaluate(2, 'TRANSLATE_Y', 72))).toBe(0.5);
+    expect(await pg(page, (p) => p.evaluate(2, 'TRANSLATE_Y', 24))).toBe(3);
+    expect(await pg(page, (p) => p.selectedKeys())).toHaveLength(2);
+
+    // Box-select the original key at 24 and delete it: the curve joins its neighbours, the ball stays.
+    await pg(page, (p) => p.setFrame(0));
+    await page.keyboard.press('Home');
+    await boxSelect(page, await graphPoint(page, 24, 3), 8);
+    await page.keyboard.press('Delete');
+    const deleted = await pg(page, (p) => p.getSceneXML());
+    expect(deleted).not.toMatch(/Frame="24" /);
+    expect(deleted).toContain('Name="Ball"');
+    expect(await pg(page, (p) => p.evaluate(2, 'TRANSLATE_Y', 36))).toBe(0.5);
+    expect(await pg(page, (p) => p.evaluate(2, 'TRANSLATE_Y', 24))).toBeLessThan(3);
+
+    // Undo everything: the file is the one we started from.
+    while (await pg(page, (p) => p.undo()));
+    expect(await pg(page, (p) => p.getSceneXML())).toBe(start);
+  });
+
+  it('keys stop short of their neighbours; the value panel shows mixed values and sets all selected keys', async () => {
+    const page = await ballHeightCurve();
+    const key = await graphPoint(page, 24, 3);
+    const far = await graphPoint(page, 45, 3);
+    await drag(page, key, far);
+    // Snapping on: the key stops on frame 35, the last whole frame before its neighbour at 36.
+    expect(await pg(page, (p) => p.getSceneXML())).toMatch(/Frame="35" Value="3"/);
+    expect(await pg(page, (p) => p.evaluate(2, 'TRANSLATE_Y', 36))).toBe(0.5);
+    await page.keyboard.press('Control+z');
+
+    // Two keys with different values: the value field is mixed; a typed value sets both.
+    const k24 = await graphPoint(page, 24, 3);
+    const k36 = await graphPoint(page, 36, 0.5);
+    const k48 = await graphPoint(page, 48, 2);
+    await drag(page, { x: k24.x - 12, y: k24.y - 12 }, { x: k48.x + 12, y: k36.y + 12 });
+    const panel = page.getByRole('complementary', { name: 'Selected keys' });
+    await expect.poll(() => panel.getByText('3 keys selected').count()).toBe(1);
+    const value = panel.getByRole('spinbutton', { name: 'Key value' });
+    expect(await value.inputValue()).toBe('');
+    expect(await value.getAttribute('placeholder')).toBe('—');
+    expect(await panel.getByRole('combobox', { name: 'Key handle' }).inputValue()).toBe('');
+    await value.fill('2.5');
+    await value.press('Enter');
+    expect(await pg(page, (p) => [24, 36, 48].map((f) => p.evaluate(2, 'TRANSLATE_Y', f)))).toEqual([2.5, 2.5, 2.5]);
+    expect(await value.inputValue()).toBe('2.5');
+    // The handle type of all three at once.
+    await panel.getByRole('combobox', { name: 'Key handle' }).selectOption('VECTOR');
+    expect((await pg(page, (p) => p.getSceneXML())).match(/Value="2\.5" Handle="VECTOR"/g)).toHaveLength(3);
+  });
+
+  it('a locked curve shows but does not edit; Ctrl+click in empty space keys the active channel', async () => {
+    const page = await ballHeightCurve();
+    await page.getByRole('button', { name: 'Lock Ball Translate Y' }).click();
+    const before = await pg(page, (p) => p.getSceneXML());
+    const key = await graphPoint(page, 24, 3);
+    await drag(page, key, { x: key.x, y: key.y - 60 });
+    expect(await pg(page, (p) => p.getSceneXML())).toBe(before);
+    expect(await pg(page, (p) => p.selectedKeys())).toEqual([]);
+    await page.getByRole('button', { name: 'Lock Ball Translate Y' }).click();
+
+    // Translate Z has no keys: make it the active channel from the list, then Ctrl+click where no curve is.
+    await page.getByRole('treeitem', { name: 'Ball Translate Z' }).click();
+    const empty = await graphPoint(page, 10, 2);
+    await ctrlClick(page, empty);
+    const z = await pg(page, (p) => p.evaluate(2, 'TRANSLATE_Z', 10));
+    expect(z).toBeGreaterThan(1.9);
+    expect(z).toBeLessThan(2.1);
+    expect(await pg(page, (p) => p.getSceneXML())).toMatch(/<Channel Type="TRANSLATE_Z" Extrapolation="CONSTANT">\s*<Keyframe Id="\d+" Frame="10" /);
+  });
+
+  it('dragging the frame line scrubs; F frames the selected keys; the normalised view fits every curve in -1..1', async () => {
+    const page = await ballHeightCurve();
+    const canvas = page.getByRole('application', { name: 'Curves' });
+    const line = await graphPoint(page, 0, 0);
+    const box = (await canvas.boundingBox())!;
+    const to = await graphPoint(page, 20, 0);
+    await drag(page, { x: line.x, y: box.y + 4 }, { x: to.x, y: box.y + 4 });
+    expect(await pg(page, (p) => p.getFrame())).toBe(20);
+
+    const view = async () => {
+      await settle(page);
+      return (await canvas.getAttribute('data-view'))!.split(',').map(Number);
+    };
+    const all = await view();
+    await page.mouse.click((await graphPoint(page, 12, 0.5)).x, (await graphPoint(page, 12, 0.5)).y);
+    await page.keyboard.press('f');
+    const selected = await view();
+    expect(selected[1]! - selected[0]!).toBeLessThan((all[1]! - all[0]!) / 4);
+    expect(selected[0]! < 12 && selected[1]! > 12).toBe(true);
+
+    await page.getByRole('treeitem', { name: 'Ball Translate X' }).click({ modifiers: ['Shift'] });
+    // Turning it on frames the curves anew.
+    await page.getByRole('checkbox', { name: 'Normalised view' }).check();
+    const [, , v0, v1] = await view();
+    expect(v0).toBeGreaterThan(-2);
+    expect(v1).toBeLessThan(2);
+    // X runs from -6 to 6 and Y from 0.5 to 4: normalised, both keys ends sit at -1 or 1 on screen.
+    const x48 = await graphPoint(page, 48, 1);
+    await page.mouse.click(x48.x, x48.y);
+    expect(await pg(page, (p) => p.selectedKeys())).toEqual([4]);
+  });
+
+  it('the Euler filter removes a 350° jump in a rotation curve', async () => {
+    const page = await app.open();
+    const xml = await pg(page, (p) => p.getSceneXML());
+    const [head, ball] = xml.split('Name="Ball"') as [string, string];
+    const jump = ball.replace(
+      '<Channel Type="ROTATE_Z" Extrapolation="CONSTANT"/>',
+      '<Channel Type="ROTATE_Z" Extrapolation="CONSTANT">' +
+        [[900, 0, 170], [901, 10, -180], [902, 20, -170]]
+          .map(([id, f, v]) => `<Keyframe Id="${id}" Frame="${f}" Value="${v}" Handle="AUTO_CLAMPED" Interpolation="BEZIER"><InTangent x="0" y="0"/><OutTangent x="0" y="0"/></Keyframe>`)
+          .join('') +
+        '</Channel>',
+    );
+    expect(await page.evaluate((text) => (window as never as { playground: { loadSceneXML(t: string): boolean } }).playground.loadSceneXML(text), `${head}Name="Ball"${jump}`)).toBe(true);
+    await pg(page, (p) => p.select([2]));
+    await page.keyboard.press('g');
+    await page.getByRole('treeitem', { name: 'Ball Rotate Z' }).click();
+    expect(await pg(page, (p) => p.evaluate(2, 'ROTATE_Z', 5))).toBeLessThan(0);
+    await page.getByRole('menuitem', { name: 'Keys' }).click();
+    await page.getByRole('menuitem', { name: 'Euler Filter' }).click();
+    expect(await pg(page, (p) => p.evaluate(2, 'ROTATE_Z', 10))).toBe(180);
+    expect(await pg(page, (p) => p.evaluate(2, 'ROTATE_Z', 20))).toBe(190);
+    const values = await page.evaluate(() =>
+      Array.from({ length: 41 }, (_, i) => (window as never as { playground: { evaluate(i: number, c: string, f: number): number } }).playground.evaluate(2, 'ROTATE_Z', i * 0.5)),
+    );
+    for (let i = 1; i < values.length; i++) expect(Math.abs(values[i]! - values[i - 1]!)).toBeLessThan(5);
   });
 });

@@ -4,6 +4,7 @@ import { actionForKey, type AppContext } from '../actions.js';
 import { installAutomation } from '../automation.js';
 import { Autosave, type AutosaveEntry, autosaves } from '../autosave.js';
 import { FileService } from '../FileService.js';
+import { GraphSession } from '../graph/GraphSession.js';
 import type { EditorSession } from '../session/EditorSession.js';
 import { Playback } from '../session/Playback.js';
 import { Dialog } from './Dialog.js';
@@ -12,6 +13,7 @@ import { GraphEditor } from './GraphEditor.js';
 import { HelpOverlay } from './HelpOverlay.js';
 import { MenuBar } from './MenuBar.js';
 import { ObjectPanel } from './ObjectPanel.js';
+import { type Popup, PopupMenu } from './PopupMenu.js';
 import { RecoveryDialog } from './RecoveryDialog.js';
 import { Splitter } from './Splitter.js';
 import { Timeline } from './Timeline.js';
@@ -28,6 +30,8 @@ export function App({ session }: { session: EditorSession }) {
   const [panelWidth, setPanelWidth] = useState(300);
   const [recovery, setRecovery] = useState<AutosaveEntry[] | null>(null);
   const [graphOpen, setGraphOpen] = useState(false);
+  const [popup, setPopup] = useState<Popup | null>(null);
+  const pointer = useRef({ x: 200, y: 200 });
 
   const app: AppContext = useMemo(() => {
     const files = new FileService(session, (title, message) => setError({ title, message }));
@@ -40,6 +44,8 @@ export function App({ session }: { session: EditorSession }) {
       showExport: () => setExporting(true),
       graphEditorOpen: false,
       toggleGraphEditor: () => setGraphOpen((open) => !open),
+      graph: new GraphSession(session),
+      showPopup: (title, actionIds) => setPopup({ title, actionIds, ...pointer.current }),
     };
   }, [session]);
   app.viewport = viewport;
@@ -64,8 +70,9 @@ export function App({ session }: { session: EditorSession }) {
   useEffect(() => {
     const onKey = (e: KeyboardEvent) => {
       const target = e.target as HTMLElement;
-      if (target.closest('input, select, textarea, dialog')) return;
-      const action = actionForKey(e);
+      if (target.closest('input, select, textarea, dialog, [role="menu"]')) return;
+      const inGraph = app.graphEditorOpen && (app.graph.hovered || target.closest('.graph-editor') !== null);
+      const action = actionForKey(e, inGraph);
       if (!action || action.enabled?.(app) === false) return;
       e.preventDefault();
       action.run(app);
@@ -73,10 +80,15 @@ export function App({ session }: { session: EditorSession }) {
     const beforeUnload = (e: BeforeUnloadEvent) => {
       if (session.history.isModified) e.preventDefault();
     };
+    const onPointer = (e: PointerEvent) => {
+      pointer.current = { x: e.clientX, y: e.clientY };
+    };
     window.addEventListener('keydown', onKey);
+    window.addEventListener('pointermove', onPointer);
     window.addEventListener('beforeunload', beforeUnload);
     return () => {
       window.removeEventListener('keydown', onKey);
+      window.removeEventListener('pointermove', onPointer);
       window.removeEventListener('beforeunload', beforeUnload);
     };
   }, [app, session]);
@@ -86,6 +98,7 @@ export function App({ session }: { session: EditorSession }) {
     document.title = `${session.fileName ?? 'Untitled'}${session.history.isModified ? ' •' : ''} — Animation Playground`;
   });
 
+  const closePopup = useCallback(() => setPopup(null), []);
   const onDrop = useCallback(
     (e: React.DragEvent) => {
       e.preventDefault();
@@ -110,8 +123,9 @@ export function App({ session }: { session: EditorSession }) {
       </main>
       <Splitter label="Resize object panel" orientation="vertical" size={panelWidth} min={220} max={640} onResize={setPanelWidth} />
       <ObjectPanel session={session} />
-      {graphOpen && <GraphEditor session={session} />}
+      {graphOpen && <GraphEditor graph={app.graph} />}
       <Timeline app={app} />
+      {popup && <PopupMenu app={app} popup={popup} onClose={closePopup} />}
       {help && <HelpOverlay onClose={() => setHelp(false)} />}
       {recovery && (
         <RecoveryDialog

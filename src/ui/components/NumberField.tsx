@@ -7,6 +7,8 @@ interface Props {
   state?: string;
   step?: number;
   disabled?: boolean;
+  /** Several selected things with different values: the field shows none, and a typed value sets them all. */
+  mixed?: boolean;
   /** A value while scrubbing; `final` is true when the drag ends. */
   onScrub?: (value: number, phase: 'start' | 'move' | 'end' | 'cancel') => void;
   onCommit: (value: number) => void;
@@ -23,20 +25,21 @@ const STATE_TEXT: Record<string, string> = {
  * A numeric field as in 3D tools: type a value and press Enter, drag the grip to scrub, arrow keys step
  * (Shift: ten steps). Escape restores the value.
  */
-export function NumberField({ label, value, state = 'static', step = 0.1, disabled, onScrub, onCommit }: Props) {
-  const [text, setText] = useState(format(value));
+export function NumberField({ label, value, state = 'static', step = 0.1, disabled, mixed = false, onScrub, onCommit }: Props) {
+  const shown = mixed ? '' : format(value);
+  const [text, setText] = useState(shown);
   const [editing, setEditing] = useState(false);
   const scrub = useRef<{ x: number; start: number; moved: boolean } | null>(null);
 
   useEffect(() => {
-    if (!editing) setText(format(value));
-  }, [value, editing]);
+    if (!editing) setText(shown);
+  }, [shown, editing]);
 
   const commitText = () => {
     setEditing(false);
     const parsed = Number(text.trim());
-    if (text.trim() !== '' && Number.isFinite(parsed) && parsed !== value) onCommit(parsed);
-    else setText(format(value));
+    if (text.trim() !== '' && Number.isFinite(parsed) && (mixed || parsed !== value)) onCommit(parsed);
+    else setText(shown);
   };
 
   return (
@@ -70,7 +73,8 @@ export function NumberField({ label, value, state = 'static', step = 0.1, disabl
         role="spinbutton"
         aria-label={label}
         aria-valuenow={value}
-        aria-description={STATE_TEXT[state]}
+        aria-description={mixed ? 'mixed values' : STATE_TEXT[state]}
+        placeholder={mixed ? '—' : undefined}
         data-state={state}
         disabled={disabled}
         value={text}
@@ -83,10 +87,10 @@ export function NumberField({ label, value, state = 'static', step = 0.1, disabl
         onKeyDown={(e) => {
           if (e.key === 'Enter') e.currentTarget.blur();
           else if (e.key === 'Escape') {
-            setText(format(value));
+            setText(shown);
             setEditing(false);
             e.currentTarget.blur();
-          } else if (e.key === 'ArrowUp' || e.key === 'ArrowDown') {
+          } else if (!mixed && (e.key === 'ArrowUp' || e.key === 'ArrowDown')) {
             e.preventDefault();
             const next = round(value + (e.key === 'ArrowUp' ? 1 : -1) * step * (e.shiftKey ? 10 : 1));
             onCommit(next);

@@ -54,14 +54,15 @@ export class GraphView {
     }
   }
 
-  /** Shows the box (with a margin), never narrower than a frame or a tenth of a value. */
+  /** Shows the box (with a margin) about its centre, never narrower than four frames or a tenth of a value. */
   fit(frameMin: number, frameMax: number, valueMin: number, valueMax: number): void {
-    const frames = Math.max(frameMax - frameMin, 1);
-    const values = Math.max(valueMax - valueMin, 0.1);
-    this.frameStart = frameMin - frames * 0.08;
-    this.frameEnd = frameMax + frames * 0.08;
-    this.valueMin = valueMin - values * 0.15;
-    this.valueMax = valueMax + values * 0.15;
+    const frames = Math.max(frameMax - frameMin, 4) * 1.16;
+    const values = Math.max(valueMax - valueMin, 0.1) * 1.3;
+    const [frame, value] = [(frameMin + frameMax) / 2, (valueMin + valueMax) / 2];
+    this.frameStart = frame - frames / 2;
+    this.frameEnd = frame + frames / 2;
+    this.valueMin = value - values / 2;
+    this.valueMax = value + values / 2;
   }
 }
 

@@ -1,0 +1,59 @@
+import { useEffect, useRef } from 'react';
+import { ACTIONS, type AppContext } from '../actions.js';
+
+export interface Popup {
+  title: string;
+  actionIds: readonly string[];
+  x: number;
+  y: number;
+}
+
+/** A small menu of actions at the pointer (Blender's T and V menus); Escape or a click elsewhere closes it. */
+export function PopupMenu({ app, popup, onClose }: { app: AppContext; popup: Popup; onClose: () => void }) {
+  const element = useRef<HTMLDivElement>(null);
+  useEffect(() => {
+    element.current?.querySelector('button')?.focus();
+    const close = (e: PointerEvent) => {
+      if (!element.current?.contains(e.target as Node)) onClose();
+    };
+    window.addEventListener('pointerdown', close);
+    return () => window.removeEventListener('pointerdown', close);
+  }, [onClose]);
+  const actions = popup.actionIds.map((id) => ACTIONS.find((a) => a.id === id)!);
+  return (
+    <div
+      ref={element}
+      className="dropdown popup"
+      role="menu"
+      aria-label={popup.title}
+      style={{ left: Math.min(popup.x, window.innerWidth - 220), top: Math.min(popup.y, window.innerHeight - 40 - 28 * actions.length) }}
+      onKeyDown={(e) => {
+        e.stopPropagation();
+        if (e.key === 'Escape') onClose();
+        if (e.key === 'ArrowDown' || e.key === 'ArrowUp') {
+          const buttons = [...element.current!.querySelectorAll('button')];
+          const at = buttons.indexOf(document.activeElement as HTMLButtonElement);
+          buttons[(at + (e.key === 'ArrowDown' ? 1 : buttons.length - 1)) % buttons.length]?.focus();
+          e.preventDefault();
+        }
+      }}
+    >
+      <div className="popup-title">{popup.title}</div>
+      {actions.map((a) => (
+        <button
+          type="button"
+          role="menuitem"
+          key={a.id}
+          disabled={a.enabled?.(app) === false}
+          onClick={() => {
+            onClose();
+            a.run(app);
+          }}
+        >
+          <span className="check" />
+          <span className="label">{a.label.replace(/^[^:]+: /, '')}</span>
+        </button>
+      ))}
+    </div>
+  );
+}

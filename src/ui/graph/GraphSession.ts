@@ -1,0 +1,502 @@
+import { ChannelError, type Channel } from '../../core/Channel.js';
+import { ChannelCommand } from '../../core/commands/ChannelCommand.js';
+import { type Command, CompositeCommand } from '../../core/commands/Command.js';
+import { eulerFilter } from '../../core/eulerFilter.js';
+import type { Drag } from '../../core/History.js';
+import type { Keyframe } from '../../core/Keyframe.js';
+import {
+  deleteKeys,
+  flattenTangents,
+  frameShiftLimits,
+  insertKey,
+  insertKeyOnCurve,
+  moveKeys,
+  pasteKeys,
+  setExtrapolation,
+  setHandleType,
+  setInterpolation,
+  setKeyFields,
+  setTangent,
+  snapKeys,
+} from '../../core/keyEdits.js';
+import type { Scene } from '../../core/Scene.js';
+import type { SceneObject } from '../../core/SceneObject.js';
+import { CHANNEL_TYPES, type Extrapolation, type HandleType, type Interpolation } from '../../core/types.js';
+import type { EditorSession } from '../session/EditorSession.js';
+import { GraphView } from './GraphView.js';
+
+/**
+ * A curve on screen: one animated channel of one object. Its values are drawn as `(value - offset) * scale`, the
+ * identity unless the view is normalised (each curve scaled to -1..1).
+ */
+export interface CurveRef {
+  readonly object: SceneObject;
+  /** Index in CHANNEL_TYPES. */
+  readonly channel: number;
+  /** "objectId:channel", the name of the channel in the channel list. */
+  readonly name: string;
+  readonly scale: number;
+  readonly offset: number;
+}
+
+export type Hit =
+  | { kind: 'key'; curve: CurveRef; key: Keyframe }
+  | { kind: 'handle'; curve: CurveRef; key: Keyframe; side: 'in' | 'out' };
+
+/** Keys of one curve, as a selection or the clipboard holds them. */
+interface CurveKeys {
+  readonly curve: CurveRef;
+  readonly keys: Keyframe[];
+}
+
+interface ClipboardEntry {
+  readonly objectId: number;
+  readonly channel: number;
+  readonly keys: readonly Keyframe[];
+}
+
+/** Pixels from a key or handle within which the pointer hits it. */
+export const KEY_HIT = 7;
+export const HANDLE_HIT = 7;
+/** Closest that a dragged key comes to a neighbour without snapping, in frames. */
+const MIN_GAP = 0.01;
+
+export const channelName = (objectId: number, channel: number) => `${objectId}:${channel}`;
+
+/**
+ * The state and the edits of the interpolation editor, without DOM: which curves show, which are locked, the view,
+ * the selected keys (by key id, unique in a scene), the clipboard; and every edit as a command on the session's
+ * history. An edit a rule refuses (two keys on one frame) changes nothing and leaves its reason in `message`.
+ */
+export class GraphSession {
+  readonly view = new GraphView();
+  readonly hidden = new Set<string>();
+  readonly locked = new Set<string>();
+  selection = new Set<number>();
+  snap = true;
+  /** Handles drawn at a third of their length, as the seed's figures show them. */
+  thirds = true;
+  normalised = false;
+  /** The channel Ctrl+click in empty space keys: the last one clicked in the list or through a key. */
+  active: string | null = null;
+  /** Why the last edit was refused, until the next edit. */
+  message: string | null = null;
+  /** True while the pointer is over the editor: its shortcuts take precedence then (as with the focus in it). */
+  hovered = false;
+  version = 0;
+  private clipboard: ClipboardEntry[] = [];
+  private readonly listeners = new Set<() => void>();
+  private scene: Scene;
+  /** Normalisation frozen during a drag, so the curve under the pointer does not rescale while it moves. */
+  private frozenMaps: Map<string, { scale: number; offset: number }> | null = null;
+
+  constructor(readonly session: EditorSession) {
+    this.scene = session.scene;
+  }
+
+  subscribe(listener: () => void): () => void {
+    this.listeners.add(listener);
+    return () => this.listeners.delete(listener);
+  }
+
+  changed(): void {
+    this.version++;
+    for (const listener of this.listeners) listener();
+  }
+
+  set<K extends 'snap' | 'thirds' | 'normalised'>(option: K, on: boolean): void {
+    this.frozenMaps = null;
+    this[option] = on;
+    // Normalising changes every curve's scale: show them all on the new one.
+    if (option === 'normalised') this.frameAll();
+    this.changed();
+  }
+
+  /** The selected objects whose channels the list shows. */
+  objects(): SceneObject[] {
+    if (this.scene !== this.session.scene) {
+      // Another document: its key ids mean other keys.
+      this.scene = this.session.scene;
+      this.selection.clear();
+      this.clipboard = [];
+      this.active = null;
+    }
+    return this.session.selectedObjects();
+  }
+
+  /** The curves drawn: the shown, animated channels of the selected objects. */
+  curves(): CurveRef[] {
+    const curves: CurveRef[] = [];
+    for (const object of this.objects()) {
+      object.channels.forEach((channel, index) => {
+        const name = channelName(object.id, index);
+        if (channel.keys.length === 0 || this.hidden.has(name)) return;
+        const map = this.frozenMaps?.get(name) ?? (this.normalised ? normalisation(channel) : IDENTITY);
+        curves.push({ object, channel: index, name, ...map });
+      });
+    }
+    return curves;
+  }
+
+  /** Selected keys, by curve, of the curves shown and not locked. */
+  selectedKeys(curves = this.curves()): CurveKeys[] {
+    const result: CurveKeys[] = [];
+    if (this.selection.size === 0) return result;
+    for (const curve of curves) {
+      if (this.locked.has(curve.name)) continue;
+      const keys = channelOf(curve).keys.filter((k) => this.selection.has(k.id));
+      if (keys.length > 0) result.push({ curve, keys });
+    }
+    return result;
+  }
+
+  // Selection.
+
+  select(ids: Iterable<number>, mode: 'replace' | 'add' | 'remove' | 'toggle'): void {
+    if (mode === 'replace') this.selection = new Set(ids);
+    else for (const id of ids) {
+      if (mode === 'add' || (mode === 'toggle' && !this.selection.has(id))) this.selection.add(id);
+      else this.selection.delete(id);
+    }
+    this.changed();
+  }
+
+  /** The key or handle under a canvas point; handles of selected keys first, as they sit over other keys. */
+  hitTest(x: number, y: number, curves = this.curves()): Hit | null {
+    const v = this.view;
+    const f = this.thirds ? 1 / 3 : 1;
+    for (const curve of curves) {
+      if (this.locked.has(curve.name)) continue;
+      for (const key of channelOf(curve).keys) {
+        if (!this.selection.has(key.id)) continue;
+        for (const side of ['in', 'out'] as const) {
+          const t = side === 'in' ? key.inTangent : key.outTangent;
+          const hx = v.x(key.frame + t.x * f);
+          const hy = v.y(screenValue(curve, key.value + t.y * f));
+          if (Math.hypot(hx - x, hy - y) <= HANDLE_HIT) return { kind: 'handle', curve, key, side };
+        }
+      }
+    }
+    for (const curve of curves) {
+      if (this.locked.has(curve.name)) continue;
+      for (const key of channelOf(curve).keys) {
+        if (Math.abs(v.x(key.frame) - x) <= KEY_HIT && Math.abs(v.y(screenValue(curve, key.value)) - y) <= KEY_HIT) return { kind: 'key', curve, key };
+      }
+    }
+    return null;
+  }
+
+  /** The ids of the keys inside a box of canvas pixels. */
+  keysInBox(x0: number, y0: number, x1: number, y1: number, curves = this.curves()): number[] {
+    const [left, right] = [Math.min(x0, x1), Math.max(x0, x1)];
+    const [top, bottom] = [Math.min(y0, y1), Math.max(y0, y1)];
+    const ids: number[] = [];
+    for (const curve of curves) {
+      if (this.locked.has(curve.name)) continue;
+      for (const key of channelOf(curve).keys) {
+        const x = this.view.x(key.frame);
+        const y = this.view.y(screenValue(curve, key.value));
+        if (x >= left && x <= right && y >= top && y <= bottom) ids.push(key.id);
+      }
+    }
+    return ids;
+  }
+
+  /** The curve passing within `pixels` of a canvas point, if any. */
+  curveNear(x: number, y: number, pixels = 6, curves = this.curves()): CurveRef | null {
+    const frame = this.view.frameAt(x);
+    for (const curve of curves) {
+      if (this.locked.has(curve.name)) continue;
+      const value = this.session.evaluator.evaluateChannel(curve.object.id, CHANNEL_TYPES[curve.channel]!, frame);
+      if (Math.abs(this.view.y(screenValue(curve, value)) - y) <= pixels) return curve;
+    }
+    return null;
+  }
+
+  // View.
+
+  frameAll(): void {
+    this.fit(this.curves().map((curve) => ({ curve, keys: [...channelOf(curve).keys] })));
+  }
+
+  /** Frames the selected keys, or all when none is selected. */
+  frameSelected(): void {
+    const selected = this.selectedKeys();
+    if (selected.length === 0) this.frameAll();
+    else this.fit(selected);
+  }
+
+  private fit(groups: CurveKeys[]): void {
+    const frames: number[] = [];
+    const values: number[] = [];
+    for (const { curve, keys } of groups) {
+      for (const k of keys) {
+        frames.push(k.frame);
+        values.push(...[k.value, k.value + k.inTangent.y / 3, k.value + k.outTangent.y / 3].map((v) => screenValue(curve, v)));
+      }
+    }
+    if (frames.length === 0) return;
+    this.view.fit(Math.min(...frames), Math.max(...frames), Math.min(...values), Math.max(...values));
+    this.changed();
+  }
+
+  // Edits of the selected keys.
+
+  deleteSelected(): void {
+    this.editSelected('Delete keys', (c, ids) => deleteKeys(c, ids));
+    this.selection.clear();
+  }
+
+  setInterpolation(interpolation: Interpolation): void {
+    this.editSelected('Set interpolation', (c, ids) => setInterpolation(c, ids, interpolation));
+  }
+
+  setHandleType(handle: HandleType): void {
+    this.editSelected('Set handle type', (c, ids) => setHandleType(c, ids, handle));
+  }
+
+  flatten(): void {
+    this.editSelected('Flatten tangents', (c, ids) => flattenTangents(c, ids));
+  }
+
+  snapSelected(): void {
+    this.editSelected('Snap keys', (c, ids) => snapKeys(c, ids));
+  }
+
+  /** Sets the frame or the value of every selected key (the value panel). */
+  setFields(fields: { frame?: number; value?: number }): void {
+    this.editSelected('Set keys', (c, ids) => setKeyFields(c, ids, fields));
+  }
+
+  /** Sets one coordinate of a tangent of every selected key, keeping the other. */
+  setTangentField(side: 'in' | 'out', axis: 'x' | 'y', value: number): void {
+    this.editSelected('Set tangent', (c, ids) => {
+      let next = c;
+      for (const id of ids) {
+        const key = next.keys.find((k) => k.id === id)!;
+        const tangent = side === 'in' ? key.inTangent : key.outTangent;
+        next = setTangent(next, id, side, { ...tangent, [axis]: value });
+      }
+      return next;
+    });
+  }
+
+  /** Extrapolation of the curves with selected keys, or of every curve shown when no key is selected. */
+  setExtrapolation(extrapolation: Extrapolation): void {
+    const curves = this.targetCurves();
+    this.run('Set extrapolation', curves.map((curve) => this.channelCommand('Set extrapolation', curve, (c) => setExtrapolation(c, extrapolation))));
+  }
+
+  /** Unwraps 360° jumps in the rotation curves with selected keys, or in every rotation curve shown. */
+  eulerFilter(): void {
+    const curves = this.targetCurves().filter((curve) => CHANNEL_TYPES[curve.channel]!.startsWith('ROTATE_'));
+    this.run('Euler filter', curves.map((curve) => this.channelCommand('Euler filter', curve, (c) => eulerFilter(c))));
+  }
+
+  copy(): void {
+    const selected = this.selectedKeys();
+    if (selected.length === 0) return;
+    this.clipboard = selected.map(({ curve, keys }) => ({ objectId: curve.object.id, channel: curve.channel, keys }));
+    this.changed();
+  }
+
+  get canPaste(): boolean {
+    return this.clipboard.length > 0;
+  }
+
+  /**
+   * Pastes the copied keys onto the channels they came from, the earliest at the current frame (keys on the pasted
+   * frames are replaced); the pasted keys become the selection.
+   */
+  paste(): void {
+    const entries = this.clipboard.filter((e) => this.session.scene.object(e.objectId));
+    if (entries.length === 0) return;
+    const first = Math.min(...entries.flatMap((e) => e.keys.map((k) => k.frame)));
+    const offset = this.session.frame - first;
+    const pasted: number[] = [];
+    const commands = entries.map(
+      (e) =>
+        new ChannelCommand('Paste keys', e.objectId, CHANNEL_TYPES[e.channel]!, (c, scene) => {
+          const result = pasteKeys(c, e.keys, offset, () => scene.allocateId());
+          pasted.push(...result.ids);
+          return result.channel;
+        }),
+    );
+    if (this.run('Paste keys', commands)) this.select(pasted, 'replace');
+  }
+
+  // Inserting keys.
+
+  /** Ctrl+click: a key on the curve under the point without changing its shape, else one on the active channel. */
+  insertAt(x: number, y: number): void {
+    const curves = this.curves();
+    const near = this.curveNear(x, y, 6, curves);
+    const rawFrame = this.view.frameAt(x);
+    const frame = this.snap ? Math.round(rawFrame) : Math.round(rawFrame * 1000) / 1000;
+    if (near) {
+      const type = CHANNEL_TYPES[near.channel]!;
+      const valueAt = (f: number) => this.session.evaluator.evaluateChannel(near.object.id, type, f);
+      this.run('Insert key', [this.channelCommand('Insert key', near, (c, scene) => insertKeyOnCurve(c, scene.allocateId(), frame, valueAt))]);
+      return;
+    }
+    const active = this.activeChannel();
+    if (!active) return;
+    const curve = curves.find((c) => c.name === this.active);
+    const value = this.view.valueAt(y);
+    const real = curve ? value / curve.scale + curve.offset : value;
+    this.run('Insert key', [
+      new ChannelCommand('Insert key', active.objectId, CHANNEL_TYPES[active.channel]!, (c, scene) => insertKey(c, scene.allocateId(), frame, real)),
+    ]);
+  }
+
+  private activeChannel(): { objectId: number; channel: number } | null {
+    const objects = this.objects();
+    const name = this.active ?? this.curves()[0]?.name ?? null;
+    if (!name) return null;
+    const [objectId, channel] = name.split(':').map(Number) as [number, number];
+    if (!objects.some((o) => o.id === objectId) || this.locked.has(name)) return null;
+    return { objectId, channel };
+  }
+
+  // Drags.
+
+  /**
+   * Moving the selected keys: `update` takes the pointer's offset in frames and screen values. The keys stop short
+   * of their unselected neighbours; with snapping the grabbed key lands on whole frames.
+   */
+  beginKeyDrag(grabbed: Keyframe): { update(dFrame: number, dValue: number): void; commit(): void } {
+    const selected = this.selectedKeys();
+    this.frozenMaps = new Map(selected.map(({ curve }) => [curve.name, { scale: curve.scale, offset: curve.offset }]));
+    let min = -Infinity;
+    let max = Infinity;
+    for (const { curve, keys } of selected) {
+      const limits = frameShiftLimits(channelOf(curve), new Set(keys.map((k) => k.id)));
+      min = Math.max(min, limits.min);
+      max = Math.min(max, limits.max);
+    }
+    const drag = this.session.history.beginDrag();
+    return {
+      update: (dFrame, dValue) => {
+        const shift = limitShift(dFrame, min, max, this.snap ? grabbed.frame : null);
+        const parts = selected.map(({ curve, keys }) => {
+          const ids = new Set(keys.map((k) => k.id));
+          return this.channelCommand('Move keys', curve, (c) => moveKeys(c, ids, shift, dValue / curve.scale));
+        });
+        this.updateDrag(drag, new CompositeCommand('Move keys', parts));
+      },
+      commit: () => this.endDrag(drag),
+    };
+  }
+
+  /** Dragging one handle to a point given in frames and screen values. */
+  beginHandleDrag(hit: Extract<Hit, { kind: 'handle' }>): { update(frame: number, value: number): void; commit(): void } {
+    const { curve, key, side } = hit;
+    this.frozenMaps = new Map([[curve.name, { scale: curve.scale, offset: curve.offset }]]);
+    const length = this.thirds ? 3 : 1;
+    const drag = this.session.history.beginDrag();
+    return {
+      update: (frame, value) => {
+        const tangent = { x: (frame - key.frame) * length, y: (value / curve.scale + curve.offset - key.value) * length };
+        this.updateDrag(drag, this.channelCommand('Drag tangent', curve, (c) => setTangent(c, key.id, side, tangent)));
+      },
+      commit: () => this.endDrag(drag),
+    };
+  }
+
+  private updateDrag(drag: Drag, command: Command): void {
+    try {
+      drag.update(command);
+    } catch (error) {
+      // The previous position stays; the reason shows until the next edit.
+      if (!(error instanceof ChannelError)) throw error;
+      this.message = error.message;
+    }
+  }
+
+  private endDrag(drag: Drag): void {
+    drag.commit();
+    this.frozenMaps = null;
+    this.changed();
+  }
+
+  // Helpers.
+
+  /** Curves with selected keys, or every unlocked curve shown when no key is selected. */
+  private targetCurves(): CurveRef[] {
+    const selected = this.selectedKeys();
+    if (selected.length > 0) return selected.map((s) => s.curve);
+    return this.curves().filter((c) => !this.locked.has(c.name));
+  }
+
+  private editSelected(label: string, edit: (channel: Channel, ids: ReadonlySet<number>) => Channel): void {
+    const commands = this.selectedKeys().map(({ curve, keys }) => {
+      const ids = new Set(keys.map((k) => k.id));
+      return this.channelCommand(label, curve, (c) => edit(c, ids));
+    });
+    this.run(label, commands);
+  }
+
+  private channelCommand(label: string, curve: CurveRef, edit: (channel: Channel, scene: Scene) => Channel): ChannelCommand {
+    return new ChannelCommand(label, curve.object.id, CHANNEL_TYPES[curve.channel]!, edit);
+  }
+
+  /** Runs commands as one undo step; a refused edit changes nothing and sets `message`. */
+  private run(label: string, commands: Command[]): boolean {
+    if (commands.length === 0) return false;
+    this.message = null;
+    try {
+      this.session.execute(commands.length === 1 ? commands[0]! : new CompositeCommand(label, commands));
+      return true;
+    } catch (error) {
+      if (!(error instanceof ChannelError)) throw error;
+      this.message = error.message;
+      return false;
+    } finally {
+      this.changed();
+    }
+  }
+}
+
+const IDENTITY = { scale: 1, offset: 0 };
+
+function channelOf(curve: CurveRef): Channel {
+  return curve.object.channels[curve.channel]!;
+}
+
+/** A value as drawn on the curve's scale. */
+export function screenValue(curve: CurveRef, value: number): number {
+  return (value - curve.offset) * curve.scale;
+}
+
+/**
+ * The map that puts a channel's keys into -1..1, with the handles that shape it (those of Bezier segments, at full
+ * length), as Blender's normalisation does.
+ */
+function normalisation(channel: Channel): { scale: number; offset: number } {
+  let min = Infinity;
+  let max = -Infinity;
+  const include = (v: number) => {
+    min = Math.min(min, v);
+    max = Math.max(max, v);
+  };
+  channel.keys.forEach((k, i) => {
+    include(k.value);
+    if (i > 0 && channel.keys[i - 1]!.interpolation === 'BEZIER') include(k.value + k.inTangent.y);
+    if (i < channel.keys.length - 1 && k.interpolation === 'BEZIER') include(k.value + k.outTangent.y);
+  });
+  const range = max - min;
+  return range > 1e-9 ? { scale: 2 / range, offset: (min + max) / 2 } : { scale: 1, offset: min };
+}
+
+/**
+ * Limits a frame offset to the open interval (min, max), keeping a small gap. With snapping (`snapFrom` is the
+ * grabbed key's frame) the grabbed key lands on whole frames, stepping back a frame where that would reach a limit.
+ */
+export function limitShift(shift: number, min: number, max: number, snapFrom: number | null): number {
+  if (snapFrom === null) return max - min > 2 * MIN_GAP ? Math.min(Math.max(shift, min + MIN_GAP), max - MIN_GAP) : 0;
+  let d = Math.round(snapFrom + shift) - snapFrom;
+  // The last whole frame before a limit: t < snapFrom + max, t > snapFrom + min.
+  if (d >= max) d = Math.ceil(snapFrom + max) - 1 - snapFrom;
+  if (d <= min) d = Math.floor(snapFrom + min) + 1 - snapFrom;
+  return d > min && d < max ? d : 0;
+}

@@ -1,0 +1,155 @@
+import { endSlope } from '../../core/Evaluator.js';
+import { bezierControlPoints } from '../../core/Segment.js';
+import { crispCanvas } from '../components/crispCanvas.js';
+import { type CurveRef, type GraphSession, screenValue } from './GraphSession.js';
+import { tickStep } from './GraphView.js';
+
+export const AXIS_COLOURS = ['#e5534b', '#57ab5a', '#539bf5'];
+const KEY_SIZE = 7;
+const HANDLE_RADIUS = 4;
+const LEFT_MARGIN = 44;
+
+export interface Box {
+  x0: number;
+  y0: number;
+  x1: number;
+  y1: number;
+}
+
+/**
+ * Draws the graph editor: the scene's frame range, grid and labels, each curve exactly from its Bezier segments (the
+ * control points evaluation uses) with its extrapolation, keys, the handles of selected keys, the current frame and
+ * a selection box. Keys are batched into one path per colour: thousands of keys cost a few fills, not one each.
+ */
+export function drawGraph(canvas: HTMLCanvasElement, graph: GraphSession, curves: readonly CurveRef[], box: Box | null): void {
+  const { g, width, height } = crispCanvas(canvas);
+  const v = graph.view;
+  v.width = Math.max(1, width);
+  v.height = Math.max(1, height);
+  // The window shown, for scripts and tests that need to find a key on screen.
+  canvas.dataset.view = [v.frameStart, v.frameEnd, v.valueMin, v.valueMax].join(',');
+  g.fillStyle = '#1f2125';
+  g.fillRect(0, 0, width, height);
+
+  const { frameStart, frameEnd } = graph.session.scene.time;
+  g.fillStyle = '#262a30';
+  g.fillRect(v.x(frameStart), 0, v.x(frameEnd) - v.x(frameStart), height);
+  drawGrid(g, graph, width, height);
+
+  const selection = graph.selection;
+  const selectedKeys = new Path2D();
+  const keys = new Path2D();
+  const handles = new Path2D();
+  const handleLines = new Path2D();
+  const third = graph.thirds ? 1 / 3 : 1;
+  for (const curve of curves) {
+    const channel = curve.object.channels[curve.channel]!;
+    const locked = graph.locked.has(curve.name);
+    const y = (value: number) => v.y(screenValue(curve, value));
+    g.strokeStyle = AXIS_COLOURS[curve.channel % 3]!;
+    g.globalAlpha = locked ? 0.45 : 1;
+    g.lineWidth = 1.5;
+    g.beginPath();
+    const list = channel.keys;
+    const first = list[0]!;
+    const last = list[list.length - 1]!;
+    g.moveTo(0, y(first.value - endSlope(channel, 'start') * (first.frame - v.frameAt(0))));
+    g.lineTo(v.x(first.frame), y(first.value));
+    for (let i = 0; i < list.length - 1; i++) {
+      const a = list[i]!;
+      const b = list[i + 1]!;
+      if (a.interpolation === 'CONSTANT') {
+        g.lineTo(v.x(b.frame), y(a.value));
+        g.lineTo(v.x(b.frame), y(b.value));
+      } else if (a.interpolation === 'LINEAR') {
+        g.lineTo(v.x(b.frame), y(b.value));
+      } else {
+        const [x1, y1, x2, y2] = bezierControlPoints(a, b);
+        g.bezierCurveTo(v.x(a.frame + x1), y(a.value + y1), v.x(a.frame + x2), y(a.value + y2), v.x(b.frame), y(b.value));
+      }
+    }
+    g.lineTo(width, y(last.value + endSlope(channel, 'end') * (v.frameAt(width) - last.frame)));
+    g.stroke();
+    g.globalAlpha = 1;
+    if (locked) continue;
+
+    for (const key of list) {
+      const kx = v.x(key.frame);
+      const ky = y(key.value);
+      if (!selection.has(key.id)) {
+        keys.rect(kx - KEY_SIZE / 2, ky - KEY_SIZE / 2, KEY_SIZE, KEY_SIZE);
+        continue;
+      }
+      selectedKeys.rect(kx - KEY_SIZE / 2, ky - KEY_SIZE / 2, KEY_SIZE, KEY_SIZE);
+      const ix = v.x(key.frame + key.inTangent.x * third);
+      const iy = y(key.value + key.inTangent.y * third);
+      const ox = v.x(key.frame + key.outTangent.x * third);
+      const oy = y(key.value + key.outTangent.y * third);
+      handleLines.moveTo(ix, iy);
+      handleLines.lineTo(kx, ky);
+      handleLines.lineTo(ox, oy);
+      handles.moveTo(ix + HANDLE_RADIUS, iy);
+      handles.arc(ix, iy, HANDLE_RADIUS, 0, Math.PI * 2);
+      handles.moveTo(ox + HANDLE_RADIUS, oy);
+      handles.arc(ox, oy, HANDLE_RADIUS, 0, Math.PI * 2);
+    }
+  }
+  g.strokeStyle = '#c9cdd2';
+  g.lineWidth = 1;
+  g.stroke(handleLines);
+  g.fillStyle = '#c9cdd2';
+  g.fill(handles);
+  g.fillStyle = '#e8eaed';
+  g.fill(keys);
+  g.fillStyle = '#ffb347';
+  g.fill(selectedKeys);
+
+  // The current frame, with a grip at the top to drag it.
+  const x = Math.round(v.x(graph.session.frame));
+  g.fillStyle = '#4c9aff';
+  g.fillRect(x - 1, 0, 2, height);
+  g.fillRect(x - 5, 0, 10, 8);
+
+  if (box) {
+    g.strokeStyle = '#4c9aff';
+    g.setLineDash([4, 3]);
+    g.strokeRect(Math.min(box.x0, box.x1), Math.min(box.y0, box.y1), Math.abs(box.x1 - box.x0), Math.abs(box.y1 - box.y0));
+    g.setLineDash([]);
+  }
+}
+
+/** Grid lines and labels: frames along the bottom, values at the left, at steps that suit the zoom. */
+function drawGrid(g: CanvasRenderingContext2D, graph: GraphSession, width: number, height: number): void {
+  const v = graph.view;
+  const frameStep = Math.max(1, tickStep(v.scale.frames, 60));
+  const valueStep = tickStep(v.scale.values, 36);
+  const frames: number[] = [];
+  const values: number[] = [];
+  for (let f = Math.ceil(v.frameStart / frameStep) * frameStep; f <= v.frameEnd; f += frameStep) frames.push(f);
+  for (let value = Math.ceil(v.valueMin / valueStep) * valueStep; value <= v.valueMax; value += valueStep) values.push(value);
+  const grid = new Path2D();
+  for (const f of frames) {
+    const x = Math.round(v.x(f)) + 0.5;
+    grid.moveTo(x, 0);
+    grid.lineTo(x, height);
+  }
+  for (const value of values) {
+    const y = Math.round(v.y(value)) + 0.5;
+    grid.moveTo(LEFT_MARGIN, y);
+    grid.lineTo(width, y);
+  }
+  g.lineWidth = 1;
+  g.strokeStyle = '#30343b';
+  g.stroke(grid);
+
+  g.font = '11px system-ui, sans-serif';
+  g.fillStyle = '#8c939c';
+  g.textAlign = 'center';
+  for (const f of frames) g.fillText(String(Math.round(f * 1000) / 1000), Math.round(v.x(f)) + 0.5, height - 4);
+  g.textAlign = 'left';
+  for (const value of values) g.fillText(String(Math.round(value * 1e4) / 1e4), 4, Math.round(v.y(value)) + 4.5);
+  if (graph.normalised) {
+    g.textAlign = 'right';
+    g.fillText('normalised', width - 6, 14);
+  }
+}
