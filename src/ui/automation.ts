@@ -35,6 +35,7 @@ export interface PlaygroundHandle {
   newestAutosave(): Promise<string | null>;
   /** Ids of the keys selected in the graph editor. */
   selectedKeys(): number[];
+  selectKeys(ids: number[]): void;
   undo(): boolean;
   /**
    * Redraws the graph editor now and returns the milliseconds it took, rasterising included (a one-pixel read
@@ -63,6 +64,7 @@ export function installAutomation(app: AppContext, autosave: Autosave): Playgrou
     autosaveNow: () => autosave.saveNow(),
     newestAutosave: async () => (await autosaves())[0]?.text ?? null,
     selectedKeys: () => [...app.graph.selection],
+    selectKeys: (ids) => app.graph.select(ids, 'replace'),
     undo: () => session.history.undo(),
     redrawGraph: () => {
       const canvas = document.querySelector<HTMLCanvasElement>('canvas.graph-canvas');

@@ -58,6 +58,8 @@ interface ClipboardEntry {
 /** Pixels from a key or handle within which the pointer hits it. */
 export const KEY_HIT = 7;
 export const HANDLE_HIT = 7;
+/** Pixels by which a key counts as nearer than a handle at the same distance. */
+const KEY_PREFERENCE = 3;
 /** Closest that a dragged key comes to a neighbour without snapping, in frames. */
 const MIN_GAP = 0.01;
 
@@ -161,29 +163,38 @@ export class GraphSession {
     this.changed();
   }
 
-  /** The key or handle under a canvas point; handles of selected keys first, as they sit over other keys. */
+  /**
+   * The key or handle nearest a canvas point, within reach. A key wins over a handle as near as it: with dense keys
+   * short handles sit on their key, and a press there means the key.
+   */
   hitTest(x: number, y: number, curves = this.curves()): Hit | null {
     const v = this.view;
     const f = this.thirds ? 1 / 3 : 1;
+    let best: Hit | null = null;
+    let bestDistance = Infinity;
     for (const curve of curves) {
       if (this.locked.has(curve.name)) continue;
       for (const key of channelOf(curve).keys) {
+        const dx = Math.abs(v.x(key.frame) - x);
+        if (dx <= KEY_HIT) {
+          const keyDistance = Math.max(dx, Math.abs(v.y(screenValue(curve, key.value)) - y));
+          if (keyDistance <= KEY_HIT && keyDistance - KEY_PREFERENCE < bestDistance) {
+            best = { kind: 'key', curve, key };
+            bestDistance = keyDistance - KEY_PREFERENCE;
+          }
+        }
         if (!this.selection.has(key.id)) continue;
         for (const side of ['in', 'out'] as const) {
           const t = side === 'in' ? key.inTangent : key.outTangent;
-          const hx = v.x(key.frame + t.x * f);
-          const hy = v.y(screenValue(curve, key.value + t.y * f));
-          if (Math.hypot(hx - x, hy - y) <= HANDLE_HIT) return { kind: 'handle', curve, key, side };
+          const d = Math.hypot(v.x(key.frame + t.x * f) - x, v.y(screenValue(curve, key.value + t.y * f)) - y);
+          if (d <= HANDLE_HIT && d < bestDistance) {
+            best = { kind: 'handle', curve, key, side };
+            bestDistance = d;
+          }
         }
       }
     }
-    for (const curve of curves) {
-      if (this.locked.has(curve.name)) continue;
-      for (const key of channelOf(curve).keys) {
-        if (Math.abs(v.x(key.frame) - x) <= KEY_HIT && Math.abs(v.y(screenValue(curve, key.value)) - y) <= KEY_HIT) return { kind: 'key', curve, key };
-      }
-    }
-    return null;
+    return best;
   }
 
   /** The ids of the keys inside a box of canvas pixels. */

@@ -6,6 +6,7 @@ import { tickStep } from './GraphView.js';
 
 export const AXIS_COLOURS = ['#e5534b', '#57ab5a', '#539bf5'];
 const KEY_SIZE = 7;
+const HALF_KEY = 3;
 const HANDLE_RADIUS = 4;
 const LEFT_MARGIN = 44;
 
@@ -19,7 +20,7 @@ export interface Box {
 /**
  * Draws the graph editor: the scene's frame range, grid and labels, each curve exactly from its Bezier segments (the
  * control points evaluation uses) with its extrapolation, keys, the handles of selected keys, the current frame and
- * a selection box. Keys are batched into one path per colour: thousands of keys cost a few fills, not one each.
+ * a selection box. Keys are batched into a path per curve: thousands of keys cost a few fills, not one each.
  */
 export function drawGraph(canvas: HTMLCanvasElement, graph: GraphSession, curves: readonly CurveRef[], box: Box | null): void {
   const { g, width, height } = crispCanvas(canvas);
@@ -37,8 +38,9 @@ export function drawGraph(canvas: HTMLCanvasElement, graph: GraphSession, curves
   drawGrid(g, graph, width, height);
 
   const selection = graph.selection;
+  // Key squares on whole pixels, drawn after all curves: unselected ones a path per curve, then the selected.
+  const keys: Path2D[] = [];
   const selectedKeys = new Path2D();
-  const keys = new Path2D();
   const handles = new Path2D();
   const handleLines = new Path2D();
   const third = graph.thirds ? 1 / 3 : 1;
@@ -48,7 +50,8 @@ export function drawGraph(canvas: HTMLCanvasElement, graph: GraphSession, curves
     const y = (value: number) => v.y(screenValue(curve, value));
     g.strokeStyle = AXIS_COLOURS[curve.channel % 3]!;
     g.globalAlpha = locked ? 0.45 : 1;
-    g.lineWidth = 1.5;
+    // One CSS pixel: software rasterisers draw such hairlines many times faster than wider lines.
+    g.lineWidth = 1;
     g.beginPath();
     const list = channel.keys;
     const first = list[0]!;
@@ -73,14 +76,16 @@ export function drawGraph(canvas: HTMLCanvasElement, graph: GraphSession, curves
     g.globalAlpha = 1;
     if (locked) continue;
 
+    const curveKeys = new Path2D();
+    keys.push(curveKeys);
     for (const key of list) {
       const kx = v.x(key.frame);
       const ky = y(key.value);
       if (!selection.has(key.id)) {
-        keys.rect(kx - KEY_SIZE / 2, ky - KEY_SIZE / 2, KEY_SIZE, KEY_SIZE);
+        curveKeys.rect(Math.round(kx) - HALF_KEY, Math.round(ky) - HALF_KEY, KEY_SIZE, KEY_SIZE);
         continue;
       }
-      selectedKeys.rect(kx - KEY_SIZE / 2, ky - KEY_SIZE / 2, KEY_SIZE, KEY_SIZE);
+      selectedKeys.rect(Math.round(kx) - HALF_KEY, Math.round(ky) - HALF_KEY, KEY_SIZE, KEY_SIZE);
       const ix = v.x(key.frame + key.inTangent.x * third);
       const iy = y(key.value + key.inTangent.y * third);
       const ox = v.x(key.frame + key.outTangent.x * third);
@@ -99,8 +104,9 @@ export function drawGraph(canvas: HTMLCanvasElement, graph: GraphSession, curves
   g.stroke(handleLines);
   g.fillStyle = '#c9cdd2';
   g.fill(handles);
+  // A path of rectangles per curve: fewer canvas calls than a fillRect per key, and small enough paths to fill fast.
   g.fillStyle = '#e8eaed';
-  g.fill(keys);
+  for (const path of keys) g.fill(path);
   g.fillStyle = '#ffb347';
   g.fill(selectedKeys);
 

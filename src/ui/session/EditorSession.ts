@@ -59,6 +59,7 @@ export class EditorSession {
   private unsubscribeHistory: (() => void) | null = null;
   /** Increases with every change listeners should see; React reads it as the store's snapshot. */
   version = 0;
+  private notifying = false;
 
   constructor(scene: Scene, fileName: string | null = null) {
     this.open(scene, fileName);
@@ -101,10 +102,19 @@ export class EditorSession {
     return () => this.frameListeners.delete(listener);
   }
 
-  /** Tells the views that editor state changed (also for state kept here, such as the tool). */
+  /**
+   * Tells the views that editor state changed (also for state kept here, such as the tool). Listeners hear of it once
+   * per task, at its end: one drag update of a thousand keys changes ninety channels, and the views should follow
+   * once, not ninety times.
+   */
   changed(): void {
     this.version++;
-    for (const listener of this.listeners) listener();
+    if (this.notifying) return;
+    this.notifying = true;
+    queueMicrotask(() => {
+      this.notifying = false;
+      for (const listener of this.listeners) listener();
+    });
   }
 
   get frame(): number {
