@@ -107,6 +107,7 @@ async function graphView(page: Page): Promise<[number, number, number, number]> 
 
 try {
   const page = await openEditor(1700, 1200);
+  page.on('console', (m) => console.log('page:', m.text()));
   // The graph editor's canvas at 1280×720 CSS pixels (styles set through the CSSOM, which the app's CSP allows).
   await page.evaluate(() => {
     const editor = document.querySelector('.graph-editor') as HTMLElement;
@@ -154,7 +155,7 @@ try {
         g.fillStyle = '#1f2125';
         g.fillRect(0, 0, w, h);
         g.strokeStyle = '#57ab5a';
-        g.lineWidth = 1.5;
+        g.lineWidth = 1;
         g.beginPath();
         let start = true;
         for (let i = 0; i < segments.length; ) {
@@ -187,6 +188,7 @@ try {
           editor.push(ours);
         }
       }
+      const sp = (window as any).splits.slice(-30); console.log(JSON.stringify([0,1,2].map((i) => sp.map((x: number[]) => x[i]).sort((a: number, b: number) => a - b)[15])));
       return { editor, plain };
     },
     { samples: SAMPLES, view, segments, keyPoints },

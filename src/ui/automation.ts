@@ -70,7 +70,7 @@ export function installAutomation(app: AppContext, autosave: Autosave): Playgrou
       const canvas = document.querySelector<HTMLCanvasElement>('canvas.graph-canvas');
       if (!canvas) return -1;
       const start = performance.now();
-      drawGraph(canvas, app.graph, app.graph.curves(), null);
+      drawGraph(canvas, app.graph, app.graph.curves());
       canvas.getContext('2d')!.getImageData(0, 0, 1, 1);
       return performance.now() - start;
     },

@@ -1,5 +1,5 @@
 import { useEffect, useRef, useSyncExternalStore } from 'react';
-import { type Box, AXIS_COLOURS, drawGraph } from '../graph/drawGraph.js';
+import { type Box, AXIS_COLOURS, drawGraph, drawOverlay } from '../graph/drawGraph.js';
 import { type GraphSession, channelName } from '../graph/GraphSession.js';
 import { KeyPanel } from './KeyPanel.js';
 import { useSession } from './useSession.js';
@@ -26,35 +26,42 @@ export function GraphEditor({ graph }: { graph: GraphSession }) {
   useSession(session);
   useGraph(graph);
   const canvas = useRef<HTMLCanvasElement>(null);
+  const overlay = useRef<HTMLCanvasElement>(null);
   const box = useRef<Box | null>(null);
-  const pending = useRef(0);
+  const pending = useRef({ frame: 0, curves: false });
 
   const objects = graph.objects();
   const curves = graph.curves();
 
-  const drawNow = () => {
-    if (canvas.current) drawGraph(canvas.current, graph, graph.curves(), box.current);
+  /**
+   * Draws on the next animation frame, however many changes arrive before it: the curves when they or the view
+   * changed, the overlay (frame line, selection box) always.
+   */
+  const requestDraw = (what: 'all' | 'overlay' = 'all') => {
+    const p = pending.current;
+    if (what === 'all') p.curves = true;
+    if (p.frame !== 0) return;
+    p.frame = requestAnimationFrame(() => {
+      const curvesToo = p.curves;
+      p.frame = 0;
+      p.curves = false;
+      if (curvesToo && canvas.current) drawGraph(canvas.current, graph, graph.curves());
+      if (overlay.current) drawOverlay(overlay.current, graph, box.current);
+    });
   };
-  const requestDraw = () => {
-    if (pending.current === 0) {
-      pending.current = requestAnimationFrame(() => {
-        pending.current = 0;
-        drawNow();
-      });
-    }
-  };
-  // Resizes and played frames redraw too; the handlers read the latest state through `graph` on the frame.
+  // Resizes redraw everything, played frames the overlay alone; the handlers read the latest state on the frame.
   const latestRequest = useRef(requestDraw);
   latestRequest.current = requestDraw;
   useEffect(() => {
-    const observer = new ResizeObserver(() => latestRequest.current());
+    const observer = new ResizeObserver(() => latestRequest.current('all'));
     observer.observe(canvas.current!);
-    const off = session.subscribeFrame(() => latestRequest.current());
+    const off = session.subscribeFrame(() => latestRequest.current('overlay'));
+    const p = pending.current;
     return () => {
       observer.disconnect();
       off();
-      cancelAnimationFrame(pending.current);
-      pending.current = 0;
+      cancelAnimationFrame(p.frame);
+      p.frame = 0;
       graph.hovered = false;
     };
   }, [session, graph]);
@@ -113,12 +120,13 @@ export function GraphEditor({ graph }: { graph: GraphSession }) {
         element,
         (m) => {
           box.current = { x0, y0, x1: m.clientX - rect.left, y1: m.clientY - rect.top };
-          requestDraw();
+          requestDraw('overlay');
         },
         () => {
           const b = box.current!;
           box.current = null;
           graph.select(graph.keysInBox(b.x0, b.y0, b.x1, b.y1), mode);
+          requestDraw('overlay');
         },
       );
       return;
@@ -244,20 +252,23 @@ export function GraphEditor({ graph }: { graph: GraphSession }) {
           </div>
         ))}
       </div>
-      <canvas
-        ref={canvas}
-        className="graph-canvas"
-        role="application"
-        aria-label="Curves"
-        tabIndex={0}
-        onPointerDown={onPointerDown}
-        onWheel={(e) => {
-          const rect = e.currentTarget.getBoundingClientRect();
-          const axis = e.ctrlKey ? 'frames' : e.shiftKey ? 'values' : 'both';
-          graph.view.zoom(Math.exp(e.deltaY * 0.001), e.clientX - rect.left, e.clientY - rect.top, axis);
-          requestDraw();
-        }}
-      />
+      <div className="graph-canvas-area">
+        <canvas
+          ref={canvas}
+          className="graph-canvas"
+          role="application"
+          aria-label="Curves"
+          tabIndex={0}
+          onPointerDown={onPointerDown}
+          onWheel={(e) => {
+            const rect = e.currentTarget.getBoundingClientRect();
+            const axis = e.ctrlKey ? 'frames' : e.shiftKey ? 'values' : 'both';
+            graph.view.zoom(Math.exp(e.deltaY * 0.001), e.clientX - rect.left, e.clientY - rect.top, axis);
+            requestDraw();
+          }}
+        />
+        <canvas ref={overlay} className="graph-overlay" aria-hidden="true" />
+      </div>
       <KeyPanel graph={graph} />
     </section>
   );

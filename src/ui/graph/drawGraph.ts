@@ -18,11 +18,10 @@ export interface Box {
 }
 
 /**
- * Draws the graph editor: the scene's frame range, grid and labels, each curve exactly from its Bezier segments (the
- * control points evaluation uses) with its extrapolation, keys, the handles of selected keys, the current frame and
- * a selection box. Keys are batched into a path per curve: thousands of keys cost a few fills, not one each.
+ * Draws the graph editor's curves: the scene's frame range, grid and labels, each curve exactly from its Bezier
+ * segments (the control points evaluation uses) with its extrapolation, keys and the handles of selected keys.
  */
-export function drawGraph(canvas: HTMLCanvasElement, graph: GraphSession, curves: readonly CurveRef[], box: Box | null): void {
+export function drawGraph(canvas: HTMLCanvasElement, graph: GraphSession, curves: readonly CurveRef[]): void {
   const { g, width, height } = crispCanvas(canvas);
   const v = graph.view;
   v.width = Math.max(1, width);
@@ -38,9 +37,9 @@ export function drawGraph(canvas: HTMLCanvasElement, graph: GraphSession, curves
   drawGrid(g, graph, width, height);
 
   const selection = graph.selection;
-  // Key squares on whole pixels, drawn after all curves: unselected ones a path per curve, then the selected.
-  const keys: Path2D[] = [];
-  const selectedKeys = new Path2D();
+  // Key squares' corners on whole pixels (no antialiasing to do), drawn after all curves.
+  const keys: number[] = [];
+  const selectedKeys: number[] = [];
   const handles = new Path2D();
   const handleLines = new Path2D();
   const third = graph.thirds ? 1 / 3 : 1;
@@ -49,7 +48,7 @@ export function drawGraph(canvas: HTMLCanvasElement, graph: GraphSession, curves
     const locked = graph.locked.has(curve.name);
     const y = (value: number) => v.y(screenValue(curve, value));
     g.strokeStyle = AXIS_COLOURS[curve.channel % 3]!;
-    g.globalAlpha = locked ? 0.45 : 1;
+    if (locked) g.globalAlpha = 0.45;
     // One CSS pixel: software rasterisers draw such hairlines many times faster than wider lines.
     g.lineWidth = 1;
     g.beginPath();
@@ -73,19 +72,19 @@ export function drawGraph(canvas: HTMLCanvasElement, graph: GraphSession, curves
     }
     g.lineTo(width, y(last.value + endSlope(channel, 'end') * (v.frameAt(width) - last.frame)));
     g.stroke();
-    g.globalAlpha = 1;
-    if (locked) continue;
+    if (locked) {
+      g.globalAlpha = 1;
+      continue;
+    }
 
-    const curveKeys = new Path2D();
-    keys.push(curveKeys);
     for (const key of list) {
       const kx = v.x(key.frame);
       const ky = y(key.value);
       if (!selection.has(key.id)) {
-        curveKeys.rect(Math.round(kx) - HALF_KEY, Math.round(ky) - HALF_KEY, KEY_SIZE, KEY_SIZE);
+        keys.push(Math.round(kx) - HALF_KEY, Math.round(ky) - HALF_KEY);
         continue;
       }
-      selectedKeys.rect(Math.round(kx) - HALF_KEY, Math.round(ky) - HALF_KEY, KEY_SIZE, KEY_SIZE);
+      selectedKeys.push(Math.round(kx) - HALF_KEY, Math.round(ky) - HALF_KEY);
       const ix = v.x(key.frame + key.inTangent.x * third);
       const iy = y(key.value + key.inTangent.y * third);
       const ox = v.x(key.frame + key.outTangent.x * third);
@@ -104,18 +103,24 @@ export function drawGraph(canvas: HTMLCanvasElement, graph: GraphSession, curves
   g.stroke(handleLines);
   g.fillStyle = '#c9cdd2';
   g.fill(handles);
-  // A path of rectangles per curve: fewer canvas calls than a fillRect per key, and small enough paths to fill fast.
+  // A fillRect per key: cheaper than adding rectangles to paths, which costs as much per key and then a fill.
   g.fillStyle = '#e8eaed';
-  for (const path of keys) g.fill(path);
+  for (let i = 0; i < keys.length; i += 2) g.fillRect(keys[i]!, keys[i + 1]!, KEY_SIZE, KEY_SIZE);
   g.fillStyle = '#ffb347';
-  g.fill(selectedKeys);
+  for (let i = 0; i < selectedKeys.length; i += 2) g.fillRect(selectedKeys[i]!, selectedKeys[i + 1]!, KEY_SIZE, KEY_SIZE);
+}
 
-  // The current frame, with a grip at the top to drag it.
-  const x = Math.round(v.x(graph.session.frame));
+/**
+ * Draws what moves without the curves changing, on a transparent canvas over them: the current frame (with a grip
+ * at the top to drag it) and the selection box. Playback and scrubbing redraw only this.
+ */
+export function drawOverlay(canvas: HTMLCanvasElement, graph: GraphSession, box: Box | null): void {
+  const { g, width, height } = crispCanvas(canvas);
+  g.clearRect(0, 0, width, height);
+  const x = Math.round(graph.view.x(graph.session.frame));
   g.fillStyle = '#4c9aff';
   g.fillRect(x - 1, 0, 2, height);
   g.fillRect(x - 5, 0, 10, 8);
-
   if (box) {
     g.strokeStyle = '#4c9aff';
     g.setLineDash([4, 3]);
