@@ -218,9 +218,14 @@ class SceneFileReader {
         break;
       case 'InTangent':
       case 'OutTangent': {
-        const tangent = { x: this.number(attributes, 'x'), y: this.number(attributes, 'y') };
-        if (name === 'InTangent') this.keyframe!.inTangent = tangent;
-        else this.keyframe!.outTangent = tangent;
+        const x = this.number(attributes, 'x');
+        const y = this.number(attributes, 'y');
+        // Derived handles are recomputed from the keys; their stored tangents are checked but only a record.
+        const key = this.keyframe!;
+        if (key.handle === 'FREE' || key.handle === 'ALIGNED') {
+          if (name === 'InTangent') key.inTangent = { x, y };
+          else key.outTangent = { x, y };
+        }
         break;
       }
       case 'Channel':
@@ -516,16 +521,27 @@ function isWhitespace(text: string): boolean {
   return true;
 }
 
+// eslint-disable-next-line no-control-regex -- the class is "not ASCII", which starts at the control character 0
+const NON_ASCII = /[^\x00-\x7f]/g;
+
+/**
+ * The length of the text in UTF-8. Files are nearly all ASCII: a regular expression finds the other characters
+ * several times faster than a loop over every character, and each adds its extra bytes.
+ */
 function utf8Length(text: string): number {
-  let bytes = 0;
-  for (let i = 0; i < text.length; i++) {
-    const c = text.charCodeAt(i);
-    if (c < 0x80) bytes += 1;
-    else if (c < 0x800) bytes += 2;
-    else if (c >= 0xd800 && c < 0xdc00) {
-      bytes += 4;
-      i++;
-    } else bytes += 3;
+  let bytes = text.length;
+  NON_ASCII.lastIndex = 0;
+  for (let match = NON_ASCII.exec(text); match !== null; match = NON_ASCII.exec(text)) {
+    const c = text.charCodeAt(match.index);
+    if (c < 0x800) bytes += 1;
+    else {
+      bytes += 2;
+      // A surrogate pair is four bytes: two units of one byte each counted in the length, and two more.
+      if (c >= 0xd800 && c < 0xdc00 && match.index + 1 < text.length) {
+        const low = text.charCodeAt(match.index + 1);
+        if (low >= 0xdc00 && low < 0xe000) NON_ASCII.lastIndex++;
+      }
+    }
   }
   return bytes;
 }

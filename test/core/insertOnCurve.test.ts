@@ -47,9 +47,12 @@ describe('inserting a key on a curve', () => {
         const scale = Math.max(1, ...specs.map((s) => Math.abs(s.value)), ...specs.flatMap((s) => s.t.map(Math.abs)));
         // Between the first and the last key. (Beyond them a LINEAR end key follows the chord to its neighbour, as in
         // Blender, and a new neighbour changes that chord.)
+        // Both curves are evaluated to about 1e-9 frames, which on a steep part is the slope times that in value.
         for (let i = 0; i <= 50; i++) {
           const f = (i / 50) * (keys.length - 1) * 10;
-          expect(Math.abs(after.evaluateChannel(1, 'TRANSLATE_X', f) - before.evaluateChannel(1, 'TRANSLATE_X', f))).toBeLessThan(1e-9 * scale);
+          const value = before.evaluateChannel(1, 'TRANSLATE_X', f);
+          const slope = Math.abs(before.evaluateChannel(1, 'TRANSLATE_X', f + 1e-4) - before.evaluateChannel(1, 'TRANSLATE_X', f - 1e-4)) / 2e-4;
+          expect(Math.abs(after.evaluateChannel(1, 'TRANSLATE_X', f) - value)).toBeLessThan(1e-9 * scale * (1 + slope));
         }
       }),
       { numRuns: 500 },

@@ -1,4 +1,5 @@
 import { readFileSync } from 'node:fs';
+import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { readScene } from '../../src/io/readScene.js';
 import { SceneFileError } from '../../src/io/SceneFileError.js';
@@ -98,6 +99,28 @@ describe('hostile files', () => {
     // Multi-byte characters count as the bytes they take in UTF-8.
     const wide = BALL.replace('Name="Ball"', `Name="${'ä'.repeat(600)}"`);
     expect(readError(wide, { maxBytes: wide.length + 300 }).message).toMatch(/larger than the limit/);
+  });
+});
+
+describe('the size limit counts UTF-8 bytes exactly', () => {
+  it('for any text: at its byte length it passes the check, one byte below it is refused', () => {
+    fc.assert(
+      fc.property(fc.string({ unit: 'binary', maxLength: 60 }), fc.string({ unit: 'grapheme-ascii', maxLength: 5 }), (wide, ascii) => {
+        const text = `${ascii}${wide}`;
+        const bytes = Buffer.byteLength(text);
+        if (text.length === 0) return;
+        const sizeError = (maxBytes: number) => {
+          try {
+            readScene(text, { maxBytes });
+            return false;
+          } catch (error) {
+            return /larger than the limit/.test((error as Error).message);
+          }
+        };
+        expect(sizeError(bytes)).toBe(false);
+        expect(sizeError(bytes - 1)).toBe(true);
+      }),
+    );
   });
 });
 
