@@ -107,7 +107,6 @@ async function graphView(page: Page): Promise<[number, number, number, number]> 
 
 try {
   const page = await openEditor(1700, 1200);
-  page.on('console', (m) => console.log('page:', m.text()));
   // The graph editor's canvas at 1280×720 CSS pixels (styles set through the CSSOM, which the app's CSP allows).
   await page.evaluate(() => {
     const editor = document.querySelector('.graph-editor') as HTMLElement;
@@ -188,7 +187,6 @@ try {
           editor.push(ours);
         }
       }
-      const sp = (window as any).splits.slice(-30); console.log(JSON.stringify([0,1,2].map((i) => sp.map((x: number[]) => x[i]).sort((a: number, b: number) => a - b)[15])));
       return { editor, plain };
     },
     { samples: SAMPLES, view, segments, keyPoints },

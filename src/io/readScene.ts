@@ -521,8 +521,7 @@ function isWhitespace(text: string): boolean {
   return true;
 }
 
-// eslint-disable-next-line no-control-regex -- the class is "not ASCII", which starts at the control character 0
-const NON_ASCII = /[^\x00-\x7f]/g;
+const NON_ASCII = /[\u0080-\uffff]/g;
 
 /**
  * The length of the text in UTF-8. Files are nearly all ASCII: a regular expression finds the other characters
