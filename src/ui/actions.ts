@@ -40,6 +40,8 @@ export interface Action {
   enabled?(app: AppContext): boolean;
   /** For toggles: whether it is on. */
   checked?(app: AppContext): boolean;
+  /** Starts a new group in its menu: a line is drawn above it. */
+  separator?: boolean;
 }
 
 export const MENUS = ['File', 'Edit', 'Create', 'View', 'Keys', 'Playback', 'Render', 'Help'] as const;
@@ -105,6 +107,7 @@ function tool(id: Tool, label: string, key: string, short: string): Action {
     toolbar: short,
     run: ({ session }) => session.setTool(id),
     checked: ({ session }) => session.tool === id,
+    separator: id === 'select',
   };
 }
 
@@ -145,6 +148,7 @@ export const ACTIONS: Action[] = [
   },
   {
     id: 'delete',
+    separator: true,
     label: 'Delete',
     menu: 'Edit',
     shortcuts: ['Delete', 'Backspace'],
@@ -177,6 +181,7 @@ export const ACTIONS: Action[] = [
   tool('pivot', 'Move Pivot', 'D', 'Pivot'),
   {
     id: 'key-selected',
+    separator: true,
     label: 'Key Selected',
     menu: 'Edit',
     shortcuts: ['K'],
@@ -206,14 +211,15 @@ export const ACTIONS: Action[] = [
     run: (app) => app.toggleGraphEditor(),
     checked: (app) => app.graphEditorOpen,
   },
-  { id: 'frame-selected', label: 'Frame Selected', menu: 'View', shortcuts: ['F'], run: ({ viewport }) => viewport?.frameObjects(false) },
+  { id: 'frame-selected', separator: true, label: 'Frame Selected', menu: 'View', shortcuts: ['F'], run: ({ viewport }) => viewport?.frameObjects(false) },
   { id: 'frame-all', label: 'Frame All', menu: 'View', shortcuts: ['A', 'Home'], run: ({ viewport }) => viewport?.frameObjects(true) },
-  { id: 'view-perspective', label: 'Perspective', menu: 'View', shortcuts: ['5'], run: ({ viewport }) => viewport?.setView('perspective') },
+  { id: 'view-perspective', separator: true, label: 'Perspective', menu: 'View', shortcuts: ['5'], run: ({ viewport }) => viewport?.setView('perspective') },
   { id: 'view-front', label: 'Front', menu: 'View', shortcuts: ['1'], run: ({ viewport }) => viewport?.setView('front') },
   { id: 'view-side', label: 'Side', menu: 'View', shortcuts: ['3'], run: ({ viewport }) => viewport?.setView('side') },
   { id: 'view-top', label: 'Top', menu: 'View', shortcuts: ['7'], run: ({ viewport }) => viewport?.setView('top') },
   {
     id: 'look-through',
+    separator: true,
     label: 'Look Through Camera',
     menu: 'View',
     shortcuts: ['0'],
@@ -243,14 +249,14 @@ export const ACTIONS: Action[] = [
     shortcuts: ['Ctrl+A'],
     enabled: graphOpen,
   }),
-  keys('delete', 'Delete Keys', (g) => g.deleteSelected(), { shortcuts: ['Delete', 'Backspace', 'X'] }),
+  keys('delete', 'Delete Keys', (g) => g.deleteSelected(), { shortcuts: ['Delete', 'Backspace', 'X'], separator: true }),
   keys('copy', 'Copy Keys', (g) => g.copy(), { shortcuts: ['Ctrl+C'] }),
   keys('paste', 'Paste Keys at Current Frame', (g) => g.paste(), { shortcuts: ['Ctrl+V'], enabled: (app) => app.graphEditorOpen && app.graph.canPaste }),
-  keys('interpolation', 'Interpolation…', (_, app) => app.showPopup('Interpolation', INTERPOLATION_ACTIONS.map((a) => a.id)), { shortcuts: ['T'] }),
+  keys('interpolation', 'Interpolation…', (_, app) => app.showPopup('Interpolation', INTERPOLATION_ACTIONS.map((a) => a.id)), { shortcuts: ['T'], separator: true }),
   ...INTERPOLATION_ACTIONS,
   keys('handle', 'Handle Type…', (_, app) => app.showPopup('Handle type', HANDLE_ACTIONS.map((a) => a.id)), { shortcuts: ['V'] }),
   ...HANDLE_ACTIONS,
-  keys('flatten', 'Flatten Tangents', (g) => g.flatten()),
+  keys('flatten', 'Flatten Tangents', (g) => g.flatten(), { separator: true }),
   keys('snap', 'Snap Keys to Frames', (g) => g.snapSelected(), { shortcuts: ['Shift+S'] }),
   keys('euler-filter', 'Euler Filter', (g) => g.eulerFilter(), {
     enabled: (app) => app.graphEditorOpen && app.graph.curves().some((c) => c.channel >= 3 && c.channel < 6),
@@ -258,6 +264,7 @@ export const ACTIONS: Action[] = [
   keys('extrapolation', 'Extrapolation…', (_, app) => app.showPopup('Extrapolation', EXTRAPOLATION_ACTIONS.map((a) => a.id)), {
     shortcuts: ['Shift+E'],
     enabled: EXTRAPOLATION_ACTIONS[0]!.enabled!,
+    separator: true,
   }),
   ...EXTRAPOLATION_ACTIONS,
 
@@ -265,6 +272,7 @@ export const ACTIONS: Action[] = [
   { id: 'stop', label: 'Stop and Return to Start', menu: 'Playback', shortcuts: ['Shift+Space'], run: ({ playback }) => playback.stop() },
   {
     id: 'step-back',
+    separator: true,
     label: 'Previous Frame',
     menu: 'Playback',
     shortcuts: ['ArrowLeft', ','],
@@ -299,6 +307,7 @@ export const ACTIONS: Action[] = [
   },
   {
     id: 'loop',
+    separator: true,
     label: 'Loop',
     menu: 'Playback',
     shortcuts: ['L'],

@@ -1,4 +1,4 @@
-import { useEffect, useState } from 'react';
+import { Fragment, useEffect, useState } from 'react';
 import { ACTIONS, type AppContext, MENUS } from '../actions.js';
 import { type RecentFile, recentFiles } from '../recentFiles.js';
 import { useSession } from './useSession.js';
@@ -39,21 +39,23 @@ export function MenuBar({ app }: { app: AppContext }) {
                 const enabled = a.enabled?.(app) ?? true;
                 const checked = a.checked?.(app);
                 return (
-                  <button
-                    type="button"
-                    key={a.id}
-                    role={checked === undefined ? 'menuitem' : 'menuitemcheckbox'}
-                    aria-checked={checked}
-                    disabled={!enabled}
-                    onClick={() => {
-                      setOpen(null);
-                      a.run(app);
-                    }}
-                  >
-                    <span className="check">{checked ? '✓' : ''}</span>
-                    <span className="label">{a.label}</span>
-                    <span className="shortcut">{a.shortcuts?.[0] ?? ''}</span>
-                  </button>
+                  <Fragment key={a.id}>
+                    {a.separator && <div className="separator" role="separator" />}
+                    <button
+                      type="button"
+                      role={checked === undefined ? 'menuitem' : 'menuitemcheckbox'}
+                      aria-checked={checked}
+                      disabled={!enabled}
+                      onClick={() => {
+                        setOpen(null);
+                        a.run(app);
+                      }}
+                    >
+                      <span className="check">{checked ? '✓' : ''}</span>
+                      <span className="label">{a.label}</span>
+                      <span className="shortcut">{a.shortcuts?.[0] ?? ''}</span>
+                    </button>
+                  </Fragment>
                 );
               })}
               {menu === 'File' && recent.length > 0 && (
