@@ -4,8 +4,10 @@
  * - Full redraw, rasterising included, with the canvas at 1280×720 CSS pixels; the reference in the same run is the
  *   same curves' Bezier segments and key squares drawn with the plainest Canvas 2D code (one stroke per curve, one
  *   fillRect per key), so the ratio is what the editor's grid, labels, handles and extrapolation cost on top.
- * - Dragging 1,000 selected keys: pointer moves, each followed by the next animation frame (the graph redrawn and
- *   the 3D viewport rendered); updates per second from the median move, with one selected key as the reference.
+ * - Dragging 1,000 selected keys in time, as retiming does (snapping off, so every move of the pointer within 20
+ *   pixels moves them), each move followed by the next animation frame (the graph redrawn, the 3D viewport rendered
+ *   with the objects where the moved keys put them); updates per second from the median move, one selected key as
+ *   the reference.
  *
  * Run: npm run build && npm run bench:graph   (uses Debian's Chromium, as the tests do)
  */
@@ -68,7 +70,7 @@ async function dragTimes(page: Page, from: { x: number; y: number }): Promise<{ 
       const update: number[] = [];
       for (let i = 1; i <= samples + 5; i++) {
         const start = performance.now();
-        canvas.dispatchEvent(new PointerEvent('pointermove', { clientX: x + (i % 2 ? 0 : 2), clientY: y - i, pointerId: 1, bubbles: true }));
+        canvas.dispatchEvent(new PointerEvent('pointermove', { clientX: x - 1 - (i % 20), clientY: y, pointerId: 1, bubbles: true }));
         const handled = performance.now();
         await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
         if (i > 5) {
@@ -197,6 +199,7 @@ try {
   // Dragging, in the editor's own layout at 1280×720: 1,000 selected keys (the first keys of each curve), then one
   // key, grabbed at the first object's TRANSLATE_X key on frame 0.
   const editor = await openEditor(1280, 720);
+  await editor.getByRole('checkbox', { name: 'Snap to frames' }).uncheck();
   const dragView = await graphView(editor);
   const thousand: number[] = [];
   const curves = scene.objects.flatMap((o) => o.channels);

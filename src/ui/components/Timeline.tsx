@@ -140,13 +140,16 @@ function drawRuler(canvas: HTMLCanvasElement, session: EditorSession): void {
     g.fillText(String(f), x(f), 20);
   }
 
-  // Keys of the selected objects.
+  // Keys of the selected objects: one mark per pixel column, however many channels have a key there.
   g.fillStyle = '#f2c14e';
+  const marked = new Set<number>();
   for (const object of session.selectedObjects()) {
     for (const channel of object.channels) {
       for (const key of channel.keys) {
         if (key.frame < start || key.frame > end) continue;
-        const kx = x(key.frame);
+        const kx = Math.round(x(key.frame));
+        if (marked.has(kx)) continue;
+        marked.add(kx);
         g.beginPath();
         g.moveTo(kx, height - 14);
         g.lineTo(kx + 4, height - 9);

@@ -40,7 +40,7 @@ export function drawGraph(canvas: HTMLCanvasElement, graph: GraphSession, curves
   // Key squares' corners on whole pixels (no antialiasing to do), drawn after all curves.
   const keys: number[] = [];
   const selectedKeys: number[] = [];
-  const handles = new Path2D();
+  const handles: number[] = [];
   const handleLines = new Path2D();
   const third = graph.thirds ? 1 / 3 : 1;
   for (const curve of curves) {
@@ -92,17 +92,19 @@ export function drawGraph(canvas: HTMLCanvasElement, graph: GraphSession, curves
       handleLines.moveTo(ix, iy);
       handleLines.lineTo(kx, ky);
       handleLines.lineTo(ox, oy);
-      handles.moveTo(ix + HANDLE_RADIUS, iy);
-      handles.arc(ix, iy, HANDLE_RADIUS, 0, Math.PI * 2);
-      handles.moveTo(ox + HANDLE_RADIUS, oy);
-      handles.arc(ox, oy, HANDLE_RADIUS, 0, Math.PI * 2);
+      handles.push(ix, iy, ox, oy);
     }
   }
   g.strokeStyle = '#c9cdd2';
   g.lineWidth = 1;
   g.stroke(handleLines);
+  // A fill per handle: one path of thousands of circles fills slower than as many small paths.
   g.fillStyle = '#c9cdd2';
-  g.fill(handles);
+  for (let i = 0; i < handles.length; i += 2) {
+    g.beginPath();
+    g.arc(handles[i]!, handles[i + 1]!, HANDLE_RADIUS, 0, Math.PI * 2);
+    g.fill();
+  }
   // A fillRect per key: cheaper than adding rectangles to paths, which costs as much per key and then a fill.
   g.fillStyle = '#e8eaed';
   for (let i = 0; i < keys.length; i += 2) g.fillRect(keys[i]!, keys[i + 1]!, KEY_SIZE, KEY_SIZE);
