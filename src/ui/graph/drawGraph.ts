@@ -105,11 +105,26 @@ export function drawGraph(canvas: HTMLCanvasElement, graph: GraphSession, curves
     g.arc(handles[i]!, handles[i + 1]!, HANDLE_RADIUS, 0, Math.PI * 2);
     g.fill();
   }
-  // A fillRect per key: cheaper than adding rectangles to paths, which costs as much per key and then a fill.
-  g.fillStyle = '#e8eaed';
-  for (let i = 0; i < keys.length; i += 2) g.fillRect(keys[i]!, keys[i + 1]!, KEY_SIZE, KEY_SIZE);
-  g.fillStyle = '#ffb347';
-  for (let i = 0; i < selectedKeys.length; i += 2) g.fillRect(selectedKeys[i]!, selectedKeys[i + 1]!, KEY_SIZE, KEY_SIZE);
+  fillSquares(g, keys, '#e8eaed');
+  fillSquares(g, selectedKeys, '#ffb347');
+}
+
+/**
+ * Key squares at the given corners, filled 64 to a path: fewer calls than a fillRect each, and paths small enough
+ * that a software rasteriser fills them fast (one path of thousands of shapes fills slower than many small ones).
+ */
+function fillSquares(g: CanvasRenderingContext2D, corners: readonly number[], colour: string): void {
+  g.fillStyle = colour;
+  g.beginPath();
+  for (let i = 0, n = 0; i < corners.length; i += 2) {
+    g.rect(corners[i]!, corners[i + 1]!, KEY_SIZE, KEY_SIZE);
+    if (++n === 64) {
+      g.fill();
+      g.beginPath();
+      n = 0;
+    }
+  }
+  g.fill();
 }
 
 /**
