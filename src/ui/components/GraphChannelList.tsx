@@ -1,0 +1,115 @@
+import { memo } from 'react';
+import { AXIS_COLOURS } from '../graph/drawGraph.js';
+import { type GraphSession, channelName } from '../graph/GraphSession.js';
+
+const GROUPS = ['Translate', 'Rotate', 'Scale'] as const;
+
+/** What the channel list shows; it draws again only when this changes, not on every drag update of the keys. */
+export function channelListSignature(graph: GraphSession): string {
+  const objects = graph.objects().map((o) => `${o.id}:${o.name}:${o.channels.map((c) => (c.keys.length > 0 ? 1 : 0)).join('')}`);
+  return `${graph.version}|${objects.join(',')}`;
+}
+
+/**
+ * The graph editor's tool toggles and channel list: the selected objects' nine channels grouped by Translate,
+ * Rotate and Scale, each with its visibility and lock toggle. A click on a channel shows it alone, Shift+click shows
+ * or hides it; the last one clicked is the active channel.
+ */
+export const GraphChannelList = memo(
+  function GraphChannelList({ graph }: { graph: GraphSession; signature: string }) {
+    const objects = graph.objects();
+    const toggleShown = (name: string, solo: boolean) => {
+      const all = objects.flatMap((o) => o.channels.map((_, c) => channelName(o.id, c)));
+      if (solo) {
+        graph.hidden.clear();
+        for (const n of all) if (n !== name) graph.hidden.add(n);
+      } else if (graph.hidden.has(name)) graph.hidden.delete(name);
+      else graph.hidden.add(name);
+      graph.active = name;
+      graph.changed();
+    };
+    const toggleLocked = (name: string) => {
+      if (graph.locked.has(name)) graph.locked.delete(name);
+      else graph.locked.add(name);
+      graph.changed();
+    };
+    return (
+      <div className="graph-channels" role="tree" aria-label="Channels">
+        <div className="graph-tools" role="toolbar" aria-label="Graph tools">
+          <label title="Key frames snap to whole frames">
+            <input type="checkbox" checked={graph.snap} onChange={(e) => graph.set('snap', e.target.checked)} aria-label="Snap to frames" /> Snap
+          </label>
+          <label title="Handles drawn at a third of their length">
+            <input type="checkbox" checked={graph.thirds} onChange={(e) => graph.set('thirds', e.target.checked)} aria-label="Handles at a third" /> ⅓
+          </label>
+          <label title="Each curve scaled to -1..1">
+            <input type="checkbox" checked={graph.normalised} onChange={(e) => graph.set('normalised', e.target.checked)} aria-label="Normalised view" /> Norm
+          </label>
+        </div>
+        {objects.map((o) => (
+          <div key={o.id} role="group" aria-label={o.name}>
+            <div className="graph-object">{o.name}</div>
+            {GROUPS.map((group, g) =>
+              g > 0 && !o.usesRotationAndScale
+                ? null
+                : [0, 1, 2].map((axis) => {
+                    const channel = g * 3 + axis;
+                    const name = channelName(o.id, channel);
+                    const label = `${o.name} ${group} ${'XYZ'[axis]}`;
+                    const shownNow = !graph.hidden.has(name);
+                    const locked = graph.locked.has(name);
+                    const keyed = o.channels[channel]!.keys.length > 0;
+                    return (
+                      <div key={name} className={`graph-channel${graph.active === name ? ' active' : ''}${keyed ? '' : ' unkeyed'}`}>
+                        <button
+                          type="button"
+                          className={`eye${shownNow ? '' : ' off'}`}
+                          aria-label={`Show ${label}`}
+                          aria-pressed={shownNow}
+                          title="Show or hide the curve"
+                          onClick={() => toggleShown(name, false)}
+                        >
+                          ◉
+                        </button>
+                        <button
+                          type="button"
+                          className={`lock${locked ? ' on' : ''}`}
+                          aria-label={`Lock ${label}`}
+                          aria-pressed={locked}
+                          title="Lock: the curve shows but its keys cannot be edited"
+                          onClick={() => toggleLocked(name)}
+                        >
+                          <LockIcon locked={locked} />
+                        </button>
+                        <button
+                          type="button"
+                          role="treeitem"
+                          aria-selected={shownNow}
+                          aria-label={label}
+                          className={`name${shownNow ? '' : ' off'}`}
+                          title="Click: show only this channel; Shift+click: show or hide it"
+                          onClick={(e) => toggleShown(name, !e.shiftKey)}
+                        >
+                          {axis === 0 ? group : ''} <span style={{ color: AXIS_COLOURS[axis] }}>{'XYZ'[axis]}</span>
+                        </button>
+                      </div>
+                    );
+                  }),
+            )}
+          </div>
+        ))}
+      </div>
+    );
+  },
+  (before, after) => before.signature === after.signature,
+);
+
+function LockIcon({ locked }: { locked: boolean }) {
+  return (
+    <svg width="10" height="12" viewBox="0 0 10 12" aria-hidden="true">
+      <rect x="1" y="5" width="8" height="6" rx="1" fill="currentColor" />
+      <path d={locked ? 'M3 5V3.5a2 2 0 0 1 4 0V5' : 'M3 5V3.5a2 2 0 0 1 4 0V2.5'} stroke="currentColor" fill="none" strokeWidth="1.4" />
+    </svg>
+  );
+}
+
