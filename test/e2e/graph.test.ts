@@ -66,6 +66,21 @@ describe('graph editor', () => {
     expect(await pg(page, (p) => p.evaluate(2, 'TRANSLATE_Y', 24))).toBe(3);
   });
 
+  it('Escape during a drag puts the key back and leaves nothing to undo', async () => {
+    const page = await ballHeightCurve();
+    const before = await pg(page, (p) => p.getSceneXML());
+    const key = await graphPoint(page, 24, 3);
+    await page.mouse.move(key.x, key.y);
+    await page.mouse.down();
+    for (let i = 1; i <= 5; i++) await page.mouse.move(key.x, key.y - i * 12);
+    expect(await pg(page, (p) => p.evaluate(2, 'TRANSLATE_Y', 24))).toBeGreaterThan(3.2);
+    await page.keyboard.press('Escape');
+    await page.mouse.move(key.x, key.y - 90);
+    await page.mouse.up();
+    expect(await pg(page, (p) => p.getSceneXML())).toBe(before);
+    expect(await pg(page, (p) => p.undo())).toBe(false);
+  });
+
   it('box-selects keys and drags a handle: an auto key turns aligned and the curve stays a function of time', async () => {
     const page = await ballHeightCurve();
     // Select the key at frame 24 with a box around it.

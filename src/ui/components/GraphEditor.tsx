@@ -138,6 +138,7 @@ export function GraphEditor({ graph }: { graph: GraphSession }) {
         element,
         (m) => drag.update(v.frameAt(m.clientX - rect.left), v.valueAt(m.clientY - rect.top)),
         () => drag.commit(),
+        () => drag.cancel(),
       );
       return;
     }
@@ -160,6 +161,7 @@ export function GraphEditor({ graph }: { graph: GraphSession }) {
         drag.update(dFrame, dValue);
       },
       () => drag.commit(),
+      () => drag.cancel(),
     );
   };
 
@@ -179,6 +181,7 @@ export function GraphEditor({ graph }: { graph: GraphSession }) {
           aria-label="Curves"
           tabIndex={0}
           onPointerDown={onPointerDown}
+          onContextMenu={(e) => e.preventDefault()}
           onWheel={(e) => {
             const rect = e.currentTarget.getBoundingClientRect();
             const axis = e.ctrlKey ? 'frames' : e.shiftKey ? 'values' : 'both';
@@ -193,15 +196,38 @@ export function GraphEditor({ graph }: { graph: GraphSession }) {
   );
 }
 
-/** Calls `move` for each pointer move until the button is released, then `end`. */
-function followPointer(element: HTMLElement, move: (e: PointerEvent) => void, end?: () => void): void {
-  const up = () => {
-    element.removeEventListener('pointermove', move);
+/**
+ * Calls `move` for each pointer move until the button is released, then `end`. With `cancel`, Escape or the right
+ * button ends the drag there instead, as in Blender, and calls `cancel`.
+ */
+function followPointer(element: HTMLElement, move: (e: PointerEvent) => void, end?: () => void, cancel?: () => void): void {
+  const stop = () => {
+    element.removeEventListener('pointermove', moved);
     element.removeEventListener('pointerup', up);
     element.removeEventListener('pointercancel', up);
+    window.removeEventListener('keydown', escape, true);
+  };
+  // A second button pressed during a drag arrives as a move with more buttons down.
+  const moved = (e: PointerEvent) => {
+    if (e.buttons & 2 && cancel) abort();
+    else move(e);
+  };
+  const up = () => {
+    stop();
     end?.();
   };
-  element.addEventListener('pointermove', move);
+  const abort = () => {
+    stop();
+    (cancel ?? end)?.();
+  };
+  const escape = (e: KeyboardEvent) => {
+    if (e.key !== 'Escape' || !cancel) return;
+    e.preventDefault();
+    e.stopPropagation();
+    abort();
+  };
+  element.addEventListener('pointermove', moved);
   element.addEventListener('pointerup', up);
   element.addEventListener('pointercancel', up);
+  window.addEventListener('keydown', escape, true);
 }

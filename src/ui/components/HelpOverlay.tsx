@@ -38,6 +38,7 @@ export function HelpOverlay({ onClose }: { onClose: () => void }) {
             <tr><td>Select keys / add or remove</td><td><kbd>Click</kbd> <kbd>Shift+Click</kbd></td></tr>
             <tr><td>Box select / add / remove</td><td><kbd>Drag</kbd> <kbd>Shift+Drag</kbd> <kbd>Ctrl+Drag</kbd></td></tr>
             <tr><td>Move keys / one axis</td><td><kbd>Drag a key</kbd> <kbd>Shift</kbd></td></tr>
+            <tr><td>Cancel a drag</td><td><kbd>Escape</kbd> <kbd>Right button</kbd></td></tr>
             <tr><td>Insert a key</td><td><kbd>Ctrl+Click</kbd></td></tr>
             <tr><td>Scrub</td><td><kbd>Drag the frame line</kbd></td></tr>
             <tr><td>Pan / zoom</td><td><kbd>Middle</kbd> <kbd>Alt+Left</kbd> <kbd>Wheel</kbd></td></tr>

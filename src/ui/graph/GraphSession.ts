@@ -43,6 +43,14 @@ export type Hit =
   | { kind: 'key'; curve: CurveRef; key: Keyframe }
   | { kind: 'handle'; curve: CurveRef; key: Keyframe; side: 'in' | 'out' };
 
+/** A drag of keys or of a handle: updates with the pointer, then one undo step, or nothing if cancelled. */
+export interface GraphDrag {
+  /** Key drags take offsets in frames and screen values; handle drags the point in frames and screen values. */
+  update(a: number, b: number): void;
+  commit(): void;
+  cancel(): void;
+}
+
 /** Keys of one curve, as a selection or the clipboard holds them. */
 interface CurveKeys {
   readonly curve: CurveRef;
@@ -375,7 +383,7 @@ export class GraphSession {
    * Moving the selected keys: `update` takes the pointer's offset in frames and screen values. The keys stop short
    * of their unselected neighbours; with snapping the grabbed key lands on whole frames.
    */
-  beginKeyDrag(grabbed: Keyframe): { update(dFrame: number, dValue: number): void; commit(): void } {
+  beginKeyDrag(grabbed: Keyframe): GraphDrag {
     const selected = this.selectedKeys();
     this.frozenMaps = new Map(selected.map(({ curve }) => [curve.name, { scale: curve.scale, offset: curve.offset }]));
     let min = -Infinity;
@@ -395,12 +403,13 @@ export class GraphSession {
         });
         this.updateDrag(drag, new CompositeCommand('Move keys', parts));
       },
-      commit: () => this.endDrag(drag),
+      commit: () => this.endDrag(drag, 'commit'),
+      cancel: () => this.endDrag(drag, 'cancel'),
     };
   }
 
   /** Dragging one handle to a point given in frames and screen values. */
-  beginHandleDrag(hit: Extract<Hit, { kind: 'handle' }>): { update(frame: number, value: number): void; commit(): void } {
+  beginHandleDrag(hit: Extract<Hit, { kind: 'handle' }>): GraphDrag {
     const { curve, key, side } = hit;
     this.frozenMaps = new Map([[curve.name, { scale: curve.scale, offset: curve.offset }]]);
     const length = this.thirds ? 3 : 1;
@@ -410,7 +419,8 @@ export class GraphSession {
         const tangent = { x: (frame - key.frame) * length, y: (value / curve.scale + curve.offset - key.value) * length };
         this.updateDrag(drag, this.channelCommand('Drag tangent', curve, (c) => setTangent(c, key.id, side, tangent)));
       },
-      commit: () => this.endDrag(drag),
+      commit: () => this.endDrag(drag, 'commit'),
+      cancel: () => this.endDrag(drag, 'cancel'),
     };
   }
 
@@ -424,8 +434,9 @@ export class GraphSession {
     }
   }
 
-  private endDrag(drag: Drag): void {
-    drag.commit();
+  private endDrag(drag: Drag, how: 'commit' | 'cancel'): void {
+    if (how === 'commit') drag.commit();
+    else drag.cancel();
     this.frozenMaps = null;
     this.changed();
   }
