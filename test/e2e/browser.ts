@@ -35,7 +35,10 @@ export async function serveApp(port: number): Promise<{ url: string; stop: () =>
     stdio: 'ignore',
   });
   const url = `http://127.0.0.1:${port}/`;
-  for (let i = 0; i < 100; i++) {
+  let exit: string | null = null;
+  server.on('exit', (code, signal) => (exit = `exited with ${signal ?? `code ${code}`} (is port ${port} in use?)`));
+  // Up to 30 s: on a loaded two-core machine, with other test files starting browsers, startup can be slow.
+  for (let i = 0; i < 300 && exit === null; i++) {
     try {
       if ((await fetch(url)).ok) return { url, stop: () => server.kill() };
     } catch {
@@ -44,5 +47,5 @@ export async function serveApp(port: number): Promise<{ url: string; stop: () =>
     await new Promise((r) => setTimeout(r, 100));
   }
   server.kill();
-  throw new Error(`the app server did not start on ${url}`);
+  throw new Error(`the app server did not start on ${url}${exit ? `: it ${exit}` : ' within 30 s'}`);
 }
