@@ -66,6 +66,27 @@ describe('graph editor', () => {
     expect(await pg(page, (p) => p.evaluate(2, 'TRANSLATE_Y', 24))).toBe(3);
   });
 
+  it('the object panel and the viewport follow a key while it is dragged', async () => {
+    const page = await ballHeightCurve();
+    await pg(page, (p) => p.setFrame(24));
+    await settle(page);
+    const field = page.getByRole('spinbutton', { name: 'Translate Y' });
+    expect(Number(await field.inputValue())).toBe(3);
+    const ballBefore = (await pg(page, (p) => p.screenPosition(2)))!;
+    const key = await graphPoint(page, 24, 3);
+    await page.mouse.move(key.x, key.y);
+    await page.mouse.down();
+    for (let i = 1; i <= 6; i++) await page.mouse.move(key.x, key.y - i * 10);
+    await settle(page);
+    // Still dragging: the field shows the new height, and the ball is drawn higher on screen.
+    const during = Number(await field.inputValue());
+    expect(during).toBeGreaterThan(3.2);
+    const ballDuring = (await pg(page, (p) => p.screenPosition(2)))!;
+    expect(ballDuring.y).toBeLessThan(ballBefore.y - 3);
+    await page.mouse.up();
+    expect(await pg(page, (p) => p.evaluate(2, 'TRANSLATE_Y', 24))).toBeCloseTo(during, 2);
+  });
+
   it('Escape during a drag puts the key back and leaves nothing to undo', async () => {
     const page = await ballHeightCurve();
     const before = await pg(page, (p) => p.getSceneXML());
