@@ -64,8 +64,8 @@ interface ClipboardEntry {
 }
 
 /** Pixels from a key or handle within which the pointer hits it. */
-export const KEY_HIT = 7;
-export const HANDLE_HIT = 7;
+const KEY_HIT = 7;
+const HANDLE_HIT = 7;
 /** Pixels by which a key counts as nearer than a handle at the same distance. */
 const KEY_PREFERENCE = 3;
 /** Closest that a dragged key comes to a neighbour without snapping, in frames. */
