@@ -87,6 +87,20 @@ describe('graph editor', () => {
     expect(await pg(page, (p) => p.evaluate(2, 'TRANSLATE_Y', 24))).toBeCloseTo(during, 2);
   });
 
+  it('after a popup menu closes, the next shortcut still goes to the graph editor under the pointer', async () => {
+    const page = await ballHeightCurve();
+    const key = await graphPoint(page, 24, 3);
+    await page.mouse.click(key.x, key.y);
+    await page.keyboard.press('t');
+    await expect.poll(() => page.getByRole('menu', { name: 'Interpolation' }).count()).toBe(1);
+    await page.keyboard.press('Escape');
+    expect(await page.getByRole('menu', { name: 'Interpolation' }).count()).toBe(0);
+    // The pointer has not moved: V opens the handle type menu at it.
+    await page.keyboard.press('v');
+    await page.getByRole('menu', { name: 'Handle type' }).getByRole('menuitem', { name: 'Vector' }).click();
+    expect(await pg(page, (p) => p.getSceneXML())).toMatch(/Frame="24" Value="3" Handle="VECTOR"/);
+  });
+
   it('Escape during a drag puts the key back and leaves nothing to undo', async () => {
     const page = await ballHeightCurve();
     const before = await pg(page, (p) => p.getSceneXML());

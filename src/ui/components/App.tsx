@@ -71,7 +71,9 @@ export function App({ session }: { session: EditorSession }) {
     const onKey = (e: KeyboardEvent) => {
       const target = e.target as HTMLElement;
       if (target.closest('input, select, textarea, dialog, [role="menu"]')) return;
-      const inGraph = app.graphEditorOpen && (app.graph.hovered || target.closest('.graph-editor') !== null);
+      // The graph editor's shortcuts win where the pointer is over it (whatever was open or closed since), or the focus.
+      const under = document.elementFromPoint(pointer.current.x, pointer.current.y);
+      const inGraph = app.graphEditorOpen && (under?.closest('.graph-editor') != null || target.closest('.graph-editor') !== null);
       const action = actionForKey(e, inGraph);
       if (!action || action.enabled?.(app) === false) return;
       e.preventDefault();

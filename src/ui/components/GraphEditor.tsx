@@ -61,9 +61,8 @@ export function GraphEditor({ graph }: { graph: GraphSession }) {
       off();
       cancelAnimationFrame(p.frame);
       p.frame = 0;
-      graph.hovered = false;
     };
-  }, [session, graph]);
+  }, [session]);
   useEffect(() => requestDraw());
 
   // Frame the curves when the selection brings new ones.
@@ -166,12 +165,7 @@ export function GraphEditor({ graph }: { graph: GraphSession }) {
   };
 
   return (
-    <section
-      className="graph-editor"
-      aria-label="Graph editor"
-      onPointerEnter={() => (graph.hovered = true)}
-      onPointerLeave={() => (graph.hovered = false)}
-    >
+    <section className="graph-editor" aria-label="Graph editor">
       <GraphChannelList graph={graph} signature={channelListSignature(graph)} />
       <div className="graph-canvas-area">
         <canvas

@@ -91,8 +91,6 @@ export class GraphSession {
   active: string | null = null;
   /** Why the last edit was refused, until the next edit. */
   message: string | null = null;
-  /** True while the pointer is over the editor: its shortcuts take precedence then (as with the focus in it). */
-  hovered = false;
   version = 0;
   private clipboard: ClipboardEntry[] = [];
   private readonly listeners = new Set<() => void>();
