@@ -72,6 +72,17 @@ describe('GraphSession', () => {
     expect(heightKeys(graph).map((k) => k.frame)).toEqual([0, 12, 24, 36, 48]);
   });
 
+  it('Ctrl+click in empty space of the normalised view keys the first curve at the value under the pointer', () => {
+    const graph = ballGraph();
+    graph.set('normalised', true);
+    const [first] = graph.curves();
+    expect(first!.channel).toBe(0);
+    // TRANSLATE_X runs from -6 to 6: normalised, 1.2 on screen is 7.2.
+    graph.insertAt(graph.view.x(10), graph.view.y(1.2));
+    const key = graph.session.scene.requireObject(BALL).channel('TRANSLATE_X').keys.find((k) => k.frame === 10)!;
+    expect(key.value).toBeCloseTo(7.2, 9);
+  });
+
   it('a refused edit changes nothing and says why', () => {
     const graph = ballGraph();
     const [k0, k12] = heightKeys(graph);

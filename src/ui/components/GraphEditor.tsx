@@ -1,4 +1,4 @@
-import { useEffect, useRef, useSyncExternalStore } from 'react';
+import { useEffect, useRef } from 'react';
 import { type Box, drawGraph, drawOverlay } from '../graph/drawGraph.js';
 import type { GraphSession } from '../graph/GraphSession.js';
 import { GraphChannelList, channelListSignature } from './GraphChannelList.js';
@@ -8,14 +8,6 @@ import { useSession } from './useSession.js';
 /** Pixels either side of the current frame line where a press grabs it. */
 const FRAME_LINE_GRIP = 5;
 
-/** Re-renders on every change of the graph editor's own state (selection, toggles, view). */
-function useGraph(graph: GraphSession): number {
-  return useSyncExternalStore(
-    (listener) => graph.subscribe(listener),
-    () => graph.version,
-  );
-}
-
 /**
  * The interpolation editor: the channel list, the curves on a canvas and the value panel of the selected keys.
  * State and edits live in GraphSession; this component turns pointer input into its calls and draws, at most once
@@ -24,7 +16,7 @@ function useGraph(graph: GraphSession): number {
 export function GraphEditor({ graph }: { graph: GraphSession }) {
   const session = graph.session;
   useSession(session);
-  useGraph(graph);
+  useSession(graph);
   const canvas = useRef<HTMLCanvasElement>(null);
   const overlay = useRef<HTMLCanvasElement>(null);
   const box = useRef<Box | null>(null);

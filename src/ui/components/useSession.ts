@@ -1,11 +1,20 @@
 import { useSyncExternalStore } from 'react';
 import type { EditorSession } from '../session/EditorSession.js';
 
-/** Re-renders the component when the session's document or editor state changes (not on every played frame). */
-export function useSession(session: EditorSession): number {
+/** A source of editor state that counts its changes: the EditorSession, the graph editor's GraphSession. */
+interface VersionedStore {
+  subscribe(listener: () => void): () => void;
+  readonly version: number;
+}
+
+/**
+ * Re-renders the component when the store changes: the session's document or editor state (not every played
+ * frame), or the graph editor's own state.
+ */
+export function useSession(store: VersionedStore): number {
   return useSyncExternalStore(
-    (listener) => session.subscribe(listener),
-    () => session.version,
+    (listener) => store.subscribe(listener),
+    () => store.version,
   );
 }
 

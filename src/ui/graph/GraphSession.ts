@@ -35,6 +35,8 @@ export interface CurveRef {
   readonly channel: number;
   /** "objectId:channel", the name of the channel in the channel list. */
   readonly name: string;
+  /** Drawn, but its keys cannot be selected or edited. */
+  readonly locked: boolean;
   readonly scale: number;
   readonly offset: number;
 }
@@ -54,7 +56,12 @@ export interface GraphDrag {
 /** Keys of one curve, as a selection or the clipboard holds them. */
 interface CurveKeys {
   readonly curve: CurveRef;
-  readonly keys: Keyframe[];
+  readonly keys: readonly Keyframe[];
+}
+
+/** The selected keys of one curve, with their ids as the key edits take them. */
+interface SelectedKeys extends CurveKeys {
+  readonly ids: ReadonlySet<number>;
 }
 
 interface ClipboardEntry {
@@ -140,20 +147,20 @@ export class GraphSession {
         const name = channelName(object.id, index);
         if (channel.keys.length === 0 || this.hidden.has(name)) return;
         const map = this.frozenMaps?.get(name) ?? (this.normalised ? normalisation(channel) : IDENTITY);
-        curves.push({ object, channel: index, name, ...map });
+        curves.push({ object, channel: index, name, locked: this.locked.has(name), ...map });
       });
     }
     return curves;
   }
 
   /** Selected keys, by curve, of the curves shown and not locked. */
-  selectedKeys(curves = this.curves()): CurveKeys[] {
-    const result: CurveKeys[] = [];
+  selectedKeys(curves = this.curves()): SelectedKeys[] {
+    const result: SelectedKeys[] = [];
     if (this.selection.size === 0) return result;
     for (const curve of curves) {
-      if (this.locked.has(curve.name)) continue;
+      if (curve.locked) continue;
       const keys = channelOf(curve).keys.filter((k) => this.selection.has(k.id));
-      if (keys.length > 0) result.push({ curve, keys });
+      if (keys.length > 0) result.push({ curve, keys, ids: new Set(keys.map((k) => k.id)) });
     }
     return result;
   }
@@ -179,7 +186,7 @@ export class GraphSession {
     let best: Hit | null = null;
     let bestDistance = Infinity;
     for (const curve of curves) {
-      if (this.locked.has(curve.name)) continue;
+      if (curve.locked) continue;
       for (const key of channelOf(curve).keys) {
         const dx = Math.abs(v.x(key.frame) - x);
         if (dx <= KEY_HIT) {
@@ -209,7 +216,7 @@ export class GraphSession {
     const [top, bottom] = [Math.min(y0, y1), Math.max(y0, y1)];
     const ids: number[] = [];
     for (const curve of curves) {
-      if (this.locked.has(curve.name)) continue;
+      if (curve.locked) continue;
       for (const key of channelOf(curve).keys) {
         const x = this.view.x(key.frame);
         const y = this.view.y(screenValue(curve, key.value));
@@ -223,7 +230,7 @@ export class GraphSession {
   curveNear(x: number, y: number, pixels = 6, curves = this.curves()): CurveRef | null {
     const frame = this.view.frameAt(x);
     for (const curve of curves) {
-      if (this.locked.has(curve.name)) continue;
+      if (curve.locked) continue;
       const value = this.session.evaluator.evaluateChannel(curve.object.id, CHANNEL_TYPES[curve.channel]!, frame);
       if (Math.abs(this.view.y(screenValue(curve, value)) - y) <= pixels) return curve;
     }
@@ -233,7 +240,7 @@ export class GraphSession {
   // View.
 
   frameAll(): void {
-    this.fit(this.curves().map((curve) => ({ curve, keys: [...channelOf(curve).keys] })));
+    this.fit(this.curves().map((curve) => ({ curve, keys: channelOf(curve).keys })));
   }
 
   /** Frames the selected keys, or all when none is selected. */
@@ -243,17 +250,22 @@ export class GraphSession {
     else this.fit(selected);
   }
 
-  private fit(groups: CurveKeys[]): void {
-    const frames: number[] = [];
-    const values: number[] = [];
+  /** Shows the keys with their handles at a third (a loop, not Math.min(...): a spread of 100,000 keys overflows). */
+  private fit(groups: readonly CurveKeys[]): void {
+    let [f0, f1, v0, v1] = [Infinity, -Infinity, Infinity, -Infinity];
     for (const { curve, keys } of groups) {
       for (const k of keys) {
-        frames.push(k.frame);
-        values.push(...[k.value, k.value + k.inTangent.y / 3, k.value + k.outTangent.y / 3].map((v) => screenValue(curve, v)));
+        f0 = Math.min(f0, k.frame);
+        f1 = Math.max(f1, k.frame);
+        for (const v of [k.value, k.value + k.inTangent.y / 3, k.value + k.outTangent.y / 3]) {
+          const y = screenValue(curve, v);
+          v0 = Math.min(v0, y);
+          v1 = Math.max(v1, y);
+        }
       }
     }
-    if (frames.length === 0) return;
-    this.view.fit(Math.min(...frames), Math.max(...frames), Math.min(...values), Math.max(...values));
+    if (f0 > f1) return;
+    this.view.fit(f0, f1, v0, v1);
     this.changed();
   }
 
@@ -328,7 +340,8 @@ export class GraphSession {
   paste(): void {
     const entries = this.clipboard.filter((e) => this.session.scene.object(e.objectId));
     if (entries.length === 0) return;
-    const first = Math.min(...entries.flatMap((e) => e.keys.map((k) => k.frame)));
+    // Keys are sorted in each entry: the first is its earliest.
+    const first = entries.reduce((earliest, e) => Math.min(earliest, e.keys[0]!.frame), Infinity);
     const offset = this.session.frame - first;
     const pasted: number[] = [];
     const commands = entries.map(
@@ -356,23 +369,17 @@ export class GraphSession {
       this.run('Insert key', [this.channelCommand('Insert key', near, (c, scene) => insertKeyOnCurve(c, scene.allocateId(), frame, valueAt))]);
       return;
     }
-    const active = this.activeChannel();
-    if (!active) return;
-    const curve = curves.find((c) => c.name === this.active);
+    // The active channel, or the first curve shown; an unkeyed channel has no curve and takes the value as it is.
+    const name = this.active ?? curves[0]?.name;
+    if (!name || this.locked.has(name)) return;
+    const [objectId, channel] = name.split(':').map(Number) as [number, number];
+    if (!this.objects().some((o) => o.id === objectId)) return;
+    const curve = curves.find((c) => c.name === name);
     const value = this.view.valueAt(y);
     const real = curve ? value / curve.scale + curve.offset : value;
     this.run('Insert key', [
-      new ChannelCommand('Insert key', active.objectId, CHANNEL_TYPES[active.channel]!, (c, scene) => insertKey(c, scene.allocateId(), frame, real)),
+      new ChannelCommand('Insert key', objectId, CHANNEL_TYPES[channel]!, (c, scene) => insertKey(c, scene.allocateId(), frame, real)),
     ]);
-  }
-
-  private activeChannel(): { objectId: number; channel: number } | null {
-    const objects = this.objects();
-    const name = this.active ?? this.curves()[0]?.name ?? null;
-    if (!name) return null;
-    const [objectId, channel] = name.split(':').map(Number) as [number, number];
-    if (!objects.some((o) => o.id === objectId) || this.locked.has(name)) return null;
-    return { objectId, channel };
   }
 
   // Drags.
@@ -386,8 +393,8 @@ export class GraphSession {
     this.frozenMaps = new Map(selected.map(({ curve }) => [curve.name, { scale: curve.scale, offset: curve.offset }]));
     let min = -Infinity;
     let max = Infinity;
-    for (const { curve, keys } of selected) {
-      const limits = frameShiftLimits(channelOf(curve), new Set(keys.map((k) => k.id)));
+    for (const { curve, ids } of selected) {
+      const limits = frameShiftLimits(channelOf(curve), ids);
       min = Math.max(min, limits.min);
       max = Math.min(max, limits.max);
     }
@@ -395,10 +402,7 @@ export class GraphSession {
     return {
       update: (dFrame, dValue) => {
         const shift = limitShift(dFrame, min, max, this.snap ? grabbed.frame : null);
-        const parts = selected.map(({ curve, keys }) => {
-          const ids = new Set(keys.map((k) => k.id));
-          return this.channelCommand('Move keys', curve, (c) => moveKeys(c, ids, shift, dValue / curve.scale));
-        });
+        const parts = selected.map(({ curve, ids }) => this.channelCommand('Move keys', curve, (c) => moveKeys(c, ids, shift, dValue / curve.scale)));
         this.updateDrag(drag, new CompositeCommand('Move keys', parts));
       },
       commit: () => this.endDrag(drag, 'commit'),
@@ -445,14 +449,11 @@ export class GraphSession {
   private targetCurves(): CurveRef[] {
     const selected = this.selectedKeys();
     if (selected.length > 0) return selected.map((s) => s.curve);
-    return this.curves().filter((c) => !this.locked.has(c.name));
+    return this.curves().filter((c) => !c.locked);
   }
 
   private editSelected(label: string, edit: (channel: Channel, ids: ReadonlySet<number>) => Channel): void {
-    const commands = this.selectedKeys().map(({ curve, keys }) => {
-      const ids = new Set(keys.map((k) => k.id));
-      return this.channelCommand(label, curve, (c) => edit(c, ids));
-    });
+    const commands = this.selectedKeys().map(({ curve, ids }) => this.channelCommand(label, curve, (c) => edit(c, ids)));
     this.run(label, commands);
   }
 

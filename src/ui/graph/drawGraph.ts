@@ -45,7 +45,7 @@ export function drawGraph(canvas: HTMLCanvasElement, graph: GraphSession, curves
   const third = graph.thirds ? 1 / 3 : 1;
   for (const curve of curves) {
     const channel = curve.object.channels[curve.channel]!;
-    const locked = graph.locked.has(curve.name);
+    const locked = curve.locked;
     const y = (value: number) => v.y(screenValue(curve, value));
     g.strokeStyle = AXIS_COLOURS[curve.channel % 3]!;
     if (locked) g.globalAlpha = 0.45;

@@ -59,7 +59,7 @@ export class EditorSession {
   private unsubscribeHistory: (() => void) | null = null;
   /** Increases with every change listeners should see; React reads it as the store's snapshot. */
   version = 0;
-  private notifying = false;
+  private notifyPending = false;
 
   constructor(scene: Scene, fileName: string | null = null) {
     this.open(scene, fileName);
@@ -109,10 +109,10 @@ export class EditorSession {
    */
   changed(): void {
     this.version++;
-    if (this.notifying) return;
-    this.notifying = true;
+    if (this.notifyPending) return;
+    this.notifyPending = true;
     queueMicrotask(() => {
-      this.notifying = false;
+      this.notifyPending = false;
       for (const listener of this.listeners) listener();
     });
   }
