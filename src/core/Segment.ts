@@ -22,6 +22,10 @@ export type SegmentKind = (typeof SegmentKind)[keyof typeof SegmentKind];
 const SOLVE_TOLERANCE = 1e-11;
 const MAX_SOLVE_STEPS = 80;
 
+/** The inner control points of a segment relative to its start key: x1, y1, x2, y2. */
+export type ControlPoints = [number, number, number, number];
+const CONTROL_POINTS: ControlPoints = [0, 0, 0, 0];
+
 /** Compiles the segment from `start` to `end` into `out` at `offset` and returns its kind. */
 export function compileSegment(start: Keyframe, end: Keyframe, out: Float64Array, offset: number): SegmentKind {
   const duration = end.frame - start.frame;
@@ -35,7 +39,7 @@ export function compileSegment(start: Keyframe, end: Keyframe, out: Float64Array
     return SegmentKind.Linear;
   }
 
-  const [x1, y1, x2, y2] = bezierControlPoints(start, end);
+  const [x1, y1, x2, y2] = bezierControlPoints(start, end, CONTROL_POINTS);
   const y3 = end.value - start.value;
   if (y1 === 0 && y2 === 0 && y3 === 0) return SegmentKind.Constant;
 
@@ -52,9 +56,10 @@ export function compileSegment(start: Keyframe, end: Keyframe, out: Float64Array
  * The inner control points of the Bezier from `start` to `end`, relative to the start key, as evaluation uses them:
  * a handle that reaches past the other key is shortened along its own direction until its time offset equals the
  * segment's duration (Blender's correction at evaluation time; the stored tangents stay as they are). Drawing a curve
- * with these points draws exactly what is evaluated.
+ * with these points draws exactly what is evaluated. Written into `out` when given: compiling or drawing thousands
+ * of segments then allocates nothing.
  */
-export function bezierControlPoints(start: Keyframe, end: Keyframe): [number, number, number, number] {
+export function bezierControlPoints(start: Keyframe, end: Keyframe, out: ControlPoints = [0, 0, 0, 0]): ControlPoints {
   const duration = end.frame - start.frame;
   let x1 = start.outTangent.x;
   let y1 = start.outTangent.y;
@@ -72,7 +77,11 @@ export function bezierControlPoints(start: Keyframe, end: Keyframe): [number, nu
     x2 = duration + end.inTangent.x * f;
     y2 = end.value - start.value + end.inTangent.y * f;
   }
-  return [x1, y1, x2, y2];
+  out[0] = x1;
+  out[1] = y1;
+  out[2] = x2;
+  out[3] = y2;
+  return out;
 }
 
 /** The value of a compiled segment at `dt` frames after its start key (0 <= dt <= duration). */

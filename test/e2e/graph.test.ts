@@ -301,4 +301,28 @@ describe('graph editor editing', () => {
     );
     for (let i = 1; i < values.length; i++) expect(Math.abs(values[i]! - values[i - 1]!)).toBeLessThan(5);
   });
+
+  it('after the window is resized, the curves, the overlay and the time ruler are drawn at their new size', async () => {
+    const page = await ballHeightCurve();
+    const sizes = () =>
+      page.evaluate(() =>
+        ['canvas.graph-canvas', 'canvas.graph-overlay', 'canvas.ruler'].map((selector) => {
+          const c = document.querySelector(selector) as HTMLCanvasElement;
+          return { css: [c.clientWidth, c.clientHeight], store: [c.width / devicePixelRatio, c.height / devicePixelRatio] };
+        }),
+      );
+    const before = await sizes();
+    const viewport = page.viewportSize()!;
+    await page.setViewportSize({ width: viewport.width - 200, height: viewport.height - 100 });
+    await settle(page);
+    const after = await sizes();
+    for (const [i, { css, store }] of after.entries()) {
+      expect(css[0]).not.toBe(before[i]!.css[0]);
+      expect(store).toEqual(css);
+    }
+    // The view follows the new width: the key on frame 24 is still found where the view says it is.
+    const key = await graphPoint(page, 24, 3);
+    await page.mouse.click(key.x, key.y);
+    expect(await pg(page, (p) => p.selectedKeys())).toHaveLength(1);
+  });
 });

@@ -3,6 +3,7 @@ import { type Box, drawGraph, drawOverlay } from '../graph/drawGraph.js';
 import type { GraphSession } from '../graph/GraphSession.js';
 import { GraphChannelList, channelListSignature } from './GraphChannelList.js';
 import { KeyPanel } from './KeyPanel.js';
+import { watchCanvasSize } from './crispCanvas.js';
 import { useSession } from './useSession.js';
 
 /** Pixels either side of the current frame line where a press grabs it. */
@@ -44,12 +45,13 @@ export function GraphEditor({ graph }: { graph: GraphSession }) {
   const latestRequest = useRef(requestDraw);
   latestRequest.current = requestDraw;
   useEffect(() => {
-    const observer = new ResizeObserver(() => latestRequest.current('all'));
-    observer.observe(canvas.current!);
+    const unwatchCurves = watchCanvasSize(canvas.current!, () => latestRequest.current('all'));
+    const unwatchOverlay = watchCanvasSize(overlay.current!, () => latestRequest.current('overlay'));
     const off = session.subscribeFrame(() => latestRequest.current('overlay'));
     const p = pending.current;
     return () => {
-      observer.disconnect();
+      unwatchCurves();
+      unwatchOverlay();
       off();
       cancelAnimationFrame(p.frame);
       p.frame = 0;

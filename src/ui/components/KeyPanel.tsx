@@ -7,9 +7,12 @@ const HANDLE_LABELS = { FREE: 'Free', ALIGNED: 'Aligned', VECTOR: 'Vector', AUTO
 const INTERPOLATION_LABELS = { BEZIER: 'Bezier', LINEAR: 'Linear', CONSTANT: 'Constant' } as const;
 const EXTRAPOLATION_LABELS = { CONSTANT: 'Constant', LINEAR: 'Linear' } as const;
 
-/** The one value all items share, or null when they differ (the field then shows a mixed state). */
-function common<T>(items: readonly T[]): T | null {
-  return items.every((item) => item === items[0]) ? items[0]! : null;
+/** The one value all items have, or null when they differ (the field then shows a mixed state). */
+function common<T, V>(items: readonly T[], read: (item: T) => V): V | null {
+  if (items.length === 0) return null;
+  const first = read(items[0]!);
+  for (let i = 1; i < items.length; i++) if (read(items[i]!) !== first) return null;
+  return first;
 }
 
 /**
@@ -20,10 +23,10 @@ export function KeyPanel({ graph }: { graph: GraphSession }) {
   const selected = graph.selectedKeys();
   const keys: Keyframe[] = selected.flatMap((s) => s.keys);
   const curves = selected.length > 0 ? selected.map((s) => s.curve) : graph.curves();
-  const extrapolation = common(curves.map((c) => c.object.channels[c.channel]!.extrapolation));
+  const extrapolation = common(curves, (c) => c.object.channels[c.channel]!.extrapolation);
 
   const number = (label: string, read: (k: Keyframe) => number, commit: (value: number) => void, step = 0.1) => {
-    const shared = common(keys.map(read));
+    const shared = common(keys, read);
     return (
       <label className="key-field">
         <span>{label}</span>
@@ -47,14 +50,14 @@ export function KeyPanel({ graph }: { graph: GraphSession }) {
             label="Handle"
             options={HANDLE_TYPES}
             labels={HANDLE_LABELS}
-            value={common(keys.map((k) => k.handle))}
+            value={common(keys, (k) => k.handle)}
             onChange={(handle) => graph.setHandleType(handle)}
           />
           <Choice
             label="Interpolation"
             options={INTERPOLATIONS}
             labels={INTERPOLATION_LABELS}
-            value={common(keys.map((k) => k.interpolation))}
+            value={common(keys, (k) => k.interpolation)}
             onChange={(interpolation) => graph.setInterpolation(interpolation)}
           />
           {number('In x', (k) => k.inTangent.x, (x) => graph.setTangentField('in', 'x', x))}

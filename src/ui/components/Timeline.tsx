@@ -4,7 +4,7 @@ import type { AppContext } from '../actions.js';
 import { ACTIONS } from '../actions.js';
 import type { EditorSession } from '../session/EditorSession.js';
 import { NumberField } from './NumberField.js';
-import { crispCanvas } from './crispCanvas.js';
+import { crispCanvas, watchCanvasSize } from './crispCanvas.js';
 import { useSession } from './useSession.js';
 
 const CONTROLS: [string, string][] = [
@@ -79,13 +79,12 @@ function Ruler({ session }: { session: EditorSession }) {
   useEffect(() => {
     const element = canvas.current!;
     const draw = () => drawRuler(element, session);
-    const observer = new ResizeObserver(draw);
-    observer.observe(element);
+    const unwatch = watchCanvasSize(element, draw);
     const offFrame = session.subscribeFrame(draw);
     const offSession = session.subscribe(draw);
     draw();
     return () => {
-      observer.disconnect();
+      unwatch();
       offFrame();
       offSession();
     };
@@ -140,25 +139,27 @@ function drawRuler(canvas: HTMLCanvasElement, session: EditorSession): void {
     g.fillText(String(f), x(f), 20);
   }
 
-  // Keys of the selected objects: one mark per pixel column, however many channels have a key there.
+  // Keys of the selected objects: one mark per pixel column, however many channels have a key there, all in one
+  // path (a fill each would cost a rasteriser's setup per mark).
   g.fillStyle = '#f2c14e';
-  const marked = new Set<number>();
+  const marked = new Uint8Array(Math.ceil(width) + 1);
+  g.beginPath();
   for (const object of session.selectedObjects()) {
     for (const channel of object.channels) {
       for (const key of channel.keys) {
         if (key.frame < start || key.frame > end) continue;
         const kx = Math.round(x(key.frame));
-        if (marked.has(kx)) continue;
-        marked.add(kx);
-        g.beginPath();
+        if (marked[kx]) continue;
+        marked[kx] = 1;
         g.moveTo(kx, height - 14);
         g.lineTo(kx + 4, height - 9);
         g.lineTo(kx, height - 4);
         g.lineTo(kx - 4, height - 9);
-        g.fill();
+        g.closePath();
       }
     }
   }
+  g.fill();
 
   const frame = session.frame;
   if (frame >= start && frame <= end) {

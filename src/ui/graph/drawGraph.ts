@@ -1,5 +1,5 @@
 import { endSlope } from '../../core/Evaluator.js';
-import { bezierControlPoints } from '../../core/Segment.js';
+import { type ControlPoints, bezierControlPoints } from '../../core/Segment.js';
 import { crispCanvas } from '../components/crispCanvas.js';
 import { type CurveRef, type GraphSession, screenValue } from './GraphSession.js';
 import { tickStep } from './GraphView.js';
@@ -8,7 +8,10 @@ export const AXIS_COLOURS = ['#e5534b', '#57ab5a', '#539bf5'];
 const KEY_SIZE = 7;
 const HALF_KEY = 3;
 const HANDLE_RADIUS = 4;
+/** Measured in headless Chromium's software rasteriser: 256 squares a path fill about 10% faster than 64 or 512. */
+const SQUARES_PER_PATH = 256;
 const LEFT_MARGIN = 44;
+const controlPoints: ControlPoints = [0, 0, 0, 0];
 
 export interface Box {
   x0: number;
@@ -27,7 +30,9 @@ export function drawGraph(canvas: HTMLCanvasElement, graph: GraphSession, curves
   v.width = Math.max(1, width);
   v.height = Math.max(1, height);
   // The window shown, for scripts and tests that need to find a key on screen.
-  canvas.dataset.view = [v.frameStart, v.frameEnd, v.valueMin, v.valueMax].join(',');
+  // Set only when it changes: a new attribute value makes the browser recalculate styles on the next frame.
+  const shown = [v.frameStart, v.frameEnd, v.valueMin, v.valueMax].join(',');
+  if (canvas.dataset.view !== shown) canvas.dataset.view = shown;
   g.fillStyle = '#1f2125';
   g.fillRect(0, 0, width, height);
 
@@ -66,7 +71,7 @@ export function drawGraph(canvas: HTMLCanvasElement, graph: GraphSession, curves
       } else if (a.interpolation === 'LINEAR') {
         g.lineTo(v.x(b.frame), y(b.value));
       } else {
-        const [x1, y1, x2, y2] = bezierControlPoints(a, b);
+        const [x1, y1, x2, y2] = bezierControlPoints(a, b, controlPoints);
         g.bezierCurveTo(v.x(a.frame + x1), y(a.value + y1), v.x(a.frame + x2), y(a.value + y2), v.x(b.frame), y(b.value));
       }
     }
@@ -110,7 +115,7 @@ export function drawGraph(canvas: HTMLCanvasElement, graph: GraphSession, curves
 }
 
 /**
- * Key squares at the given corners, filled 64 to a path: fewer calls than a fillRect each, and paths small enough
+ * Key squares at the given corners, filled SQUARES_PER_PATH to a path: fewer calls than a fillRect each, and paths small enough
  * that a software rasteriser fills them fast (one path of thousands of shapes fills slower than many small ones).
  */
 function fillSquares(g: CanvasRenderingContext2D, corners: readonly number[], colour: string): void {
@@ -118,7 +123,7 @@ function fillSquares(g: CanvasRenderingContext2D, corners: readonly number[], co
   g.beginPath();
   for (let i = 0, n = 0; i < corners.length; i += 2) {
     g.rect(corners[i]!, corners[i + 1]!, KEY_SIZE, KEY_SIZE);
-    if (++n === 64) {
+    if (++n === SQUARES_PER_PATH) {
       g.fill();
       g.beginPath();
       n = 0;
@@ -127,14 +132,20 @@ function fillSquares(g: CanvasRenderingContext2D, corners: readonly number[], co
   g.fill();
 }
 
+const overlayShown = new WeakMap<HTMLCanvasElement, string>();
+
 /**
  * Draws what moves without the curves changing, on a transparent canvas over them: the current frame (with a grip
  * at the top to drag it) and the selection box. Playback and scrubbing redraw only this.
  */
 export function drawOverlay(canvas: HTMLCanvasElement, graph: GraphSession, box: Box | null): void {
   const { g, width, height } = crispCanvas(canvas);
-  g.clearRect(0, 0, width, height);
   const x = Math.round(graph.view.x(graph.session.frame));
+  // Left alone when nothing on it moved, as during a key drag: a canvas not drawn on is not composited again.
+  const shown = `${width},${height},${canvas.width},${x},${box ? [box.x0, box.y0, box.x1, box.y1].join(',') : ''}`;
+  if (overlayShown.get(canvas) === shown) return;
+  overlayShown.set(canvas, shown);
+  g.clearRect(0, 0, width, height);
   g.fillStyle = '#4c9aff';
   g.fillRect(x - 1, 0, 2, height);
   g.fillRect(x - 5, 0, 10, 8);
