@@ -325,4 +325,47 @@ describe('graph editor editing', () => {
     await page.mouse.click(key.x, key.y);
     expect(await pg(page, (p) => p.selectedKeys())).toHaveLength(1);
   });
+
+  it('while a key is dragged, the parts left still and the parts redrawn show what a full drawing shows', async () => {
+    const page = await ballHeightCurve();
+    const key = await graphPoint(page, 24, 3);
+    await page.mouse.move(key.x, key.y);
+    await page.mouse.down();
+    for (let i = 1; i <= 6; i++) await page.mouse.move(key.x + i, key.y - i * 8);
+    await settle(page);
+    // The still canvas with the moving one over it, blended as the compositor shows them; kept in the page.
+    const movingPixels = await page.evaluate(() => {
+      const [still, moving] = ['canvas.graph-canvas', 'canvas.graph-moving'].map((s) => document.querySelector(s) as HTMLCanvasElement);
+      const g = document.createElement('canvas').getContext('2d')!;
+      g.canvas.width = still!.width;
+      g.canvas.height = still!.height;
+      g.drawImage(still!, 0, 0);
+      const stillOnly = g.getImageData(0, 0, g.canvas.width, g.canvas.height).data;
+      g.drawImage(moving!, 0, 0);
+      const both = g.getImageData(0, 0, g.canvas.width, g.canvas.height).data;
+      (window as never as { layered: Uint8ClampedArray }).layered = both;
+      let changed = 0;
+      for (let i = 0; i < both.length; i += 4) if (both[i] !== stillOnly[i] || both[i + 1] !== stillOnly[i + 1]) changed++;
+      return changed;
+    });
+    expect(movingPixels).toBeGreaterThan(200);
+    // Releasing without moving commits the same state and draws it all on the main canvas.
+    await page.mouse.up();
+    await settle(page);
+    const differing = await page.evaluate(() => {
+      const c = document.querySelector('canvas.graph-canvas') as HTMLCanvasElement;
+      const full = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
+      const layered = (window as never as { layered: Uint8ClampedArray }).layered;
+      if (layered.length !== full.length) return -1;
+      let count = 0;
+      for (let i = 0; i < full.length; i += 4) {
+        const d = Math.abs(full[i]! - layered[i]!) + Math.abs(full[i + 1]! - layered[i + 1]!) + Math.abs(full[i + 2]! - layered[i + 2]!);
+        if (d > 48) count++;
+      }
+      return count;
+    });
+    // Only antialiased edges where a redrawn segment meets a still one may differ by more than a shade.
+    expect(differing).toBeGreaterThanOrEqual(0);
+    expect(differing).toBeLessThan(40);
+  });
 });

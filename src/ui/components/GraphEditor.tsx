@@ -1,6 +1,7 @@
 import { useEffect, useRef } from 'react';
 import { type Box, drawGraph, drawOverlay } from '../graph/drawGraph.js';
 import type { GraphSession } from '../graph/GraphSession.js';
+import type { MovingParts } from '../graph/MovingParts.js';
 import { GraphChannelList, channelListSignature } from './GraphChannelList.js';
 import { KeyPanel } from './KeyPanel.js';
 import { watchCanvasSize } from './crispCanvas.js';
@@ -20,6 +21,9 @@ export function GraphEditor({ graph }: { graph: GraphSession }) {
   useSession(graph);
   const canvas = useRef<HTMLCanvasElement>(null);
   const overlay = useRef<HTMLCanvasElement>(null);
+  const moving = useRef<HTMLCanvasElement>(null);
+  /** During a drag, the drag and the view the still parts on the main canvas were drawn for. */
+  const still = useRef<{ parts: MovingParts; shown: string } | null>(null);
   const box = useRef<Box | null>(null);
   const pending = useRef({ frame: 0, curves: false });
 
@@ -37,20 +41,48 @@ export function GraphEditor({ graph }: { graph: GraphSession }) {
       const curvesToo = p.curves;
       p.frame = 0;
       p.curves = false;
-      if (curvesToo && canvas.current) drawGraph(canvas.current, graph, graph.curves());
+      if (curvesToo && canvas.current && moving.current) drawCurves(canvas.current, moving.current);
       if (overlay.current) drawOverlay(overlay.current, graph, box.current);
     });
+  };
+  /**
+   * Everything on the main canvas; during a drag, the parts that stay there once and the moving parts on the canvas
+   * above at every update. The still parts are drawn again when the view, the graph's state or the drag changes.
+   */
+  const drawCurves = (main: HTMLCanvasElement, above: HTMLCanvasElement) => {
+    const curves = graph.curves();
+    if (!graph.moving) {
+      if (still.current !== null) {
+        drawGraph(above, graph, [], 'moving');
+        still.current = null;
+      }
+      drawGraph(main, graph, curves);
+      return;
+    }
+    const v = graph.view;
+    const shown = [graph.version, v.frameStart, v.frameEnd, v.valueMin, v.valueMax, ...curves.map((c) => c.name)].join(',');
+    if (still.current?.parts !== graph.moving || still.current.shown !== shown) {
+      drawGraph(main, graph, curves, 'still');
+      still.current = { parts: graph.moving, shown };
+    }
+    drawGraph(above, graph, curves, 'moving');
   };
   // Resizes redraw everything, played frames the overlay alone; the handlers read the latest state on the frame.
   const latestRequest = useRef(requestDraw);
   latestRequest.current = requestDraw;
   useEffect(() => {
-    const unwatchCurves = watchCanvasSize(canvas.current!, () => latestRequest.current('all'));
+    const resized = () => {
+      still.current = null;
+      latestRequest.current('all');
+    };
+    const unwatchCurves = watchCanvasSize(canvas.current!, resized);
+    const unwatchMoving = watchCanvasSize(moving.current!, resized);
     const unwatchOverlay = watchCanvasSize(overlay.current!, () => latestRequest.current('overlay'));
     const off = session.subscribeFrame(() => latestRequest.current('overlay'));
     const p = pending.current;
     return () => {
       unwatchCurves();
+      unwatchMoving();
       unwatchOverlay();
       off();
       cancelAnimationFrame(p.frame);
@@ -177,6 +209,7 @@ export function GraphEditor({ graph }: { graph: GraphSession }) {
             requestDraw();
           }}
         />
+        <canvas ref={moving} className="graph-moving" aria-hidden="true" />
         <canvas ref={overlay} className="graph-overlay" aria-hidden="true" />
       </div>
       <KeyPanel graph={graph} />

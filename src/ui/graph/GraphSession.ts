@@ -24,6 +24,7 @@ import type { SceneObject } from '../../core/SceneObject.js';
 import { CHANNEL_TYPES, type Extrapolation, type HandleType, type Interpolation } from '../../core/types.js';
 import type { EditorSession } from '../session/EditorSession.js';
 import { GraphView } from './GraphView.js';
+import { type MovingParts, movingKeys } from './MovingParts.js';
 
 /**
  * A curve on screen: one animated channel of one object. Its values are drawn as `(value - offset) * scale`, the
@@ -102,6 +103,8 @@ export class GraphSession {
   private clipboard: ClipboardEntry[] = [];
   private readonly listeners = new Set<() => void>();
   private scene: Scene;
+  /** During a drag, what of the curves it can change; the rest is not redrawn until the drag ends. */
+  moving: MovingParts | null = null;
   /** Normalisation frozen during a drag, so the curve under the pointer does not rescale while it moves. */
   private frozenMaps: Map<string, { scale: number; offset: number }> | null = null;
 
@@ -391,6 +394,7 @@ export class GraphSession {
   beginKeyDrag(grabbed: Keyframe): GraphDrag {
     const selected = this.selectedKeys();
     this.frozenMaps = new Map(selected.map(({ curve }) => [curve.name, { scale: curve.scale, offset: curve.offset }]));
+    this.moving = new Map(selected.map(({ curve, ids }) => [curve.name, movingKeys(channelOf(curve), ids)]));
     let min = -Infinity;
     let max = Infinity;
     for (const { curve, ids } of selected) {
@@ -414,6 +418,7 @@ export class GraphSession {
   beginHandleDrag(hit: Extract<Hit, { kind: 'handle' }>): GraphDrag {
     const { curve, key, side } = hit;
     this.frozenMaps = new Map([[curve.name, { scale: curve.scale, offset: curve.offset }]]);
+    this.moving = new Map([[curve.name, movingKeys(channelOf(curve), new Set([key.id]))]]);
     const length = this.thirds ? 3 : 1;
     const drag = this.session.history.beginDrag();
     return {
@@ -440,6 +445,7 @@ export class GraphSession {
     if (how === 'commit') drag.commit();
     else drag.cancel();
     this.frozenMaps = null;
+    this.moving = null;
     this.changed();
   }
 

@@ -3,6 +3,7 @@ import { type ControlPoints, bezierControlPoints } from '../../core/Segment.js';
 import { crispCanvas } from '../components/crispCanvas.js';
 import { type CurveRef, type GraphSession, screenValue } from './GraphSession.js';
 import { tickStep } from './GraphView.js';
+import { MOVES, extrapolationChanges, segmentChanges } from './MovingParts.js';
 
 export const AXIS_COLOURS = ['#e5534b', '#57ab5a', '#539bf5'];
 const KEY_SIZE = 7;
@@ -21,25 +22,34 @@ export interface Box {
 }
 
 /**
+ * What a drawing shows: everything, or during a drag the parts that stay (drawn once, when the drag begins, with the
+ * background and grid) or those that move (on a transparent canvas above, at every pointer move).
+ */
+export type GraphLayer = 'all' | 'still' | 'moving';
+
+/**
  * Draws the graph editor's curves: the scene's frame range, grid and labels, each curve exactly from its Bezier
  * segments (the control points evaluation uses) with its extrapolation, keys and the handles of selected keys.
  */
-export function drawGraph(canvas: HTMLCanvasElement, graph: GraphSession, curves: readonly CurveRef[]): void {
+export function drawGraph(canvas: HTMLCanvasElement, graph: GraphSession, curves: readonly CurveRef[], layer: GraphLayer = 'all'): void {
   const { g, width, height } = crispCanvas(canvas);
   const v = graph.view;
   v.width = Math.max(1, width);
   v.height = Math.max(1, height);
-  // The window shown, for scripts and tests that need to find a key on screen.
-  // Set only when it changes: a new attribute value makes the browser recalculate styles on the next frame.
-  const shown = [v.frameStart, v.frameEnd, v.valueMin, v.valueMax].join(',');
-  if (canvas.dataset.view !== shown) canvas.dataset.view = shown;
-  g.fillStyle = '#1f2125';
-  g.fillRect(0, 0, width, height);
-
-  const { frameStart, frameEnd } = graph.session.scene.time;
-  g.fillStyle = '#262a30';
-  g.fillRect(v.x(frameStart), 0, v.x(frameEnd) - v.x(frameStart), height);
-  drawGrid(g, graph, width, height);
+  if (layer === 'moving') {
+    g.clearRect(0, 0, width, height);
+  } else {
+    // The window shown, for scripts and tests that need to find a key on screen.
+    // Set only when it changes: a new attribute value makes the browser recalculate styles on the next frame.
+    const shown = [v.frameStart, v.frameEnd, v.valueMin, v.valueMax].join(',');
+    if (canvas.dataset.view !== shown) canvas.dataset.view = shown;
+    g.fillStyle = '#1f2125';
+    g.fillRect(0, 0, width, height);
+    const { frameStart, frameEnd } = graph.session.scene.time;
+    g.fillStyle = '#262a30';
+    g.fillRect(v.x(frameStart), 0, v.x(frameEnd) - v.x(frameStart), height);
+    drawGrid(g, graph, width, height);
+  }
 
   const selection = graph.selection;
   // Key squares' corners on whole pixels (no antialiasing to do), drawn after all curves.
@@ -49,6 +59,10 @@ export function drawGraph(canvas: HTMLCanvasElement, graph: GraphSession, curves
   const handleLines = new Path2D();
   const third = graph.thirds ? 1 / 3 : 1;
   for (const curve of curves) {
+    const flags = layer === 'all' ? undefined : graph.moving?.get(curve.name);
+    if (layer === 'moving' && !flags) continue;
+    // Whether a part of this curve, moving in the drag or not, belongs in this drawing.
+    const wanted = (moving: boolean) => !flags || moving === (layer === 'moving');
     const channel = curve.object.channels[curve.channel]!;
     const locked = curve.locked;
     const y = (value: number) => v.y(screenValue(curve, value));
@@ -60,11 +74,22 @@ export function drawGraph(canvas: HTMLCanvasElement, graph: GraphSession, curves
     const list = channel.keys;
     const first = list[0]!;
     const last = list[list.length - 1]!;
-    g.moveTo(0, y(first.value - endSlope(channel, 'start') * (first.frame - v.frameAt(0))));
-    g.lineTo(v.x(first.frame), y(first.value));
+    // Whether the path's pen is at the start of the next segment, so that it can go on without a moveTo.
+    let joined = false;
+    if (wanted(!!flags && extrapolationChanges(flags, 'start'))) {
+      g.moveTo(0, y(first.value - endSlope(channel, 'start') * (first.frame - v.frameAt(0))));
+      g.lineTo(v.x(first.frame), y(first.value));
+      joined = true;
+    }
     for (let i = 0; i < list.length - 1; i++) {
+      if (!wanted(!!flags && segmentChanges(flags, i))) {
+        joined = false;
+        continue;
+      }
       const a = list[i]!;
       const b = list[i + 1]!;
+      if (!joined) g.moveTo(v.x(a.frame), y(a.value));
+      joined = true;
       if (a.interpolation === 'CONSTANT') {
         g.lineTo(v.x(b.frame), y(a.value));
         g.lineTo(v.x(b.frame), y(b.value));
@@ -75,14 +100,19 @@ export function drawGraph(canvas: HTMLCanvasElement, graph: GraphSession, curves
         g.bezierCurveTo(v.x(a.frame + x1), y(a.value + y1), v.x(a.frame + x2), y(a.value + y2), v.x(b.frame), y(b.value));
       }
     }
-    g.lineTo(width, y(last.value + endSlope(channel, 'end') * (v.frameAt(width) - last.frame)));
+    if (wanted(!!flags && extrapolationChanges(flags, 'end'))) {
+      if (!joined) g.moveTo(v.x(last.frame), y(last.value));
+      g.lineTo(width, y(last.value + endSlope(channel, 'end') * (v.frameAt(width) - last.frame)));
+    }
     g.stroke();
     if (locked) {
       g.globalAlpha = 1;
       continue;
     }
 
-    for (const key of list) {
+    for (let i = 0; i < list.length; i++) {
+      if (!wanted(!!flags && (flags[i]! & MOVES) !== 0)) continue;
+      const key = list[i]!;
       const kx = v.x(key.frame);
       const ky = y(key.value);
       if (!selection.has(key.id)) {
@@ -103,15 +133,37 @@ export function drawGraph(canvas: HTMLCanvasElement, graph: GraphSession, curves
   g.strokeStyle = '#c9cdd2';
   g.lineWidth = 1;
   g.stroke(handleLines);
-  // A fill per handle: one path of thousands of circles fills slower than as many small paths.
-  g.fillStyle = '#c9cdd2';
-  for (let i = 0; i < handles.length; i += 2) {
-    g.beginPath();
-    g.arc(handles[i]!, handles[i + 1]!, HANDLE_RADIUS, 0, Math.PI * 2);
-    g.fill();
-  }
+  fillDots(g, handles, '#c9cdd2');
   fillSquares(g, keys, '#e8eaed');
   fillSquares(g, selectedKeys, '#ffb347');
+}
+
+/** The corners of a handle's dot: an octagon, within a third of a pixel of a circle of HANDLE_RADIUS. */
+const DOT = Array.from({ length: 8 }, (_, i) => {
+  const angle = ((i + 0.5) * Math.PI) / 4;
+  return [Math.cos(angle) * HANDLE_RADIUS, Math.sin(angle) * HANDLE_RADIUS] as const;
+});
+
+/**
+ * Handle dots at the given centres, 16 to a path. Measured in headless Chromium's software rasteriser, 2,000 such
+ * octagons fill in less than half the time of as many arcs, and more to a path fill slower (edges are sorted).
+ */
+function fillDots(g: CanvasRenderingContext2D, centres: readonly number[], colour: string): void {
+  g.fillStyle = colour;
+  g.beginPath();
+  for (let i = 0, n = 0; i < centres.length; i += 2) {
+    const x = centres[i]!;
+    const y = centres[i + 1]!;
+    g.moveTo(x + DOT[0]![0], y + DOT[0]![1]);
+    for (let j = 1; j < DOT.length; j++) g.lineTo(x + DOT[j]![0], y + DOT[j]![1]);
+    g.closePath();
+    if (++n === 16) {
+      g.fill();
+      g.beginPath();
+      n = 0;
+    }
+  }
+  g.fill();
 }
 
 /**
