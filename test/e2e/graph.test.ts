@@ -368,4 +368,43 @@ describe('graph editor editing', () => {
     expect(differing).toBeGreaterThanOrEqual(0);
     expect(differing).toBeLessThan(40);
   });
+
+  it('moves arriving faster than frames apply once a frame, and the last one always counts', async () => {
+    const page = await ballHeightCurve();
+    const key = await graphPoint(page, 24, 3);
+    const [, , v0, v1] = (await page.getByRole('application', { name: 'Curves' }).getAttribute('data-view'))!.split(',').map(Number) as number[];
+    const box = (await page.getByRole('application', { name: 'Curves' }).boundingBox())!;
+    const perPixel = (v1! - v0!) / box.height;
+    /** Sends pointer moves 10, 20 … 60 pixels up in one task, as a fast mouse does between two frames. */
+    const burst = (then: 'nothing' | 'release') =>
+      page.evaluate(
+        ({ x, y, release }) => {
+          const canvas = document.querySelector('canvas.graph-canvas')!;
+          const read = () => (window as never as { playground: { evaluate(i: number, c: string, f: number): number } }).playground.evaluate(2, 'TRANSLATE_Y', 24);
+          for (let i = 1; i <= 6; i++) canvas.dispatchEvent(new PointerEvent('pointermove', { clientX: x, clientY: y - i * 10, pointerId: 1, buttons: 1, bubbles: true }));
+          const first = read();
+          if (release) canvas.dispatchEvent(new PointerEvent('pointerup', { clientX: x, clientY: y - 60, pointerId: 1, bubbles: true }));
+          return { first, afterRelease: read() };
+        },
+        { x: key.x, y: key.y, release: then === 'release' },
+      );
+    const read = () => pg(page, (p) => p.evaluate(2, 'TRANSLATE_Y', 24));
+
+    await page.mouse.move(key.x, key.y);
+    await page.mouse.down();
+    const { first } = await burst('nothing');
+    expect(first).toBeCloseTo(3 + 10 * perPixel, 1);
+    await settle(page);
+    expect(await read()).toBeCloseTo(3 + 60 * perPixel, 1);
+    await page.mouse.up();
+    await page.keyboard.press('Control+z');
+    expect(await read()).toBe(3);
+
+    // Released before the next frame: the drag ends where the last move was.
+    await page.mouse.move(key.x, key.y);
+    await page.mouse.down();
+    const { afterRelease } = await burst('release');
+    expect(afterRelease).toBeCloseTo(3 + 60 * perPixel, 1);
+    await page.mouse.up();
+  });
 });

@@ -222,7 +222,29 @@ export function GraphEditor({ graph }: { graph: GraphSession }) {
  * button ends the drag there instead, as in Blender, and calls `cancel`.
  */
 function followPointer(element: HTMLElement, move: (e: PointerEvent) => void, end?: () => void, cancel?: () => void): void {
+  // At most one move is applied per frame: a mouse can report several times a frame, and browsers do not always
+  // merge the reports, so that editing many keys at each of them would leave no time to draw. A move applies at
+  // once if none did since the last frame was drawn; later ones wait until it has been, and only the latest applies.
+  // (Right after the frame, not in it: what the edit asks to redraw then goes into the next frame, not the one after.)
+  let latest: PointerEvent | null = null;
+  let ready = true;
+  let frame = 0;
+  let timer = 0;
+  const afterFrame = () => {
+    frame = 0;
+    timer = window.setTimeout(() => {
+      timer = 0;
+      ready = true;
+      if (latest) {
+        const e = latest;
+        latest = null;
+        moved(e);
+      }
+    }, 0);
+  };
   const stop = () => {
+    cancelAnimationFrame(frame);
+    clearTimeout(timer);
     element.removeEventListener('pointermove', moved);
     element.removeEventListener('pointerup', up);
     element.removeEventListener('pointercancel', up);
@@ -230,10 +252,19 @@ function followPointer(element: HTMLElement, move: (e: PointerEvent) => void, en
   };
   // A second button pressed during a drag arrives as a move with more buttons down.
   const moved = (e: PointerEvent) => {
-    if (e.buttons & 2 && cancel) abort();
-    else move(e);
+    if (e.buttons & 2 && cancel) {
+      abort();
+    } else if (!ready) {
+      latest = e;
+    } else {
+      ready = false;
+      move(e);
+      frame = requestAnimationFrame(afterFrame);
+    }
   };
   const up = () => {
+    // The last position counts, even if its frame has not come yet.
+    if (latest) move(latest);
     stop();
     end?.();
   };
