@@ -5,7 +5,7 @@ import { endSlope } from '../../src/core/Evaluator.js';
 import { createKeyframe } from '../../src/core/Keyframe.js';
 import { frameShiftLimits, moveKeys, setTangent } from '../../src/core/keyEdits.js';
 import { HANDLE_TYPES, INTERPOLATIONS } from '../../src/core/types.js';
-import { CHANGES, MOVES, extrapolationChanges, movingKeys, segmentChanges } from '../../src/ui/graph/MovingParts.js';
+import { extrapolationChanges, keyMoves, movingKeys, segmentChanges } from '../../src/ui/graph/MovingParts.js';
 import type { Channel } from '../../src/core/Channel.js';
 
 /** A channel of 2 to 12 keys one to four frames apart, with any handle type and interpolation. */
@@ -57,10 +57,11 @@ describe('MovingParts', () => {
         const after = moveKeys(before, dragged, dFrame, dValue);
         const flags = movingKeys(before, dragged);
         for (let i = 0; i < before.keys.length; i++) {
-          if (JSON.stringify(before.keys[i]) !== JSON.stringify(after.keys[i])) expect(flags[i]! & CHANGES).toBe(CHANGES);
+          if (JSON.stringify(before.keys[i]) !== JSON.stringify(after.keys[i])) expect(flags[i]).toBe(1);
           if (i < before.keys.length - 1 && segmentShape(before, i) !== segmentShape(after, i)) {
             expect(segmentChanges(flags, i)).toBe(true);
-            expect(flags[i]! & flags[i + 1]! & MOVES).toBe(MOVES);
+            // Both its keys are drawn over it, as in a full drawing.
+            expect(keyMoves(flags, i) && keyMoves(flags, i + 1)).toBe(true);
           }
         }
         for (const end of ['start', 'end'] as const) {
@@ -97,7 +98,8 @@ describe('MovingParts', () => {
     const keys = Array.from({ length: 20 }, (_, i) => createKeyframe(i + 1, i * 2, Math.sin(i)));
     // Key id 10 is at index 9: it and its neighbours change; the keys beside those end changed segments.
     const flags = movingKeys(createChannel('ROTATE_Y', keys, 'CONSTANT'), new Set([10]));
-    expect([...flags].map((f, i) => (f ? i : -1)).filter((i) => i >= 0)).toEqual([7, 8, 9, 10, 11]);
+    expect([...flags].map((f, i) => (f ? i : -1)).filter((i) => i >= 0)).toEqual([8, 9, 10]);
+    expect([...flags.keys()].filter((i) => keyMoves(flags, i))).toEqual([7, 8, 9, 10, 11]);
     expect([...flags.keys()].filter((i) => i < 19 && segmentChanges(flags, i))).toEqual([7, 8, 9, 10]);
     expect(extrapolationChanges(flags, 'start') || extrapolationChanges(flags, 'end')).toBe(false);
   });

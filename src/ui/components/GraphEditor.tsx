@@ -1,5 +1,5 @@
 import { useEffect, useRef } from 'react';
-import { type Box, drawGraph, drawOverlay } from '../graph/drawGraph.js';
+import { type Box, clearLayer, drawGraph, drawOverlay } from '../graph/drawGraph.js';
 import type { GraphSession } from '../graph/GraphSession.js';
 import type { MovingParts } from '../graph/MovingParts.js';
 import { GraphChannelList, channelListSignature } from './GraphChannelList.js';
@@ -53,7 +53,7 @@ export function GraphEditor({ graph }: { graph: GraphSession }) {
     const curves = graph.curves();
     if (!graph.moving) {
       if (still.current !== null) {
-        drawGraph(above, graph, [], 'moving');
+        clearLayer(above);
         still.current = null;
       }
       drawGraph(main, graph, curves);
@@ -227,14 +227,13 @@ function followPointer(element: HTMLElement, move: (e: PointerEvent) => void, en
   // once if none did since the last frame was drawn; later ones wait until it has been, and only the latest applies.
   // (Right after the frame, not in it: what the edit asks to redraw then goes into the next frame, not the one after.)
   let latest: PointerEvent | null = null;
-  let ready = true;
+  // Between an applied move and the task after its frame, one of these is pending; moves then wait.
   let frame = 0;
   let timer = 0;
   const afterFrame = () => {
     frame = 0;
     timer = window.setTimeout(() => {
       timer = 0;
-      ready = true;
       if (latest) {
         const e = latest;
         latest = null;
@@ -254,10 +253,9 @@ function followPointer(element: HTMLElement, move: (e: PointerEvent) => void, en
   const moved = (e: PointerEvent) => {
     if (e.buttons & 2 && cancel) {
       abort();
-    } else if (!ready) {
+    } else if (frame !== 0 || timer !== 0) {
       latest = e;
     } else {
-      ready = false;
       move(e);
       frame = requestAnimationFrame(afterFrame);
     }

@@ -3,7 +3,7 @@ import { type ControlPoints, bezierControlPoints } from '../../core/Segment.js';
 import { crispCanvas } from '../components/crispCanvas.js';
 import { type CurveRef, type GraphSession, screenValue } from './GraphSession.js';
 import { tickStep } from './GraphView.js';
-import { MOVES, extrapolationChanges, segmentChanges } from './MovingParts.js';
+import { extrapolationChanges, keyMoves, segmentChanges } from './MovingParts.js';
 
 export const AXIS_COLOURS = ['#e5534b', '#57ab5a', '#539bf5'];
 const KEY_SIZE = 7;
@@ -111,7 +111,7 @@ export function drawGraph(canvas: HTMLCanvasElement, graph: GraphSession, curves
     }
 
     for (let i = 0; i < list.length; i++) {
-      if (!wanted(!!flags && (flags[i]! & MOVES) !== 0)) continue;
+      if (!wanted(!!flags && keyMoves(flags, i))) continue;
       const key = list[i]!;
       const kx = v.x(key.frame);
       const ky = y(key.value);
@@ -167,8 +167,8 @@ function fillDots(g: CanvasRenderingContext2D, centres: readonly number[], colou
 }
 
 /**
- * Key squares at the given corners, filled SQUARES_PER_PATH to a path: fewer calls than a fillRect each, and paths small enough
- * that a software rasteriser fills them fast (one path of thousands of shapes fills slower than many small ones).
+ * Key squares at the given corners, filled SQUARES_PER_PATH to a path: fewer calls than a fillRect each, and paths
+ * small enough that a software rasteriser fills them fast (a path of thousands of shapes fills slower).
  */
 function fillSquares(g: CanvasRenderingContext2D, corners: readonly number[], colour: string): void {
   g.fillStyle = colour;
@@ -185,6 +185,12 @@ function fillSquares(g: CanvasRenderingContext2D, corners: readonly number[], co
 }
 
 const overlayShown = new WeakMap<HTMLCanvasElement, string>();
+
+/** Empties the canvas the moving parts of a drag were drawn on, once the drag has ended. */
+export function clearLayer(canvas: HTMLCanvasElement): void {
+  const { g, width, height } = crispCanvas(canvas);
+  g.clearRect(0, 0, width, height);
+}
 
 /**
  * Draws what moves without the curves changing, on a transparent canvas over them: the current frame (with a grip
