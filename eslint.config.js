@@ -4,7 +4,7 @@ import reactHooks from 'eslint-plugin-react-hooks';
 import tseslint from 'typescript-eslint';
 
 export default tseslint.config(
-  { ignores: ['dist/', 'node_modules/'] },
+  { ignores: ['dist/', 'node_modules/', 'test/lint/fixtures/'] },
   js.configs.recommended,
   ...tseslint.configs.recommended,
   {
@@ -19,11 +19,26 @@ export default tseslint.config(
     plugins: { 'react-hooks': reactHooks },
     rules: { 'react-hooks/rules-of-hooks': 'error', 'react-hooks/exhaustive-deps': 'warn' },
   },
+  // The layers: core and io, then the editor engine, then the viewport, then the UI. Each imports only those
+  // before it; the UI alone mounts the viewport. test/lint/layers.test.ts checks that a wrong import fails here.
   {
-    // The core runs in Node and in the browser alike: no DOM, no three.js, no UI.
+    // The core runs in Node and in the browser alike: no DOM, no three.js, no editor.
     files: ['src/core/**', 'src/io/**'],
-    rules: {
-      'no-restricted-imports': ['error', { patterns: ['three', 'three/*', 'react', 'react-dom', '*/ui/*', '*/viewport/*'] }],
-    },
+    rules: { 'no-restricted-imports': ['error', { patterns: layerPatterns(['editor', 'viewport', 'ui'], true) }] },
+  },
+  {
+    // The editor engine: the editor's state and rules, usable headless; the views subscribe to it.
+    files: ['src/editor/**'],
+    rules: { 'no-restricted-imports': ['error', { patterns: layerPatterns(['viewport', 'ui'], true) }] },
+  },
+  {
+    files: ['src/viewport/**'],
+    rules: { 'no-restricted-imports': ['error', { patterns: [...layerPatterns(['ui'], false), 'react', 'react-dom', 'react-dom/*'] }] },
   },
 );
+
+/** Import patterns of the given layers' folders, and of three.js and React when `libraries` is set. */
+function layerPatterns(layers, libraries) {
+  const folders = layers.flatMap((layer) => [`**/${layer}/*`, `**/${layer}`]);
+  return libraries ? [...folders, 'three', 'three/*', 'react', 'react/*', 'react-dom', 'react-dom/*'] : folders;
+}

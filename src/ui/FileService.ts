@@ -3,7 +3,7 @@ import { readScene } from '../io/readScene.js';
 import { SceneFileError } from '../io/SceneFileError.js';
 import { writeSceneChunks } from '../io/writeScene.js';
 import { type RecentFile, rememberFile } from './recentFiles.js';
-import type { EditorSession } from './session/EditorSession.js';
+import type { EditorSession } from '../editor/EditorSession.js';
 
 const FILE_TYPES = [{ description: 'Animation Playground scene', accept: { 'application/xml': ['.apg.xml', '.xml'] } }];
 
@@ -135,7 +135,7 @@ export class FileService {
   }
 
   private saved(name: string): void {
-    this.session.fileName = name;
+    this.session.setFileName(name);
     this.session.history.markSaved();
   }
 }

@@ -1,7 +1,7 @@
 import { channelIndex } from '../core/SceneObject.js';
 import { CHANNEL_TYPES, type ChannelType } from '../core/types.js';
 import { writeScene } from '../io/writeScene.js';
-import type { AppContext } from './actions.js';
+import type { UiContext } from './UiContext.js';
 import { type Autosave, autosaves } from './autosave.js';
 import { drawGraph } from './graph/drawGraph.js';
 
@@ -45,7 +45,7 @@ export interface PlaygroundHandle {
   channels: readonly ChannelType[];
 }
 
-export function installAutomation(app: AppContext, autosave: Autosave): PlaygroundHandle {
+export function installAutomation(app: UiContext, autosave: Autosave): PlaygroundHandle {
   const { session } = app;
   const handle: PlaygroundHandle = {
     getSceneXML: () => writeScene(session.scene),

@@ -1,5 +1,5 @@
 import { writeScene } from '../io/writeScene.js';
-import type { EditorSession } from './session/EditorSession.js';
+import type { EditorSession } from '../editor/EditorSession.js';
 import { STORES, transact } from './storage.js';
 
 /** One autosave: the scene file at a moment, and whether it held changes not saved to a file. */

@@ -3,7 +3,7 @@ import { createRoot } from 'react-dom/client';
 import example from '../../examples/bouncing-ball.apg.xml?raw';
 import { readScene } from '../io/readScene.js';
 import { App } from './components/App.js';
-import { EditorSession } from './session/EditorSession.js';
+import { EditorSession } from '../editor/EditorSession.js';
 import './styles.css';
 
 // The editor opens with the bouncing ball, so a new user sees animation at once.

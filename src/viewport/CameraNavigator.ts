@@ -1,6 +1,6 @@
 import { type Camera, OrthographicCamera, PerspectiveCamera, Sphere, Spherical, Vector3 } from 'three';
 
-export type ViewName = 'perspective' | 'front' | 'side' | 'top';
+import type { ViewName } from '../editor/actions.js';
 
 /**
  * The viewport's own camera and how the mouse moves it, in both schemes animators know:

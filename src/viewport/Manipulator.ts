@@ -1,6 +1,8 @@
 import { Box3, type Camera, Euler, Group, Matrix4, type Object3D, Quaternion, Raycaster, type Scene as ThreeScene, Vector3 } from 'three';
 import { TransformControls } from 'three/examples/jsm/controls/TransformControls.js';
-import type { ChannelEdit, EditDrag, EditorSession, Tool } from '../ui/session/EditorSession.js';
+import type { EditDrag } from '../editor/EditDrag.js';
+import type { EditorSession, Tool } from '../editor/EditorSession.js';
+import type { ChannelEdit } from '../editor/keying.js';
 import type { Vec3 } from '../core/types.js';
 import type { ObjectView } from './ObjectView.js';
 import { DEGREES, threeOrder } from './rotation.js';

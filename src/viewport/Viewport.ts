@@ -20,8 +20,10 @@ import {
   WebGLRenderer,
 } from 'three';
 import type { Scene } from '../core/Scene.js';
-import type { EditorSession } from '../ui/session/EditorSession.js';
-import { CameraNavigator, type ViewName } from './CameraNavigator.js';
+import type { Vec3 } from '../core/types.js';
+import type { EditorSession } from '../editor/EditorSession.js';
+import type { ViewControls, ViewName } from '../editor/actions.js';
+import { CameraNavigator } from './CameraNavigator.js';
 import { Manipulator } from './Manipulator.js';
 import { ObjectView } from './ObjectView.js';
 
@@ -36,7 +38,7 @@ export interface FrameTiming {
  * The 3D view of the session's scene. Each frame takes every value from the core's Evaluator in one call and writes
  * it into the three.js objects; React is not involved per frame. Renders on demand (a change, a frame, a drag).
  */
-export class Viewport {
+export class Viewport implements ViewControls {
   readonly renderer: WebGLRenderer;
   readonly scene3d = new ThreeScene();
   readonly views = new Map<number, ObjectView>();
@@ -83,6 +85,11 @@ export class Viewport {
     this.resizeObserver.disconnect();
     this.renderer.dispose();
     this.renderer.domElement.remove();
+  }
+
+  get focus(): Vec3 {
+    const { x, y, z } = this.navigator.target;
+    return { x, y, z };
   }
 
   get activeCamera(): Camera {

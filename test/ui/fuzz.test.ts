@@ -3,7 +3,7 @@ import { readScene } from '../../src/io/readScene.js';
 import { SceneFileError } from '../../src/io/SceneFileError.js';
 import { writeScene } from '../../src/io/writeScene.js';
 import { FileService } from '../../src/ui/FileService.js';
-import { EditorSession } from '../../src/ui/session/EditorSession.js';
+import { EditorSession } from '../../src/editor/EditorSession.js';
 import { fuzzCorpus } from '../support/fuzzCorpus.js';
 import { mulberry32, mutate } from '../support/mutate.js';
 

@@ -1,12 +1,13 @@
 import { useCallback, useEffect, useMemo, useRef, useState } from 'react';
 import { Viewport } from '../../viewport/Viewport.js';
-import { actionForKey, type AppContext } from '../actions.js';
+import { actionForKey } from '../../editor/actions.js';
+import type { UiContext } from '../UiContext.js';
 import { installAutomation } from '../automation.js';
 import { Autosave, type AutosaveEntry, autosaves } from '../autosave.js';
 import { FileService } from '../FileService.js';
-import { GraphSession } from '../graph/GraphSession.js';
-import type { EditorSession } from '../session/EditorSession.js';
-import { Playback } from '../session/Playback.js';
+import { GraphSession } from '../../editor/GraphSession.js';
+import type { EditorSession } from '../../editor/EditorSession.js';
+import { Playback } from '../../editor/Playback.js';
 import { Dialog } from './Dialog.js';
 import { ExportDialog } from './ExportDialog.js';
 import { GraphEditor } from './GraphEditor.js';
@@ -33,7 +34,7 @@ export function App({ session }: { session: EditorSession }) {
   const [popup, setPopup] = useState<Popup | null>(null);
   const pointer = useRef({ x: 200, y: 200 });
 
-  const app: AppContext = useMemo(() => {
+  const app: UiContext = useMemo(() => {
     const files = new FileService(session, (title, message) => setError({ title, message }));
     return {
       session,
@@ -155,7 +156,7 @@ export function App({ session }: { session: EditorSession }) {
 }
 
 /** Frame counter and the camera being looked through; the only view that follows every played frame. */
-function ViewportCorner({ app }: { app: AppContext }) {
+function ViewportCorner({ app }: { app: UiContext }) {
   const frame = useFrame(app.session);
   useSession(app.session);
   const id = app.viewport?.lookThrough ?? null;

@@ -1,5 +1,5 @@
 import { useRef, useState } from 'react';
-import type { AppContext } from '../actions.js';
+import type { UiContext } from '../UiContext.js';
 import { exportFrames, zipFrames } from '../exportFrames.js';
 import { download } from '../FileService.js';
 import { Dialog } from './Dialog.js';
@@ -9,7 +9,7 @@ interface DirectoryPicker {
 }
 
 /** Render → Export frames: range, size, camera, file names; progress with cancel; a .zip or a chosen folder. */
-export function ExportDialog({ app, onClose }: { app: AppContext; onClose: () => void }) {
+export function ExportDialog({ app, onClose }: { app: UiContext; onClose: () => void }) {
   const { session } = app;
   const cameras = session.scene.objects.filter((o) => o.type === 'Camera');
   const [start, setStart] = useState(session.viewRange.start);

@@ -1,6 +1,6 @@
 import { memo } from 'react';
 import { AXIS_COLOURS } from '../graph/drawGraph.js';
-import { type GraphSession, channelName } from '../graph/GraphSession.js';
+import { type GraphSession, channelName } from '../../editor/GraphSession.js';
 
 const GROUPS = ['Translate', 'Rotate', 'Scale'] as const;
 
@@ -18,21 +18,6 @@ export function channelListSignature(graph: GraphSession): string {
 export const GraphChannelList = memo(
   function GraphChannelList({ graph }: { graph: GraphSession; signature: string }) {
     const objects = graph.objects();
-    const toggleShown = (name: string, solo: boolean) => {
-      const all = objects.flatMap((o) => o.channels.map((_, c) => channelName(o.id, c)));
-      if (solo) {
-        graph.hidden.clear();
-        for (const n of all) if (n !== name) graph.hidden.add(n);
-      } else if (graph.hidden.has(name)) graph.hidden.delete(name);
-      else graph.hidden.add(name);
-      graph.active = name;
-      graph.changed();
-    };
-    const toggleLocked = (name: string) => {
-      if (graph.locked.has(name)) graph.locked.delete(name);
-      else graph.locked.add(name);
-      graph.changed();
-    };
     return (
       <div className="graph-channels" role="tree" aria-label="Channels">
         <div className="graph-tools" role="toolbar" aria-label="Graph tools">
@@ -67,7 +52,7 @@ export const GraphChannelList = memo(
                           aria-label={`Show ${label}`}
                           aria-pressed={shownNow}
                           title="Show or hide the curve"
-                          onClick={() => toggleShown(name, false)}
+                          onClick={() => graph.toggleShown(name, false)}
                         >
                           ◉
                         </button>
@@ -77,7 +62,7 @@ export const GraphChannelList = memo(
                           aria-label={`Lock ${label}`}
                           aria-pressed={locked}
                           title="Lock: the curve shows but its keys cannot be edited"
-                          onClick={() => toggleLocked(name)}
+                          onClick={() => graph.toggleLocked(name)}
                         >
                           <LockIcon locked={locked} />
                         </button>
@@ -88,7 +73,7 @@ export const GraphChannelList = memo(
                           aria-label={label}
                           className={`name${shownNow ? '' : ' off'}`}
                           title="Click: show only this channel; Shift+click: show or hide it"
-                          onClick={(e) => toggleShown(name, !e.shiftKey)}
+                          onClick={(e) => graph.toggleShown(name, !e.shiftKey)}
                         >
                           {axis === 0 ? group : ''} <span style={{ color: AXIS_COLOURS[axis] }}>{'XYZ'[axis]}</span>
                         </button>

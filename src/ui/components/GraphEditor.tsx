@@ -1,7 +1,7 @@
 import { useEffect, useRef } from 'react';
 import { type Box, clearLayer, drawGraph, drawOverlay } from '../graph/drawGraph.js';
-import type { GraphSession } from '../graph/GraphSession.js';
-import type { MovingParts } from '../graph/MovingParts.js';
+import type { GraphSession } from '../../editor/GraphSession.js';
+import type { MovingParts } from '../../editor/MovingParts.js';
 import { GraphChannelList, channelListSignature } from './GraphChannelList.js';
 import { KeyPanel } from './KeyPanel.js';
 import { watchCanvasSize } from './crispCanvas.js';
@@ -156,7 +156,7 @@ export function GraphEditor({ graph }: { graph: GraphSession }) {
       return;
     }
 
-    graph.active = hit.curve.name;
+    graph.setActive(hit.curve.name);
     if (hit.kind === 'handle') {
       const drag = graph.beginHandleDrag(hit);
       followPointer(

@@ -1,4 +1,4 @@
-import { ACTIONS, MENUS } from '../actions.js';
+import { ACTIONS, MENUS } from '../../editor/actions.js';
 import { Dialog } from './Dialog.js';
 
 /** Every action with its shortcuts, from ACTIONS; plus the mouse. */

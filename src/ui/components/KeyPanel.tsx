@@ -1,6 +1,6 @@
 import type { Keyframe } from '../../core/Keyframe.js';
 import { EXTRAPOLATIONS, HANDLE_TYPES, INTERPOLATIONS } from '../../core/types.js';
-import type { GraphSession } from '../graph/GraphSession.js';
+import type { GraphSession } from '../../editor/GraphSession.js';
 import { NumberField } from './NumberField.js';
 
 const HANDLE_LABELS = { FREE: 'Free', ALIGNED: 'Aligned', VECTOR: 'Vector', AUTO: 'Auto', AUTO_CLAMPED: 'Auto clamped' } as const;

@@ -1,10 +1,11 @@
 import { Fragment, useEffect, useState } from 'react';
-import { ACTIONS, type AppContext, MENUS } from '../actions.js';
+import { ACTIONS, MENUS } from '../../editor/actions.js';
+import type { UiContext } from '../UiContext.js';
 import { type RecentFile, recentFiles } from '../recentFiles.js';
 import { useSession } from './useSession.js';
 
 /** The menu bar, generated from ACTIONS. */
-export function MenuBar({ app }: { app: AppContext }) {
+export function MenuBar({ app }: { app: UiContext }) {
   useSession(app.session);
   const [open, setOpen] = useState<string | null>(null);
   const [recent, setRecent] = useState<RecentFile[]>([]);

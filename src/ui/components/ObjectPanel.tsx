@@ -2,7 +2,8 @@ import { useRef } from 'react';
 import { SetObjectPropertiesCommand } from '../../core/commands/ObjectCommands.js';
 import type { ObjectProperties, SceneObject } from '../../core/SceneObject.js';
 import { ROTATION_ORDERS, type RotationOrder, type Vec3 } from '../../core/types.js';
-import type { EditDrag, EditorSession } from '../session/EditorSession.js';
+import type { EditDrag } from '../../editor/EditDrag.js';
+import type { EditorSession } from '../../editor/EditorSession.js';
 import { NumberField } from './NumberField.js';
 import { useSession } from './useSession.js';
 

@@ -1,5 +1,5 @@
 import { useEffect, useRef } from 'react';
-import { ACTIONS, type AppContext } from '../actions.js';
+import { ACTIONS, type AppContext } from '../../editor/actions.js';
 
 export interface Popup {
   title: string;

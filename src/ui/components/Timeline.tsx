@@ -1,8 +1,8 @@
 import { useEffect, useRef } from 'react';
 import { SetTimeCommand } from '../../core/commands/SetTimeCommand.js';
-import type { AppContext } from '../actions.js';
-import { ACTIONS } from '../actions.js';
-import type { EditorSession } from '../session/EditorSession.js';
+import type { AppContext } from '../../editor/actions.js';
+import { ACTIONS } from '../../editor/actions.js';
+import type { EditorSession } from '../../editor/EditorSession.js';
 import { NumberField } from './NumberField.js';
 import { crispCanvas, watchCanvasSize } from './crispCanvas.js';
 import { useSession } from './useSession.js';
@@ -31,10 +31,7 @@ export function Timeline({ app }: { app: AppContext }) {
       window.alert((error as Error).message);
     }
   };
-  const setView = (start: number, end: number) => {
-    session.viewRange = { start: Math.max(frameStart, Math.min(start, end)), end: Math.min(frameEnd, Math.max(start, end)) };
-    session.changed();
-  };
+  const setView = (start: number, end: number) => session.setViewRange(start, end);
   const action = (id: string) => ACTIONS.find((a) => a.id === id)!;
   return (
     <footer className="timeline" aria-label="Timeline">

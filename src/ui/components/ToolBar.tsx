@@ -1,4 +1,4 @@
-import { ACTIONS, type AppContext } from '../actions.js';
+import { ACTIONS, type AppContext } from '../../editor/actions.js';
 import { useSession } from './useSession.js';
 
 /** The tool bar: every action with a tool-bar label, from ACTIONS; toggles show their state. */

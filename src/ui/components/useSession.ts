@@ -1,5 +1,5 @@
 import { useSyncExternalStore } from 'react';
-import type { EditorSession } from '../session/EditorSession.js';
+import type { EditorSession } from '../../editor/EditorSession.js';
 
 /** A source of editor state that counts its changes: the EditorSession, the graph editor's GraphSession. */
 interface VersionedStore {

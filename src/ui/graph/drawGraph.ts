@@ -1,9 +1,9 @@
 import { endSlope } from '../../core/Evaluator.js';
 import { type ControlPoints, bezierControlPoints } from '../../core/Segment.js';
 import { crispCanvas } from '../components/crispCanvas.js';
-import { type CurveRef, type GraphSession, screenValue } from './GraphSession.js';
-import { tickStep } from './GraphView.js';
-import { extrapolationChanges, keyMoves, segmentChanges } from './MovingParts.js';
+import { type CurveRef, type GraphSession, screenValue } from '../../editor/GraphSession.js';
+import { tickStep } from '../../editor/GraphView.js';
+import { extrapolationChanges, keyMoves, segmentChanges } from '../../editor/MovingParts.js';
 
 export const AXIS_COLOURS = ['#e5534b', '#57ab5a', '#539bf5'];
 const KEY_SIZE = 7;

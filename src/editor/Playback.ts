@@ -1,5 +1,25 @@
 import type { EditorSession } from './EditorSession.js';
 
+/** Time and frame ticks: the browser's animation frames by default, any other clock in tests and tools. */
+export interface FrameClock {
+  now(): number;
+  /** Calls `tick` once, at the next frame drawn; returns a handle for `cancel`. */
+  request(tick: () => void): number;
+  cancel(handle: number): void;
+}
+
+interface AnimationFrames {
+  requestAnimationFrame(tick: () => void): number;
+  cancelAnimationFrame(handle: number): void;
+}
+
+/** The browser's clock, looked up when used: the editor engine also loads where there are no animation frames. */
+export const ANIMATION_FRAME_CLOCK: FrameClock = {
+  now: () => performance.now(),
+  request: (tick) => (globalThis as unknown as AnimationFrames).requestAnimationFrame(tick),
+  cancel: (handle) => (globalThis as unknown as AnimationFrames).cancelAnimationFrame(handle),
+};
+
 /**
  * Real-time playback at the scene's frames per second. The frame shown is computed from the time since play
  * started, never accumulated per tick, so slow frames are dropped and time does not drift.
@@ -11,7 +31,7 @@ export class Playback {
 
   constructor(
     private readonly session: EditorSession,
-    private readonly now: () => number = () => performance.now(),
+    private readonly clock: FrameClock = ANIMATION_FRAME_CLOCK,
   ) {}
 
   get playing(): boolean {
@@ -27,20 +47,18 @@ export class Playback {
     if (this.playing) return;
     const { start, end } = this.session.viewRange;
     if (this.session.frame >= end || this.session.frame < start) this.session.setFrame(start);
-    this.startTime = this.now();
+    this.startTime = this.clock.now();
     this.startFrame = this.session.frame;
-    this.session.playing = true;
-    this.session.changed();
-    this.request = requestAnimationFrame(this.tick);
+    this.session.setPlaying(true);
+    this.request = this.clock.request(this.tick);
   }
 
   pause(): void {
     if (!this.playing) return;
-    cancelAnimationFrame(this.request);
-    this.session.playing = false;
+    this.clock.cancel(this.request);
+    this.session.setPlaying(false);
     // The frame may be fractional: playback shows whole frames only.
     this.session.setFrame(Math.round(this.session.frame));
-    this.session.changed();
   }
 
   /** Stops and returns to the start of the visible range. */
@@ -64,9 +82,9 @@ export class Playback {
 
   private readonly tick = (): void => {
     if (!this.playing) return;
-    const { frame, finished } = this.frameAt(this.now() - this.startTime);
+    const { frame, finished } = this.frameAt(this.clock.now() - this.startTime);
     if (frame !== this.session.frame) this.session.setFrame(frame);
     if (finished) this.pause();
-    else this.request = requestAnimationFrame(this.tick);
+    else this.request = this.clock.request(this.tick);
   };
 }

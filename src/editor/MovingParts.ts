@@ -1,4 +1,4 @@
-import type { Channel } from '../../core/Channel.js';
+import type { Channel } from '../core/Channel.js';
 
 /**
  * What of the curves a drag can change, per curve name: for each key index, 1 when the key's position or handles

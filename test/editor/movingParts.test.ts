@@ -5,7 +5,7 @@ import { endSlope } from '../../src/core/Evaluator.js';
 import { createKeyframe } from '../../src/core/Keyframe.js';
 import { frameShiftLimits, moveKeys, setTangent } from '../../src/core/keyEdits.js';
 import { HANDLE_TYPES, INTERPOLATIONS } from '../../src/core/types.js';
-import { extrapolationChanges, keyMoves, movingKeys, segmentChanges } from '../../src/ui/graph/MovingParts.js';
+import { extrapolationChanges, keyMoves, movingKeys, segmentChanges } from '../../src/editor/MovingParts.js';
 import type { Channel } from '../../src/core/Channel.js';
 
 /** A channel of 2 to 12 keys one to four frames apart, with any handle type and interpolation. */

@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { GraphView, tickStep } from '../../src/ui/graph/GraphView.js';
+import { GraphView, tickStep } from '../../src/editor/GraphView.js';
 
 function view(): GraphView {
   const v = new GraphView();

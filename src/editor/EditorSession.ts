@@ -1,36 +1,36 @@
-import { ChannelCommand } from '../../core/commands/ChannelCommand.js';
-import { type Command, CompositeCommand } from '../../core/commands/Command.js';
-import { SetObjectPropertiesCommand } from '../../core/commands/ObjectCommands.js';
-import { keyIndexAtFrame } from '../../core/Channel.js';
-import { Evaluator } from '../../core/Evaluator.js';
-import { type Drag, History } from '../../core/History.js';
-import { deleteKeys, insertKey } from '../../core/keyEdits.js';
-import type { Scene } from '../../core/Scene.js';
-import type { ObjectProperties, SceneObject } from '../../core/SceneObject.js';
-import { CHANNEL_TYPES, type Vec3 } from '../../core/types.js';
+import { ChannelCommand } from '../core/commands/ChannelCommand.js';
+import { type Command, CompositeCommand } from '../core/commands/Command.js';
+import { keyIndexAtFrame } from '../core/Channel.js';
+import { Evaluator } from '../core/Evaluator.js';
+import { History } from '../core/History.js';
+import { deleteKeys } from '../core/keyEdits.js';
+import type { Scene } from '../core/Scene.js';
+import type { SceneObject } from '../core/SceneObject.js';
+import { CHANNEL_TYPES } from '../core/types.js';
+import { EditDrag } from './EditDrag.js';
+import { type ChannelEdit, type KeyingPlan, type PropertyEdit, keyCommand, planEdit } from './keying.js';
 import { Selection } from './Selection.js';
 
 export type Tool = 'select' | 'translate' | 'rotate' | 'scale' | 'pivot';
 
+export interface FrameRange {
+  readonly start: number;
+  readonly end: number;
+}
+
+/** The editor's own state (not the document's): kept, not undoable. */
+interface EditorState {
+  readonly tool: Tool;
+  readonly autoKey: boolean;
+  readonly playing: boolean;
+  readonly loop: boolean;
+  readonly fileName: string | null;
+  readonly viewRange: FrameRange;
+}
+
 /** What a channel's field shows about it. */
 export type ChannelState = 'static' | 'animated' | 'keyed' | 'changed';
 
-/** A new value for one channel of one object, as a field or a manipulator asks for it. */
-export interface ChannelEdit {
-  readonly id: number;
-  /** Index in CHANNEL_TYPES. */
-  readonly channel: number;
-  readonly value: number;
-}
-
-/** Static properties set along with an edit (the pivot, which has no channel). */
-export interface PropertyEdit {
-  readonly id: number;
-  readonly properties: Partial<ObjectProperties>;
-}
-
-const VECTORS = ['translation', 'rotation', 'scale'] as const;
-const AXES = ['x', 'y', 'z'] as const;
 
 /**
  * The editor around one scene: its history and evaluator, the selection, the tool, auto-key and the values an
@@ -44,13 +44,7 @@ export class EditorSession {
   history!: History;
   evaluator!: Evaluator;
   readonly selection = new Selection();
-  tool: Tool = 'translate';
-  autoKey = false;
-  playing = false;
-  loop = true;
-  fileName: string | null = null;
-  /** Frames shown by the timeline; may be narrower than the scene's range (changes outside it are kept). */
-  viewRange = { start: 0, end: 48 };
+  private state: EditorState = { tool: 'translate', autoKey: false, playing: false, loop: true, fileName: null, viewRange: { start: 0, end: 48 } };
   /** Values shown instead of the curve until the frame changes (Blender's behaviour without auto-key). */
   private readonly overrides = new Map<number, number>();
   private readonly listeners = new Set<() => void>();
@@ -73,10 +67,9 @@ export class EditorSession {
     this.scene = scene;
     this.history = new History(scene);
     this.evaluator = new Evaluator(scene);
-    this.fileName = fileName;
     this.overrides.clear();
     this.selection.apply([], 'replace');
-    this.viewRange = { start: scene.time.frameStart, end: scene.time.frameEnd };
+    this.state = { ...this.state, fileName, viewRange: { start: scene.time.frameStart, end: scene.time.frameEnd } };
     this.unsubscribeScene = scene.subscribe((change) => {
       if (change.kind === 'frame') {
         this.overrides.clear();
@@ -125,13 +118,61 @@ export class EditorSession {
     this.scene.setFrameCurrent(frame);
   }
 
-  setTool(tool: Tool): void {
-    this.tool = tool;
-    this.changed();
+  get tool(): Tool {
+    return this.state.tool;
   }
 
-  setAutoKey(on: boolean): void {
-    this.autoKey = on;
+  get autoKey(): boolean {
+    return this.state.autoKey;
+  }
+
+  /** Whether playback runs; Playback sets it. */
+  get playing(): boolean {
+    return this.state.playing;
+  }
+
+  get loop(): boolean {
+    return this.state.loop;
+  }
+
+  /** The open file's name, or null for a scene never saved. */
+  get fileName(): string | null {
+    return this.state.fileName;
+  }
+
+  /** Frames shown by the timeline; may be narrower than the scene's range (changes outside it are kept). */
+  get viewRange(): FrameRange {
+    return this.state.viewRange;
+  }
+
+  setTool(tool: Tool): void {
+    this.setState({ tool });
+  }
+
+  setAutoKey(autoKey: boolean): void {
+    this.setState({ autoKey });
+  }
+
+  setPlaying(playing: boolean): void {
+    this.setState({ playing });
+  }
+
+  setLoop(loop: boolean): void {
+    this.setState({ loop });
+  }
+
+  setFileName(fileName: string | null): void {
+    this.setState({ fileName });
+  }
+
+  /** Shows `start`..`end` in the timeline, kept inside the scene's range. */
+  setViewRange(start: number, end: number): void {
+    const { frameStart, frameEnd } = this.scene.time;
+    this.setState({ viewRange: { start: Math.max(frameStart, Math.min(start, end)), end: Math.min(frameEnd, Math.max(start, end)) } });
+  }
+
+  private setState(change: Partial<EditorState>): void {
+    this.state = { ...this.state, ...change };
     this.changed();
   }
 
@@ -175,9 +216,9 @@ export class EditorSession {
    * static channel's property changes, and an animated channel shows the value until the frame changes.
    */
   edit(edits: readonly ChannelEdit[], label = 'Edit'): void {
-    const { command, overrides } = this.planEdit(edits, label);
+    const { command, unkeyed } = this.planEdit(edits, label);
     if (command) this.history.execute(command);
-    this.setOverrides(overrides);
+    this.showUnkeyed(unkeyed);
   }
 
   /** An interactive edit (a drag) that becomes one undo step. */
@@ -187,7 +228,7 @@ export class EditorSession {
 
   /** Keys channels at the current frame with the values they show. */
   keyChannels(id: number, channels: readonly number[]): void {
-    const commands = channels.map((c) => this.keyCommand(id, c, this.channelValue(id, c)));
+    const commands = channels.map((c) => keyCommand(id, c, this.frame, this.channelValue(id, c)));
     this.history.execute(new CompositeCommand('Insert keys', commands));
     for (const c of channels) this.overrides.delete(overrideKey(id, c));
     this.changed();
@@ -207,82 +248,26 @@ export class EditorSession {
     if (commands.length > 0) this.history.execute(new CompositeCommand('Delete keys', commands));
   }
 
-  /** @internal The command and overrides an edit amounts to. */
-  planEdit(
-    edits: readonly ChannelEdit[],
-    label: string,
-    properties: readonly PropertyEdit[] = [],
-  ): { command: Command | null; overrides: [number, number][] } {
-    const commands: Command[] = [];
-    const overrides: [number, number][] = [];
-    const statics = new Map<number, Partial<ObjectProperties>>(properties.map((p) => [p.id, { ...p.properties }]));
-    for (const e of edits) {
-      const object = this.scene.requireObject(e.id);
-      const animated = object.channels[e.channel]!.keys.length > 0;
-      if (this.autoKey) commands.push(this.keyCommand(e.id, e.channel, e.value));
-      else if (animated) overrides.push([overrideKey(e.id, e.channel), e.value]);
-      else {
-        const properties = statics.get(e.id) ?? {};
-        const vector = VECTORS[Math.floor(e.channel / 3)]!;
-        const axis = AXES[e.channel % 3]!;
-        const base: Vec3 = properties[vector] ?? object[vector];
-        properties[vector] = { ...base, [axis]: e.value };
-        statics.set(e.id, properties);
-      }
-    }
-    for (const [id, properties] of statics) commands.push(new SetObjectPropertiesCommand(id, properties, label));
-    const command = commands.length === 0 ? null : commands.length === 1 ? commands[0]! : new CompositeCommand(label, commands);
-    return { command, overrides };
+  /** @internal What an edit amounts to under the keying policy, at the current frame. */
+  planEdit(edits: readonly ChannelEdit[], label: string, properties: readonly PropertyEdit[] = []): KeyingPlan {
+    return planEdit(this.scene, this.frame, this.autoKey, edits, label, properties);
   }
 
-  /** @internal */
-  setOverrides(overrides: readonly [number, number][], previous: readonly [number, number][] = []): void {
-    for (const [key] of previous) this.overrides.delete(key);
-    for (const [key, value] of overrides) this.overrides.set(key, value);
-    if (overrides.length > 0 || previous.length > 0) {
+  /** @internal Shows unkeyed values on animated channels, replacing those `previous` showed. */
+  showUnkeyed(edits: readonly ChannelEdit[], previous: readonly ChannelEdit[] = []): void {
+    for (const e of previous) this.overrides.delete(overrideKey(e.id, e.channel));
+    for (const e of edits) this.overrides.set(overrideKey(e.id, e.channel), e.value);
+    if (edits.length > 0 || previous.length > 0) {
       for (const listener of this.frameListeners) listener(this.frame);
       this.changed();
     }
-  }
-
-  private keyCommand(id: number, channel: number, value: number): Command {
-    const frame = this.frame;
-    return new ChannelCommand('Insert key', id, CHANNEL_TYPES[channel]!, (c, scene) => insertKey(c, scene.allocateId(), frame, value));
   }
 
   private clampViewRange(): void {
     const { frameStart, frameEnd } = this.scene.time;
     const start = Math.max(frameStart, Math.min(this.viewRange.start, frameEnd));
     const end = Math.min(frameEnd, Math.max(this.viewRange.end, start));
-    this.viewRange = { start, end: end > start ? end : frameEnd };
-  }
-}
-
-/** A drag of fields or manipulators: each update replaces the last, commit makes it one undo step. */
-export class EditDrag {
-  private overrides: [number, number][] = [];
-
-  constructor(
-    private readonly session: EditorSession,
-    private readonly drag: Drag,
-    private readonly label: string,
-  ) {}
-
-  update(edits: readonly ChannelEdit[], properties: readonly PropertyEdit[] = []): void {
-    const { command, overrides } = this.session.planEdit(edits, this.label, properties);
-    if (command) this.drag.update(command);
-    this.session.setOverrides(overrides, this.overrides);
-    this.overrides = overrides;
-  }
-
-  commit(): void {
-    this.drag.commit();
-  }
-
-  cancel(): void {
-    this.drag.cancel();
-    this.session.setOverrides([], this.overrides);
-    this.overrides = [];
+    this.state = { ...this.state, viewRange: { start, end: end > start ? end : frameEnd } };
   }
 }
 

@@ -2,8 +2,8 @@ import { readFileSync } from 'node:fs';
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { readScene } from '../../src/io/readScene.js';
-import { GraphSession, limitShift } from '../../src/ui/graph/GraphSession.js';
-import { EditorSession } from '../../src/ui/session/EditorSession.js';
+import { GraphSession, limitShift } from '../../src/editor/GraphSession.js';
+import { EditorSession } from '../../src/editor/EditorSession.js';
 
 const BALL = 2;
 

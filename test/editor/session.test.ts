@@ -1,10 +1,10 @@
 import { readFileSync } from 'node:fs';
-import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import { readScene } from '../../src/io/readScene.js';
 import { writeScene } from '../../src/io/writeScene.js';
 import { DeleteObjectsCommand } from '../../src/core/commands/ObjectCommands.js';
-import { EditorSession } from '../../src/ui/session/EditorSession.js';
-import { Playback } from '../../src/ui/session/Playback.js';
+import { EditorSession } from '../../src/editor/EditorSession.js';
+import { Playback } from '../../src/editor/Playback.js';
 
 const BALL = 2;
 const ball = () => new EditorSession(readScene(readFileSync('examples/bouncing-ball.apg.xml', 'utf8')), 'ball');
@@ -72,47 +72,47 @@ describe('EditorSession edits', () => {
 });
 
 describe('Playback', () => {
-  let frames: FrameRequestCallback[] = [];
-  beforeEach(() => {
-    frames = [];
-    vi.stubGlobal('requestAnimationFrame', (cb: FrameRequestCallback) => frames.push(cb));
-    vi.stubGlobal('cancelAnimationFrame', () => {});
-  });
-  afterEach(() => vi.unstubAllGlobals());
-
-  function run(clock: { t: number }, ms: number, playback: Playback): void {
-    clock.t += ms;
-    const pending = frames;
-    frames = [];
-    for (const f of pending) f(clock.t);
-    void playback;
+  /** A clock whose frames are drawn only when the test advances it. */
+  class TestClock {
+    t = 0;
+    private ticks: (() => void)[] = [];
+    now = () => this.t;
+    request = (tick: () => void) => this.ticks.push(tick);
+    cancel = () => {
+      this.ticks = [];
+    };
+    advance(ms: number): void {
+      this.t += ms;
+      const due = this.ticks;
+      this.ticks = [];
+      for (const tick of due) tick();
+    }
   }
-
   it('shows the frame of the time since play: slow ticks drop frames, time never drifts', () => {
     const session = ball();
-    const clock = { t: 0 };
-    const playback = new Playback(session, () => clock.t);
+    const clock = new TestClock();
+    const playback = new Playback(session, clock);
     playback.play();
-    run(clock, 1000 / 24 + 0.01, playback);
+    clock.advance(1000 / 24 + 0.01);
     expect(session.frame).toBe(1);
     // A 250 ms stall: six frames pass at 24 fps, and playback jumps to frame 7 rather than to 2.
-    run(clock, 250, playback);
+    clock.advance(250);
     expect(session.frame).toBe(7);
-    for (let i = 0; i < 24; i++) run(clock, 1000 / 24, playback);
+    for (let i = 0; i < 24; i++) clock.advance(1000 / 24);
     expect(session.frame).toBe(31);
   });
 
   it('loops over the visible range, or stops at its end', () => {
     const session = ball();
-    session.viewRange = { start: 10, end: 20 };
-    const clock = { t: 0 };
-    const playback = new Playback(session, () => clock.t);
+    session.setViewRange(10, 20);
+    const clock = new TestClock();
+    const playback = new Playback(session, clock);
     playback.play();
     expect(session.frame).toBe(10);
-    run(clock, (12 * 1000) / 24, playback);
+    clock.advance((12 * 1000) / 24);
     expect(session.frame).toBe(11);
-    session.loop = false;
-    run(clock, 1000, playback);
+    session.setLoop(false);
+    clock.advance(1000);
     expect(session.frame).toBe(20);
     expect(session.playing).toBe(false);
   });

@@ -1,17 +1,46 @@
 import { CompositeCommand } from '../core/commands/Command.js';
 import { CreateObjectCommand, DeleteObjectsCommand, DuplicateObjectCommand } from '../core/commands/ObjectCommands.js';
-import type { Extrapolation, HandleType, Interpolation, ObjectType } from '../core/types.js';
-import type { Viewport } from '../viewport/Viewport.js';
-import type { FileService } from './FileService.js';
-import type { GraphSession } from './graph/GraphSession.js';
-import type { EditorSession, Tool } from './session/EditorSession.js';
-import type { Playback } from './session/Playback.js';
+import type { Extrapolation, HandleType, Interpolation, ObjectType, Vec3 } from '../core/types.js';
+import type { GraphSession } from './GraphSession.js';
+import type { EditorSession, Tool } from './EditorSession.js';
+import type { Playback } from './Playback.js';
+
+export type ViewName = 'perspective' | 'front' | 'side' | 'top';
+
+/** What the actions ask of a 3D view; the viewport implements it. */
+export interface ViewControls {
+  /** The point the view orbits about: new objects are created there. */
+  readonly focus: Vec3;
+  /** The camera looked through, or null for the editor's own view. */
+  readonly lookThrough: number | null;
+  setLookThrough(cameraId: number | null): void;
+  setView(view: ViewName): void;
+  frameObjects(all: boolean): void;
+}
+
+/** What the actions ask of the files: the browser's file service implements it. */
+export interface FileActions {
+  newScene(): void;
+  open(): Promise<void>;
+  save(): Promise<void>;
+  saveAs(): Promise<void>;
+}
+
+/** A key press as the shortcuts read it (a DOM KeyboardEvent is one). */
+export interface KeyStroke {
+  readonly key: string;
+  readonly code: string;
+  readonly ctrlKey: boolean;
+  readonly metaKey: boolean;
+  readonly shiftKey: boolean;
+  readonly altKey: boolean;
+}
 
 /** What actions work on. */
 export interface AppContext {
   session: EditorSession;
-  viewport: Viewport | null;
-  files: FileService;
+  viewport: ViewControls | null;
+  files: FileActions;
   playback: Playback;
   showHelp(): void;
   showExport(): void;
@@ -79,7 +108,7 @@ function create(type: ObjectType): Action {
     label: type === 'Camera' ? 'Camera (with locator)' : type,
     menu: 'Create',
     run: ({ session, viewport }) => {
-      const at = viewport?.navigator.target;
+      const at = viewport?.focus;
       const translation = at ? { x: round(at.x), y: type === 'Plane' ? 0 : round(at.y), z: round(at.z) } : undefined;
       if (type === 'Camera') {
         const locator = new CreateObjectCommand(session.scene, 'Locator', { translation });
@@ -311,10 +340,7 @@ export const ACTIONS: Action[] = [
     label: 'Loop',
     menu: 'Playback',
     shortcuts: ['L'],
-    run: ({ session }) => {
-      session.loop = !session.loop;
-      session.changed();
-    },
+    run: ({ session }) => session.setLoop(!session.loop),
     checked: ({ session }) => session.loop,
   },
 
@@ -322,9 +348,8 @@ export const ACTIONS: Action[] = [
   { id: 'help', label: 'Keyboard Shortcuts', menu: 'Help', shortcuts: ['?'], run: ({ showHelp }) => showHelp() },
 ];
 
-
 /** Whether a key event is one of an action's shortcuts. */
-export function matchesShortcut(shortcut: string, event: KeyboardEvent): boolean {
+export function matchesShortcut(shortcut: string, event: KeyStroke): boolean {
   const parts = shortcut.split('+');
   const key = parts.pop()!;
   const ctrl = parts.includes('Ctrl');
@@ -341,7 +366,7 @@ export function matchesShortcut(shortcut: string, event: KeyboardEvent): boolean
  * The action a key event triggers, if any. In the graph editor its own actions win (F frames keys there, objects in
  * the viewport); elsewhere they do not answer.
  */
-export function actionForKey(event: KeyboardEvent, inGraph = false): Action | undefined {
+export function actionForKey(event: KeyStroke, inGraph = false): Action | undefined {
   const matching = ACTIONS.filter((a) => a.shortcuts?.some((s) => matchesShortcut(s, event)));
   return inGraph ? (matching.find((a) => a.scope === 'graph') ?? matching[0]) : matching.find((a) => a.scope !== 'graph');
 }

@@ -1,9 +1,9 @@
-import { ChannelError, type Channel } from '../../core/Channel.js';
-import { ChannelCommand } from '../../core/commands/ChannelCommand.js';
-import { type Command, CompositeCommand } from '../../core/commands/Command.js';
-import { eulerFilter } from '../../core/eulerFilter.js';
-import type { Drag } from '../../core/History.js';
-import type { Keyframe } from '../../core/Keyframe.js';
+import { ChannelError, type Channel } from '../core/Channel.js';
+import { ChannelCommand } from '../core/commands/ChannelCommand.js';
+import { type Command, CompositeCommand } from '../core/commands/Command.js';
+import { eulerFilter } from '../core/eulerFilter.js';
+import type { Drag } from '../core/History.js';
+import type { Keyframe } from '../core/Keyframe.js';
 import {
   deleteKeys,
   flattenTangents,
@@ -18,11 +18,11 @@ import {
   setKeyFields,
   setTangent,
   snapKeys,
-} from '../../core/keyEdits.js';
-import type { Scene } from '../../core/Scene.js';
-import type { SceneObject } from '../../core/SceneObject.js';
-import { CHANNEL_TYPES, type Extrapolation, type HandleType, type Interpolation } from '../../core/types.js';
-import type { EditorSession } from '../session/EditorSession.js';
+} from '../core/keyEdits.js';
+import type { Scene } from '../core/Scene.js';
+import type { SceneObject } from '../core/SceneObject.js';
+import { CHANNEL_TYPES, type Extrapolation, type HandleType, type Interpolation } from '../core/types.js';
+import type { EditorSession } from './EditorSession.js';
 import { GraphView } from './GraphView.js';
 import { type MovingParts, movingKeys } from './MovingParts.js';
 
@@ -88,15 +88,14 @@ export const channelName = (objectId: number, channel: number) => `${objectId}:$
  */
 export class GraphSession {
   readonly view = new GraphView();
-  readonly hidden = new Set<string>();
-  readonly locked = new Set<string>();
+  private readonly hiddenCurves = new Set<string>();
+  private readonly lockedCurves = new Set<string>();
   selection = new Set<number>();
   snap = true;
   /** Handles drawn at a third of their length, as the seed's figures show them. */
   thirds = true;
   normalised = false;
-  /** The channel Ctrl+click in empty space keys: the last one clicked in the list or through a key. */
-  active: string | null = null;
+  private activeCurve: string | null = null;
   /** Why the last edit was refused, until the next edit. */
   message: string | null = null;
   version = 0;
@@ -122,6 +121,44 @@ export class GraphSession {
     for (const listener of this.listeners) listener();
   }
 
+  /** The curves hidden from the editor, by channelName. */
+  get hidden(): ReadonlySet<string> {
+    return this.hiddenCurves;
+  }
+
+  /** The curves drawn but not editable, by channelName. */
+  get locked(): ReadonlySet<string> {
+    return this.lockedCurves;
+  }
+
+  /** The channel Ctrl+click in empty space keys: the last one clicked in the list or through a key. */
+  get active(): string | null {
+    return this.activeCurve;
+  }
+
+  setActive(name: string | null): void {
+    if (name === this.activeCurve) return;
+    this.activeCurve = name;
+    this.changed();
+  }
+
+  /** Shows or hides a curve, or with `solo` shows it alone among the selected objects' channels; it becomes active. */
+  toggleShown(name: string, solo: boolean): void {
+    if (solo) {
+      this.hiddenCurves.clear();
+      for (const o of this.objects()) {
+        for (let c = 0; c < o.channels.length; c++) if (channelName(o.id, c) !== name) this.hiddenCurves.add(channelName(o.id, c));
+      }
+    } else if (!this.hiddenCurves.delete(name)) this.hiddenCurves.add(name);
+    this.activeCurve = name;
+    this.changed();
+  }
+
+  toggleLocked(name: string): void {
+    if (!this.lockedCurves.delete(name)) this.lockedCurves.add(name);
+    this.changed();
+  }
+
   set<K extends 'snap' | 'thirds' | 'normalised'>(option: K, on: boolean): void {
     this.frozenMaps = null;
     this[option] = on;
@@ -137,7 +174,7 @@ export class GraphSession {
       this.scene = this.session.scene;
       this.selection.clear();
       this.clipboard = [];
-      this.active = null;
+      this.activeCurve = null;
     }
     return this.session.selectedObjects();
   }

@@ -1,0 +1,24 @@
+/**
+ * The editor engine: the editor's state and rules between the core and the views, with no DOM, three.js or React.
+ * A tool drives the editor headless with it; the viewport and the UI subscribe to it and draw.
+ */
+export { EditorSession, type Tool, type ChannelState, type FrameRange } from './EditorSession.js';
+export { EditDrag } from './EditDrag.js';
+export { Selection } from './Selection.js';
+export { Playback, type FrameClock, ANIMATION_FRAME_CLOCK } from './Playback.js';
+export { type ChannelEdit, type PropertyEdit, type KeyingPlan, planEdit, keyCommand } from './keying.js';
+export { GraphSession, type CurveRef, type Hit, type GraphDrag, channelName } from './GraphSession.js';
+export { GraphView } from './GraphView.js';
+export { type MovingParts, movingKeys } from './MovingParts.js';
+export {
+  ACTIONS,
+  MENUS,
+  type Action,
+  type AppContext,
+  type ViewControls,
+  type FileActions,
+  type KeyStroke,
+  type ViewName,
+  actionForKey,
+  matchesShortcut,
+} from './actions.js';

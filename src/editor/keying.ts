@@ -1,0 +1,71 @@
+import { ChannelCommand } from '../core/commands/ChannelCommand.js';
+import { type Command, CompositeCommand } from '../core/commands/Command.js';
+import { SetObjectPropertiesCommand } from '../core/commands/ObjectCommands.js';
+import { insertKey } from '../core/keyEdits.js';
+import type { Scene } from '../core/Scene.js';
+import type { ObjectProperties } from '../core/SceneObject.js';
+import { CHANNEL_TYPES, type Vec3 } from '../core/types.js';
+
+/**
+ * The keying policy: what an animator's edit of a channel value amounts to (Blender keeps this apart from its
+ * editors, in keyframing.cc). With auto-key on, the edit keys the channel at the current frame. With it off, a
+ * static channel's property changes, and an animated channel only shows the value until the frame changes.
+ */
+
+/** A new value for one channel of one object, as a field or a manipulator asks for it. */
+export interface ChannelEdit {
+  readonly id: number;
+  /** Index in CHANNEL_TYPES. */
+  readonly channel: number;
+  readonly value: number;
+}
+
+/** Static properties set along with an edit (the pivot, which has no channel). */
+export interface PropertyEdit {
+  readonly id: number;
+  readonly properties: Partial<ObjectProperties>;
+}
+
+export interface KeyingPlan {
+  /** What changes the document, or null when nothing does. */
+  readonly command: Command | null;
+  /** The edits of animated channels that are shown, not keyed. */
+  readonly unkeyed: readonly ChannelEdit[];
+}
+
+const VECTORS = ['translation', 'rotation', 'scale'] as const;
+const AXES = ['x', 'y', 'z'] as const;
+
+export function planEdit(
+  scene: Scene,
+  frame: number,
+  autoKey: boolean,
+  edits: readonly ChannelEdit[],
+  label: string,
+  properties: readonly PropertyEdit[] = [],
+): KeyingPlan {
+  const commands: Command[] = [];
+  const unkeyed: ChannelEdit[] = [];
+  const statics = new Map<number, Partial<ObjectProperties>>(properties.map((p) => [p.id, { ...p.properties }]));
+  for (const e of edits) {
+    const object = scene.requireObject(e.id);
+    const animated = object.channels[e.channel]!.keys.length > 0;
+    if (autoKey) commands.push(keyCommand(e.id, e.channel, frame, e.value));
+    else if (animated) unkeyed.push(e);
+    else {
+      const changed = statics.get(e.id) ?? {};
+      const vector = VECTORS[Math.floor(e.channel / 3)]!;
+      const base: Vec3 = changed[vector] ?? object[vector];
+      changed[vector] = { ...base, [AXES[e.channel % 3]!]: e.value };
+      statics.set(e.id, changed);
+    }
+  }
+  for (const [id, changed] of statics) commands.push(new SetObjectPropertiesCommand(id, changed, label));
+  const command = commands.length === 0 ? null : commands.length === 1 ? commands[0]! : new CompositeCommand(label, commands);
+  return { command, unkeyed };
+}
+
+/** A key of `value` on a channel at `frame` (replacing a key on that frame). */
+export function keyCommand(id: number, channel: number, frame: number, value: number): Command {
+  return new ChannelCommand('Insert key', id, CHANNEL_TYPES[channel]!, (c, scene) => insertKey(c, scene.allocateId(), frame, value));
+}
