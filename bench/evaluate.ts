@@ -6,38 +6,20 @@
  * Run: npm run bench:evaluate  (or node --import tsx bench/evaluate.ts [objects])
  */
 import { AnimationClip, AnimationMixer, InterpolateSmooth, NumberKeyframeTrack, Object3D } from 'three';
-import { createChannel } from '../src/core/Channel.js';
 import { Evaluator } from '../src/core/Evaluator.js';
-import { createKeyframe } from '../src/core/Keyframe.js';
-import { Scene } from '../src/core/Scene.js';
-import { SceneObject } from '../src/core/SceneObject.js';
 import { CHANNEL_TYPES } from '../src/core/types.js';
+import { KEYS, KEY_SPACING, buildScene, keyFrames, keyValues } from './evaluationScene.js';
 import { format, median, random } from './stats.js';
 
 const OBJECTS = Number(process.argv[2] ?? 10_000);
-const KEYS = 10;
 const FRAMES = 240;
 const ROUNDS = 5;
 const FPS = 24;
-const KEY_SPACING = 24;
 const CHANNELS = OBJECTS * 9;
 
-const rand = random(2006);
-const keyFrames = Array.from({ length: KEYS }, (_, i) => i * KEY_SPACING);
 /** values[o][c][k] */
-const values = Array.from({ length: OBJECTS }, () => CHANNEL_TYPES.map(() => keyFrames.map(() => rand() * 20 - 10)));
-
-function buildScene(): Scene {
-  const scene = new Scene();
-  for (let o = 0; o < OBJECTS; o++) {
-    const id = scene.allocateId();
-    const channels = CHANNEL_TYPES.map((type, c) =>
-      createChannel(type, keyFrames.map((f, k) => createKeyframe(scene.allocateId(), f, values[o]![c]![k]!)), 'CONSTANT'),
-    );
-    scene.insertObject(new SceneObject(id, 'Cube', {}, channels));
-  }
-  return scene;
-}
+const values = keyValues(OBJECTS);
+const rand = random(2007);
 
 function buildMixer(): AnimationMixer {
   const root = new Object3D();
@@ -75,7 +57,7 @@ function measure(frames: readonly number[], evaluate: (frame: number) => void): 
   return median(times);
 }
 
-const scene = buildScene();
+const scene = buildScene(values);
 const evaluator = new Evaluator(scene);
 const out = new Float64Array(evaluator.outputLength);
 const mixer = buildMixer();

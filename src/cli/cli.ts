@@ -95,7 +95,7 @@ function loadScene(file: string, maxBytes: number): Scene {
 
 function summary(scene: Scene): string {
   let keys = 0;
-  for (const o of scene.objects) for (const c of o.channels) keys += c.keys.length;
+  for (const o of scene.objects) for (const c of o.channels) keys += c.keyCount;
   const { frameStart, frameEnd, framesPerSecond } = scene.time;
   return `${scene.objects.length} objects, ${keys} keys, frames ${frameStart}..${frameEnd} at ${framesPerSecond} fps`;
 }
@@ -106,10 +106,8 @@ function info(scene: Scene): string {
     const target = o.target === null ? '' : `, looks at ${o.target}`;
     lines.push(`${o.id} ${o.type} "${o.name}"${o.visible ? '' : ' (hidden)'}${target}`);
     for (const c of o.channels) {
-      if (c.keys.length === 0) continue;
-      const first = c.keys[0]!.frame;
-      const last = c.keys[c.keys.length - 1]!.frame;
-      lines.push(`  ${c.type.padEnd(12)} ${c.keys.length} keys, frames ${first}..${last}`);
+      if (c.keyCount === 0) continue;
+      lines.push(`  ${c.type.padEnd(12)} ${c.keyCount} keys, frames ${c.frame(0)}..${c.frame(c.keyCount - 1)}`);
     }
   }
   return `${lines.join('\n')}\n`;

@@ -1,16 +1,6 @@
 import type { Keyframe } from './Keyframe.js';
 import { recalculateHandles } from './handles.js';
-import type { ChannelType, Extrapolation } from './types.js';
-
-/**
- * One animatable scalar of an object: its keys, sorted by frame, no two on one frame, with consistent handles.
- * A channel without keys has its object's static value. Channels are replaced, not changed in place, by the Scene.
- */
-export interface Channel {
-  readonly type: ChannelType;
-  readonly extrapolation: Extrapolation;
-  readonly keys: readonly Keyframe[];
-}
+import { type ChannelType, type Extrapolation, HANDLE_TYPES, type HandleType, INTERPOLATIONS, type Interpolation } from './types.js';
 
 export class ChannelError extends Error {
   constructor(message: string, readonly frame?: number) {
@@ -20,10 +10,73 @@ export class ChannelError extends Error {
 }
 
 /**
+ * How a channel stores its keys: KEY_STRIDE numbers a key in one Float64Array, in frame order. Scenes hold
+ * millions of keys, and a key as a JavaScript object with two tangent objects costs about 260 bytes of heap; packed,
+ * it costs 64. The Evaluator and the writer read this layout directly; everything else reads Keyframe objects.
+ */
+export const KEY_STRIDE = 8;
+export const KeyField = {
+  id: 0,
+  frame: 1,
+  value: 2,
+  inX: 3,
+  inY: 4,
+  outX: 5,
+  outY: 6,
+  /** handle index × 16 + interpolation index, into HANDLE_TYPES and INTERPOLATIONS. */
+  kind: 7,
+} as const;
+
+const HANDLE_INDEX = new Map(HANDLE_TYPES.map((h, i) => [h, i]));
+const INTERPOLATION_INDEX = new Map(INTERPOLATIONS.map((m, i) => [m, i]));
+const NO_KEYS = new Float64Array(0);
+
+/**
+ * One animatable scalar of an object: its keys, sorted by frame, no two on one frame, with consistent handles.
+ * A channel without keys has its object's static value. Channels are immutable: the Scene replaces them.
+ */
+export class Channel {
+  /** The keys as objects, made when first asked for: most channels of a large scene are never edited. */
+  private objects: readonly Keyframe[] | null = null;
+
+  /** @internal Use createChannel, which applies the channel's rules; `data` is in KEY_STRIDE layout and kept. */
+  constructor(
+    readonly type: ChannelType,
+    readonly extrapolation: Extrapolation,
+    /** The keys in KEY_STRIDE layout; read only. */
+    readonly data: Float64Array,
+  ) {}
+
+  get keyCount(): number {
+    return this.data.length / KEY_STRIDE;
+  }
+
+  /** The frame of key `i` (in frame order), without making key objects. */
+  frame(i: number): number {
+    return this.data[i * KEY_STRIDE + KeyField.frame]!;
+  }
+
+  keyId(i: number): number {
+    return this.data[i * KEY_STRIDE + KeyField.id]!;
+  }
+
+  /** The keys in frame order. */
+  get keys(): readonly Keyframe[] {
+    if (this.objects === null) {
+      const keys: Keyframe[] = new Array(this.keyCount);
+      for (let i = 0; i < keys.length; i++) keys[i] = unpackKey(this.data, i * KEY_STRIDE);
+      this.objects = keys;
+    }
+    return this.objects;
+  }
+}
+
+/**
  * Builds a channel from keys in any order: sorts them, refuses two keys on one frame or a number that is not
  * finite, and applies the handle rules. Throws ChannelError and builds nothing when a rule is broken.
  */
 export function createChannel(type: ChannelType, keys: readonly Keyframe[], extrapolation: Extrapolation): Channel {
+  if (keys.length === 0) return new Channel(type, extrapolation, NO_KEYS);
   let sorted = true;
   for (let i = 0; i < keys.length; i++) {
     const key = keys[i]!;
@@ -39,24 +92,63 @@ export function createChannel(type: ChannelType, keys: readonly Keyframe[], extr
     }
   }
   const result = recalculateHandles(ordered, extrapolation);
-  // Checked after the handle rules, which replace derived tangents and could overflow on absurd magnitudes.
-  for (const key of result) {
+  const data = new Float64Array(result.length * KEY_STRIDE);
+  for (let i = 0; i < result.length; i++) {
+    const key = result[i]!;
     const { inTangent: a, outTangent: b } = key;
+    // Checked after the handle rules, which replace derived tangents and could overflow on absurd magnitudes.
     if (!Number.isFinite(a.x + a.y + b.x + b.y)) {
       throw new ChannelError(`${type}: key ${key.id} has a tangent that is not a finite number`, key.frame);
     }
+    packKey(key, data, i * KEY_STRIDE);
   }
-  return { type, extrapolation, keys: result };
+  return new Channel(type, extrapolation, data);
 }
+
+function packKey(key: Keyframe, out: Float64Array, at: number): void {
+  out[at + KeyField.id] = key.id;
+  out[at + KeyField.frame] = key.frame;
+  out[at + KeyField.value] = key.value;
+  out[at + KeyField.inX] = key.inTangent.x;
+  out[at + KeyField.inY] = key.inTangent.y;
+  out[at + KeyField.outX] = key.outTangent.x;
+  out[at + KeyField.outY] = key.outTangent.y;
+  out[at + KeyField.kind] = HANDLE_INDEX.get(key.handle)! * 16 + INTERPOLATION_INDEX.get(key.interpolation)!;
+}
+
+function unpackKey(data: Float64Array, at: number): Keyframe {
+  const kind = data[at + KeyField.kind]!;
+  return {
+    id: data[at + KeyField.id]!,
+    frame: data[at + KeyField.frame]!,
+    value: data[at + KeyField.value]!,
+    inTangent: { x: data[at + KeyField.inX]!, y: data[at + KeyField.inY]! },
+    outTangent: { x: data[at + KeyField.outX]!, y: data[at + KeyField.outY]! },
+    handle: handleOfKind(kind),
+    interpolation: interpolationOfKind(kind),
+  };
+}
+
+/** The handle type of key `i`, read from the packed layout. */
+export function handleAt(data: Float64Array, i: number): HandleType {
+  return handleOfKind(data[i * KEY_STRIDE + KeyField.kind]!);
+}
+
+/** The interpolation of key `i`'s segment, read from the packed layout. */
+export function interpolationAt(data: Float64Array, i: number): Interpolation {
+  return interpolationOfKind(data[i * KEY_STRIDE + KeyField.kind]!);
+}
+
+const handleOfKind = (kind: number): HandleType => HANDLE_TYPES[kind >> 4]!;
+const interpolationOfKind = (kind: number): Interpolation => INTERPOLATIONS[kind & 15]!;
 
 /** Index of the key on exactly this frame, or -1. Binary search: channels can hold many keys. */
 export function keyIndexAtFrame(channel: Channel, frame: number): number {
-  const keys = channel.keys;
   let lo = 0;
-  let hi = keys.length - 1;
+  let hi = channel.keyCount - 1;
   while (lo <= hi) {
     const mid = (lo + hi) >> 1;
-    const f = keys[mid]!.frame;
+    const f = channel.frame(mid);
     if (f === frame) return mid;
     if (f < frame) lo = mid + 1;
     else hi = mid - 1;

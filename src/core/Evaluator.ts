@@ -1,13 +1,18 @@
-import type { Channel } from './Channel.js';
+import { type Channel, KEY_STRIDE, KeyField, interpolationAt } from './Channel.js';
 import type { Scene, SceneChange } from './Scene.js';
+import type { SceneObject } from './SceneObject.js';
 import { SEGMENT_STRIDE, SegmentKind, compileSegment, evaluateSegment } from './Segment.js';
 import { channelIndex } from './SceneObject.js';
 import { CHANNEL_COUNT, type ChannelType } from './types.js';
 
 /**
- * Evaluates every channel of every object at a frame, as Blender evaluates its F-curves. The scene is compiled into
- * flat typed arrays (key frames, compiled segments, end slopes) that follow the scene through its change events:
- * a changed channel is recompiled in place, a change of object list or key count rebuilds the arrays.
+ * Evaluates every channel of every object at a frame, as Blender evaluates its F-curves. Each channel is compiled
+ * into a region of its own in flat typed arrays (key frames, compiled segments), found through per-channel tables
+ * (where its region starts, its key count, static value, end slopes), and the Evaluator follows the scene through
+ * its change events, so that an edit costs what it changes:
+ * - a changed channel is recompiled in its region, or in a new one at the end when it outgrew it;
+ * - a change of the object list reorders the per-channel tables and compiles only objects it has not seen.
+ * Regions left behind are reclaimed by compacting when they are as large as those in use.
  *
  * Channel c of object i is at index i * 9 + c, channels in CHANNEL_TYPES order. Each channel remembers the segment
  * it used last, so playback (successive frames) finds its segment in one or two comparisons and scrubbing
@@ -16,16 +21,31 @@ import { CHANNEL_COUNT, type ChannelType } from './types.js';
 export class Evaluator {
   private ids: number[] = [];
   private indexById = new Map<number, number>();
+  /** The objects and channels compiled, by channel index: what an event's change is compared with. */
+  private compiledObjects: SceneObject[] = [];
+  private compiledChannels: (Channel | null)[] = [];
+
+  // Per channel.
   private keyStart = new Int32Array(0);
   private keyCount = new Int32Array(0);
-  private frames = new Float64Array(0);
-  private segments = new Float64Array(0);
-  private kinds = new Uint8Array(0);
+  private keyCapacity = new Int32Array(0);
   private staticValues = new Float64Array(0);
   private leftSlope = new Float64Array(0);
   private rightSlope = new Float64Array(0);
   private cursor = new Int32Array(0);
+
+  // Per key, in regions: a channel's keys are keyStart[c] .. keyStart[c] + keyCount[c] - 1.
+  private frames = new Float64Array(0);
+  private segments = new Float64Array(0);
+  private kinds = new Uint8Array(0);
+  /** Slots handed out to regions, and slots in regions no channel uses any more. */
+  private slotsUsed = 0;
+  private slotsFree = 0;
+
+  /** Channels compiled since construction: the work edits cost, which tests and benchmarks count. */
+  private compiled = 0;
   private needsRebuild = true;
+  private objectsChanged = false;
   private readonly dirtyChannels = new Set<number>();
   private readonly dirtyObjects = new Set<number>();
   private readonly unsubscribe: () => void;
@@ -51,10 +71,22 @@ export class Evaluator {
     return this.ids.length * CHANNEL_COUNT;
   }
 
+  /** Bytes of the compiled arrays, for memory reports. */
+  get byteLength(): number {
+    this.sync();
+    const perChannel = this.keyStart.byteLength * 3 + this.staticValues.byteLength * 3 + this.cursor.byteLength;
+    return perChannel + this.frames.byteLength + this.segments.byteLength + this.kinds.byteLength;
+  }
+
+  /** How many channels have been compiled so far (a rebuild compiles them all, an edit only those it changed). */
+  get channelsCompiled(): number {
+    return this.compiled;
+  }
+
   /** Writes all channels of all objects at `frame` into `out` (length at least `outputLength`). */
   evaluate(frame: number, out: Float64Array): void {
     this.sync();
-    const count = this.keyCount.length;
+    const count = this.ids.length * CHANNEL_COUNT;
     if (out.length < count) throw new RangeError(`output holds ${out.length} values, the scene has ${count}`);
     for (let c = 0; c < count; c++) out[c] = this.channelValue(c, frame);
   }
@@ -102,13 +134,14 @@ export class Evaluator {
     if (this.needsRebuild) return;
     switch (change.kind) {
       case 'objects':
-        this.needsRebuild = true;
+        this.objectsChanged = true;
         break;
       case 'object':
         this.dirtyObjects.add(change.id);
         break;
       case 'channel':
-        this.dirtyChannels.add(this.indexById.get(change.id)! * CHANNEL_COUNT + change.channel);
+        // An object inserted since the last sync is compiled whole when the object list is synced.
+        if (this.indexById.has(change.id)) this.dirtyChannels.add(this.indexById.get(change.id)! * CHANNEL_COUNT + change.channel);
         break;
       case 'time':
       case 'frame':
@@ -121,82 +154,181 @@ export class Evaluator {
       this.rebuild();
       return;
     }
-    for (const id of this.dirtyObjects) this.compileStaticValues(this.indexById.get(id)!);
-    this.dirtyObjects.clear();
+    // Channels first, at the indices they were marked at; then the object list, which may reorder them.
     for (const c of this.dirtyChannels) {
-      const object = this.scene.objects[Math.floor(c / CHANNEL_COUNT)]!;
-      const channel = object.channels[c % CHANNEL_COUNT]!;
-      if (channel.keys.length !== this.keyCount[c]) {
-        this.rebuild();
-        return;
-      }
-      this.compileChannel(c, channel);
+      const object = this.compiledObjects[Math.floor(c / CHANNEL_COUNT)]!;
+      this.compileChannel(c, object.channels[c % CHANNEL_COUNT]!);
     }
     this.dirtyChannels.clear();
+    for (const id of this.dirtyObjects) {
+      const index = this.indexById.get(id);
+      if (index !== undefined) this.compileStaticValues(index, this.compiledObjects[index]!);
+    }
+    this.dirtyObjects.clear();
+    if (this.objectsChanged) this.syncObjects();
+    if (this.slotsFree > this.slotsUsed / 2 && this.slotsFree > 4096) this.rebuild();
   }
 
+  /** Rebuilds everything: on the first use, and to compact the regions. */
   private rebuild(): void {
     const objects = this.scene.objects;
-    const channelTotal = objects.length * CHANNEL_COUNT;
     let keyTotal = 0;
-    for (const object of objects) for (const channel of object.channels) keyTotal += channel.keys.length;
-
+    for (const object of objects) for (const channel of object.channels) keyTotal += channel.keyCount;
+    this.resizeChannelTables(objects.length * CHANNEL_COUNT);
+    // Room to grow: a channel that outgrows its region moves to the end without copying the arrays at once.
+    const capacity = keyTotal + (keyTotal >> 3) + 64;
+    this.frames = new Float64Array(capacity);
+    this.segments = new Float64Array(capacity * SEGMENT_STRIDE);
+    this.kinds = new Uint8Array(capacity);
+    this.slotsUsed = 0;
+    this.slotsFree = 0;
     this.ids = objects.map((o) => o.id);
     this.indexById = new Map(this.ids.map((id, i) => [id, i]));
-    this.keyStart = new Int32Array(channelTotal);
-    this.keyCount = new Int32Array(channelTotal);
-    this.frames = new Float64Array(keyTotal);
-    this.segments = new Float64Array(keyTotal * SEGMENT_STRIDE);
-    this.kinds = new Uint8Array(keyTotal);
-    this.staticValues = new Float64Array(channelTotal);
-    this.leftSlope = new Float64Array(channelTotal);
-    this.rightSlope = new Float64Array(channelTotal);
-    this.cursor = new Int32Array(channelTotal);
-
-    let offset = 0;
-    for (let i = 0; i < objects.length; i++) {
-      const object = objects[i]!;
-      this.compileStaticValues(i);
-      for (let k = 0; k < CHANNEL_COUNT; k++) {
-        const c = i * CHANNEL_COUNT + k;
-        const channel = object.channels[k]!;
-        this.keyStart[c] = offset;
-        this.keyCount[c] = channel.keys.length;
-        offset += channel.keys.length;
-        this.compileChannel(c, channel);
-      }
-    }
+    this.compiledObjects = objects.slice();
+    this.compiledChannels = new Array(objects.length * CHANNEL_COUNT).fill(null);
+    for (let i = 0; i < objects.length; i++) this.compileObject(i, objects[i]!);
     this.needsRebuild = false;
+    this.objectsChanged = false;
     this.dirtyChannels.clear();
     this.dirtyObjects.clear();
   }
 
-  private compileStaticValues(objectIndex: number): void {
-    const object = this.scene.objects[objectIndex]!;
-    for (let k = 0; k < CHANNEL_COUNT; k++) this.staticValues[objectIndex * CHANNEL_COUNT + k] = object.staticValue(k);
+  /**
+   * Follows a change of the object list. Commands insert, remove or replace a few objects at a time, so the lists
+   * before and after share a head and a tail: the per-channel tables of the tail move (one copy each), the objects
+   * between are compiled, and the regions of those that left are freed. Objects kept keep their compiled regions.
+   */
+  private syncObjects(): void {
+    const objects = this.scene.objects;
+    const old = this.compiledObjects;
+    let head = 0;
+    while (head < old.length && head < objects.length && old[head] === objects[head]) head++;
+    let tail = 0;
+    while (tail < old.length - head && tail < objects.length - head && old[old.length - 1 - tail] === objects[objects.length - 1 - tail]) tail++;
+    const oldEnd = old.length - tail;
+    const newEnd = objects.length - tail;
+    // Thousands of objects at once (a paste, a new document): compiling all is as cheap, and simpler.
+    if (newEnd - head > 4096) {
+      this.rebuild();
+      return;
+    }
+
+    for (let i = head; i < oldEnd; i++) {
+      for (let k = 0; k < CHANNEL_COUNT; k++) this.slotsFree += this.keyCapacity[i * CHANNEL_COUNT + k]!;
+      this.indexById.delete(old[i]!.id);
+    }
+    this.growChannelTables(objects.length * CHANNEL_COUNT);
+    if (oldEnd !== newEnd) {
+      for (const table of this.channelTables()) table.copyWithin(newEnd * CHANNEL_COUNT, oldEnd * CHANNEL_COUNT, old.length * CHANNEL_COUNT);
+    }
+    const added = objects.slice(head, newEnd);
+    this.compiledObjects.splice(head, oldEnd - head, ...added);
+    this.compiledChannels.splice(head * CHANNEL_COUNT, (oldEnd - head) * CHANNEL_COUNT, ...new Array<null>(added.length * CHANNEL_COUNT).fill(null));
+    this.ids.splice(head, oldEnd - head, ...added.map((o) => o.id));
+    for (let i = head; i < newEnd; i++) {
+      // A new object has no region yet.
+      for (let k = 0; k < CHANNEL_COUNT; k++) this.keyCapacity[i * CHANNEL_COUNT + k] = 0;
+      this.compileObject(i, objects[i]!);
+    }
+    const moved = oldEnd === newEnd ? newEnd : objects.length;
+    for (let i = head; i < moved; i++) this.indexById.set(objects[i]!.id, i);
+    this.objectsChanged = false;
   }
 
-  /** Compiles a channel into its slots, which must already be sized for its key count. */
+  private channelTables(): (Int32Array | Float64Array)[] {
+    return [this.keyStart, this.keyCount, this.keyCapacity, this.staticValues, this.leftSlope, this.rightSlope, this.cursor];
+  }
+
+  /** New, empty per-channel tables for `channels` channels. */
+  private resizeChannelTables(channels: number): void {
+    this.keyStart = new Int32Array(channels);
+    this.keyCount = new Int32Array(channels);
+    this.keyCapacity = new Int32Array(channels);
+    this.staticValues = new Float64Array(channels);
+    this.leftSlope = new Float64Array(channels);
+    this.rightSlope = new Float64Array(channels);
+    this.cursor = new Int32Array(channels);
+  }
+
+  /** Makes room for `channels` channels in the tables, keeping their contents; grows geometrically. */
+  private growChannelTables(channels: number): void {
+    if (channels <= this.keyStart.length) return;
+    const capacity = Math.max(channels, this.keyStart.length * 2);
+    const grow = <T extends Int32Array | Float64Array>(table: T, make: (n: number) => T): T => {
+      const bigger = make(capacity);
+      bigger.set(table);
+      return bigger;
+    };
+    this.keyStart = grow(this.keyStart, (n) => new Int32Array(n));
+    this.keyCount = grow(this.keyCount, (n) => new Int32Array(n));
+    this.keyCapacity = grow(this.keyCapacity, (n) => new Int32Array(n));
+    this.staticValues = grow(this.staticValues, (n) => new Float64Array(n));
+    this.leftSlope = grow(this.leftSlope, (n) => new Float64Array(n));
+    this.rightSlope = grow(this.rightSlope, (n) => new Float64Array(n));
+    this.cursor = grow(this.cursor, (n) => new Int32Array(n));
+  }
+
+  private compileObject(index: number, object: SceneObject): void {
+    this.compileStaticValues(index, object);
+    for (let k = 0; k < CHANNEL_COUNT; k++) this.compileChannel(index * CHANNEL_COUNT + k, object.channels[k]!);
+  }
+
+  private compileStaticValues(index: number, object: SceneObject): void {
+    this.compiledObjects[index] = object;
+    for (let k = 0; k < CHANNEL_COUNT; k++) this.staticValues[index * CHANNEL_COUNT + k] = object.staticValue(k);
+  }
+
+  /** Compiles a channel into its region, or into a new one when it has outgrown it. */
   private compileChannel(c: number, channel: Channel): void {
-    const keys = channel.keys;
-    const start = this.keyStart[c]!;
-    const n = keys.length;
+    if (this.compiledChannels[c] === channel) return;
+    this.compiledChannels[c] = channel;
+    this.compiled++;
+    const n = channel.keyCount;
+    if (n > this.keyCapacity[c]!) {
+      this.slotsFree += this.keyCapacity[c]!;
+      // Slack when a region is outgrown: a channel that gains one key is likely to gain more.
+      const capacity = this.keyCapacity[c] === 0 ? n : n + Math.max(2, n >> 3);
+      this.keyStart[c] = this.allocate(capacity);
+      this.keyCapacity[c] = capacity;
+    }
+    this.keyCount[c] = n;
     this.cursor[c] = 0;
+    const keys = channel.data;
+    const start = this.keyStart[c]!;
     for (let j = 0; j < n; j++) {
-      const key = keys[j]!;
-      this.frames[start + j] = key.frame;
+      this.frames[start + j] = keys[j * KEY_STRIDE + KeyField.frame]!;
       const offset = (start + j) * SEGMENT_STRIDE;
       if (j < n - 1) {
-        this.kinds[start + j] = compileSegment(key, keys[j + 1]!, this.segments, offset);
+        this.kinds[start + j] = compileSegment(keys, j, this.segments, offset);
       } else {
         // The last key starts no segment; its slot holds its value for extrapolation.
         this.segments.fill(0, offset, offset + SEGMENT_STRIDE);
-        this.segments[offset + 1] = key.value;
+        this.segments[offset + 1] = keys[j * KEY_STRIDE + KeyField.value]!;
         this.kinds[start + j] = SegmentKind.Constant;
       }
     }
     this.leftSlope[c] = n > 0 ? endSlope(channel, 'start') : 0;
     this.rightSlope[c] = n > 0 ? endSlope(channel, 'end') : 0;
+  }
+
+  /** Hands out `count` key slots at the end of the arrays, growing them geometrically when they are full. */
+  private allocate(count: number): number {
+    const start = this.slotsUsed;
+    const needed = start + count;
+    if (needed > this.frames.length) {
+      const capacity = Math.max(needed, this.frames.length * 2);
+      const frames = new Float64Array(capacity);
+      frames.set(this.frames.subarray(0, start));
+      const segments = new Float64Array(capacity * SEGMENT_STRIDE);
+      segments.set(this.segments.subarray(0, start * SEGMENT_STRIDE));
+      const kinds = new Uint8Array(capacity);
+      kinds.set(this.kinds.subarray(0, start));
+      this.frames = frames;
+      this.segments = segments;
+      this.kinds = kinds;
+    }
+    this.slotsUsed = needed;
+    return start;
   }
 }
 
@@ -206,14 +338,18 @@ export class Evaluator {
  * LINEAR; otherwise the direction of the end key's outer handle (none if that handle has no length in time).
  */
 export function endSlope(channel: Channel, end: 'start' | 'end'): number {
-  const keys = channel.keys;
-  const key = end === 'start' ? keys[0]! : keys[keys.length - 1]!;
-  if (channel.extrapolation === 'CONSTANT' || key.interpolation === 'CONSTANT') return 0;
-  if (key.interpolation === 'LINEAR') {
-    if (keys.length < 2) return 0;
-    const neighbour = end === 'start' ? keys[1]! : keys[keys.length - 2]!;
-    return (neighbour.value - key.value) / (neighbour.frame - key.frame);
+  const n = channel.keyCount;
+  const i = end === 'start' ? 0 : n - 1;
+  const interpolation = interpolationAt(channel.data, i);
+  if (channel.extrapolation === 'CONSTANT' || interpolation === 'CONSTANT') return 0;
+  const at = i * KEY_STRIDE;
+  const keys = channel.data;
+  if (interpolation === 'LINEAR') {
+    if (n < 2) return 0;
+    const neighbour = (end === 'start' ? 1 : n - 2) * KEY_STRIDE;
+    return (keys[neighbour + KeyField.value]! - keys[at + KeyField.value]!) / (keys[neighbour + KeyField.frame]! - keys[at + KeyField.frame]!);
   }
-  const handle = end === 'start' ? key.inTangent : key.outTangent;
-  return handle.x === 0 ? 0 : handle.y / handle.x;
+  const dx = keys[at + (end === 'start' ? KeyField.inX : KeyField.outX)]!;
+  const dy = keys[at + (end === 'start' ? KeyField.inY : KeyField.outY)]!;
+  return dx === 0 ? 0 : dy / dx;
 }

@@ -87,7 +87,7 @@ export class Scene {
     this.objectList.splice(index, 0, object);
     this.byId.set(object.id, object);
     this.reserveId(object.id);
-    for (const channel of object.channels) for (const key of channel.keys) this.reserveId(key.id);
+    for (const channel of object.channels) this.reserveKeyIds(channel);
     this.emit({ kind: 'objects' });
   }
 
@@ -112,12 +112,12 @@ export class Scene {
 
   setChannel(id: number, channel: Channel): void {
     const object = this.requireObject(id);
-    if (channel.keys.length > 0 && !object.usesRotationAndScale && isRotationOrScale(channel.type)) {
+    if (channel.keyCount > 0 && !object.usesRotationAndScale && isRotationOrScale(channel.type)) {
       throw new SceneError(`a ${object.type} has no ${channel.type} channel to key`);
     }
     const index = channelIndex(channel.type);
     object.channels[index] = channel;
-    for (const key of channel.keys) this.reserveId(key.id);
+    this.reserveKeyIds(channel);
     this.emit({ kind: 'channel', id, channel: index });
   }
 
@@ -132,6 +132,10 @@ export class Scene {
     if (frame === this.currentFrame) return;
     this.currentFrame = frame;
     this.emit({ kind: 'frame' });
+  }
+
+  private reserveKeyIds(channel: Channel): void {
+    for (let i = 0; i < channel.keyCount; i++) this.reserveId(channel.keyId(i));
   }
 
   private checkTarget(object: SceneObject, target: number | null): void {

@@ -1,3 +1,4 @@
+import { KEY_STRIDE, KeyField, interpolationAt } from './Channel.js';
 import type { Keyframe } from './Keyframe.js';
 
 /**
@@ -26,21 +27,35 @@ const MAX_SOLVE_STEPS = 80;
 export type ControlPoints = [number, number, number, number];
 const CONTROL_POINTS: ControlPoints = [0, 0, 0, 0];
 
-/** Compiles the segment from `start` to `end` into `out` at `offset` and returns its kind. */
-export function compileSegment(start: Keyframe, end: Keyframe, out: Float64Array, offset: number): SegmentKind {
-  const duration = end.frame - start.frame;
+/**
+ * Compiles the segment from key `i` to key `i + 1` of a channel's packed keys (Channel's KEY_STRIDE layout) into
+ * `out` at `offset` and returns its kind.
+ */
+export function compileSegment(keys: Float64Array, i: number, out: Float64Array, offset: number): SegmentKind {
+  const a = i * KEY_STRIDE;
+  const b = a + KEY_STRIDE;
+  const duration = keys[b + KeyField.frame]! - keys[a + KeyField.frame]!;
+  const y3 = keys[b + KeyField.value]! - keys[a + KeyField.value]!;
   out[offset] = duration;
-  out[offset + 1] = start.value;
-  for (let i = 2; i < SEGMENT_STRIDE; i++) out[offset + i] = 0;
+  out[offset + 1] = keys[a + KeyField.value]!;
+  for (let j = 2; j < SEGMENT_STRIDE; j++) out[offset + j] = 0;
 
-  if (start.interpolation === 'CONSTANT') return SegmentKind.Constant;
-  if (start.interpolation === 'LINEAR') {
-    out[offset + 5] = end.value - start.value;
+  const interpolation = interpolationAt(keys, i);
+  if (interpolation === 'CONSTANT') return SegmentKind.Constant;
+  if (interpolation === 'LINEAR') {
+    out[offset + 5] = y3;
     return SegmentKind.Linear;
   }
 
-  const [x1, y1, x2, y2] = bezierControlPoints(start, end, CONTROL_POINTS);
-  const y3 = end.value - start.value;
+  const [x1, y1, x2, y2] = correctedControlPoints(
+    duration,
+    y3,
+    keys[a + KeyField.outX]!,
+    keys[a + KeyField.outY]!,
+    keys[b + KeyField.inX]!,
+    keys[b + KeyField.inY]!,
+    CONTROL_POINTS,
+  );
   if (y1 === 0 && y2 === 0 && y3 === 0) return SegmentKind.Constant;
 
   out[offset + 2] = 3 * x1;
@@ -60,13 +75,27 @@ export function compileSegment(start: Keyframe, end: Keyframe, out: Float64Array
  * of segments then allocates nothing.
  */
 export function bezierControlPoints(start: Keyframe, end: Keyframe, out: ControlPoints = [0, 0, 0, 0]): ControlPoints {
-  const duration = end.frame - start.frame;
-  let x1 = start.outTangent.x;
-  let y1 = start.outTangent.y;
-  let x2 = duration + end.inTangent.x;
-  let y2 = end.value - start.value + end.inTangent.y;
-  const outReach = Math.abs(x1);
-  const inReach = Math.abs(end.inTangent.x);
+  const { outTangent: o } = start;
+  const { inTangent: n } = end;
+  return correctedControlPoints(end.frame - start.frame, end.value - start.value, o.x, o.y, n.x, n.y, out);
+}
+
+/** bezierControlPoints from numbers: a segment `duration` frames long rising by `rise`, and the two tangents. */
+function correctedControlPoints(
+  duration: number,
+  rise: number,
+  outX: number,
+  outY: number,
+  inX: number,
+  inY: number,
+  out: ControlPoints,
+): ControlPoints {
+  let x1 = outX;
+  let y1 = outY;
+  let x2 = duration + inX;
+  let y2 = rise + inY;
+  const outReach = Math.abs(outX);
+  const inReach = Math.abs(inX);
   if (outReach > duration) {
     const f = duration / outReach;
     x1 *= f;
@@ -74,8 +103,8 @@ export function bezierControlPoints(start: Keyframe, end: Keyframe, out: Control
   }
   if (inReach > duration) {
     const f = duration / inReach;
-    x2 = duration + end.inTangent.x * f;
-    y2 = end.value - start.value + end.inTangent.y * f;
+    x2 = duration + inX * f;
+    y2 = rise + inY * f;
   }
   out[0] = x1;
   out[1] = y1;

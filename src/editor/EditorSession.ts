@@ -206,7 +206,7 @@ export class EditorSession {
 
   channelState(id: number, channel: number): ChannelState {
     const keys = this.scene.requireObject(id).channels[channel]!;
-    if (keys.keys.length === 0) return 'static';
+    if (keys.keyCount === 0) return 'static';
     if (this.overrides.has(overrideKey(id, channel))) return 'changed';
     return keyIndexAtFrame(keys, this.frame) >= 0 ? 'keyed' : 'animated';
   }
@@ -242,7 +242,7 @@ export class EditorSession {
       const channel = object.channels[c]!;
       const index = keyIndexAtFrame(channel, this.frame);
       if (index < 0) continue;
-      const keyId = channel.keys[index]!.id;
+      const keyId = channel.keyId(index);
       commands.push(new ChannelCommand('Delete key', id, CHANNEL_TYPES[c]!, (ch) => deleteKeys(ch, new Set([keyId]))));
     }
     if (commands.length > 0) this.history.execute(new CompositeCommand('Delete keys', commands));

@@ -185,7 +185,7 @@ export class GraphSession {
     for (const object of this.objects()) {
       object.channels.forEach((channel, index) => {
         const name = channelName(object.id, index);
-        if (channel.keys.length === 0 || this.hidden.has(name)) return;
+        if (channel.keyCount === 0 || this.hidden.has(name)) return;
         const map = this.frozenMaps?.get(name) ?? (this.normalised ? normalisation(channel) : IDENTITY);
         curves.push({ object, channel: index, name, locked: this.locked.has(name), ...map });
       });

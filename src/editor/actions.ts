@@ -149,7 +149,7 @@ function keyFrames(app: AppContext): number[] {
   const objects = app.session.selectedObjects();
   const source = objects.length > 0 ? objects : app.session.scene.objects;
   const frames = new Set<number>();
-  for (const o of source) for (const c of o.channels) for (const k of c.keys) frames.add(k.frame);
+  for (const o of source) for (const c of o.channels) for (let i = 0; i < c.keyCount; i++) frames.add(c.frame(i));
   return [...frames].sort((a, b) => a - b);
 }
 

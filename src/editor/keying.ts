@@ -49,7 +49,7 @@ export function planEdit(
   const statics = new Map<number, Partial<ObjectProperties>>(properties.map((p) => [p.id, { ...p.properties }]));
   for (const e of edits) {
     const object = scene.requireObject(e.id);
-    const animated = object.channels[e.channel]!.keys.length > 0;
+    const animated = object.channels[e.channel]!.keyCount > 0;
     if (autoKey) commands.push(keyCommand(e.id, e.channel, frame, e.value));
     else if (animated) unkeyed.push(e);
     else {

@@ -1,4 +1,4 @@
-import type { Channel } from '../core/Channel.js';
+import { type Channel, KEY_STRIDE, KeyField, handleAt, interpolationAt } from '../core/Channel.js';
 import type { Scene } from '../core/Scene.js';
 import type { SceneObject } from '../core/SceneObject.js';
 import type { Vec3 } from '../core/types.js';
@@ -19,7 +19,7 @@ export function writeScene(scene: Scene): string {
 /** The file as UTF-8 bytes in one buffer. To save a large scene, stream writeSceneChunks instead. */
 export function writeSceneBytes(scene: Scene): Uint8Array {
   let keys = 0;
-  for (const o of scene.objects) for (const c of o.channels) keys += c.keys.length;
+  for (const o of scene.objects) for (const c of o.channels) keys += c.keyCount;
   // About what a key and an object take, so that the buffer rarely has to grow (and copy).
   const bytes = new ByteWriter(1024 + scene.objects.length * 1600 + keys * 260);
   writeSceneChunks(scene, (chunk) => bytes.text(chunk));
@@ -66,12 +66,17 @@ function vector(element: string, v: Vec3): string {
 
 function channelText(channel: Channel): string {
   const open = `          <Channel Type="${channel.type}" Extrapolation="${channel.extrapolation}"`;
-  if (channel.keys.length === 0) return `${open}/>\n`;
+  if (channel.keyCount === 0) return `${open}/>\n`;
   let s = `${open}>\n`;
-  for (const k of channel.keys) {
+  // From the packed keys: saving a large scene makes no key objects.
+  const d = channel.data;
+  for (let i = 0; i < channel.keyCount; i++) {
+    const at = i * KEY_STRIDE;
     s +=
-      `            <Keyframe Id="${k.id}" Frame="${n(k.frame)}" Value="${n(k.value)}" Handle="${k.handle}" Interpolation="${k.interpolation}">\n` +
-      `              <InTangent x="${n(k.inTangent.x)}" y="${n(k.inTangent.y)}"/><OutTangent x="${n(k.outTangent.x)}" y="${n(k.outTangent.y)}"/>\n` +
+      `            <Keyframe Id="${d[at + KeyField.id]}" Frame="${n(d[at + KeyField.frame]!)}" Value="${n(d[at + KeyField.value]!)}" ` +
+      `Handle="${handleAt(d, i)}" Interpolation="${interpolationAt(d, i)}">\n` +
+      `              <InTangent x="${n(d[at + KeyField.inX]!)}" y="${n(d[at + KeyField.inY]!)}"/>` +
+      `<OutTangent x="${n(d[at + KeyField.outX]!)}" y="${n(d[at + KeyField.outY]!)}"/>\n` +
       '            </Keyframe>\n';
   }
   return `${s}          </Channel>\n`;

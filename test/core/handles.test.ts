@@ -92,7 +92,7 @@ describe('user handles', () => {
   it('FREE tangents stay as they are', () => {
     const key = createKeyframe(1, 0, 0, { handle: 'FREE', inTangent: { x: -1, y: 7 }, outTangent: { x: 9, y: -2 } });
     const c = createChannel('TRANSLATE_X', [key, createKeyframe(2, 5, 1, { handle: 'FREE' })], 'CONSTANT');
-    expect(c.keys[0]).toBe(key);
+    expect(c.keys[0]).toEqual(key);
   });
 });
 

@@ -5,6 +5,11 @@ import { drag, pg, settle, startApp } from './app.js';
 
 /** 500 random actions in CI; SOAK_ACTIONS=5000 (npm run soak) for the long run. */
 const ACTIONS = Number(process.env.SOAK_ACTIONS ?? 500);
+/**
+ * The test counts actions, not seconds. Its time limit only catches a hang: a second per action, about five times
+ * what an action takes on a loaded two-core machine, and a minute to start and finish.
+ */
+const TIME_LIMIT = ACTIONS * 1000 + 60_000;
 
 let app: Awaited<ReturnType<typeof startApp>>;
 beforeAll(async () => {
@@ -105,10 +110,12 @@ describe('soak', () => {
     const endHeap = await heapUsed(page);
     expect(endHeap).toBeLessThan(warmHeap * 2 + 20 * 1024 * 1024);
 
-    // Undoing everything gives the start file back.
-    for (let i = 0; i < ACTIONS * 4 && (await pg(page, (p) => p.isModified())); i++) await page.keyboard.press('Control+z');
+    // Undoing everything gives the start file back (in one call: hundreds of key presses cost minutes, not coverage).
+    await pg(page, (p) => {
+      for (let i = 0; i < 10_000 && p.isModified(); i++) p.undo();
+    });
     expect(documentOf(await pg(page, (p) => p.getSceneXML()))).toBe(start);
     expect(app.errors).toEqual([]);
     expect(counts.size).toBe(ACTION_LIST.length);
-  });
+  }, TIME_LIMIT);
 });

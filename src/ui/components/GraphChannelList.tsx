@@ -6,7 +6,7 @@ const GROUPS = ['Translate', 'Rotate', 'Scale'] as const;
 
 /** What the channel list shows; it draws again only when this changes, not on every drag update of the keys. */
 export function channelListSignature(graph: GraphSession): string {
-  const objects = graph.objects().map((o) => `${o.id}:${o.name}:${o.channels.map((c) => (c.keys.length > 0 ? 1 : 0)).join('')}`);
+  const objects = graph.objects().map((o) => `${o.id}:${o.name}:${o.channels.map((c) => (c.keyCount > 0 ? 1 : 0)).join('')}`);
   return `${graph.version}|${objects.join(',')}`;
 }
 
@@ -43,7 +43,7 @@ export const GraphChannelList = memo(
                     const label = `${o.name} ${group} ${'XYZ'[axis]}`;
                     const shownNow = !graph.hidden.has(name);
                     const locked = graph.locked.has(name);
-                    const keyed = o.channels[channel]!.keys.length > 0;
+                    const keyed = o.channels[channel]!.keyCount > 0;
                     return (
                       <div key={name} className={`graph-channel${graph.active === name ? ' active' : ''}${keyed ? '' : ' unkeyed'}`}>
                         <button
