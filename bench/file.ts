@@ -12,6 +12,7 @@ import { Scene } from '../src/core/Scene.js';
 import { SceneObject } from '../src/core/SceneObject.js';
 import { CHANNEL_TYPES, HANDLE_TYPES } from '../src/core/types.js';
 import { readScene } from '../src/io/readScene.js';
+import { Evaluator } from '../src/core/Evaluator.js';
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -68,7 +69,21 @@ function tokenize(text: string): number {
 /** Collects garbage between runs (node --expose-gc), so one run does not pay for the previous one's heap. */
 const collect = (globalThis as { gc?: () => void }).gc ?? (() => {});
 
+/** Heap and array-buffer bytes in use after a full collection: what a model holds, typed arrays included. */
+function memoryInUse(): number {
+  collect();
+  collect();
+  const { heapUsed, arrayBuffers } = process.memoryUsage();
+  return heapUsed + arrayBuffers;
+}
+
+const KEY_TOTAL = OBJECTS * 9 * KEYS;
+const before = memoryInUse();
 const scene = buildScene();
+const modelBytes = memoryInUse() - before;
+const evaluator = new Evaluator(scene);
+const evaluatorBytes = evaluator.byteLength;
+evaluator.dispose();
 let text = writeScene(scene);
 const megabytes = Buffer.byteLength(text) / 1e6;
 const saves: number[] = [];
@@ -109,3 +124,4 @@ console.log(`write (bytes)    ${format(write).padStart(8)} ms  ${(megabytes / (w
 console.log(`write (text)     ${format(textWrite).padStart(8)} ms  ${(megabytes / (textWrite / 1000)).toFixed(0)} MB/s`);
 console.log(`saxes tokenize   ${format(tokens).padStart(8)} ms  ${(megabytes / (tokens / 1000)).toFixed(0)} MB/s  (reference)`);
 console.log(`readScene        ${format(read).padStart(8)} ms  ${(megabytes / (read / 1000)).toFixed(0)} MB/s  ${(read / tokens).toFixed(2)}× saxes`);
+console.log(`memory           model ${(modelBytes / KEY_TOTAL).toFixed(1)} bytes/key (heap and array buffers, after collection); compiled Evaluator ${(evaluatorBytes / KEY_TOTAL).toFixed(1)} bytes/key`);

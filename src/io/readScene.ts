@@ -28,12 +28,17 @@ export interface ReadOptions {
   maxBytes?: number;
   /** Refuse scenes with more objects than this. Default 100,000. */
   maxObjects?: number;
-  /** Refuse scenes with more keys than this, all channels together. Default 20,000,000. */
+  /** Refuse scenes with more keys than this, all channels together. Default 1,500,000. */
   maxKeys?: number;
 }
 
 export const DEFAULT_MAX_OBJECTS = 100_000;
-export const DEFAULT_MAX_KEYS = 20_000_000;
+/**
+ * The most keys a scene may have. A key costs about 64 bytes in the model and 80 in the Evaluator, so a browser tab
+ * holds this many with room for its undo history; and the writer spends at most about 340 bytes on a key, so what is
+ * read can always be written back within the 512 MB read limit.
+ */
+export const DEFAULT_MAX_KEYS = 1_500_000;
 
 /**
  * Reads a scene file. Returns a new Scene, or throws a SceneFileError that names the line, the element and what is
@@ -380,7 +385,7 @@ class SceneFileReader {
   }
 
   private openKeyframe(a: Record<string, string>): void {
-    if (++this.keyCount > this.maxKeys) this.fail(`the scene has more keys than the limit of ${this.maxKeys}`);
+    if (++this.keyCount > this.maxKeys) this.fail(`the scene has more than ${this.maxKeys.toLocaleString('en')} keys, the most a scene may have`);
     this.keyframe = {
       id: this.id(a),
       frame: this.number(a, 'Frame'),

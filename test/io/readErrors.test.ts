@@ -132,7 +132,7 @@ describe('the size limit counts UTF-8 bytes exactly', () => {
 describe('limits', () => {
   it('refuses a scene over the object or key limit, naming the limit', () => {
     expect(readError(BALL, { maxObjects: 3 }).message).toMatch(/more objects than the limit of 3/);
-    expect(readError(BALL, { maxKeys: 10 }).message).toMatch(/more keys than the limit of 10/);
+    expect(readError(BALL, { maxKeys: 10 }).message).toMatch(/more than 10 keys, the most a scene may have/);
     expect(() => readScene(BALL, { maxObjects: 4, maxKeys: 38 })).not.toThrow();
   });
 });
