@@ -97,6 +97,16 @@ function commandFor(scene: Scene, s: Step): Command | 'undo' | 'redo' | null {
   }
 }
 
+/** How many steps the history can undo and redo, counted by undoing and redoing; leaves it as it was. */
+function stackDepths(history: History): { undo: number; redo: number } {
+  let undo = 0;
+  while (history.undo()) undo++;
+  let all = 0;
+  while (history.redo()) all++;
+  for (let i = undo; i < all; i++) history.undo();
+  return { undo, redo: all - undo };
+}
+
 describe('History', () => {
   it('1,000 random sessions of up to 200 commands: undo all gives the start file, redo all the end file', () => {
     let executed = 0;
@@ -135,25 +145,45 @@ describe('History', () => {
     expect(refused).toBeGreaterThan(0);
   });
 
-  it('a refused command leaves scene and history as they were', () => {
+  it('a refused command leaves scene and history as they were, with steps to undo and to redo', () => {
+    let refusedWithUndo = 0;
+    let refusedWithRedo = 0;
     fc.assert(
       fc.property(randomScene, fc.array(step, { maxLength: 60 }), (scene, steps) => {
         const history = new History(scene);
-        for (const s of steps) {
-          const command = commandFor(scene, s);
-          if (!command || typeof command === 'string') continue;
+        /** Executes `command`; if it is refused, checks that nothing changed. */
+        const attempt = (command: Command): void => {
+          const stacks = stackDepths(history);
           const before = writeScene(scene);
-          const depth = history.undoLabel;
+          const { revision, undoLabel, redoLabel } = history;
           try {
             history.execute(command);
           } catch {
+            if (stacks.undo > 0) refusedWithUndo++;
+            if (stacks.redo > 0) refusedWithRedo++;
             expect(writeScene(scene)).toBe(before);
-            expect(history.undoLabel).toBe(depth);
+            // Nothing pushed, dropped or announced: the redo stack in particular survives a refused command.
+            expect(history.revision).toBe(revision);
+            expect([history.undoLabel, history.redoLabel]).toEqual([undoLabel, redoLabel]);
+            expect(stackDepths(history)).toEqual(stacks);
+          }
+        };
+        for (const s of steps) {
+          const command = commandFor(scene, s);
+          if (command === 'undo') history.undo();
+          else if (command === 'redo') history.redo();
+          else if (command) {
+            // Random commands are seldom refused, so each is also tried as the first part of one that is (no object
+            // has id -1): refused after a part went through, at whatever depth of undo and redo the session is.
+            attempt(new CompositeCommand('Refused', [command, new DeleteObjectsCommand([-1])]));
+            attempt(command);
           }
         }
       }),
       { numRuns: 200 },
     );
+    expect(refusedWithUndo).toBeGreaterThan(0);
+    expect(refusedWithRedo).toBeGreaterThan(0);
   });
 
   it('a drag is one step: updates replace each other, commit pushes one command, cancel restores', () => {
@@ -180,6 +210,46 @@ describe('History', () => {
     cancelled.cancel();
     expect(scene.object(create.objectId)!.translation.x).toBe(10);
     expect(history.undoLabel).toBe('Set translation');
+  });
+
+  it('a drag update replaces the last one: relative edits do not add up, and a refused update keeps the last shown', () => {
+    const scene = fc.sample(randomScene, { numRuns: 1, seed: 7 })[0]!;
+    const history = new History(scene);
+    const create = new CreateObjectCommand(scene, 'Cube');
+    history.execute(create);
+    history.execute(
+      new ChannelCommand('Insert keys', create.objectId, 'TRANSLATE_X', (c, s) =>
+        edits.insertKey(edits.insertKey(c, s.allocateId(), 10, 0), s.allocateId(), 20, 5),
+      ),
+    );
+    const start = writeScene(scene);
+    const keys = () => scene.object(create.objectId)!.channel('TRANSLATE_X').keys.map((k) => [k.frame, k.value]);
+    const moved = new Set([scene.object(create.objectId)!.channel('TRANSLATE_X').keys[0]!.id]);
+    // As a graph editor drag builds them: the key moves by the pointer's offset from where the drag began, an edit
+    // of the channel it finds, so each update must find the channel as it was before the drag.
+    const moveBy = (frames: number, value: number) =>
+      new ChannelCommand('Move keys', create.objectId, 'TRANSLATE_X', (c) => edits.moveKeys(c, moved, frames, value));
+
+    const drag = history.beginDrag();
+    drag.update(moveBy(1, 1));
+    drag.update(moveBy(2, 2));
+    expect(keys()).toEqual([
+      [12, 2],
+      [20, 5],
+    ]);
+    const shown = writeScene(scene);
+    // Onto the other key's frame: refused, and the scene goes on showing the update before it.
+    expect(() => drag.update(moveBy(10, 0))).toThrow(/frame/);
+    expect(writeScene(scene)).toBe(shown);
+    drag.update(moveBy(3, 3));
+    expect(keys()).toEqual([
+      [13, 3],
+      [20, 5],
+    ]);
+    drag.commit();
+    expect(stackDepths(history)).toEqual({ undo: 3, redo: 0 });
+    history.undo();
+    expect(writeScene(scene)).toBe(start);
   });
 
   it('tracks unsaved changes', () => {

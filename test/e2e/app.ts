@@ -42,9 +42,12 @@ export async function startApp(port: number) {
   };
 }
 
-/** Calls the editor's automation handle in the page. */
-export function pg<T>(page: Page, call: (playground: PlaygroundHandle) => T): Promise<T> {
-  return page.evaluate(`(${call.toString()})(window.playground)`) as Promise<T>;
+/**
+ * Calls the editor's automation handle in the page. `call` is sent as source and runs there: it sees the handle, the
+ * page's globals and `arg` (sent as JSON), none of the test's own variables.
+ */
+export function pg<T, A = undefined>(page: Page, call: (playground: PlaygroundHandle, arg: A) => T, arg?: A): Promise<T> {
+  return page.evaluate(`(${call.toString()})(window.playground, ${JSON.stringify(arg)})`) as Promise<T>;
 }
 
 /** The colour the viewport drew at a page position, read from its canvas. */

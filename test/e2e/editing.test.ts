@@ -1,5 +1,6 @@
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { ChannelType } from '../../src/core/types.js';
 import { drag, pg, pixelAt, settle, startApp } from './app.js';
 
 let app: Awaited<ReturnType<typeof startApp>>;
@@ -14,16 +15,8 @@ afterAll(async () => {
 const FLOOR = 1;
 const BALL = 2;
 
-type Handle = {
-  playground: {
-    screenPosition(id: number): { x: number; y: number } | null;
-    shownValue(id: number, channel: string): number;
-  };
-};
-const screen = (page: Page, id: number) =>
-  page.evaluate((i) => (window as never as Handle).playground.screenPosition(i)!, id);
-const shown = (page: Page, id: number, channel: string) =>
-  page.evaluate(([i, c]) => (window as never as Handle).playground.shownValue(i as number, c as string), [id, channel] as const);
+const screen = (page: Page, id: number) => pg(page, (p, i) => p.screenPosition(i)!, id);
+const shown = (page: Page, id: number, channel: ChannelType) => pg(page, (p, [i, c]) => p.shownValue(i, c), [id, channel] as const);
 const ids = async (page: Page, type: string) => {
   const xml = await pg(page, (p) => p.getSceneXML());
   return [...xml.matchAll(new RegExp(`Type="${type}" Id="(\\d+)"`, 'g'))].map((m) => Number(m[1]));
@@ -84,7 +77,7 @@ describe('manipulators', () => {
     const page = await app.open();
     const [a, b] = await cubes(page, [-2, 2]);
     await pg(page, (p) => p.select([]));
-    await page.evaluate(([x, y]) => (window as never as { playground: { select(i: number[]): void } }).playground.select([x!, y!]), [a, b]);
+    await pg(page, (p, [x, y]) => p.select([x!, y!]), [a, b]);
     await settle(page);
     const grab = (await pg(page, (p) => p.handlePosition('Y')))!;
     await drag(page, grab, { x: grab.x, y: grab.y - 80 });
@@ -146,7 +139,7 @@ describe('manipulators', () => {
     const background = lit(await pixelAt(page, 40, 120));
     expect(lit(await pixelAt(page, centre.x, centre.y))).toBeGreaterThan(background + 60);
     // Turning 180° about Z swings the cube around the pivot: it is drawn 2 × pivot away, no longer at its centre.
-    await page.evaluate((id) => (window as never as { playground: { select(i: number[]): void } }).playground.select([id]), cube!);
+    await pg(page, (p, id) => p.select([id]), cube!);
     const field = page.getByRole('spinbutton', { name: 'Rotate Z' });
     await field.fill('180');
     await field.press('Enter');
@@ -220,7 +213,7 @@ describe('camera', () => {
     const [locator] = await ids(page, 'Locator');
     const canvas = (await page.locator('.viewport-host canvas').boundingBox())!;
     for (const frame of [0, 17, 40]) {
-      await page.evaluate((f) => (window as never as { playground: { setFrame(n: number): void } }).playground.setFrame(f), frame);
+      await pg(page, (p, f) => p.setFrame(f), frame);
       await settle(page);
       const at = await screen(page, locator!);
       expect(Math.abs(at.x - (canvas.x + canvas.width / 2))).toBeLessThan(1.5);
@@ -313,7 +306,7 @@ describe('files', () => {
     const page = await app.open();
     const before = await pg(page, (p) => p.getSceneXML());
     const broken = before.replace('Value="4"', 'Value="four"');
-    const ok = await page.evaluate((text) => (window as never as { playground: { loadSceneXML(t: string): boolean } }).playground.loadSceneXML(text), broken);
+    const ok = await pg(page, (p, text) => p.loadSceneXML(text), broken);
     expect(ok).toBe(false);
     const alert = page.getByRole('dialog').getByRole('alert');
     await expect.poll(() => alert.textContent()).toMatch(/^line \d+, <Keyframe>: Value="four" is not a finite number/);

@@ -23,10 +23,7 @@ type Point = { x: number; y: number };
 
 /** Values of the ball's height at 50 frames across the animation. */
 async function heightSamples(page: Page): Promise<number[]> {
-  return page.evaluate(() => {
-    const p = (window as never as { playground: { evaluate(i: number, c: string, f: number): number } }).playground;
-    return Array.from({ length: 50 }, (_, i) => p.evaluate(2, 'TRANSLATE_Y', 0.3 + i * 0.95));
-  });
+  return pg(page, (p) => Array.from({ length: 50 }, (_, i) => p.evaluate(2, 'TRANSLATE_Y', 0.3 + i * 0.95)));
 }
 
 async function ctrlClick(page: Page, at: Point): Promise<void> {
@@ -137,7 +134,7 @@ describe('graph editor', () => {
     expect(ix * oy - iy * ox).toBeCloseTo(0, 9);
     // A function of time: values along the segment exist and are finite at every sampled frame.
     for (let f = 24; f <= 36; f += 0.5) {
-      expect(Number.isFinite(await page.evaluate((t) => (window as never as { playground: { evaluate(i: number, c: string, x: number): number } }).playground.evaluate(2, 'TRANSLATE_Y', t), f))).toBe(true);
+      expect(Number.isFinite(await pg(page, (p, t) => p.evaluate(2, 'TRANSLATE_Y', t), f))).toBe(true);
     }
   });
 });
@@ -287,7 +284,7 @@ describe('graph editor editing', () => {
           .join('') +
         '</Channel>',
     );
-    expect(await page.evaluate((text) => (window as never as { playground: { loadSceneXML(t: string): boolean } }).playground.loadSceneXML(text), `${head}Name="Ball"${jump}`)).toBe(true);
+    expect(await pg(page, (p, text) => p.loadSceneXML(text), `${head}Name="Ball"${jump}`)).toBe(true);
     await pg(page, (p) => p.select([2]));
     await page.keyboard.press('g');
     await page.getByRole('treeitem', { name: 'Ball Rotate Z' }).click();
@@ -296,9 +293,7 @@ describe('graph editor editing', () => {
     await page.getByRole('menuitem', { name: 'Euler Filter' }).click();
     expect(await pg(page, (p) => p.evaluate(2, 'ROTATE_Z', 10))).toBe(180);
     expect(await pg(page, (p) => p.evaluate(2, 'ROTATE_Z', 20))).toBe(190);
-    const values = await page.evaluate(() =>
-      Array.from({ length: 41 }, (_, i) => (window as never as { playground: { evaluate(i: number, c: string, f: number): number } }).playground.evaluate(2, 'ROTATE_Z', i * 0.5)),
-    );
+    const values = await pg(page, (p) => Array.from({ length: 41 }, (_, i) => p.evaluate(2, 'ROTATE_Z', i * 0.5)));
     for (let i = 1; i < values.length; i++) expect(Math.abs(values[i]! - values[i - 1]!)).toBeLessThan(5);
   });
 
@@ -334,7 +329,7 @@ describe('graph editor editing', () => {
     for (let i = 1; i <= 6; i++) await page.mouse.move(key.x + i, key.y - i * 8);
     await settle(page);
     // The still canvas with the moving one over it, blended as the compositor shows them; kept in the page.
-    const movingPixels = await page.evaluate(() => {
+    const blended = await page.evaluateHandle(() => {
       const [still, moving] = ['canvas.graph-canvas', 'canvas.graph-moving'].map((s) => document.querySelector(s) as HTMLCanvasElement);
       const g = document.createElement('canvas').getContext('2d')!;
       g.canvas.width = still!.width;
@@ -343,19 +338,17 @@ describe('graph editor editing', () => {
       const stillOnly = g.getImageData(0, 0, g.canvas.width, g.canvas.height).data;
       g.drawImage(moving!, 0, 0);
       const both = g.getImageData(0, 0, g.canvas.width, g.canvas.height).data;
-      (window as never as { layered: Uint8ClampedArray }).layered = both;
       let changed = 0;
       for (let i = 0; i < both.length; i += 4) if (both[i] !== stillOnly[i] || both[i + 1] !== stillOnly[i + 1]) changed++;
-      return changed;
+      return { both, changed };
     });
-    expect(movingPixels).toBeGreaterThan(200);
+    expect(await blended.evaluate(({ changed }) => changed)).toBeGreaterThan(200);
     // Releasing without moving commits the same state and draws it all on the main canvas.
     await page.mouse.up();
     await settle(page);
-    const differing = await page.evaluate(() => {
+    const differing = await blended.evaluate(({ both: layered }) => {
       const c = document.querySelector('canvas.graph-canvas') as HTMLCanvasElement;
       const full = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
-      const layered = (window as never as { layered: Uint8ClampedArray }).layered;
       if (layered.length !== full.length) return -1;
       let count = 0;
       for (let i = 0; i < full.length; i += 4) {
@@ -377,10 +370,11 @@ describe('graph editor editing', () => {
     const perPixel = (v1! - v0!) / box.height;
     /** Sends pointer moves 10, 20 … 60 pixels up in one task, as a fast mouse does between two frames. */
     const burst = (then: 'nothing' | 'release') =>
-      page.evaluate(
-        ({ x, y, release }) => {
+      pg(
+        page,
+        (p, { x, y, release }) => {
           const canvas = document.querySelector('canvas.graph-canvas')!;
-          const read = () => (window as never as { playground: { evaluate(i: number, c: string, f: number): number } }).playground.evaluate(2, 'TRANSLATE_Y', 24);
+          const read = () => p.evaluate(2, 'TRANSLATE_Y', 24);
           for (let i = 1; i <= 6; i++) canvas.dispatchEvent(new PointerEvent('pointermove', { clientX: x, clientY: y - i * 10, pointerId: 1, buttons: 1, bubbles: true }));
           const first = read();
           if (release) canvas.dispatchEvent(new PointerEvent('pointerup', { clientX: x, clientY: y - 60, pointerId: 1, bubbles: true }));

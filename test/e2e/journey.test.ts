@@ -34,19 +34,16 @@ describe("a new user's journey", () => {
     const [cube] = await pg(page, (p) => p.selectedIds());
     expect(cube).toBeGreaterThan(0);
     expect(await pg(page, (p) => p.getSceneXML())).toContain('Type="Cube"');
-    const x0 = await page.evaluate((id) => (window as never as { playground: { shownValue(i: number, c: string): number } }).playground.shownValue(id, 'TRANSLATE_X'), cube!);
+    const x0 = await pg(page, (p, id) => p.shownValue(id, 'TRANSLATE_X'), cube!);
 
     // Move it along X with the translate manipulator's red arrow.
     await settle(page);
     const grab = (await pg(page, (p) => p.handlePosition('X')))!;
-    const centre = (await page.evaluate((id) => (window as never as { playground: { screenPosition(i: number): { x: number; y: number } } }).playground.screenPosition(id), cube!))!;
+    const centre = (await pg(page, (p, id) => p.screenPosition(id), cube!))!;
     const direction = { x: grab.x - centre.x, y: grab.y - centre.y };
     const length = Math.hypot(direction.x, direction.y);
     await drag(page, grab, { x: grab.x + (direction.x / length) * 120, y: grab.y + (direction.y / length) * 120 });
-    const moved = await page.evaluate((id) => {
-      const p = (window as never as { playground: { shownValue(i: number, c: string): number } }).playground;
-      return [p.shownValue(id, 'TRANSLATE_X'), p.shownValue(id, 'TRANSLATE_Y'), p.shownValue(id, 'TRANSLATE_Z')];
-    }, cube!);
+    const moved = await pg(page, (p, id) => [p.shownValue(id, 'TRANSLATE_X'), p.shownValue(id, 'TRANSLATE_Y'), p.shownValue(id, 'TRANSLATE_Z')], cube!);
     expect(moved[0]).toBeGreaterThan(x0 + 0.5);
     expect(moved[1]).toBeCloseTo(1, 6);
     expect(moved[2]).toBeCloseTo(0, 6);
@@ -69,17 +66,17 @@ describe("a new user's journey", () => {
     const at12 = box.x + 12 + ((box.width - 24) * 12) / Number(span);
     await drag(page, { x: box.x + 14, y: box.y + 20 }, { x: at12, y: box.y + 20 });
     expect(await pg(page, (p) => p.getFrame())).toBe(12);
-    const mid = await page.evaluate((id) => (window as never as { playground: { shownValue(i: number, c: string): number } }).playground.shownValue(id, 'TRANSLATE_X'), cube!);
+    const mid = await pg(page, (p, id) => p.shownValue(id, 'TRANSLATE_X'), cube!);
     expect(mid).toBeGreaterThan(moved[0]! + 0.5);
     expect(mid).toBeLessThan(moved[0]! + 3.5);
     // A click on empty space clears the selection, so no handle covers the cube.
     await page.mouse.click(60, 640);
     expect(await pg(page, (p) => p.selectedIds())).toEqual([]);
     await settle(page);
-    const here = (await page.evaluate((id) => (window as never as { playground: { screenPosition(i: number): { x: number; y: number } } }).playground.screenPosition(id), cube!))!;
+    const here = (await pg(page, (p, id) => p.screenPosition(id), cube!))!;
     await pg(page, (p) => p.setFrame(0));
     await settle(page);
-    const start = (await page.evaluate((id) => (window as never as { playground: { screenPosition(i: number): { x: number; y: number } } }).playground.screenPosition(id), cube!))!;
+    const start = (await pg(page, (p, id) => p.screenPosition(id), cube!))!;
     await pg(page, (p) => p.setFrame(12));
     await settle(page);
     expect(Math.hypot(here.x - start.x, here.y - start.y)).toBeGreaterThan(40);
@@ -121,7 +118,7 @@ describe("a new user's journey", () => {
     await chooser.setFiles(saved);
     await page.waitForFunction(() => document.title.startsWith('journey.apg.xml'));
     expect(await pg(page, (p) => p.getSceneXML())).toBe(keyed);
-    expect(await page.evaluate((id) => (window as never as { playground: { evaluate(i: number, c: string, f: number): number } }).playground.evaluate(id, 'TRANSLATE_X', 12), cube!)).toBeCloseTo(mid, 9);
+    expect(await pg(page, (p, id) => p.evaluate(id, 'TRANSLATE_X', 12), cube!)).toBeCloseTo(mid, 9);
 
     // Render → Export frames 1 to 5 at 320 × 200: a zip of five different PNGs of that size.
     await page.getByRole('menuitem', { name: 'Render' }).click();

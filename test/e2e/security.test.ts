@@ -53,7 +53,7 @@ describe('names from files are text', () => {
       'Name="Ball"',
       `Name="${hostile.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;')}"`,
     );
-    expect(await page.evaluate((t) => (window as never as { playground: { loadSceneXML(x: string): boolean } }).playground.loadSceneXML(t), xml)).toBe(true);
+    expect(await pg(page, (p, t) => p.loadSceneXML(t), xml)).toBe(true);
     await pg(page, (p) => p.select([2]));
     await settle(page);
     const option = page.getByRole('listbox', { name: 'Objects' }).getByRole('option').nth(1);

@@ -38,7 +38,7 @@ const ACTION_LIST: [string, Action][] = [
     const xml = await pg(page, (p) => p.getSceneXML());
     const ids = [...xml.matchAll(/<Object Type="\w+" Id="(\d+)"/g)].map((m) => Number(m[1]));
     if (ids.length === 0) return;
-    const at = await page.evaluate((id) => (window as never as { playground: { screenPosition(i: number): { x: number; y: number } | null } }).playground.screenPosition(id), pick(r, ids));
+    const at = await pg(page, (p, id) => p.screenPosition(id), pick(r, ids));
     if (at && at.x > 5 && at.x < 950 && at.y > 70 && at.y < 650) await page.mouse.click(at.x, at.y - 8);
   }],
   ['delete', async (page) => page.keyboard.press('Delete')],
@@ -47,7 +47,7 @@ const ACTION_LIST: [string, Action][] = [
     await page.keyboard.press(pick(r, ['w', 'e', 'r', 'd']));
     await settle(page);
     const axis = pick(r, ['X', 'Y', 'Z']);
-    const grab = await page.evaluate((a) => (window as never as { playground: { handlePosition(x: string): { x: number; y: number } | null } }).playground.handlePosition(a), axis);
+    const grab = await pg(page, (p, a) => p.handlePosition(a), axis);
     if (!grab || grab.x < 5 || grab.x > 950 || grab.y < 70 || grab.y > 650) return;
     await drag(page, grab, { x: grab.x + (r() - 0.5) * 120, y: grab.y + (r() - 0.5) * 120 });
   }],

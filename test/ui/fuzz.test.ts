@@ -1,4 +1,5 @@
 import { describe, expect, it } from 'vitest';
+import type { Scene } from '../../src/core/Scene.js';
 import { readScene } from '../../src/io/readScene.js';
 import { SceneFileError } from '../../src/io/SceneFileError.js';
 import { writeScene } from '../../src/io/writeScene.js';
@@ -23,34 +24,41 @@ describe('fuzzing the scene reader (fixed seed)', () => {
     let slowest = 0;
     for (let i = 0; i < CASES; i++) {
       const { text, applied } = mutate(corpus[i % corpus.length]!, random);
+      const about = `case ${i} (${applied.join(', ')})`;
       const t0 = performance.now();
-      let outcome: 'valid' | 'refused';
+      let scene: Scene | undefined;
+      let error: unknown;
       try {
-        const scene = readScene(text);
-        // A file that reads is a real scene: it writes and reads back to the same file.
+        scene = readScene(text);
+      } catch (thrown) {
+        error = thrown;
+      }
+      if (scene) {
+        valid++;
+        // A file that reads is a real scene: it writes and reads back to the same file. Outside the try above, so a
+        // written file that fails to read back is a failure, not a refused case.
         const written = writeScene(scene);
-        expect(writeScene(readScene(written))).toBe(written);
-        outcome = 'valid';
-      } catch (error) {
-        if (!(error instanceof SceneFileError)) {
-          throw new Error(`case ${i} (${applied.join(', ')}) threw ${String(error)}`, { cause: error });
-        }
-        expect(error.message).toMatch(/^line \d+/);
-        outcome = 'refused';
+        expect(writeScene(readScene(written)), about).toBe(written);
+      } else {
+        refused++;
+        // Anything else thrown (a TypeError, a stack overflow) is a bug the user would see as a crash.
+        expect(error, about).toBeInstanceOf(SceneFileError);
+        const { reason, line, column } = error as SceneFileError;
+        // The user is told what is wrong and where: a line of this file, not a placeholder.
+        expect(reason.trim(), about).not.toBe('');
+        const lines = text.split(/\r\n?|\n/).length;
+        expect(line, `${about}: line ${line} of ${lines}`).toSatisfy((n: number) => Number.isInteger(n) && n >= 1 && n <= lines);
+        expect(column, about).toSatisfy((n: number) => Number.isInteger(n) && n >= 0);
       }
       slowest = Math.max(slowest, performance.now() - t0);
-      if (outcome === 'valid') valid++;
-      else {
-        refused++;
-        // The editor's open path: the error is reported and the open scene stays as it was.
-        if (refused % 25 === 0) {
-          expect(files.openText(text, `case-${i}.apg.xml`)).toBe(false);
-          expect(writeScene(session.scene)).toBe(before);
-          expect(session.fileName).toBe('open.apg.xml');
-        }
+      // The editor's open path: the error is reported and the open scene stays as it was.
+      if (!scene && refused % 25 === 0) {
+        expect(files.openText(text, `case-${i}.apg.xml`)).toBe(false);
+        expect(writeScene(session.scene)).toBe(before);
+        expect(session.fileName).toBe('open.apg.xml');
       }
     }
-    expect(valid + refused).toBe(CASES);
+    // Both outcomes are exercised in numbers, so the checks above are not vacuous.
     expect(refused).toBeGreaterThan(CASES / 3);
     expect(valid).toBeGreaterThan(20);
     expect(reports.length).toBeGreaterThan(10);
