@@ -6,11 +6,6 @@
  * Run: npm run bench:file  (or node --expose-gc --max-old-space-size=8192 --import tsx bench/file.ts [objects] [keys])
  */
 import { SaxesParser } from 'saxes';
-import { createChannel } from '../src/core/Channel.js';
-import { createKeyframe } from '../src/core/Keyframe.js';
-import { Scene } from '../src/core/Scene.js';
-import { SceneObject } from '../src/core/SceneObject.js';
-import { CHANNEL_TYPES, HANDLE_TYPES } from '../src/core/types.js';
 import { readScene } from '../src/io/readScene.js';
 import { Evaluator } from '../src/core/Evaluator.js';
 import { mkdtempSync, rmSync } from 'node:fs';
@@ -18,38 +13,14 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { writeSceneFile } from '../src/cli/writeSceneFile.js';
 import { writeScene, writeSceneBytes } from '../src/io/writeScene.js';
-import { format, median, random } from './stats.js';
+import { largeScene } from '../test/support/largeScene.js';
+import { format, median } from './stats.js';
 
 const OBJECTS = Number(process.argv[2] ?? 1000);
 const KEYS = Number(process.argv[3] ?? 100);
 const ROUNDS = 5;
 
-const round = (x: number) => Math.round(x * 1000) / 1000;
-
-function buildScene(): Scene {
-  const rand = random(28);
-  const scene = new Scene();
-  for (let o = 0; o < OBJECTS; o++) {
-    const id = scene.allocateId();
-    const channels = CHANNEL_TYPES.map((type) =>
-      createChannel(
-        type,
-        Array.from({ length: KEYS }, (_, k) =>
-          // As an animator's keys are: whole frames, values from a numeric field (three decimals), every handle
-          // type. The tangents of AUTO, AUTO_CLAMPED and VECTOR keys are derived, so they carry all their digits.
-          createKeyframe(scene.allocateId(), k * 3, round(rand() * 200 - 100), {
-            handle: HANDLE_TYPES[k % HANDLE_TYPES.length]!,
-            inTangent: { x: round(-rand()), y: round(rand() - 0.5) },
-            outTangent: { x: round(rand()), y: round(rand() - 0.5) },
-          }),
-        ),
-        'CONSTANT',
-      ),
-    );
-    scene.insertObject(new SceneObject(id, 'Sphere', { name: `Ball ${o}` }, channels));
-  }
-  return scene;
-}
+const buildScene = () => largeScene(OBJECTS, KEYS);
 
 function time<T>(work: () => T): { ms: number; result: T } {
   const t0 = performance.now();

@@ -1,7 +1,7 @@
 /** The animation core and file formats: everything that runs without a browser. */
 export * from './core/types.js';
 export { type Keyframe, createKeyframe, DEFAULT_HANDLE, DEFAULT_INTERPOLATION } from './core/Keyframe.js';
-export { Channel, ChannelError, createChannel, keyIndexAtFrame, KEY_STRIDE, KeyField } from './core/Channel.js';
+export { Channel, ChannelError, createChannel, keyIndexAtFrame, KEY_STRIDE, KeyField, DEFAULT_EXTRAPOLATION } from './core/Channel.js';
 export { recalculateHandles } from './core/handles.js';
 export { SceneObject, type ObjectProperties, channelIndex } from './core/SceneObject.js';
 export { Scene, SceneError, type SceneTime, type SceneChange, DEFAULT_TIME } from './core/Scene.js';

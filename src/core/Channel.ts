@@ -27,6 +27,9 @@ export const KeyField = {
   kind: 7,
 } as const;
 
+/** A channel's extrapolation until it is set, as in Blender. */
+export const DEFAULT_EXTRAPOLATION: Extrapolation = 'CONSTANT';
+
 const HANDLE_INDEX = new Map(HANDLE_TYPES.map((h, i) => [h, i]));
 const INTERPOLATION_INDEX = new Map(INTERPOLATIONS.map((m, i) => [m, i]));
 const NO_KEYS = new Float64Array(0);

@@ -3,7 +3,7 @@ import type { Scene, SceneChange } from './Scene.js';
 import type { SceneObject } from './SceneObject.js';
 import { SEGMENT_STRIDE, SegmentKind, compileSegment, evaluateSegment } from './Segment.js';
 import { channelIndex } from './SceneObject.js';
-import { CHANNEL_COUNT, type ChannelType } from './types.js';
+import { CHANNEL_COUNT, type ChannelRef } from './types.js';
 
 /**
  * Evaluates every channel of every object at a frame, as Blender evaluates its F-curves. Each channel is compiled
@@ -91,8 +91,8 @@ export class Evaluator {
     for (let c = 0; c < count; c++) out[c] = this.channelValue(c, frame);
   }
 
-  /** The value of one channel of one object at `frame`. */
-  evaluateChannel(objectId: number, channel: ChannelType, frame: number): number {
+  /** The value of one channel (by name or index) of one object at `frame`. */
+  evaluateChannel(objectId: number, channel: ChannelRef, frame: number): number {
     this.sync();
     const index = this.indexById.get(objectId);
     if (index === undefined) throw new RangeError(`no object with id ${objectId}`);

@@ -1,6 +1,12 @@
 import type { Command } from './commands/Command.js';
 import type { Scene } from './Scene.js';
 
+/** A state of the undo stack: its depth and the command on top. */
+export interface SavePoint {
+  readonly depth: number;
+  readonly top: Command | null;
+}
+
 /**
  * The undo and redo stacks of a scene. Every change of the document goes through `execute` or a drag, so undo,
  * autosave and the unsaved-changes mark all follow from here.
@@ -38,8 +44,18 @@ export class History {
     return this.done.length !== this.savedDepth;
   }
 
-  markSaved(): void {
-    this.savedDepth = this.done.length;
+  /** The document's state now, to be marked saved once a save that began now has completed. */
+  savePoint(): SavePoint {
+    return { depth: this.done.length, top: this.done.at(-1) ?? null };
+  }
+
+  /**
+   * Marks the document as saved in the state of `point` (by default, now). Edits made while a save was being
+   * written stay unsaved; if the saved state was undone and replaced, no state on the stacks is the saved one.
+   */
+  markSaved(point: SavePoint = this.savePoint()): void {
+    const stillDone = point.depth <= this.done.length && (point.depth === 0 || this.done[point.depth - 1] === point.top);
+    this.savedDepth = stillDone ? point.depth : -1;
     this.notify();
   }
 

@@ -19,8 +19,8 @@ export interface Keyframe {
 
 export const DEFAULT_HANDLE: HandleType = 'AUTO_CLAMPED';
 export const DEFAULT_INTERPOLATION: Interpolation = 'BEZIER';
-
-const FLAT: Tangent = { x: 0, y: 0 };
+/** The tangents of a new key until its handles are computed, and of a key whose file gives none. */
+export const FLAT_TANGENT: Tangent = Object.freeze({ x: 0, y: 0 });
 
 /** A new key with Blender's defaults for inserted keys; its auto handles are computed when it joins a channel. */
 export function createKeyframe(
@@ -33,8 +33,8 @@ export function createKeyframe(
     id,
     frame,
     value,
-    inTangent: fields.inTangent ?? FLAT,
-    outTangent: fields.outTangent ?? FLAT,
+    inTangent: fields.inTangent ?? FLAT_TANGENT,
+    outTangent: fields.outTangent ?? FLAT_TANGENT,
     handle: fields.handle ?? DEFAULT_HANDLE,
     interpolation: fields.interpolation ?? DEFAULT_INTERPOLATION,
   };

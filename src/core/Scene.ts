@@ -1,5 +1,5 @@
 import type { Channel } from './Channel.js';
-import { type ObjectProperties, SceneObject, channelIndex, isRotationOrScale } from './SceneObject.js';
+import { type ObjectProperties, SceneObject, channelIndex, keyingProblem, targetProblem } from './SceneObject.js';
 
 export interface SceneTime {
   readonly frameStart: number;
@@ -112,10 +112,9 @@ export class Scene {
 
   setChannel(id: number, channel: Channel): void {
     const object = this.requireObject(id);
-    if (channel.keyCount > 0 && !object.usesRotationAndScale && isRotationOrScale(channel.type)) {
-      throw new SceneError(`a ${object.type} has no ${channel.type} channel to key`);
-    }
     const index = channelIndex(channel.type);
+    const problem = channel.keyCount > 0 ? keyingProblem(object.type, index) : null;
+    if (problem !== null) throw new SceneError(problem);
     object.channels[index] = channel;
     this.reserveKeyIds(channel);
     this.emit({ kind: 'channel', id, channel: index });
@@ -139,12 +138,8 @@ export class Scene {
   }
 
   private checkTarget(object: SceneObject, target: number | null): void {
-    if (target === null) return;
-    if (object.type !== 'Camera') throw new SceneError(`only a Camera has a target, not ${object.type} ${object.id}`);
-    const locator = this.byId.get(target);
-    if (!locator || locator.type !== 'Locator') {
-      throw new SceneError(`camera ${object.id} targets ${target}, which is no Locator`);
-    }
+    const problem = target === null ? null : targetProblem(object, target, this.byId.get(target));
+    if (problem !== null) throw new SceneError(problem);
   }
 
   private emit(change: SceneChange): void {

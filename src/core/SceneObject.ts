@@ -1,6 +1,8 @@
-import { type Channel, createChannel } from './Channel.js';
+import { type Channel, DEFAULT_EXTRAPOLATION, createChannel } from './Channel.js';
 import {
+  CHANNEL_COUNT,
   CHANNEL_TYPES,
+  type ChannelRef,
   type ChannelType,
   type Color,
   type ObjectType,
@@ -44,7 +46,8 @@ export class SceneObject implements ObjectProperties {
     readonly id: number,
     readonly type: ObjectType,
     properties: Partial<ObjectProperties> = {},
-    channels?: Channel[],
+    /** In CHANNEL_TYPES order; a channel not given (or null) has no keys. */
+    channels: readonly (Channel | null)[] = [],
   ) {
     this.name = properties.name ?? `${type} ${id}`;
     this.color = properties.color ?? DEFAULT_COLORS[type];
@@ -55,7 +58,7 @@ export class SceneObject implements ObjectProperties {
     this.rotation = properties.rotation ?? ZERO;
     this.scale = properties.scale ?? ONE;
     this.target = properties.target ?? null;
-    this.channels = channels ?? CHANNEL_TYPES.map((type) => createChannel(type, [], 'CONSTANT'));
+    this.channels = CHANNEL_TYPES.map((type, i) => channels[i] ?? createChannel(type, [], DEFAULT_EXTRAPOLATION));
   }
 
   channel(type: ChannelType): Channel {
@@ -69,9 +72,8 @@ export class SceneObject implements ObjectProperties {
     return axis === 0 ? vector.x : axis === 1 ? vector.y : vector.z;
   }
 
-  /** Camera and Locator have a position only (seed 5.3). */
   get usesRotationAndScale(): boolean {
-    return this.type !== 'Camera' && this.type !== 'Locator';
+    return usesRotationAndScale(this.type);
   }
 
   properties(): ObjectProperties {
@@ -94,11 +96,48 @@ const DEFAULT_COLORS: Record<ObjectType, Color> = {
 
 const CHANNEL_INDEX = new Map<ChannelType, number>(CHANNEL_TYPES.map((type, i) => [type, i]));
 
-export function channelIndex(type: ChannelType): number {
-  return CHANNEL_INDEX.get(type)!;
+/** The index of a channel given by name or by index; a RangeError for a channel that does not exist. */
+export function channelIndex(channel: ChannelRef): number {
+  const index = typeof channel === 'number' ? channel : CHANNEL_INDEX.get(channel);
+  if (index === undefined || !Number.isInteger(index) || index < 0 || index >= CHANNEL_COUNT) {
+    throw new RangeError(`no channel ${String(channel)} (expected ${CHANNEL_TYPES.join(', ')} or 0 to ${CHANNEL_COUNT - 1})`);
+  }
+  return index;
 }
 
-/** ROTATE_* and SCALE_* channels, which Camera and Locator do not have. */
-export function isRotationOrScale(type: ChannelType): boolean {
-  return channelIndex(type) >= 3;
+/** ROTATE_X, ROTATE_Y and ROTATE_Z, by index. */
+export function isRotation(channel: number): boolean {
+  return channel >= 3 && channel < 6;
+}
+
+/** Camera and Locator have a position only (seed 5.3): their rotation and scale channels are there, without keys. */
+export function usesRotationAndScale(type: ObjectType): boolean {
+  return type !== 'Camera' && type !== 'Locator';
+}
+
+/** Why an object of `type` cannot have keys on channel `index` (TRANSLATE_* are 0 to 2), or null when it can. */
+export function keyingProblem(type: ObjectType, index: number): string | null {
+  return index < 3 || usesRotationAndScale(type) ? null : `a ${type} has no ${CHANNEL_TYPES[index]} channel to key`;
+}
+
+/**
+ * Why `object` cannot look at `target` (the object with id `targetId`, undefined when there is none), or null
+ * when it can: only a Camera has a target, and its target is a Locator.
+ */
+export function targetProblem(
+  object: { readonly id: number; readonly type: ObjectType },
+  targetId: number,
+  target: { readonly type: ObjectType } | undefined,
+): string | null {
+  if (object.type !== 'Camera') return `only a Camera has a target, not ${object.type} ${object.id}`;
+  if (target?.type !== 'Locator') return `camera ${object.id} targets ${targetId}, which is no Locator`;
+  return null;
+}
+
+/** Why a colour cannot be an object's, or null when it can. */
+export function colorProblem(color: Color): string | null {
+  for (const c of [color.r, color.g, color.b]) {
+    if (!(c >= 0 && c <= 1)) return `colour components lie between 0 and 1, not ${c}`;
+  }
+  return null;
 }

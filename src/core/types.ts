@@ -17,6 +17,11 @@ export const CHANNEL_TYPES = [
 ] as const;
 export type ChannelType = (typeof CHANNEL_TYPES)[number];
 export const CHANNEL_COUNT = CHANNEL_TYPES.length;
+/**
+ * A channel as the public API takes it: by name, as people and files say it, or by its index in CHANNEL_TYPES, as
+ * the editor and the Evaluator address channels. channelIndex resolves it.
+ */
+export type ChannelRef = ChannelType | number;
 
 /** Blender's handle types; ALIGNED is the seed's "locked tangents". */
 export const HANDLE_TYPES = ['FREE', 'ALIGNED', 'VECTOR', 'AUTO', 'AUTO_CLAMPED'] as const;

@@ -6,7 +6,6 @@ import { History } from '../core/History.js';
 import { deleteKeys } from '../core/keyEdits.js';
 import type { Scene } from '../core/Scene.js';
 import type { SceneObject } from '../core/SceneObject.js';
-import { CHANNEL_TYPES } from '../core/types.js';
 import { EditDrag } from './EditDrag.js';
 import { type ChannelEdit, type KeyingPlan, type PropertyEdit, keyCommand, planEdit } from './keying.js';
 import { Selection } from './Selection.js';
@@ -191,7 +190,7 @@ export class EditorSession {
 
   /** The value a channel shows at the current frame: an unkeyed change, or the curve, or the static value. */
   channelValue(id: number, channel: number): number {
-    return this.overrides.get(overrideKey(id, channel)) ?? this.evaluator.evaluateChannel(id, CHANNEL_TYPES[channel]!, this.frame);
+    return this.overrides.get(overrideKey(id, channel)) ?? this.evaluator.evaluateChannel(id, channel, this.frame);
   }
 
   /** Writes the overrides into the evaluated values of a frame (object order of the evaluator). */
@@ -243,7 +242,7 @@ export class EditorSession {
       const index = keyIndexAtFrame(channel, this.frame);
       if (index < 0) continue;
       const keyId = channel.keyId(index);
-      commands.push(new ChannelCommand('Delete key', id, CHANNEL_TYPES[c]!, (ch) => deleteKeys(ch, new Set([keyId]))));
+      commands.push(new ChannelCommand('Delete key', id, c, (ch) => deleteKeys(ch, new Set([keyId]))));
     }
     if (commands.length > 0) this.history.execute(new CompositeCommand('Delete keys', commands));
   }

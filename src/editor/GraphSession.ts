@@ -20,8 +20,8 @@ import {
   snapKeys,
 } from '../core/keyEdits.js';
 import type { Scene } from '../core/Scene.js';
-import type { SceneObject } from '../core/SceneObject.js';
-import { CHANNEL_TYPES, type Extrapolation, type HandleType, type Interpolation } from '../core/types.js';
+import { type SceneObject, isRotation } from '../core/SceneObject.js';
+import type { Extrapolation, HandleType, Interpolation } from '../core/types.js';
 import type { EditorSession } from './EditorSession.js';
 import { GraphView } from './GraphView.js';
 import { type MovingParts, movingKeys } from './MovingParts.js';
@@ -271,7 +271,7 @@ export class GraphSession {
     const frame = this.view.frameAt(x);
     for (const curve of curves) {
       if (curve.locked) continue;
-      const value = this.session.evaluator.evaluateChannel(curve.object.id, CHANNEL_TYPES[curve.channel]!, frame);
+      const value = this.session.evaluator.evaluateChannel(curve.object.id, curve.channel, frame);
       if (Math.abs(this.view.y(screenValue(curve, value)) - y) <= pixels) return curve;
     }
     return null;
@@ -358,7 +358,7 @@ export class GraphSession {
 
   /** Unwraps 360° jumps in the rotation curves with selected keys, or in every rotation curve shown. */
   eulerFilter(): void {
-    const curves = this.targetCurves().filter((curve) => CHANNEL_TYPES[curve.channel]!.startsWith('ROTATE_'));
+    const curves = this.targetCurves().filter((curve) => isRotation(curve.channel));
     this.run('Euler filter', curves.map((curve) => this.channelCommand('Euler filter', curve, (c) => eulerFilter(c))));
   }
 
@@ -386,7 +386,7 @@ export class GraphSession {
     const pasted: number[] = [];
     const commands = entries.map(
       (e) =>
-        new ChannelCommand('Paste keys', e.objectId, CHANNEL_TYPES[e.channel]!, (c, scene) => {
+        new ChannelCommand('Paste keys', e.objectId, e.channel, (c, scene) => {
           const result = pasteKeys(c, e.keys, offset, () => scene.allocateId());
           pasted.push(...result.ids);
           return result.channel;
@@ -404,8 +404,7 @@ export class GraphSession {
     const rawFrame = this.view.frameAt(x);
     const frame = this.snap ? Math.round(rawFrame) : Math.round(rawFrame * 1000) / 1000;
     if (near) {
-      const type = CHANNEL_TYPES[near.channel]!;
-      const valueAt = (f: number) => this.session.evaluator.evaluateChannel(near.object.id, type, f);
+      const valueAt = (f: number) => this.session.evaluator.evaluateChannel(near.object.id, near.channel, f);
       this.run('Insert key', [this.channelCommand('Insert key', near, (c, scene) => insertKeyOnCurve(c, scene.allocateId(), frame, valueAt))]);
       return;
     }
@@ -418,7 +417,7 @@ export class GraphSession {
     const value = this.view.valueAt(y);
     const real = curve ? value / curve.scale + curve.offset : value;
     this.run('Insert key', [
-      new ChannelCommand('Insert key', objectId, CHANNEL_TYPES[channel]!, (c, scene) => insertKey(c, scene.allocateId(), frame, real)),
+      new ChannelCommand('Insert key', objectId, channel, (c, scene) => insertKey(c, scene.allocateId(), frame, real)),
     ]);
   }
 
@@ -501,7 +500,7 @@ export class GraphSession {
   }
 
   private channelCommand(label: string, curve: CurveRef, edit: (channel: Channel, scene: Scene) => Channel): ChannelCommand {
-    return new ChannelCommand(label, curve.object.id, CHANNEL_TYPES[curve.channel]!, edit);
+    return new ChannelCommand(label, curve.object.id, curve.channel, edit);
   }
 
   /** Runs commands as one undo step; a refused edit changes nothing and sets `message`. */

@@ -1,5 +1,6 @@
 import { CompositeCommand } from '../core/commands/Command.js';
 import { CreateObjectCommand, DeleteObjectsCommand, DuplicateObjectCommand } from '../core/commands/ObjectCommands.js';
+import { isRotation } from '../core/SceneObject.js';
 import type { Extrapolation, HandleType, Interpolation, ObjectType, Vec3 } from '../core/types.js';
 import type { GraphSession } from './GraphSession.js';
 import type { EditorSession, Tool } from './EditorSession.js';
@@ -288,7 +289,7 @@ export const ACTIONS: Action[] = [
   keys('flatten', 'Flatten Tangents', (g) => g.flatten(), { separator: true }),
   keys('snap', 'Snap Keys to Frames', (g) => g.snapSelected(), { shortcuts: ['Shift+S'] }),
   keys('euler-filter', 'Euler Filter', (g) => g.eulerFilter(), {
-    enabled: (app) => app.graphEditorOpen && app.graph.curves().some((c) => c.channel >= 3 && c.channel < 6),
+    enabled: (app) => app.graphEditorOpen && app.graph.curves().some((c) => isRotation(c.channel)),
   }),
   keys('extrapolation', 'Extrapolation…', (_, app) => app.showPopup('Extrapolation', EXTRAPOLATION_ACTIONS.map((a) => a.id)), {
     shortcuts: ['Shift+E'],

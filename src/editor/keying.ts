@@ -4,7 +4,7 @@ import { SetObjectPropertiesCommand } from '../core/commands/ObjectCommands.js';
 import { insertKey } from '../core/keyEdits.js';
 import type { Scene } from '../core/Scene.js';
 import type { ObjectProperties } from '../core/SceneObject.js';
-import { CHANNEL_TYPES, type Vec3 } from '../core/types.js';
+import type { Vec3 } from '../core/types.js';
 
 /**
  * The keying policy: what an animator's edit of a channel value amounts to (Blender keeps this apart from its
@@ -67,5 +67,5 @@ export function planEdit(
 
 /** A key of `value` on a channel at `frame` (replacing a key on that frame). */
 export function keyCommand(id: number, channel: number, frame: number, value: number): Command {
-  return new ChannelCommand('Insert key', id, CHANNEL_TYPES[channel]!, (c, scene) => insertKey(c, scene.allocateId(), frame, value));
+  return new ChannelCommand('Insert key', id, channel, (c, scene) => insertKey(c, scene.allocateId(), frame, value));
 }

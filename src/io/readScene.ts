@@ -1,8 +1,15 @@
 import { SaxesParser, type SaxesTagPlain } from 'saxes';
-import { ChannelError, createChannel, type Channel } from '../core/Channel.js';
-import type { Keyframe } from '../core/Keyframe.js';
-import { Scene, SceneError, checkTime } from '../core/Scene.js';
-import { type ObjectProperties, SceneObject, channelIndex, isRotationOrScale } from '../core/SceneObject.js';
+import { ChannelError, DEFAULT_EXTRAPOLATION, createChannel, type Channel } from '../core/Channel.js';
+import { DEFAULT_HANDLE, DEFAULT_INTERPOLATION, FLAT_TANGENT, type Keyframe } from '../core/Keyframe.js';
+import { DEFAULT_TIME, Scene, SceneError, type SceneTime, checkTime } from '../core/Scene.js';
+import {
+  type ObjectProperties,
+  SceneObject,
+  channelIndex,
+  colorProblem,
+  keyingProblem,
+  targetProblem,
+} from '../core/SceneObject.js';
 import {
   CHANNEL_TYPES,
   EXTRAPOLATIONS,
@@ -30,7 +37,12 @@ export interface ReadOptions {
   maxObjects?: number;
   /** Refuse scenes with more keys than this, all channels together. Default 1,500,000. */
   maxKeys?: number;
+  /** Told how far reading has come, about every megabyte of text (a worker passes it on to a progress bar). */
+  onProgress?: (charactersRead: number, characters: number) => void;
 }
+
+/** Characters handed to the parser at a time when progress is reported. */
+const PROGRESS_CHUNK = 1 << 20;
 
 export const DEFAULT_MAX_OBJECTS = 100_000;
 /**
@@ -50,7 +62,7 @@ export function readScene(text: string, options: ReadOptions = {}): Scene {
   if (text.length > maxBytes || (text.length * 3 > maxBytes && utf8Length(text) > maxBytes)) {
     throw new SceneFileError(`the file is larger than the limit of ${maxBytes} bytes`, 1, 0, null);
   }
-  return new SceneFileReader(options.maxObjects ?? DEFAULT_MAX_OBJECTS, options.maxKeys ?? DEFAULT_MAX_KEYS).read(text);
+  return new SceneFileReader(options.maxObjects ?? DEFAULT_MAX_OBJECTS, options.maxKeys ?? DEFAULT_MAX_KEYS).read(text, options.onProgress);
 }
 
 /** What an element may hold: its attributes in the current version, and its children. */
@@ -118,6 +130,7 @@ interface ObjectDraft {
 
 interface ChannelDraft {
   line: number;
+  index: number;
   type: ChannelType;
   extrapolation: Extrapolation;
   keys: Keyframe[];
@@ -134,8 +147,6 @@ interface KeyframeDraft {
   outTangent: Tangent;
 }
 
-const FLAT: Tangent = Object.freeze({ x: 0, y: 0 });
-
 class SceneFileReader {
   private keyCount = 0;
 
@@ -149,7 +160,7 @@ class SceneFileReader {
   private depth = 0;
   /** A file without Version is the seed's, version 1. */
   private migrations = migrationSteps(1);
-  private time = { frameStart: 0, frameEnd: 48, framesPerSecond: 24 };
+  private time: SceneTime = DEFAULT_TIME;
   private frameCurrent = 0;
   private readonly objects: ObjectDraft[] = [];
   private readonly ids = new IdSet();
@@ -161,7 +172,7 @@ class SceneFileReader {
   /** Attributes of the tag being opened, as saxes reported them. */
   private attributeCount = 0;
 
-  read(text: string): Scene {
+  read(text: string, onProgress?: (charactersRead: number, characters: number) => void): Scene {
     const parser = this.parser;
     parser.on('doctype', () => this.fail('a DOCTYPE is not allowed (no entities are expanded)'));
     parser.on('text', (t) => {
@@ -180,7 +191,16 @@ class SceneFileReader {
       }
       this.fail(message);
     });
-    parser.write(text).close();
+    if (onProgress) {
+      // In pieces, to report between them; saxes carries a character pair split between two pieces over.
+      for (let at = 0; at < text.length; at += PROGRESS_CHUNK) {
+        parser.write(text.slice(at, at + PROGRESS_CHUNK));
+        onProgress(Math.min(at + PROGRESS_CHUNK, text.length), text.length);
+      }
+      parser.close();
+    } else {
+      parser.write(text).close();
+    }
     this.checkRequiredChildren(this.stack[0]!);
     return this.buildScene();
   }
@@ -314,9 +334,9 @@ class SceneFileReader {
 
   private readTime(a: Record<string, string>): void {
     this.time = {
-      frameStart: this.number(a, 'FrameStart', 0),
-      frameEnd: this.number(a, 'FrameEnd', 48),
-      framesPerSecond: this.number(a, 'FramesPerSecond', 24),
+      frameStart: this.number(a, 'FrameStart', DEFAULT_TIME.frameStart),
+      frameEnd: this.number(a, 'FrameEnd', DEFAULT_TIME.frameEnd),
+      framesPerSecond: this.number(a, 'FramesPerSecond', DEFAULT_TIME.framesPerSecond),
     };
     this.frameCurrent = this.number(a, 'FrameCurrent', this.time.frameStart);
     try {
@@ -334,11 +354,8 @@ class SceneFileReader {
     if (a.Name !== undefined) properties.name = a.Name;
     if (a.Visible !== undefined) properties.visible = this.boolean(a, 'Visible');
     if (a.RotationOrder !== undefined) properties.rotationOrder = this.choice(a, 'RotationOrder', ROTATION_ORDERS);
-    let target: number | null = null;
-    if (a.Target !== undefined) {
-      if (type !== 'Camera') this.fail(`only a Camera has a Target, not a ${type}`);
-      target = this.integer(a, 'Target');
-    }
+    // The target is checked once all objects are read: a camera may come before its locator.
+    const target = a.Target === undefined ? null : this.integer(a, 'Target');
     this.object = { line: this.parser.line, id, type, properties, target, channels: CHANNEL_TYPES.map(() => null) };
   }
 
@@ -354,27 +371,26 @@ class SceneFileReader {
 
   private readColor(a: Record<string, string>): Color {
     const color = { r: this.number(a, 'r'), g: this.number(a, 'g'), b: this.number(a, 'b') };
-    for (const c of [color.r, color.g, color.b]) {
-      if (c < 0 || c > 1) this.fail(`colour components lie between 0 and 1, not ${c}`);
-    }
+    const problem = colorProblem(color);
+    if (problem !== null) this.fail(problem);
     return color;
   }
 
   private openChannel(a: Record<string, string>): void {
     const type = this.choice(a, 'Type', CHANNEL_TYPES);
-    if (this.object!.channels[channelIndex(type)] !== null) this.fail(`a second ${type} channel`);
-    const extrapolation = a.Extrapolation === undefined ? 'CONSTANT' : this.choice(a, 'Extrapolation', EXTRAPOLATIONS);
-    this.channel = { line: this.parser.line, type, extrapolation, keys: [], keyLines: [] };
+    const index = channelIndex(type);
+    if (this.object!.channels[index] !== null) this.fail(`a second ${type} channel`);
+    const extrapolation = a.Extrapolation === undefined ? DEFAULT_EXTRAPOLATION : this.choice(a, 'Extrapolation', EXTRAPOLATIONS);
+    this.channel = { line: this.parser.line, index, type, extrapolation, keys: [], keyLines: [] };
   }
 
   private closeChannel(): void {
     const draft = this.channel!;
     const object = this.object!;
-    if (draft.keys.length > 0 && isRotationOrScale(draft.type) && (object.type === 'Camera' || object.type === 'Locator')) {
-      this.fail(`a ${object.type} has no ${draft.type} channel to key`, draft.line, 'Channel');
-    }
+    const problem = draft.keys.length > 0 ? keyingProblem(object.type, draft.index) : null;
+    if (problem !== null) this.fail(problem, draft.line, 'Channel');
     try {
-      object.channels[channelIndex(draft.type)] = createChannel(draft.type, draft.keys, draft.extrapolation);
+      object.channels[draft.index] = createChannel(draft.type, draft.keys, draft.extrapolation);
     } catch (error) {
       if (!(error instanceof ChannelError)) throw error;
       // Point at the second key on the frame in question.
@@ -390,10 +406,10 @@ class SceneFileReader {
       id: this.id(a),
       frame: this.number(a, 'Frame'),
       value: this.number(a, 'Value'),
-      handle: a.Handle === undefined ? 'AUTO_CLAMPED' : this.choice(a, 'Handle', HANDLE_TYPES),
-      interpolation: a.Interpolation === undefined ? 'BEZIER' : this.choice(a, 'Interpolation', INTERPOLATIONS),
-      inTangent: FLAT,
-      outTangent: FLAT,
+      handle: a.Handle === undefined ? DEFAULT_HANDLE : this.choice(a, 'Handle', HANDLE_TYPES),
+      interpolation: a.Interpolation === undefined ? DEFAULT_INTERPOLATION : this.choice(a, 'Interpolation', INTERPOLATIONS),
+      inTangent: FLAT_TANGENT,
+      outTangent: FLAT_TANGENT,
     };
   }
 
@@ -443,20 +459,14 @@ class SceneFileReader {
   private buildScene(): Scene {
     const byId = new Map(this.objects.map((o) => [o.id, o]));
     for (const o of this.objects) {
-      if (o.target === null) continue;
-      const target = byId.get(o.target);
-      if (!target || target.type !== 'Locator') {
-        this.fail(`camera ${o.id} targets ${o.target}, which is no Locator`, o.line, 'Object');
-      }
+      const problem = o.target === null ? null : targetProblem(o, o.target, byId.get(o.target));
+      if (problem !== null) this.fail(problem, o.line, 'Object');
     }
     const scene = new Scene();
     try {
       scene.setTime(this.time);
       scene.setFrameCurrent(this.frameCurrent);
-      for (const o of this.objects) {
-        const channels = o.channels.map((c, i) => c ?? createChannel(CHANNEL_TYPES[i]!, [], 'CONSTANT'));
-        scene.insertObject(new SceneObject(o.id, o.type, o.properties, channels));
-      }
+      for (const o of this.objects) scene.insertObject(new SceneObject(o.id, o.type, o.properties, o.channels));
       for (const o of this.objects) if (o.target !== null) scene.setObjectProperties(o.id, { target: o.target });
       scene.reserveId(this.maxId);
     } catch (error) {

@@ -1,7 +1,7 @@
 import { Scene } from '../core/Scene.js';
 import { readScene } from '../io/readScene.js';
 import { SceneFileError } from '../io/SceneFileError.js';
-import { writeSceneChunks } from '../io/writeScene.js';
+import { ReadCancelled, type ReadProgress, type Reading, readSceneFile, sceneFile } from './backgroundFiles.js';
 import { type RecentFile, rememberFile } from './recentFiles.js';
 import type { EditorSession } from '../editor/EditorSession.js';
 
@@ -18,8 +18,16 @@ const pickers = (): FilePickers => window as unknown as FilePickers;
  * New, open, save and save as: through the File System Access API where the browser has it, otherwise by upload
  * and download. A file that fails to load reports what and where, and the open scene stays as it was.
  */
+/** A file being opened, for the progress bar. */
+export interface Opening extends ReadProgress {
+  readonly name: string;
+}
+
 export class FileService {
   private handle: FileSystemFileHandle | null = null;
+  private reading: Reading | null = null;
+  private openingState: Opening | null = null;
+  private readonly openingListeners = new Set<() => void>();
 
   constructor(
     private readonly session: EditorSession,
@@ -70,14 +78,52 @@ export class FileService {
     await this.openFile(await handle.getFile(), recent.handle);
   }
 
-  /** Opens a dropped or picked file; the current scene stays if it cannot be read. */
+  /** The file being opened, or null. */
+  get opening(): Opening | null {
+    return this.openingState;
+  }
+
+  subscribeOpening(listener: () => void): () => void {
+    this.openingListeners.add(listener);
+    return () => this.openingListeners.delete(listener);
+  }
+
+  /**
+   * Opens a dropped or picked file. It is read in a worker, with progress, while the open scene stays usable and
+   * unchanged; the whole editor changes to the new scene only when it is complete. The current scene stays if the
+   * file cannot be read or the reading is cancelled.
+   */
   async openFile(file: File, handle?: FileSystemFileHandle): Promise<boolean> {
-    const ok = this.openText(await file.text(), file.name);
-    if (ok) {
-      this.handle = handle ?? null;
-      await rememberFile(file.name, handle);
+    this.cancelOpen();
+    const reading = readSceneFile(file, (progress) => this.reading === reading && this.setOpening({ name: file.name, ...progress }));
+    this.reading = reading;
+    this.setOpening({ name: file.name, phase: 'loading', fraction: 0 });
+    let scene: Scene;
+    try {
+      scene = await reading.scene;
+    } catch (error) {
+      if (!(error instanceof ReadCancelled)) this.report(`${file.name} could not be opened`, (error as Error).message);
+      return false;
+    } finally {
+      if (this.reading === reading) {
+        this.reading = null;
+        this.setOpening(null);
+      }
     }
-    return ok;
+    this.session.open(scene, file.name);
+    this.handle = handle ?? null;
+    await rememberFile(file.name, handle);
+    return true;
+  }
+
+  /** Stops opening a file; the open scene stays as it was. */
+  cancelOpen(): void {
+    this.reading?.cancel();
+  }
+
+  private setOpening(opening: Opening | null): void {
+    this.openingState = opening;
+    for (const listener of this.openingListeners) listener();
   }
 
   /** Reads scene text and makes it the open scene; reports the error and keeps the scene otherwise. */
@@ -115,36 +161,43 @@ export class FileService {
       this.handle = handle;
       return;
     }
-    download(sceneBlob(this.session), suggested);
-    this.saved(suggested);
+    const saving = this.startSave();
+    download(await saving.file, suggested);
+    saving.done(suggested);
   }
 
   private async write(handle: FileSystemFileHandle): Promise<void> {
+    const saving = this.startSave();
     // The writable stream replaces the file only when it closes: a failed save never leaves half a file.
     const writable = await handle.createWritable();
     try {
-      await writable.write(sceneBlob(this.session));
+      await writable.write(await saving.file);
       await writable.close();
     } catch (error) {
       await writable.abort();
       this.report('Saving failed', String(error));
       return;
     }
-    this.saved(handle.name);
+    saving.done(handle.name);
     await rememberFile(handle.name, handle);
   }
 
-  private saved(name: string): void {
-    this.session.setFileName(name);
-    this.session.history.markSaved();
+  /**
+   * Saves the scene as it is now: a large one is written in a worker while the editor goes on. When the file is
+   * written, the state it holds is marked saved, not later edits, and not another document opened meanwhile.
+   */
+  private startSave(): { file: Promise<Blob>; done: (name: string) => void } {
+    const { history, scene } = this.session;
+    const point = history.savePoint();
+    return {
+      file: sceneFile(scene),
+      done: (name) => {
+        if (this.session.history !== history) return;
+        this.session.setFileName(name);
+        history.markSaved(point);
+      },
+    };
   }
-}
-
-/** The file as a Blob built from the writer's chunks: the browser encodes them, no whole-file string is made. */
-function sceneBlob(session: EditorSession): Blob {
-  const chunks: string[] = [];
-  writeSceneChunks(session.scene, (chunk) => chunks.push(chunk));
-  return new Blob(chunks, { type: 'application/xml' });
 }
 
 export function download(blob: Blob, name: string): void {

@@ -1,5 +1,6 @@
-import { writeScene } from '../io/writeScene.js';
+import type { History } from '../core/History.js';
 import type { EditorSession } from '../editor/EditorSession.js';
+import { sceneText } from './backgroundFiles.js';
 import { STORES, transact } from './storage.js';
 
 /** One autosave: the scene file at a moment, and whether it held changes not saved to a file. */
@@ -23,7 +24,8 @@ export const AUTOSAVE_DELAY_MS = 1000;
  */
 export class Autosave {
   private timer: ReturnType<typeof setTimeout> | null = null;
-  private lastText: string | null = null;
+  /** What the last autosave held; the file is the same while none of it changes. */
+  private last: { history: History; revision: number; frame: number; unsaved: boolean; fileName: string | null } | null = null;
   private writing: Promise<void> = Promise.resolve();
   private readonly stop: () => void;
 
@@ -66,16 +68,19 @@ export class Autosave {
   saveNow(): Promise<void> {
     if (this.timer) clearTimeout(this.timer);
     this.timer = null;
-    const text = writeScene(this.session.scene);
-    const unsaved = this.session.history.isModified;
-    const key = `${unsaved}:${text}`;
-    if (key === this.lastText) return this.writing;
-    this.lastText = key;
-    const entry: AutosaveEntry = { time: Date.now(), fileName: this.session.fileName, text, unsaved };
-    this.writing = this.writing.then(() => store(entry)).catch(() => {
-      // Storage may be full or unavailable (private mode): autosave is a safety net, not a failure of the edit.
-      this.lastText = null;
-    });
+    const { history, scene, fileName } = this.session;
+    const state = { history, revision: history.revision, frame: scene.frameCurrent, unsaved: history.isModified, fileName };
+    const last = this.last;
+    if (last && (Object.keys(state) as (keyof typeof state)[]).every((k) => state[k] === last[k])) return this.writing;
+    this.last = state;
+    // Started now, so a small scene's text is made at once: on pagehide, there is no later.
+    const text = sceneText(scene);
+    this.writing = this.writing
+      .then(async () => store({ time: Date.now(), fileName, text: await text, unsaved: state.unsaved }))
+      .catch(() => {
+        // Storage may be full or unavailable (private mode): autosave is a safety net, not a failure of the edit.
+        this.last = null;
+      });
     return this.writing;
   }
 

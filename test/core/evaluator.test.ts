@@ -118,6 +118,20 @@ describe('Evaluator', () => {
     expect(evaluator.objectIds).toEqual([other.objectId]);
     expect(() => evaluator.evaluateChannel(id, 'TRANSLATE_Y', 0)).toThrow(/no object/);
   });
+
+  it('takes a channel by name or by index, in commands too, and refuses one that does not exist', () => {
+    const { scene, evaluator, id } = sceneWithCurve([[0, 0], [10, 10]]);
+    expect(evaluator.evaluateChannel(id, 1, 4)).toBe(evaluator.evaluateChannel(id, 'TRANSLATE_Y', 4));
+    const history = new History(scene);
+    history.execute(new ChannelCommand('Key', id, 4, (c, s) => edits.insertKey(c, s.allocateId(), 0, 30)));
+    expect(scene.object(id)!.channel('ROTATE_Y').keyCount).toBe(1);
+    expect(evaluator.evaluateChannel(id, 'ROTATE_Y', 0)).toBe(30);
+    // A script may pass anything: a misspelt name, an index past the nine.
+    for (const bad of [9, -1, 1.5, 'TRANSLATE_W' as never]) {
+      expect(() => evaluator.evaluateChannel(id, bad, 0)).toThrow(/no channel/);
+      expect(() => new ChannelCommand('Key', id, bad, (c) => c)).toThrow(/no channel/);
+    }
+  });
 });
 
 describe('solving x(u) = t', () => {

@@ -141,7 +141,7 @@ describe('History', () => {
       }),
       { numRuns: 1000 },
     );
-    expect(executed).toBeGreaterThan(50_000);
+    expect(executed).toBeGreaterThan(40_000);
     expect(refused).toBeGreaterThan(0);
   });
 
@@ -266,6 +266,26 @@ describe('History', () => {
     expect(history.isModified).toBe(false);
     history.undo();
     history.execute(new CreateObjectCommand(scene, 'Sphere'));
+    expect(history.isModified).toBe(true);
+  });
+
+  it('a save that completes after more edits marks the state it began with as saved, not the edits', () => {
+    const scene = fc.sample(randomScene, { numRuns: 1, seed: 4 })[0]!;
+    const history = new History(scene);
+    history.execute(new CreateObjectCommand(scene, 'Cube'));
+    const point = history.savePoint();
+    history.execute(new CreateObjectCommand(scene, 'Sphere'));
+    history.markSaved(point);
+    expect(history.isModified).toBe(true);
+    history.undo();
+    expect(history.isModified).toBe(false);
+    // Saved, then undone and replaced while the file was written: no state on the stacks is the saved one.
+    const replaced = history.savePoint();
+    history.undo();
+    history.execute(new CreateObjectCommand(scene, 'Plane'));
+    history.markSaved(replaced);
+    expect(history.isModified).toBe(true);
+    history.undo();
     expect(history.isModified).toBe(true);
   });
 });

@@ -50,6 +50,7 @@ describe('a broken file gives an error that says what and where', () => {
     ['two keys on one frame', broken('Frame="12" Value="0.5"', 'Frame="0" Value="0.5"'), /two keys on frame 0/, 'Keyframe'],
     ['a camera target that is no locator', broken(/Target="\d+"/, 'Target="2"'), /targets 2, which is no Locator/, 'Object'],
     ['a camera target that does not exist', broken(/Target="\d+"/, 'Target="999"'), /targets 999, which is no Locator/, 'Object'],
+    ['a target of an object that is no camera', broken('Id="2" Name="Ball"', 'Id="2" Name="Ball" Target="37"'), /only a Camera has a target, not Sphere 2/, 'Object'],
     ['an element in the wrong place', broken('<Color r="1"', '<Time/><Color r="1"'), /<Time> is not allowed inside <Object>/, 'Time'],
     ['a second Time', broken('<ObjectIndex>', '<Time/><ObjectIndex>'), /a second <Time>/, 'Time'],
     ['a colour out of range', broken('<Color r="1"', '<Color r="2"'), /between 0 and 1/, 'Color'],
@@ -70,6 +71,11 @@ describe('a broken file gives an error that says what and where', () => {
   it('names the line of the offending element', () => {
     const text = broken('Keyframe Id="5" Frame="0" Value="4"', 'Keyframe Id="5" Frame="0" Value="four"');
     expect(readError(text).line).toBe(lineOf(text, 'Value="four"'));
+  });
+
+  it('names the line of the object whose target breaks a rule, though the rule is checked at the end', () => {
+    const text = broken('Id="2" Name="Ball"', 'Id="2" Name="Ball" Target="37"');
+    expect(readError(text).line).toBe(lineOf(text, 'Target="37"'));
   });
 
   it('names the line of the second key on a frame', () => {

@@ -1,6 +1,7 @@
 import { type Channel } from '../Channel.js';
 import type { Scene } from '../Scene.js';
-import type { ChannelType } from '../types.js';
+import { channelIndex } from '../SceneObject.js';
+import type { ChannelRef } from '../types.js';
 import type { Command } from './Command.js';
 
 /**
@@ -9,18 +10,22 @@ import type { Command } from './Command.js';
  * the old and new channels are kept, and undo and redo swap them.
  */
 export class ChannelCommand implements Command {
+  /** The index of the channel, which the command may be given by name or index. */
+  readonly channel: number;
   private before: Channel | null = null;
   private after: Channel | null = null;
 
   constructor(
     readonly label: string,
     readonly objectId: number,
-    readonly channel: ChannelType,
+    channel: ChannelRef,
     private readonly edit: (channel: Channel, scene: Scene) => Channel,
-  ) {}
+  ) {
+    this.channel = channelIndex(channel);
+  }
 
   apply(scene: Scene): void {
-    const current = scene.requireObject(this.objectId).channel(this.channel);
+    const current = scene.requireObject(this.objectId).channels[this.channel]!;
     const next = this.after ?? this.edit(current, scene);
     scene.setChannel(this.objectId, next);
     this.before = current;

@@ -1,5 +1,5 @@
 import type { Scene } from '../Scene.js';
-import { type ObjectProperties, SceneObject } from '../SceneObject.js';
+import { type ObjectProperties, SceneObject, colorProblem } from '../SceneObject.js';
 import { createChannel } from '../Channel.js';
 import type { ObjectType } from '../types.js';
 import type { Command } from './Command.js';
@@ -138,9 +138,8 @@ function checkProperties(p: Partial<ObjectProperties>): void {
   for (const v of vectors) {
     if (![v.x, v.y, v.z].every(Number.isFinite)) throw new RangeError('a vector component is not a finite number');
   }
-  if (p.color && ![p.color.r, p.color.g, p.color.b].every((c) => c >= 0 && c <= 1)) {
-    throw new RangeError('colour components lie between 0 and 1');
-  }
+  const problem = p.color ? colorProblem(p.color) : null;
+  if (problem !== null) throw new RangeError(problem);
   // Tab, line feed and carriage return are the only control characters an XML attribute can carry.
   // eslint-disable-next-line no-control-regex
   if (p.name !== undefined && /[\u0000-\u0008\u000b\u000c\u000e-\u001f\ufffe\uffff]/.test(p.name)) {

@@ -14,6 +14,7 @@ import { GraphEditor } from './GraphEditor.js';
 import { HelpOverlay } from './HelpOverlay.js';
 import { MenuBar } from './MenuBar.js';
 import { ObjectPanel } from './ObjectPanel.js';
+import { OpeningProgress } from './OpeningProgress.js';
 import { type Popup, PopupMenu } from './PopupMenu.js';
 import { RecoveryDialog } from './RecoveryDialog.js';
 import { Splitter } from './Splitter.js';
@@ -140,6 +141,7 @@ export function App({ session }: { session: EditorSession }) {
           }}
         />
       )}
+      <OpeningProgress files={app.files} />
       {exporting && <ExportDialog app={app} onClose={() => setExporting(false)} />}
       {error && (
         <Dialog title={error.title} onClose={() => setError(null)}>

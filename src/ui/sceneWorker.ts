@@ -1,0 +1,63 @@
+import { DEFAULT_MAX_BYTES } from '../io/fileFormat.js';
+import { readScene } from '../io/readScene.js';
+import { SceneFileError } from '../io/SceneFileError.js';
+import { type TransferredScene, receiveScene, transferableScene } from '../io/sceneTransfer.js';
+import { writeSceneChunks } from '../io/writeScene.js';
+
+/**
+ * The editor's worker for large files: it reads a file into a scene, reporting how far it has come, and writes
+ * scenes into files, so that neither blocks the page. Scenes cross between the threads as sceneTransfer's data.
+ */
+export type SceneWorkerRequest = { readonly kind: 'read'; readonly file: Blob } | { readonly kind: 'write'; readonly scene: TransferredScene };
+
+export type SceneWorkerReply =
+  | { readonly kind: 'progress'; readonly phase: 'loading' | 'reading'; readonly done: number; readonly total: number }
+  | { readonly kind: 'scene'; readonly scene: TransferredScene }
+  | { readonly kind: 'written'; readonly file: Blob }
+  | { readonly kind: 'error'; readonly message: string };
+
+/** What this script sees of its worker scope (the DOM library types `self` as a window). */
+interface WorkerScope {
+  onmessage: ((event: MessageEvent<SceneWorkerRequest>) => void) | null;
+  postMessage(message: SceneWorkerReply, transfer?: Transferable[]): void;
+}
+const scope = self as unknown as WorkerScope;
+
+scope.onmessage = (event) => {
+  const request = event.data;
+  const work = request.kind === 'read' ? read(request.file) : write(request.scene);
+  work.catch((error: unknown) => {
+    const message = error instanceof SceneFileError || error instanceof Error ? error.message : String(error);
+    scope.postMessage({ kind: 'error', message });
+  });
+};
+
+async function read(file: Blob): Promise<void> {
+  if (file.size > DEFAULT_MAX_BYTES) {
+    throw new Error(`the file has ${file.size.toLocaleString('en')} bytes, more than the limit of ${DEFAULT_MAX_BYTES.toLocaleString('en')}`);
+  }
+  const pieces: string[] = [];
+  const decoder = new TextDecoder();
+  const reader = file.stream().getReader();
+  let bytes = 0;
+  for (;;) {
+    const { done, value } = await reader.read();
+    if (done) break;
+    bytes += value.byteLength;
+    pieces.push(decoder.decode(value, { stream: true }));
+    scope.postMessage({ kind: 'progress', phase: 'loading', done: bytes, total: file.size });
+  }
+  pieces.push(decoder.decode());
+  const scene = readScene(pieces.join(''), {
+    onProgress: (done, total) => scope.postMessage({ kind: 'progress', phase: 'reading', done, total }),
+  });
+  // This worker keeps nothing of the scene: its key buffers move to the editor instead of being copied.
+  const { scene: data, buffers } = transferableScene(scene);
+  scope.postMessage({ kind: 'scene', scene: data }, buffers);
+}
+
+async function write(data: TransferredScene): Promise<void> {
+  const chunks: string[] = [];
+  writeSceneChunks(receiveScene(data), (chunk) => chunks.push(chunk));
+  scope.postMessage({ kind: 'written', file: new Blob(chunks, { type: 'application/xml' }) });
+}
