@@ -1,13 +1,18 @@
 /**
  * Evaluation benchmark: 10,000 objects × 9 channels × 10 Bezier keys, all channels at 240 successive frames
  * (playback) and at 240 random frames (scrubbing). The reference, measured in the same process: the same key times
- * and values in three.js's AnimationMixer with InterpolateSmooth tracks.
+ * and values in three.js's AnimationMixer with InterpolateSmooth tracks. Then the same scene with every segment
+ * eased (each easing type and mode in turn) and every channel cyclic (REPEAT before, REPEAT_OFFSET after), played
+ * over three spans of its keys, beside the plain one: channel evaluations per second.
  *
  * Run: npm run bench:evaluate  (or node --import tsx bench/evaluate.ts [objects])
  */
 import { AnimationClip, AnimationMixer, InterpolateSmooth, NumberKeyframeTrack, Object3D } from 'three';
 import { Evaluator } from '../src/core/Evaluator.js';
-import { CHANNEL_TYPES } from '../src/core/types.js';
+import { createChannel } from '../src/core/Channel.js';
+import { Scene } from '../src/core/Scene.js';
+import { SceneObject } from '../src/core/SceneObject.js';
+import { CHANNEL_TYPES, EASINGS, EASING_INTERPOLATIONS } from '../src/core/types.js';
 import { KEYS, KEY_SPACING, buildScene, keyFrames, keyValues } from './evaluationScene.js';
 import { format, median, random } from './stats.js';
 
@@ -81,4 +86,41 @@ for (const [mode, frames] of [['playback', successive], ['scrubbing', scattered]
     `${mode.padEnd(10)} ${format(a).padStart(13)}  ${format(b).padStart(17)}  ${rate(a).padStart(12)}  ${rate(b).padStart(14)}  ${(b / a).toFixed(1)}×`,
   );
 }
+
+/** The scene with every key eased and every channel cyclic. */
+function easedCyclicScene(): Scene {
+  const scene = new Scene();
+  let n = 0;
+  for (const object of buildScene(values).objects) {
+    const channels = object.channels.map((channel) =>
+      createChannel(
+        channel.type,
+        channel.keys.map((key) => ({
+          ...key,
+          interpolation: EASING_INTERPOLATIONS[n % EASING_INTERPOLATIONS.length]!,
+          easing: EASINGS[Math.floor(n++ / EASING_INTERPOLATIONS.length) % EASINGS.length]!,
+        })),
+        channel.extrapolation,
+        { before: 'REPEAT', after: 'REPEAT_OFFSET', beforeCount: 0, afterCount: 0 },
+      ),
+    );
+    scene.insertObject(new SceneObject(object.id, object.type, object.properties(), channels));
+  }
+  return scene;
+}
+
+const span = (KEYS - 1) * KEY_SPACING;
+const overCycles = Array.from({ length: FRAMES }, (_, i) => -span + (i * 3 * span) / FRAMES);
+const eased = new Evaluator(easedCyclicScene());
+const easedOut = new Float64Array(eased.outputLength);
+const easedMs = measure(overCycles, (f) => {
+  eased.evaluate(f, easedOut);
+  checksum += easedOut[OBJECTS]!;
+});
+const plainMs = measure(overCycles, ours);
+const perSecond = (ms: number) => ((CHANNELS / ms) * 1000).toExponential(2);
+console.log(
+  `\nOver three spans of the keys: plain Bezier ${format(plainMs)} ms/frame (${perSecond(plainMs)} evals/s), ` +
+    `all eased and cyclic ${format(easedMs)} ms/frame (${perSecond(easedMs)} evals/s), ${(easedMs / plainMs).toFixed(2)}× the time`,
+);
 if (!Number.isFinite(checksum)) throw new Error('evaluation produced a non-finite value');

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<AnimationPlaygroundFile Version="2">
+<AnimationPlaygroundFile Version="3">
   <Scene>
     <Time FrameStart="1" FrameEnd="96" FrameCurrent="0" FramesPerSecond="24"/>
     <ObjectIndex>

@@ -3,7 +3,8 @@ import { readFileSync, statSync } from 'node:fs';
 import { parseArgs } from 'node:util';
 import { Evaluator } from '../core/Evaluator.js';
 import type { Scene } from '../core/Scene.js';
-import { CHANNEL_TYPES } from '../core/types.js';
+import type { Channel } from '../core/Channel.js';
+import { CHANNEL_TYPES, EASING_INTERPOLATIONS } from '../core/types.js';
 import { DEFAULT_MAX_BYTES } from '../io/fileFormat.js';
 import { readScene } from '../io/readScene.js';
 import { SceneFileError } from '../io/SceneFileError.js';
@@ -107,10 +108,25 @@ function info(scene: Scene): string {
     lines.push(`${o.id} ${o.type} "${o.name}"${o.visible ? '' : ' (hidden)'}${target}`);
     for (const c of o.channels) {
       if (c.keyCount === 0) continue;
-      lines.push(`  ${c.type.padEnd(12)} ${c.keyCount} keys, frames ${c.frame(0)}..${c.frame(c.keyCount - 1)}`);
+      lines.push(`  ${c.type.padEnd(12)} ${c.keyCount} keys, frames ${c.frame(0)}..${c.frame(c.keyCount - 1)}${easingInfo(c)}${cyclesInfo(c)}`);
     }
   }
   return `${lines.join('\n')}\n`;
+}
+
+/** The easings of a channel's segments, each once: ", eased: BOUNCE (AUTO), SINE (EASE_IN_OUT)". */
+function easingInfo(channel: Channel): string {
+  const eased = new Set<string>();
+  for (const k of channel.keys.slice(0, -1)) {
+    if ((EASING_INTERPOLATIONS as readonly string[]).includes(k.interpolation)) eased.add(`${k.interpolation} (${k.easing})`);
+  }
+  return eased.size === 0 ? '' : `, eased: ${[...eased].join(', ')}`;
+}
+
+/** ", cycles: REPEAT×0 before, MIRROR×2 after" (a count of 0 repeats without end). */
+function cyclesInfo(channel: Channel): string {
+  const c = channel.cycles;
+  return c ? `, cycles: ${c.before}×${c.beforeCount} before, ${c.after}×${c.afterCount} after` : '';
 }
 
 /** "START:END:STEP", END included; accepts negative and fractional frames. */

@@ -1,6 +1,16 @@
 import type { Keyframe } from './Keyframe.js';
 import { recalculateHandles } from './handles.js';
-import { type ChannelType, type Extrapolation, HANDLE_TYPES, type HandleType, INTERPOLATIONS, type Interpolation } from './types.js';
+import {
+  type ChannelType,
+  type Cycles,
+  EASINGS,
+  type Easing,
+  type Extrapolation,
+  HANDLE_TYPES,
+  type HandleType,
+  INTERPOLATIONS,
+  type Interpolation,
+} from './types.js';
 
 export class ChannelError extends Error {
   constructor(message: string, readonly frame?: number) {
@@ -12,9 +22,9 @@ export class ChannelError extends Error {
 /**
  * How a channel stores its keys: KEY_STRIDE numbers a key in one Float64Array, in frame order. Scenes hold
  * millions of keys, and a key as a JavaScript object with two tangent objects costs about 260 bytes of heap; packed,
- * it costs 64. The Evaluator and the writer read this layout directly; everything else reads Keyframe objects.
+ * it costs 88. The Evaluator and the writer read this layout directly; everything else reads Keyframe objects.
  */
-export const KEY_STRIDE = 8;
+export const KEY_STRIDE = 11;
 export const KeyField = {
   id: 0,
   frame: 1,
@@ -23,14 +33,18 @@ export const KeyField = {
   inY: 4,
   outX: 5,
   outY: 6,
-  /** handle index × 16 + interpolation index, into HANDLE_TYPES and INTERPOLATIONS. */
+  /** handle × 64 + easing × 16 + interpolation, indices into HANDLE_TYPES, EASINGS and INTERPOLATIONS. */
   kind: 7,
+  back: 8,
+  amplitude: 9,
+  period: 10,
 } as const;
 
 /** A channel's extrapolation until it is set, as in Blender. */
 export const DEFAULT_EXTRAPOLATION: Extrapolation = 'CONSTANT';
 
 const HANDLE_INDEX = new Map(HANDLE_TYPES.map((h, i) => [h, i]));
+const EASING_INDEX = new Map(EASINGS.map((e, i) => [e, i]));
 const INTERPOLATION_INDEX = new Map(INTERPOLATIONS.map((m, i) => [m, i]));
 const NO_KEYS = new Float64Array(0);
 
@@ -48,6 +62,8 @@ export class Channel {
     readonly extrapolation: Extrapolation,
     /** The keys in KEY_STRIDE layout; read only. */
     readonly data: Float64Array,
+    /** How the channel repeats beyond its keys, or null. */
+    readonly cycles: Cycles | null = null,
   ) {}
 
   get keyCount(): number {
@@ -78,8 +94,14 @@ export class Channel {
  * Builds a channel from keys in any order: sorts them, refuses two keys on one frame or a number that is not
  * finite, and applies the handle rules. Throws ChannelError and builds nothing when a rule is broken.
  */
-export function createChannel(type: ChannelType, keys: readonly Keyframe[], extrapolation: Extrapolation): Channel {
-  if (keys.length === 0) return new Channel(type, extrapolation, NO_KEYS);
+export function createChannel(
+  type: ChannelType,
+  keys: readonly Keyframe[],
+  extrapolation: Extrapolation,
+  cycles: Cycles | null = null,
+): Channel {
+  if (cycles) checkCycles(type, cycles);
+  if (keys.length === 0) return new Channel(type, extrapolation, NO_KEYS, cycles);
   let sorted = true;
   for (let i = 0; i < keys.length; i++) {
     const key = keys[i]!;
@@ -94,7 +116,7 @@ export function createChannel(type: ChannelType, keys: readonly Keyframe[], extr
       throw new ChannelError(`${type}: two keys on frame ${ordered[i]!.frame}`, ordered[i]!.frame);
     }
   }
-  const result = recalculateHandles(ordered, extrapolation);
+  const result = recalculateHandles(ordered, extrapolation, isCyclic(cycles));
   const data = new Float64Array(result.length * KEY_STRIDE);
   for (let i = 0; i < result.length; i++) {
     const key = result[i]!;
@@ -103,9 +125,37 @@ export function createChannel(type: ChannelType, keys: readonly Keyframe[], extr
     if (!Number.isFinite(a.x + a.y + b.x + b.y)) {
       throw new ChannelError(`${type}: key ${key.id} has a tangent that is not a finite number`, key.frame);
     }
+    if (!Number.isFinite(key.back + key.amplitude + key.period)) {
+      throw new ChannelError(`${type}: key ${key.id} has an easing parameter that is not a finite number`, key.frame);
+    }
     packKey(key, data, i * KEY_STRIDE);
   }
-  return new Channel(type, extrapolation, data);
+  return new Channel(type, extrapolation, data, cycles);
+}
+
+/** The channel with other keys: its extrapolation and cycles kept, the channel's rules applied. */
+export function withKeys(channel: Channel, keys: readonly Keyframe[]): Channel {
+  return createChannel(channel.type, keys, channel.extrapolation, channel.cycles);
+}
+
+/** Counts are whole numbers from 0 (without end). */
+function checkCycles(type: ChannelType, cycles: Cycles): void {
+  for (const count of [cycles.beforeCount, cycles.afterCount]) {
+    if (!Number.isSafeInteger(count) || count < 0) {
+      throw new ChannelError(`${type}: a cycle count must be a whole number from 0 (without end), not ${count}`);
+    }
+  }
+}
+
+/**
+ * Whether the channel repeats without end on both sides (REPEAT or REPEAT_OFFSET, counts 0): Blender then computes
+ * the auto handles of its first and last keys as if their neighbours across the cycle were there
+ * (BKE_fcurve_is_cyclic).
+ */
+export function isCyclic(cycles: Cycles | null): boolean {
+  if (!cycles || cycles.beforeCount !== 0 || cycles.afterCount !== 0) return false;
+  const repeats = (mode: Cycles['before']) => mode === 'REPEAT' || mode === 'REPEAT_OFFSET';
+  return repeats(cycles.before) && repeats(cycles.after);
 }
 
 function packKey(key: Keyframe, out: Float64Array, at: number): void {
@@ -116,7 +166,10 @@ function packKey(key: Keyframe, out: Float64Array, at: number): void {
   out[at + KeyField.inY] = key.inTangent.y;
   out[at + KeyField.outX] = key.outTangent.x;
   out[at + KeyField.outY] = key.outTangent.y;
-  out[at + KeyField.kind] = HANDLE_INDEX.get(key.handle)! * 16 + INTERPOLATION_INDEX.get(key.interpolation)!;
+  out[at + KeyField.kind] = HANDLE_INDEX.get(key.handle)! * 64 + EASING_INDEX.get(key.easing)! * 16 + INTERPOLATION_INDEX.get(key.interpolation)!;
+  out[at + KeyField.back] = key.back;
+  out[at + KeyField.amplitude] = key.amplitude;
+  out[at + KeyField.period] = key.period;
 }
 
 function unpackKey(data: Float64Array, at: number): Keyframe {
@@ -129,6 +182,10 @@ function unpackKey(data: Float64Array, at: number): Keyframe {
     outTangent: { x: data[at + KeyField.outX]!, y: data[at + KeyField.outY]! },
     handle: handleOfKind(kind),
     interpolation: interpolationOfKind(kind),
+    easing: easingOfKind(kind),
+    back: data[at + KeyField.back]!,
+    amplitude: data[at + KeyField.amplitude]!,
+    period: data[at + KeyField.period]!,
   };
 }
 
@@ -142,7 +199,13 @@ export function interpolationAt(data: Float64Array, i: number): Interpolation {
   return interpolationOfKind(data[i * KEY_STRIDE + KeyField.kind]!);
 }
 
-const handleOfKind = (kind: number): HandleType => HANDLE_TYPES[kind >> 4]!;
+/** The easing mode of key `i`, read from the packed layout. */
+export function easingAt(data: Float64Array, i: number): Easing {
+  return easingOfKind(data[i * KEY_STRIDE + KeyField.kind]!);
+}
+
+const handleOfKind = (kind: number): HandleType => HANDLE_TYPES[kind >> 6]!;
+const easingOfKind = (kind: number): Easing => EASINGS[(kind >> 4) & 3]!;
 const interpolationOfKind = (kind: number): Interpolation => INTERPOLATIONS[kind & 15]!;
 
 /** Index of the key on exactly this frame, or -1. Binary search: channels can hold many keys. */

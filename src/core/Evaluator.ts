@@ -1,7 +1,7 @@
 import { type Channel, KEY_STRIDE, KeyField, interpolationAt } from './Channel.js';
 import type { Scene, SceneChange } from './Scene.js';
 import type { SceneObject } from './SceneObject.js';
-import { SEGMENT_STRIDE, SegmentKind, compileSegment, evaluateSegment } from './Segment.js';
+import { SEGMENT_STRIDE, SegmentKind, compileSegment, evaluateEased, evaluateSegment } from './Segment.js';
 import { channelIndex } from './SceneObject.js';
 import { CHANNEL_COUNT, type ChannelRef } from './types.js';
 
@@ -32,6 +32,11 @@ export class Evaluator {
   private staticValues = new Float64Array(0);
   private leftSlope = new Float64Array(0);
   private rightSlope = new Float64Array(0);
+  /** 1 where the channel has eased segments or cycles (and keys): those take specialValue. */
+  private special = new Uint8Array(0);
+  /** What `cycle` found: the frame to evaluate and the value to add. */
+  private cycledFrame = 0;
+  private cycleOffset = 0;
   private cursor = new Int32Array(0);
 
   // Per key, in regions: a channel's keys are keyStart[c] .. keyStart[c] + keyCount[c] - 1.
@@ -88,7 +93,9 @@ export class Evaluator {
     this.sync();
     const count = this.ids.length * CHANNEL_COUNT;
     if (out.length < count) throw new RangeError(`output holds ${out.length} values, the scene has ${count}`);
-    for (let c = 0; c < count; c++) out[c] = this.channelValue(c, frame);
+    // Channels with eased segments or cycles take a path of their own, so that the path every other channel takes
+    // stays as small as the JIT needs it to be fast (one more segment kind there costs plain channels 13 %).
+    for (let c = 0; c < count; c++) out[c] = this.special[c] === 1 ? this.specialValue(c, frame) : this.channelValue(c, frame);
   }
 
   /** The value of one channel (by name or index) of one object at `frame`. */
@@ -96,9 +103,14 @@ export class Evaluator {
     this.sync();
     const index = this.indexById.get(objectId);
     if (index === undefined) throw new RangeError(`no object with id ${objectId}`);
-    return this.channelValue(index * CHANNEL_COUNT + channelIndex(channel), frame);
+    const c = index * CHANNEL_COUNT + channelIndex(channel);
+    return this.special[c] === 1 ? this.specialValue(c, frame) : this.channelValue(c, frame);
   }
 
+  /**
+   * The value of a channel without eased segments or cycles at `frame`: its keys' segments, or beyond them its
+   * extrapolation.
+   */
   private channelValue(c: number, frame: number): number {
     const n = this.keyCount[c]!;
     if (n === 0) return this.staticValues[c]!;
@@ -115,19 +127,70 @@ export class Evaluator {
       if (frame >= frames[i + 1]! && frame < frames[i + 2]!) {
         i++;
       } else {
-        // Binary search for the last key at or before the frame; the first key is before it, the last after it.
-        let lo = start;
-        let hi = last;
-        while (hi - lo > 1) {
-          const mid = (lo + hi) >>> 1;
-          if (frames[mid]! <= frame) lo = mid;
-          else hi = mid;
-        }
-        i = lo;
+        i = lastKeyAtOrBefore(frames, start, last, frame);
       }
       this.cursor[c] = i - start;
     }
     return evaluateSegment(this.segments, i * SEGMENT_STRIDE, this.kinds[i] as SegmentKind, frame - frames[i]!);
+  }
+
+  /** The value of a channel with eased segments or cycles at `frame`. */
+  private specialValue(c: number, frame: number): number {
+    const start = this.keyStart[c]!;
+    const last = start + this.keyCount[c]! - 1;
+    this.cycle(c, frame);
+    const t = this.cycledFrame;
+    const offset = this.cycleOffset;
+    if (!(t > this.frames[start]! && t < this.frames[last]!)) return this.channelValue(c, t) + offset;
+    const i = lastKeyAtOrBefore(this.frames, start, last, t);
+    const kind = this.kinds[i] as SegmentKind;
+    const at = i * SEGMENT_STRIDE;
+    const dt = t - this.frames[i]!;
+    return (kind === SegmentKind.Eased ? evaluateEased(this.segments, at, dt) : evaluateSegment(this.segments, at, kind, dt)) + offset;
+  }
+
+  /**
+   * Where a channel's cycles (Blender's CYCLES F-modifier, fcm_cycles_time) take `frame`: beyond the keys, into the
+   * key range (a repetition, or its mirror image), with REPEAT_OFFSET's rise of a cycle per cycle to add. Inside
+   * the keys, past the count of cycles, or where a side repeats nothing, the frame stays and the curve's own
+   * extrapolation goes on. Sets cycledFrame and cycleOffset (fields, not a new object per channel and frame).
+   */
+  private cycle(c: number, frame: number): void {
+    this.cycledFrame = frame;
+    this.cycleOffset = 0;
+    const cycles = this.compiledChannels[c]!.cycles;
+    const start = this.keyStart[c]!;
+    const last = start + this.keyCount[c]! - 1;
+    const first = this.frames[start]!;
+    const end = this.frames[last]!;
+    const side = frame < first ? -1 : frame > end ? 1 : 0;
+    if (cycles === null || side === 0) return;
+    const mode = side < 0 ? cycles.before : cycles.after;
+    const span = end - first;
+    if (mode === 'NONE' || span === 0) return;
+    const from = side < 0 ? first : end;
+    const cycle = (side * (frame - from)) / span;
+    const count = side < 0 ? cycles.beforeCount : cycles.afterCount;
+    if (count !== 0 && cycle > count) return;
+    // The remainder keeps the sign of frame - from, as C's fmod does.
+    const within = (frame - from) % span;
+    let offset = 0;
+    if (mode === 'REPEAT_OFFSET') {
+      const rise = this.segments[last * SEGMENT_STRIDE + 1]! - this.segments[start * SEGMENT_STRIDE + 1]!;
+      offset = (side < 0 ? Math.floor((frame - from) / span) : Math.ceil((frame - from) / span)) * rise;
+    }
+    let t: number;
+    if (within === 0) {
+      t = side > 0 ? end : first;
+      if (mode === 'MIRROR' && Math.trunc(cycle) % 2 === 1) t = side > 0 ? first : end;
+    } else if (mode === 'MIRROR' && Math.trunc(cycle + 1) % 2 === 1) {
+      t = (side < 0 ? first : end) - within;
+    } else {
+      t = first + within;
+    }
+    if (t < first) t += span;
+    this.cycledFrame = t;
+    this.cycleOffset = offset;
   }
 
   private onChange(change: SceneChange): void {
@@ -235,8 +298,8 @@ export class Evaluator {
     this.objectsChanged = false;
   }
 
-  private channelTables(): (Int32Array | Float64Array)[] {
-    return [this.keyStart, this.keyCount, this.keyCapacity, this.staticValues, this.leftSlope, this.rightSlope, this.cursor];
+  private channelTables(): (Int32Array | Float64Array | Uint8Array)[] {
+    return [this.keyStart, this.keyCount, this.keyCapacity, this.staticValues, this.leftSlope, this.rightSlope, this.cursor, this.special];
   }
 
   /** New, empty per-channel tables for `channels` channels. */
@@ -247,6 +310,7 @@ export class Evaluator {
     this.staticValues = new Float64Array(channels);
     this.leftSlope = new Float64Array(channels);
     this.rightSlope = new Float64Array(channels);
+    this.special = new Uint8Array(channels);
     this.cursor = new Int32Array(channels);
   }
 
@@ -254,7 +318,7 @@ export class Evaluator {
   private growChannelTables(channels: number): void {
     if (channels <= this.keyStart.length) return;
     const capacity = Math.max(channels, this.keyStart.length * 2);
-    const grow = <T extends Int32Array | Float64Array>(table: T, make: (n: number) => T): T => {
+    const grow = <T extends Int32Array | Float64Array | Uint8Array>(table: T, make: (n: number) => T): T => {
       const bigger = make(capacity);
       bigger.set(table);
       return bigger;
@@ -265,6 +329,7 @@ export class Evaluator {
     this.staticValues = grow(this.staticValues, (n) => new Float64Array(n));
     this.leftSlope = grow(this.leftSlope, (n) => new Float64Array(n));
     this.rightSlope = grow(this.rightSlope, (n) => new Float64Array(n));
+    this.special = grow(this.special, (n) => new Uint8Array(n));
     this.cursor = grow(this.cursor, (n) => new Int32Array(n));
   }
 
@@ -295,11 +360,14 @@ export class Evaluator {
     this.cursor[c] = 0;
     const keys = channel.data;
     const start = this.keyStart[c]!;
+    let eased = false;
     for (let j = 0; j < n; j++) {
       this.frames[start + j] = keys[j * KEY_STRIDE + KeyField.frame]!;
       const offset = (start + j) * SEGMENT_STRIDE;
       if (j < n - 1) {
-        this.kinds[start + j] = compileSegment(keys, j, this.segments, offset);
+        const kind = compileSegment(keys, j, this.segments, offset);
+        this.kinds[start + j] = kind;
+        eased ||= kind === SegmentKind.Eased;
       } else {
         // The last key starts no segment; its slot holds its value for extrapolation.
         this.segments.fill(0, offset, offset + SEGMENT_STRIDE);
@@ -309,6 +377,7 @@ export class Evaluator {
     }
     this.leftSlope[c] = n > 0 ? endSlope(channel, 'start') : 0;
     this.rightSlope[c] = n > 0 ? endSlope(channel, 'end') : 0;
+    this.special[c] = n > 0 && (channel.cycles !== null || eased) ? 1 : 0;
   }
 
   /** Hands out `count` key slots at the end of the arrays, growing them geometrically when they are full. */
@@ -352,4 +421,14 @@ export function endSlope(channel: Channel, end: 'start' | 'end'): number {
   const dx = keys[at + (end === 'start' ? KeyField.inX : KeyField.outX)]!;
   const dy = keys[at + (end === 'start' ? KeyField.inY : KeyField.outY)]!;
   return dx === 0 ? 0 : dy / dx;
+}
+
+/** The index of the last key at or before `frame`, by binary search between `lo` (before it) and `hi` (after it). */
+function lastKeyAtOrBefore(frames: Float64Array, lo: number, hi: number, frame: number): number {
+  while (hi - lo > 1) {
+    const mid = (lo + hi) >>> 1;
+    if (frames[mid]! <= frame) lo = mid;
+    else hi = mid;
+  }
+  return lo;
 }

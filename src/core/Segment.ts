@@ -1,5 +1,7 @@
-import { KEY_STRIDE, KeyField, interpolationAt } from './Channel.js';
+import { KEY_STRIDE, KeyField, easingAt, interpolationAt } from './Channel.js';
+import { type Ease, easeFunction } from './easing.js';
 import type { Keyframe } from './Keyframe.js';
+import { EASINGS, EASING_INTERPOLATIONS } from './types.js';
 
 /**
  * A segment is the piece of a channel's curve between two neighbouring keys. Its shape is compiled into a few
@@ -8,6 +10,8 @@ import type { Keyframe } from './Keyframe.js';
  *
  * Layout at `offset`: duration L, start value y0, then the power-basis coefficients of the Bezier relative to the
  * start key: x(u) - x0 = ((cx3·u + cx2)·u + cx1)·u and y(u) - y0 = ((cy3·u + cy2)·u + cy1)·u, u in [0, 1].
+ * An eased segment holds instead its easing (interpolation and mode), BACK's overshoot, ELASTIC's amplitude, the
+ * change of value and ELASTIC's period.
  */
 export const SEGMENT_STRIDE = 8;
 
@@ -16,6 +20,8 @@ export const SegmentKind = {
   Constant: 0,
   Linear: 1,
   Bezier: 2,
+  /** One of Blender's easing equations. */
+  Eased: 3,
 } as const;
 export type SegmentKind = (typeof SegmentKind)[keyof typeof SegmentKind];
 
@@ -45,6 +51,14 @@ export function compileSegment(keys: Float64Array, i: number, out: Float64Array,
   if (interpolation === 'LINEAR') {
     out[offset + 5] = y3;
     return SegmentKind.Linear;
+  }
+  if (interpolation !== 'BEZIER') {
+    out[offset + 2] = EASING_INTERPOLATIONS.indexOf(interpolation) * EASINGS.length + EASINGS.indexOf(easingAt(keys, i));
+    out[offset + 3] = keys[a + KeyField.back]!;
+    out[offset + 4] = keys[a + KeyField.amplitude]!;
+    out[offset + 5] = y3;
+    out[offset + 6] = keys[a + KeyField.period]!;
+    return SegmentKind.Eased;
   }
 
   const [x1, y1, x2, y2] = correctedControlPoints(
@@ -147,4 +161,13 @@ export function solveBezierX(c1: number, c2: number, c3: number, dt: number, dur
     u = next;
   }
   return u;
+}
+
+/** The easing equations by the code a compiled eased segment holds: interpolation × 4 + easing mode. */
+const EASES: readonly Ease[] = EASING_INTERPOLATIONS.flatMap((interpolation) => EASINGS.map((easing) => easeFunction(interpolation, easing)));
+
+/** The value of a compiled eased segment at `dt` frames after its start key. */
+export function evaluateEased(seg: Float64Array, offset: number, dt: number): number {
+  const ease = EASES[seg[offset + 2]!]!;
+  return ease(dt, seg[offset + 1]!, seg[offset + 5]!, seg[offset]!, seg[offset + 3]!, seg[offset + 4]!, seg[offset + 6]!);
 }

@@ -1,4 +1,4 @@
-import { type Channel, ChannelError, createChannel } from './Channel.js';
+import { type Channel, ChannelError, withKeys } from './Channel.js';
 import type { Keyframe } from './Keyframe.js';
 
 /**
@@ -18,5 +18,5 @@ export function eulerFilter(channel: Channel): Channel {
     const turns = Math.round((previous.value - key.value) / 360);
     keys.push(turns === 0 ? key : { ...key, value: key.value + turns * 360 });
   }
-  return createChannel(channel.type, keys, channel.extrapolation);
+  return withKeys(channel, keys);
 }

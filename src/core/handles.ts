@@ -26,10 +26,27 @@ interface TangentPair {
   outY: number;
 }
 
-/** Returns the keys with their tangents made consistent; keys whose tangents did not change are reused. */
-export function recalculateHandles(keys: readonly Keyframe[], extrapolation: Extrapolation): Keyframe[] {
+/** Where a neighbouring key is: all the handle rules read of it. */
+interface KeyPoint {
+  readonly frame: number;
+  readonly value: number;
+}
+
+/**
+ * Returns the keys with their tangents made consistent; keys whose tangents did not change are reused. On a
+ * `cyclic` channel (repeating without end on both sides) whose end keys are both auto, the end keys take their
+ * neighbours across the cycle, as Blender does: the first key's previous one is the second-last key one cycle
+ * earlier, the last key's next one the second key one cycle later.
+ */
+export function recalculateHandles(keys: readonly Keyframe[], extrapolation: Extrapolation, cyclic = false): Keyframe[] {
   const result = keys.slice();
   const count = keys.length;
+  const first = keys[0];
+  const last = keys[count - 1];
+  const cycle = cyclic && count >= 2 && isAuto(first!) && isAuto(last!);
+  // The shift from one cycle to the next.
+  const period = cycle ? { frame: last!.frame - first!.frame, value: last!.value - first!.value } : null;
+  let endsFlattened = false;
   for (let i = 0; i < count; i++) {
     const key = keys[i]!;
     // As Blender does: tangents that both point the wrong way have switched sides and are swapped back; a single
@@ -38,21 +55,40 @@ export function recalculateHandles(keys: readonly Keyframe[], extrapolation: Ext
     const left = swapped ? key.outTangent : key.inTangent;
     const right = swapped ? key.inTangent : key.outTangent;
     const t: TangentPair = { inX: Math.min(left.x, 0), inY: left.y, outX: Math.max(right.x, 0), outY: right.y };
-    computeKeyHandles(key, i > 0 ? keys[i - 1]! : null, i < count - 1 ? keys[i + 1]! : null, t);
+    let prev: KeyPoint | null = i > 0 ? keys[i - 1]! : null;
+    let next: KeyPoint | null = i < count - 1 ? keys[i + 1]! : null;
+    if (period && i === 0) prev = shifted(keys[count - 2]!, -1, period);
+    if (period && i === count - 1) next = shifted(keys[1]!, 1, period);
+    const flattened = computeKeyHandles(key, prev, next, t);
+    if (period && (i === 0 || i === count - 1)) endsFlattened ||= flattened;
 
-    const isAuto = key.handle === 'AUTO' || key.handle === 'AUTO_CLAMPED';
-    if (isAuto && (i === 0 || i === count - 1) && extrapolation === 'CONSTANT') {
+    if (!period && isAuto(key) && (i === 0 || i === count - 1) && extrapolation === 'CONSTANT') {
       // Ease in and out at the ends of a curve that holds its end values.
       t.inY = 0;
       t.outY = 0;
     }
     result[i] = withTangents(key, t);
   }
+  if (endsFlattened) {
+    // An end key of a cycle flattened as an extreme: both ends flat, so the cycle joins smoothly (Blender's rule).
+    for (const i of [0, count - 1]) {
+      const key = result[i]!;
+      result[i] = withTangents(key, { inX: key.inTangent.x, inY: 0, outX: key.outTangent.x, outY: 0 });
+    }
+  }
   return result;
 }
 
-function computeKeyHandles(key: Keyframe, prev: Keyframe | null, next: Keyframe | null, t: TangentPair): void {
-  if (key.handle === 'FREE') return;
+const isAuto = (key: Keyframe) => key.handle === 'AUTO' || key.handle === 'AUTO_CLAMPED';
+
+const shifted = (key: Keyframe, cycles: number, period: KeyPoint): KeyPoint => ({
+  frame: key.frame + cycles * period.frame,
+  value: key.value + cycles * period.value,
+});
+
+/** Computes the key's derived tangents; returns whether AUTO_CLAMPED flattened them at an extreme. */
+function computeKeyHandles(key: Keyframe, prev: KeyPoint | null, next: KeyPoint | null, t: TangentPair): boolean {
+  if (key.handle === 'FREE') return false;
   if (key.handle === 'ALIGNED') {
     // Repeat until nothing changes: in degenerate cases (a denormal tangent rounds to zero length) one pass of
     // Blender's rule yields a pair that a second pass would change again.
@@ -61,14 +97,14 @@ function computeKeyHandles(key: Keyframe, prev: Keyframe | null, next: Keyframe 
       alignInToOut(t);
       if (t.inX === inX && t.inY === inY && t.outX === outX && t.outY === outY) break;
     }
-    return;
+    return false;
   }
   if (prev === null && next === null) {
     // A lone key has no neighbour to derive a direction from: flat handles one frame long, as Blender inserts them.
     t.inX = -1;
     t.outX = 1;
     t.inY = t.outY = 0;
-    return;
+    return false;
   }
   // Distances to the neighbours; a missing neighbour at an end is mirrored through the key.
   const ax = prev ? key.frame - prev.frame : next!.frame - key.frame;
@@ -81,7 +117,7 @@ function computeKeyHandles(key: Keyframe, prev: Keyframe | null, next: Keyframe 
     t.inY = -ay / 3;
     t.outX = bx / 3;
     t.outY = by / 3;
-    return;
+    return false;
   }
 
   // AUTO and AUTO_CLAMPED: the direction is the sum of the unit-time slopes of both sides.
@@ -96,17 +132,20 @@ function computeKeyHandles(key: Keyframe, prev: Keyframe | null, next: Keyframe 
   t.outX = 2 * rightReach;
   t.outY = slope * rightReach;
 
-  if (key.handle === 'AUTO_CLAMPED' && prev && next) clampAutoHandles(key, prev, next, t);
+  return key.handle === 'AUTO_CLAMPED' && prev !== null && next !== null && clampAutoHandles(key, prev, next, t);
 }
 
-/** AUTO_CLAMPED: flat at an extreme, and otherwise no handle passes the value of the neighbour on its side. */
-function clampAutoHandles(key: Keyframe, prev: Keyframe, next: Keyframe, t: TangentPair): void {
+/**
+ * AUTO_CLAMPED: flat at an extreme, and otherwise no handle passes the value of the neighbour on its side. Returns
+ * whether the key is an extreme.
+ */
+function clampAutoHandles(key: Keyframe, prev: KeyPoint, next: KeyPoint, t: TangentPair): boolean {
   const prevDiff = prev.value - key.value;
   const nextDiff = next.value - key.value;
   if ((prevDiff <= 0 && nextDiff <= 0) || (prevDiff >= 0 && nextDiff >= 0)) {
     t.inY = 0;
     t.outY = 0;
-    return;
+    return true;
   }
   let leftViolates = false;
   let rightViolates = false;
@@ -121,6 +160,7 @@ function clampAutoHandles(key: Keyframe, prev: Keyframe, next: Keyframe, t: Tang
   // Keep the pair collinear: the clamped side wins (the left one if both were clamped, as in Blender).
   if (leftViolates) t.outY = (t.inY / t.inX) * t.outX;
   else if (rightViolates) t.inY = (t.outY / t.outX) * t.inX;
+  return false;
 }
 
 /** ALIGNED: the in-tangent turns to point opposite the out-tangent, keeping its own length (Blender's order). */

@@ -1,7 +1,7 @@
-import { type Channel, ChannelError, createChannel, keyIndexAtFrame } from './Channel.js';
+import { type Channel, ChannelError, createChannel, keyIndexAtFrame, withKeys } from './Channel.js';
 import { type Keyframe, createKeyframe } from './Keyframe.js';
 import { bezierControlPoints, solveBezierX } from './Segment.js';
-import type { Extrapolation, HandleType, Interpolation, Tangent } from './types.js';
+import type { Cycles, Extrapolation, HandleType, Interpolation, Tangent } from './types.js';
 
 /**
  * The keyframing policy: what each edit of the animator does to a channel's keys. Each function returns a new
@@ -14,15 +14,14 @@ export function insertKey(channel: Channel, id: number, frame: number, value: nu
   const keys = channel.keys.slice();
   if (index >= 0) keys[index] = { ...keys[index]!, value };
   else keys.push(createKeyframe(id, frame, value));
-  return createChannel(channel.type, keys, channel.extrapolation);
+  return withKeys(channel, keys);
 }
 
 export function deleteKeys(channel: Channel, ids: ReadonlySet<number>): Channel {
   requireKeys(channel, ids);
-  return createChannel(
-    channel.type,
+  return withKeys(
+    channel,
     channel.keys.filter((key) => !ids.has(key.id)),
-    channel.extrapolation,
   );
 }
 
@@ -99,7 +98,7 @@ export function pasteKeys(
   const pasted = keys.map((key) => ({ ...key, id: allocateId(), frame: key.frame + frameOffset }));
   const frames = new Set(pasted.map((key) => key.frame));
   const kept = channel.keys.filter((key) => !frames.has(key.frame));
-  return { channel: createChannel(channel.type, [...kept, ...pasted], channel.extrapolation), ids: pasted.map((k) => k.id) };
+  return { channel: withKeys(channel, [...kept, ...pasted]), ids: pasted.map((k) => k.id) };
 }
 
 /**
@@ -134,8 +133,18 @@ export function setInterpolation(channel: Channel, ids: ReadonlySet<number>, int
   return editKeys(channel, ids, (key) => ({ ...key, interpolation }));
 }
 
+/** The easing mode or shape (BACK's overshoot, ELASTIC's amplitude and period) of keys' eased segments. */
+export function setEasing(
+  channel: Channel,
+  ids: ReadonlySet<number>,
+  fields: Partial<Pick<Keyframe, 'easing' | 'back' | 'amplitude' | 'period'>>,
+): Channel {
+  requireKeys(channel, ids);
+  return editKeys(channel, ids, (key) => ({ ...key, ...fields }));
+}
+
 export function setExtrapolation(channel: Channel, extrapolation: Extrapolation): Channel {
-  return createChannel(channel.type, channel.keys, extrapolation);
+  return createChannel(channel.type, channel.keys, extrapolation, channel.cycles);
 }
 
 /** The handle type an edited tangent keeps: derived handles become user handles, as in Blender. */
@@ -145,7 +154,7 @@ function userHandle(handle: HandleType): HandleType {
 
 function editKeys(channel: Channel, ids: ReadonlySet<number>, edit: (key: Keyframe) => Keyframe): Channel {
   const keys = channel.keys.map((key) => (ids.has(key.id) ? edit(key) : key));
-  return createChannel(channel.type, keys, channel.extrapolation);
+  return withKeys(channel, keys);
 }
 
 function requireKeys(channel: Channel, ids: ReadonlySet<number>): void {
@@ -161,7 +170,8 @@ function requireKeys(channel: Channel, ids: ReadonlySet<number>): void {
  * they were FREE or VECTOR), so the split handles stay as computed instead of being re-derived. On a linear or
  * constant segment, or outside the keys, the key takes the curve's value there and its left neighbour's segment kind.
  * Between the first and the last key the curve is unchanged; beyond them a LINEAR end key follows the chord to its
- * new neighbour, as in Blender.
+ * new neighbour, as in Blender. An eased segment is one easing from key to key, so a key inserted in it takes the
+ * curve's value and the easing, and the two halves ease anew (as in Blender).
  */
 export function insertKeyOnCurve(channel: Channel, id: number, frame: number, valueAt: (frame: number) => number): Channel {
   const keys = channel.keys;
@@ -176,7 +186,7 @@ export function insertKeyOnCurve(channel: Channel, id: number, frame: number, va
     });
     // The neighbours keep their handles as they are, so the segments beside them keep their shape.
     const next = keys.map((k) => (k === start || k === end ? { ...k, handle: alignedOrFree(k.handle) } : k));
-    return createChannel(channel.type, [...next, key], channel.extrapolation);
+    return withKeys(channel, [...next, key]);
   }
   const [x1, y1, x2, y2] = bezierControlPoints(start, end);
   const duration = end.frame - start.frame;
@@ -203,7 +213,7 @@ export function insertKeyOnCurve(channel: Channel, id: number, frame: number, va
   const left = { ...start, handle: splitNeighbourHandle(start.handle, start.inTangent, leftOut), outTangent: leftOut };
   const right = { ...end, handle: splitNeighbourHandle(end.handle, rightIn, end.outTangent), inTangent: rightIn };
   const next = keys.map((k) => (k === start ? left : k === end ? right : k));
-  return createChannel(channel.type, [...next, split], channel.extrapolation);
+  return withKeys(channel, [...next, split]);
 }
 
 /** A neighbour of an inserted key keeps its tangents as they are: derived handles become user handles. */
@@ -223,4 +233,9 @@ function keepsShapeAligned(inTangent: Tangent, outTangent: Tangent): boolean {
 function splitNeighbourHandle(handle: HandleType, inTangent: Tangent, outTangent: Tangent): HandleType {
   const kept = alignedOrFree(handle);
   return kept === 'ALIGNED' && !keepsShapeAligned(inTangent, outTangent) ? 'FREE' : kept;
+}
+
+/** The channel with other cycles, or none; auto handles of a channel that becomes cyclic follow the cycle. */
+export function setCycles(channel: Channel, cycles: Cycles | null): Channel {
+  return createChannel(channel.type, channel.keys, channel.extrapolation, cycles);
 }

@@ -27,9 +27,29 @@ export type ChannelRef = ChannelType | number;
 export const HANDLE_TYPES = ['FREE', 'ALIGNED', 'VECTOR', 'AUTO', 'AUTO_CLAMPED'] as const;
 export type HandleType = (typeof HANDLE_TYPES)[number];
 
+/** Blender's easing equations (Robert Penner's), as interpolations of a segment. */
+export const EASING_INTERPOLATIONS = ['SINE', 'QUAD', 'CUBIC', 'QUART', 'QUINT', 'EXPO', 'CIRC', 'BACK', 'BOUNCE', 'ELASTIC'] as const;
+export type EasingInterpolation = (typeof EASING_INTERPOLATIONS)[number];
+
 /** Interpolation of the segment to the right of a key. */
-export const INTERPOLATIONS = ['BEZIER', 'LINEAR', 'CONSTANT'] as const;
+export const INTERPOLATIONS = ['BEZIER', 'LINEAR', 'CONSTANT', ...EASING_INTERPOLATIONS] as const;
 export type Interpolation = (typeof INTERPOLATIONS)[number];
+
+/** Which end of an eased segment eases; AUTO is Blender's: out for BACK, BOUNCE and ELASTIC, in for the rest. */
+export const EASINGS = ['AUTO', 'EASE_IN', 'EASE_OUT', 'EASE_IN_OUT'] as const;
+export type Easing = (typeof EASINGS)[number];
+
+/** How a channel repeats before its first key and after its last (Blender's CYCLES F-modifier). */
+export const CYCLE_MODES = ['NONE', 'REPEAT', 'REPEAT_OFFSET', 'MIRROR'] as const;
+export type CycleMode = (typeof CYCLE_MODES)[number];
+
+/** A channel's cycles; a count of 0 repeats without end. */
+export interface Cycles {
+  readonly before: CycleMode;
+  readonly after: CycleMode;
+  readonly beforeCount: number;
+  readonly afterCount: number;
+}
 
 export const EXTRAPOLATIONS = ['CONSTANT', 'LINEAR'] as const;
 export type Extrapolation = (typeof EXTRAPOLATIONS)[number];

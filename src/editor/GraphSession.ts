@@ -12,6 +12,8 @@ import {
   insertKeyOnCurve,
   moveKeys,
   pasteKeys,
+  setCycles,
+  setEasing,
   setExtrapolation,
   setHandleType,
   setInterpolation,
@@ -21,7 +23,7 @@ import {
 } from '../core/keyEdits.js';
 import type { Scene } from '../core/Scene.js';
 import { type SceneObject, isRotation } from '../core/SceneObject.js';
-import type { Extrapolation, HandleType, Interpolation } from '../core/types.js';
+import type { Cycles, Extrapolation, HandleType, Interpolation } from '../core/types.js';
 import type { EditorSession } from './EditorSession.js';
 import { GraphView } from './GraphView.js';
 import { type MovingParts, movingKeys } from './MovingParts.js';
@@ -320,6 +322,11 @@ export class GraphSession {
     this.editSelected('Set interpolation', (c, ids) => setInterpolation(c, ids, interpolation));
   }
 
+  /** The easing mode or shape of the selected keys' segments. */
+  setEasing(fields: Partial<Pick<Keyframe, 'easing' | 'back' | 'amplitude' | 'period'>>): void {
+    this.editSelected('Set easing', (c, ids) => setEasing(c, ids, fields));
+  }
+
   setHandleType(handle: HandleType): void {
     this.editSelected('Set handle type', (c, ids) => setHandleType(c, ids, handle));
   }
@@ -354,6 +361,26 @@ export class GraphSession {
   setExtrapolation(extrapolation: Extrapolation): void {
     const curves = this.targetCurves();
     this.run('Set extrapolation', curves.map((curve) => this.channelCommand('Set extrapolation', curve, (c) => setExtrapolation(c, extrapolation))));
+  }
+
+  /**
+   * Blender's Make Cyclic, as a toggle: the curves with selected keys (or every curve shown) repeat on both sides
+   * without end; if all of them already cycle, their cycles are removed.
+   */
+  toggleCycles(): void {
+    const curves = this.targetCurves();
+    const allCycle = curves.length > 0 && curves.every((curve) => channelOf(curve).cycles !== null);
+    const cycles: Cycles | null = allCycle ? null : { before: 'REPEAT', after: 'REPEAT', beforeCount: 0, afterCount: 0 };
+    this.run(allCycle ? 'Clear cycles' : 'Make cyclic', curves.map((curve) => this.channelCommand('Cycles', curve, (c) => setCycles(c, cycles))));
+  }
+
+  /** Sets fields of the cycles of the curves with selected keys (or every curve shown), adding cycles where none are. */
+  setCycleFields(fields: Partial<Cycles>): void {
+    const base: Cycles = { before: 'REPEAT', after: 'REPEAT', beforeCount: 0, afterCount: 0 };
+    this.run(
+      'Set cycles',
+      this.targetCurves().map((curve) => this.channelCommand('Set cycles', curve, (c) => setCycles(c, { ...(c.cycles ?? base), ...fields }))),
+    );
   }
 
   /** Unwraps 360° jumps in the rotation curves with selected keys, or in every rotation curve shown. */

@@ -9,11 +9,14 @@ export type MovingParts = ReadonlyMap<string, Uint8Array>;
 
 /**
  * The keys of a channel a drag of the given keys can change: the dragged keys, and their neighbours, whose auto
- * handles follow them. Key indices stay valid during the drag: dragged keys stop short of their neighbours.
+ * handles follow them; on a channel with cycles, every key, since the repetitions follow any key and the end keys'
+ * handles take the other end into account. Key indices stay valid during the drag: dragged keys stop short of
+ * their neighbours.
  */
 export function movingKeys(channel: Channel, dragged: ReadonlySet<number>): Uint8Array {
   const keys = channel.keys;
   const changes = new Uint8Array(keys.length);
+  if (channel.cycles !== null && keys.some((k) => dragged.has(k.id))) return changes.fill(1);
   for (let i = 0; i < keys.length; i++) {
     if (!dragged.has(keys[i]!.id)) continue;
     for (let j = Math.max(0, i - 1); j <= Math.min(keys.length - 1, i + 1); j++) changes[j] = 1;

@@ -1,7 +1,7 @@
 import { CompositeCommand } from '../core/commands/Command.js';
 import { CreateObjectCommand, DeleteObjectsCommand, DuplicateObjectCommand } from '../core/commands/ObjectCommands.js';
 import { isRotation } from '../core/SceneObject.js';
-import type { Extrapolation, HandleType, Interpolation, ObjectType, Vec3 } from '../core/types.js';
+import { EASINGS, type Easing, type Extrapolation, type HandleType, type Interpolation, type ObjectType, type Vec3 } from '../core/types.js';
 import type { GraphSession } from './GraphSession.js';
 import type { EditorSession, Tool } from './EditorSession.js';
 import type { Playback } from './Playback.js';
@@ -72,9 +72,11 @@ export interface Action {
   checked?(app: AppContext): boolean;
   /** Starts a new group in its menu: a line is drawn above it. */
   separator?: boolean;
+  /** In a popup menu, the heading of the group this action starts (Blender's T menu has three). */
+  group?: string;
 }
 
-export const MENUS = ['File', 'Edit', 'Create', 'View', 'Keys', 'Playback', 'Render', 'Help'] as const;
+export const MENUS = ['File', 'Edit', 'Create', 'View', 'Keys', 'Channel', 'Playback', 'Render', 'Help'] as const;
 
 const hasSelection = (app: AppContext) => app.session.selection.all.length > 0;
 const graphOpen = (app: AppContext) => app.graphEditorOpen;
@@ -85,8 +87,21 @@ function keys(id: string, label: string, run: (graph: GraphSession, app: AppCont
   return { id: `keys-${id}`, label, menu: 'Keys', scope: 'graph', enabled: hasSelectedKeys, run: (app) => run(app.graph, app), ...extra };
 }
 
-const INTERPOLATION_ACTIONS = (['BEZIER', 'LINEAR', 'CONSTANT'] as const).map((i: Interpolation) =>
-  keys(`interpolation-${i.toLowerCase()}`, `Interpolation: ${i[0]}${i.slice(1).toLowerCase()}`, (g) => g.setInterpolation(i)),
+const titleCase = (name: string) => name[0] + name.slice(1).toLowerCase().replace(/_(\w)/g, (_, c: string) => ` ${c}`);
+
+/** Blender's T menu: its three groups, each headed, in Blender's order. */
+const INTERPOLATION_GROUPS: readonly [string, readonly Interpolation[]][] = [
+  ['Interpolation', ['CONSTANT', 'LINEAR', 'BEZIER']],
+  ['Easing (by strength)', ['SINE', 'QUAD', 'CUBIC', 'QUART', 'QUINT', 'EXPO', 'CIRC']],
+  ['Dynamic effects', ['BACK', 'BOUNCE', 'ELASTIC']],
+];
+const INTERPOLATION_ACTIONS = INTERPOLATION_GROUPS.flatMap(([group, interpolations]) =>
+  interpolations.map((i, n) =>
+    keys(`interpolation-${i.toLowerCase()}`, `Interpolation: ${titleCase(i)}`, (g) => g.setInterpolation(i), n === 0 ? { group, separator: true } : {}),
+  ),
+);
+const EASING_ACTIONS = EASINGS.map((e: Easing) =>
+  keys(`easing-${e.toLowerCase().replace(/_/g, '-')}`, `Easing: ${e === 'AUTO' ? 'Automatic' : titleCase(e)}`, (g) => g.setEasing({ easing: e })),
 );
 const HANDLE_ACTIONS = (
   [
@@ -284,6 +299,8 @@ export const ACTIONS: Action[] = [
   keys('paste', 'Paste Keys at Current Frame', (g) => g.paste(), { shortcuts: ['Ctrl+V'], enabled: (app) => app.graphEditorOpen && app.graph.canPaste }),
   keys('interpolation', 'Interpolation…', (_, app) => app.showPopup('Interpolation', INTERPOLATION_ACTIONS.map((a) => a.id)), { shortcuts: ['T'], separator: true }),
   ...INTERPOLATION_ACTIONS,
+  keys('easing', 'Easing Mode…', (_, app) => app.showPopup('Easing mode', EASING_ACTIONS.map((a) => a.id)), { shortcuts: ['Ctrl+E'] }),
+  ...EASING_ACTIONS,
   keys('handle', 'Handle Type…', (_, app) => app.showPopup('Handle type', HANDLE_ACTIONS.map((a) => a.id)), { shortcuts: ['V'] }),
   ...HANDLE_ACTIONS,
   keys('flatten', 'Flatten Tangents', (g) => g.flatten(), { separator: true }),
@@ -297,6 +314,16 @@ export const ACTIONS: Action[] = [
     separator: true,
   }),
   ...EXTRAPOLATION_ACTIONS,
+  {
+    id: 'channel-cycles',
+    label: 'Cycles (Make Cyclic)',
+    menu: 'Channel',
+    scope: 'graph',
+    shortcuts: ['Shift+C'],
+    run: ({ graph }) => graph.toggleCycles(),
+    enabled: (app) => app.graphEditorOpen && app.graph.curves().length > 0,
+    checked: (app) => app.graphEditorOpen && app.graph.curves().length > 0 && app.graph.curves().every((c) => c.object.channels[c.channel]!.cycles !== null),
+  },
 
   { id: 'play', label: 'Play / Pause', menu: 'Playback', shortcuts: ['Space'], toolbar: '▶', run: ({ playback }) => playback.toggle() },
   { id: 'stop', label: 'Stop and Return to Start', menu: 'Playback', shortcuts: ['Shift+Space'], run: ({ playback }) => playback.stop() },

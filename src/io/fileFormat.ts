@@ -1,7 +1,10 @@
 /** Facts of the scene file format shared by its reader and writer. */
 
-/** The version this program writes. Version 1 is the seed's format, which had no Version attribute. */
-export const FILE_VERSION = 2;
+/**
+ * The version this program writes. Version 1 is the seed's format, which had no Version attribute; version 3 added
+ * easing interpolations and cycles, which version 2 files do not have (they read as they are).
+ */
+export const FILE_VERSION = 3;
 
 /** Files larger than this are refused unless the caller raises the limit. */
 export const DEFAULT_MAX_BYTES = 512 * 1024 * 1024;

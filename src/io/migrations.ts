@@ -18,6 +18,8 @@ const STEPS: Record<number, Step> = {
     const handle = Locked === undefined ? 'AUTO_CLAMPED' : Locked === '1' || Locked === 'true' ? 'ALIGNED' : 'FREE';
     return { ...rest, Handle: handle };
   },
+  // Version 3 added attributes and an element with defaults for their absence: a version 2 file means the same.
+  2: (_element, attributes) => attributes,
 };
 
 export function migrationSteps(fromVersion: number): Step[] {

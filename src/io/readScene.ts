@@ -1,6 +1,7 @@
 import { SaxesParser, type SaxesTagPlain } from 'saxes';
 import { ChannelError, DEFAULT_EXTRAPOLATION, createChannel, type Channel } from '../core/Channel.js';
-import { DEFAULT_HANDLE, DEFAULT_INTERPOLATION, FLAT_TANGENT, type Keyframe } from '../core/Keyframe.js';
+import { DEFAULT_AMPLITUDE, DEFAULT_BACK, DEFAULT_PERIOD } from '../core/easing.js';
+import { DEFAULT_EASING, DEFAULT_HANDLE, DEFAULT_INTERPOLATION, FLAT_TANGENT, type Keyframe } from '../core/Keyframe.js';
 import { DEFAULT_TIME, Scene, SceneError, type SceneTime, checkTime } from '../core/Scene.js';
 import {
   type ObjectProperties,
@@ -12,6 +13,8 @@ import {
 } from '../core/SceneObject.js';
 import {
   CHANNEL_TYPES,
+  CYCLE_MODES,
+  EASINGS,
   EXTRAPOLATIONS,
   HANDLE_TYPES,
   INTERPOLATIONS,
@@ -19,6 +22,8 @@ import {
   ROTATION_ORDERS,
   type ChannelType,
   type Color,
+  type Cycles,
+  type Easing,
   type Extrapolation,
   type HandleType,
   type Interpolation,
@@ -89,8 +94,9 @@ const GRAMMAR: [string, string[], string[]][] = [
   ...VECTOR_ELEMENTS.map((name): [string, string[], string[]] => [name, [], ['Vector3D!']]),
   ['Vector3D', ['x', 'y', 'z'], []],
   ['KeyframeIndex', [], ['Channel*']],
-  ['Channel', ['Type', 'Extrapolation'], ['Keyframe*']],
-  ['Keyframe', ['Id', 'Frame', 'Value', 'Handle', 'Interpolation'], ['InTangent', 'OutTangent']],
+  ['Channel', ['Type', 'Extrapolation'], ['Cycles', 'Keyframe*']],
+  ['Cycles', ['Before', 'After', 'BeforeCount', 'AfterCount'], []],
+  ['Keyframe', ['Id', 'Frame', 'Value', 'Handle', 'Interpolation', 'Easing', 'Back', 'Amplitude', 'Period'], ['InTangent', 'OutTangent']],
   ['InTangent', ['x', 'y'], []],
   ['OutTangent', ['x', 'y'], []],
 ];
@@ -133,6 +139,7 @@ interface ChannelDraft {
   index: number;
   type: ChannelType;
   extrapolation: Extrapolation;
+  cycles: Cycles | null;
   keys: Keyframe[];
   keyLines: number[];
 }
@@ -143,6 +150,10 @@ interface KeyframeDraft {
   value: number;
   handle: HandleType;
   interpolation: Interpolation;
+  easing: Easing;
+  back: number;
+  amplitude: number;
+  period: number;
   inTangent: Tangent;
   outTangent: Tangent;
 }
@@ -255,6 +266,9 @@ class SceneFileReader {
       }
       case 'Channel':
         this.openChannel(attributes);
+        break;
+      case 'Cycles':
+        this.readCycles(attributes);
         break;
       case 'Object':
         this.openObject(attributes);
@@ -381,7 +395,17 @@ class SceneFileReader {
     const index = channelIndex(type);
     if (this.object!.channels[index] !== null) this.fail(`a second ${type} channel`);
     const extrapolation = a.Extrapolation === undefined ? DEFAULT_EXTRAPOLATION : this.choice(a, 'Extrapolation', EXTRAPOLATIONS);
-    this.channel = { line: this.parser.line, index, type, extrapolation, keys: [], keyLines: [] };
+    this.channel = { line: this.parser.line, index, type, extrapolation, cycles: null, keys: [], keyLines: [] };
+  }
+
+  private readCycles(a: Record<string, string>): void {
+    const count = (name: string) => (a[name] === undefined ? 0 : this.integer(a, name));
+    this.channel!.cycles = {
+      before: a.Before === undefined ? 'REPEAT' : this.choice(a, 'Before', CYCLE_MODES),
+      after: a.After === undefined ? 'REPEAT' : this.choice(a, 'After', CYCLE_MODES),
+      beforeCount: count('BeforeCount'),
+      afterCount: count('AfterCount'),
+    };
   }
 
   private closeChannel(): void {
@@ -390,7 +414,7 @@ class SceneFileReader {
     const problem = draft.keys.length > 0 ? keyingProblem(object.type, draft.index) : null;
     if (problem !== null) this.fail(problem, draft.line, 'Channel');
     try {
-      object.channels[draft.index] = createChannel(draft.type, draft.keys, draft.extrapolation);
+      object.channels[draft.index] = createChannel(draft.type, draft.keys, draft.extrapolation, draft.cycles);
     } catch (error) {
       if (!(error instanceof ChannelError)) throw error;
       // Point at the second key on the frame in question.
@@ -408,6 +432,10 @@ class SceneFileReader {
       value: this.number(a, 'Value'),
       handle: a.Handle === undefined ? DEFAULT_HANDLE : this.choice(a, 'Handle', HANDLE_TYPES),
       interpolation: a.Interpolation === undefined ? DEFAULT_INTERPOLATION : this.choice(a, 'Interpolation', INTERPOLATIONS),
+      easing: a.Easing === undefined ? DEFAULT_EASING : this.choice(a, 'Easing', EASINGS),
+      back: this.number(a, 'Back', DEFAULT_BACK),
+      amplitude: this.number(a, 'Amplitude', DEFAULT_AMPLITUDE),
+      period: this.number(a, 'Period', DEFAULT_PERIOD),
       inTangent: FLAT_TANGENT,
       outTangent: FLAT_TANGENT,
     };

@@ -1,7 +1,7 @@
 import { Channel } from '../core/Channel.js';
 import { Scene, type SceneTime } from '../core/Scene.js';
 import { type ObjectProperties, SceneObject } from '../core/SceneObject.js';
-import type { ChannelType, Extrapolation, ObjectType } from '../core/types.js';
+import type { ChannelType, Cycles, Extrapolation, ObjectType } from '../core/types.js';
 
 /**
  * A scene as plain data for another thread (postMessage's structured clone): objects as their properties, channels
@@ -18,7 +18,12 @@ interface TransferredObject {
   readonly id: number;
   readonly type: ObjectType;
   readonly properties: ObjectProperties;
-  readonly channels: readonly { readonly type: ChannelType; readonly extrapolation: Extrapolation; readonly keys: Float64Array }[];
+  readonly channels: readonly {
+    readonly type: ChannelType;
+    readonly extrapolation: Extrapolation;
+    readonly cycles: Cycles | null;
+    readonly keys: Float64Array;
+  }[];
 }
 
 /**
@@ -34,7 +39,7 @@ export function transferableScene(scene: Scene): { scene: TransferredScene; buff
     channels: o.channels.map((c) => {
       // Channels without keys share one empty array, which may be listed once at most.
       if (c.data.byteLength > 0) buffers.add(c.data.buffer as ArrayBuffer);
-      return { type: c.type, extrapolation: c.extrapolation, keys: c.data };
+      return { type: c.type, extrapolation: c.extrapolation, cycles: c.cycles, keys: c.data };
     }),
   }));
   return { scene: { time: scene.time, frameCurrent: scene.frameCurrent, objects }, buffers: [...buffers] };
@@ -49,7 +54,7 @@ export function receiveScene(data: TransferredScene): Scene {
   scene.setTime(data.time);
   scene.setFrameCurrent(data.frameCurrent);
   for (const o of data.objects) {
-    const channels = o.channels.map((c) => new Channel(c.type, c.extrapolation, c.keys));
+    const channels = o.channels.map((c) => new Channel(c.type, c.extrapolation, c.keys, c.cycles));
     // Targets once every object is there: a camera may come before its locator.
     scene.insertObject(new SceneObject(o.id, o.type, { ...o.properties, target: null }, channels));
   }

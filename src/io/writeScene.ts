@@ -1,4 +1,6 @@
-import { type Channel, KEY_STRIDE, KeyField, handleAt, interpolationAt } from '../core/Channel.js';
+import { type Channel, KEY_STRIDE, KeyField, easingAt, handleAt, interpolationAt } from '../core/Channel.js';
+import { DEFAULT_AMPLITUDE, DEFAULT_BACK, DEFAULT_PERIOD } from '../core/easing.js';
+import { DEFAULT_EASING } from '../core/Keyframe.js';
 import type { Scene } from '../core/Scene.js';
 import type { SceneObject } from '../core/SceneObject.js';
 import type { Vec3 } from '../core/types.js';
@@ -66,20 +68,40 @@ function vector(element: string, v: Vec3): string {
 
 function channelText(channel: Channel): string {
   const open = `          <Channel Type="${channel.type}" Extrapolation="${channel.extrapolation}"`;
-  if (channel.keyCount === 0) return `${open}/>\n`;
+  const { cycles } = channel;
+  if (channel.keyCount === 0 && !cycles) return `${open}/>\n`;
   let s = `${open}>\n`;
+  if (cycles) {
+    s +=
+      `            <Cycles Before="${cycles.before}" After="${cycles.after}" ` +
+      `BeforeCount="${cycles.beforeCount}" AfterCount="${cycles.afterCount}"/>\n`;
+  }
   // From the packed keys: saving a large scene makes no key objects.
   const d = channel.data;
   for (let i = 0; i < channel.keyCount; i++) {
     const at = i * KEY_STRIDE;
     s +=
       `            <Keyframe Id="${d[at + KeyField.id]}" Frame="${n(d[at + KeyField.frame]!)}" Value="${n(d[at + KeyField.value]!)}" ` +
-      `Handle="${handleAt(d, i)}" Interpolation="${interpolationAt(d, i)}">\n` +
+      `Handle="${handleAt(d, i)}" Interpolation="${interpolationAt(d, i)}"${easingAttributes(d, i)}>\n` +
       `              <InTangent x="${n(d[at + KeyField.inX]!)}" y="${n(d[at + KeyField.inY]!)}"/>` +
       `<OutTangent x="${n(d[at + KeyField.outX]!)}" y="${n(d[at + KeyField.outY]!)}"/>\n` +
       '            </Keyframe>\n';
   }
   return `${s}          </Channel>\n`;
+}
+
+/** The easing attributes that differ from their defaults (absent ones read as the defaults). */
+function easingAttributes(d: Float64Array, i: number): string {
+  const at = i * KEY_STRIDE;
+  const easing = easingAt(d, i);
+  const back = d[at + KeyField.back]!;
+  const amplitude = d[at + KeyField.amplitude]!;
+  const period = d[at + KeyField.period]!;
+  let s = easing === DEFAULT_EASING ? '' : ` Easing="${easing}"`;
+  if (back !== DEFAULT_BACK) s += ` Back="${n(back)}"`;
+  if (amplitude !== DEFAULT_AMPLITUDE) s += ` Amplitude="${n(amplitude)}"`;
+  if (period !== DEFAULT_PERIOD) s += ` Period="${n(period)}"`;
+  return s;
 }
 
 const SPECIAL = /[&<>"\t\n\r]/;

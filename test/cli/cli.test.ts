@@ -49,6 +49,26 @@ describe('animation-playground command', () => {
     expect(r.stdout).toMatch(/Camera "Camera", looks at \d+/);
   });
 
+  it('info and eval: easing and cycles, evaluated as the core evaluates them', () => {
+    // The ball's height bounces out of every key and repeats, mirrored, after its last key.
+    const file = join(dir, 'eased.apg.xml');
+    const text = readFileSync(BALL, 'utf8')
+      .replace(/(<Channel Type="TRANSLATE_Y" Extrapolation="CONSTANT">)/, '$1<Cycles Before="NONE" After="MIRROR" BeforeCount="0" AfterCount="2"/>')
+      .replace(/(<Keyframe Id="\d+" Frame="0" Value="4" Handle="\w+" Interpolation=")BEZIER"/, '$1BOUNCE" Easing="EASE_IN_OUT"');
+    writeFileSync(file, text);
+    const r = run('info', file);
+    expect(r.code).toBe(0);
+    expect(r.stdout).toMatch(/TRANSLATE_Y\s+5 keys, frames 0\.\.48, eased: BOUNCE \(EASE_IN_OUT\), cycles: NONE×0 before, MIRROR×2 after/);
+    const ball = readScene(text).objects.find((o) => o.name === 'Ball')!;
+    const evaluated = run('eval', file, '--frames=0:150:0.5', `--object=${ball.id}`);
+    expect(evaluated.code).toBe(0);
+    const heights: number[] = JSON.parse(evaluated.stdout).objects[ball.id].TRANSLATE_Y;
+    const evaluator = new Evaluator(readScene(text));
+    heights.forEach((h, i) => expect(h).toBe(evaluator.evaluateChannel(ball.id, 'TRANSLATE_Y', i * 0.5)));
+    // Mirrored after the last key: frame 48 + d shows frame 48 - d, up to two cycles.
+    expect(heights[2 * 60]).toBeCloseTo(heights[2 * 36]!, 12);
+  });
+
   it('eval: JSON of all nine channels at negative and fractional frames', () => {
     const r = run('eval', BALL, '--frames=-20:70:0.125', '--object', '2');
     expect(r.code).toBe(0);
@@ -81,7 +101,7 @@ describe('animation-playground command', () => {
     const out = join(dir, 'converted.apg.xml');
     expect(run('convert', seed, out).code).toBe(0);
     const text = readFileSync(out, 'utf8');
-    expect(text).toContain('<AnimationPlaygroundFile Version="2">');
+    expect(text).toContain('<AnimationPlaygroundFile Version="3">');
     expect(text).toContain('Handle="AUTO_CLAMPED"');
     expect(run('validate', out).code).toBe(0);
   });

@@ -1,7 +1,3 @@
-import { execFileSync } from 'node:child_process';
-import { mkdtempSync, readFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { createChannel } from '../../src/core/Channel.js';
 import { Evaluator } from '../../src/core/Evaluator.js';
@@ -9,6 +5,7 @@ import { createKeyframe } from '../../src/core/Keyframe.js';
 import { Scene } from '../../src/core/Scene.js';
 import { SceneObject } from '../../src/core/SceneObject.js';
 import type { Extrapolation, HandleType, Interpolation } from '../../src/core/types.js';
+import { blenderReference, float32Tolerance, illConditionedInFloat32 } from '../support/blender.js';
 
 /**
  * Our curves against Blender's own F-curve evaluation. The curves and Blender's answers come from
@@ -30,52 +27,9 @@ interface ReferenceCurve {
   values: number[];
 }
 
-function blenderPath(): string | null {
-  try {
-    return execFileSync('sh', ['-c', 'command -v blender'], { encoding: 'utf8' }).trim() || null;
-  } catch {
-    return null;
-  }
-}
-
-function loadReference(): { source: string; curves: ReferenceCurve[] } {
-  const blender = blenderPath();
-  if (blender) {
-    const out = join(mkdtempSync(join(tmpdir(), 'blender-ref-')), 'curves.json');
-    execFileSync(blender, ['-b', '--factory-startup', '--python', 'scripts/blender-fcurve-reference.py', '--', out], {
-      stdio: 'pipe',
-      timeout: 120_000,
-    });
-    return { source: `Blender at ${blender}`, curves: JSON.parse(readFileSync(out, 'utf8')).curves };
-  }
-  console.warn('Blender is not installed: comparing with the checked-in reference values instead');
-  const file = 'test/reference/blender-fcurves.json';
-  return { source: file, curves: JSON.parse(readFileSync(file, 'utf8')).curves };
-}
-
-/** Blender computes in float32: compare relative to the magnitude of the curve's numbers (and of the value). */
-function tolerance(curve: ReferenceCurve): number {
-  let scale = 1;
-  for (const k of curve.keys) scale = Math.max(scale, Math.abs(k.value), Math.abs(k.frame));
-  return 1e-5 * scale;
-}
-
-/**
- * Aligning a handle scales the other one by the ratio of their lengths. When one handle is tiny next to the key's
- * coordinates, Blender's float32 arithmetic loses most digits of that handle (x - key.x cancels) and the aligned
- * result is noise; we compute in double. Such keys are left out of the handle comparison (not the evaluation).
- */
-function illConditionedInFloat32(key: ReferenceCurve['keys'][number]): boolean {
-  const magnitude = Math.max(1, Math.abs(key.frame), Math.abs(key.value));
-  // Lengths after the clamp of tangents that point backwards in time.
-  const inLength = Math.hypot(Math.min(key.inTangent[0], 0), key.inTangent[1]);
-  const outLength = Math.hypot(Math.max(key.outTangent[0], 0), key.outTangent[1]);
-  const shortest = Math.min(inLength, outLength);
-  return shortest < 1e-2 * magnitude;
-}
-
 describe('evaluation matches Blender 3.4 F-curves', () => {
-  const { source, curves } = loadReference();
+  const { source, data } = blenderReference<{ curves: ReferenceCurve[] }>('scripts/blender-fcurve-reference.py', 'test/reference/blender-fcurves.json');
+  const curves = data.curves;
 
   it(`has at least 500 curves of 100+ frames each (${source})`, () => {
     expect(curves.length).toBeGreaterThanOrEqual(500);
@@ -106,7 +60,7 @@ describe('evaluation matches Blender 3.4 F-curves', () => {
   it('computes the handles Blender computes', () => {
     let compared = 0;
     curves.forEach((curve, i) => {
-      const tol = tolerance(curve);
+      const tol = float32Tolerance(curve.keys);
       // Blender leaves a lone key's handles as they were given; we apply the handle rules to it as to any key.
       if (curve.keys.length === 1) return;
       objects[i]!.channels[0]!.keys.forEach((key, k) => {
@@ -129,7 +83,7 @@ describe('evaluation matches Blender 3.4 F-curves', () => {
     let compared = 0;
     let worst = 0;
     curves.forEach((curve, i) => {
-      const curveTol = tolerance(curve);
+      const curveTol = float32Tolerance(curve.keys);
       curve.frames.forEach((frame, f) => {
         const ours = evaluator.evaluateChannel(objects[i]!.id, 'TRANSLATE_X', frame);
         const theirs = curve.values[f]!;

@@ -45,7 +45,7 @@ function values(evaluator: Evaluator): number[] {
 
 /** An edit of the scene through a command, chosen by fast-check's numbers. */
 const edit = fc.record({
-  kind: fc.constantFrom('insert', 'delete', 'move', 'static', 'create', 'remove', 'duplicate', 'undo', 'redo'),
+  kind: fc.constantFrom('insert', 'delete', 'move', 'static', 'create', 'remove', 'duplicate', 'undo', 'redo', 'ease', 'cycle'),
   object: fc.nat(),
   channel: fc.integer({ min: 0, max: 8 }),
   frame: fc.double({ min: -20, max: 120, noNaN: true }),
@@ -77,6 +77,17 @@ function apply(history: History, scene: Scene, e: EditSpec): void {
       }
       return;
     }
+    case 'ease':
+      if (keys.length === 0) return;
+      return history.execute(
+        new ChannelCommand('Ease', object.id, type, (c) => edits.setInterpolation(c, new Set([keys[e.object % keys.length]!.id]), 'ELASTIC')),
+      );
+    case 'cycle':
+      return history.execute(
+        new ChannelCommand('Cycle', object.id, type, (c) =>
+          edits.setCycles(c, c.cycles ? null : { before: 'MIRROR', after: 'REPEAT_OFFSET', beforeCount: 0, afterCount: e.object % 3 }),
+        ),
+      );
     case 'static':
       return history.execute(new SetObjectPropertiesCommand(object.id, { scale: { x: e.value, y: 2, z: 3 } }));
     case 'remove':

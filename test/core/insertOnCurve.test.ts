@@ -6,14 +6,15 @@ import { createKeyframe } from '../../src/core/Keyframe.js';
 import { insertKeyOnCurve } from '../../src/core/keyEdits.js';
 import { Scene } from '../../src/core/Scene.js';
 import { SceneObject } from '../../src/core/SceneObject.js';
-import { HANDLE_TYPES, INTERPOLATIONS } from '../../src/core/types.js';
+import { HANDLE_TYPES } from '../../src/core/types.js';
 
 /** Animation magnitudes: denormal tangents (1e-320) are a different story, checked by the handle tests. */
 const tidy = (x: number) => (Math.abs(x) < 1e-6 ? 0 : x);
 const key = fc.record({
   value: fc.double({ min: -50, max: 50, noNaN: true }).map(tidy),
   handle: fc.constantFrom(...HANDLE_TYPES),
-  interpolation: fc.constantFrom(...INTERPOLATIONS),
+  // An eased segment is one easing from key to key: a key inserted in it changes the curve, as in Blender.
+  interpolation: fc.constantFrom('BEZIER' as const, 'LINEAR' as const, 'CONSTANT' as const),
   t: fc
     .tuple(fc.double({ min: -30, max: 0, noNaN: true }), fc.double({ min: -30, max: 30, noNaN: true }), fc.double({ min: 0, max: 30, noNaN: true }), fc.double({ min: -30, max: 30, noNaN: true }))
     .map((t) => t.map(tidy) as [number, number, number, number]),
@@ -51,7 +52,9 @@ describe('inserting a key on a curve', () => {
         for (let i = 0; i <= 50; i++) {
           const f = (i / 50) * (keys.length - 1) * 10;
           const value = before.evaluateChannel(1, 'TRANSLATE_X', f);
-          const slope = Math.abs(before.evaluateChannel(1, 'TRANSLATE_X', f + 1e-4) - before.evaluateChannel(1, 'TRANSLATE_X', f - 1e-4)) / 2e-4;
+          // The steeper one-sided slope: at a key, or where a segment turns sharply, the central one is too flat.
+          const at = (g: number) => before.evaluateChannel(1, 'TRANSLATE_X', g);
+          const slope = Math.max(Math.abs(at(f + 1e-4) - value), Math.abs(value - at(f - 1e-4))) / 1e-4;
           expect(Math.abs(after.evaluateChannel(1, 'TRANSLATE_X', f) - value)).toBeLessThan(1e-9 * scale * (1 + slope));
         }
       }),

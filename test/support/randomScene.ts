@@ -3,8 +3,11 @@ import { createChannel } from '../../src/core/Channel.js';
 import { createKeyframe } from '../../src/core/Keyframe.js';
 import { Scene } from '../../src/core/Scene.js';
 import { SceneObject } from '../../src/core/SceneObject.js';
+import { DEFAULT_AMPLITUDE, DEFAULT_BACK, DEFAULT_PERIOD } from '../../src/core/easing.js';
 import {
   CHANNEL_TYPES,
+  CYCLE_MODES,
+  EASINGS,
   EXTRAPOLATIONS,
   HANDLE_TYPES,
   INTERPOLATIONS,
@@ -25,6 +28,11 @@ const keySpec = fc.record({
   value: keyValue,
   handle: fc.constantFrom(...HANDLE_TYPES),
   interpolation: fc.constantFrom(...INTERPOLATIONS),
+  easing: fc.constantFrom(...EASINGS),
+  // Mostly the defaults, which the file leaves out; now and then any value, 0 included.
+  back: fc.oneof(fc.constant(DEFAULT_BACK), fc.double({ min: -10, max: 10, noNaN: true })),
+  amplitude: fc.oneof(fc.constant(DEFAULT_AMPLITUDE), fc.double({ min: 0, max: 10, noNaN: true })),
+  period: fc.oneof(fc.constant(DEFAULT_PERIOD), fc.double({ min: 0, max: 10, noNaN: true })),
   inX: fc.double({ min: -100, max: 0, noNaN: true }),
   inY: fc.double({ min: -100, max: 100, noNaN: true }),
   outX: fc.double({ min: 0, max: 100, noNaN: true }),
@@ -47,6 +55,14 @@ const objectSpec = fc.record({
     fc.record({
       channel: fc.integer({ min: 0, max: 8 }),
       extrapolation: fc.constantFrom(...EXTRAPOLATIONS),
+      cycles: fc.option(
+        fc.record({
+          before: fc.constantFrom(...CYCLE_MODES),
+          after: fc.constantFrom(...CYCLE_MODES),
+          beforeCount: fc.integer({ min: 0, max: 3 }),
+          afterCount: fc.integer({ min: 0, max: 3 }),
+        }),
+      ),
       keys: fc.uniqueArray(keySpec, { maxLength: 6, selector: (k) => k.frame, comparator: 'SameValueZero' }),
     }),
     { maxLength: 4 },
@@ -75,11 +91,15 @@ export const randomScene = fc
           createKeyframe(scene.allocateId(), k.frame, k.value, {
             handle: k.handle,
             interpolation: k.interpolation,
+            easing: k.easing,
+            back: k.back,
+            amplitude: k.amplitude,
+            period: k.period,
             inTangent: { x: k.inX, y: k.inY },
             outTangent: { x: k.outX, y: k.outY },
           }),
         );
-        object.channels[CHANNEL_TYPES.indexOf(type)] = createChannel(type, keys, c.extrapolation);
+        object.channels[CHANNEL_TYPES.indexOf(type)] = createChannel(type, keys, c.extrapolation, c.cycles);
       }
       scene.insertObject(object);
       if (o.type === 'Locator') locators.push(id);

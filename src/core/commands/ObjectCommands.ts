@@ -1,6 +1,6 @@
 import type { Scene } from '../Scene.js';
 import { type ObjectProperties, SceneObject, colorProblem } from '../SceneObject.js';
-import { createChannel } from '../Channel.js';
+import { withKeys } from '../Channel.js';
 import type { ObjectType } from '../types.js';
 import type { Command } from './Command.js';
 
@@ -73,13 +73,7 @@ export class DuplicateObjectCommand implements Command {
   ) {
     const source = scene.requireObject(sourceId);
     this.objectId = scene.allocateId();
-    const channels = source.channels.map((channel) =>
-      createChannel(
-        channel.type,
-        channel.keys.map((key) => ({ ...key, id: scene.allocateId() })),
-        channel.extrapolation,
-      ),
-    );
+    const channels = source.channels.map((channel) => withKeys(channel, channel.keys.map((key) => ({ ...key, id: scene.allocateId() }))));
     const name = uniqueCopyName(scene, source.name);
     this.copy = new SceneObject(this.objectId, source.type, { ...source.properties(), name }, channels);
   }

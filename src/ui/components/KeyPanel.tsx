@@ -1,10 +1,14 @@
 import type { Keyframe } from '../../core/Keyframe.js';
-import { EXTRAPOLATIONS, HANDLE_TYPES, INTERPOLATIONS } from '../../core/types.js';
+import { CYCLE_MODES, type Cycles, EASINGS, EXTRAPOLATIONS, HANDLE_TYPES, INTERPOLATIONS, type Interpolation } from '../../core/types.js';
 import type { GraphSession } from '../../editor/GraphSession.js';
 import { NumberField } from './NumberField.js';
 
 const HANDLE_LABELS = { FREE: 'Free', ALIGNED: 'Aligned', VECTOR: 'Vector', AUTO: 'Auto', AUTO_CLAMPED: 'Auto clamped' } as const;
-const INTERPOLATION_LABELS = { BEZIER: 'Bezier', LINEAR: 'Linear', CONSTANT: 'Constant' } as const;
+const INTERPOLATION_LABELS: Record<Interpolation, string> = Object.fromEntries(
+  INTERPOLATIONS.map((i) => [i, i[0] + i.slice(1).toLowerCase()]),
+) as Record<Interpolation, string>;
+const EASING_LABELS = { AUTO: 'Automatic', EASE_IN: 'Ease in', EASE_OUT: 'Ease out', EASE_IN_OUT: 'Ease in and out' } as const;
+const CYCLE_LABELS = { NONE: 'None', REPEAT: 'Repeat', REPEAT_OFFSET: 'Repeat with offset', MIRROR: 'Mirror' } as const;
 const EXTRAPOLATION_LABELS = { CONSTANT: 'Constant', LINEAR: 'Linear' } as const;
 
 /** The one value all items have, or null when they differ (the field then shows a mixed state). */
@@ -24,6 +28,8 @@ export function KeyPanel({ graph }: { graph: GraphSession }) {
   const keys: Keyframe[] = selected.flatMap((s) => s.keys);
   const curves = selected.length > 0 ? selected.map((s) => s.curve) : graph.curves();
   const extrapolation = common(curves, (c) => c.object.channels[c.channel]!.extrapolation);
+  const cycles = curves.map((c) => c.object.channels[c.channel]!.cycles);
+  const eased = keys.some((k) => !['BEZIER', 'LINEAR', 'CONSTANT'].includes(k.interpolation));
 
   const number = (label: string, read: (k: Keyframe) => number, commit: (value: number) => void, step = 0.1) => {
     const shared = common(keys, read);
@@ -60,6 +66,24 @@ export function KeyPanel({ graph }: { graph: GraphSession }) {
             value={common(keys, (k) => k.interpolation)}
             onChange={(interpolation) => graph.setInterpolation(interpolation)}
           />
+          {eased && (
+            <>
+              <Choice
+                label="Easing"
+                options={EASINGS}
+                labels={EASING_LABELS}
+                value={common(keys, (k) => k.easing)}
+                onChange={(easing) => graph.setEasing({ easing })}
+              />
+              {keys.some((k) => k.interpolation === 'BACK') && number('Back', (k) => k.back, (back) => graph.setEasing({ back }))}
+              {keys.some((k) => k.interpolation === 'ELASTIC') && (
+                <>
+                  {number('Amplitude', (k) => k.amplitude, (amplitude) => graph.setEasing({ amplitude }))}
+                  {number('Period', (k) => k.period, (period) => graph.setEasing({ period }))}
+                </>
+              )}
+            </>
+          )}
           {number('In x', (k) => k.inTangent.x, (x) => graph.setTangentField('in', 'x', x))}
           {number('In y', (k) => k.inTangent.y, (y) => graph.setTangentField('in', 'y', y))}
           {number('Out x', (k) => k.outTangent.x, (x) => graph.setTangentField('out', 'x', x))}
@@ -74,6 +98,26 @@ export function KeyPanel({ graph }: { graph: GraphSession }) {
           value={extrapolation}
           onChange={(e) => graph.setExtrapolation(e)}
         />
+      )}
+      {curves.length > 0 && cycles.some((c) => c !== null) && (
+        <>
+          <Choice
+            label="Cycles before"
+            options={CYCLE_MODES}
+            labels={CYCLE_LABELS}
+            value={common(cycles, (c) => c?.before ?? 'NONE')}
+            onChange={(before) => graph.setCycleFields({ before })}
+          />
+          <CycleCount label="Count before" cycles={cycles} read={(c) => c.beforeCount} commit={(beforeCount) => graph.setCycleFields({ beforeCount })} />
+          <Choice
+            label="Cycles after"
+            options={CYCLE_MODES}
+            labels={CYCLE_LABELS}
+            value={common(cycles, (c) => c?.after ?? 'NONE')}
+            onChange={(after) => graph.setCycleFields({ after })}
+          />
+          <CycleCount label="Count after" cycles={cycles} read={(c) => c.afterCount} commit={(afterCount) => graph.setCycleFields({ afterCount })} />
+        </>
       )}
       {graph.message && (
         <p role="alert" className="error-message">
@@ -102,6 +146,23 @@ function Choice<T extends string>(props: {
           </option>
         ))}
       </select>
+    </label>
+  );
+}
+
+/** A cycle count of the curves (0: without end); mixed when the curves differ. */
+function CycleCount(props: {
+  label: string;
+  cycles: readonly (Cycles | null)[];
+  read: (cycles: Cycles) => number;
+  commit: (count: number) => void;
+}) {
+  const counts = props.cycles.map((c) => (c ? props.read(c) : 0));
+  const shared = common(counts, (n) => n);
+  return (
+    <label className="key-field">
+      <span>{props.label}</span>
+      <NumberField label={`Cycles ${props.label.toLowerCase()}`} value={shared ?? counts[0]!} mixed={shared === null} step={1} onCommit={props.commit} />
     </label>
   );
 }

@@ -26,7 +26,7 @@ export function PopupMenu({ app, popup, onClose }: { app: AppContext; popup: Pop
       className="dropdown popup"
       role="menu"
       aria-label={popup.title}
-      style={{ left: Math.min(popup.x, window.innerWidth - 220), top: Math.min(popup.y, window.innerHeight - 40 - 28 * actions.length) }}
+      style={{ left: Math.min(popup.x, window.innerWidth - 220), top: Math.max(0, Math.min(popup.y, window.innerHeight - 40 - 28 * actions.length - 24 * actions.filter((a) => a.group).length)) }}
       onKeyDown={(e) => {
         e.stopPropagation();
         if (e.key === 'Escape') onClose();
@@ -39,7 +39,12 @@ export function PopupMenu({ app, popup, onClose }: { app: AppContext; popup: Pop
       }}
     >
       <div className="popup-title">{popup.title}</div>
-      {actions.map((a) => (
+      {actions.map((a) => [
+        a.group && (
+          <div key={`${a.id}-group`} className="popup-group" role="presentation">
+            {a.group}
+          </div>
+        ),
         <button
           type="button"
           role="menuitem"
@@ -52,8 +57,8 @@ export function PopupMenu({ app, popup, onClose }: { app: AppContext; popup: Pop
         >
           <span className="check" />
           <span className="label">{a.label.replace(/^[^:]+: /, '')}</span>
-        </button>
-      ))}
+        </button>,
+      ])}
     </div>
   );
 }

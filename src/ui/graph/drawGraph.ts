@@ -1,4 +1,5 @@
 import { endSlope } from '../../core/Evaluator.js';
+import { easedSegmentValue } from '../../core/easing.js';
 import { type ControlPoints, bezierControlPoints } from '../../core/Segment.js';
 import { crispCanvas } from '../components/crispCanvas.js';
 import { type CurveRef, type GraphSession, screenValue } from '../../editor/GraphSession.js';
@@ -13,6 +14,8 @@ const HANDLE_RADIUS = 4;
 const SQUARES_PER_PATH = 256;
 const LEFT_MARGIN = 44;
 const controlPoints: ControlPoints = [0, 0, 0, 0];
+/** Pixels between samples of a curve drawn point by point. */
+const EASED_STEP = 2;
 
 export interface Box {
   x0: number;
@@ -76,7 +79,8 @@ export function drawGraph(canvas: HTMLCanvasElement, graph: GraphSession, curves
     const last = list[list.length - 1]!;
     // Whether the path's pen is at the start of the next segment, so that it can go on without a moveTo.
     let joined = false;
-    if (wanted(!!flags && extrapolationChanges(flags, 'start'))) {
+    const cycled = channel.cycles !== null;
+    if (!cycled && wanted(!!flags && extrapolationChanges(flags, 'start'))) {
       g.moveTo(0, y(first.value - endSlope(channel, 'start') * (first.frame - v.frameAt(0))));
       g.lineTo(v.x(first.frame), y(first.value));
       joined = true;
@@ -95,16 +99,24 @@ export function drawGraph(canvas: HTMLCanvasElement, graph: GraphSession, curves
         g.lineTo(v.x(b.frame), y(b.value));
       } else if (a.interpolation === 'LINEAR') {
         g.lineTo(v.x(b.frame), y(b.value));
+      } else if (a.interpolation !== 'BEZIER') {
+        // An easing equation: sampled every other pixel, which draws it exactly at the screen's resolution.
+        const x0 = v.x(a.frame);
+        const x1 = v.x(b.frame);
+        for (let x = x0 + EASED_STEP; x < x1; x += EASED_STEP) g.lineTo(x, y(easedSegmentValue(a, b, v.frameAt(x))));
+        g.lineTo(x1, y(b.value));
       } else {
         const [x1, y1, x2, y2] = bezierControlPoints(a, b, controlPoints);
         g.bezierCurveTo(v.x(a.frame + x1), y(a.value + y1), v.x(a.frame + x2), y(a.value + y2), v.x(b.frame), y(b.value));
       }
     }
-    if (wanted(!!flags && extrapolationChanges(flags, 'end'))) {
+    if (!cycled && wanted(!!flags && extrapolationChanges(flags, 'end'))) {
       if (!joined) g.moveTo(v.x(last.frame), y(last.value));
       g.lineTo(width, y(last.value + endSlope(channel, 'end') * (v.frameAt(width) - last.frame)));
     }
     g.stroke();
+    // A cyclic curve's repetitions beyond its keys, lighter: the keys of the first cycle are the ones edited.
+    if (cycled && wanted(!!flags)) drawRepetitions(g, graph, curve, y, width);
     if (locked) {
       g.globalAlpha = 1;
       continue;
@@ -249,4 +261,33 @@ function drawGrid(g: CanvasRenderingContext2D, graph: GraphSession, width: numbe
     g.textAlign = 'right';
     g.fillText('normalised', width - 6, 14);
   }
+}
+
+/** The curve beyond its keys as its cycles make it, sampled from the Evaluator, faded. */
+function drawRepetitions(
+  g: CanvasRenderingContext2D,
+  graph: GraphSession,
+  curve: CurveRef,
+  y: (value: number) => number,
+  width: number,
+): void {
+  const v = graph.view;
+  const channel = curve.object.channels[curve.channel]!;
+  const first = v.x(channel.frame(0));
+  const last = v.x(channel.frame(channel.keyCount - 1));
+  const value = (x: number) => y(graph.session.evaluator.evaluateChannel(curve.object.id, curve.channel, v.frameAt(x)));
+  const alpha = g.globalAlpha;
+  g.globalAlpha = alpha * 0.45;
+  g.beginPath();
+  for (const [from, to] of [
+    [0, Math.min(first, width)],
+    [Math.max(last, 0), width],
+  ] as const) {
+    if (to <= from) continue;
+    g.moveTo(from, value(from));
+    for (let x = from + EASED_STEP; x < to; x += EASED_STEP) g.lineTo(x, value(x));
+    g.lineTo(to, value(to));
+  }
+  g.stroke();
+  g.globalAlpha = alpha;
 }

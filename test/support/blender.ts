@@ -1,0 +1,53 @@
+import { execFileSync } from 'node:child_process';
+import { mkdtempSync, readFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+
+function blenderPath(): string | null {
+  try {
+    return execFileSync('sh', ['-c', 'command -v blender'], { encoding: 'utf8' }).trim() || null;
+  } catch {
+    return null;
+  }
+}
+
+/**
+ * Blender's answers for a reference script in scripts/: computed by Blender right here when it is installed,
+ * otherwise read from the file that script wrote into test/reference, which is checked in.
+ */
+export function blenderReference<T>(script: string, checkedIn: string): { source: string; data: T } {
+  const blender = blenderPath();
+  if (blender) {
+    const out = join(mkdtempSync(join(tmpdir(), 'blender-ref-')), 'reference.json');
+    execFileSync(blender, ['-b', '--factory-startup', '--python', script, '--', out], { stdio: 'pipe', timeout: 120_000 });
+    return { source: `Blender at ${blender}`, data: JSON.parse(readFileSync(out, 'utf8')) as T };
+  }
+  console.warn(`Blender is not installed: comparing with the checked-in reference values of ${checkedIn} instead`);
+  return { source: checkedIn, data: JSON.parse(readFileSync(checkedIn, 'utf8')) as T };
+}
+
+/** Blender computes in float32: a tolerance relative to the magnitude of a curve's frames and values. */
+export function float32Tolerance(keys: readonly { frame: number; value: number }[]): number {
+  let scale = 1;
+  for (const k of keys) scale = Math.max(scale, Math.abs(k.value), Math.abs(k.frame));
+  return 1e-5 * scale;
+}
+
+/**
+ * Aligning a handle scales the other one by the ratio of their lengths. When one handle is tiny next to the key's
+ * coordinates, Blender's float32 arithmetic loses most digits of that handle (x - key.x cancels) and the aligned
+ * result is noise; we compute in double. Such keys are left out of the handle comparison (not the evaluation).
+ */
+export function illConditionedInFloat32(key: {
+  frame: number;
+  value: number;
+  inTangent: readonly [number, number];
+  outTangent: readonly [number, number];
+}): boolean {
+  const magnitude = Math.max(1, Math.abs(key.frame), Math.abs(key.value));
+  // Lengths after the clamp of tangents that point backwards in time.
+  const inLength = Math.hypot(Math.min(key.inTangent[0], 0), key.inTangent[1]);
+  const outLength = Math.hypot(Math.max(key.outTangent[0], 0), key.outTangent[1]);
+  const shortest = Math.min(inLength, outLength);
+  return shortest < 1e-2 * magnitude;
+}
