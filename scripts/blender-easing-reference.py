@@ -12,11 +12,15 @@ Inputs are float32-exact, and key frames are whole or half frames, so that cycle
 frames in Blender's float32 and in our double arithmetic.
 """
 import json
+import os
 import random
 import struct
 import sys
 
 import bpy
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from blender_fcurve import blender_fcurve, blender_handles  # noqa: E402
 
 HANDLES = ['FREE', 'ALIGNED', 'VECTOR', 'AUTO', 'AUTO_CLAMPED']
 EASED = ['SINE', 'QUAD', 'CUBIC', 'QUART', 'QUINT', 'EXPO', 'CIRC', 'BACK', 'BOUNCE', 'ELASTIC']
@@ -80,33 +84,22 @@ def sample_frames(keys):
 
 
 def blender_channel(action, index, channel):
-    fc = action.fcurves.new('["channel%d"]' % index, index=0)
-    fc.auto_smoothing = 'NONE'
-    fc.extrapolation = channel['extrapolation']
-    fc.keyframe_points.add(len(channel['keys']))
-    for kp, key in zip(fc.keyframe_points, channel['keys']):
-        kp.handle_left_type = key['handle']
-        kp.handle_right_type = key['handle']
-        kp.co = (key['frame'], key['value'])
-        kp.handle_left = (key['frame'] + key['inTangent'][0], key['value'] + key['inTangent'][1])
-        kp.handle_right = (key['frame'] + key['outTangent'][0], key['value'] + key['outTangent'][1])
-        kp.interpolation = key['interpolation']
+    def easing(kp, key):
         kp.easing = key['easing']
         kp.back = key['back']
         kp.amplitude = key['amplitude']
         kp.period = key['period']
-        kp.select_control_point = False
-        kp.select_left_handle = False
-        kp.select_right_handle = False
-    cycles = channel['cycles']
-    if cycles is not None:
+
+    def cycles(fc):
+        if channel['cycles'] is None:
+            return
         modifier = fc.modifiers.new('CYCLES')
-        modifier.mode_before = cycles['before']
-        modifier.mode_after = cycles['after']
-        modifier.cycles_before = cycles['beforeCount']
-        modifier.cycles_after = cycles['afterCount']
-    fc.update()
-    return fc
+        modifier.mode_before = channel['cycles']['before']
+        modifier.mode_after = channel['cycles']['after']
+        modifier.cycles_before = channel['cycles']['beforeCount']
+        modifier.cycles_after = channel['cycles']['afterCount']
+
+    return blender_fcurve(action, index, channel['keys'], channel['extrapolation'], easing, cycles)
 
 
 def main():
@@ -120,9 +113,7 @@ def main():
     for index in range(count):
         channel = random_channel(rng)
         fc = blender_channel(action, index, channel)
-        channel['blenderHandles'] = [
-            [kp.handle_left[0], kp.handle_left[1], kp.handle_right[0], kp.handle_right[1]] for kp in fc.keyframe_points
-        ]
+        channel['blenderHandles'] = blender_handles(fc)
         channel['frames'] = sample_frames(channel['keys'])
         channel['values'] = [float('%.9g' % fc.evaluate(f)) for f in channel['frames']]
         channels.append(channel)

@@ -9,11 +9,15 @@ Run:  blender -b --factory-startup --python scripts/blender-fcurve-reference.py 
 All inputs are float32-exact, since Blender stores keys in float32; the test feeds the same inputs to our core.
 """
 import json
+import os
 import random
 import struct
 import sys
 
 import bpy
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from blender_fcurve import blender_fcurve, blender_handles  # noqa: E402
 
 HANDLES = ['FREE', 'ALIGNED', 'VECTOR', 'AUTO', 'AUTO_CLAMPED']
 INTERPOLATIONS = ['BEZIER', 'BEZIER', 'BEZIER', 'LINEAR', 'CONSTANT']
@@ -71,26 +75,6 @@ def sample_frames(rng, keys):
     return frames
 
 
-def blender_curve(action, index, curve):
-    fc = action.fcurves.new('["curve%d"]' % index, index=0)
-    fc.auto_smoothing = 'NONE'
-    fc.extrapolation = curve['extrapolation']
-    fc.keyframe_points.add(len(curve['keys']))
-    for kp, key in zip(fc.keyframe_points, curve['keys']):
-        kp.handle_left_type = key['handle']
-        kp.handle_right_type = key['handle']
-        kp.co = (key['frame'], key['value'])
-        kp.handle_left = (key['frame'] + key['inTangent'][0], key['value'] + key['inTangent'][1])
-        kp.handle_right = (key['frame'] + key['outTangent'][0], key['value'] + key['outTangent'][1])
-        kp.interpolation = key['interpolation']
-        # Unselected handles: an ALIGNED key then turns its left handle to its right one.
-        kp.select_control_point = False
-        kp.select_left_handle = False
-        kp.select_right_handle = False
-    fc.update()
-    return fc
-
-
 def main():
     argv = sys.argv[sys.argv.index('--') + 1:]
     out = argv[0]
@@ -101,10 +85,8 @@ def main():
     curves = []
     for index in range(count):
         curve = random_curve(rng)
-        fc = blender_curve(action, index, curve)
-        curve['blenderHandles'] = [
-            [kp.handle_left[0], kp.handle_left[1], kp.handle_right[0], kp.handle_right[1]] for kp in fc.keyframe_points
-        ]
+        fc = blender_fcurve(action, index, curve['keys'], curve['extrapolation'])
+        curve['blenderHandles'] = blender_handles(fc)
         curve['frames'] = sample_frames(rng, curve['keys'])
         curve['values'] = [fc.evaluate(f) for f in curve['frames']]
         curves.append(curve)

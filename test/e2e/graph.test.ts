@@ -48,6 +48,34 @@ async function ballHeightCurve(): Promise<Page> {
 }
 
 describe('graph editor', () => {
+  it('T → Bounce gives Blender\'s bounce; Shift+C makes the curve cyclic; undo restores both', async () => {
+    const page = await ballHeightCurve();
+    const start = await pg(page, (p) => p.getSceneXML());
+    const key12 = await graphPoint(page, 12, 0.5);
+    await page.mouse.click(key12.x, key12.y);
+    await page.keyboard.press('t');
+    const menu = page.getByRole('menu', { name: 'Interpolation' });
+    // Blender's three groups, headed.
+    expect(await menu.getByRole('presentation').allTextContents()).toEqual(['Interpolation', 'Easing (by strength)', 'Dynamic effects']);
+    await menu.getByRole('menuitem', { name: 'Bounce' }).click();
+    // Blender 3.4's fcurve.evaluate(18) for this segment (0.5 at frame 12 to 3 at 24, BOUNCE, automatic easing).
+    expect(await pg(page, (p) => p.evaluate(2, 'TRANSLATE_Y', 18))).toBeCloseTo(2.4140625, 6);
+
+    // Past the last key (48) the curve held its value; cyclic, frame 66 repeats frame 18.
+    expect(await pg(page, (p) => p.evaluate(2, 'TRANSLATE_Y', 66))).toBe(2);
+    await page.keyboard.press('Shift+C');
+    const at18 = await pg(page, (p) => p.evaluate(2, 'TRANSLATE_Y', 18));
+    expect(await pg(page, (p) => p.evaluate(2, 'TRANSLATE_Y', 66))).toBeCloseTo(at18, 9);
+    expect(await pg(page, (p) => p.evaluate(2, 'TRANSLATE_Y', -30))).toBeCloseTo(at18, 9);
+    expect(await pg(page, (p) => p.getSceneXML())).toContain('<Cycles Before="REPEAT" After="REPEAT" BeforeCount="0" AfterCount="0"/>');
+
+    await page.keyboard.press('Control+z');
+    expect(await pg(page, (p) => p.evaluate(2, 'TRANSLATE_Y', 66))).toBe(2);
+    await page.keyboard.press('Control+z');
+    expect(await pg(page, (p) => p.getSceneXML())).toBe(start);
+    expect(app.errors).toEqual([]);
+  });
+
   it('shows the selected object’s curves; dragging a key moves it in value, on its whole frame; undo restores', async () => {
     const page = await ballHeightCurve();
     const before = await pg(page, (p) => p.evaluate(2, 'TRANSLATE_Y', 24));

@@ -1,0 +1,34 @@
+"""Building a Blender F-curve from the keys of a reference channel: shared by the reference scripts."""
+
+
+def blender_fcurve(action, index, keys, extrapolation, configure_key=None, configure_curve=None):
+    """An F-curve with auto-handle smoothing "None" and the given keys, updated (handles recomputed) at the end.
+
+    configure_key(kp, key) and configure_curve(fc) set what a script adds (easing, modifiers) before the update.
+    """
+    fc = action.fcurves.new('["channel%d"]' % index, index=0)
+    fc.auto_smoothing = 'NONE'
+    fc.extrapolation = extrapolation
+    fc.keyframe_points.add(len(keys))
+    for kp, key in zip(fc.keyframe_points, keys):
+        kp.handle_left_type = key['handle']
+        kp.handle_right_type = key['handle']
+        kp.co = (key['frame'], key['value'])
+        kp.handle_left = (key['frame'] + key['inTangent'][0], key['value'] + key['inTangent'][1])
+        kp.handle_right = (key['frame'] + key['outTangent'][0], key['value'] + key['outTangent'][1])
+        kp.interpolation = key['interpolation']
+        if configure_key:
+            configure_key(kp, key)
+        # Unselected handles: an ALIGNED key then turns its left handle to its right one.
+        kp.select_control_point = False
+        kp.select_left_handle = False
+        kp.select_right_handle = False
+    if configure_curve:
+        configure_curve(fc)
+    fc.update()
+    return fc
+
+
+def blender_handles(fc):
+    """Each key's handles as Blender computed them: [left x, left y, right x, right y]."""
+    return [[kp.handle_left[0], kp.handle_left[1], kp.handle_right[0], kp.handle_right[1]] for kp in fc.keyframe_points]
