@@ -95,7 +95,9 @@ export class FileService {
    */
   async openFile(file: File, handle?: FileSystemFileHandle): Promise<boolean> {
     this.cancelOpen();
-    const reading = readSceneFile(file, (progress) => this.reading === reading && this.setOpening({ name: file.name, ...progress }));
+    const reading = readSceneFile(file, (progress) => {
+      if (this.reading === reading) this.setOpening({ name: file.name, ...progress });
+    });
     this.reading = reading;
     this.setOpening({ name: file.name, phase: 'loading', fraction: 0 });
     let scene: Scene;

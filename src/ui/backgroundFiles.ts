@@ -46,7 +46,11 @@ export function readSceneFile(file: Blob, onProgress: (progress: ReadProgress) =
       onProgress({ phase: reply.phase, fraction: reply.phase === 'loading' ? part * LOADING_SHARE : LOADING_SHARE + part * (1 - LOADING_SHARE) });
     } else if (reply.kind === 'scene') {
       finish();
-      settle.resolve(receiveScene(reply.scene));
+      try {
+        settle.resolve(receiveScene(reply.scene));
+      } catch (error) {
+        settle.reject(error as Error);
+      }
     } else if (reply.kind === 'error') {
       finish();
       settle.reject(new Error(reply.message));
