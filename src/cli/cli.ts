@@ -4,7 +4,7 @@ import { parseArgs } from 'node:util';
 import { Evaluator } from '../core/Evaluator.js';
 import type { Scene } from '../core/Scene.js';
 import type { Channel } from '../core/Channel.js';
-import { CHANNEL_TYPES, EASING_INTERPOLATIONS } from '../core/types.js';
+import { CHANNEL_TYPES, isEased } from '../core/types.js';
 import { DEFAULT_MAX_BYTES } from '../io/fileFormat.js';
 import { readScene } from '../io/readScene.js';
 import { SceneFileError } from '../io/SceneFileError.js';
@@ -118,7 +118,7 @@ function info(scene: Scene): string {
 function easingInfo(channel: Channel): string {
   const eased = new Set<string>();
   for (const k of channel.keys.slice(0, -1)) {
-    if ((EASING_INTERPOLATIONS as readonly string[]).includes(k.interpolation)) eased.add(`${k.interpolation} (${k.easing})`);
+    if (isEased(k.interpolation)) eased.add(`${k.interpolation} (${k.easing})`);
   }
   return eased.size === 0 ? '' : `, eased: ${[...eased].join(', ')}`;
 }

@@ -40,6 +40,9 @@ export const KeyField = {
   period: 10,
 } as const;
 
+/** Blender's new CYCLES modifier, and Make Cyclic: repeat on both sides without end. */
+export const DEFAULT_CYCLES: Cycles = Object.freeze({ before: 'REPEAT', after: 'REPEAT', beforeCount: 0, afterCount: 0 });
+
 /** A channel's extrapolation until it is set, as in Blender. */
 export const DEFAULT_EXTRAPOLATION: Extrapolation = 'CONSTANT';
 

@@ -1,7 +1,7 @@
 import { KEY_STRIDE, KeyField, easingAt, interpolationAt } from './Channel.js';
 import { type Ease, easeFunction } from './easing.js';
 import type { Keyframe } from './Keyframe.js';
-import { EASINGS, EASING_INTERPOLATIONS } from './types.js';
+import { EASINGS, EASING_INTERPOLATIONS, isEased } from './types.js';
 
 /**
  * A segment is the piece of a channel's curve between two neighbouring keys. Its shape is compiled into a few
@@ -52,7 +52,7 @@ export function compileSegment(keys: Float64Array, i: number, out: Float64Array,
     out[offset + 5] = y3;
     return SegmentKind.Linear;
   }
-  if (interpolation !== 'BEZIER') {
+  if (isEased(interpolation)) {
     out[offset + 2] = EASING_INTERPOLATIONS.indexOf(interpolation) * EASINGS.length + EASINGS.indexOf(easingAt(keys, i));
     out[offset + 3] = keys[a + KeyField.back]!;
     out[offset + 4] = keys[a + KeyField.amplitude]!;
@@ -127,7 +127,10 @@ function correctedControlPoints(
   return out;
 }
 
-/** The value of a compiled segment at `dt` frames after its start key (0 <= dt <= duration). */
+/**
+ * The value of a compiled constant, linear or Bezier segment at `dt` frames after its start key (0 <= dt <=
+ * duration). Eased segments take evaluateEased: one more kind here would slow every plain channel (see Evaluator).
+ */
 export function evaluateSegment(seg: Float64Array, offset: number, kind: SegmentKind, dt: number): number {
   const y0 = seg[offset + 1]!;
   if (kind === SegmentKind.Constant) return y0;

@@ -14,7 +14,7 @@ export const DEFAULT_AMPLITUDE = 0.8;
 export const DEFAULT_PERIOD = 4.1;
 
 /** The easing mode AUTO stands for: ease out for the dynamic effects, ease in for the others (Blender's rule). */
-export function resolvedEasing(interpolation: EasingInterpolation, easing: Easing): Exclude<Easing, 'AUTO'> {
+function resolvedEasing(interpolation: EasingInterpolation, easing: Easing): Exclude<Easing, 'AUTO'> {
   if (easing !== 'AUTO') return easing;
   return interpolation === 'BACK' || interpolation === 'BOUNCE' || interpolation === 'ELASTIC' ? 'EASE_OUT' : 'EASE_IN';
 }

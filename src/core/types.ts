@@ -31,6 +31,11 @@ export type HandleType = (typeof HANDLE_TYPES)[number];
 export const EASING_INTERPOLATIONS = ['SINE', 'QUAD', 'CUBIC', 'QUART', 'QUINT', 'EXPO', 'CIRC', 'BACK', 'BOUNCE', 'ELASTIC'] as const;
 export type EasingInterpolation = (typeof EASING_INTERPOLATIONS)[number];
 
+/** Whether an interpolation is one of the easing equations (not BEZIER, LINEAR or CONSTANT). */
+export function isEased(interpolation: Interpolation): interpolation is EasingInterpolation {
+  return (EASING_INTERPOLATIONS as readonly string[]).includes(interpolation);
+}
+
 /** Interpolation of the segment to the right of a key. */
 export const INTERPOLATIONS = ['BEZIER', 'LINEAR', 'CONSTANT', ...EASING_INTERPOLATIONS] as const;
 export type Interpolation = (typeof INTERPOLATIONS)[number];

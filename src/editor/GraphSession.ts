@@ -1,4 +1,4 @@
-import { ChannelError, type Channel } from '../core/Channel.js';
+import { ChannelError, DEFAULT_CYCLES, type Channel } from '../core/Channel.js';
 import { ChannelCommand } from '../core/commands/ChannelCommand.js';
 import { type Command, CompositeCommand } from '../core/commands/Command.js';
 import { eulerFilter } from '../core/eulerFilter.js';
@@ -370,16 +370,15 @@ export class GraphSession {
   toggleCycles(): void {
     const curves = this.targetCurves();
     const allCycle = curves.length > 0 && curves.every((curve) => channelOf(curve).cycles !== null);
-    const cycles: Cycles | null = allCycle ? null : { before: 'REPEAT', after: 'REPEAT', beforeCount: 0, afterCount: 0 };
+    const cycles = allCycle ? null : DEFAULT_CYCLES;
     this.run(allCycle ? 'Clear cycles' : 'Make cyclic', curves.map((curve) => this.channelCommand('Cycles', curve, (c) => setCycles(c, cycles))));
   }
 
   /** Sets fields of the cycles of the curves with selected keys (or every curve shown), adding cycles where none are. */
   setCycleFields(fields: Partial<Cycles>): void {
-    const base: Cycles = { before: 'REPEAT', after: 'REPEAT', beforeCount: 0, afterCount: 0 };
     this.run(
       'Set cycles',
-      this.targetCurves().map((curve) => this.channelCommand('Set cycles', curve, (c) => setCycles(c, { ...(c.cycles ?? base), ...fields }))),
+      this.targetCurves().map((curve) => this.channelCommand('Set cycles', curve, (c) => setCycles(c, { ...(c.cycles ?? DEFAULT_CYCLES), ...fields }))),
     );
   }
 

@@ -1,5 +1,5 @@
 import { SaxesParser, type SaxesTagPlain } from 'saxes';
-import { ChannelError, DEFAULT_EXTRAPOLATION, createChannel, type Channel } from '../core/Channel.js';
+import { ChannelError, DEFAULT_CYCLES, DEFAULT_EXTRAPOLATION, createChannel, type Channel } from '../core/Channel.js';
 import { DEFAULT_AMPLITUDE, DEFAULT_BACK, DEFAULT_PERIOD } from '../core/easing.js';
 import { DEFAULT_EASING, DEFAULT_HANDLE, DEFAULT_INTERPOLATION, FLAT_TANGENT, type Keyframe } from '../core/Keyframe.js';
 import { DEFAULT_TIME, Scene, SceneError, type SceneTime, checkTime } from '../core/Scene.js';
@@ -401,8 +401,8 @@ class SceneFileReader {
   private readCycles(a: Record<string, string>): void {
     const count = (name: string) => (a[name] === undefined ? 0 : this.integer(a, name));
     this.channel!.cycles = {
-      before: a.Before === undefined ? 'REPEAT' : this.choice(a, 'Before', CYCLE_MODES),
-      after: a.After === undefined ? 'REPEAT' : this.choice(a, 'After', CYCLE_MODES),
+      before: a.Before === undefined ? DEFAULT_CYCLES.before : this.choice(a, 'Before', CYCLE_MODES),
+      after: a.After === undefined ? DEFAULT_CYCLES.after : this.choice(a, 'After', CYCLE_MODES),
       beforeCount: count('BeforeCount'),
       afterCount: count('AfterCount'),
     };

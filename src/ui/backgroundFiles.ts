@@ -71,7 +71,7 @@ export function readSceneFile(file: Blob, onProgress: (progress: ReadProgress) =
 }
 
 /** Scenes with more keys than this are written in the worker; smaller ones faster on the page itself. */
-export const BACKGROUND_WRITE_KEYS = 100_000;
+const BACKGROUND_WRITE_KEYS = 100_000;
 
 let writer: Worker | null = null;
 /** Writes queue in the one writer worker, each waiting for the one before. */

@@ -1,5 +1,5 @@
 import type { Keyframe } from '../../core/Keyframe.js';
-import { CYCLE_MODES, type Cycles, EASINGS, EXTRAPOLATIONS, HANDLE_TYPES, INTERPOLATIONS, type Interpolation } from '../../core/types.js';
+import { CYCLE_MODES, type Cycles, EASINGS, EXTRAPOLATIONS, HANDLE_TYPES, INTERPOLATIONS, type Interpolation, isEased } from '../../core/types.js';
 import type { GraphSession } from '../../editor/GraphSession.js';
 import { NumberField } from './NumberField.js';
 
@@ -29,7 +29,7 @@ export function KeyPanel({ graph }: { graph: GraphSession }) {
   const curves = selected.length > 0 ? selected.map((s) => s.curve) : graph.curves();
   const extrapolation = common(curves, (c) => c.object.channels[c.channel]!.extrapolation);
   const cycles = curves.map((c) => c.object.channels[c.channel]!.cycles);
-  const eased = keys.some((k) => !['BEZIER', 'LINEAR', 'CONSTANT'].includes(k.interpolation));
+  const eased = keys.some((k) => isEased(k.interpolation));
 
   const number = (label: string, read: (k: Keyframe) => number, commit: (value: number) => void, step = 0.1) => {
     const shared = common(keys, read);
@@ -99,26 +99,23 @@ export function KeyPanel({ graph }: { graph: GraphSession }) {
           onChange={(e) => graph.setExtrapolation(e)}
         />
       )}
-      {curves.length > 0 && cycles.some((c) => c !== null) && (
-        <>
-          <Choice
-            label="Cycles before"
-            options={CYCLE_MODES}
-            labels={CYCLE_LABELS}
-            value={common(cycles, (c) => c?.before ?? 'NONE')}
-            onChange={(before) => graph.setCycleFields({ before })}
-          />
-          <CycleCount label="Count before" cycles={cycles} read={(c) => c.beforeCount} commit={(beforeCount) => graph.setCycleFields({ beforeCount })} />
-          <Choice
-            label="Cycles after"
-            options={CYCLE_MODES}
-            labels={CYCLE_LABELS}
-            value={common(cycles, (c) => c?.after ?? 'NONE')}
-            onChange={(after) => graph.setCycleFields({ after })}
-          />
-          <CycleCount label="Count after" cycles={cycles} read={(c) => c.afterCount} commit={(afterCount) => graph.setCycleFields({ afterCount })} />
-        </>
-      )}
+      {curves.length > 0 &&
+        cycles.some((c) => c !== null) &&
+        (['before', 'after'] as const).map((side) => {
+          const count = side === 'before' ? 'beforeCount' : 'afterCount';
+          return (
+            <div key={side}>
+              <Choice
+                label={`Cycles ${side}`}
+                options={CYCLE_MODES}
+                labels={CYCLE_LABELS}
+                value={common(cycles, (c) => c?.[side] ?? 'NONE')}
+                onChange={(mode) => graph.setCycleFields({ [side]: mode })}
+              />
+              <CycleCount label={`Count ${side}`} cycles={cycles} read={(c) => c[count]} commit={(n) => graph.setCycleFields({ [count]: n })} />
+            </div>
+          );
+        })}
       {graph.message && (
         <p role="alert" className="error-message">
           {graph.message}

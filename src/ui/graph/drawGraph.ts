@@ -1,5 +1,6 @@
 import { endSlope } from '../../core/Evaluator.js';
 import { easedSegmentValue } from '../../core/easing.js';
+import { isEased } from '../../core/types.js';
 import { type ControlPoints, bezierControlPoints } from '../../core/Segment.js';
 import { crispCanvas } from '../components/crispCanvas.js';
 import { type CurveRef, type GraphSession, screenValue } from '../../editor/GraphSession.js';
@@ -99,7 +100,7 @@ export function drawGraph(canvas: HTMLCanvasElement, graph: GraphSession, curves
         g.lineTo(v.x(b.frame), y(b.value));
       } else if (a.interpolation === 'LINEAR') {
         g.lineTo(v.x(b.frame), y(b.value));
-      } else if (a.interpolation !== 'BEZIER') {
+      } else if (isEased(a.interpolation)) {
         // An easing equation: sampled every other pixel, which draws it exactly at the screen's resolution.
         const x0 = v.x(a.frame);
         const x1 = v.x(b.frame);
