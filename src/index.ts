@@ -16,6 +16,17 @@ export {
   SetObjectPropertiesCommand,
 } from './core/commands/ObjectCommands.js';
 export { SetTimeCommand } from './core/commands/SetTimeCommand.js';
+export {
+  RetimeCommand,
+  MoveKeysInTimeCommand,
+  ScaleKeysInTimeCommand,
+  InsertTimeCommand,
+  ALL_OBJECTS,
+  type KeySelection,
+  type RetimeScope,
+} from './core/commands/RetimeCommand.js';
+export { ConvertFrameRateCommand } from './core/commands/ConvertFrameRateCommand.js';
+export * as retime from './core/retime.js';
 export * as keyEdits from './core/keyEdits.js';
 export { readScene, type ReadOptions, DEFAULT_MAX_OBJECTS, DEFAULT_MAX_KEYS } from './io/readScene.js';
 export { writeScene } from './io/writeScene.js';

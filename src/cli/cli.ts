@@ -9,6 +9,7 @@ import { DEFAULT_MAX_BYTES } from '../io/fileFormat.js';
 import { readScene } from '../io/readScene.js';
 import { SceneFileError } from '../io/SceneFileError.js';
 import { writeSceneFile } from './writeSceneFile.js';
+import { convertSceneFrameRate, scaleSceneKeys } from './retime.js';
 
 export const USAGE = `usage: animation-playground COMMAND ...
   validate FILE                 check a scene file; prints a summary, exit 1 with the error
@@ -16,6 +17,10 @@ export const USAGE = `usage: animation-playground COMMAND ...
   eval FILE [--frames START:END:STEP] [--object ID ...]
                                 evaluated channels as JSON (END included; default: the scene's range, step 1)
   convert IN OUT                rewrite a scene file in the current version
+  retime IN OUT --scale K [--about FRAME] [--object ID ...]
+                                scale keys in time by K about FRAME (default 0; --about=-10 when negative),
+                                of all objects or those given
+  retime IN OUT --fps N         convert to N frames per second: keys, frame range and current frame scale by N / fps
 options: --max-bytes N          refuse files larger than N bytes (default ${DEFAULT_MAX_BYTES})`;
 
 export class UsageError extends Error {}
@@ -29,6 +34,9 @@ export function main(argv: string[], out: (text: string) => void = (t) => proces
       frames: { type: 'string' },
       object: { type: 'string', multiple: true },
       'max-bytes': { type: 'string' },
+      scale: { type: 'string' },
+      about: { type: 'string' },
+      fps: { type: 'string' },
       help: { type: 'boolean', short: 'h' },
     },
   });
@@ -64,6 +72,18 @@ export function main(argv: string[], out: (text: string) => void = (t) => proces
       if (!output) throw new UsageError('convert needs IN and OUT');
       writeSceneFile(load(input), output);
       out(`${input} → ${output}\n`);
+      return 0;
+    }
+    case 'retime': {
+      const [input, output] = files;
+      if (!output) throw new UsageError('retime needs IN and OUT');
+      const { scale, about, fps, object } = values;
+      if ((scale === undefined) === (fps === undefined)) throw new UsageError('retime needs exactly one of --scale K and --fps N');
+      if (fps !== undefined && (about !== undefined || object !== undefined)) throw new UsageError('retime --fps takes no --about or --object');
+      const scene = load(input);
+      const done = fps !== undefined ? convertSceneFrameRate(scene, fps) : scaleSceneKeys(scene, scale!, about, object);
+      writeSceneFile(scene, output);
+      out(`${input} → ${output}: ${done}\n`);
       return 0;
     }
     case 'demo': {
