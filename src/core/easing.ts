@@ -170,6 +170,32 @@ export function easeFunction(interpolation: EasingInterpolation, easing: Easing)
   return EASES[interpolation][resolvedEasing(interpolation, easing)];
 }
 
+/** Where BOUNCE lands, as fractions of an ease-out: its curve turns sharply there (Penner's breakpoints). */
+const BOUNCE_LANDINGS = [1 / 2.75, 2 / 2.75, 2.5 / 2.75];
+
+/**
+ * Where an eased segment's curve has a corner, as fractions of its duration in order: BOUNCE's landings (mirrored
+ * for ease in, halved for ease in and out); the other equations are smooth inside their segments.
+ */
+export function easeCorners(interpolation: EasingInterpolation, easing: Easing): readonly number[] {
+  if (interpolation !== 'BOUNCE') return [];
+  const easeIn = BOUNCE_LANDINGS.map((x) => 1 - x).reverse();
+  switch (resolvedEasing(interpolation, easing)) {
+    case 'EASE_OUT':
+      return BOUNCE_LANDINGS;
+    case 'EASE_IN':
+      return easeIn;
+    case 'EASE_IN_OUT':
+      return [...easeIn.map((x) => x / 2), ...BOUNCE_LANDINGS.map((x) => 0.5 + x / 2)];
+  }
+}
+
+/** Where an eased segment's curve stands vertical, as fractions of its duration: CIRC's quarter circles meet there. */
+export function easeVerticals(interpolation: EasingInterpolation, easing: Easing): readonly number[] {
+  if (interpolation !== 'CIRC') return [];
+  return { EASE_IN: [1], EASE_OUT: [0], EASE_IN_OUT: [0.5] }[resolvedEasing(interpolation, easing)];
+}
+
 /** The value at `frame` of the eased segment from `start` to `end` (start's interpolation is an easing). */
 export function easedSegmentValue(start: Keyframe, end: Keyframe, frame: number): number {
   const ease = easeFunction(start.interpolation as EasingInterpolation, start.easing);

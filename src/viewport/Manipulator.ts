@@ -5,7 +5,7 @@ import type { EditorSession, Tool } from '../editor/EditorSession.js';
 import type { ChannelEdit } from '../editor/keying.js';
 import type { Vec3 } from '../core/types.js';
 import type { ObjectView } from './ObjectView.js';
-import { DEGREES, threeOrder } from './rotation.js';
+import { DEGREES, threeOrder } from '../three/rotation.js';
 
 interface StartState {
   id: number;

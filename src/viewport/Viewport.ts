@@ -1,15 +1,10 @@
 import {
-  AmbientLight,
   AxesHelper,
   BufferGeometry,
   type Camera,
-  Color,
-  DirectionalLight,
   GridHelper,
-  HemisphereLight,
   Line,
   LineBasicMaterial,
-  Matrix4,
   PerspectiveCamera,
   Raycaster,
   Scene as ThreeScene,
@@ -26,6 +21,9 @@ import type { ViewControls, ViewName } from '../editor/actions.js';
 import { CameraNavigator } from './CameraNavigator.js';
 import { Manipulator } from './Manipulator.js';
 import { ObjectView } from './ObjectView.js';
+import { poseNodes } from '../three/ObjectNode.js';
+import { CAMERA_LENS } from '../three/shapes.js';
+import { BACKGROUND, createLights } from '../three/stage.js';
 
 /** Milliseconds of the last frame's work, for the benchmark and the curious. */
 export interface FrameTiming {
@@ -47,7 +45,9 @@ export class Viewport implements ViewControls {
   readonly timing: FrameTiming = { update: 0, render: 0 };
   /** A scene camera to look through, or null for the viewport's own camera. */
   lookThrough: number | null = null;
-  private readonly sceneCamera = new PerspectiveCamera(40, 1, 0.05, 2000);
+  private readonly sceneCamera = new PerspectiveCamera(CAMERA_LENS.fov, 1, CAMERA_LENS.near, CAMERA_LENS.far);
+  private grid!: GridHelper;
+  private axes!: AxesHelper;
   private readonly targetLines = new Map<number, Line>();
   private values = new Float64Array(0);
   private boundScene: Scene | null = null;
@@ -65,7 +65,7 @@ export class Viewport implements ViewControls {
     this.renderer.domElement.setAttribute('role', 'img');
     this.renderer.domElement.tabIndex = 0;
     container.appendChild(this.renderer.domElement);
-    this.scene3d.background = new Color(0x2a2d33);
+    this.scene3d.background = BACKGROUND;
     this.addStage();
     this.navigator = new CameraNavigator(this.renderer.domElement, () => this.requestRender());
     this.manipulator = new Manipulator(this.navigator.camera, this.renderer.domElement, this.scene3d, session, this.views, () => this.requestRender());
@@ -148,7 +148,7 @@ export class Viewport implements ViewControls {
     return renderer;
   }
 
-  /** Renders `frame` with `renderer`, from a scene camera or the current view, without selection or handles. */
+  /** Renders `frame` with `renderer`, from a scene camera or the current view, as a picture: no helpers, no selection. */
   renderStill(renderer: WebGLRenderer, frame: number, cameraId: number | null): void {
     const { width, height } = renderer.domElement;
     this.applyFrame(frame);
@@ -163,7 +163,9 @@ export class Viewport implements ViewControls {
       for (const id of selected) this.views.get(id)?.updateProperties(this.session.scene.requireObject(id), on);
     };
     highlight(false);
+    this.showHelpers(false);
     renderer.render(this.scene3d, camera);
+    this.showHelpers(true);
     highlight(true);
     helper.visible = true;
     this.applyFrame(this.session.frame);
@@ -177,12 +179,8 @@ export class Viewport implements ViewControls {
     const values = this.values;
     evaluator.evaluate(frame, values);
     if (frame === this.session.frame) this.session.applyOverrides(values);
-    const ids = evaluator.objectIds;
-    const objects = this.session.scene.objects;
-    for (let i = 0; i < ids.length; i++) {
-      this.views.get(ids[i]!)?.applyChannels(values, i * 9, objects[i]!.usesRotationAndScale);
-    }
-    this.aimCameras();
+    poseNodes(this.session.scene.objects, (id) => this.views.get(id), values);
+    this.drawTargetLines();
   }
 
   /** Makes the three.js scene match the session's objects and their properties. */
@@ -230,8 +228,8 @@ export class Viewport implements ViewControls {
     this.scene3d.add(line);
   }
 
-  /** Turns every camera towards its locator and draws the line between them. */
-  private aimCameras(): void {
+  /** Draws the line from every camera to its target. */
+  private drawTargetLines(): void {
     for (const object of this.session.scene.objects) {
       if (object.type !== 'Camera') continue;
       const view = this.views.get(object.id);
@@ -242,7 +240,6 @@ export class Viewport implements ViewControls {
       if (!target) continue;
       const eye = view.root.position;
       const at = target.root.position;
-      view.root.quaternion.setFromRotationMatrix(AIM.lookAt(eye, at, UP));
       line.geometry.attributes.position!.setXYZ(0, eye.x, eye.y, eye.z);
       line.geometry.attributes.position!.setXYZ(1, at.x, at.y, at.z);
       line.geometry.attributes.position!.needsUpdate = true;
@@ -308,12 +305,20 @@ export class Viewport implements ViewControls {
   }
 
   private addStage(): void {
-    const grid = new GridHelper(40, 40, 0x5a5f68, 0x3a3e45);
-    this.scene3d.add(grid, new AxesHelper(1.5));
-    this.scene3d.add(new HemisphereLight(0xdde6ff, 0x30302a, 0.9), new AmbientLight(0xffffff, 0.15));
-    const sun = new DirectionalLight(0xffffff, 1.3);
-    sun.position.set(6, 12, 8);
-    this.scene3d.add(sun);
+    this.grid = new GridHelper(40, 40, 0x5a5f68, 0x3a3e45);
+    this.axes = new AxesHelper(1.5);
+    this.scene3d.add(this.grid, this.axes, ...createLights());
+  }
+
+  /**
+   * Shows or hides what only the editor draws: the grid, the axes, camera bodies, locators and the lines from
+   * cameras to their targets. Renders leave them out.
+   */
+  private showHelpers(shown: boolean): void {
+    this.grid.visible = shown;
+    this.axes.visible = shown;
+    for (const view of this.views.values()) view.showHelper(shown);
+    for (const line of this.targetLines.values()) line.visible = shown;
   }
 
   private resize(): void {
@@ -328,7 +333,3 @@ export class Viewport implements ViewControls {
     this.requestRender();
   }
 }
-
-const UP = new Vector3(0, 1, 0);
-/** Scratch for aiming cameras, reused every frame. */
-const AIM = new Matrix4();

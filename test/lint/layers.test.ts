@@ -3,7 +3,7 @@ import { ESLint } from 'eslint';
 import { describe, expect, it } from 'vitest';
 
 /**
- * The dependency rule of the layers (core and io, editor, viewport, ui), enforced by the lint configuration: each
+ * The dependency rule of the layers (core and io, editor and three, viewport, ui), enforced by the lint configuration: each
  * fixture is linted as if it stood at the given place in src/.
  */
 const eslint = new ESLint();
@@ -26,6 +26,11 @@ describe('layer dependencies', () => {
 
   it('refuse a core import of the editor', async () => {
     expect(await restrictedImports('coreImportsEditor.ts', 'src/core/Fixture.ts')).toHaveLength(1);
+  });
+
+  it('refuse an import of the editor by the three.js scene, and let the viewport build on it', async () => {
+    expect(await restrictedImports('threeImportsEditor.ts', 'src/three/Fixture.ts')).toHaveLength(1);
+    expect(await restrictedImports('viewportImportsThreeScene.ts', 'src/viewport/Fixture.ts')).toEqual([]);
   });
 
   it('let the UI mount the viewport', async () => {

@@ -1,0 +1,348 @@
+import { Quaternion, Vector3 } from 'three';
+import { type Channel, KEY_STRIDE, KeyField, easingAt, interpolationAt } from '../../core/Channel.js';
+import { easeCorners, easeVerticals } from '../../core/easing.js';
+import type { Evaluator } from '../../core/Evaluator.js';
+import type { Scene } from '../../core/Scene.js';
+import type { SceneObject } from '../../core/SceneObject.js';
+import { type Easing, type EasingInterpolation, isEased } from '../../core/types.js';
+import { aimQuaternion, eulerQuaternion } from '../rotation.js';
+
+export type Path = 'translation' | 'rotation' | 'scale';
+
+/** A property of an object's node that no sampler writes exactly from the keys. */
+export interface SampleRequest {
+  node: number;
+  path: Path;
+  object: SceneObject;
+}
+
+/** The samples of one track: glTF times (seconds from the first frame) and values. */
+export interface SampledTrack extends SampleRequest {
+  /** Tracks without a jump share one array of times: one accessor in the file. */
+  times: Float32Array;
+  /** Per sample an in-tangent, the value and an out-tangent (per second): xyz, or a quaternion's xyzw. */
+  interpolation: 'CUBICSPLINE';
+  values: Float32Array;
+}
+
+export interface SampleRange {
+  start: number;
+  end: number;
+  subframes: number;
+  framesPerSecond: number;
+}
+
+/** glTF's time of a frame: seconds from the first frame, rounded down to 32 bits so a key's time is never late. */
+export function gltfTime(frame: number, start: number, framesPerSecond: number): number {
+  const seconds = (frame - start) / framesPerSecond;
+  const rounded = Math.fround(seconds);
+  return rounded > seconds ? previousFloat32(rounded) : rounded;
+}
+
+/** The frames of the regular samples: start, then 1 / (subframes + 1) apart, and end. */
+export function sampleFrames({ start, end, subframes }: SampleRange): number[] {
+  const perFrame = subframes + 1;
+  const steps = Math.floor((end - start) * perFrame + 1e-9);
+  const frames = Array.from({ length: steps + 1 }, (_, j) => start + j / perFrame);
+  if (frames[frames.length - 1]! < end) frames.push(end);
+  return frames;
+}
+
+/**
+ * Samples every requested track at every frame (and subframe) as cubic Hermite samples whose tangents are the
+ * curve's own slopes on either side (each from two evaluations a ten-thousandth of a frame apart), so that between
+ * two frames the glTF follows the curve instead of cutting its corners. Rotations are quaternions (three.js and
+ * Blender normalise what they interpolate), each in the hemisphere of the one before so that playback turns the
+ * short way. Where a channel may jump at a key (the end of a CONSTANT segment, or of an eased one, whose equations
+ * stop just short of their end value), the track gets one more sample a 32-bit step before the key, holding the
+ * value from before it; where it turns sharply (BOUNCE's landings) or stands vertical (CIRC) it gets a sample there.
+ */
+export function sampleTracks(scene: Scene, evaluator: Evaluator, requests: readonly SampleRequest[], range: SampleRange): SampledTrack[] {
+  const baseFrames = sampleFrames(range);
+  const base = grid(baseFrames, { jumps: [], corners: [], verticals: [] }, range);
+  const indexById = new Map(evaluator.objectIds.map((id, i) => [id, i]));
+  const sources = requests.map((request) => {
+    const objects = involvedObjects(scene, request);
+    const channels = trackChannels(objects, request.path);
+    const jumps = jumpFrames(channels, range);
+    const corners = easedFrames(channels, easeCorners, range);
+    const verticals = easedFrames(channels, easeVerticals, range);
+    // Toward a vertical slope the curve goes like a square root, which no cubic over a frame follows: samples
+    // closing in on it, each four times nearer, keep every interval's error below 1e-4 of the segment's change.
+    corners.push(...easedFrames(channels, approachesToVertical, range));
+    const own = jumps.length > 0 || corners.length > 0 || verticals.length > 0;
+    return {
+      request,
+      objects: objects.map((o) => indexById.get(o.id)!),
+      grid: own ? grid(baseFrames, { jumps, corners, verticals }, range) : base,
+    };
+  });
+
+  const tracks: SampledTrack[] = [];
+  const plain = sources.filter((s) => s.grid === base);
+  // Tracks on the regular grid: the whole scene is evaluated once per sample and each track takes its part.
+  if (plain.length > 0) tracks.push(...samplePass(scene, plain.map((s) => s.request), base, indexById, (frame, out) => evaluator.evaluate(frame, out), evaluator.outputLength));
+  // Tracks with jumps have grids of their own: only their objects' channels are evaluated, at their times.
+  for (const source of sources) {
+    if (source.grid === base) continue;
+    const fill = (frame: number, out: Float64Array) => {
+      for (const o of source.objects) {
+        const id = evaluator.objectIds[o]!;
+        for (let c = 0; c < 9; c++) out[o * 9 + c] = evaluator.evaluateChannel(id, c, frame);
+      }
+    };
+    tracks.push(...samplePass(scene, [source.request], source.grid, indexById, fill, evaluator.outputLength));
+  }
+  return tracks;
+}
+
+/** The sample times of a track: the frames it is sampled at, their glTF times, and what happens at each. */
+interface Grid {
+  frames: number[];
+  times: Float32Array;
+  /** Per sample, JUMP, BEFORE_JUMP and VERTICAL as bits. */
+  marks: Uint8Array;
+}
+
+/** A sample that starts a new value: its in-tangent is meaningless. */
+const JUMP = 1;
+/** The sample a 32-bit step before a jump: its out-tangent is meaningless. */
+const BEFORE_JUMP = 2;
+/** A sample where the curve stands vertical: its tangents are bounded by the neighbouring chords. */
+const VERTICAL = 4;
+
+/** Frames beyond the regular samples that a track takes. */
+interface Features {
+  jumps: readonly number[];
+  corners: readonly number[];
+  verticals: readonly number[];
+}
+
+function grid(baseFrames: readonly number[], { jumps, corners, verticals }: Features, range: SampleRange): Grid {
+  const { start, framesPerSecond: fps } = range;
+  const merged = [...new Set([...baseFrames, ...jumps, ...corners, ...verticals])].sort((a, b) => a - b);
+  const jumpSet = new Set(jumps);
+  const verticalSet = new Set(verticals);
+  const frames: number[] = [];
+  const times: number[] = [];
+  const marks: number[] = [];
+  for (const frame of merged) {
+    const time = gltfTime(frame, start, fps);
+    const vertical = verticalSet.has(frame) ? VERTICAL : 0;
+    if (jumpSet.has(frame)) {
+      const before = previousFloat32(time);
+      if (times.length === 0 || before > times[times.length - 1]!) {
+        frames.push(start + before * fps);
+        times.push(before);
+        marks.push(BEFORE_JUMP | vertical);
+      }
+    }
+    if (times.length > 0 && !(time > times[times.length - 1]!)) continue;
+    frames.push(frame);
+    times.push(time);
+    marks.push((jumpSet.has(frame) ? JUMP : 0) | vertical);
+  }
+  return { frames, times: Float32Array.from(times), marks: Uint8Array.from(marks) };
+}
+
+/** A ten-thousandth of a frame: close enough for a slope good to 1e-5 frames, far enough for no rounding trouble. */
+const SLOPE_STEP = 1e-4;
+
+function samplePass(
+  scene: Scene,
+  requests: readonly SampleRequest[],
+  { frames, times, marks }: Grid,
+  indexById: ReadonlyMap<number, number>,
+  fill: (frame: number, out: Float64Array) => void,
+  length: number,
+): SampledTrack[] {
+  const n = frames.length;
+  const tracks: SampledTrack[] = requests.map((r) => ({ ...r, times, interpolation: 'CUBICSPLINE', values: new Float32Array(n * 3 * width(r.path)) }));
+  const readers = tracks.map((track) => trackReader(scene, track, indexById));
+  const now = new Float64Array(length);
+  const before = new Float64Array(length);
+  const justBefore = new Float64Array(length);
+  const after = new Float64Array(length);
+  const [v0, vb2, vb1, va] = [0, 0, 0, 0].map(() => [0, 0, 0, 0]) as [number[], number[], number[], number[]];
+  const fps = scene.time.framesPerSecond;
+  for (let j = 0; j < n; j++) {
+    const frame = frames[j]!;
+    fill(frame, now);
+    // Both points of the slope coming in lie before the sample: at a key the value is already the next piece's.
+    fill(frame - 2 * SLOPE_STEP, before);
+    fill(frame - SLOPE_STEP, justBefore);
+    fill(frame + SLOPE_STEP, after);
+    const inUsed = j > 0 && (marks[j]! & JUMP) === 0;
+    const outUsed = j < n - 1 && (marks[j]! & BEFORE_JUMP) === 0;
+    tracks.forEach((track, t) => {
+      const read = readers[t]!;
+      const w = width(track.path);
+      const out = track.values;
+      const at = j * 3 * w;
+      read(now, v0);
+      read(before, vb2);
+      read(justBefore, vb1);
+      read(after, va);
+      if (w === 4) {
+        // Each quaternion in the hemisphere of the sample before, so that playback turns the short way; the
+        // points a slope is taken from in the hemisphere of their sample.
+        if (j > 0) alignQuaternion(v0, out, at - 3 * w + w);
+        for (const q of [vb2, vb1, va]) alignQuaternion(q, v0, 0);
+      }
+      for (let c = 0; c < w; c++) {
+        out[at + c] = inUsed ? ((vb1[c]! - vb2[c]!) / SLOPE_STEP) * fps : 0;
+        out[at + w + c] = v0[c]!;
+        out[at + 2 * w + c] = outUsed ? ((va[c]! - v0[c]!) / SLOPE_STEP) * fps : 0;
+      }
+    });
+  }
+  for (const track of tracks) limitTangents(track, marks);
+  return tracks;
+}
+
+/**
+ * At a sample where the curve stands vertical, caps each tangent that runs the way its interval rises at three
+ * times the interval's mean slope (Fritsch and Carlson's bound): the curve's own slope there is far steeper than any
+ * cubic over a whole interval can follow without overshooting, and within the bound a stretch that only rises
+ * between two samples also only rises in between.
+ */
+function limitTangents({ times, values, path }: SampledTrack, marks: Uint8Array): void {
+  const w = width(path);
+  const cap = (index: number, slope: number) => {
+    if (values[index]! * slope > 0 && Math.abs(values[index]!) > 3 * Math.abs(slope)) values[index] = 3 * slope;
+  };
+  for (let i = 0; i + 1 < times.length; i++) {
+    if (((marks[i]! | marks[i + 1]!) & VERTICAL) === 0) continue;
+    const dt = times[i + 1]! - times[i]!;
+    for (let c = 0; c < w; c++) {
+      const slope = (values[(i + 1) * 3 * w + w + c]! - values[i * 3 * w + w + c]!) / dt;
+      if ((marks[i]! & VERTICAL) !== 0) cap(i * 3 * w + 2 * w + c, slope);
+      if ((marks[i + 1]! & VERTICAL) !== 0) cap((i + 1) * 3 * w + c, slope);
+    }
+  }
+}
+
+function width(path: Path): number {
+  return path === 'rotation' ? 4 : 3;
+}
+
+/**
+ * What a track takes from one evaluation of the scene (nine values an object): the translation with its pivot,
+ * the scale, or the rotation as a quaternion (Euler angles in the object's order, or a camera aimed at its target).
+ */
+function trackReader(scene: Scene, track: SampleRequest, indexById: ReadonlyMap<number, number>): (values: Float64Array, out: number[]) => void {
+  const object = track.object;
+  const v = indexById.get(object.id)! * 9;
+  const p = object.pivot;
+  if (track.path === 'translation') {
+    return (values, out) => {
+      out[0] = values[v]! + p.x;
+      out[1] = values[v + 1]! + p.y;
+      out[2] = values[v + 2]! + p.z;
+    };
+  }
+  if (track.path === 'scale') {
+    return (values, out) => {
+      out[0] = values[v + 6]!;
+      out[1] = values[v + 7]!;
+      out[2] = values[v + 8]!;
+    };
+  }
+  const q = new Quaternion();
+  const write = (out: number[]) => {
+    out[0] = q.x;
+    out[1] = q.y;
+    out[2] = q.z;
+    out[3] = q.w;
+  };
+  if (object.type !== 'Camera') {
+    return (values, out) => {
+      eulerQuaternion(values[v + 3]!, values[v + 4]!, values[v + 5]!, object.rotationOrder, q);
+      write(out);
+    };
+  }
+  const target = scene.requireObject(object.target!);
+  const t = indexById.get(target.id)! * 9;
+  const eye = new Vector3();
+  const at = new Vector3();
+  return (values, out) => {
+    eye.set(values[v]! + p.x, values[v + 1]! + p.y, values[v + 2]! + p.z);
+    at.set(values[t]! + target.pivot.x, values[t + 1]! + target.pivot.y, values[t + 2]! + target.pivot.z);
+    aimQuaternion(eye, at, q);
+    write(out);
+  };
+}
+
+/** Negates quaternion `q` when it lies in the other hemisphere from the one at `reference[offset]`. */
+function alignQuaternion(q: number[], reference: ArrayLike<number>, offset: number): void {
+  const dot = q[0]! * reference[offset]! + q[1]! * reference[offset + 1]! + q[2]! * reference[offset + 2]! + q[3]! * reference[offset + 3]!;
+  if (dot < 0) for (let c = 0; c < 4; c++) q[c] = -q[c]!;
+}
+
+/** The objects whose channels a track reads: the object, and for an aimed camera its target too. */
+function involvedObjects(scene: Scene, request: SampleRequest): SceneObject[] {
+  const { object, path } = request;
+  if (path === 'rotation' && object.type === 'Camera') return [object, scene.requireObject(object.target!)];
+  return [object];
+}
+
+/** The channels a track reads: of its object, or for an aimed camera the translations of it and its target. */
+function trackChannels(objects: readonly SceneObject[], path: Path): Channel[] {
+  const [object] = objects;
+  if (path === 'scale') return object!.channels.slice(6, 9);
+  if (path === 'rotation' && object!.type !== 'Camera') return object!.channels.slice(3, 6);
+  return objects.flatMap((o) => o.channels.slice(0, 3));
+}
+
+/** The frames inside (start, end] where a channel may jump: keys that end a CONSTANT segment or an eased one. */
+function jumpFrames(channels: readonly Channel[], { start, end }: SampleRange): number[] {
+  const frames: number[] = [];
+  for (const channel of channels) {
+    const data = channel.data;
+    for (let k = 1; k < channel.keyCount; k++) {
+      const frame = channel.frame(k);
+      if (frame <= start || frame > end) continue;
+      const interpolation = interpolationAt(data, k - 1);
+      const held = interpolation === 'CONSTANT' && data[k * KEY_STRIDE + KeyField.value] !== data[(k - 1) * KEY_STRIDE + KeyField.value];
+      if (held || isEased(interpolation)) frames.push(frame);
+    }
+  }
+  return frames;
+}
+
+const APPROACH_STEPS = Array.from({ length: 10 }, (_, k) => 0.5 / 4 ** (k + 1));
+
+/** Fractions of a segment closing in on each vertical slope from inside the segment. */
+function approachesToVertical(interpolation: EasingInterpolation, easing: Easing): number[] {
+  return easeVerticals(interpolation, easing).flatMap((v) => APPROACH_STEPS.flatMap((d) => [v - d, v + d].filter((f) => f > 0 && f < 1)));
+}
+
+/** The frames inside (start, end) of the points `at` finds in eased segments (easeCorners, easeVerticals). */
+function easedFrames(channels: readonly Channel[], at: (i: EasingInterpolation, e: Easing) => readonly number[], { start, end }: SampleRange): number[] {
+  const frames: number[] = [];
+  for (const channel of channels) {
+    const data = channel.data;
+    for (let k = 0; k < channel.keyCount - 1; k++) {
+      const interpolation = interpolationAt(data, k);
+      if (!isEased(interpolation)) continue;
+      const from = channel.frame(k);
+      const duration = channel.frame(k + 1) - from;
+      for (const fraction of at(interpolation, easingAt(data, k))) {
+        const frame = from + fraction * duration;
+        if (frame > start && frame < end) frames.push(frame);
+      }
+    }
+  }
+  return frames;
+}
+
+const FLOAT = new Float32Array(1);
+const BITS = new Int32Array(FLOAT.buffer);
+
+/** The largest 32-bit float below a positive one (or 0 stays 0: glTF times do not go below the first frame). */
+function previousFloat32(x: number): number {
+  if (x <= 0) return 0;
+  FLOAT[0] = x;
+  BITS[0]! -= 1;
+  return FLOAT[0]!;
+}

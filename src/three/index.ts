@@ -1,0 +1,9 @@
+/**
+ * animation-playground/three: a scene as three.js objects, for any page that plays one (createPlayer), and as
+ * glTF 2.0 (exportGltf). Read the scene with `readScene` from the main entry.
+ */
+export { createPlayer, type Player, type PlayerOptions } from './Player.js';
+export { ObjectNode } from './ObjectNode.js';
+export { createLights, BACKGROUND } from './stage.js';
+export { CAMERA_LENS } from './shapes.js';
+export { exportGltf, GltfExportError, MAX_SUBFRAMES, type GltfExport, type GltfExportOptions } from './gltf/exportGltf.js';
