@@ -1,4 +1,4 @@
-/** The animation-playground command: validate, inspect, evaluate and convert scene files. */
+/** The animation-playground command: validate, inspect, evaluate, convert, retime and export scene files. */
 import { readFileSync, statSync } from 'node:fs';
 import { parseArgs } from 'node:util';
 import { Evaluator } from '../core/Evaluator.js';
@@ -10,6 +10,7 @@ import { readScene } from '../io/readScene.js';
 import { SceneFileError } from '../io/SceneFileError.js';
 import { writeSceneFile } from './writeSceneFile.js';
 import { convertSceneFrameRate, scaleSceneKeys } from './retime.js';
+import { exportGltfFile } from './exportGltfFile.js';
 
 export const USAGE = `usage: animation-playground COMMAND ...
   validate FILE                 check a scene file; prints a summary, exit 1 with the error
@@ -17,6 +18,8 @@ export const USAGE = `usage: animation-playground COMMAND ...
   eval FILE [--frames START:END:STEP] [--object ID ...]
                                 evaluated channels as JSON (END included; default: the scene's range, step 1)
   convert IN OUT                rewrite a scene file in the current version
+  export IN OUT.glb|OUT.gltf [--frames START:END] [--subframes N] [--include-hidden]
+                                glTF 2.0 with the animation (default: the scene's range, one sample a frame)
   retime IN OUT --scale K [--about FRAME] [--object ID ...]
                                 scale keys in time by K about FRAME (default 0; --about=-10 when negative),
                                 of all objects or those given
@@ -37,6 +40,8 @@ export function main(argv: string[], out: (text: string) => void = (t) => proces
       scale: { type: 'string' },
       about: { type: 'string' },
       fps: { type: 'string' },
+      subframes: { type: 'string' },
+      'include-hidden': { type: 'boolean' },
       help: { type: 'boolean', short: 'h' },
     },
   });
@@ -84,6 +89,13 @@ export function main(argv: string[], out: (text: string) => void = (t) => proces
       const done = fps !== undefined ? convertSceneFrameRate(scene, fps) : scaleSceneKeys(scene, scale!, about, object);
       writeSceneFile(scene, output);
       out(`${input} → ${output}: ${done}\n`);
+      return 0;
+    }
+    case 'export': {
+      const [input, output] = files;
+      if (!output) throw new UsageError('export needs IN and OUT');
+      const options = { frames: values.frames, subframes: values.subframes, includeHidden: values['include-hidden'] ?? false };
+      out(`${exportGltfFile(load(input), input!, output, options)}\n`);
       return 0;
     }
     case 'demo': {

@@ -1,0 +1,58 @@
+import { renameSync, rmSync, writeFileSync } from 'node:fs';
+import { basename, extname } from 'node:path';
+import type { Scene } from '../core/Scene.js';
+import { GltfExportError, exportGltf } from '../three/gltf/exportGltf.js';
+import { InputError } from './InputError.js';
+
+export interface ExportOptions {
+  frames?: string;
+  subframes?: string;
+  includeHidden: boolean;
+}
+
+/**
+ * The `export` command: writes a scene as .glb (binary) or .gltf (JSON with the buffer embedded), chosen by OUT's
+ * extension. The file is written beside OUT and renamed over it at the end, so a failed export leaves no file.
+ * Returns the summary line.
+ */
+export function exportGltfFile(scene: Scene, input: string, output: string, options: ExportOptions): string {
+  const extension = extname(output).toLowerCase();
+  if (extension !== '.glb' && extension !== '.gltf') throw new InputError(`export writes .glb or .gltf, not "${basename(output)}"`);
+  const { start, end } = parseRange(options.frames, scene);
+  const subframes = options.subframes === undefined ? 0 : Number(options.subframes);
+  let result;
+  try {
+    result = exportGltf(scene, {
+      start,
+      end,
+      subframes,
+      includeHidden: options.includeHidden,
+      name: basename(input).replace(/(\.apg)?\.xml$/i, ''),
+      format: extension === '.gltf' ? 'gltf' : 'glb',
+    });
+  } catch (error) {
+    if (error instanceof GltfExportError) throw new InputError(error.message);
+    throw error;
+  }
+  const temporary = `${output}.${process.pid}.partial`;
+  try {
+    writeFileSync(temporary, result.bytes);
+    renameSync(temporary, output);
+  } catch (error) {
+    rmSync(temporary, { force: true });
+    throw new InputError(`${output}: cannot be written (${(error as NodeJS.ErrnoException).code ?? (error as Error).message})`);
+  }
+  const { STEP, LINEAR, CUBICSPLINE, sampled } = result.tracks;
+  return `${input} → ${output}: frames ${start}..${end}, ${result.bytes.length} bytes; tracks from keys: ${STEP} STEP, ${LINEAR} LINEAR, ${CUBICSPLINE} CUBICSPLINE; sampled: ${sampled}`;
+}
+
+/** "START:END" (negative frames too: --frames=-10:20); the scene's range when not given. */
+function parseRange(spec: string | undefined, scene: Scene): { start: number; end: number } {
+  if (spec === undefined) return { start: scene.time.frameStart, end: scene.time.frameEnd };
+  const parts = spec.split(':');
+  const [start, end] = parts.map((p) => (p.trim() === '' ? NaN : Number(p)));
+  if (parts.length !== 2 || !Number.isFinite(start) || !Number.isFinite(end)) {
+    throw new InputError(`--frames wants START:END, not "${spec}"`);
+  }
+  return { start: start!, end: end! };
+}

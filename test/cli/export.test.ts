@@ -1,0 +1,77 @@
+import { spawnSync } from 'node:child_process';
+import { existsSync, mkdtempSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import validator from 'gltf-validator';
+import { beforeAll, describe, expect, it } from 'vitest';
+
+/** Runs the built command, as `npx animation-playground` does (`npm test` builds it first). */
+const BIN = 'dist/cli/main.js';
+function run(...args: string[]) {
+  const result = spawnSync(process.execPath, [BIN, ...args], { encoding: 'utf8' });
+  return { code: result.status, stdout: result.stdout, stderr: result.stderr };
+}
+
+const BALL = 'examples/bouncing-ball.apg.xml';
+const dir = mkdtempSync(join(tmpdir(), 'apg-export-'));
+
+function gltfJson(file: string) {
+  const bytes = readFileSync(file);
+  if (file.endsWith('.gltf')) return JSON.parse(bytes.toString('utf8'));
+  return JSON.parse(bytes.subarray(20, 20 + bytes.readUInt32LE(12)).toString('utf8'));
+}
+
+describe('animation-playground export', () => {
+  beforeAll(() => {
+    if (!existsSync(BIN)) throw new Error(`${BIN} is missing: run npm run build (npm test does)`);
+  });
+
+  it('writes a valid .glb and a .gltf with the buffer inside, animation named after the file', async () => {
+    for (const name of ['ball.glb', 'ball.gltf']) {
+      const out = join(dir, name);
+      const r = run('export', BALL, out);
+      expect(r.code, r.stderr).toBe(0);
+      expect(r.stdout).toMatch(/frames 0\.\.48, \d+ bytes; tracks from keys: \d+ STEP, \d+ LINEAR, \d+ CUBICSPLINE; sampled: \d+\n$/);
+      const report = await validator.validateBytes(new Uint8Array(readFileSync(out)));
+      expect([report.issues.numErrors, report.issues.numWarnings]).toEqual([0, 0]);
+      const json = gltfJson(out);
+      expect(json.animations[0].name).toBe('bouncing-ball');
+      expect(json.nodes.map((n: { name: string }) => n.name)).toEqual(['Floor', 'Ball', 'Ball.mesh', 'Camera target', 'Camera']);
+      if (name.endsWith('.gltf')) expect(json.buffers[0].uri).toMatch(/^data:application\/octet-stream;base64,/);
+    }
+  });
+
+  it('--frames with negative frames sets glTF time 0 at START; --include-hidden adds hidden objects', () => {
+    const scene = readFileSync(BALL, 'utf8').replace('Name="Ball" Visible="1"', 'Name="Ball" Visible="0"');
+    const hidden = join(dir, 'hidden.apg.xml');
+    writeFileSync(hidden, scene);
+    const out = join(dir, 'range.glb');
+    expect(run('export', hidden, out, '--frames=-12:24').code).toBe(0);
+    const json = gltfJson(out);
+    const input = json.accessors[json.animations[0].samplers[0].input];
+    expect([input.min[0], input.max[0]]).toEqual([0, Math.fround(36 / 24)]);
+    const all = join(dir, 'all.glb');
+    expect(run('export', hidden, all, '--include-hidden').code).toBe(0);
+    expect(gltfJson(all).nodes.length).toBeGreaterThan(json.nodes.length);
+  });
+
+  it('refuses an empty range, a bad range, a bad extension and an unwritable output in one line, leaving no file', () => {
+    const cases: [string[], RegExp][] = [
+      [['--frames', '10:5'], /^the frame range 10:5 is empty: END must be at least START\n$/],
+      [['--frames', 'ten'], /^--frames wants START:END, not "ten"\n$/],
+      [['--subframes', '99'], /^subframes must be a whole number from 0 to 15, not 99\n$/],
+    ];
+    for (const [options, message] of cases) {
+      const r = run('export', BALL, join(dir, 'refused.glb'), ...options);
+      expect(r.code).toBe(1);
+      expect(r.stderr).toMatch(message);
+    }
+    expect(run('export', BALL, join(dir, 'scene.obj')).stderr).toBe('export writes .glb or .gltf, not "scene.obj"\n');
+    const r = run('export', BALL, join(dir, 'missing-folder', 'x.glb'));
+    expect([r.code, r.stderr]).toEqual([1, `${join(dir, 'missing-folder', 'x.glb')}: cannot be written (ENOENT)\n`]);
+    const bad = join(dir, 'bad.apg.xml');
+    writeFileSync(bad, readFileSync(BALL, 'utf8').replace('Value="4"', 'Value="NaN"'));
+    expect(run('export', bad, join(dir, 'refused.glb')).code).toBe(1);
+    expect(readdirSync(dir).filter((f) => f.startsWith('refused') || f.includes('.partial'))).toEqual([]);
+  });
+});
