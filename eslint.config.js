@@ -14,7 +14,7 @@ export default tseslint.config(
     },
   },
   {
-    files: ['src/ui/**', 'src/viewport/**', 'test/e2e/**', 'bench/browser/**'],
+    files: ['src/ui/**', 'src/viewport/**', 'test/e2e/**', 'bench/browser/**', 'examples/**'],
     languageOptions: { globals: { ...globals.browser } },
     plugins: { 'react-hooks': reactHooks },
     rules: { 'react-hooks/rules-of-hooks': 'error', 'react-hooks/exhaustive-deps': 'warn' },

@@ -1,5 +1,8 @@
+import { fileURLToPath } from 'node:url';
 import react from '@vitejs/plugin-react';
 import { defineConfig, type Plugin } from 'vite';
+
+const here = (path: string) => fileURLToPath(new URL(path, import.meta.url));
 
 /**
  * The Content Security Policy of the built app: scripts and styles only from the app itself, no eval, no inline
@@ -30,5 +33,18 @@ export default defineConfig({
   plugins: [react(), contentSecurityPolicy()],
   server: { host: '127.0.0.1', port: 5173 },
   preview: { host: '127.0.0.1', port: 4173 },
-  build: { outDir: 'dist/app', emptyOutDir: true, chunkSizeWarningLimit: 1500, modulePreload: { polyfill: false } },
+  // The example page imports the package by its name, as a page of its own would; here that is the source.
+  resolve: {
+    alias: [
+      { find: /^animation-playground\/three$/, replacement: here('src/three/index.ts') },
+      { find: /^animation-playground$/, replacement: here('src/index.ts') },
+    ],
+  },
+  build: {
+    outDir: 'dist/app',
+    emptyOutDir: true,
+    chunkSizeWarningLimit: 1500,
+    modulePreload: { polyfill: false },
+    rollupOptions: { input: { editor: here('index.html'), embed: here('examples/embed/index.html') } },
+  },
 });

@@ -25,6 +25,8 @@ export interface FileActions {
   open(): Promise<void>;
   save(): Promise<void>;
   saveAs(): Promise<void>;
+  /** Writes the scene as glTF 2.0 (.glb); the scene file and its saved state are not touched. */
+  exportGltf(): Promise<void>;
 }
 
 /** A key press as the shortcuts read it (a DOM KeyboardEvent is one). */
@@ -174,6 +176,7 @@ export const ACTIONS: Action[] = [
   { id: 'open', label: 'Open…', menu: 'File', shortcuts: ['Ctrl+O'], run: ({ files }) => void files.open() },
   { id: 'save', label: 'Save', menu: 'File', shortcuts: ['Ctrl+S'], run: ({ files }) => void files.save() },
   { id: 'save-as', label: 'Save As…', menu: 'File', shortcuts: ['Ctrl+Shift+S'], run: ({ files }) => void files.saveAs() },
+  { id: 'export-gltf', label: 'Export glTF Binary (.glb)…', menu: 'File', run: ({ files }) => void files.exportGltf() },
 
   {
     id: 'undo',

@@ -4,8 +4,10 @@ import { SceneFileError } from '../io/SceneFileError.js';
 import { ReadCancelled, type ReadProgress, type Reading, readSceneFile, sceneFile } from './backgroundFiles.js';
 import { type RecentFile, rememberFile } from './recentFiles.js';
 import type { EditorSession } from '../editor/EditorSession.js';
+import { exportGltf } from '../three/gltf/exportGltf.js';
 
 const FILE_TYPES = [{ description: 'Animation Playground scene', accept: { 'application/xml': ['.apg.xml', '.xml'] } }];
+const GLB_TYPES = [{ description: 'glTF binary', accept: { 'model/gltf-binary': ['.glb'] } }];
 
 interface FilePickers {
   showOpenFilePicker?: (options: object) => Promise<FileSystemFileHandle[]>;
@@ -28,6 +30,8 @@ export class FileService {
   private reading: Reading | null = null;
   private openingState: Opening | null = null;
   private readonly openingListeners = new Set<() => void>();
+  /** Width over height of the view, which exported cameras take (the viewport sets it when it mounts). */
+  aspectRatio: () => number = () => 16 / 9;
 
   constructor(
     private readonly session: EditorSession,
@@ -166,6 +170,43 @@ export class FileService {
     const saving = this.startSave();
     download(await saving.file, suggested);
     saving.done(suggested);
+  }
+
+  /**
+   * File → Export glTF Binary: the scene's range, hidden objects left out, cameras with the view's aspect. Like Save,
+   * through the save picker where the browser has one (a cancel does nothing), otherwise as a download; a failure
+   * is reported and leaves no file.
+   */
+  async exportGltf(): Promise<void> {
+    const name = `${(this.session.fileName ?? 'scene').replace(/(\.apg)?\.xml$/i, '')}.glb`;
+    let handle: FileSystemFileHandle | null = null;
+    if (pickers().showSaveFilePicker) {
+      try {
+        handle = await pickers().showSaveFilePicker!({ suggestedName: name, types: GLB_TYPES });
+      } catch {
+        return;
+      }
+    }
+    let file: Blob;
+    try {
+      const { bytes } = exportGltf(this.session.scene, { name: name.slice(0, -4), aspectRatio: this.aspectRatio() });
+      file = new Blob([bytes as Uint8Array<ArrayBuffer>], { type: 'model/gltf-binary' });
+    } catch (error) {
+      this.report('Export failed', error instanceof Error ? error.message : String(error));
+      return;
+    }
+    if (!handle) {
+      download(file, name);
+      return;
+    }
+    const writable = await handle.createWritable();
+    try {
+      await writable.write(file);
+      await writable.close();
+    } catch (error) {
+      await writable.abort();
+      this.report('Export failed', String(error));
+    }
   }
 
   private async write(handle: FileSystemFileHandle): Promise<void> {

@@ -92,6 +92,11 @@ export class Viewport implements ViewControls {
     return { x, y, z };
   }
 
+  /** Width over height of the view. */
+  get aspect(): number {
+    return (this.container.clientWidth || 1) / (this.container.clientHeight || 1);
+  }
+
   get activeCamera(): Camera {
     return this.lookThrough !== null && this.views.has(this.lookThrough) ? this.sceneCamera : this.navigator.camera;
   }

@@ -23,7 +23,7 @@ function headless(): AppContext {
   return {
     session,
     viewport: null,
-    files: { newScene: () => {}, open: noFiles, save: noFiles, saveAs: noFiles },
+    files: { newScene: () => {}, open: noFiles, save: noFiles, saveAs: noFiles, exportGltf: noFiles },
     playback: new Playback(session, clock),
     graph: new GraphSession(session),
     graphEditorOpen: true,

@@ -55,9 +55,10 @@ export function App({ session }: { session: EditorSession }) {
 
   useEffect(() => {
     const v = new Viewport(viewportHost.current!, session);
+    app.files.aspectRatio = () => v.aspect;
     setViewport(v);
     return () => v.dispose();
-  }, [session]);
+  }, [app, session]);
 
   useEffect(() => {
     const autosave = new Autosave(session);

@@ -1,0 +1,54 @@
+/**
+ * A plain three.js page that plays a scene file: read it with readScene, build it with createPlayer, and pose it
+ * at the frame the clock says. The scene's first camera looks at it, as in the editor's renders.
+ *
+ * Query parameters: `scene` (a URL; the bouncing ball by default), `frame` (show that frame and stop), `width` and
+ * `height` (a fixed picture size instead of the window's).
+ */
+import { PerspectiveCamera, Scene, WebGLRenderer } from 'three';
+import { readScene } from 'animation-playground';
+import { BACKGROUND, CAMERA_LENS, createLights, createPlayer } from 'animation-playground/three';
+
+const query = new URLSearchParams(location.search);
+const url = query.get('scene') ?? new URL('../bouncing-ball.apg.xml', import.meta.url).href;
+const scene = readScene(await (await fetch(url)).text());
+
+const player = createPlayer(scene);
+const world = new Scene();
+world.background = BACKGROUND;
+world.add(player.root, ...createLights());
+
+// Through the scene's camera, or from above and in front when it has none.
+let camera = player.camera();
+if (!camera) {
+  camera = new PerspectiveCamera(CAMERA_LENS.fov, 1, CAMERA_LENS.near, CAMERA_LENS.far);
+  camera.position.set(8, 6, 10);
+  camera.lookAt(0, 0, 0);
+}
+
+const renderer = new WebGLRenderer({ antialias: true });
+renderer.setPixelRatio(query.has('width') ? 1 : devicePixelRatio);
+document.body.append(renderer.domElement);
+const resize = () => {
+  const width = Number(query.get('width') ?? innerWidth);
+  const height = Number(query.get('height') ?? innerHeight);
+  renderer.setSize(width, height);
+  camera.aspect = width / height;
+  camera.updateProjectionMatrix();
+};
+addEventListener('resize', resize);
+resize();
+
+const { frameStart, frameEnd, framesPerSecond } = scene.time;
+if (query.has('frame')) {
+  player.setFrame(Number(query.get('frame')));
+  renderer.render(world, camera);
+  document.body.dataset.ready = 'true';
+} else {
+  // Loop the scene's range in real time.
+  const length = frameEnd - frameStart + 1;
+  renderer.setAnimationLoop((milliseconds) => {
+    player.setFrame(frameStart + ((milliseconds / 1000) * framesPerSecond) % length);
+    renderer.render(world, camera);
+  });
+}

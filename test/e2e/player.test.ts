@@ -1,0 +1,80 @@
+import { readFileSync } from 'node:fs';
+import validator from 'gltf-validator';
+import { unzipSync } from 'fflate';
+import type { Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { pg, startApp } from './app.js';
+
+const BALL = readFileSync('examples/bouncing-ball.apg.xml', 'utf8');
+let app: Awaited<ReturnType<typeof startApp>>;
+
+beforeAll(async () => {
+  app = await startApp(4319);
+});
+afterAll(() => app?.stop());
+
+/** The share of pixels of two PNGs (same size) whose colour differs by more than `threshold` in any channel. */
+async function differingShare(page: Page, a: Uint8Array, b: Uint8Array, threshold: number): Promise<number> {
+  return page.evaluate(
+    async ([first, second, limit]) => {
+      const pixels = async (base64: string) => {
+        const bytes = Uint8Array.from(atob(base64), (c) => c.charCodeAt(0));
+        const bitmap = await createImageBitmap(new Blob([bytes], { type: 'image/png' }));
+        const canvas = new OffscreenCanvas(bitmap.width, bitmap.height);
+        const g = canvas.getContext('2d')!;
+        g.drawImage(bitmap, 0, 0);
+        return g.getImageData(0, 0, bitmap.width, bitmap.height);
+      };
+      const [x, y] = await Promise.all([pixels(first as string), pixels(second as string)]);
+      if (x.width !== y.width || x.height !== y.height) return 1;
+      let differing = 0;
+      for (let i = 0; i < x.data.length; i += 4) {
+        const d = Math.max(...[0, 1, 2].map((c) => Math.abs(x.data[i + c]! - y.data[i + c]!)));
+        if (d > (limit as number)) differing++;
+      }
+      return differing / (x.width * x.height);
+    },
+    [Buffer.from(a).toString('base64'), Buffer.from(b).toString('base64'), threshold] as const,
+  );
+}
+
+describe('a scene leaves the editor', () => {
+  it("the three.js player page shows the editor's frame export of the same frame and camera", async () => {
+    const page = await app.open();
+    await pg(page, (p, text) => p.loadSceneXML(text, 'bouncing-ball.apg.xml'), BALL);
+    await page.getByRole('menuitem', { name: 'Render' }).click();
+    await page.getByRole('menuitem', { name: 'Export Frames…' }).click();
+    const dialog = page.getByRole('dialog', { name: 'Export frames' });
+    for (const [field, value] of [['First frame', '14'], ['Last frame', '14'], ['Width', '320'], ['Height', '200']]) {
+      await dialog.getByRole('spinbutton', { name: field }).fill(value!);
+    }
+    await dialog.getByRole('combobox', { name: 'Camera' }).selectOption({ label: 'Camera' });
+    const [download] = await Promise.all([page.waitForEvent('download'), dialog.getByRole('button', { name: 'Export .zip' }).click()]);
+    const zip = unzipSync(new Uint8Array(readFileSync(await download.path())));
+    const editorFrame = Object.values(zip)[0]!;
+
+    const player = await app.open();
+    await player.goto(`${app.url}examples/embed/?frame=14&width=320&height=200`);
+    await player.waitForSelector('body[data-ready="true"]');
+    const playerFrame = await player.locator('canvas').screenshot();
+    // Antialiasing may differ along edges: at most 1 % of the pixels by more than 8/255.
+    expect(await differingShare(player, editorFrame, playerFrame, 8)).toBeLessThanOrEqual(0.01);
+    // And the picture is not empty: another frame differs from it (the ball has moved).
+    await player.goto(`${app.url}examples/embed/?frame=2&width=320&height=200`);
+    await player.waitForSelector('body[data-ready="true"]');
+    expect(await differingShare(player, editorFrame, await player.locator('canvas').screenshot(), 8)).toBeGreaterThan(0.001);
+    expect(app.errors).toEqual([]);
+  });
+
+  it('File → Export glTF Binary downloads a valid .glb named after the scene, and leaves it unsaved as it was', async () => {
+    const page = await app.open();
+    await pg(page, (p, text) => p.loadSceneXML(text, 'bouncing-ball.apg.xml'), BALL);
+    await page.getByRole('menuitem', { name: 'File' }).click();
+    const [download] = await Promise.all([page.waitForEvent('download'), page.getByRole('menuitem', { name: 'Export glTF Binary (.glb)…' }).click()]);
+    expect(download.suggestedFilename()).toBe('bouncing-ball.glb');
+    const report = await validator.validateBytes(new Uint8Array(readFileSync(await download.path())));
+    expect([report.issues.numErrors, report.issues.numWarnings]).toEqual([0, 0]);
+    expect(await pg(page, (p) => p.isModified())).toBe(false);
+    expect(app.errors).toEqual([]);
+  });
+});
