@@ -1,13 +1,15 @@
 import { type EulerOrder, Euler, Matrix4, Quaternion, Vector3 } from 'three';
-import type { RotationOrder } from '../core/types.js';
+import { ROTATION_ORDERS, type RotationOrder } from '../core/types.js';
 
 /**
  * Our order names say which axis turns first ('XYZ': X, then Y, then Z, the matrix Rz·Ry·Rx, as in Maya and
  * Blender); three.js names a matrix product left to right ('ZYX' is Rz·Ry·Rx). So the name is reversed.
  */
 export function threeOrder(order: RotationOrder): EulerOrder {
-  return order.split('').reverse().join('') as EulerOrder;
+  return THREE_ORDERS[order];
 }
+
+const THREE_ORDERS = Object.fromEntries(ROTATION_ORDERS.map((o) => [o, o.split('').reverse().join('')])) as Record<RotationOrder, EulerOrder>;
 
 export const DEGREES = Math.PI / 180;
 

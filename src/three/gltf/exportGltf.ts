@@ -163,9 +163,6 @@ export function exportGltf(scene: Scene, options: GltfExportOptions = {}): GltfE
     if (toSample.length > 0) {
       const sampled = sampleTracks(scene, evaluator, toSample, { start, end, subframes, framesPerSecond: fps });
       for (const track of sampled) {
-        if (track.times.some((t, i) => i > 0 && !(t > track.times[i - 1]!))) {
-          throw new GltfExportError(`frames ${start} to ${end} at ${fps} fps with ${subframes} subframes give times too close for glTF's 32-bit times`);
-        }
         let input = sampledInputs.get(track.times);
         if (input === undefined) {
           input = builder.addAnimationData(track.times, 'SCALAR', true);

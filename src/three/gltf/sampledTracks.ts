@@ -50,7 +50,7 @@ export function sampleFrames({ start, end, subframes }: SampleRange): number[] {
 
 /**
  * Samples every requested track at every frame (and subframe) as cubic Hermite samples whose tangents are the
- * curve's own slopes on either side (each from two evaluations a ten-thousandth of a frame apart), so that between
+ * curve's own slopes on either side (from evaluations a ten-thousandth of a frame before and after), so that between
  * two frames the glTF follows the curve instead of cutting its corners. Rotations are quaternions (three.js and
  * Blender normalise what they interpolate), each in the hemisphere of the one before so that playback turns the
  * short way. Where a channel may jump at a key (the end of a CONSTANT segment, or of an eased one, whose equations
@@ -137,6 +137,7 @@ function grid(baseFrames: readonly number[], { jumps, corners, verticals }: Feat
         marks.push(BEFORE_JUMP | vertical);
       }
     }
+    // Frames closer than 32-bit times tell apart (far into a long range) keep the first one's sample.
     if (times.length > 0 && !(time > times[times.length - 1]!)) continue;
     frames.push(frame);
     times.push(time);
@@ -145,7 +146,7 @@ function grid(baseFrames: readonly number[], { jumps, corners, verticals }: Feat
   return { frames, times: Float32Array.from(times), marks: Uint8Array.from(marks) };
 }
 
-/** A ten-thousandth of a frame: close enough for a slope good to 1e-5 frames, far enough for no rounding trouble. */
+/** A ten-thousandth of a frame: near enough for a slope good to 1e-4 of itself, far enough for no rounding trouble. */
 const SLOPE_STEP = 1e-4;
 
 function samplePass(
@@ -158,43 +159,55 @@ function samplePass(
 ): SampledTrack[] {
   const n = frames.length;
   const tracks: SampledTrack[] = requests.map((r) => ({ ...r, times, interpolation: 'CUBICSPLINE', values: new Float32Array(n * 3 * width(r.path)) }));
-  const readers = tracks.map((track) => trackReader(scene, track, indexById));
+  // Translations and scales read three values straight from the evaluation; rotations go through a quaternion.
+  const vectors = tracks
+    .filter((t) => t.path !== 'rotation')
+    .map((t) => {
+      const p = t.object.pivot;
+      const first = indexById.get(t.object.id)! * 9 + (t.path === 'scale' ? 6 : 0);
+      return { out: t.values, first, offsets: t.path === 'translation' ? [p.x, p.y, p.z] : [0, 0, 0] };
+    });
+  const rotations = tracks.filter((t) => t.path === 'rotation').map((t) => ({ out: t.values, read: quaternionReader(scene, t.object, indexById) }));
   const now = new Float64Array(length);
   const before = new Float64Array(length);
-  const justBefore = new Float64Array(length);
   const after = new Float64Array(length);
-  const [v0, vb2, vb1, va] = [0, 0, 0, 0].map(() => [0, 0, 0, 0]) as [number[], number[], number[], number[]];
-  const fps = scene.time.framesPerSecond;
+  const q0 = new Float64Array(4);
+  const qb = new Float64Array(4);
+  const qa = new Float64Array(4);
+  const perSecond = scene.time.framesPerSecond / SLOPE_STEP;
   for (let j = 0; j < n; j++) {
     const frame = frames[j]!;
     fill(frame, now);
-    // Both points of the slope coming in lie before the sample: at a key the value is already the next piece's.
-    fill(frame - 2 * SLOPE_STEP, before);
-    fill(frame - SLOPE_STEP, justBefore);
+    fill(frame - SLOPE_STEP, before);
     fill(frame + SLOPE_STEP, after);
-    const inUsed = j > 0 && (marks[j]! & JUMP) === 0;
-    const outUsed = j < n - 1 && (marks[j]! & BEFORE_JUMP) === 0;
-    tracks.forEach((track, t) => {
-      const read = readers[t]!;
-      const w = width(track.path);
-      const out = track.values;
-      const at = j * 3 * w;
-      read(now, v0);
-      read(before, vb2);
-      read(justBefore, vb1);
-      read(after, va);
-      if (w === 4) {
-        // Each quaternion in the hemisphere of the sample before, so that playback turns the short way; the
-        // points a slope is taken from in the hemisphere of their sample.
-        if (j > 0) alignQuaternion(v0, out, at - 3 * w + w);
-        for (const q of [vb2, vb1, va]) alignQuaternion(q, v0, 0);
+    // At a jump the value is the next piece's already, so the slope coming in is meaningless there (and kept 0).
+    const into = j > 0 && (marks[j]! & JUMP) === 0 ? perSecond : 0;
+    const onward = j < n - 1 && (marks[j]! & BEFORE_JUMP) === 0 ? perSecond : 0;
+    for (const { out, first, offsets } of vectors) {
+      const k = j * 9;
+      for (let c = 0; c < 3; c++) {
+        const i = first + c;
+        out[k + c] = (now[i]! - before[i]!) * into;
+        out[k + 3 + c] = now[i]! + offsets[c]!;
+        out[k + 6 + c] = (after[i]! - now[i]!) * onward;
       }
-      for (let c = 0; c < w; c++) {
-        out[at + c] = inUsed ? ((vb1[c]! - vb2[c]!) / SLOPE_STEP) * fps : 0;
-        out[at + w + c] = v0[c]!;
-        out[at + 2 * w + c] = outUsed ? ((va[c]! - v0[c]!) / SLOPE_STEP) * fps : 0;
+    }
+    for (const { out, read } of rotations) {
+      const k = j * 12;
+      read(now, q0);
+      read(before, qb);
+      read(after, qa);
+      // Each quaternion in the hemisphere of the sample before, so that playback turns the short way; the points a
+      // slope is taken from in the hemisphere of their sample.
+      if (j > 0) alignQuaternion(q0, out, k - 8);
+      alignQuaternion(qb, q0, 0);
+      alignQuaternion(qa, q0, 0);
+      for (let c = 0; c < 4; c++) {
+        out[k + c] = (q0[c]! - qb[c]!) * into;
+        out[k + 4 + c] = q0[c]!;
+        out[k + 8 + c] = (qa[c]! - q0[c]!) * onward;
       }
-    });
+    }
   }
   for (const track of tracks) limitTangents(track, marks);
   return tracks;
@@ -227,29 +240,13 @@ function width(path: Path): number {
 }
 
 /**
- * What a track takes from one evaluation of the scene (nine values an object): the translation with its pivot,
- * the scale, or the rotation as a quaternion (Euler angles in the object's order, or a camera aimed at its target).
+ * The rotation of an object in one evaluation of the scene (nine values an object), as a quaternion: its Euler angles
+ * in its order, or for a camera its aim at its target.
  */
-function trackReader(scene: Scene, track: SampleRequest, indexById: ReadonlyMap<number, number>): (values: Float64Array, out: number[]) => void {
-  const object = track.object;
+function quaternionReader(scene: Scene, object: SceneObject, indexById: ReadonlyMap<number, number>): (values: Float64Array, out: Float64Array) => void {
   const v = indexById.get(object.id)! * 9;
-  const p = object.pivot;
-  if (track.path === 'translation') {
-    return (values, out) => {
-      out[0] = values[v]! + p.x;
-      out[1] = values[v + 1]! + p.y;
-      out[2] = values[v + 2]! + p.z;
-    };
-  }
-  if (track.path === 'scale') {
-    return (values, out) => {
-      out[0] = values[v + 6]!;
-      out[1] = values[v + 7]!;
-      out[2] = values[v + 8]!;
-    };
-  }
   const q = new Quaternion();
-  const write = (out: number[]) => {
+  const write = (out: Float64Array) => {
     out[0] = q.x;
     out[1] = q.y;
     out[2] = q.z;
@@ -261,6 +258,7 @@ function trackReader(scene: Scene, track: SampleRequest, indexById: ReadonlyMap<
       write(out);
     };
   }
+  const p = object.pivot;
   const target = scene.requireObject(object.target!);
   const t = indexById.get(target.id)! * 9;
   const eye = new Vector3();
@@ -274,7 +272,7 @@ function trackReader(scene: Scene, track: SampleRequest, indexById: ReadonlyMap<
 }
 
 /** Negates quaternion `q` when it lies in the other hemisphere from the one at `reference[offset]`. */
-function alignQuaternion(q: number[], reference: ArrayLike<number>, offset: number): void {
+function alignQuaternion(q: Float64Array, reference: ArrayLike<number>, offset: number): void {
   const dot = q[0]! * reference[offset]! + q[1]! * reference[offset + 1]! + q[2]! * reference[offset + 2]! + q[3]! * reference[offset + 3]!;
   if (dot < 0) for (let c = 0; c < 4; c++) q[c] = -q[c]!;
 }

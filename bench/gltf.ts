@@ -1,0 +1,116 @@
+/**
+ * glTF export benchmark, on the evaluation benchmark's scene (10,000 cubes × 9 channels × 10 Bezier keys, frames 0
+ * to 216): our exportGltf writing the .glb from the scene (classifying every curve, sampling what no sampler writes
+ * exactly, the meshes and the JSON), beside three.js's own GLTFExporter writing a .glb of the same objects and the same animation
+ * given to it as an AnimationClip of sampled tracks (position, quaternion and scale per object at every frame,
+ * sampled beforehand and not timed). Both in this process, interleaved; medians (target: ours at most theirs).
+ *
+ * Run: npm run bench:gltf  (or node --import tsx bench/gltf.ts [objects] [rounds])
+ */
+import {
+  AnimationClip,
+  BoxGeometry,
+  Mesh,
+  MeshStandardMaterial,
+  Quaternion,
+  QuaternionKeyframeTrack,
+  Scene as ThreeScene,
+  VectorKeyframeTrack,
+} from 'three';
+import { GLTFExporter } from 'three/examples/jsm/exporters/GLTFExporter.js';
+import { Evaluator } from '../src/core/Evaluator.js';
+import type { Scene } from '../src/core/Scene.js';
+import { exportGltf } from '../src/three/gltf/exportGltf.js';
+import { eulerQuaternion } from '../src/three/rotation.js';
+import { buildScene, keyFrames, keyValues } from './evaluationScene.js';
+import { format, median } from './stats.js';
+
+const OBJECTS = Number(process.argv[2] ?? 10_000);
+const ROUNDS = Number(process.argv[3] ?? 5);
+
+// GLTFExporter reads its result back through FileReader, which Node does not have: the smallest stand-in.
+class NodeFileReader {
+  result: ArrayBuffer | string | null = null;
+  onloadend: (() => void) | null = null;
+  readAsArrayBuffer(blob: Blob) {
+    void blob.arrayBuffer().then((buffer) => {
+      this.result = buffer;
+      this.onloadend?.();
+    });
+  }
+  readAsDataURL(blob: Blob) {
+    void blob.arrayBuffer().then((buffer) => {
+      this.result = `data:${blob.type};base64,${Buffer.from(buffer).toString('base64')}`;
+      this.onloadend?.();
+    });
+  }
+}
+(globalThis as unknown as { FileReader: unknown }).FileReader = NodeFileReader;
+
+/** The same scene as three.js objects with its animation sampled at every frame, as GLTFExporter takes it. */
+function referenceScene(scene: Scene): { root: ThreeScene; clip: AnimationClip } {
+  const { frameStart, frameEnd, framesPerSecond } = scene.time;
+  const frames = Array.from({ length: frameEnd - frameStart + 1 }, (_, i) => frameStart + i);
+  const times = frames.map((f) => (f - frameStart) / framesPerSecond);
+  const evaluator = new Evaluator(scene);
+  const values = new Float64Array(evaluator.outputLength);
+  const n = scene.objects.length;
+  const position = scene.objects.map(() => new Float32Array(frames.length * 3));
+  const rotation = scene.objects.map(() => new Float32Array(frames.length * 4));
+  const scale = scene.objects.map(() => new Float32Array(frames.length * 3));
+  const q = new Quaternion();
+  frames.forEach((frame, j) => {
+    evaluator.evaluate(frame, values);
+    for (let i = 0; i < n; i++) {
+      const v = i * 9;
+      position[i]!.set(values.subarray(v, v + 3), j * 3);
+      eulerQuaternion(values[v + 3]!, values[v + 4]!, values[v + 5]!, scene.objects[i]!.rotationOrder, q);
+      rotation[i]!.set([q.x, q.y, q.z, q.w], j * 4);
+      scale[i]!.set(values.subarray(v + 6, v + 9), j * 3);
+    }
+  });
+  const root = new ThreeScene();
+  const geometry = new BoxGeometry(1, 1, 1);
+  const material = new MeshStandardMaterial({ color: 0xcccccc });
+  const tracks = scene.objects.flatMap((object, i) => {
+    const mesh = new Mesh(geometry, material);
+    mesh.name = `Cube${i}`;
+    root.add(mesh);
+    return [
+      new VectorKeyframeTrack(`${mesh.name}.position`, times, position[i]!),
+      new QuaternionKeyframeTrack(`${mesh.name}.quaternion`, times, rotation[i]!),
+      new VectorKeyframeTrack(`${mesh.name}.scale`, times, scale[i]!),
+    ];
+  });
+  return { root, clip: new AnimationClip('Animation', -1, tracks) };
+}
+
+const scene = buildScene(keyValues(OBJECTS));
+// The whole animation: from the first key to the last.
+scene.setTime({ frameStart: keyFrames[0]!, frameEnd: keyFrames[keyFrames.length - 1]!, framesPerSecond: 24 });
+const reference = referenceScene(scene);
+const exporter = new GLTFExporter();
+
+const ours: number[] = [];
+const theirs: number[] = [];
+let ourBytes = 0;
+let theirBytes = 0;
+for (let round = 0; round < ROUNDS; round++) {
+  let t0 = performance.now();
+  const { bytes, tracks } = exportGltf(scene, { name: 'bench' });
+  ours.push(performance.now() - t0);
+  ourBytes = bytes.length;
+  if (round === 0) console.log(`ours: tracks ${JSON.stringify(tracks)}`);
+
+  t0 = performance.now();
+  const glb = (await exporter.parseAsync(reference.root, { binary: true, animations: [reference.clip] })) as ArrayBuffer;
+  theirs.push(performance.now() - t0);
+  theirBytes = glb.byteLength;
+}
+
+const a = median(ours);
+const b = median(theirs);
+console.log(`glTF export of ${OBJECTS} objects, ${scene.time.frameEnd - scene.time.frameStart + 1} frames, ${ROUNDS} rounds`);
+console.log(`  exportGltf (from the scene)             median ${format(a)} ms   ${(ourBytes / 1e6).toFixed(1)} MB`);
+console.log(`  three.js GLTFExporter (sampled clip)    median ${format(b)} ms   ${(theirBytes / 1e6).toFixed(1)} MB`);
+console.log(`  ratio ours / theirs: ${(a / b).toFixed(2)} (target ≤ 1)`);
