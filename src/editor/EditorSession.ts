@@ -8,6 +8,7 @@ import type { Scene } from '../core/Scene.js';
 import type { SceneObject } from '../core/SceneObject.js';
 import { EditDrag } from './EditDrag.js';
 import { type ChannelEdit, type KeyingPlan, type PropertyEdit, keyCommand, planEdit } from './keying.js';
+import { MotionPaths } from './MotionPaths.js';
 import { Selection } from './Selection.js';
 
 export type Tool = 'select' | 'translate' | 'rotate' | 'scale' | 'pivot';
@@ -43,6 +44,8 @@ export class EditorSession {
   history!: History;
   evaluator!: Evaluator;
   readonly selection = new Selection();
+  /** The paths of the selected objects' pivots, for the viewport to draw. */
+  readonly motionPaths = new MotionPaths(this);
   private state: EditorState = { tool: 'translate', autoKey: false, playing: false, loop: true, fileName: null, viewRange: { start: 0, end: 48 } };
   /** Values shown instead of the curve until the frame changes (Blender's behaviour without auto-key). */
   private readonly overrides = new Map<number, number>();

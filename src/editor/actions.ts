@@ -259,6 +259,32 @@ export const ACTIONS: Action[] = [
     run: (app) => app.toggleGraphEditor(),
     checked: (app) => app.graphEditorOpen,
   },
+  {
+    id: 'motion-paths',
+    separator: true,
+    label: 'Motion Paths',
+    menu: 'View',
+    run: ({ session }) => session.motionPaths.setShown(!session.motionPaths.shown),
+    checked: ({ session }) => session.motionPaths.shown,
+  },
+  {
+    id: 'motion-paths-scene-range',
+    label: 'Motion Paths Over the Scene Range',
+    menu: 'View',
+    run: ({ session }) => {
+      const paths = session.motionPaths;
+      paths.setRange(paths.range.kind === 'scene' ? { kind: 'around', before: 24, after: 24 } : { kind: 'scene' });
+    },
+    checked: ({ session }) => session.motionPaths.range.kind === 'scene',
+  },
+  {
+    id: 'motion-path-pin',
+    label: 'Keep Motion Path of Selected',
+    menu: 'View',
+    enabled: hasSelection,
+    run: ({ session }) => session.motionPaths.togglePinned(session.selection.all),
+    checked: ({ session }) => session.selection.all.length > 0 && session.selection.all.every((id) => session.motionPaths.isPinned(id)),
+  },
   { id: 'frame-selected', separator: true, label: 'Frame Selected', menu: 'View', shortcuts: ['F'], run: ({ viewport }) => viewport?.frameObjects(false) },
   { id: 'frame-all', label: 'Frame All', menu: 'View', shortcuts: ['A', 'Home'], run: ({ viewport }) => viewport?.frameObjects(true) },
   { id: 'view-perspective', separator: true, label: 'Perspective', menu: 'View', shortcuts: ['5'], run: ({ viewport }) => viewport?.setView('perspective') },

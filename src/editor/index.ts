@@ -5,6 +5,7 @@
 export { EditorSession, type Tool, type ChannelState, type FrameRange } from './EditorSession.js';
 export { EditDrag } from './EditDrag.js';
 export { Selection } from './Selection.js';
+export { MotionPaths, type MotionPath, type MotionPathRange, MAX_PATH_FRAMES } from './MotionPaths.js';
 export { Playback, type FrameClock, ANIMATION_FRAME_CLOCK } from './Playback.js';
 export { type ChannelEdit, type PropertyEdit, type KeyingPlan, planEdit, keyCommand } from './keying.js';
 export { GraphSession, type CurveRef, type Hit, type GraphDrag, channelName } from './GraphSession.js';

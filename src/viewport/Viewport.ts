@@ -20,6 +20,7 @@ import type { EditorSession } from '../editor/EditorSession.js';
 import type { ViewControls, ViewName } from '../editor/actions.js';
 import { CameraNavigator } from './CameraNavigator.js';
 import { Manipulator } from './Manipulator.js';
+import { MotionPathView } from './MotionPathView.js';
 import { ObjectView } from './ObjectView.js';
 import { poseNodes } from '../three/ObjectNode.js';
 import { CAMERA_LENS } from '../three/shapes.js';
@@ -46,6 +47,7 @@ export class Viewport implements ViewControls {
   /** A scene camera to look through, or null for the viewport's own camera. */
   lookThrough: number | null = null;
   private readonly sceneCamera = new PerspectiveCamera(CAMERA_LENS.fov, 1, CAMERA_LENS.near, CAMERA_LENS.far);
+  private readonly motionPaths = new MotionPathView();
   private grid!: GridHelper;
   private axes!: AxesHelper;
   private readonly targetLines = new Map<number, Line>();
@@ -83,6 +85,7 @@ export class Viewport implements ViewControls {
   dispose(): void {
     this.unsubscribe.forEach((u) => u());
     this.resizeObserver.disconnect();
+    this.motionPaths.dispose();
     this.renderer.dispose();
     this.renderer.domElement.remove();
   }
@@ -138,6 +141,7 @@ export class Viewport implements ViewControls {
     const t0 = performance.now();
     this.applyFrame(this.session.frame);
     const t1 = performance.now();
+    this.motionPaths.update(this.session.motionPaths.paths(), this.session.frame);
     this.manipulator.sync();
     this.renderer.render(this.scene3d, this.activeCamera);
     const t2 = performance.now();
@@ -312,16 +316,17 @@ export class Viewport implements ViewControls {
   private addStage(): void {
     this.grid = new GridHelper(40, 40, 0x5a5f68, 0x3a3e45);
     this.axes = new AxesHelper(1.5);
-    this.scene3d.add(this.grid, this.axes, ...createLights());
+    this.scene3d.add(this.grid, this.axes, this.motionPaths.group, ...createLights());
   }
 
   /**
-   * Shows or hides what only the editor draws: the grid, the axes, camera bodies, locators and the lines from
-   * cameras to their targets. Renders leave them out.
+   * Shows or hides what only the editor draws: the grid, the axes, motion paths, camera bodies, locators and the
+   * lines from cameras to their targets. Renders leave them out.
    */
   private showHelpers(shown: boolean): void {
     this.grid.visible = shown;
     this.axes.visible = shown;
+    this.motionPaths.group.visible = shown;
     for (const view of this.views.values()) view.showHelper(shown);
     for (const line of this.targetLines.values()) line.visible = shown;
   }

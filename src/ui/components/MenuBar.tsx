@@ -52,7 +52,7 @@ export function MenuBar({ app }: { app: UiContext }) {
                         a.run(app);
                       }}
                     >
-                      <span className="check">{checked ? '✓' : ''}</span>
+                      <span className="check" aria-hidden="true">{checked ? '✓' : ''}</span>
                       <span className="label">{a.label}</span>
                       <span className="shortcut">{a.shortcuts?.[0] ?? ''}</span>
                     </button>

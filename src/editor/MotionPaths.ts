@@ -1,0 +1,130 @@
+import type { EditorSession } from './EditorSession.js';
+
+/** The path of one object's pivot through the world, frame by frame. */
+export interface MotionPath {
+  readonly objectId: number;
+  /** The first and last frame of the path (whole frames). */
+  readonly start: number;
+  readonly end: number;
+  /** x, y, z of the pivot at every frame from start to end. */
+  readonly points: Float64Array;
+  /** The frames in start..end where the object has a translation key: drawn larger. */
+  readonly keyFrames: readonly number[];
+}
+
+/** Which frames a path covers: a window around the current frame, or the scene's range. */
+export type MotionPathRange = { readonly kind: 'around'; readonly before: number; readonly after: number } | { readonly kind: 'scene' };
+
+/** More frames than a path would ever be drawn with: a bound on the work one update can cost. */
+export const MAX_PATH_FRAMES = 100_000;
+
+/**
+ * Motion paths: where the pivots of the selected objects (and of objects whose path is pinned) go over a range of
+ * frames, so that spacing and arcs can be judged in the viewport. The pivot is where the object's rotation and scale
+ * act about, so its world position is translation plus pivot whatever the object's rotation and scale. Paths are
+ * computed when asked for and kept until the document, the selection or (for a window around it) the current frame
+ * changes, so a view may ask every frame; a drag of a key changes the document, and the path follows it live.
+ */
+export class MotionPaths {
+  private shownState = false;
+  private rangeState: MotionPathRange = { kind: 'around', before: 24, after: 24 };
+  private readonly pinnedIds = new Set<number>();
+  private cache: { version: number; frame: number; paths: readonly MotionPath[] } | null = null;
+  /** Paths computed since construction: what an update costs, for tests and benchmarks. */
+  computed = 0;
+
+  constructor(private readonly session: EditorSession) {}
+
+  /** Whether the selected objects show their paths (View → Motion Paths). */
+  get shown(): boolean {
+    return this.shownState;
+  }
+
+  setShown(shown: boolean): void {
+    this.shownState = shown;
+    this.invalidate();
+  }
+
+  get range(): MotionPathRange {
+    return this.rangeState;
+  }
+
+  setRange(range: MotionPathRange): void {
+    if (range.kind === 'around' && !(range.before >= 0 && range.after >= 0 && range.before + range.after < MAX_PATH_FRAMES)) {
+      throw new RangeError(`a motion path window takes 0 to ${MAX_PATH_FRAMES} frames before and after, not ${range.before} and ${range.after}`);
+    }
+    this.rangeState = range;
+    this.invalidate();
+  }
+
+  /** Whether an object shows its path even when it is not selected. */
+  isPinned(id: number): boolean {
+    return this.pinnedIds.has(id);
+  }
+
+  /** Pins or unpins the path of each object given: pinned if any of them was not. */
+  togglePinned(ids: readonly number[]): void {
+    const pin = ids.some((id) => !this.pinnedIds.has(id));
+    for (const id of ids) {
+      if (pin) this.pinnedIds.add(id);
+      else this.pinnedIds.delete(id);
+    }
+    this.invalidate();
+  }
+
+  /** The paths to draw now. The same array until something they depend on changes. */
+  paths(): readonly MotionPath[] {
+    const { session } = this;
+    const frame = this.rangeState.kind === 'around' ? session.frame : 0;
+    if (this.cache && this.cache.version === session.version && this.cache.frame === frame) return this.cache.paths;
+    const scene = session.scene;
+    const ids = new Set([...(this.shownState ? session.selection.all : []), ...this.pinnedIds]);
+    const paths: MotionPath[] = [];
+    for (const id of ids) {
+      const object = scene.object(id);
+      if (object) paths.push(this.compute(id));
+    }
+    this.cache = { version: session.version, frame, paths };
+    return paths;
+  }
+
+  /** The path of one object over the current range, straight from the Evaluator. */
+  compute(id: number): MotionPath {
+    const { scene, evaluator } = this.session;
+    const object = scene.requireObject(id);
+    const [start, end] = this.frames();
+    const points = new Float64Array((end - start + 1) * 3);
+    const { x, y, z } = object.pivot;
+    for (let f = start, i = 0; f <= end; f++, i += 3) {
+      points[i] = evaluator.evaluateChannel(id, 0, f) + x;
+      points[i + 1] = evaluator.evaluateChannel(id, 1, f) + y;
+      points[i + 2] = evaluator.evaluateChannel(id, 2, f) + z;
+    }
+    const keyFrames = new Set<number>();
+    for (const channel of object.channels.slice(0, 3)) {
+      for (let k = 0; k < channel.keyCount; k++) {
+        const f = channel.frame(k);
+        if (f >= start && f <= end) keyFrames.add(f);
+      }
+    }
+    this.computed++;
+    return { objectId: id, start, end, points, keyFrames: [...keyFrames].sort((a, b) => a - b) };
+  }
+
+  /** The whole frames the paths cover now. */
+  private frames(): [number, number] {
+    const range = this.rangeState;
+    if (range.kind === 'scene') {
+      const { frameStart, frameEnd } = this.session.scene.time;
+      const start = Math.ceil(frameStart);
+      return [start, Math.max(start, Math.min(Math.floor(frameEnd), start + MAX_PATH_FRAMES - 1))];
+    }
+    const frame = Math.round(this.session.frame);
+    return [frame - Math.round(range.before), frame + Math.round(range.after)];
+  }
+
+  private invalidate(): void {
+    this.cache = null;
+    this.session.changed();
+  }
+}
