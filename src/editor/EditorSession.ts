@@ -108,7 +108,17 @@ export class EditorSession {
     this.notifyPending = true;
     queueMicrotask(() => {
       this.notifyPending = false;
-      for (const listener of this.listeners) listener();
+      // Every view hears of the change even when one of them fails on it: a view left behind would show another
+      // document than the rest. The failure is raised afterwards, where the page reports errors.
+      for (const listener of this.listeners) {
+        try {
+          listener();
+        } catch (error) {
+          queueMicrotask(() => {
+            throw error;
+          });
+        }
+      }
     });
   }
 

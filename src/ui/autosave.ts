@@ -6,6 +6,8 @@ import { STORES, transact } from './storage.js';
 /** One autosave: the scene file at a moment, and whether it held changes not saved to a file. */
 export interface AutosaveEntry {
   id?: number;
+  /** The tab that wrote it (see tabId); autosaves from before tabs were told apart have none. */
+  tab?: string;
   time: number;
   fileName: string | null;
   text: string;
@@ -13,8 +15,60 @@ export interface AutosaveEntry {
   unsaved: boolean;
 }
 
-/** Autosaves kept (a ring: the oldest goes when a new one comes). */
+/** Autosaves kept per tab (a ring: the oldest goes when a new one comes). */
 export const AUTOSAVE_RING = 5;
+/** Autosaves kept of all tabs together: beyond it the oldest go, but never a tab's newest. */
+export const AUTOSAVE_LIMIT = 40;
+
+/** Whether autosave works; when it does not, why, in words for the user. */
+export type AutosaveStatus = { readonly working: true } | { readonly working: false; readonly reason: string };
+
+const TAB_KEY = 'animation-playground-tab';
+const LOCK_PREFIX = 'animation-playground-tab:';
+
+/**
+ * This tab's id: kept in sessionStorage, so a reload of the tab keeps it and a new tab gets a new one. A tab
+ * duplicated by the browser copies sessionStorage; announceTab gives the copy an id of its own.
+ */
+export function tabId(): string {
+  let id = sessionStorage.getItem(TAB_KEY);
+  if (!id) {
+    id = crypto.randomUUID();
+    sessionStorage.setItem(TAB_KEY, id);
+  }
+  return id;
+}
+
+/**
+ * Holds a Web Lock named after this tab for as long as the page lives, so that other tabs can tell its autosaves
+ * from those of a tab that is gone. Resolves with the tab's id once the lock is held (a new id when another live tab
+ * holds this one's: a duplicated tab). Without Web Locks every other tab looks gone, as before tabs were told apart.
+ */
+export async function announceTab(): Promise<string> {
+  const locks = navigator.locks as LockManager | undefined;
+  let id = tabId();
+  if (!locks) return id;
+  for (;;) {
+    const held = await new Promise<boolean>((resolve) => {
+      void locks.request(LOCK_PREFIX + id, { ifAvailable: true }, (lock) => {
+        resolve(lock !== null);
+        // Never released while the page lives: the browser releases it when the page goes.
+        return lock ? new Promise<void>(() => {}) : undefined;
+      });
+    });
+    if (held) return id;
+    id = crypto.randomUUID();
+    sessionStorage.setItem(TAB_KEY, id);
+  }
+}
+
+/** The ids of the tabs whose page is alive now (they hold their lock), this one included. */
+async function liveTabs(): Promise<Set<string>> {
+  const locks = navigator.locks as LockManager | undefined;
+  if (!locks) return new Set([tabId()]);
+  const { held = [] } = await locks.query();
+  return new Set(held.flatMap((l) => (l.name?.startsWith(LOCK_PREFIX) ? [l.name.slice(LOCK_PREFIX.length)] : [])));
+}
 /** A change is in IndexedDB this long after it at the latest (plus the write itself). */
 export const AUTOSAVE_DELAY_MS = 1000;
 
@@ -28,8 +82,15 @@ export class Autosave {
   private last: { history: History; revision: number; frame: number; unsaved: boolean; fileName: string | null } | null = null;
   private writing: Promise<void> = Promise.resolve();
   private readonly stop: () => void;
+  private statusState: AutosaveStatus = { working: true };
+  private readonly statusListeners = new Set<(status: AutosaveStatus) => void>();
+  /** Tabs whose work this one took over (restored or declined): their autosaves go with this tab's next one. */
+  private adopted: string[] = [];
 
-  constructor(private readonly session: EditorSession) {
+  constructor(
+    private readonly session: EditorSession,
+    private tab: string = tabId(),
+  ) {
     // Every edit is a command, so the history's revision says when the document changed; opening a file gives the
     // session a new history.
     let history = session.history;
@@ -64,6 +125,29 @@ export class Autosave {
     if (this.timer) clearTimeout(this.timer);
   }
 
+  /** Writes as this tab from now on (announceTab may have given a duplicated tab an id of its own). */
+  useTab(tab: string): void {
+    this.tab = tab;
+  }
+
+  get status(): AutosaveStatus {
+    return this.statusState;
+  }
+
+  /** Hears when autosave stops working and when it works again. */
+  subscribeStatus(listener: (status: AutosaveStatus) => void): () => void {
+    this.statusListeners.add(listener);
+    return () => this.statusListeners.delete(listener);
+  }
+
+  /**
+   * Takes over the work of gone tabs that was offered for recovery: once this tab autosaves (after its next change),
+   * their autosaves are deleted, so that what the user restored or declined is not offered again and again.
+   */
+  adopt(tabs: readonly string[]): void {
+    this.adopted.push(...tabs.filter((t) => t !== this.tab));
+  }
+
   /** Writes now if the scene differs from the last autosave; resolves when IndexedDB has committed it. */
   saveNow(): Promise<void> {
     if (this.timer) clearTimeout(this.timer);
@@ -73,15 +157,29 @@ export class Autosave {
     const last = this.last;
     if (last && (Object.keys(state) as (keyof typeof state)[]).every((k) => state[k] === last[k])) return this.writing;
     this.last = state;
-    // Started now, so a small scene's text is made at once: on pagehide, there is no later.
+    // Started now, so a small scene's text is made at once: on pagehide, there is no later. A scene too large to
+    // write fails here, and is reported below like any storage failure.
     const text = sceneText(scene);
+    text.catch(() => {});
+    const adopted = this.adopted;
     this.writing = this.writing
-      .then(async () => store({ time: Date.now(), fileName, text: await text, unsaved: state.unsaved }))
-      .catch(() => {
-        // Storage may be full or unavailable (private mode): autosave is a safety net, not a failure of the edit.
+      .then(async () => {
+        await store({ tab: this.tab, time: Date.now(), fileName, text: await text, unsaved: state.unsaved }, adopted);
+        this.adopted = this.adopted.filter((t) => !adopted.includes(t));
+        this.setStatus({ working: true });
+      })
+      .catch((error: unknown) => {
+        // Storage may be missing, refused or full: the edit stands, and the user hears that the net is gone.
         this.last = null;
+        this.setStatus({ working: false, reason: storageProblem(error) });
       });
     return this.writing;
+  }
+
+  private setStatus(status: AutosaveStatus): void {
+    if (status.working === this.statusState.working) return;
+    this.statusState = status;
+    for (const listener of this.statusListeners) listener(status);
   }
 
   private schedule(): void {
@@ -90,12 +188,60 @@ export class Autosave {
   }
 }
 
-async function store(entry: AutosaveEntry): Promise<void> {
+/** Why storage failed, in words for the user. */
+function storageProblem(error: unknown): string {
+  const name = (error as { name?: string } | null)?.name;
+  if (typeof indexedDB === 'undefined' || name === 'ReferenceError') return 'this browser keeps no data for pages (no IndexedDB)';
+  if (name === 'QuotaExceededError') return "the browser's storage for this site is full";
+  if (name === 'SecurityError' || name === 'InvalidStateError') return 'the browser refuses to keep data for this page (private mode or site settings)';
+  return `the browser could not store it (${name ?? String(error)})`;
+}
+
+/**
+ * Adds an autosave, then trims: each tab keeps its newest AUTOSAVE_RING, all tabs together AUTOSAVE_LIMIT (the oldest
+ * go first, never a tab's newest), and the autosaves of tabs this one took over go.
+ */
+async function store(entry: AutosaveEntry, adopted: readonly string[]): Promise<void> {
   await transact(STORES.autosave, 'readwrite', (s) => s.add(entry));
-  const keys = (await transact(STORES.autosave, 'readonly', (s) => s.getAllKeys())) as number[];
-  for (const key of keys.slice(0, Math.max(0, keys.length - AUTOSAVE_RING))) {
-    await transact(STORES.autosave, 'readwrite', (s) => s.delete(key));
+  const all = (await transact(STORES.autosave, 'readonly', (s) => s.getAll())) as AutosaveEntry[];
+  const newestFirst = all.sort((a, b) => b.time - a.time || (b.id ?? 0) - (a.id ?? 0));
+  const kept = new Map<string, number>();
+  const doomed: number[] = [];
+  let total = 0;
+  for (const e of newestFirst) {
+    const tab = e.tab ?? '';
+    const count = kept.get(tab) ?? 0;
+    const drop = adopted.includes(tab) || count >= AUTOSAVE_RING || (count > 0 && total >= AUTOSAVE_LIMIT);
+    if (drop) doomed.push(e.id!);
+    else {
+      kept.set(tab, count + 1);
+      total++;
+    }
   }
+  for (const key of doomed) await transact(STORES.autosave, 'readwrite', (s) => s.delete(key));
+}
+
+/** What a restarted editor offers back: unsaved work that no live tab owns. */
+export interface Recoverable {
+  /** For each gone tab whose newest autosave holds unsaved work, that autosave; newest first. */
+  offers: AutosaveEntry[];
+  /** The older autosaves of those tabs, newest first. */
+  older: AutosaveEntry[];
+}
+
+/**
+ * The work a crash, a killed browser or a closed tab left unsaved: tabs that are not alive now (this tab's earlier
+ * page included, after a reload) whose newest autosave was unsaved. A live tab's work is its own to keep.
+ */
+export async function recoverable(tab: string): Promise<Recoverable> {
+  const [entries, live] = await Promise.all([autosaves(), liveTabs()]);
+  live.delete(tab);
+  const newest = new Map<string, AutosaveEntry>();
+  for (const e of entries) if (!newest.has(e.tab ?? '')) newest.set(e.tab ?? '', e);
+  const offered = new Set([...newest].filter(([t, e]) => !live.has(t) && e.unsaved).map(([t]) => t));
+  const offers = entries.filter((e) => newest.get(e.tab ?? '') === e && offered.has(e.tab ?? ''));
+  const older = entries.filter((e) => offered.has(e.tab ?? '') && !offers.includes(e));
+  return { offers, older };
 }
 
 /** The autosaves, newest first. */

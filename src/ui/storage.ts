@@ -9,7 +9,7 @@ export const STORES = { recent: 'recent', autosave: 'autosave' } as const;
 let opening: Promise<IDBDatabase> | null = null;
 
 export function database(): Promise<IDBDatabase> {
-  opening ??= new Promise((resolve, reject) => {
+  opening ??= new Promise<IDBDatabase>((resolve, reject) => {
     const request = indexedDB.open(NAME, VERSION);
     request.onupgradeneeded = () => {
       const db = request.result;
@@ -17,10 +17,11 @@ export function database(): Promise<IDBDatabase> {
       if (!db.objectStoreNames.contains(STORES.autosave)) db.createObjectStore(STORES.autosave, { keyPath: 'id', autoIncrement: true });
     };
     request.onsuccess = () => resolve(request.result);
-    request.onerror = () => {
-      opening = null;
-      reject(request.error);
-    };
+    request.onerror = () => reject(request.error);
+  }).catch((error: unknown) => {
+    // Not kept: storage refused now may be granted later, and autosave tries again with the next change.
+    opening = null;
+    throw error;
   });
   return opening;
 }

@@ -12,8 +12,10 @@ export async function startApp(port: number) {
   const browser: Browser = await launchBrowser();
   const errors: string[] = [];
 
-  async function open(options: { pickers?: boolean } = {}): Promise<Page> {
+  /** A new page of the editor; `initScript` runs in it before the editor's own scripts (to take a browser API away). */
+  async function open(options: { pickers?: boolean; initScript?: string } = {}): Promise<Page> {
     const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, acceptDownloads: true });
+    if (options.initScript) await context.addInitScript({ content: options.initScript });
     if (!options.pickers) {
       await context.addInitScript(() => {
         const w = window as unknown as Record<string, unknown>;

@@ -1,9 +1,9 @@
 import { type ChildProcess, spawn } from 'node:child_process';
-import { mkdtempSync } from 'node:fs';
+import { existsSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { type Browser, chromium, type Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { afterAll, afterEach, beforeAll, describe, expect, it } from 'vitest';
 import { CHROMIUM, CHROMIUM_FLAGS, launchBrowser, serveApp } from './browser.js';
 import { pg } from './app.js';
 
@@ -18,10 +18,27 @@ beforeAll(async () => {
   await (await launchBrowser()).close();
 });
 afterAll(() => server?.stop());
+/** Every browser a test started, killed after it whether it passed or not. */
+const started: ChildProcess[] = [];
+afterEach(() => {
+  for (const child of started.splice(0)) child.kill('SIGKILL');
+});
 
 async function startChromium(profile: string, port: number): Promise<{ process: ChildProcess; browser: Browser }> {
+  // After a crash Chromium brings the killed tabs back, and each shows its own work again; these tests want the
+  // other case, a browser that starts with none (the user closed them, or declined the restore).
+  const preferences = join(profile, 'Default', 'Preferences');
+  if (existsSync(preferences)) {
+    const prefs = JSON.parse(readFileSync(preferences, 'utf8'));
+    prefs.profile = { ...prefs.profile, exit_type: 'Normal', exited_cleanly: true };
+    writeFileSync(preferences, JSON.stringify(prefs));
+  }
+  // A browser left on the port by an earlier run would answer in this one's place.
+  const busy = await fetch(`http://127.0.0.1:${port}/json/version`).then(() => true, () => false);
+  if (busy) throw new Error(`port ${port} is taken: a Chromium from an earlier run is still alive`);
   const args = ['--headless', `--remote-debugging-port=${port}`, `--user-data-dir=${profile}`, ...CHROMIUM_FLAGS, 'about:blank'];
   const child = spawn(CHROMIUM, args, { stdio: 'ignore' });
+  started.push(child);
   for (let i = 0; i < 100; i++) {
     try {
       if ((await fetch(`http://127.0.0.1:${port}/json/version`)).ok) break;
@@ -96,6 +113,67 @@ describe('autosave and recovery', () => {
     await page.reload();
     await page.waitForFunction(() => 'playground' in window);
     await expect.poll(() => page.getByRole('dialog', { name: 'Restore unsaved work?' }).isVisible()).toBe(true);
+    await run.browser.close();
+    run.process.kill('SIGKILL');
+  });
+
+  it('two tabs keep their own autosaves: six saves in one leave the other’s unsaved work to restore', async () => {
+    const profile = mkdtempSync(join(tmpdir(), 'apg-profile-'));
+    let run = await startChromium(profile, 9344);
+    const a = await openEditor(run.browser);
+    await pg(a, (p) => p.select([2]));
+    await setField(a, 'Translate Z', 4.5);
+    await pg(a, (p) => p.autosaveNow());
+    const work = await pg(a, (p) => p.getSceneXML());
+    const b = await openEditor(run.browser);
+    await pg(b, (p) => p.select([2]));
+    for (let i = 1; i <= 6; i++) {
+      await setField(b, 'Translate Z', i);
+      await pg(b, (p) => p.autosaveNow());
+    }
+    run.process.kill('SIGKILL');
+    await new Promise((r) => run.process.once('exit', r));
+
+    run = await startChromium(profile, 9345);
+    const page = await openEditor(run.browser);
+    const dialog = page.getByRole('dialog', { name: 'Restore unsaved work?' });
+    await expect.poll(() => dialog.isVisible(), { timeout: 10_000 }).toBe(true);
+    expect(await dialog.textContent()).toContain('2 editor tabs were closed');
+    // Newest first: B's work, then A's.
+    await dialog.getByRole('button', { name: /^Restore / }).nth(1).click();
+    expect(await pg(page, (p) => p.getSceneXML())).toBe(work);
+    await run.browser.close();
+    run.process.kill('SIGKILL');
+  });
+
+  it('a tab opened beside a live one does not offer its work, nor does a clean autosave hide it after a crash', async () => {
+    const profile = mkdtempSync(join(tmpdir(), 'apg-profile-'));
+    let run = await startChromium(profile, 9346);
+    const a = await openEditor(run.browser);
+    await pg(a, (p) => p.select([2]));
+    await setField(a, 'Translate Z', -1.5);
+    await pg(a, (p) => p.autosaveNow());
+    const work = await pg(a, (p) => p.getSceneXML());
+    const b = await openEditor(run.browser);
+    await b.waitForTimeout(1500);
+    expect(await b.getByRole('dialog', { name: 'Restore unsaved work?' }).count()).toBe(0);
+    // B edits and undoes back to its file's state: its newest autosave is clean.
+    await pg(b, (p) => p.select([2]));
+    await setField(b, 'Translate Z', 2);
+    await pg(b, (p) => p.autosaveNow());
+    expect(await pg(b, (p) => p.isModified())).toBe(true);
+    await pg(b, (p) => p.undo());
+    await pg(b, (p) => p.autosaveNow());
+    expect(await pg(b, (p) => p.isModified())).toBe(false);
+    run.process.kill('SIGKILL');
+    await new Promise((r) => run.process.once('exit', r));
+
+    run = await startChromium(profile, 9347);
+    const page = await openEditor(run.browser);
+    const dialog = page.getByRole('dialog', { name: 'Restore unsaved work?' });
+    await expect.poll(() => dialog.isVisible(), { timeout: 10_000 }).toBe(true);
+    await dialog.getByRole('button', { name: /^Restore / }).first().click();
+    expect(await pg(page, (p) => p.getSceneXML())).toBe(work);
     await run.browser.close();
     run.process.kill('SIGKILL');
   });

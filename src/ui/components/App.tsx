@@ -3,7 +3,7 @@ import { Viewport } from '../../viewport/Viewport.js';
 import { actionForKey } from '../../editor/actions.js';
 import type { UiContext } from '../UiContext.js';
 import { installAutomation } from '../automation.js';
-import { Autosave, type AutosaveEntry, autosaves } from '../autosave.js';
+import { Autosave, type Recoverable, announceTab, recoverable } from '../autosave.js';
 import { FileService } from '../FileService.js';
 import { GraphSession } from '../../editor/GraphSession.js';
 import type { EditorSession } from '../../editor/EditorSession.js';
@@ -17,6 +17,7 @@ import { ObjectPanel } from './ObjectPanel.js';
 import { OpeningProgress } from './OpeningProgress.js';
 import { type Popup, PopupMenu } from './PopupMenu.js';
 import { RecoveryDialog } from './RecoveryDialog.js';
+import { AutosaveNotice } from './AutosaveNotice.js';
 import { Splitter } from './Splitter.js';
 import { Timeline } from './Timeline.js';
 import { ToolBar } from './ToolBar.js';
@@ -30,7 +31,8 @@ export function App({ session }: { session: EditorSession }) {
   const viewportHost = useRef<HTMLDivElement>(null);
   const [viewport, setViewport] = useState<Viewport | null>(null);
   const [panelWidth, setPanelWidth] = useState(300);
-  const [recovery, setRecovery] = useState<AutosaveEntry[] | null>(null);
+  const [recovery, setRecovery] = useState<Recoverable | null>(null);
+  const [autosave, setAutosave] = useState<Autosave | null>(null);
   const [graphOpen, setGraphOpen] = useState(false);
   const [popup, setPopup] = useState<Popup | null>(null);
   const pointer = useRef({ x: 200, y: 200 });
@@ -63,9 +65,13 @@ export function App({ session }: { session: EditorSession }) {
   useEffect(() => {
     const autosave = new Autosave(session);
     installAutomation(app, autosave);
+    setAutosave(autosave);
     // Work left unsaved by a crash, a killed browser or a closed tab: offer it back.
-    void autosaves().then((entries) => {
-      if (entries[0]?.unsaved) setRecovery(entries);
+    // Only once this tab holds its lock do the others see it alive; what no live tab owns is offered back.
+    void announceTab().then(async (tab) => {
+      autosave.useTab(tab);
+      const found = await recoverable(tab);
+      if (found.offers.length > 0) setRecovery(found);
     });
     return () => autosave.dispose();
   }, [app, session]);
@@ -134,14 +140,20 @@ export function App({ session }: { session: EditorSession }) {
       {help && <HelpOverlay onClose={() => setHelp(false)} />}
       {recovery && (
         <RecoveryDialog
-          entries={recovery}
-          onDecline={() => setRecovery(null)}
+          found={recovery}
+          onDecline={() => {
+            autosave?.adopt(recovery.offers.map((e) => e.tab ?? ''));
+            setRecovery(null);
+          }}
           onRestore={(entry) => {
+            // The restored work lives on in this tab; the other offers were declined.
+            autosave?.adopt(recovery.offers.map((e) => e.tab ?? ''));
             setRecovery(null);
             if (app.files.openText(entry.text, entry.fileName)) session.history.markUnsaved();
           }}
         />
       )}
+      {autosave && <AutosaveNotice autosave={autosave} />}
       <OpeningProgress files={app.files} />
       {exporting && <ExportDialog app={app} onClose={() => setExporting(false)} />}
       {error && (

@@ -1,22 +1,30 @@
 import { useState } from 'react';
-import { type AutosaveEntry, age } from '../autosave.js';
+import { type AutosaveEntry, type Recoverable, age } from '../autosave.js';
 import { Dialog } from './Dialog.js';
 
-/** Offers the newest autosave (and the older ones) after the editor was closed or crashed with unsaved work. */
+/**
+ * Offers back the work that closed or crashed tabs left unsaved: each such tab's newest autosave (and, on request,
+ * their older ones). Work of tabs that are still open is theirs and not offered.
+ */
 export function RecoveryDialog({
-  entries,
+  found,
   onRestore,
   onDecline,
 }: {
-  entries: AutosaveEntry[];
+  found: Recoverable;
   onRestore: (entry: AutosaveEntry) => void;
   onDecline: () => void;
 }) {
   const [showAll, setShowAll] = useState(false);
-  const shown = showAll ? entries : entries.slice(0, 1);
+  const shown = showAll ? [...found.offers, ...found.older] : found.offers;
+  const several = found.offers.length > 1;
   return (
     <Dialog title="Restore unsaved work?" onClose={onDecline}>
-      <p>The editor was closed with changes that were not saved to a file.</p>
+      <p>
+        {several
+          ? `${found.offers.length} editor tabs were closed with changes that were not saved to a file.`
+          : 'The editor was closed with changes that were not saved to a file.'}
+      </p>
       <ul className="autosaves">
         {shown.map((entry, i) => (
           <li key={entry.id ?? i}>
@@ -31,7 +39,7 @@ export function RecoveryDialog({
         ))}
       </ul>
       <div className="buttons">
-        {!showAll && entries.length > 1 && (
+        {!showAll && found.older.length > 0 && (
           <button type="button" onClick={() => setShowAll(true)}>
             Older autosaves…
           </button>
