@@ -20,7 +20,7 @@ import sys
 import bpy
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from blender_fcurve import blender_fcurve, blender_handles  # noqa: E402
+from blender_fcurve import blender_channel, blender_handles  # noqa: E402
 
 HANDLES = ['FREE', 'ALIGNED', 'VECTOR', 'AUTO', 'AUTO_CLAMPED']
 EASED = ['SINE', 'QUAD', 'CUBIC', 'QUART', 'QUINT', 'EXPO', 'CIRC', 'BACK', 'BOUNCE', 'ELASTIC']
@@ -82,24 +82,6 @@ def sample_frames(keys):
     steps = int(round((7 * span + 2) * 4))
     return [start + i * 0.25 for i in range(steps + 1)]
 
-
-def blender_channel(action, index, channel):
-    def easing(kp, key):
-        kp.easing = key['easing']
-        kp.back = key['back']
-        kp.amplitude = key['amplitude']
-        kp.period = key['period']
-
-    def cycles(fc):
-        if channel['cycles'] is None:
-            return
-        modifier = fc.modifiers.new('CYCLES')
-        modifier.mode_before = channel['cycles']['before']
-        modifier.mode_after = channel['cycles']['after']
-        modifier.cycles_before = channel['cycles']['beforeCount']
-        modifier.cycles_after = channel['cycles']['afterCount']
-
-    return blender_fcurve(action, index, channel['keys'], channel['extrapolation'], easing, cycles)
 
 
 def main():

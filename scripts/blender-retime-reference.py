@@ -24,7 +24,7 @@ import sys
 import bpy
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from blender_fcurve import blender_fcurve, blender_handles  # noqa: E402
+from blender_fcurve import blender_channel, blender_handles  # noqa: E402
 
 HANDLES = ['FREE', 'ALIGNED', 'VECTOR', 'AUTO', 'AUTO_CLAMPED']
 EASED = ['SINE', 'QUAD', 'CUBIC', 'QUART', 'QUINT', 'EXPO', 'CIRC', 'BACK', 'BOUNCE', 'ELASTIC']
@@ -83,24 +83,6 @@ def random_channel(rng):
         'about': float(rng.randint(-30, 30)),
     }
 
-
-def blender_channel(action, index, channel):
-    def easing(kp, key):
-        kp.easing = key['easing']
-        kp.back = key['back']
-        kp.amplitude = key['amplitude']
-        kp.period = key['period']
-
-    def cycles(fc):
-        if channel['cycles'] is None:
-            return
-        modifier = fc.modifiers.new('CYCLES')
-        modifier.mode_before = channel['cycles']['before']
-        modifier.mode_after = channel['cycles']['after']
-        modifier.cycles_before = channel['cycles']['beforeCount']
-        modifier.cycles_after = channel['cycles']['afterCount']
-
-    return blender_fcurve(action, index, channel['keys'], channel['extrapolation'], easing, cycles)
 
 
 def scale_in_time(fc, factor, about, scale_period):

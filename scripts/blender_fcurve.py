@@ -29,6 +29,26 @@ def blender_fcurve(action, index, keys, extrapolation, configure_key=None, confi
     return fc
 
 
+def blender_channel(action, index, channel):
+    """The F-curve of a reference channel with its easings and its cycles (a CYCLES modifier), as Blender has them."""
+    def easing(kp, key):
+        kp.easing = key['easing']
+        kp.back = key['back']
+        kp.amplitude = key['amplitude']
+        kp.period = key['period']
+
+    def cycles(fc):
+        if channel['cycles'] is None:
+            return
+        modifier = fc.modifiers.new('CYCLES')
+        modifier.mode_before = channel['cycles']['before']
+        modifier.mode_after = channel['cycles']['after']
+        modifier.cycles_before = channel['cycles']['beforeCount']
+        modifier.cycles_after = channel['cycles']['afterCount']
+
+    return blender_fcurve(action, index, channel['keys'], channel['extrapolation'], easing, cycles)
+
+
 def blender_handles(fc):
     """Each key's handles as Blender computed them: [left x, left y, right x, right y]."""
     return [[kp.handle_left[0], kp.handle_left[1], kp.handle_right[0], kp.handle_right[1]] for kp in fc.keyframe_points]

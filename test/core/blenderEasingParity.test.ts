@@ -4,8 +4,8 @@ import { Evaluator } from '../../src/core/Evaluator.js';
 import { createKeyframe } from '../../src/core/Keyframe.js';
 import { Scene } from '../../src/core/Scene.js';
 import { SceneObject } from '../../src/core/SceneObject.js';
-import type { Cycles, Easing, Extrapolation, HandleType, Interpolation } from '../../src/core/types.js';
-import { blenderReference, float32Tolerance, illConditionedInFloat32 } from '../support/blender.js';
+import type { Cycles, Extrapolation } from '../../src/core/types.js';
+import { blenderReference, float32Tolerance, illConditionedInFloat32, type ReferenceKey } from '../support/blender.js';
 
 /**
  * Easing interpolations and the CYCLES modifier against Blender's own F-curves: the channels and Blender's answers
@@ -15,18 +15,7 @@ import { blenderReference, float32Tolerance, illConditionedInFloat32 } from '../
 interface ReferenceChannel {
   extrapolation: Extrapolation;
   cycles: Cycles | null;
-  keys: {
-    frame: number;
-    value: number;
-    handle: HandleType;
-    interpolation: Interpolation;
-    easing: Easing;
-    back: number;
-    amplitude: number;
-    period: number;
-    inTangent: [number, number];
-    outTangent: [number, number];
-  }[];
+  keys: ReferenceKey[];
   blenderHandles: [number, number, number, number][];
   frames: number[];
   values: number[];

@@ -28,7 +28,7 @@ import {
   type Interpolation,
 } from '../../src/core/types.js';
 import { writeScene } from '../../src/io/writeScene.js';
-import { blenderReference, float32Tolerance, illConditionedInFloat32 } from '../support/blender.js';
+import { blenderReference, float32Tolerance, illConditionedInFloat32, type ReferenceKey } from '../support/blender.js';
 import { randomScene } from '../support/randomScene.js';
 
 /** A scene of one Cube holding `channel`, and an Evaluator of it. */
@@ -422,18 +422,7 @@ interface ReferenceChannel {
   cycles: Cycles | null;
   factor: number;
   about: number;
-  keys: {
-    frame: number;
-    value: number;
-    handle: HandleType;
-    interpolation: Interpolation;
-    easing: Easing;
-    back: number;
-    amplitude: number;
-    period: number;
-    inTangent: [number, number];
-    outTangent: [number, number];
-  }[];
+  keys: ReferenceKey[];
   blenderHandles: [number, number, number, number][];
   blenderShapeError: number;
   sampleStart: number;

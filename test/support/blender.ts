@@ -1,3 +1,4 @@
+import type { Easing, HandleType, Interpolation } from '../../src/core/types.js';
 import { execFileSync } from 'node:child_process';
 import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -50,4 +51,18 @@ export function illConditionedInFloat32(key: {
   const outLength = Math.hypot(Math.max(key.outTangent[0], 0), key.outTangent[1]);
   const shortest = Math.min(inLength, outLength);
   return shortest < 1e-2 * magnitude;
+}
+
+/** A key as the reference scripts write it (scripts/blender_fcurve.py builds the F-curve from it). */
+export interface ReferenceKey {
+  frame: number;
+  value: number;
+  handle: HandleType;
+  interpolation: Interpolation;
+  easing: Easing;
+  back: number;
+  amplitude: number;
+  period: number;
+  inTangent: [number, number];
+  outTangent: [number, number];
 }
