@@ -17,7 +17,14 @@ export const CONTENT_SECURITY_POLICY = [
   "worker-src 'self' blob:",
   "object-src 'none'",
   "base-uri 'none'",
+  "form-action 'none'",
 ].join('; ');
+
+/**
+ * The policy as an HTTP header, where the app is served: with frame-ancestors 'none', so that no other site can
+ * frame the editor (clickjacking). Browsers ignore frame-ancestors in a meta tag, which stays for static hosting.
+ */
+export const CONTENT_SECURITY_POLICY_HEADER = `${CONTENT_SECURITY_POLICY}; frame-ancestors 'none'`;
 
 function contentSecurityPolicy(): Plugin {
   return {
@@ -32,7 +39,12 @@ function contentSecurityPolicy(): Plugin {
 export default defineConfig({
   plugins: [react(), contentSecurityPolicy()],
   server: { host: '127.0.0.1', port: 5173 },
-  preview: { host: '127.0.0.1', port: 4173 },
+  preview: {
+    host: '127.0.0.1',
+    port: 4173,
+    // X-Frame-Options for browsers that predate frame-ancestors.
+    headers: { 'Content-Security-Policy': CONTENT_SECURITY_POLICY_HEADER, 'X-Frame-Options': 'DENY' },
+  },
   // The example page imports the package by its name, as a page of its own would; here that is the source.
   resolve: {
     alias: [

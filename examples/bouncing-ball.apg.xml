@@ -29,120 +29,52 @@
         <Pivot><Vector3D x="0" y="-0.5" z="0"/></Pivot>
         <KeyframeIndex>
           <Channel Type="TRANSLATE_X" Extrapolation="LINEAR">
-            <Keyframe Id="3" Frame="0" Value="-6" Handle="AUTO_CLAMPED" Interpolation="LINEAR">
-              <InTangent x="-18.73975169829" y="-4.6849379245725"/><OutTangent x="18.73975169829" y="4.6849379245725"/>
-            </Keyframe>
-            <Keyframe Id="4" Frame="48" Value="6" Handle="AUTO_CLAMPED" Interpolation="LINEAR">
-              <InTangent x="-18.73975169829" y="-4.6849379245725"/><OutTangent x="18.73975169829" y="4.6849379245725"/>
-            </Keyframe>
+            <Keyframe Id="3" Frame="0" Value="-6" Handle="AUTO_CLAMPED" Interpolation="LINEAR"/>
+            <Keyframe Id="4" Frame="48" Value="6" Handle="AUTO_CLAMPED" Interpolation="LINEAR"/>
           </Channel>
           <Channel Type="TRANSLATE_Y" Extrapolation="CONSTANT">
-            <Keyframe Id="5" Frame="0" Value="4" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-4.6849379245725" y="0"/><OutTangent x="4.6849379245725" y="0"/>
-            </Keyframe>
-            <Keyframe Id="6" Frame="12" Value="0.5" Handle="FREE" Interpolation="BEZIER">
-              <InTangent x="-4" y="2.3333333333333335"/><OutTangent x="4" y="1.6666666666666667"/>
-            </Keyframe>
-            <Keyframe Id="7" Frame="24" Value="3" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-4.6849379245725" y="0"/><OutTangent x="4.6849379245725" y="0"/>
-            </Keyframe>
-            <Keyframe Id="8" Frame="36" Value="0.5" Handle="FREE" Interpolation="BEZIER">
-              <InTangent x="-4" y="1.6666666666666667"/><OutTangent x="4" y="1"/>
-            </Keyframe>
-            <Keyframe Id="9" Frame="48" Value="2" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-4.6849379245725" y="0"/><OutTangent x="4.6849379245725" y="0"/>
-            </Keyframe>
+            <Keyframe Id="5" Frame="0" Value="4" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
+            <Keyframe Id="6" Frame="12" Value="0.5" Handle="FREE" Interpolation="BEZIER"><InTangent x="-4" y="2.3333333333333335"/><OutTangent x="4" y="1.6666666666666667"/></Keyframe>
+            <Keyframe Id="7" Frame="24" Value="3" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
+            <Keyframe Id="8" Frame="36" Value="0.5" Handle="FREE" Interpolation="BEZIER"><InTangent x="-4" y="1.6666666666666667"/><OutTangent x="4" y="1"/></Keyframe>
+            <Keyframe Id="9" Frame="48" Value="2" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
           </Channel>
           <Channel Type="TRANSLATE_Z" Extrapolation="CONSTANT"/>
           <Channel Type="ROTATE_X" Extrapolation="CONSTANT"/>
           <Channel Type="ROTATE_Y" Extrapolation="CONSTANT"/>
           <Channel Type="ROTATE_Z" Extrapolation="CONSTANT"/>
           <Channel Type="SCALE_X" Extrapolation="CONSTANT">
-            <Keyframe Id="19" Frame="0" Value="1" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-3.5137034434293746" y="0"/><OutTangent x="3.5137034434293746" y="0"/>
-            </Keyframe>
-            <Keyframe Id="20" Frame="9" Value="0.921" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-3.5137034434293746" y="0"/><OutTangent x="1.171234481143125" y="0"/>
-            </Keyframe>
-            <Keyframe Id="21" Frame="12" Value="1.291" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-1.171234481143125" y="0"/><OutTangent x="1.171234481143125" y="0"/>
-            </Keyframe>
-            <Keyframe Id="22" Frame="15" Value="0.933" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-1.171234481143125" y="0"/><OutTangent x="1.5616459748574998" y="0"/>
-            </Keyframe>
-            <Keyframe Id="23" Frame="19" Value="1" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-1.5616459748574998" y="0"/><OutTangent x="5.465760912001249" y="0"/>
-            </Keyframe>
-            <Keyframe Id="24" Frame="33" Value="0.945" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-5.465760912001249" y="0"/><OutTangent x="1.171234481143125" y="0"/>
-            </Keyframe>
-            <Keyframe Id="25" Frame="36" Value="1.195" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-1.171234481143125" y="0"/><OutTangent x="1.171234481143125" y="0"/>
-            </Keyframe>
-            <Keyframe Id="26" Frame="39" Value="0.953" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-1.171234481143125" y="0"/><OutTangent x="1.5616459748574998" y="0"/>
-            </Keyframe>
-            <Keyframe Id="27" Frame="43" Value="1" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-1.5616459748574998" y="0"/><OutTangent x="1.5616459748574998" y="0"/>
-            </Keyframe>
+            <Keyframe Id="19" Frame="0" Value="1" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
+            <Keyframe Id="20" Frame="9" Value="0.921" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
+            <Keyframe Id="21" Frame="12" Value="1.291" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
+            <Keyframe Id="22" Frame="15" Value="0.933" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
+            <Keyframe Id="23" Frame="19" Value="1" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
+            <Keyframe Id="24" Frame="33" Value="0.945" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
+            <Keyframe Id="25" Frame="36" Value="1.195" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
+            <Keyframe Id="26" Frame="39" Value="0.953" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
+            <Keyframe Id="27" Frame="43" Value="1" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
           </Channel>
           <Channel Type="SCALE_Y" Extrapolation="CONSTANT">
-            <Keyframe Id="10" Frame="0" Value="1" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-3.5137034434293746" y="0"/><OutTangent x="3.5137034434293746" y="0"/>
-            </Keyframe>
-            <Keyframe Id="11" Frame="9" Value="1.18" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-3.5137034434293746" y="0"/><OutTangent x="1.171234481143125" y="0"/>
-            </Keyframe>
-            <Keyframe Id="12" Frame="12" Value="0.6" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-1.171234481143125" y="0"/><OutTangent x="1.171234481143125" y="0"/>
-            </Keyframe>
-            <Keyframe Id="13" Frame="15" Value="1.15" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-1.171234481143125" y="0"/><OutTangent x="1.5616459748574998" y="0"/>
-            </Keyframe>
-            <Keyframe Id="14" Frame="19" Value="1" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-1.5616459748574998" y="0"/><OutTangent x="5.465760912001249" y="0"/>
-            </Keyframe>
-            <Keyframe Id="15" Frame="33" Value="1.12" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-5.465760912001249" y="0"/><OutTangent x="1.171234481143125" y="0"/>
-            </Keyframe>
-            <Keyframe Id="16" Frame="36" Value="0.7" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-1.171234481143125" y="0"/><OutTangent x="1.171234481143125" y="0"/>
-            </Keyframe>
-            <Keyframe Id="17" Frame="39" Value="1.1" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-1.171234481143125" y="0"/><OutTangent x="1.5616459748574998" y="0"/>
-            </Keyframe>
-            <Keyframe Id="18" Frame="43" Value="1" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-1.5616459748574998" y="0"/><OutTangent x="1.5616459748574998" y="0"/>
-            </Keyframe>
+            <Keyframe Id="10" Frame="0" Value="1" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
+            <Keyframe Id="11" Frame="9" Value="1.18" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
+            <Keyframe Id="12" Frame="12" Value="0.6" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
+            <Keyframe Id="13" Frame="15" Value="1.15" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
+            <Keyframe Id="14" Frame="19" Value="1" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
+            <Keyframe Id="15" Frame="33" Value="1.12" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
+            <Keyframe Id="16" Frame="36" Value="0.7" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
+            <Keyframe Id="17" Frame="39" Value="1.1" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
+            <Keyframe Id="18" Frame="43" Value="1" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
           </Channel>
           <Channel Type="SCALE_Z" Extrapolation="CONSTANT">
-            <Keyframe Id="28" Frame="0" Value="1" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-3.5137034434293746" y="0"/><OutTangent x="3.5137034434293746" y="0"/>
-            </Keyframe>
-            <Keyframe Id="29" Frame="9" Value="0.921" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-3.5137034434293746" y="0"/><OutTangent x="1.171234481143125" y="0"/>
-            </Keyframe>
-            <Keyframe Id="30" Frame="12" Value="1.291" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-1.171234481143125" y="0"/><OutTangent x="1.171234481143125" y="0"/>
-            </Keyframe>
-            <Keyframe Id="31" Frame="15" Value="0.933" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-1.171234481143125" y="0"/><OutTangent x="1.5616459748574998" y="0"/>
-            </Keyframe>
-            <Keyframe Id="32" Frame="19" Value="1" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-1.5616459748574998" y="0"/><OutTangent x="5.465760912001249" y="0"/>
-            </Keyframe>
-            <Keyframe Id="33" Frame="33" Value="0.945" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-5.465760912001249" y="0"/><OutTangent x="1.171234481143125" y="0"/>
-            </Keyframe>
-            <Keyframe Id="34" Frame="36" Value="1.195" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-1.171234481143125" y="0"/><OutTangent x="1.171234481143125" y="0"/>
-            </Keyframe>
-            <Keyframe Id="35" Frame="39" Value="0.953" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-1.171234481143125" y="0"/><OutTangent x="1.5616459748574998" y="0"/>
-            </Keyframe>
-            <Keyframe Id="36" Frame="43" Value="1" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-1.5616459748574998" y="0"/><OutTangent x="1.5616459748574998" y="0"/>
-            </Keyframe>
+            <Keyframe Id="28" Frame="0" Value="1" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
+            <Keyframe Id="29" Frame="9" Value="0.921" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
+            <Keyframe Id="30" Frame="12" Value="1.291" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
+            <Keyframe Id="31" Frame="15" Value="0.933" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
+            <Keyframe Id="32" Frame="19" Value="1" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
+            <Keyframe Id="33" Frame="33" Value="0.945" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
+            <Keyframe Id="34" Frame="36" Value="1.195" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
+            <Keyframe Id="35" Frame="39" Value="0.953" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
+            <Keyframe Id="36" Frame="43" Value="1" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
           </Channel>
         </KeyframeIndex>
       </Object>
@@ -154,12 +86,8 @@
         <Pivot><Vector3D x="0" y="0" z="0"/></Pivot>
         <KeyframeIndex>
           <Channel Type="TRANSLATE_X" Extrapolation="CONSTANT">
-            <Keyframe Id="38" Frame="0" Value="-3" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-18.73975169829" y="0"/><OutTangent x="18.73975169829" y="0"/>
-            </Keyframe>
-            <Keyframe Id="39" Frame="48" Value="3" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-18.73975169829" y="0"/><OutTangent x="18.73975169829" y="0"/>
-            </Keyframe>
+            <Keyframe Id="38" Frame="0" Value="-3" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
+            <Keyframe Id="39" Frame="48" Value="3" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
           </Channel>
           <Channel Type="TRANSLATE_Y" Extrapolation="CONSTANT"/>
           <Channel Type="TRANSLATE_Z" Extrapolation="CONSTANT"/>
@@ -179,12 +107,8 @@
         <Pivot><Vector3D x="0" y="0" z="0"/></Pivot>
         <KeyframeIndex>
           <Channel Type="TRANSLATE_X" Extrapolation="CONSTANT">
-            <Keyframe Id="41" Frame="0" Value="-2" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-18.73975169829" y="0"/><OutTangent x="18.73975169829" y="0"/>
-            </Keyframe>
-            <Keyframe Id="42" Frame="48" Value="2" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-18.73975169829" y="0"/><OutTangent x="18.73975169829" y="0"/>
-            </Keyframe>
+            <Keyframe Id="41" Frame="0" Value="-2" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
+            <Keyframe Id="42" Frame="48" Value="2" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
           </Channel>
           <Channel Type="TRANSLATE_Y" Extrapolation="CONSTANT"/>
           <Channel Type="TRANSLATE_Z" Extrapolation="CONSTANT"/>

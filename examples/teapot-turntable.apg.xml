@@ -15,12 +15,8 @@
           <Channel Type="TRANSLATE_Z" Extrapolation="CONSTANT"/>
           <Channel Type="ROTATE_X" Extrapolation="CONSTANT"/>
           <Channel Type="ROTATE_Y" Extrapolation="LINEAR">
-            <Keyframe Id="2" Frame="1" Value="0" Handle="AUTO_CLAMPED" Interpolation="LINEAR">
-              <InTangent x="-37.08909190286562" y="-140.54813773717495"/><OutTangent x="37.08909190286562" y="140.54813773717495"/>
-            </Keyframe>
-            <Keyframe Id="3" Frame="96" Value="360" Handle="AUTO_CLAMPED" Interpolation="LINEAR">
-              <InTangent x="-37.08909190286562" y="-140.54813773717495"/><OutTangent x="37.08909190286562" y="140.54813773717495"/>
-            </Keyframe>
+            <Keyframe Id="2" Frame="1" Value="0" Handle="AUTO_CLAMPED" Interpolation="LINEAR"/>
+            <Keyframe Id="3" Frame="96" Value="360" Handle="AUTO_CLAMPED" Interpolation="LINEAR"/>
           </Channel>
           <Channel Type="ROTATE_Z" Extrapolation="CONSTANT"/>
           <Channel Type="SCALE_X" Extrapolation="CONSTANT"/>
@@ -72,26 +68,14 @@
         <Pivot><Vector3D x="0" y="0" z="0"/></Pivot>
         <KeyframeIndex>
           <Channel Type="TRANSLATE_X" Extrapolation="CONSTANT">
-            <Keyframe Id="7" Frame="1" Value="-6" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-18.349340204575622" y="0"/><OutTangent x="18.349340204575622" y="0"/>
-            </Keyframe>
-            <Keyframe Id="8" Frame="48" Value="6" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-18.349340204575622" y="0"/><OutTangent x="18.73975169829" y="0"/>
-            </Keyframe>
-            <Keyframe Id="9" Frame="96" Value="-6" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-18.73975169829" y="0"/><OutTangent x="18.73975169829" y="0"/>
-            </Keyframe>
+            <Keyframe Id="7" Frame="1" Value="-6" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
+            <Keyframe Id="8" Frame="48" Value="6" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
+            <Keyframe Id="9" Frame="96" Value="-6" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
           </Channel>
           <Channel Type="TRANSLATE_Y" Extrapolation="CONSTANT">
-            <Keyframe Id="10" Frame="1" Value="2" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-18.349340204575622" y="0"/><OutTangent x="18.349340204575622" y="0"/>
-            </Keyframe>
-            <Keyframe Id="11" Frame="48" Value="4" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-18.349340204575622" y="0"/><OutTangent x="18.73975169829" y="0"/>
-            </Keyframe>
-            <Keyframe Id="12" Frame="96" Value="2" Handle="AUTO_CLAMPED" Interpolation="BEZIER">
-              <InTangent x="-18.73975169829" y="0"/><OutTangent x="18.73975169829" y="0"/>
-            </Keyframe>
+            <Keyframe Id="10" Frame="1" Value="2" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
+            <Keyframe Id="11" Frame="48" Value="4" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
+            <Keyframe Id="12" Frame="96" Value="2" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
           </Channel>
           <Channel Type="TRANSLATE_Z" Extrapolation="CONSTANT"/>
           <Channel Type="ROTATE_X" Extrapolation="CONSTANT"/>

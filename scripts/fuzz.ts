@@ -1,13 +1,16 @@
 /**
- * The long fuzzing run: 100,000 mutated scene files (or as many as asked), fixed seed. Reports how many read as
- * valid scenes, how many were refused with the file-format error, the slowest case, and any other exception.
+ * The long fuzzing run: 100,000 mutated scene files (or as many as asked), fixed seed, read from their bytes. Every
+ * file that reads is written back and read again, which must give the same file, and evaluates to finite numbers
+ * on its keys. Reports how many read as valid
+ * scenes, how many were refused with the file-format error, the slowest case, and any other exception.
  * Run: node --import tsx scripts/fuzz.ts [cases] [seed]
  */
-import { readScene } from '../src/io/readScene.js';
+import { Evaluator } from '../src/core/Evaluator.js';
+import { readSceneBytes } from '../src/io/readScene.js';
 import { SceneFileError } from '../src/io/SceneFileError.js';
-import { writeScene } from '../src/io/writeScene.js';
+import { writeSceneBytes } from '../src/io/writeScene.js';
 import { fuzzCorpus } from '../test/support/fuzzCorpus.js';
-import { mulberry32, mutate } from '../test/support/mutate.js';
+import { mulberry32, mutate, mutateBytes } from '../test/support/mutate.js';
 
 const cases = Number(process.argv[2] ?? 100_000);
 const seed = Number(process.argv[3] ?? 20061214);
@@ -18,11 +21,21 @@ const reasons = new Map<string, number>();
 let slowest = { ms: 0, case: -1, applied: [] as string[] };
 const start = performance.now();
 for (let i = 0; i < cases; i++) {
-  const { text, applied } = mutate(corpus[i % corpus.length]!, random);
+  const { text, applied: textMutations } = mutate(corpus[i % corpus.length]!, random);
+  // As the command line and the editor's worker read files: bytes, now and then in another encoding or broken.
+  const { bytes, applied: byteMutations } = mutateBytes(new TextEncoder().encode(text), random);
+  const applied = [...textMutations, ...byteMutations];
   const t0 = performance.now();
   try {
-    const written = writeScene(readScene(text));
-    if (writeScene(readScene(written)) !== written) throw new Error('a valid scene did not read back the same');
+    const scene = readSceneBytes(bytes);
+    const written = writeSceneBytes(scene);
+    if (!Buffer.from(writeSceneBytes(readSceneBytes(written))).equals(written)) throw new Error('a valid scene did not read back the same');
+    const evaluator = new Evaluator(scene);
+    const values = new Float64Array(evaluator.outputLength);
+    for (const frame of [scene.time.frameStart, scene.time.frameEnd, ...scene.objects.flatMap((o) => o.channels.flatMap((c) => c.keys.map((k) => k.frame)))]) {
+      evaluator.evaluate(frame, values);
+      if (!values.every(Number.isFinite)) throw new Error(`a valid scene evaluates to a number that is not finite at frame ${frame}`);
+    }
     counts.valid++;
   } catch (error) {
     if (error instanceof SceneFileError) {

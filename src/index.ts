@@ -28,7 +28,8 @@ export {
 export { ConvertFrameRateCommand } from './core/commands/ConvertFrameRateCommand.js';
 export * as retime from './core/retime.js';
 export * as keyEdits from './core/keyEdits.js';
-export { readScene, type ReadOptions, DEFAULT_MAX_OBJECTS, DEFAULT_MAX_KEYS } from './io/readScene.js';
-export { writeScene } from './io/writeScene.js';
+export { readScene, readSceneBytes, type ReadOptions } from './io/readScene.js';
+export { writeScene, writeSceneBytes } from './io/writeScene.js';
 export { SceneFileError } from './io/SceneFileError.js';
-export { FILE_VERSION, DEFAULT_MAX_BYTES } from './io/fileFormat.js';
+export { FILE_VERSION, DEFAULT_MAX_BYTES, DEFAULT_MAX_OBJECTS, DEFAULT_MAX_KEYS } from './io/fileFormat.js';
+export { MAX_FRAME, MAX_VALUE, MIN_SPAN, MAX_NAME_LENGTH } from './core/limits.js';

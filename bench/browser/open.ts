@@ -1,5 +1,5 @@
 /**
- * Opening the 900,000-key file (209 MB) in headless Chromium through File → Open…, as a user opens it: the time
+ * Opening the 900,000-key file (126 MB) in headless Chromium through File → Open…, as a user opens it: the time
  * until the progress bar shows, the longest gap between animation frames while the file is parsed in the worker,
  * and the time until the new scene is open. The reference, in the same run: the same text read on the page's own
  * thread (what opening did before the worker), whose frame gap is the whole parse.

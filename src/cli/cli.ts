@@ -1,19 +1,23 @@
 /** The animation-playground command: validate, inspect, evaluate, convert, retime and export scene files. */
-import { readFileSync, statSync } from 'node:fs';
+import { writeSync } from 'node:fs';
 import { parseArgs } from 'node:util';
 import { Evaluator } from '../core/Evaluator.js';
 import type { Scene } from '../core/Scene.js';
 import type { Channel } from '../core/Channel.js';
 import { CHANNEL_TYPES, isEased } from '../core/types.js';
+import { frameProblem } from '../core/limits.js';
 import { DEFAULT_MAX_BYTES } from '../io/fileFormat.js';
-import { readScene } from '../io/readScene.js';
+import { readSceneBytes } from '../io/readScene.js';
 import { SceneFileError } from '../io/SceneFileError.js';
-import { writeSceneFile } from './writeSceneFile.js';
-import { convertSceneFrameRate, scaleSceneKeys } from './retime.js';
+import { objectId, parseWholeNumber } from './arguments.js';
 import { exportGltfFile } from './exportGltfFile.js';
+import { readFileLimited } from './files.js';
+import { InputError } from './InputError.js';
+import { convertSceneFrameRate, scaleSceneKeys } from './retime.js';
+import { saveSceneFile } from './writeSceneFile.js';
 
 export const USAGE = `usage: animation-playground COMMAND ...
-  validate FILE                 check a scene file; prints a summary, exit 1 with the error
+  validate FILE ...             check scene files; prints a summary of each, exit 1 if one is refused
   info FILE                     objects, their channels and key counts, frame range
   eval FILE [--frames START:END:STEP] [--object ID ...]
                                 evaluated channels as JSON (END included; default: the scene's range, step 1)
@@ -28,7 +32,25 @@ options: --max-bytes N          refuse files larger than N bytes (default ${DEFA
 
 export class UsageError extends Error {}
 
-export function main(argv: string[], out: (text: string) => void = (t) => process.stdout.write(t)): number {
+/** Writes to the command's output; the default writes to stdout at once (see writeStdout). */
+export type Output = (text: string) => void;
+
+/** The files each command takes: validate one or more, the others exactly as many as they use. */
+const FILES: Record<string, { readonly names: string; readonly min: number; readonly max: number }> = {
+  validate: { names: 'FILE ...', min: 1, max: Infinity },
+  info: { names: 'FILE', min: 1, max: 1 },
+  eval: { names: 'FILE', min: 1, max: 1 },
+  demo: { names: 'FILE', min: 1, max: 1 },
+  convert: { names: 'IN and OUT', min: 2, max: 2 },
+  retime: { names: 'IN and OUT', min: 2, max: 2 },
+  export: { names: 'IN and OUT', min: 2, max: 2 },
+};
+
+/**
+ * Runs the command; resolves to its exit code. Throws UsageError for a mistake in how it is called and InputError
+ * (or the scene's ChannelError and SceneError) for input it cannot use; `errors` hears the files validate refuses.
+ */
+export async function main(argv: string[], out: Output = writeStdout, errors: Output = (t) => process.stderr.write(t)): Promise<number> {
   const { values, positionals } = parseArgs({
     args: argv,
     allowPositionals: true,
@@ -50,57 +72,61 @@ export function main(argv: string[], out: (text: string) => void = (t) => proces
     out(`${USAGE}\n`);
     return values.help ? 0 : 2;
   }
-  const maxBytes = values['max-bytes'] === undefined ? DEFAULT_MAX_BYTES : Number(values['max-bytes']);
-  const load = (file: string | undefined): Scene => {
-    if (!file) throw new UsageError(`${command} needs a FILE`);
-    return loadScene(file, maxBytes);
-  };
+  const takes = FILES[command];
+  if (!takes) throw new UsageError(`unknown command "${command}"`);
+  if (files.length < takes.min || files.length > takes.max) {
+    throw new UsageError(`${command} takes ${takes.names}, not ${files.length === 0 ? 'nothing' : files.map((f) => `"${f}"`).join(' ')}`);
+  }
+  const maxBytes = values['max-bytes'] === undefined ? DEFAULT_MAX_BYTES : parseWholeNumber('--max-bytes', values['max-bytes']);
+  const load = (file: string): Scene => loadScene(file, maxBytes);
+  const [input, output] = files as [string, string];
 
   switch (command) {
     case 'validate': {
-      const scene = load(files[0]);
-      out(`${files[0]}: valid, ${summary(scene)}\n`);
-      return 0;
+      let refused = 0;
+      for (const file of files) {
+        try {
+          out(`${file}: valid, ${summary(load(file))}\n`);
+        } catch (error) {
+          if (!(error instanceof InputError)) throw error;
+          errors(`${error.message}\n`);
+          refused++;
+        }
+      }
+      return refused === 0 ? 0 : 1;
     }
     case 'info':
-      out(info(load(files[0])));
+      out(info(load(input)));
       return 0;
     case 'eval': {
-      const scene = load(files[0]);
+      const scene = load(input);
       const frames = parseFrames(values.frames, scene);
-      const ids = values.object?.map(Number);
-      out(`${JSON.stringify(evaluateFrames(scene, frames, ids))}\n`);
+      const ids = values.object === undefined ? scene.objects.map((o) => o.id) : values.object.map((text) => objectId(scene, text));
+      writeEvaluation(scene, frames, ids, out);
       return 0;
     }
-    case 'convert': {
-      const [input, output] = files;
-      if (!output) throw new UsageError('convert needs IN and OUT');
-      writeSceneFile(load(input), output);
+    case 'convert':
+      await saveSceneFile(load(input), output);
       out(`${input} → ${output}\n`);
       return 0;
-    }
     case 'retime': {
-      const [input, output] = files;
-      if (!output) throw new UsageError('retime needs IN and OUT');
       const { scale, about, fps, object } = values;
       if ((scale === undefined) === (fps === undefined)) throw new UsageError('retime needs exactly one of --scale K and --fps N');
       if (fps !== undefined && (about !== undefined || object !== undefined)) throw new UsageError('retime --fps takes no --about or --object');
       const scene = load(input);
       const done = fps !== undefined ? convertSceneFrameRate(scene, fps) : scaleSceneKeys(scene, scale!, about, object);
-      writeSceneFile(scene, output);
+      await saveSceneFile(scene, output);
       out(`${input} → ${output}: ${done}\n`);
       return 0;
     }
     case 'export': {
-      const [input, output] = files;
-      if (!output) throw new UsageError('export needs IN and OUT');
       const options = { frames: values.frames, subframes: values.subframes, includeHidden: values['include-hidden'] ?? false };
-      out(`${exportGltfFile(load(input), input!, output, options)}\n`);
+      out(`${await exportGltfFile(load(input), input, output, options)}\n`);
       return 0;
     }
-    case 'demo': {
-      // What `npm start` shows of the example until a browser is at hand.
-      const scene = load(files[0]);
+    default: {
+      // demo (the commands are those of FILES): what `npm start` shows of the example until a browser is at hand.
+      const scene = load(input);
       out(info(scene));
       const evaluator = new Evaluator(scene);
       const values = new Float64Array(evaluator.outputLength);
@@ -114,16 +140,36 @@ export function main(argv: string[], out: (text: string) => void = (t) => proces
       }
       return 0;
     }
-    default:
-      throw new UsageError(`unknown command "${command}"`);
   }
 }
 
+/**
+ * Writes to stdout synchronously, so that output of any length streams out as it is made, with the pipe's pace
+ * (process.stdout would queue it in memory). A pipe the reader has closed throws EPIPE.
+ */
+function writeStdout(text: string): void {
+  const bytes = Buffer.from(text);
+  for (let offset = 0; offset < bytes.length; ) {
+    try {
+      offset += writeSync(1, bytes, offset, bytes.length - offset);
+    } catch (error) {
+      // A pipe set to non-blocking by whoever shares it: wait a millisecond for room.
+      if ((error as NodeJS.ErrnoException).code !== 'EAGAIN') throw error;
+      Atomics.wait(PAUSE, 0, 0, 1);
+    }
+  }
+}
+const PAUSE = new Int32Array(new SharedArrayBuffer(4));
+
+/** Reads a scene file in the encoding it declares; an InputError names the file and what is wrong with it. */
 function loadScene(file: string, maxBytes: number): Scene {
-  // Refuse an oversized file before reading it into memory.
-  const size = statSync(file).size;
-  if (size > maxBytes) throw new SceneFileError(`the file is larger than the limit of ${maxBytes} bytes`, 1, 0, null);
-  return readScene(readFileSync(file, 'utf8'), { maxBytes });
+  const bytes = readFileLimited(file, maxBytes);
+  try {
+    return readSceneBytes(bytes, { maxBytes });
+  } catch (error) {
+    if (error instanceof SceneFileError) throw new InputError(`${file}: ${error.message}`);
+    throw error;
+  }
 }
 
 function summary(scene: Scene): string {
@@ -161,41 +207,70 @@ function cyclesInfo(channel: Channel): string {
   return c ? `, cycles: ${c.before}×${c.beforeCount} before, ${c.after}×${c.afterCount} after` : '';
 }
 
-/** "START:END:STEP", END included; accepts negative and fractional frames. */
-export function parseFrames(spec: string | undefined, scene: Scene): number[] {
+/** Frames to evaluate: `count` of them from `start`, `step` apart. */
+export interface FrameRange {
+  readonly start: number;
+  readonly step: number;
+  readonly count: number;
+}
+
+const MAX_EVALUATED_FRAMES = 10_000_000;
+
+/** "START:END:STEP", END included; accepts negative and fractional frames within Blender's range. */
+export function parseFrames(spec: string | undefined, scene: Scene): FrameRange {
   const { frameStart, frameEnd } = scene.time;
-  if (spec === undefined) return frameList(frameStart, frameEnd, 1);
-  const parts = spec.split(':').map(Number);
+  if (spec === undefined) return frameRange(frameStart, frameEnd, 1);
+  const parts = spec.split(':').map((p) => (p.trim() === '' ? NaN : Number(p)));
   if (parts.length !== 3 || !parts.every(Number.isFinite) || !(parts[2]! > 0) || parts[1]! < parts[0]!) {
     throw new UsageError(`--frames wants START:END:STEP with START <= END and STEP > 0, not "${spec}"`);
   }
-  return frameList(parts[0]!, parts[1]!, parts[2]!);
+  const problem = frameProblem('--frames: frame', parts[0]!) ?? frameProblem('--frames: frame', parts[1]!);
+  if (problem !== null) throw new InputError(problem);
+  return frameRange(parts[0]!, parts[1]!, parts[2]!);
 }
 
-function frameList(start: number, end: number, step: number): number[] {
-  // Multiply instead of accumulating, so that no rounding error builds up over many steps.
+function frameRange(start: number, end: number, step: number): FrameRange {
+  // Frames are start + i · step: multiplied, so that no rounding error builds up over many steps.
   const count = Math.floor((end - start) / step + 1e-9) + 1;
-  if (count > 10_000_000) throw new UsageError(`--frames asks for ${count} frames; 10,000,000 at most`);
-  return Array.from({ length: count }, (_, i) => start + i * step);
+  if (count > MAX_EVALUATED_FRAMES) {
+    throw new InputError(`--frames asks for ${count} frames; ${MAX_EVALUATED_FRAMES.toLocaleString('en')} at most`);
+  }
+  return { start, step, count };
 }
 
-export function evaluateFrames(scene: Scene, frames: readonly number[], objectIds?: readonly number[]) {
+/** Characters collected before they are written out. */
+const OUTPUT_PIECE = 1 << 16;
+
+/**
+ * Writes the JSON of `eval` as it evaluates: {"frames": [...], "objects": {"ID": {"TRANSLATE_X": [...], ...}}},
+ * objects in the order of their ids, as JSON.stringify orders them. Channel after channel, frame after frame, so
+ * that nothing of the size of the output is ever held: a million frames take as little memory as ten.
+ */
+function writeEvaluation(scene: Scene, frames: FrameRange, objectIds: readonly number[], out: Output): void {
   const evaluator = new Evaluator(scene);
-  const ids = objectIds ?? scene.objects.map((o) => o.id);
-  const indices = ids.map((id) => {
-    const index = evaluator.objectIds.indexOf(id);
-    if (index < 0) throw new UsageError(`--object ${id}: no object with that id`);
-    return index;
-  });
-  const values = new Float64Array(evaluator.outputLength);
-  const objects: Record<string, Record<string, number[]>> = {};
-  for (const id of ids) objects[id] = Object.fromEntries(CHANNEL_TYPES.map((c) => [c, [] as number[]]));
-  for (const frame of frames) {
-    evaluator.evaluate(frame, values);
-    ids.forEach((id, i) => {
-      const channels = objects[id]!;
-      CHANNEL_TYPES.forEach((c, k) => channels[c]!.push(values[indices[i]! * 9 + k]!));
+  let text = '{"frames":';
+  const put = (piece: string) => {
+    text += piece;
+    if (text.length >= OUTPUT_PIECE) {
+      out(text);
+      text = '';
+    }
+  };
+  const list = (value: (i: number) => number) => {
+    put('[');
+    for (let i = 0; i < frames.count; i++) put(i === 0 ? String(value(i)) : `,${value(i)}`);
+    put(']');
+  };
+  const frame = (i: number) => frames.start + i * frames.step;
+  list(frame);
+  put(',"objects":{');
+  [...new Set(objectIds)].sort((a, b) => a - b).forEach((id, o) => {
+    put(`${o === 0 ? '' : ','}"${id}":{`);
+    CHANNEL_TYPES.forEach((channel, c) => {
+      put(`${c === 0 ? '' : ','}"${channel}":`);
+      list((i) => evaluator.evaluateChannel(id, c, frame(i)));
     });
-  }
-  return { frames, objects };
+    put('}');
+  });
+  out(`${text}}}\n`);
 }

@@ -1,7 +1,8 @@
-import { renameSync, rmSync, writeFileSync } from 'node:fs';
 import { basename, extname } from 'node:path';
 import type { Scene } from '../core/Scene.js';
 import { GltfExportError, exportGltf } from '../three/gltf/exportGltf.js';
+import { parseNumber } from './arguments.js';
+import { replaceFile } from './files.js';
 import { InputError } from './InputError.js';
 
 export interface ExportOptions {
@@ -12,14 +13,14 @@ export interface ExportOptions {
 
 /**
  * The `export` command: writes a scene as .glb (binary) or .gltf (JSON with the buffer embedded), chosen by OUT's
- * extension. The file is written beside OUT and renamed over it at the end, so a failed export leaves no file.
- * Returns the summary line.
+ * extension. The file is written beside OUT and renamed over it at the end (replaceFile), so a failed or interrupted
+ * export leaves no file. Returns the summary line.
  */
-export function exportGltfFile(scene: Scene, input: string, output: string, options: ExportOptions): string {
+export async function exportGltfFile(scene: Scene, input: string, output: string, options: ExportOptions): Promise<string> {
   const extension = extname(output).toLowerCase();
   if (extension !== '.glb' && extension !== '.gltf') throw new InputError(`export writes .glb or .gltf, not "${basename(output)}"`);
   const { start, end } = parseRange(options.frames, scene);
-  const subframes = options.subframes === undefined ? 0 : Number(options.subframes);
+  const subframes = options.subframes === undefined ? 0 : parseNumber('--subframes', options.subframes);
   let result;
   try {
     result = exportGltf(scene, {
@@ -34,14 +35,10 @@ export function exportGltfFile(scene: Scene, input: string, output: string, opti
     if (error instanceof GltfExportError) throw new InputError(error.message);
     throw error;
   }
-  const temporary = `${output}.${process.pid}.partial`;
-  try {
-    writeFileSync(temporary, result.bytes);
-    renameSync(temporary, output);
-  } catch (error) {
-    rmSync(temporary, { force: true });
-    throw new InputError(`${output}: cannot be written (${(error as NodeJS.ErrnoException).code ?? (error as Error).message})`);
-  }
+  const { bytes } = result;
+  await replaceFile(output, async (file) => {
+    for (let offset = 0; offset < bytes.length; ) offset += (await file.write(bytes, offset)).bytesWritten;
+  });
   const { STEP, LINEAR, CUBICSPLINE, sampled } = result.tracks;
   return `${input} → ${output}: frames ${start}..${end}, ${result.bytes.length} bytes; tracks from keys: ${STEP} STEP, ${LINEAR} LINEAR, ${CUBICSPLINE} CUBICSPLINE; sampled: ${sampled}`;
 }

@@ -1,31 +1,30 @@
 #!/usr/bin/env node
 import { main, UsageError, USAGE } from './cli.js';
-import { SceneFileError } from '../io/SceneFileError.js';
-import { ChannelError } from '../core/Channel.js';
-import { SceneError } from '../core/Scene.js';
-import { InputError } from './InputError.js';
+import { isSystemError, systemReason } from './files.js';
 
-function run(): void {
+/**
+ * Runs the command. Every failure is one line on stderr and exit 1 (2 for a mistake in how the command is called):
+ * a file that is missing, a directory, unreadable or too large, a scene file with an error, an output that cannot be
+ * written, a value or an edit that is refused. A reader of the output that goes away (`| head`) ends the command
+ * quietly.
+ */
+async function run(): Promise<void> {
   try {
-    process.exitCode = main(process.argv.slice(2));
+    process.exitCode = await main(process.argv.slice(2));
   } catch (error) {
-    if (error instanceof SceneFileError) {
-      process.stderr.write(`${process.argv[3] ?? ''}: ${error.message}\n`);
-      process.exitCode = 1;
-    } else if (error instanceof InputError || error instanceof ChannelError || error instanceof SceneError) {
-      // A value the command cannot use, or an edit the scene's rules refuse: nothing was written.
-      process.stderr.write(`${error.message}\n`);
-      process.exitCode = 1;
-    } else if (error instanceof UsageError || (error as { code?: string }).code?.startsWith('ERR_PARSE_ARGS')) {
+    if (error instanceof UsageError || (error as { code?: string }).code?.startsWith('ERR_PARSE_ARGS')) {
       process.stderr.write(`${(error as Error).message}\n${USAGE}\n`);
       process.exitCode = 2;
-    } else if ((error as NodeJS.ErrnoException).code === 'ENOENT') {
-      process.stderr.write(`${(error as Error).message}\n`);
-      process.exitCode = 1;
+    } else if ((error as NodeJS.ErrnoException).code === 'EPIPE') {
+      // As a program that SIGPIPE ends (Node ignores the signal).
+      process.exitCode = 141;
     } else {
-      throw error;
+      // InputError, ChannelError and SceneError say what and where; anything else is said as the system says it.
+      const message = isSystemError(error) ? systemReason(error) : error instanceof Error ? error.message : String(error);
+      process.stderr.write(`${message.split('\n')[0]}\n`);
+      process.exitCode = 1;
     }
   }
 }
 
-run();
+void run();

@@ -1,7 +1,7 @@
 import { ConvertFrameRateCommand } from '../core/commands/ConvertFrameRateCommand.js';
 import { ScaleKeysInTimeCommand } from '../core/commands/RetimeCommand.js';
 import type { Scene } from '../core/Scene.js';
-import { InputError } from './InputError.js';
+import { objectId, parseNumber } from './arguments.js';
 
 /**
  * The `retime` command's edits of a loaded scene, through the commands the editor uses, so that the command line
@@ -25,16 +25,4 @@ export function convertSceneFrameRate(scene: Scene, fps: string): string {
   const to = parseNumber('--fps', fps);
   new ConvertFrameRateCommand(to).apply(scene);
   return `converted from ${from} to ${to} fps`;
-}
-
-function parseNumber(option: string, text: string): number {
-  const value = Number(text);
-  if (text.trim() === '' || Number.isNaN(value)) throw new InputError(`${option} wants a number, not "${text}"`);
-  return value;
-}
-
-function objectId(scene: Scene, text: string): number {
-  const id = Number(text);
-  if (text.trim() === '' || scene.object(id) === undefined) throw new InputError(`--object ${text}: no object with that id`);
-  return id;
 }

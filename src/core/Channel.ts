@@ -1,5 +1,6 @@
 import type { Keyframe } from './Keyframe.js';
 import { recalculateHandles } from './handles.js';
+import { MIN_SPAN, frameProblem, valueProblem } from './limits.js';
 import {
   type ChannelType,
   type Cycles,
@@ -94,8 +95,8 @@ export class Channel {
 }
 
 /**
- * Builds a channel from keys in any order: sorts them, refuses two keys on one frame or a number that is not
- * finite, and applies the handle rules. Throws ChannelError and builds nothing when a rule is broken.
+ * Builds a channel from keys in any order: sorts them, refuses two keys on one frame or a number beyond the model's
+ * bounds (limits.ts), and applies the handle rules. Throws ChannelError and builds nothing when a rule is broken.
  */
 export function createChannel(
   type: ChannelType,
@@ -108,9 +109,8 @@ export function createChannel(
   let sorted = true;
   for (let i = 0; i < keys.length; i++) {
     const key = keys[i]!;
-    if (!Number.isFinite(key.frame) || !Number.isFinite(key.value)) {
-      throw new ChannelError(`${type}: key ${key.id} has a frame or value that is not a finite number`);
-    }
+    const problem = keyProblem(key);
+    if (problem !== null) throw new ChannelError(`${type}: key ${key.id}: ${problem}`, key.frame);
     if (i > 0 && keys[i - 1]!.frame >= key.frame) sorted = false;
   }
   const ordered = sorted ? keys : keys.slice().sort((a, b) => a.frame - b.frame);
@@ -119,21 +119,48 @@ export function createChannel(
       throw new ChannelError(`${type}: two keys on frame ${ordered[i]!.frame}`, ordered[i]!.frame);
     }
   }
+  if (cycles && ordered.length > 1 && (cycles.before !== 'NONE' || cycles.after !== 'NONE')) {
+    const span = ordered[ordered.length - 1]!.frame - ordered[0]!.frame;
+    if (span < MIN_SPAN) {
+      throw new ChannelError(`${type}: keys spanning ${span} frames cannot repeat; a cycle lasts at least ${MIN_SPAN} frames`, ordered[0]!.frame);
+    }
+  }
   const result = recalculateHandles(ordered, extrapolation, isCyclic(cycles));
   const data = new Float64Array(result.length * KEY_STRIDE);
   for (let i = 0; i < result.length; i++) {
     const key = result[i]!;
-    const { inTangent: a, outTangent: b } = key;
-    // Checked after the handle rules, which replace derived tangents and could overflow on absurd magnitudes.
-    if (!Number.isFinite(a.x + a.y + b.x + b.y)) {
-      throw new ChannelError(`${type}: key ${key.id} has a tangent that is not a finite number`, key.frame);
-    }
-    if (!Number.isFinite(key.back + key.amplitude + key.period)) {
-      throw new ChannelError(`${type}: key ${key.id} has an easing parameter that is not a finite number`, key.frame);
+    if (key.handle === 'FREE' || key.handle === 'ALIGNED') {
+      // The animator's tangents, checked as the handle rules leave them: that is what is saved and read back. The
+      // derived ones lie within a few values of the keys and need no bound of their own.
+      const { inTangent: a, outTangent: b } = key;
+      const problem =
+        valueProblem('InTangent x', a.x) ?? valueProblem('InTangent y', a.y) ?? valueProblem('OutTangent x', b.x) ?? valueProblem('OutTangent y', b.y);
+      if (problem !== null) throw new ChannelError(`${type}: key ${key.id}: ${problem}`, key.frame);
     }
     packKey(key, data, i * KEY_STRIDE);
   }
   return new Channel(type, extrapolation, data, cycles);
+}
+
+/**
+ * Why a key's frame, value or easing parameters break the bounds of limits.ts, or null (its tangents are checked
+ * once the handle rules have been applied). Names its numbers as the file does.
+ */
+export function keyProblem(key: Keyframe): string | null {
+  const problem =
+    frameProblem('Frame', key.frame) ??
+    valueProblem('Value', key.value) ??
+    valueProblem('Back', key.back) ??
+    valueProblem('Amplitude', key.amplitude) ??
+    valueProblem('Period', key.period);
+  if (problem !== null) return problem;
+  // Only where they are used: a retiming scales every key's period, and a short one of a BEZIER key does no harm.
+  if (key.interpolation === 'ELASTIC') {
+    if (key.period !== 0 && Math.abs(key.period) < MIN_SPAN) return `ELASTIC's Period ${key.period} is neither 0 nor at least ${MIN_SPAN} frames`;
+    // Blender's range: a negative amplitude would scale the oscillation by its ratio to the change, without bound.
+    if (key.amplitude < 0) return `ELASTIC's Amplitude ${key.amplitude} is negative`;
+  }
+  return null;
 }
 
 /** The channel with other keys: its extrapolation and cycles kept, the channel's rules applied. */

@@ -1,4 +1,5 @@
 import { type Channel, KEY_STRIDE, KeyField, interpolationAt } from './Channel.js';
+import { MIN_SPAN } from './limits.js';
 import type { Scene, SceneChange } from './Scene.js';
 import type { SceneObject } from './SceneObject.js';
 import { SEGMENT_STRIDE, SegmentKind, compileSegment, evaluateEased, evaluateSegment } from './Segment.js';
@@ -404,7 +405,8 @@ export class Evaluator {
 /**
  * The slope a channel continues with beyond its first or last key (Blender's rules): none with constant
  * extrapolation or when the end key's own interpolation is CONSTANT; the chord to the neighbour key when it is
- * LINEAR; otherwise the direction of the end key's outer handle (none if that handle has no length in time).
+ * LINEAR; otherwise the direction of the end key's outer handle (none if that handle has no length in time). A
+ * chord or handle shorter in time than MIN_SPAN counts as vertical too: its slope could overflow over the range.
  */
 export function endSlope(channel: Channel, end: 'start' | 'end'): number {
   const n = channel.keyCount;
@@ -413,14 +415,18 @@ export function endSlope(channel: Channel, end: 'start' | 'end'): number {
   if (channel.extrapolation === 'CONSTANT' || interpolation === 'CONSTANT') return 0;
   const at = i * KEY_STRIDE;
   const keys = channel.data;
+  let dx: number;
+  let dy: number;
   if (interpolation === 'LINEAR') {
     if (n < 2) return 0;
     const neighbour = (end === 'start' ? 1 : n - 2) * KEY_STRIDE;
-    return (keys[neighbour + KeyField.value]! - keys[at + KeyField.value]!) / (keys[neighbour + KeyField.frame]! - keys[at + KeyField.frame]!);
+    dx = keys[neighbour + KeyField.frame]! - keys[at + KeyField.frame]!;
+    dy = keys[neighbour + KeyField.value]! - keys[at + KeyField.value]!;
+  } else {
+    dx = keys[at + (end === 'start' ? KeyField.inX : KeyField.outX)]!;
+    dy = keys[at + (end === 'start' ? KeyField.inY : KeyField.outY)]!;
   }
-  const dx = keys[at + (end === 'start' ? KeyField.inX : KeyField.outX)]!;
-  const dy = keys[at + (end === 'start' ? KeyField.inY : KeyField.outY)]!;
-  return dx === 0 ? 0 : dy / dx;
+  return Math.abs(dx) < MIN_SPAN ? 0 : dy / dx;
 }
 
 /** The index of the last key at or before `frame`, by binary search between `lo` (before it) and `hi` (after it). */

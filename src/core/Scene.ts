@@ -1,5 +1,6 @@
 import type { Channel } from './Channel.js';
-import { type ObjectProperties, SceneObject, channelIndex, keyingProblem, targetProblem } from './SceneObject.js';
+import { frameProblem } from './limits.js';
+import { type ObjectProperties, SceneObject, channelIndex, keyingProblem, propertiesProblem, targetProblem } from './SceneObject.js';
 
 export interface SceneTime {
   readonly frameStart: number;
@@ -83,6 +84,7 @@ export class Scene {
 
   insertObject(object: SceneObject, index = this.objectList.length): void {
     if (this.byId.has(object.id)) throw new SceneError(`object id ${object.id} is already used`);
+    this.checkProperties(object.properties());
     this.checkTarget(object, object.target);
     this.objectList.splice(index, 0, object);
     this.byId.set(object.id, object);
@@ -105,6 +107,7 @@ export class Scene {
 
   setObjectProperties(id: number, properties: Partial<ObjectProperties>): void {
     const object = this.requireObject(id);
+    this.checkProperties(properties);
     if (properties.target !== undefined) this.checkTarget(object, properties.target);
     Object.assign(object, properties);
     this.emit({ kind: 'object', id });
@@ -127,14 +130,21 @@ export class Scene {
   }
 
   setFrameCurrent(frame: number): void {
-    if (!Number.isFinite(frame)) throw new SceneError(`the current frame must be a finite number, not ${frame}`);
+    const problem = frameProblem('the current frame', frame);
+    if (problem !== null) throw new SceneError(problem);
     if (frame === this.currentFrame) return;
-    this.currentFrame = frame;
+    // Not -0 (which === 0 would leave unchanged, so a file of it would read back as 0).
+    this.currentFrame = frame === 0 ? 0 : frame;
     this.emit({ kind: 'frame' });
   }
 
   private reserveKeyIds(channel: Channel): void {
     for (let i = 0; i < channel.keyCount; i++) this.reserveId(channel.keyId(i));
+  }
+
+  private checkProperties(properties: Partial<ObjectProperties>): void {
+    const problem = propertiesProblem(properties);
+    if (problem !== null) throw new SceneError(problem);
   }
 
   private checkTarget(object: SceneObject, target: number | null): void {
@@ -147,11 +157,11 @@ export class Scene {
   }
 }
 
+/** Refuses a frame range beyond Blender's, or backwards, or a rate that is not a positive number. */
 export function checkTime(time: SceneTime): void {
   const { frameStart, frameEnd, framesPerSecond } = time;
-  if (!Number.isFinite(frameStart) || !Number.isFinite(frameEnd)) {
-    throw new SceneError('the frame range must be finite numbers');
-  }
+  const problem = frameProblem('the start frame', frameStart) ?? frameProblem('the end frame', frameEnd);
+  if (problem !== null) throw new SceneError(problem);
   if (frameEnd < frameStart) throw new SceneError(`the end frame ${frameEnd} lies before the start ${frameStart}`);
   if (!(framesPerSecond > 0) || !Number.isFinite(framesPerSecond)) {
     throw new SceneError(`frames per second must be a positive number, not ${framesPerSecond}`);

@@ -1,4 +1,5 @@
 import { type Channel, DEFAULT_EXTRAPOLATION, createChannel } from './Channel.js';
+import { nameProblem, valueProblem } from './limits.js';
 import {
   CHANNEL_COUNT,
   CHANNEL_TYPES,
@@ -132,6 +133,27 @@ export function targetProblem(
   if (object.type !== 'Camera') return `only a Camera has a target, not ${object.type} ${object.id}`;
   if (target?.type !== 'Locator') return `camera ${object.id} targets ${targetId}, which is no Locator`;
   return null;
+}
+
+/**
+ * Why properties cannot be an object's, or null when they can: a name a file cannot hold, a static value beyond
+ * the bounds of limits.ts, a colour component outside 0..1.
+ */
+export function propertiesProblem(p: Partial<ObjectProperties>): string | null {
+  const problem = p.name === undefined ? null : nameProblem(p.name);
+  if (problem !== null) return problem;
+  const vectors = [
+    ['translation', p.translation],
+    ['rotation', p.rotation],
+    ['scale', p.scale],
+    ['pivot', p.pivot],
+  ] as const;
+  for (const [what, v] of vectors) {
+    if (v === undefined) continue;
+    const vectorProblem = valueProblem(`the ${what} x`, v.x) ?? valueProblem(`the ${what} y`, v.y) ?? valueProblem(`the ${what} z`, v.z);
+    if (vectorProblem !== null) return vectorProblem;
+  }
+  return p.color ? colorProblem(p.color) : null;
 }
 
 /** Why a colour cannot be an object's, or null when it can. */

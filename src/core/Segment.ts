@@ -26,7 +26,7 @@ export const SegmentKind = {
 export type SegmentKind = (typeof SegmentKind)[keyof typeof SegmentKind];
 
 /** Stop Newton when x(u) is this close to t (frames): well below the 1e-9 frames the curves are specified to. */
-const SOLVE_TOLERANCE = 1e-11;
+export const SOLVE_TOLERANCE = 1e-11;
 const MAX_SOLVE_STEPS = 80;
 
 /** The inner control points of a segment relative to its start key: x1, y1, x2, y2. */
@@ -171,6 +171,9 @@ const EASES: readonly Ease[] = EASING_INTERPOLATIONS.flatMap((interpolation) => 
 
 /** The value of a compiled eased segment at `dt` frames after its start key. */
 export function evaluateEased(seg: Float64Array, offset: number, dt: number): number {
+  // On its start key every equation gives the key's value; said outright, since in a segment one denormal frame
+  // long half the duration rounds to 0 and the equations that halve it would divide 0 by 0 there.
+  if (dt === 0) return seg[offset + 1]!;
   const ease = EASES[seg[offset + 2]!]!;
   return ease(dt, seg[offset + 1]!, seg[offset + 5]!, seg[offset]!, seg[offset + 3]!, seg[offset + 4]!, seg[offset + 6]!);
 }

@@ -1,5 +1,6 @@
 import { type Channel, ChannelError, withKeys } from './Channel.js';
 import type { Keyframe } from './Keyframe.js';
+import { MAX_FRAME } from './limits.js';
 
 /**
  * Retiming: edits that move keys in time only, keeping their values, so that an animation plays later, faster or
@@ -7,8 +8,8 @@ import type { Keyframe } from './Keyframe.js';
  * a frame) or throws ChannelError and changes nothing. Extrapolation and cycles stay as they are.
  */
 
-/** Blender's frame range (MAXFRAME): a retimed key may not leave [-MAX_FRAME, MAX_FRAME]. */
-export const MAX_FRAME = 1_048_574;
+/** A retimed key may not leave Blender's frame range, [-MAX_FRAME, MAX_FRAME]. */
+export { MAX_FRAME };
 
 /** The keys a retiming moves: those with the given ids, or all of the channel's. */
 export type RetimedKeys = ReadonlySet<number> | 'all';

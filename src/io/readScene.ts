@@ -1,7 +1,8 @@
 import { SaxesParser, type SaxesTagPlain } from 'saxes';
-import { ChannelError, DEFAULT_CYCLES, DEFAULT_EXTRAPOLATION, createChannel, type Channel } from '../core/Channel.js';
+import { ChannelError, DEFAULT_CYCLES, DEFAULT_EXTRAPOLATION, createChannel, keyProblem, type Channel } from '../core/Channel.js';
 import { DEFAULT_AMPLITUDE, DEFAULT_BACK, DEFAULT_PERIOD } from '../core/easing.js';
 import { DEFAULT_EASING, DEFAULT_HANDLE, DEFAULT_INTERPOLATION, FLAT_TANGENT, type Keyframe } from '../core/Keyframe.js';
+import { frameProblem, nameProblem } from '../core/limits.js';
 import { DEFAULT_TIME, Scene, SceneError, type SceneTime, checkTime } from '../core/Scene.js';
 import {
   type ObjectProperties,
@@ -9,6 +10,7 @@ import {
   channelIndex,
   colorProblem,
   keyingProblem,
+  propertiesProblem,
   targetProblem,
 } from '../core/SceneObject.js';
 import {
@@ -31,31 +33,27 @@ import {
   type Tangent,
   type Vec3,
 } from '../core/types.js';
-import { DEFAULT_MAX_BYTES, FILE_VERSION, VECTOR_ELEMENTS } from './fileFormat.js';
+import { decodeScene } from './decodeScene.js';
+import { DEFAULT_MAX_BYTES, DEFAULT_MAX_KEYS, DEFAULT_MAX_OBJECTS, FILE_VERSION, VECTOR_ELEMENTS } from './fileFormat.js';
 import { migrationSteps } from './migrations.js';
 import { SceneFileError } from './SceneFileError.js';
 
 export interface ReadOptions {
-  /** Refuse files larger than this many bytes (UTF-8). Default 512 MB. */
+  /** Refuse files larger than this many bytes (UTF-8 for text). Default DEFAULT_MAX_BYTES, 512 MiB. */
   maxBytes?: number;
-  /** Refuse scenes with more objects than this. Default 100,000. */
+  /** Refuse scenes with more objects than this. Default DEFAULT_MAX_OBJECTS. */
   maxObjects?: number;
-  /** Refuse scenes with more keys than this, all channels together. Default 1,500,000. */
+  /** Refuse scenes with more keys than this, all channels together. Default DEFAULT_MAX_KEYS. */
   maxKeys?: number;
-  /** Told how far reading has come, about every megabyte of text (a worker passes it on to a progress bar). */
-  onProgress?: (charactersRead: number, characters: number) => void;
+  /**
+   * Told how far reading has come, about every megabyte (a worker passes it on to a progress bar): in characters
+   * of the text for readScene, in bytes of the file for readSceneBytes.
+   */
+  onProgress?: (done: number, total: number) => void;
 }
 
 /** Characters handed to the parser at a time when progress is reported. */
 const PROGRESS_CHUNK = 1 << 20;
-
-export const DEFAULT_MAX_OBJECTS = 100_000;
-/**
- * The most keys a scene may have. A key costs about 64 bytes in the model and 80 in the Evaluator, so a browser tab
- * holds this many with room for its undo history; and the writer spends at most about 340 bytes on a key, so what is
- * read can always be written back within the 512 MB read limit.
- */
-export const DEFAULT_MAX_KEYS = 1_500_000;
 
 /**
  * Reads a scene file. Returns a new Scene, or throws a SceneFileError that names the line, the element and what is
@@ -64,10 +62,41 @@ export const DEFAULT_MAX_KEYS = 1_500_000;
  */
 export function readScene(text: string, options: ReadOptions = {}): Scene {
   const maxBytes = options.maxBytes ?? DEFAULT_MAX_BYTES;
-  if (text.length > maxBytes || (text.length * 3 > maxBytes && utf8Length(text) > maxBytes)) {
-    throw new SceneFileError(`the file is larger than the limit of ${maxBytes} bytes`, 1, 0, null);
-  }
-  return new SceneFileReader(options.maxObjects ?? DEFAULT_MAX_OBJECTS, options.maxKeys ?? DEFAULT_MAX_KEYS).read(text, options.onProgress);
+  if (text.length > maxBytes || (text.length * 3 > maxBytes && utf8Length(text) > maxBytes)) throw tooLarge(maxBytes);
+  const { onProgress } = options;
+  return new SceneFileReader(options).read((write) => {
+    if (!onProgress) {
+      write(text);
+      return;
+    }
+    // In pieces, to report between them; saxes carries a character pair split between two pieces over.
+    for (let at = 0; at < text.length; at += PROGRESS_CHUNK) {
+      write(text.slice(at, at + PROGRESS_CHUNK));
+      onProgress(Math.min(at + PROGRESS_CHUNK, text.length), text.length);
+    }
+  });
+}
+
+/**
+ * Reads a scene file from its bytes, as they are on disk, in the encoding its byte order mark or XML declaration
+ * names (UTF-8 when neither does): UTF-8, UTF-16 or ISO-8859-1. Another encoding is refused by its name, and a byte
+ * its encoding does not allow with its line. The text is decoded and parsed piece by piece, so no string of the
+ * whole file is ever made. Otherwise as readScene.
+ */
+export function readSceneBytes(bytes: Uint8Array, options: ReadOptions = {}): Scene {
+  const maxBytes = options.maxBytes ?? DEFAULT_MAX_BYTES;
+  if (bytes.length > maxBytes) throw tooLarge(maxBytes);
+  const { onProgress } = options;
+  return new SceneFileReader(options).read((write) =>
+    decodeScene(bytes, (text, done) => {
+      write(text);
+      onProgress?.(done, bytes.length);
+    }),
+  );
+}
+
+function tooLarge(maxBytes: number): SceneFileError {
+  return new SceneFileError(`the file is larger than the limit of ${maxBytes} bytes`, 1, 0, null);
 }
 
 /** What an element may hold: its attributes in the current version, and its children. */
@@ -160,11 +189,13 @@ interface KeyframeDraft {
 
 class SceneFileReader {
   private keyCount = 0;
+  private readonly maxObjects: number;
+  private readonly maxKeys: number;
 
-  constructor(
-    private readonly maxObjects: number,
-    private readonly maxKeys: number,
-  ) {}
+  constructor(options: ReadOptions) {
+    this.maxObjects = options.maxObjects ?? DEFAULT_MAX_OBJECTS;
+    this.maxKeys = options.maxKeys ?? DEFAULT_MAX_KEYS;
+  }
 
   private readonly parser = new SaxesParser({ xmlns: false, position: true });
   private readonly stack: OpenElement[] = [{ rule: DOCUMENT, line: 1, seen: 0 }];
@@ -183,7 +214,8 @@ class SceneFileReader {
   /** Attributes of the tag being opened, as saxes reported them. */
   private attributeCount = 0;
 
-  read(text: string, onProgress?: (charactersRead: number, characters: number) => void): Scene {
+  /** Parses the text that `feed` hands to its `write`, in one piece or several. */
+  read(feed: (write: (text: string) => void) => void): Scene {
     const parser = this.parser;
     parser.on('doctype', () => this.fail('a DOCTYPE is not allowed (no entities are expanded)'));
     parser.on('text', (t) => {
@@ -202,16 +234,8 @@ class SceneFileReader {
       }
       this.fail(message);
     });
-    if (onProgress) {
-      // In pieces, to report between them; saxes carries a character pair split between two pieces over.
-      for (let at = 0; at < text.length; at += PROGRESS_CHUNK) {
-        parser.write(text.slice(at, at + PROGRESS_CHUNK));
-        onProgress(Math.min(at + PROGRESS_CHUNK, text.length), text.length);
-      }
-      parser.close();
-    } else {
-      parser.write(text).close();
-    }
+    feed((text) => parser.write(text));
+    parser.close();
     this.checkRequiredChildren(this.stack[0]!);
     return this.buildScene();
   }
@@ -358,6 +382,8 @@ class SceneFileReader {
     } catch (error) {
       this.fail((error as Error).message);
     }
+    const problem = frameProblem('FrameCurrent', this.frameCurrent);
+    if (problem !== null) this.fail(problem);
   }
 
   private openObject(a: Record<string, string>): void {
@@ -365,7 +391,11 @@ class SceneFileReader {
     const type = this.choice(a, 'Type', OBJECT_TYPES);
     const id = this.id(a);
     const properties: Partial<ObjectProperties> = {};
-    if (a.Name !== undefined) properties.name = a.Name;
+    if (a.Name !== undefined) {
+      const problem = nameProblem(a.Name);
+      if (problem !== null) this.fail(problem);
+      properties.name = a.Name;
+    }
     if (a.Visible !== undefined) properties.visible = this.boolean(a, 'Visible');
     if (a.RotationOrder !== undefined) properties.rotationOrder = this.choice(a, 'RotationOrder', ROTATION_ORDERS);
     // The target is checked once all objects are read: a camera may come before its locator.
@@ -375,12 +405,12 @@ class SceneFileReader {
 
   private readVector(a: Record<string, string>): void {
     const v: Vec3 = { x: this.number(a, 'x'), y: this.number(a, 'y'), z: this.number(a, 'z') };
-    const properties = this.object!.properties;
     const holder = this.stack[this.depth - 1]!.rule.name;
-    if (holder === 'CurrentTransformation') properties.translation = v;
-    else if (holder === 'CurrentRotation') properties.rotation = v;
-    else if (holder === 'CurrentScale') properties.scale = v;
-    else properties.pivot = v;
+    const property =
+      holder === 'CurrentTransformation' ? 'translation' : holder === 'CurrentRotation' ? 'rotation' : holder === 'CurrentScale' ? 'scale' : 'pivot';
+    const problem = propertiesProblem({ [property]: v });
+    if (problem !== null) this.fail(problem);
+    this.object!.properties[property] = v;
   }
 
   private readColor(a: Record<string, string>): Color {
@@ -439,6 +469,9 @@ class SceneFileReader {
       inTangent: FLAT_TANGENT,
       outTangent: FLAT_TANGENT,
     };
+    // Here rather than when the channel is built, to name this key's line.
+    const problem = keyProblem(this.keyframe);
+    if (problem !== null) this.fail(problem);
   }
 
   private id(a: Record<string, string>): number {

@@ -23,29 +23,41 @@ export function writeSceneBytes(scene: Scene): Uint8Array {
   let keys = 0;
   for (const o of scene.objects) for (const c of o.channels) keys += c.keyCount;
   // About what a key and an object take, so that the buffer rarely has to grow (and copy).
-  const bytes = new ByteWriter(1024 + scene.objects.length * 1600 + keys * 260);
+  const bytes = new ByteWriter(1024 + scene.objects.length * 1600 + keys * 120);
   writeSceneChunks(scene, (chunk) => bytes.text(chunk));
   return bytes.bytes();
 }
 
 /**
- * Emits the file in chunks of about a channel, in order. The fastest way to save: each chunk can be encoded into a
- * small reused buffer and written out, and no string or buffer of the whole file is ever built, which for hundreds
- * of megabytes costs more than the writing itself.
+ * The most characters a chunk of writeSceneChunks has: its keys are emitted in runs that stop once they pass
+ * KEY_RUN characters, a key takes fewer than 500, and an object's head (its name at most MAX_NAME_LENGTH
+ * characters, each escaped to at most six) fewer than 4,000.
+ */
+export const MAX_CHUNK_CHARACTERS = 1 << 15;
+const KEY_RUN = 1 << 14;
+
+/**
+ * Emits the file in chunks of at most MAX_CHUNK_CHARACTERS, in order. The fastest way to save: each chunk can be
+ * encoded into a small reused buffer and written out, and no string or buffer of the whole file, nor of one
+ * channel, is ever built, which for hundreds of megabytes costs more than the writing itself (and a channel of
+ * millions of keys would not fit in one JavaScript string).
  */
 export function writeSceneChunks(scene: Scene, emit: (chunk: string) => void): void {
+  for (const chunk of sceneChunks(scene)) emit(chunk);
+}
+
+/** The chunks of writeSceneChunks, one at a time as they are asked for: a save can wait between them. */
+export function* sceneChunks(scene: Scene): Generator<string, void, undefined> {
   const { frameStart, frameEnd, framesPerSecond } = scene.time;
-  emit(
-    `<?xml version="1.0" encoding="UTF-8"?>\n<AnimationPlaygroundFile Version="${FILE_VERSION}">\n  <Scene>\n` +
-      `    <Time FrameStart="${n(frameStart)}" FrameEnd="${n(frameEnd)}" FrameCurrent="${n(scene.frameCurrent)}" FramesPerSecond="${n(framesPerSecond)}"/>\n` +
-      '    <ObjectIndex>\n',
-  );
+  yield `<?xml version="1.0" encoding="UTF-8"?>\n<AnimationPlaygroundFile Version="${FILE_VERSION}">\n  <Scene>\n` +
+    `    <Time FrameStart="${n(frameStart)}" FrameEnd="${n(frameEnd)}" FrameCurrent="${n(scene.frameCurrent)}" FramesPerSecond="${n(framesPerSecond)}"/>\n` +
+    '    <ObjectIndex>\n';
   for (const object of scene.objects) {
-    emit(objectHead(object));
-    for (const channel of object.channels) emit(channelText(channel));
-    emit('        </KeyframeIndex>\n      </Object>\n');
+    yield objectHead(object);
+    for (const channel of object.channels) yield* channelChunks(channel);
+    yield '        </KeyframeIndex>\n      </Object>\n';
   }
-  emit('    </ObjectIndex>\n  </Scene>\n</AnimationPlaygroundFile>\n');
+  yield '    </ObjectIndex>\n  </Scene>\n</AnimationPlaygroundFile>\n';
 }
 
 function objectHead(o: SceneObject): string {
@@ -66,10 +78,13 @@ function vector(element: string, v: Vec3): string {
   return `        <${element}><Vector3D x="${n(v.x)}" y="${n(v.y)}" z="${n(v.z)}"/></${element}>\n`;
 }
 
-function channelText(channel: Channel): string {
+function* channelChunks(channel: Channel): Generator<string, void, undefined> {
   const open = `          <Channel Type="${channel.type}" Extrapolation="${channel.extrapolation}"`;
   const { cycles } = channel;
-  if (channel.keyCount === 0 && !cycles) return `${open}/>\n`;
+  if (channel.keyCount === 0 && !cycles) {
+    yield `${open}/>\n`;
+    return;
+  }
   let s = `${open}>\n`;
   if (cycles) {
     s +=
@@ -80,14 +95,22 @@ function channelText(channel: Channel): string {
   const d = channel.data;
   for (let i = 0; i < channel.keyCount; i++) {
     const at = i * KEY_STRIDE;
+    const handle = handleAt(d, i);
     s +=
       `            <Keyframe Id="${d[at + KeyField.id]}" Frame="${n(d[at + KeyField.frame]!)}" Value="${n(d[at + KeyField.value]!)}" ` +
-      `Handle="${handleAt(d, i)}" Interpolation="${interpolationAt(d, i)}"${easingAttributes(d, i)}>\n` +
-      `              <InTangent x="${n(d[at + KeyField.inX]!)}" y="${n(d[at + KeyField.inY]!)}"/>` +
-      `<OutTangent x="${n(d[at + KeyField.outX]!)}" y="${n(d[at + KeyField.outY]!)}"/>\n` +
-      '            </Keyframe>\n';
+      `Handle="${handle}" Interpolation="${interpolationAt(d, i)}"${easingAttributes(d, i)}`;
+    // Derived tangents are left out: the reader derives them again from the keys, exactly as they were.
+    s +=
+      handle === 'FREE' || handle === 'ALIGNED'
+        ? `><InTangent x="${n(d[at + KeyField.inX]!)}" y="${n(d[at + KeyField.inY]!)}"/>` +
+          `<OutTangent x="${n(d[at + KeyField.outX]!)}" y="${n(d[at + KeyField.outY]!)}"/></Keyframe>\n`
+        : '/>\n';
+    if (s.length >= KEY_RUN) {
+      yield s;
+      s = '';
+    }
   }
-  return `${s}          </Channel>\n`;
+  yield `${s}          </Channel>\n`;
 }
 
 /** The easing attributes that differ from their defaults (absent ones read as the defaults). */

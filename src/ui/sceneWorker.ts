@@ -1,5 +1,5 @@
 import { DEFAULT_MAX_BYTES } from '../io/fileFormat.js';
-import { readScene } from '../io/readScene.js';
+import { readSceneBytes } from '../io/readScene.js';
 import { SceneFileError } from '../io/SceneFileError.js';
 import { type TransferredScene, receiveScene, transferableScene } from '../io/sceneTransfer.js';
 import { writeSceneChunks } from '../io/writeScene.js';
@@ -36,19 +36,18 @@ async function read(file: Blob): Promise<void> {
   if (file.size > DEFAULT_MAX_BYTES) {
     throw new Error(`the file has ${file.size.toLocaleString('en')} bytes, more than the limit of ${DEFAULT_MAX_BYTES.toLocaleString('en')}`);
   }
-  const pieces: string[] = [];
-  const decoder = new TextDecoder();
+  // The bytes as they are: the reader decodes them in the encoding the file declares, refusing invalid ones.
+  const bytes = new Uint8Array(file.size);
   const reader = file.stream().getReader();
-  let bytes = 0;
+  let loaded = 0;
   for (;;) {
     const { done, value } = await reader.read();
     if (done) break;
-    bytes += value.byteLength;
-    pieces.push(decoder.decode(value, { stream: true }));
-    scope.postMessage({ kind: 'progress', phase: 'loading', done: bytes, total: file.size });
+    bytes.set(value, loaded);
+    loaded += value.byteLength;
+    scope.postMessage({ kind: 'progress', phase: 'loading', done: loaded, total: file.size });
   }
-  pieces.push(decoder.decode());
-  const scene = readScene(pieces.join(''), {
+  const scene = readSceneBytes(bytes, {
     onProgress: (done, total) => scope.postMessage({ kind: 'progress', phase: 'reading', done, total }),
   });
   // This worker keeps nothing of the scene: its key buffers move to the editor instead of being copied.

@@ -68,7 +68,7 @@ describe('animation-playground export', () => {
     }
     expect(run('export', BALL, join(dir, 'scene.obj')).stderr).toBe('export writes .glb or .gltf, not "scene.obj"\n');
     const r = run('export', BALL, join(dir, 'missing-folder', 'x.glb'));
-    expect([r.code, r.stderr]).toEqual([1, `${join(dir, 'missing-folder', 'x.glb')}: cannot be written (ENOENT)\n`]);
+    expect([r.code, r.stderr]).toEqual([1, `${join(dir, 'missing-folder', 'x.glb')}: cannot be written: no such file or directory (ENOENT)\n`]);
     const bad = join(dir, 'bad.apg.xml');
     writeFileSync(bad, readFileSync(BALL, 'utf8').replace('Value="4"', 'Value="NaN"'));
     expect(run('export', bad, join(dir, 'refused.glb')).code).toBe(1);

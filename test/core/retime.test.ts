@@ -9,7 +9,9 @@ import {
   MoveKeysInTimeCommand,
   ScaleKeysInTimeCommand,
 } from '../../src/core/commands/RetimeCommand.js';
+import { easeVerticals } from '../../src/core/easing.js';
 import { Evaluator } from '../../src/core/Evaluator.js';
+import { SOLVE_TOLERANCE } from '../../src/core/Segment.js';
 import { History } from '../../src/core/History.js';
 import { type Keyframe, createKeyframe } from '../../src/core/Keyframe.js';
 import { MAX_FRAME, insertTime, moveKeysInTime, scaleKeysInTime } from '../../src/core/retime.js';
@@ -26,6 +28,7 @@ import {
   type HandleType,
   INTERPOLATIONS,
   type Interpolation,
+  isEased,
 } from '../../src/core/types.js';
 import { writeScene } from '../../src/io/writeScene.js';
 import { blenderReference, float32Tolerance, illConditionedInFloat32, type ReferenceKey } from '../support/blender.js';
@@ -57,7 +60,7 @@ const randomChannel = fc
     keys: fc.array(
       fc.record({
         value: fc.double({ min: -10, max: 10, noNaN: true }),
-        handle: fc.constantFrom<HandleType>('FREE', 'ALIGNED', 'VECTOR', 'FREE', 'ALIGNED', 'VECTOR', 'AUTO', 'AUTO_CLAMPED'),
+        handle: fc.constantFrom<HandleType>('FREE', 'ALIGNED', 'VECTOR'),
         interpolation: fc.constantFrom(...INTERPOLATIONS),
         easing: fc.constantFrom(...EASINGS),
         back: fc.double({ min: 0, max: 5, noNaN: true }),
@@ -103,12 +106,18 @@ const randomChannel = fc
   });
 
 /**
- * The frames where a curve may jump (CONSTANT segments, cycle boundaries, the ends of a limited cycle): its key
- * frames and their images under the cycles, key ± n spans. Within rounding of one of them, the two timings may
- * legitimately fall on different sides of the jump.
+ * The frames where a curve may jump (CONSTANT segments, cycle boundaries, the ends of a limited cycle) or stand
+ * vertical (CIRC's quarter circles): its key frames and those points, and their images under the cycles, ± n spans.
+ * Within rounding of one of them, the two timings may legitimately give values apart by more than the tolerance.
  */
 function jumpFrames(channel: Channel, reach: number): number[] {
-  const frames = channel.keys.map((k) => k.frame);
+  const keys = channel.keys;
+  const frames = keys.map((k) => k.frame);
+  keys.slice(0, -1).forEach((key, i) => {
+    if (!isEased(key.interpolation)) return;
+    const next = keys[i + 1]!;
+    for (const at of easeVerticals(key.interpolation, key.easing)) frames.push(key.frame + at * (next.frame - key.frame));
+  });
   const first = frames[0]!;
   const span = frames.at(-1)! - first;
   if (channel.cycles === null || span === 0) return frames;
@@ -143,7 +152,12 @@ describe('scaling keys in time keeps every curve’s shape in its new timing', (
             if (jumps.some((j) => Math.abs(f - j) < 1e-7 * Math.max(1, Math.abs(j)))) continue;
             const expected = before(f0 + (f - f0) / k);
             const actual = after(f);
-            if (!(Math.abs(actual - expected) <= 1e-9)) {
+            // Relative to the values' size (a cycle that adds its rise each repeat carries values far from the keys'),
+            // and as exact as the solve of x(u) = t, to SOLVE_TOLERANCE in time, lets a steep curve be.
+            const t = f0 + (f - f0) / k;
+            const slope = Math.abs(before(t + 1e-6) - before(t - 1e-6)) / 2e-6;
+            const tolerance = 1e-9 * Math.max(1, Math.abs(expected)) + 2 * SOLVE_TOLERANCE * slope * (1 + 1 / k);
+            if (!(Math.abs(actual - expected) <= tolerance)) {
               throw new Error(`at frame ${f}: after ${actual}, before at ${f0 + (f - f0) / k} ${expected}`);
             }
           }

@@ -1,4 +1,5 @@
 import { describe, expect, it } from 'vitest';
+import { MAX_NAME_LENGTH } from '../../src/core/limits.js';
 import { Scene } from '../../src/core/Scene.js';
 import { SceneObject } from '../../src/core/SceneObject.js';
 import { readScene } from '../../src/io/readScene.js';
@@ -7,16 +8,33 @@ import { writeScene } from '../../src/io/writeScene.js';
 
 const MB = 1 << 20;
 
-/** A file in which the emoji's two UTF-16 units fall on either side of the first megabyte of characters. */
+/**
+ * A file in which the emoji's two UTF-16 units fall on either side of the first megabyte of characters: enough
+ * objects to fill a megabyte, their names (at most MAX_NAME_LENGTH characters) lengthened to put the emoji there,
+ * and a Sphere after it.
+ */
 function fileWithSplitPair(): string {
-  const named = (name: string) => {
+  const written = (names: string[]) => {
     const scene = new Scene();
-    scene.insertObject(new SceneObject(1, 'Cube', { name }));
-    scene.insertObject(new SceneObject(2, 'Sphere', { name: 'x'.repeat(MB) }));
+    names.forEach((name, i) => scene.insertObject(new SceneObject(i + 1, 'Cube', { name })));
+    scene.insertObject(new SceneObject(names.length + 1, 'Sphere'));
     return writeScene(scene);
   };
-  const start = named('').indexOf('Name="') + 'Name="'.length;
-  return named(`${'a'.repeat(MB - 1 - start)}😀`);
+  // Where the emoji goes with `fillers` objects before it, every name empty.
+  const start = (fillers: number) => {
+    const text = written(new Array<string>(fillers + 1).fill(''));
+    return text.lastIndexOf('Name="', text.indexOf('Type="Sphere"')) + 'Name="'.length;
+  };
+  let fillers = Math.floor(MB / (start(1) - start(0)));
+  while (start(fillers) > MB - 1) fillers--;
+  // The characters the names must add before the emoji.
+  let missing = MB - 1 - start(fillers);
+  const names = Array.from({ length: fillers }, () => {
+    const length = Math.min(missing, MAX_NAME_LENGTH);
+    missing -= length;
+    return 'x'.repeat(length);
+  });
+  return written([...names, `${'a'.repeat(missing)}😀`]);
 }
 
 describe('reading with progress', () => {
@@ -26,7 +44,7 @@ describe('reading with progress', () => {
     const reports: [number, number][] = [];
     const scene = readScene(text, { onProgress: (done, total) => reports.push([done, total]) });
     expect(writeScene(scene)).toBe(text);
-    expect(scene.requireObject(1).name.endsWith('😀')).toBe(true);
+    expect(scene.objects.at(-2)!.name.endsWith('😀')).toBe(true);
     expect(reports.length).toBe(Math.ceil(text.length / MB));
     expect(reports.at(-1)).toEqual([text.length, text.length]);
     expect(reports.every(([done], i) => i === 0 || done > reports[i - 1]![0])).toBe(true);

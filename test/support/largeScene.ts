@@ -9,8 +9,9 @@ const round = (x: number) => Math.round(x * 1000) / 1000;
 
 /**
  * A large scene as an animator's keys are: whole frames, values from a numeric field (three decimals), every handle
- * type. The tangents of AUTO, AUTO_CLAMPED and VECTOR keys are derived, so they carry all their digits. 1,000
- * objects of 100 keys a channel give the 900,000-key file of the benchmarks and the large-file tests (209 MB).
+ * type. The tangents of AUTO, AUTO_CLAMPED and VECTOR keys are derived (and so not written); those of FREE and
+ * ALIGNED keys are the animator's. 1,000 objects of 100 keys a channel give the 900,000-key file of the benchmarks
+ * and the large-file tests (126 MB).
  */
 export function largeScene(objects: number, keysPerChannel: number): Scene {
   const rand = mulberry32(28);

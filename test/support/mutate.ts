@@ -18,8 +18,15 @@ export function mulberry32(seed: number): Random {
 const pick = <T>(r: Random, list: readonly T[]): T => list[Math.floor(r() * list.length)]!;
 const NUMBER = /"(-?\d[\d.eE+-]*)"/g;
 const ATTRIBUTE = / [A-Za-z]+="[^"]*"/g;
-const STRANGE_NUMBERS = ['1e308', '-1e308', '1e-320', '1e400', '-1e999', 'NaN', 'Infinity', '-0', '0x1F', '1_0', '', ' 1', '9007199254740993', '.5', '5.', '+3'];
-const STRANGE_TEXT = ['&', '<', '&lol;', '&#0;', '&#x110000;', ']]>', '\u0000', '\uFFFE', '<!DOCTYPE x>', '<?pi?>', '<!-- -->', '<![CDATA[x]]>'];
+const STRANGE_NUMBERS = [
+  '1e308', '-1e308', '1e-320', '1e400', '-1e999', 'NaN', 'Infinity', '-0', '0x1F', '1_0', '', ' 1', '9007199254740993', '.5', '5.', '+3',
+  // At and just beyond the model's bounds: values of 1e15, frames of 1,048,574, cycles and periods of 2.1e-9.
+  '1e15', '-1.0000000000000002e15', '1e16', '1048574', '1048575', '-1048575.5', '2.097148e-9', '2e-9', '5e-324',
+];
+const STRANGE_TEXT = [
+  '&', '<', '&lol;', '&#0;', '&#x110000;', ']]>', '\u0000', '\uFFFE', '<!DOCTYPE x>', '<?pi?>', '<!-- -->', '<![CDATA[x]]>',
+  '&#1;', '&#xD800;', '&#xFFFE;', '\uD800', '\uDC00', '\u0085', '😀',
+];
 
 export const MUTATIONS: Record<string, (text: string, r: Random) => string> = {
   flipBytes(text, r) {
@@ -98,4 +105,41 @@ export function mutate(text: string, r: Random): { text: string; applied: string
     applied.push(name);
   }
   return { text, applied };
+}
+
+const utf8 = (text: string) => new TextEncoder().encode(text);
+
+/** What becomes of a file's bytes on the way: other encodings, marks and declarations, bytes that are no text. */
+export const BYTE_MUTATIONS: Record<string, (bytes: Uint8Array, r: Random) => Uint8Array> = {
+  invalidByte(bytes, r) {
+    const at = Math.floor(r() * bytes.length);
+    const bad = pick(r, [[0xff], [0xc3, 0x28], [0xe2, 0x82], [0xed, 0xa0, 0x80], [0xc0, 0xaf], [0xf4, 0x90, 0x80, 0x80]]);
+    return Uint8Array.from([...bytes.subarray(0, at), ...bad, ...bytes.subarray(at)]);
+  },
+  utf8Bom(bytes) {
+    return Uint8Array.from([0xef, 0xbb, 0xbf, ...bytes]);
+  },
+  utf16(bytes, r) {
+    // Mostly declared as what it is; now and then still declaring UTF-8.
+    const decoded = new TextDecoder().decode(bytes);
+    const text = r() < 0.8 ? decoded.replace('encoding="UTF-8"', 'encoding="UTF-16"') : decoded;
+    const little = r() < 0.5;
+    const out = new Uint8Array(2 + text.length * 2);
+    const view = new DataView(out.buffer);
+    view.setUint16(0, 0xfeff, little);
+    for (let i = 0; i < text.length; i++) view.setUint16(2 + i * 2, text.charCodeAt(i), little);
+    return r() < 0.2 ? out.subarray(0, out.length - 1) : out;
+  },
+  declareEncoding(bytes, r) {
+    const text = new TextDecoder().decode(bytes);
+    const encoding = pick(r, ['ISO-8859-1', 'latin1', 'US-ASCII', 'UTF-16', 'windows-1252', 'EBCDIC', 'utf8', '']);
+    return utf8(text.replace(/encoding="[^"]*"/, `encoding="${encoding}"`));
+  },
+};
+
+/** Mostly the bytes as they are; now and then one byte mutation. */
+export function mutateBytes(bytes: Uint8Array, r: Random): { bytes: Uint8Array; applied: string[] } {
+  if (r() < 0.7) return { bytes, applied: [] };
+  const name = pick(r, Object.keys(BYTE_MUTATIONS));
+  return { bytes: BYTE_MUTATIONS[name]!(bytes, r), applied: [name] };
 }

@@ -4,6 +4,7 @@ import { createKeyframe } from '../../src/core/Keyframe.js';
 import { Scene } from '../../src/core/Scene.js';
 import { SceneObject } from '../../src/core/SceneObject.js';
 import { DEFAULT_AMPLITUDE, DEFAULT_BACK, DEFAULT_PERIOD } from '../../src/core/easing.js';
+import { MAX_VALUE, MIN_SPAN } from '../../src/core/limits.js';
 import {
   CHANNEL_TYPES,
   CYCLE_MODES,
@@ -15,12 +16,12 @@ import {
   type ObjectType,
 } from '../../src/core/types.js';
 
-/** Any finite double, including the awkward ones (-0, subnormals, 1e300), to prove numbers survive exactly. */
-const anyNumber = fc.double({ noNaN: true, noDefaultInfinity: true });
-const vec3 = fc.record({ x: anyNumber, y: anyNumber, z: anyNumber });
+/** Any value the model allows, including the awkward ones (-0, subnormals, ±1e15), to prove numbers survive exactly. */
+const anyValue = fc.double({ min: -MAX_VALUE, max: MAX_VALUE, noNaN: true });
+const vec3 = fc.record({ x: anyValue, y: anyValue, z: anyValue });
 const unit = fc.double({ min: 0, max: 1, noNaN: true });
 
-/** Key values span animation's range and beyond, from tiny to a billion; static properties take any double. */
+/** Key values span animation's range and beyond, from tiny to a billion; static properties take any value. */
 const keyValue = fc.oneof(fc.double({ min: -1e9, max: 1e9, noNaN: true }), fc.double({ min: -1e-6, max: 1e-6, noNaN: true }));
 
 const keySpec = fc.record({
@@ -32,7 +33,8 @@ const keySpec = fc.record({
   // Mostly the defaults, which the file leaves out; now and then any value, 0 included.
   back: fc.oneof(fc.constant(DEFAULT_BACK), fc.double({ min: -10, max: 10, noNaN: true })),
   amplitude: fc.oneof(fc.constant(DEFAULT_AMPLITUDE), fc.double({ min: 0, max: 10, noNaN: true })),
-  period: fc.oneof(fc.constant(DEFAULT_PERIOD), fc.double({ min: 0, max: 10, noNaN: true })),
+  // A period shorter than MIN_SPAN is refused (its sine could overflow); those drawn become 0, the default.
+  period: fc.oneof(fc.constant(DEFAULT_PERIOD), fc.double({ min: 0, max: 10, noNaN: true }).map((p) => (p < MIN_SPAN ? 0 : p))),
   inX: fc.double({ min: -100, max: 0, noNaN: true }),
   inY: fc.double({ min: -100, max: 100, noNaN: true }),
   outX: fc.double({ min: 0, max: 100, noNaN: true }),
@@ -99,7 +101,10 @@ export const randomScene = fc
             outTangent: { x: k.outX, y: k.outY },
           }),
         );
-        object.channels[CHANNEL_TYPES.indexOf(type)] = createChannel(type, keys, c.extrapolation, c.cycles);
+        // Keys closer together than MIN_SPAN cannot repeat: such a channel gets no cycles.
+        const frames = keys.map((k) => k.frame);
+        const cycles = keys.length > 1 && Math.max(...frames) - Math.min(...frames) < MIN_SPAN ? null : c.cycles;
+        object.channels[CHANNEL_TYPES.indexOf(type)] = createChannel(type, keys, c.extrapolation, cycles);
       }
       scene.insertObject(object);
       if (o.type === 'Locator') locators.push(id);

@@ -1,4 +1,4 @@
-import { MAX_FRAME } from '../retime.js';
+import { MAX_FRAME } from '../limits.js';
 import { type Scene, SceneError, type SceneTime, checkTime } from '../Scene.js';
 import { type Command, CompositeCommand } from './Command.js';
 import { ALL_OBJECTS, ScaleKeysInTimeCommand } from './RetimeCommand.js';
@@ -34,7 +34,6 @@ export class ConvertFrameRateCommand implements Command {
     const { frameStart, frameEnd, framesPerSecond: from } = scene.time;
     const factor = this.framesPerSecond / from;
     const time: SceneTime = { frameStart: frameStart * factor, frameEnd: frameEnd * factor, framesPerSecond: this.framesPerSecond };
-    checkTime(time);
     const frame = scene.frameCurrent * factor;
     for (const [what, value] of [['start frame', time.frameStart], ['end frame', time.frameEnd], ['current frame', frame]] as const) {
       if (Math.abs(value) > MAX_FRAME) {

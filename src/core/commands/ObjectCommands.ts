@@ -1,6 +1,7 @@
 import type { Scene } from '../Scene.js';
-import { type ObjectProperties, SceneObject, colorProblem } from '../SceneObject.js';
+import { type ObjectProperties, SceneObject, propertiesProblem } from '../SceneObject.js';
 import { withKeys } from '../Channel.js';
+import { MAX_NAME_LENGTH } from '../limits.js';
 import type { ObjectType } from '../types.js';
 import type { Command } from './Command.js';
 
@@ -87,12 +88,18 @@ export class DuplicateObjectCommand implements Command {
   }
 }
 
-/** "Ball" → "Ball.001", "Ball.001" → "Ball.002", skipping names in use. */
+/**
+ * "Ball" → "Ball.001", "Ball.001" → "Ball.002", skipping names in use; a name at the length limit loses characters
+ * at its end to make room for the number (never half of a character pair).
+ */
 function uniqueCopyName(scene: Scene, name: string): string {
   const base = name.replace(/\.\d{3,}$/, '');
   const used = new Set(scene.objects.map((o) => o.name));
   for (let n = 1; ; n++) {
-    const candidate = `${base}.${String(n).padStart(3, '0')}`;
+    const suffix = `.${String(n).padStart(3, '0')}`;
+    let kept = base.slice(0, MAX_NAME_LENGTH - suffix.length);
+    if (kept.length < base.length && /[\ud800-\udbff]$/.test(kept)) kept = kept.slice(0, -1);
+    const candidate = kept + suffix;
     if (!used.has(candidate)) return candidate;
   }
 }
@@ -128,15 +135,6 @@ export class SetObjectPropertiesCommand implements Command {
 }
 
 function checkProperties(p: Partial<ObjectProperties>): void {
-  const vectors = [p.pivot, p.translation, p.rotation, p.scale].filter((v) => v !== undefined);
-  for (const v of vectors) {
-    if (![v.x, v.y, v.z].every(Number.isFinite)) throw new RangeError('a vector component is not a finite number');
-  }
-  const problem = p.color ? colorProblem(p.color) : null;
+  const problem = propertiesProblem(p);
   if (problem !== null) throw new RangeError(problem);
-  // Tab, line feed and carriage return are the only control characters an XML attribute can carry.
-  // eslint-disable-next-line no-control-regex
-  if (p.name !== undefined && /[\u0000-\u0008\u000b\u000c\u000e-\u001f\ufffe\uffff]/.test(p.name)) {
-    throw new RangeError('a name may not contain control characters');
-  }
 }
