@@ -102,6 +102,16 @@ export function pasteKeys(
 }
 
 /**
+ * Adds copies of the keys named in `copyIds` (key id → the copy's id), shifted by `frameOffset`. Unlike a paste, a
+ * copy replaces nothing: one landing on the frame of a key refuses the edit, since duplicating means adding keys.
+ */
+export function duplicateKeys(channel: Channel, copyIds: ReadonlyMap<number, number>, frameOffset: number): Channel {
+  requireKeys(channel, new Set(copyIds.keys()));
+  const copies = channel.keys.filter((key) => copyIds.has(key.id)).map((key) => ({ ...key, id: copyIds.get(key.id)!, frame: key.frame + frameOffset }));
+  return withKeys(channel, [...channel.keys, ...copies]);
+}
+
+/**
  * How far the keys `ids` may move in time together without reaching or passing a key that stays: the open interval
  * (min, max) of frame offsets. Unbounded sides are infinite.
  */

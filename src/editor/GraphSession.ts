@@ -92,7 +92,10 @@ export class GraphSession {
   readonly view = new GraphView();
   private readonly hiddenCurves = new Set<string>();
   private readonly lockedCurves = new Set<string>();
-  selection = new Set<number>();
+  private selected = new Set<number>();
+  /** Counts changes of the key selection: views that keep what they drew of it know when to draw it again. */
+  selectionVersion = 0;
+  /** Whole frames for keys that are dragged or moved in time, here and in the dope sheet. */
   snap = true;
   /** Handles drawn at a third of their length, as the seed's figures show them. */
   thirds = true;
@@ -121,6 +124,15 @@ export class GraphSession {
   changed(): void {
     this.version++;
     for (const listener of this.listeners) listener();
+  }
+
+  /**
+   * The selected keys, by key id: the editor's one key selection, which the dope sheet and the timeline show and
+   * change too. Change it through `select`.
+   */
+  get selection(): ReadonlySet<number> {
+    this.followDocument();
+    return this.selected;
   }
 
   /** The curves hidden from the editor, by channelName. */
@@ -171,14 +183,19 @@ export class GraphSession {
 
   /** The selected objects whose channels the list shows. */
   objects(): SceneObject[] {
-    if (this.scene !== this.session.scene) {
-      // Another document: its key ids mean other keys.
-      this.scene = this.session.scene;
-      this.selection.clear();
-      this.clipboard = [];
-      this.activeCurve = null;
-    }
+    this.followDocument();
     return this.session.selectedObjects();
+  }
+
+  /** Forgets the selection, the clipboard and the active curve when another document has been opened. */
+  private followDocument(): void {
+    if (this.scene === this.session.scene) return;
+    // Another document: its key ids mean other keys.
+    this.scene = this.session.scene;
+    this.selected = new Set();
+    this.selectionVersion++;
+    this.clipboard = [];
+    this.activeCurve = null;
   }
 
   /** The curves drawn: the shown, animated channels of the selected objects. */
@@ -210,11 +227,13 @@ export class GraphSession {
   // Selection.
 
   select(ids: Iterable<number>, mode: 'replace' | 'add' | 'remove' | 'toggle'): void {
-    if (mode === 'replace') this.selection = new Set(ids);
+    this.followDocument();
+    if (mode === 'replace') this.selected = new Set(ids);
     else for (const id of ids) {
-      if (mode === 'add' || (mode === 'toggle' && !this.selection.has(id))) this.selection.add(id);
-      else this.selection.delete(id);
+      if (mode === 'add' || (mode === 'toggle' && !this.selected.has(id))) this.selected.add(id);
+      else this.selected.delete(id);
     }
+    this.selectionVersion++;
     this.changed();
   }
 
@@ -315,7 +334,7 @@ export class GraphSession {
 
   deleteSelected(): void {
     this.editSelected('Delete keys', (c, ids) => deleteKeys(c, ids));
-    this.selection.clear();
+    this.select([], 'replace');
   }
 
   setInterpolation(interpolation: Interpolation): void {
@@ -404,7 +423,13 @@ export class GraphSession {
    * frames are replaced); the pasted keys become the selection.
    */
   paste(): void {
-    const entries = this.clipboard.filter((e) => this.session.scene.object(e.objectId));
+    const present = this.clipboard.filter((e) => this.session.scene.object(e.objectId));
+    // A locked curve takes no edit, pasted keys included.
+    const entries = present.filter((e) => !this.lockedCurves.has(channelName(e.objectId, e.channel)));
+    if (entries.length < present.length) {
+      this.message = entries.length === 0 ? 'The curves to paste onto are locked.' : 'Keys were not pasted onto the locked curves.';
+      this.changed();
+    }
     if (entries.length === 0) return;
     // Keys are sorted in each entry: the first is its earliest.
     const first = entries.reduce((earliest, e) => Math.min(earliest, e.keys[0]!.frame), Infinity);
@@ -418,7 +443,7 @@ export class GraphSession {
           return result.channel;
         }),
     );
-    if (this.run('Paste keys', commands)) this.select(pasted, 'replace');
+    if (this.run('Paste keys', commands, entries.length < present.length)) this.select(pasted, 'replace');
   }
 
   // Inserting keys.
@@ -530,9 +555,9 @@ export class GraphSession {
   }
 
   /** Runs commands as one undo step; a refused edit changes nothing and sets `message`. */
-  private run(label: string, commands: Command[]): boolean {
+  private run(label: string, commands: Command[], keepMessage = false): boolean {
     if (commands.length === 0) return false;
-    this.message = null;
+    if (!keepMessage) this.message = null;
     try {
       this.session.execute(commands.length === 1 ? commands[0]! : new CompositeCommand(label, commands));
       return true;

@@ -2,6 +2,7 @@ import { CompositeCommand } from '../core/commands/Command.js';
 import { CreateObjectCommand, DeleteObjectsCommand, DuplicateObjectCommand } from '../core/commands/ObjectCommands.js';
 import { isRotation } from '../core/SceneObject.js';
 import { EASINGS, type Easing, type Extrapolation, type HandleType, type Interpolation, type ObjectType, type Vec3 } from '../core/types.js';
+import type { DopeSheetSession, KeyTransform } from './DopeSheetSession.js';
 import type { GraphSession } from './GraphSession.js';
 import type { EditorSession, Tool } from './EditorSession.js';
 import type { Playback } from './Playback.js';
@@ -50,9 +51,20 @@ export interface AppContext {
   graphEditorOpen: boolean;
   toggleGraphEditor(): void;
   graph: GraphSession;
+  /** The dope sheet, docked where the graph editor is: one of the two is open at a time. */
+  dopeSheetOpen: boolean;
+  toggleDopeSheet(): void;
+  dopeSheet: DopeSheetSession;
+  /** Starts an edit of the dope sheet's selected keys that follows the pointer until a click (G, S, E, Shift+D). */
+  transformKeys(kind: KeyTransform): void;
   /** A menu of some actions at the pointer, as Blender's T and V menus are. */
   showPopup(title: string, actionIds: readonly string[]): void;
+  /** Asks for a number, with `initial` filled in; null when the question is dismissed. */
+  askNumber(title: string, question: string, initial: number): Promise<number | null>;
 }
+
+/** The editors of the dock whose shortcuts win while the pointer or the focus is in them. */
+export type EditorScope = 'graph' | 'dopesheet';
 
 /**
  * One user action: its name, menu, shortcuts and what it does. Menus, the tool bar, the keyboard and the help overlay
@@ -62,8 +74,11 @@ export interface Action {
   id: string;
   label: string;
   menu: (typeof MENUS)[number];
-  /** 'graph': the shortcuts work while the pointer or the focus is in the graph editor, and win there. */
-  scope?: 'graph';
+  /**
+   * The shortcuts work while the pointer or the focus is in this editor, and win there; its menu lists the action
+   * while the editor is the one in the dock.
+   */
+  scope?: EditorScope;
   /** "Ctrl+Shift+Z", "Shift+D", "Space", "?"; Ctrl also matches Cmd. The first is the one shown. */
   shortcuts?: string[];
   /** Shown in the tool bar, with this short text. */
@@ -83,6 +98,20 @@ export const MENUS = ['File', 'Edit', 'Create', 'View', 'Keys', 'Channel', 'Play
 const hasSelection = (app: AppContext) => app.session.selection.all.length > 0;
 const graphOpen = (app: AppContext) => app.graphEditorOpen;
 const hasSelectedKeys = (app: AppContext) => app.graphEditorOpen && app.graph.selectedKeys().length > 0;
+
+const dopeSheetOpen = (app: AppContext) => app.dopeSheetOpen;
+const hasDopeSheetKeys = (app: AppContext) => app.dopeSheetOpen && app.dopeSheet.hasSelectedKeys();
+
+/** A Keys menu action of the dope sheet: enabled while it is open (and, by default, has selected keys). */
+function dopeSheet(id: string, label: string, run: (dopeSheet: DopeSheetSession, app: AppContext) => void, extra: Partial<Action> = {}): Action {
+  return { id: `dopesheet-${id}`, label, menu: 'Keys', scope: 'dopesheet', enabled: hasDopeSheetKeys, run: (app) => run(app.dopeSheet, app), ...extra };
+}
+
+/** Asks how many frames to insert at the current frame, and inserts them. */
+async function insertTime(app: AppContext): Promise<void> {
+  const frames = await app.askNumber('Insert time', `Frames to insert at frame ${app.session.frame} (negative: remove)`, 10);
+  if (frames !== null) app.dopeSheet.insertTime(frames);
+}
 
 /** A Keys menu action: works on the graph editor, enabled while it is open (and, by default, has selected keys). */
 function keys(id: string, label: string, run: (graph: GraphSession, app: AppContext) => void, extra: Partial<Action> = {}): Action {
@@ -260,6 +289,15 @@ export const ACTIONS: Action[] = [
     checked: (app) => app.graphEditorOpen,
   },
   {
+    id: 'dope-sheet',
+    label: 'Dope Sheet',
+    menu: 'View',
+    shortcuts: ['Shift+G'],
+    toolbar: 'Dope sheet',
+    run: (app) => app.toggleDopeSheet(),
+    checked: (app) => app.dopeSheetOpen,
+  },
+  {
     id: 'motion-paths',
     separator: true,
     label: 'Motion Paths',
@@ -354,6 +392,24 @@ export const ACTIONS: Action[] = [
     checked: (app) => app.graphEditorOpen && app.graph.curves().length > 0 && app.graph.curves().every((c) => c.object.channels[c.channel]!.cycles !== null),
   },
 
+  dopeSheet('select-all', 'Select All Keys', (d) => d.selectAll(), { shortcuts: ['Ctrl+A'], enabled: dopeSheetOpen }),
+  dopeSheet('select-before', 'Select Keys Before the Current Frame', (d) => d.selectSide('before'), { shortcuts: ['['], enabled: dopeSheetOpen }),
+  dopeSheet('select-after', 'Select Keys After the Current Frame', (d) => d.selectSide('after'), { shortcuts: [']'], enabled: dopeSheetOpen }),
+  dopeSheet('frame-all', 'Frame All Keys', (d) => d.frameAll(), { shortcuts: ['Home'], enabled: dopeSheetOpen }),
+  dopeSheet('move', 'Move Keys', (_, app) => app.transformKeys('move'), { shortcuts: ['G'], separator: true }),
+  dopeSheet('scale', 'Scale Keys in Time', (_, app) => app.transformKeys('scale'), { shortcuts: ['S'] }),
+  dopeSheet('extend', 'Extend (Keys on the Pointer’s Side)', (_, app) => app.transformKeys('extend'), { shortcuts: ['E'] }),
+  dopeSheet('duplicate', 'Duplicate Keys', (_, app) => app.transformKeys('duplicate'), { shortcuts: ['Shift+D'] }),
+  dopeSheet('delete', 'Delete Keys', (d) => d.deleteSelected(), { shortcuts: ['X', 'Delete', 'Backspace'] }),
+  dopeSheet('copy', 'Copy Keys', (d) => d.copy(), { shortcuts: ['Ctrl+C'], separator: true }),
+  dopeSheet('paste', 'Paste Keys onto Selected Objects', (d) => d.paste(), {
+    shortcuts: ['Ctrl+V'],
+    enabled: (app) => app.dopeSheetOpen && app.dopeSheet.canPaste,
+  }),
+  dopeSheet('insert-time', 'Insert Time…', (_, app) => void insertTime(app), { enabled: dopeSheetOpen, separator: true }),
+  { id: 'dopesheet-expand-all', label: 'Expand All Channels', menu: 'Channel', scope: 'dopesheet', run: ({ dopeSheet }) => dopeSheet.setAllExpanded(true), enabled: dopeSheetOpen },
+  { id: 'dopesheet-collapse-all', label: 'Collapse All Channels', menu: 'Channel', scope: 'dopesheet', run: ({ dopeSheet }) => dopeSheet.setAllExpanded(false), enabled: dopeSheetOpen },
+
   { id: 'play', label: 'Play / Pause', menu: 'Playback', shortcuts: ['Space'], toolbar: '▶', run: ({ playback }) => playback.toggle() },
   { id: 'stop', label: 'Stop and Return to Start', menu: 'Playback', shortcuts: ['Shift+Space'], run: ({ playback }) => playback.stop() },
   {
@@ -420,10 +476,17 @@ export function matchesShortcut(shortcut: string, event: KeyStroke): boolean {
 }
 
 /**
- * The action a key event triggers, if any. In the graph editor its own actions win (F frames keys there, objects in
- * the viewport); elsewhere they do not answer.
+ * The action a key event triggers, if any. In an editor of the dock (`scope`) its own actions win (F frames keys in
+ * the graph editor, objects in the viewport); elsewhere they do not answer.
  */
-export function actionForKey(event: KeyStroke, inGraph = false): Action | undefined {
+export function actionForKey(event: KeyStroke, scope?: EditorScope): Action | undefined {
   const matching = ACTIONS.filter((a) => a.shortcuts?.some((s) => matchesShortcut(s, event)));
-  return inGraph ? (matching.find((a) => a.scope === 'graph') ?? matching[0]) : matching.find((a) => a.scope !== 'graph');
+  return (scope && matching.find((a) => a.scope === scope)) || matching.find((a) => a.scope === undefined);
+}
+
+/** Whether the menus list an action: those of an editor of the dock while it is the one there (the graph editor's while none is). */
+export function inMenu(action: Action, app: AppContext): boolean {
+  if (action.scope === 'dopesheet') return app.dopeSheetOpen;
+  if (action.scope === 'graph') return !app.dopeSheetOpen;
+  return true;
 }

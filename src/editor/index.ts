@@ -10,6 +10,9 @@ export { Playback, type FrameClock, ANIMATION_FRAME_CLOCK } from './Playback.js'
 export { type ChannelEdit, type PropertyEdit, type KeyingPlan, planEdit, keyCommand } from './keying.js';
 export { GraphSession, type CurveRef, type Hit, type GraphDrag, channelName } from './GraphSession.js';
 export { GraphView } from './GraphView.js';
+export { DopeSheetSession, type DopeSheetRow, type RowKind, type Diamond, type KeyDrag, type KeyTransform, GROUPS } from './DopeSheetSession.js';
+export { DopeSheetView } from './DopeSheetView.js';
+export { KeyColumns, SelectedColumns } from './KeyColumns.js';
 export { type MovingParts, movingKeys } from './MovingParts.js';
 export {
   ACTIONS,
@@ -20,6 +23,8 @@ export {
   type FileActions,
   type KeyStroke,
   type ViewName,
+  type EditorScope,
   actionForKey,
+  inMenu,
   matchesShortcut,
 } from './actions.js';

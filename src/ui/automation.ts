@@ -3,6 +3,7 @@ import { CHANNEL_TYPES, type ChannelType } from '../core/types.js';
 import { writeScene } from '../io/writeScene.js';
 import type { UiContext } from './UiContext.js';
 import { type Autosave, autosaves } from './autosave.js';
+import { drawDopeSheet } from './dopesheet/drawDopeSheet.js';
 import { drawGraph } from './graph/drawGraph.js';
 
 /**
@@ -33,7 +34,7 @@ export interface PlaygroundHandle {
   /** Writes the autosave now and resolves when it is stored; the newest autosave's scene file. */
   autosaveNow(): Promise<void>;
   newestAutosave(): Promise<string | null>;
-  /** Ids of the keys selected in the graph editor. */
+  /** Ids of the selected keys: the graph editor's and the dope sheet's selection. */
   selectedKeys(): number[];
   selectKeys(ids: number[]): void;
   undo(): boolean;
@@ -42,6 +43,16 @@ export interface PlaygroundHandle {
    * forces the canvas to finish); -1 when it is closed.
    */
   redrawGraph(): number;
+  /** The frames of a channel's keys, in order. */
+  keyFrames(id: number, channel: ChannelType): number[];
+  /** The tangents of a channel's key on a frame (derived ones too, which files leave out), or null without a key there. */
+  keyTangents(id: number, channel: ChannelType, frame: number): { in: { x: number; y: number }; out: { x: number; y: number } } | null;
+  /** The labels of the dope sheet's rows from the top ("Summary", "Ball", "Ball Translate", "Ball Translate Y"). */
+  dopeSheetRows(): string[];
+  /** Where a row's diamond on a frame is drawn, in page pixels; null when the dope sheet or the row is not shown. */
+  dopeSheetPoint(row: string, frame: number): { x: number; y: number } | null;
+  /** As redrawGraph, for the dope sheet. */
+  redrawDopeSheet(): number;
   channels: readonly ChannelType[];
 }
 
@@ -71,6 +82,28 @@ export function installAutomation(app: UiContext, autosave: Autosave): Playgroun
       if (!canvas) return -1;
       const start = performance.now();
       drawGraph(canvas, app.graph, app.graph.curves());
+      canvas.getContext('2d')!.getImageData(0, 0, 1, 1);
+      return performance.now() - start;
+    },
+    keyFrames: (id, channel) => session.scene.requireObject(id).channel(channel).keys.map((k) => k.frame),
+    keyTangents: (id, channel, frame) => {
+      const key = session.scene.requireObject(id).channel(channel).keys.find((k) => k.frame === frame);
+      return key ? { in: { ...key.inTangent }, out: { ...key.outTangent } } : null;
+    },
+    dopeSheetRows: () => app.dopeSheet.rows().map((r) => r.label),
+    dopeSheetPoint: (row, frame) => {
+      const canvas = document.querySelector<HTMLCanvasElement>('canvas.dope-sheet-canvas');
+      const index = app.dopeSheet.rows().findIndex((r) => r.label === row);
+      if (!canvas || index < 0) return null;
+      const rect = canvas.getBoundingClientRect();
+      const v = app.dopeSheet.view;
+      return { x: rect.left + v.x(frame), y: rect.top + v.rowTop(index) + v.rowHeight / 2 };
+    },
+    redrawDopeSheet: () => {
+      const canvas = document.querySelector<HTMLCanvasElement>('canvas.dope-sheet-canvas');
+      if (!canvas) return -1;
+      const start = performance.now();
+      drawDopeSheet(canvas, app.dopeSheet);
       canvas.getContext('2d')!.getImageData(0, 0, 1, 1);
       return performance.now() - start;
     },

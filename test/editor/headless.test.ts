@@ -5,6 +5,7 @@ import { writeScene } from '../../src/io/writeScene.js';
 import {
   ACTIONS,
   type AppContext,
+  DopeSheetSession,
   EditorSession,
   type FrameClock,
   GraphSession,
@@ -15,22 +16,28 @@ import {
 const BALL = 2;
 
 /** A context for the actions with no viewport, no files and no dialogs: the editor driven as a tool would. */
-function headless(): AppContext {
+function headless(answer: number | null = null): AppContext {
   const session = new EditorSession(readScene(readFileSync('examples/bouncing-ball.apg.xml', 'utf8')), 'ball');
   const ticks: (() => void)[] = [];
   const clock: FrameClock = { now: () => 0, request: (tick) => ticks.push(tick), cancel: () => {} };
   const noFiles = async () => {};
+  const graph = new GraphSession(session);
   return {
     session,
     viewport: null,
     files: { newScene: () => {}, open: noFiles, save: noFiles, saveAs: noFiles, exportGltf: noFiles },
     playback: new Playback(session, clock),
-    graph: new GraphSession(session),
+    graph,
     graphEditorOpen: true,
     toggleGraphEditor: () => {},
+    dopeSheet: new DopeSheetSession(graph),
+    dopeSheetOpen: false,
+    toggleDopeSheet: () => {},
+    transformKeys: () => {},
     showHelp: () => {},
     showExport: () => {},
     showPopup: () => {},
+    askNumber: async () => answer,
   };
 }
 
@@ -71,11 +78,31 @@ describe('the editor engine without a UI', () => {
     const height = () => app.session.scene.requireObject(BALL).channel('TRANSLATE_Y');
     const count = height().keys.length;
     app.graph.select([height().keys[1]!.id], 'replace');
-    expect(actionForKey(key('Delete'), true)!.id).toBe('keys-delete');
-    actionForKey(key('Delete'), true)!.run(app);
+    expect(actionForKey(key('Delete'), 'graph')!.id).toBe('keys-delete');
+    actionForKey(key('Delete'), 'graph')!.run(app);
     expect(height().keys.length).toBe(count - 1);
     app.session.history.undo();
     expect(height().keys.length).toBe(count);
+  });
+
+  it('edits keys through the dope sheet and its actions, which answer in the dope sheet only', async () => {
+    const app = { ...headless(12), graphEditorOpen: false, dopeSheetOpen: true };
+    app.session.select([BALL]);
+    const height = () => app.session.scene.requireObject(BALL).channel('TRANSLATE_Y').keys.map((k) => k.frame);
+    // X deletes keys in the dope sheet; elsewhere it means nothing, and Delete deletes objects.
+    expect(actionForKey(key('x'))).toBeUndefined();
+    expect(actionForKey(key('Delete'))!.id).toBe('delete');
+    expect(actionForKey(key('x'), 'dopesheet')!.id).toBe('dopesheet-delete');
+    app.session.setFrame(24);
+    run(app, 'dopesheet-select-after');
+    expect(ACTIONS.find((a) => a.id === 'dopesheet-delete')!.enabled!(app)).toBe(true);
+    actionForKey(key('x'), 'dopesheet')!.run(app);
+    expect(height()).toEqual([0, 12]);
+    app.session.history.undo();
+    // Insert Time asks how many frames (the stub answers 12) and moves the keys from the current frame on.
+    run(app, 'dopesheet-insert-time');
+    await Promise.resolve();
+    expect(height()).toEqual([0, 12, 36, 48, 60]);
   });
 
   it('keeps its state behind setters that tell the views', () => {

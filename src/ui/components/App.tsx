@@ -5,14 +5,16 @@ import type { UiContext } from '../UiContext.js';
 import { installAutomation } from '../automation.js';
 import { Autosave, type Recoverable, announceTab, recoverable } from '../autosave.js';
 import { FileService } from '../FileService.js';
+import { DopeSheetSession, type KeyTransform } from '../../editor/DopeSheetSession.js';
 import { GraphSession } from '../../editor/GraphSession.js';
 import type { EditorSession } from '../../editor/EditorSession.js';
 import { Playback } from '../../editor/Playback.js';
 import { Dialog } from './Dialog.js';
+import { Dock, type DockedEditor } from './Dock.js';
 import { ExportDialog } from './ExportDialog.js';
-import { GraphEditor } from './GraphEditor.js';
 import { HelpOverlay } from './HelpOverlay.js';
 import { MenuBar } from './MenuBar.js';
+import { NumberQuestion, type Question } from './NumberQuestion.js';
 import { ObjectPanel } from './ObjectPanel.js';
 import { OpeningProgress } from './OpeningProgress.js';
 import { type Popup, PopupMenu } from './PopupMenu.js';
@@ -33,12 +35,16 @@ export function App({ session }: { session: EditorSession }) {
   const [panelWidth, setPanelWidth] = useState(300);
   const [recovery, setRecovery] = useState<Recoverable | null>(null);
   const [autosave, setAutosave] = useState<Autosave | null>(null);
-  const [graphOpen, setGraphOpen] = useState(false);
+  const [docked, setDocked] = useState<DockedEditor | null>(null);
   const [popup, setPopup] = useState<Popup | null>(null);
+  const [question, setQuestion] = useState<Question | null>(null);
   const pointer = useRef({ x: 200, y: 200 });
+  const transforms = useRef<((kind: KeyTransform) => void) | null>(null);
 
   const app: UiContext = useMemo(() => {
     const files = new FileService(session, (title, message) => setError({ title, message }));
+    const graph = new GraphSession(session);
+    const toggle = (editor: DockedEditor) => setDocked((open) => (open === editor ? null : editor));
     return {
       session,
       viewport: null,
@@ -47,13 +53,19 @@ export function App({ session }: { session: EditorSession }) {
       showHelp: () => setHelp(true),
       showExport: () => setExporting(true),
       graphEditorOpen: false,
-      toggleGraphEditor: () => setGraphOpen((open) => !open),
-      graph: new GraphSession(session),
+      toggleGraphEditor: () => toggle('graph'),
+      graph,
+      dopeSheetOpen: false,
+      toggleDopeSheet: () => toggle('dopesheet'),
+      dopeSheet: new DopeSheetSession(graph),
+      transformKeys: (kind: KeyTransform) => transforms.current?.(kind),
       showPopup: (title, actionIds) => setPopup({ title, actionIds, ...pointer.current }),
+      askNumber: (title, text, initial) => new Promise((answer) => setQuestion({ title, question: text, initial, answer })),
     };
   }, [session]);
   app.viewport = viewport;
-  app.graphEditorOpen = graphOpen;
+  app.graphEditorOpen = docked === 'graph';
+  app.dopeSheetOpen = docked === 'dopesheet';
 
   useEffect(() => {
     const v = new Viewport(viewportHost.current!, session);
@@ -80,10 +92,11 @@ export function App({ session }: { session: EditorSession }) {
     const onKey = (e: KeyboardEvent) => {
       const target = e.target as HTMLElement;
       if (target.closest('input, select, textarea, dialog, [role="menu"]')) return;
-      // The graph editor's shortcuts win where the pointer is over it (whatever was open or closed since), or the focus.
+      // A docked editor's shortcuts win where the pointer is over it (whatever was open or closed since), or the focus.
       const under = document.elementFromPoint(pointer.current.x, pointer.current.y);
-      const inGraph = app.graphEditorOpen && (under?.closest('.graph-editor') != null || target.closest('.graph-editor') !== null);
-      const action = actionForKey(e, inGraph);
+      const within = (selector: string) => under?.closest(selector) != null || target.closest(selector) !== null;
+      const scope = app.graphEditorOpen && within('.graph-editor') ? 'graph' : app.dopeSheetOpen && within('.dope-sheet') ? 'dopesheet' : undefined;
+      const action = actionForKey(e, scope);
       if (!action || action.enabled?.(app) === false) return;
       e.preventDefault();
       action.run(app);
@@ -134,7 +147,7 @@ export function App({ session }: { session: EditorSession }) {
       </main>
       <Splitter label="Resize object panel" orientation="vertical" size={panelWidth} min={220} max={640} onResize={setPanelWidth} />
       <ObjectPanel session={session} />
-      {graphOpen && <GraphEditor graph={app.graph} />}
+      {docked && <Dock app={app} editor={docked} onShow={setDocked} transforms={transforms} />}
       <Timeline app={app} />
       {popup && <PopupMenu app={app} popup={popup} onClose={closePopup} />}
       {help && <HelpOverlay onClose={() => setHelp(false)} />}
@@ -156,6 +169,7 @@ export function App({ session }: { session: EditorSession }) {
       {autosave && <AutosaveNotice autosave={autosave} />}
       <OpeningProgress files={app.files} />
       {exporting && <ExportDialog app={app} onClose={() => setExporting(false)} />}
+      {question && <NumberQuestion question={question} onClose={() => setQuestion(null)} />}
       {error && (
         <Dialog title={error.title} onClose={() => setError(null)}>
           <p role="alert" className="error-message">

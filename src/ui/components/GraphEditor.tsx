@@ -4,6 +4,7 @@ import type { GraphSession } from '../../editor/GraphSession.js';
 import type { MovingParts } from '../../editor/MovingParts.js';
 import { GraphChannelList, channelListSignature } from './GraphChannelList.js';
 import { KeyPanel } from './KeyPanel.js';
+import { followPointer } from './followPointer.js';
 import { watchCanvasSize } from './crispCanvas.js';
 import { useSession } from './useSession.js';
 
@@ -215,69 +216,4 @@ export function GraphEditor({ graph }: { graph: GraphSession }) {
       <KeyPanel graph={graph} />
     </section>
   );
-}
-
-/**
- * Calls `move` for each pointer move until the button is released, then `end`. With `cancel`, Escape or the right
- * button ends the drag there instead, as in Blender, and calls `cancel`.
- */
-function followPointer(element: HTMLElement, move: (e: PointerEvent) => void, end?: () => void, cancel?: () => void): void {
-  // At most one move is applied per frame: a mouse can report several times a frame, and browsers do not always
-  // merge the reports, so that editing many keys at each of them would leave no time to draw. A move applies at
-  // once if none did since the last frame was drawn; later ones wait until it has been, and only the latest applies.
-  // (Right after the frame, not in it: what the edit asks to redraw then goes into the next frame, not the one after.)
-  let latest: PointerEvent | null = null;
-  // Between an applied move and the task after its frame, one of these is pending; moves then wait.
-  let frame = 0;
-  let timer = 0;
-  const afterFrame = () => {
-    frame = 0;
-    timer = window.setTimeout(() => {
-      timer = 0;
-      if (latest) {
-        const e = latest;
-        latest = null;
-        moved(e);
-      }
-    }, 0);
-  };
-  const stop = () => {
-    cancelAnimationFrame(frame);
-    clearTimeout(timer);
-    element.removeEventListener('pointermove', moved);
-    element.removeEventListener('pointerup', up);
-    element.removeEventListener('pointercancel', up);
-    window.removeEventListener('keydown', escape, true);
-  };
-  // A second button pressed during a drag arrives as a move with more buttons down.
-  const moved = (e: PointerEvent) => {
-    if (e.buttons & 2 && cancel) {
-      abort();
-    } else if (frame !== 0 || timer !== 0) {
-      latest = e;
-    } else {
-      move(e);
-      frame = requestAnimationFrame(afterFrame);
-    }
-  };
-  const up = () => {
-    // The last position counts, even if its frame has not come yet.
-    if (latest) move(latest);
-    stop();
-    end?.();
-  };
-  const abort = () => {
-    stop();
-    (cancel ?? end)?.();
-  };
-  const escape = (e: KeyboardEvent) => {
-    if (e.key !== 'Escape' || !cancel) return;
-    e.preventDefault();
-    e.stopPropagation();
-    abort();
-  };
-  element.addEventListener('pointermove', moved);
-  element.addEventListener('pointerup', up);
-  element.addEventListener('pointercancel', up);
-  window.addEventListener('keydown', escape, true);
 }

@@ -1,7 +1,7 @@
 import { ACTIONS, MENUS } from '../../editor/actions.js';
 import { Dialog } from './Dialog.js';
 
-/** Every action with its shortcuts, from ACTIONS; plus the mouse. */
+/** Every action with its shortcuts, from ACTIONS (the dope sheet's apart: its keys mean other things there); plus the mouse. */
 export function HelpOverlay({ onClose }: { onClose: () => void }) {
   return (
     <Dialog title="Keyboard shortcuts" onClose={onClose}>
@@ -10,7 +10,7 @@ export function HelpOverlay({ onClose }: { onClose: () => void }) {
           <table key={menu}>
             <caption>{menu}</caption>
             <tbody>
-              {ACTIONS.filter((a) => a.menu === menu && a.shortcuts).map((a) => (
+              {ACTIONS.filter((a) => a.menu === menu && a.shortcuts && a.scope !== 'dopesheet').map((a) => (
                 <tr key={a.id}>
                   <td>{a.label}</td>
                   <td>
@@ -23,6 +23,21 @@ export function HelpOverlay({ onClose }: { onClose: () => void }) {
             </tbody>
           </table>
         ))}
+        <table>
+          <caption>Dope sheet</caption>
+          <tbody>
+            {ACTIONS.filter((a) => a.scope === 'dopesheet' && a.shortcuts).map((a) => (
+              <tr key={a.id}>
+                <td>{a.label}</td>
+                <td>
+                  {a.shortcuts!.map((s) => (
+                    <kbd key={s}>{s}</kbd>
+                  ))}
+                </td>
+              </tr>
+            ))}
+          </tbody>
+        </table>
         <table>
           <caption>Mouse in the viewport</caption>
           <tbody>
@@ -42,6 +57,19 @@ export function HelpOverlay({ onClose }: { onClose: () => void }) {
             <tr><td>Insert a key</td><td><kbd>Ctrl+Click</kbd></td></tr>
             <tr><td>Scrub</td><td><kbd>Drag the frame line</kbd></td></tr>
             <tr><td>Pan / zoom</td><td><kbd>Middle</kbd> <kbd>Alt+Left</kbd> <kbd>Wheel</kbd></td></tr>
+          </tbody>
+        </table>
+        <table>
+          <caption>Mouse in the dope sheet</caption>
+          <tbody>
+            <tr><td>Select keys / add or remove</td><td><kbd>Click</kbd> <kbd>Shift+Click</kbd></td></tr>
+            <tr><td>Box select / add / remove</td><td><kbd>Drag</kbd> <kbd>Shift+Drag</kbd> <kbd>Ctrl+Drag</kbd></td></tr>
+            <tr><td>Select a column (all keys on a frame)</td><td><kbd>Alt+Click</kbd></td></tr>
+            <tr><td>Move keys / without snapping</td><td><kbd>Drag a key</kbd> <kbd>Shift</kbd></td></tr>
+            <tr><td>End a transform (G, S, E, Shift+D) / cancel</td><td><kbd>Click</kbd> <kbd>Escape</kbd> <kbd>Right button</kbd></td></tr>
+            <tr><td>Expand a row / select its keys</td><td><kbd>Click the triangle</kbd> <kbd>Click the name</kbd></td></tr>
+            <tr><td>Scrub</td><td><kbd>Drag on the ruler</kbd></td></tr>
+            <tr><td>Scroll / pan / zoom</td><td><kbd>Wheel</kbd> <kbd>Shift+Wheel</kbd> <kbd>Ctrl+Wheel</kbd> <kbd>Middle</kbd></td></tr>
           </tbody>
         </table>
       </div>

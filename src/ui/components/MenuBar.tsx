@@ -1,5 +1,5 @@
 import { Fragment, useEffect, useState } from 'react';
-import { ACTIONS, MENUS } from '../../editor/actions.js';
+import { ACTIONS, MENUS, inMenu } from '../../editor/actions.js';
 import type { UiContext } from '../UiContext.js';
 import { type RecentFile, recentFiles } from '../recentFiles.js';
 import { useSession } from './useSession.js';
@@ -36,7 +36,7 @@ export function MenuBar({ app }: { app: UiContext }) {
           </button>
           {open === menu && (
             <div className="dropdown" role="menu" aria-label={menu}>
-              {ACTIONS.filter((a) => a.menu === menu).map((a) => {
+              {ACTIONS.filter((a) => a.menu === menu && inMenu(a, app)).map((a) => {
                 const enabled = a.enabled?.(app) ?? true;
                 const checked = a.checked?.(app);
                 return (

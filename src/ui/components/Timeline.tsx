@@ -3,7 +3,9 @@ import { SetTimeCommand } from '../../core/commands/SetTimeCommand.js';
 import type { AppContext } from '../../editor/actions.js';
 import { ACTIONS } from '../../editor/actions.js';
 import type { EditorSession } from '../../editor/EditorSession.js';
+import type { GraphSession } from '../../editor/GraphSession.js';
 import { NumberField } from './NumberField.js';
+import { MAX_FRAME } from '../../core/limits.js';
 import { crispCanvas, watchCanvasSize } from './crispCanvas.js';
 import { useSession } from './useSession.js';
 
@@ -49,43 +51,46 @@ export function Timeline({ app }: { app: AppContext }) {
           ⟳
         </button>
         <label>
-          Frame <NumberField label="Current frame" value={session.frame} step={1} onCommit={(f) => session.setFrame(f)} />
+          Frame <NumberField label="Current frame" value={session.frame} step={1} max={MAX_FRAME} onCommit={(f) => session.setFrame(f)} />
         </label>
         <label>
-          Start <NumberField label="Start frame" value={frameStart} step={1} onCommit={(f) => setTime({ frameStart: f })} />
+          Start <NumberField label="Start frame" value={frameStart} step={1} max={MAX_FRAME} onCommit={(f) => setTime({ frameStart: f })} />
         </label>
         <label>
-          End <NumberField label="End frame" value={frameEnd} step={1} onCommit={(f) => setTime({ frameEnd: f })} />
+          End <NumberField label="End frame" value={frameEnd} step={1} max={MAX_FRAME} onCommit={(f) => setTime({ frameEnd: f })} />
         </label>
         <label>
-          View <NumberField label="Visible start" value={session.viewRange.start} step={1} onCommit={(f) => setView(f, session.viewRange.end)} />
-          <NumberField label="Visible end" value={session.viewRange.end} step={1} onCommit={(f) => setView(session.viewRange.start, f)} />
+          View <NumberField label="Visible start" value={session.viewRange.start} step={1} max={MAX_FRAME} onCommit={(f) => setView(f, session.viewRange.end)} />
+          <NumberField label="Visible end" value={session.viewRange.end} step={1} max={MAX_FRAME} onCommit={(f) => setView(session.viewRange.start, f)} />
         </label>
         <label>
           FPS <NumberField label="Frames per second" value={framesPerSecond} step={1} onCommit={(fps) => setTime({ framesPerSecond: fps })} />
         </label>
       </div>
-      <Ruler session={session} />
+      <Ruler session={session} graph={app.graph} />
     </footer>
   );
 }
 
-function Ruler({ session }: { session: EditorSession }) {
+function Ruler({ session, graph }: { session: EditorSession; graph: GraphSession }) {
   const canvas = useRef<HTMLCanvasElement>(null);
 
   useEffect(() => {
     const element = canvas.current!;
-    const draw = () => drawRuler(element, session);
+    const draw = () => drawRuler(element, session, graph.selection);
     const unwatch = watchCanvasSize(element, draw);
     const offFrame = session.subscribeFrame(draw);
     const offSession = session.subscribe(draw);
+    // The key selection of the graph editor and the dope sheet: its keys are marked here too.
+    const offKeys = graph.subscribe(draw);
     draw();
     return () => {
       unwatch();
       offFrame();
       offSession();
+      offKeys();
     };
-  }, [session]);
+  }, [session, graph]);
 
   const frameAt = (clientX: number) => {
     const rect = canvas.current!.getBoundingClientRect();
@@ -117,46 +122,63 @@ function Ruler({ session }: { session: EditorSession }) {
 
 const PAD = 12;
 
-function drawRuler(canvas: HTMLCanvasElement, session: EditorSession): void {
+/** The smallest of 1, 2, 5, 10, 20, 50… frames that is at least `least` frames. */
+export function tickStep(least: number): number {
+  const decade = 10 ** Math.max(0, Math.floor(Math.log10(Math.max(1, least))));
+  return [1, 2, 5, 10].map((m) => m * decade).find((s) => s >= least) ?? 10 * decade;
+}
+
+function drawRuler(canvas: HTMLCanvasElement, session: EditorSession, selectedKeys: ReadonlySet<number>): void {
   const { g, width, height } = crispCanvas(canvas);
   g.clearRect(0, 0, width, height);
   const { start, end } = session.viewRange;
   const span = Math.max(1, end - start);
   const x = (f: number) => PAD + ((f - start) / span) * (width - 2 * PAD);
 
-  // Ticks every 1, 2, 5, 10… frames, whichever keeps labels about 50 px apart.
-  const steps = [1, 2, 5, 10, 20, 50, 100, 200, 500, 1000];
-  const step = steps.find((s) => (s / span) * (width - 2 * PAD) >= 50) ?? 1000;
+  // Ticks every 1, 2, 5, 10, 20… frames, whichever keeps labels about 50 px apart: as many ticks as the width
+  // holds, whatever the range.
+  const step = tickStep((span * 50) / Math.max(1, width - 2 * PAD));
   g.font = '11px system-ui, sans-serif';
   g.textAlign = 'center';
-  for (let f = Math.ceil(start / step) * step; f <= end; f += step) {
+  const first = Math.ceil(start / step);
+  for (let i = first; i * step <= end && i - first <= width; i++) {
+    const f = i * step;
     g.fillStyle = '#5b616b';
     g.fillRect(Math.round(x(f)), 0, 1, 8);
     g.fillStyle = '#aab0b8';
     g.fillText(String(f), x(f), 20);
   }
 
-  // Keys of the selected objects: one mark per pixel column, however many channels have a key there, all in one
-  // path (a fill each would cost a rasteriser's setup per mark).
-  g.fillStyle = '#f2c14e';
+  // Keys of the selected objects: one mark per pixel column, however many channels have a key there (selected, in
+  // the key editors' orange, when one of them is), each colour in one path (a fill each would cost a rasteriser's
+  // setup per mark).
   const marked = new Uint8Array(Math.ceil(width) + 1);
-  g.beginPath();
   for (const object of session.selectedObjects()) {
     for (const channel of object.channels) {
-      for (const key of channel.keys) {
-        if (key.frame < start || key.frame > end) continue;
-        const kx = Math.round(x(key.frame));
-        if (marked[kx]) continue;
-        marked[kx] = 1;
-        g.moveTo(kx, height - 14);
-        g.lineTo(kx + 4, height - 9);
-        g.lineTo(kx, height - 4);
-        g.lineTo(kx - 4, height - 9);
-        g.closePath();
+      for (let i = 0; i < channel.keyCount; i++) {
+        const frame = channel.frame(i);
+        if (frame < start || frame > end) continue;
+        const kx = Math.round(x(frame));
+        marked[kx] = Math.max(marked[kx]!, selectedKeys.has(channel.keyId(i)) ? 2 : 1);
       }
     }
   }
-  g.fill();
+  for (const [mark, colour] of [
+    [1, '#d5d9de'],
+    [2, '#ffb347'],
+  ] as const) {
+    g.fillStyle = colour;
+    g.beginPath();
+    marked.forEach((m, kx) => {
+      if (m !== mark) return;
+      g.moveTo(kx, height - 14);
+      g.lineTo(kx + 4, height - 9);
+      g.lineTo(kx, height - 4);
+      g.lineTo(kx - 4, height - 9);
+      g.closePath();
+    });
+    g.fill();
+  }
 
   const frame = session.frame;
   if (frame >= start && frame <= end) {

@@ -1,0 +1,31 @@
+import type { UiContext } from '../UiContext.js';
+import { DopeSheet, type KeyTransforms } from './DopeSheet.js';
+import { GraphEditor } from './GraphEditor.js';
+
+/** The editors that dock below the viewport, one at a time. */
+export type DockedEditor = 'graph' | 'dopesheet';
+
+const TABS: readonly [DockedEditor, string][] = [
+  ['graph', 'Graph Editor'],
+  ['dopesheet', 'Dope Sheet'],
+];
+
+/** The dock below the viewport: the graph editor or the dope sheet, switched by tabs, and a button that closes it. */
+export function Dock({ app, editor, onShow, transforms }: { app: UiContext; editor: DockedEditor; onShow: (editor: DockedEditor | null) => void; transforms: KeyTransforms }) {
+  return (
+    <div className="dock">
+      <div className="dock-tabs" role="tablist" aria-label="Docked editor">
+        {TABS.map(([id, label]) => (
+          <button type="button" role="tab" key={id} aria-selected={editor === id} onClick={() => onShow(id)}>
+            {label}
+          </button>
+        ))}
+        <span className="spacer" />
+        <button type="button" className="close" aria-label="Close the docked editor" title="Close" onClick={() => onShow(null)}>
+          ×
+        </button>
+      </div>
+      {editor === 'graph' ? <GraphEditor graph={app.graph} /> : <DopeSheet dopeSheet={app.dopeSheet} transforms={transforms} />}
+    </div>
+  );
+}
