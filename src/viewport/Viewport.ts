@@ -201,6 +201,8 @@ export class Viewport implements ViewControls {
     }
     const present = new Set(scene.objects.map((o) => o.id));
     for (const view of [...this.views.values()]) if (!present.has(view.id)) this.removeView(view);
+    // A deleted camera cannot be looked through: back to the viewport's own camera.
+    if (this.lookThrough !== null && !present.has(this.lookThrough)) this.lookThrough = null;
     for (const object of scene.objects) {
       let view = this.views.get(object.id);
       if (!view) {

@@ -147,9 +147,9 @@ describe('graph editor', () => {
     const key = await graphPoint(page, 24, 3);
     await drag(page, { x: key.x - 15, y: key.y - 15 }, { x: key.x + 15, y: key.y + 15 });
     // Its out-handle, drawn at a third of its length: drag it up.
-    const xml = await pg(page, (p) => p.getSceneXML());
-    const out = /Frame="24" Value="3" Handle="AUTO_CLAMPED"[^>]*>\s*<InTangent x="([^"]+)" y="([^"]+)"\/><OutTangent x="([^"]+)" y="([^"]+)"/.exec(xml)!;
-    const handle = await graphPoint(page, 24 + Number(out[3]) / 3, 3 + Number(out[4]) / 3);
+    // An auto key's tangents are derived, and files leave them out: read them from the editor.
+    const { out } = (await pg(page, (p) => p.keyTangents(2, 'TRANSLATE_Y', 24)))!;
+    const handle = await graphPoint(page, 24 + out.x / 3, 3 + out.y / 3);
     await drag(page, handle, { x: handle.x, y: handle.y - 40 });
     const edited = await pg(page, (p) => p.getSceneXML());
     const now = /Frame="24" Value="3" Handle="(\w+)"[^>]*>\s*<InTangent x="([^"]+)" y="([^"]+)"\/><OutTangent x="([^"]+)" y="([^"]+)"/.exec(edited)!;

@@ -72,6 +72,20 @@ describe('GraphSession', () => {
     expect(heightKeys(graph).map((k) => k.frame)).toEqual([0, 12, 24, 36, 48]);
   });
 
+  it('pastes nothing onto a locked curve, and says so', () => {
+    const graph = ballGraph();
+    const [, k12] = heightKeys(graph);
+    graph.select([k12!.id], 'replace');
+    graph.copy();
+    graph.toggleLocked(graph.curves().find((c) => c.channel === 1)!.name);
+    graph.session.setFrame(60);
+    const revision = graph.session.history.revision;
+    graph.paste();
+    expect(heightKeys(graph).map((k) => k.frame)).toEqual([0, 12, 24, 36, 48]);
+    expect(graph.session.history.revision).toBe(revision);
+    expect(graph.message).toBe('The curves to paste onto are locked.');
+  });
+
   it('Ctrl+click in empty space of the normalised view keys the first curve at the value under the pointer', () => {
     const graph = ballGraph();
     graph.set('normalised', true);

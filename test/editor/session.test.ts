@@ -10,6 +10,20 @@ const BALL = 2;
 const ball = () => new EditorSession(readScene(readFileSync('examples/bouncing-ball.apg.xml', 'utf8')), 'ball');
 
 describe('EditorSession edits', () => {
+  it('opens a scene for every view even when one view fails on it, and raises that failure afterwards', async () => {
+    const session = ball();
+    const seen: string[] = [];
+    session.subscribe(() => seen.push(`title ${session.fileName}`));
+    session.subscribe(() => {
+      throw new RangeError('Invalid string length');
+    });
+    session.subscribe(() => seen.push(`outliner ${session.scene.objects.length}`));
+    const raised = new Promise<unknown>((resolve) => process.once('uncaughtException', resolve));
+    session.open(readScene(readFileSync('examples/teapot-turntable.apg.xml', 'utf8')), 'teapot');
+    expect(((await raised) as Error).message).toBe('Invalid string length');
+    expect(seen).toEqual(['title teapot', `outliner ${session.scene.objects.length}`]);
+  });
+
   it('a static channel changes its property; an animated one shows the change until the frame changes', () => {
     const session = ball();
     session.setFrame(5);

@@ -1,6 +1,6 @@
 import { useRef, useState } from 'react';
 import type { UiContext } from '../UiContext.js';
-import { exportFrames, zipFrames } from '../exportFrames.js';
+import { exportFrames, frameExportProblem, zipFrames } from '../exportFrames.js';
 import { download } from '../FileService.js';
 import { Dialog } from './Dialog.js';
 
@@ -25,7 +25,9 @@ export function ExportDialog({ app, onClose }: { app: UiContext; onClose: () => 
 
   const run = async (target: 'zip' | 'folder') => {
     if (!app.viewport) return;
-    setError(null);
+    const problem = frameExportProblem({ start, end, width, height, pattern, cameraId: null });
+    setError(problem);
+    if (problem) return;
     let folder: FileSystemDirectoryHandle | null = null;
     if (target === 'folder') {
       try {
@@ -58,7 +60,13 @@ export function ExportDialog({ app, onClose }: { app: UiContext; onClose: () => 
   const number = (label: string, value: number, set: (n: number) => void, min = -100000) => (
     <label className="row">
       <span>{label}</span>
-      <input type="number" aria-label={label} value={value} min={min} onChange={(e) => set(Number(e.target.value))} />
+      <input
+        type="number"
+        aria-label={label}
+        value={Number.isNaN(value) ? '' : value}
+        min={min}
+        onChange={(e) => set(e.target.value.trim() === '' ? NaN : Number(e.target.value))}
+      />
     </label>
   );
 

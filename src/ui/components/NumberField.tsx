@@ -1,4 +1,5 @@
 import { useEffect, useRef, useState } from 'react';
+import { MAX_VALUE } from '../../core/limits.js';
 
 interface Props {
   label: string;
@@ -6,6 +7,8 @@ interface Props {
   /** Shown as a mark and read by screen readers: 'static' | 'animated' | 'keyed' | 'changed'. */
   state?: string;
   step?: number;
+  /** The largest magnitude the field takes (the model's largest value by default): steps and typed values stop there. */
+  max?: number;
   disabled?: boolean;
   /** Several selected things with different values: the field shows none, and a typed value sets them all. */
   mixed?: boolean;
@@ -25,7 +28,8 @@ const STATE_TEXT: Record<string, string> = {
  * A numeric field as in 3D tools: type a value and press Enter, drag the grip to scrub, arrow keys step
  * (Shift: ten steps). Escape restores the value.
  */
-export function NumberField({ label, value, state = 'static', step = 0.1, disabled, mixed = false, onScrub, onCommit }: Props) {
+export function NumberField({ label, value, state = 'static', step = 0.1, max = MAX_VALUE, disabled, mixed = false, onScrub, onCommit }: Props) {
+  const clamp = (x: number) => Math.max(-max, Math.min(max, x));
   const shown = mixed ? '' : format(value);
   const [text, setText] = useState(shown);
   const [editing, setEditing] = useState(false);
@@ -37,7 +41,7 @@ export function NumberField({ label, value, state = 'static', step = 0.1, disabl
 
   const commitText = () => {
     setEditing(false);
-    const parsed = Number(text.trim());
+    const parsed = clamp(Number(text.trim()));
     if (text.trim() !== '' && Number.isFinite(parsed) && (mixed || parsed !== value)) onCommit(parsed);
     else setText(shown);
   };
@@ -59,7 +63,7 @@ export function NumberField({ label, value, state = 'static', step = 0.1, disabl
           if (!s) return;
           s.moved = true;
           const next = s.start + Math.round((e.clientX - s.x) / 2) * step * (e.shiftKey ? 10 : 1);
-          onScrub?.(round(next), 'move');
+          onScrub?.(clamp(round(next)), 'move');
         }}
         onPointerUp={() => {
           if (!scrub.current) return;
@@ -92,8 +96,9 @@ export function NumberField({ label, value, state = 'static', step = 0.1, disabl
             e.currentTarget.blur();
           } else if (!mixed && (e.key === 'ArrowUp' || e.key === 'ArrowDown')) {
             e.preventDefault();
-            const next = round(value + (e.key === 'ArrowUp' ? 1 : -1) * step * (e.shiftKey ? 10 : 1));
-            onCommit(next);
+            // A step stops at the largest value the field takes, rather than stepping past it.
+            const next = clamp(round(value + (e.key === 'ArrowUp' ? 1 : -1) * step * (e.shiftKey ? 10 : 1)));
+            if (next !== value) onCommit(next);
             setText(format(next));
           }
           e.stopPropagation();
@@ -103,10 +108,11 @@ export function NumberField({ label, value, state = 'static', step = 0.1, disabl
   );
 }
 
+/** To a millionth, where a double has digits to spare for it (beyond a billion it has not, and x stays). */
 function round(x: number): number {
-  return Math.round(x * 1e6) / 1e6;
+  return Math.abs(x) < 1e9 ? Math.round(x * 1e6) / 1e6 : x;
 }
 
 function format(x: number): string {
-  return String(Math.round(x * 1000) / 1000);
+  return Math.abs(x) < 1e9 ? String(Math.round(x * 1000) / 1000) : String(x);
 }

@@ -104,7 +104,11 @@ export function drawGraph(canvas: HTMLCanvasElement, graph: GraphSession, curves
         // An easing equation: sampled every other pixel, which draws it exactly at the screen's resolution.
         const x0 = v.x(a.frame);
         const x1 = v.x(b.frame);
-        for (let x = x0 + EASED_STEP; x < x1; x += EASED_STEP) g.lineTo(x, y(easedSegmentValue(a, b, v.frameAt(x))));
+        // Only across the visible width: a segment may reach far past the view when zoomed in.
+        const left = Math.max(x0, -EASED_STEP);
+        const right = Math.min(x1, v.width + EASED_STEP);
+        if (left > x0) g.lineTo(left, y(easedSegmentValue(a, b, v.frameAt(left))));
+        for (let x = left + EASED_STEP; x < right; x += EASED_STEP) g.lineTo(x, y(easedSegmentValue(a, b, v.frameAt(x))));
         g.lineTo(x1, y(b.value));
       } else {
         const [x1, y1, x2, y2] = bezierControlPoints(a, b, controlPoints);
@@ -228,6 +232,16 @@ export function drawOverlay(canvas: HTMLCanvasElement, graph: GraphSession, box:
   }
 }
 
+/**
+ * The multiples of `step` from `from` to `to`, counted by index (adding a step to a large number may not change it)
+ * and at most one per pixel of `pixels`, however the view is zoomed.
+ */
+function gridLines(from: number, to: number, step: number, pixels: number): number[] {
+  const lines: number[] = [];
+  for (let i = Math.ceil(from / step); i * step <= to && lines.length <= pixels; i++) lines.push(i * step);
+  return lines;
+}
+
 /** Grid lines and labels: frames along the bottom, values at the left, at steps that suit the zoom. */
 function drawGrid(g: CanvasRenderingContext2D, graph: GraphSession, width: number, height: number): void {
   const v = graph.view;
@@ -235,8 +249,8 @@ function drawGrid(g: CanvasRenderingContext2D, graph: GraphSession, width: numbe
   const valueStep = tickStep(v.scale.values, 36);
   const frames: number[] = [];
   const values: number[] = [];
-  for (let f = Math.ceil(v.frameStart / frameStep) * frameStep; f <= v.frameEnd; f += frameStep) frames.push(f);
-  for (let value = Math.ceil(v.valueMin / valueStep) * valueStep; value <= v.valueMax; value += valueStep) values.push(value);
+  frames.push(...gridLines(v.frameStart, v.frameEnd, frameStep, width));
+  values.push(...gridLines(v.valueMin, v.valueMax, valueStep, height));
   const grid = new Path2D();
   for (const f of frames) {
     const x = Math.round(v.x(f)) + 0.5;

@@ -1,0 +1,60 @@
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { pg, settle, startApp } from './app.js';
+
+let app: Awaited<ReturnType<typeof startApp>>;
+beforeAll(async () => {
+  app = await startApp(4322);
+});
+afterAll(() => app?.stop());
+
+const CAMERA = 40;
+
+describe('inputs beyond what the editor can do', () => {
+  it('Export frames says what is too many frames, too large a picture or no width, and exports nothing', async () => {
+    const page = await app.open();
+    const cases: [string, string, RegExp][] = [
+      ['Last frame', '300000000', /The last frame must be a whole number within ±1048574/],
+      ['Last frame', '20000', /20001 frames; one export takes at most 10000/],
+      ['Width', '', /Width must be a whole number of pixels, at least 16/],
+      ['Width', '40000', /draws pictures of at most \d+ × \d+ pixels here, not 40000 × 360/],
+    ];
+    for (const [field, value, message] of cases) {
+      await page.getByRole('menuitem', { name: 'Render' }).click();
+      await page.getByRole('menuitem', { name: 'Export Frames…' }).click();
+      const dialog = page.getByRole('dialog', { name: 'Export frames' });
+      await dialog.getByRole('spinbutton', { name: field }).fill(value);
+      await dialog.getByRole('button', { name: 'Export .zip' }).click();
+      await expect.poll(() => dialog.getByRole('alert').textContent()).toMatch(message);
+      await dialog.getByRole('button', { name: 'Close' }).click();
+    }
+    expect(app.errors).toEqual([]);
+  });
+
+  it('number fields stop at the largest value and frame fields at Blender’s frame range', async () => {
+    const page = await app.open();
+    await pg(page, (p) => p.select([2]));
+    const z = page.getByRole('spinbutton', { name: 'Translate Z', exact: true });
+    await z.fill('1e308');
+    await z.press('Enter');
+    expect(await pg(page, (p) => p.shownValue(2, 'TRANSLATE_Z'))).toBe(1e15);
+    await z.press('ArrowUp');
+    expect(await pg(page, (p) => p.shownValue(2, 'TRANSLATE_Z'))).toBe(1e15);
+    const end = page.getByRole('spinbutton', { name: 'End frame' });
+    await end.fill('1e300');
+    await end.press('Enter');
+    await settle(page);
+    expect(await page.getByRole('spinbutton', { name: 'End frame' }).inputValue()).toBe('1048574');
+    expect(app.errors).toEqual([]);
+  });
+
+  it('deleting the camera looked through goes back to the perspective view, and says so', async () => {
+    const page = await app.open();
+    await pg(page, (p, id) => p.select([id]), CAMERA);
+    await page.keyboard.press('0');
+    await expect.poll(() => page.getByLabel('Active camera').textContent()).toBe('Camera');
+    await page.getByRole('menuitem', { name: 'Edit' }).click();
+    await page.getByRole('menuitem', { name: /^Delete/ }).click();
+    await expect.poll(() => page.getByLabel('Active camera').textContent()).toBe('Perspective');
+    expect(app.errors).toEqual([]);
+  });
+});
