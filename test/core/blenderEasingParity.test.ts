@@ -1,11 +1,10 @@
 import { describe, expect, it } from 'vitest';
 import { createChannel } from '../../src/core/Channel.js';
 import { Evaluator } from '../../src/core/Evaluator.js';
-import { createKeyframe } from '../../src/core/Keyframe.js';
 import { Scene } from '../../src/core/Scene.js';
 import { SceneObject } from '../../src/core/SceneObject.js';
 import type { Cycles, Extrapolation } from '../../src/core/types.js';
-import { blenderReference, float32Tolerance, illConditionedInFloat32, type ReferenceKey } from '../support/blender.js';
+import { blenderReference, float32Tolerance, illConditionedInFloat32, type ReferenceKey, referenceKeyframe } from '../support/blender.js';
 
 /**
  * Easing interpolations and the CYCLES modifier against Blender's own F-curves: the channels and Blender's answers
@@ -31,16 +30,7 @@ describe('easing and cycles match Blender 3.4', () => {
   let id = 1;
   const objects = channels.map((channel) => {
     const keys = channel.keys.map((k) =>
-      createKeyframe(id++, k.frame, k.value, {
-        handle: k.handle,
-        interpolation: k.interpolation,
-        easing: k.easing,
-        back: k.back,
-        amplitude: k.amplitude,
-        period: k.period,
-        inTangent: { x: k.inTangent[0], y: k.inTangent[1] },
-        outTangent: { x: k.outTangent[0], y: k.outTangent[1] },
-      }),
+      referenceKeyframe(id++, k),
     );
     const object = new SceneObject(id++, 'Cube');
     object.channels[0] = createChannel('TRANSLATE_X', keys, channel.extrapolation, channel.cycles);

@@ -31,7 +31,7 @@ import {
   isEased,
 } from '../../src/core/types.js';
 import { writeScene } from '../../src/io/writeScene.js';
-import { blenderReference, float32Tolerance, illConditionedInFloat32, type ReferenceKey } from '../support/blender.js';
+import { blenderReference, float32Tolerance, illConditionedInFloat32, type ReferenceKey, referenceKeyframe } from '../support/blender.js';
 import { randomScene } from '../support/randomScene.js';
 
 /** A scene of one Cube holding `channel`, and an Evaluator of it. */
@@ -453,16 +453,7 @@ describe('scaling in time matches Blender 3.4 (keys and handles scaled, fcurve.u
   let id = 1;
   const scaled = channels.map((channel) => {
     const keys = channel.keys.map((k) =>
-      createKeyframe(id++, k.frame, k.value, {
-        handle: k.handle,
-        interpolation: k.interpolation,
-        easing: k.easing,
-        back: k.back,
-        amplitude: k.amplitude,
-        period: k.period,
-        inTangent: { x: k.inTangent[0], y: k.inTangent[1] },
-        outTangent: { x: k.outTangent[0], y: k.outTangent[1] },
-      }),
+      referenceKeyframe(id++, k),
     );
     return scaleKeysInTime(createChannel('TRANSLATE_X', keys, channel.extrapolation, channel.cycles), 'all', channel.factor, channel.about);
   });

@@ -1,3 +1,4 @@
+import { type Keyframe, createKeyframe } from '../../src/core/Keyframe.js';
 import type { Easing, HandleType, Interpolation } from '../../src/core/types.js';
 import { execFileSync } from 'node:child_process';
 import { mkdtempSync, readFileSync } from 'node:fs';
@@ -65,4 +66,18 @@ export interface ReferenceKey {
   period: number;
   inTangent: [number, number];
   outTangent: [number, number];
+}
+
+/** The keyframe of a reference key, as the core builds it. */
+export function referenceKeyframe(id: number, k: ReferenceKey): Keyframe {
+  return createKeyframe(id, k.frame, k.value, {
+    handle: k.handle,
+    interpolation: k.interpolation,
+    easing: k.easing,
+    back: k.back,
+    amplitude: k.amplitude,
+    period: k.period,
+    inTangent: { x: k.inTangent[0], y: k.inTangent[1] },
+    outTangent: { x: k.outTangent[0], y: k.outTangent[1] },
+  });
 }

@@ -1,4 +1,4 @@
-import { ACTIONS, MENUS } from '../../editor/actions.js';
+import { ACTIONS, type Action, MENUS } from '../../editor/actions.js';
 import { Dialog } from './Dialog.js';
 
 /** Every action with its shortcuts, from ACTIONS (the dope sheet's apart: its keys mean other things there); plus the mouse. */
@@ -7,37 +7,9 @@ export function HelpOverlay({ onClose }: { onClose: () => void }) {
     <Dialog title="Keyboard shortcuts" onClose={onClose}>
       <div className="help-columns">
         {MENUS.map((menu) => (
-          <table key={menu}>
-            <caption>{menu}</caption>
-            <tbody>
-              {ACTIONS.filter((a) => a.menu === menu && a.shortcuts && a.scope !== 'dopesheet').map((a) => (
-                <tr key={a.id}>
-                  <td>{a.label}</td>
-                  <td>
-                    {a.shortcuts!.map((s) => (
-                      <kbd key={s}>{s}</kbd>
-                    ))}
-                  </td>
-                </tr>
-              ))}
-            </tbody>
-          </table>
+          <ShortcutTable key={menu} caption={menu} actions={ACTIONS.filter((a) => a.menu === menu && a.scope !== 'dopesheet')} />
         ))}
-        <table>
-          <caption>Dope sheet</caption>
-          <tbody>
-            {ACTIONS.filter((a) => a.scope === 'dopesheet' && a.shortcuts).map((a) => (
-              <tr key={a.id}>
-                <td>{a.label}</td>
-                <td>
-                  {a.shortcuts!.map((s) => (
-                    <kbd key={s}>{s}</kbd>
-                  ))}
-                </td>
-              </tr>
-            ))}
-          </tbody>
-        </table>
+        <ShortcutTable caption="Dope sheet" actions={ACTIONS.filter((a) => a.scope === 'dopesheet')} />
         <table>
           <caption>Mouse in the viewport</caption>
           <tbody>
@@ -77,5 +49,28 @@ export function HelpOverlay({ onClose }: { onClose: () => void }) {
         <button type="submit">Close</button>
       </form>
     </Dialog>
+  );
+}
+
+/** The actions that have shortcuts, each with its keys; nothing when none has one. */
+function ShortcutTable({ caption, actions }: { caption: string; actions: readonly Action[] }) {
+  const shown = actions.filter((a) => a.shortcuts);
+  if (shown.length === 0) return null;
+  return (
+    <table>
+      <caption>{caption}</caption>
+      <tbody>
+        {shown.map((a) => (
+          <tr key={a.id}>
+            <td>{a.label}</td>
+            <td>
+              {a.shortcuts!.map((s) => (
+                <kbd key={s}>{s}</kbd>
+              ))}
+            </td>
+          </tr>
+        ))}
+      </tbody>
+    </table>
   );
 }
