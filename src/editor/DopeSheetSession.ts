@@ -1,3 +1,4 @@
+import { Notifier } from './Notifier.js';
 import { type Channel, ChannelError, keyIndexAtFrame } from '../core/Channel.js';
 import { ChannelCommand } from '../core/commands/ChannelCommand.js';
 import { type Command, CompositeCommand } from '../core/commands/Command.js';
@@ -66,14 +67,12 @@ const NOTHING: Command = new CompositeCommand('Nothing', []);
  * both editors and the timeline show the same keys selected; snapping is its setting too. An edit a rule refuses
  * (two keys on one frame) changes nothing and leaves its reason in `message`.
  */
-export class DopeSheetSession {
+export class DopeSheetSession extends Notifier {
   readonly view = new DopeSheetView();
   /** Only the selected objects' keys, as Blender's "Only Show Selected" (on by default there too). */
   onlySelected = true;
   /** Why the last edit was refused, until the next edit. */
   message: string | null = null;
-  version = 0;
-  private readonly listeners = new Set<() => void>();
   /** Rows expanded or collapsed by the user, by key; the others are as `isExpanded` says by default. */
   private readonly expansion = new Map<string, boolean>();
   private clipboard: ClipboardEntry[] = [];
@@ -89,20 +88,12 @@ export class DopeSheetSession {
   private readonly mergedColumnCache = new Map<string, { content: number; parts: readonly KeyColumns[]; columns: KeyColumns }>();
   private readonly selectedColumnCache = new Map<string, { selection: number; columns: KeyColumns; selected: SelectedColumns }>();
 
-  constructor(readonly graph: GraphSession) {}
+  constructor(readonly graph: GraphSession) {
+    super();
+  }
 
   get session(): EditorSession {
     return this.graph.session;
-  }
-
-  subscribe(listener: () => void): () => void {
-    this.listeners.add(listener);
-    return () => this.listeners.delete(listener);
-  }
-
-  changed(): void {
-    this.version++;
-    for (const listener of this.listeners) listener();
   }
 
   // Rows.

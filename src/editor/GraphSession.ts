@@ -1,3 +1,4 @@
+import { Notifier } from './Notifier.js';
 import { ChannelError, DEFAULT_CYCLES, type Channel } from '../core/Channel.js';
 import { ChannelCommand } from '../core/commands/ChannelCommand.js';
 import { type Command, CompositeCommand } from '../core/commands/Command.js';
@@ -88,7 +89,7 @@ export const channelName = (objectId: number, channel: number) => `${objectId}:$
  * the selected keys (by key id, unique in a scene), the clipboard; and every edit as a command on the session's
  * history. An edit a rule refuses (two keys on one frame) changes nothing and leaves its reason in `message`.
  */
-export class GraphSession {
+export class GraphSession extends Notifier {
   readonly view = new GraphView();
   private readonly hiddenCurves = new Set<string>();
   private readonly lockedCurves = new Set<string>();
@@ -103,9 +104,7 @@ export class GraphSession {
   private activeCurve: string | null = null;
   /** Why the last edit was refused, until the next edit. */
   message: string | null = null;
-  version = 0;
   private clipboard: ClipboardEntry[] = [];
-  private readonly listeners = new Set<() => void>();
   private scene: Scene;
   /** During a drag, what of the curves it can change; the rest is not redrawn until the drag ends. */
   moving: MovingParts | null = null;
@@ -113,17 +112,8 @@ export class GraphSession {
   private frozenMaps: Map<string, { scale: number; offset: number }> | null = null;
 
   constructor(readonly session: EditorSession) {
+    super();
     this.scene = session.scene;
-  }
-
-  subscribe(listener: () => void): () => void {
-    this.listeners.add(listener);
-    return () => this.listeners.delete(listener);
-  }
-
-  changed(): void {
-    this.version++;
-    for (const listener of this.listeners) listener();
   }
 
   /**

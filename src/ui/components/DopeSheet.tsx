@@ -2,7 +2,7 @@ import { type RefObject, useEffect, useRef } from 'react';
 import type { DopeSheetSession, KeyTransform } from '../../editor/DopeSheetSession.js';
 import { type Box, DIAMOND, disclosureEnd, drawDopeSheet, drawDopeSheetOverlay } from '../dopesheet/drawDopeSheet.js';
 import { watchCanvasSize } from './crispCanvas.js';
-import { followPointer, followPointerUntilClick } from './followPointer.js';
+import { boxMode, followBox, followPointer, followPointerUntilClick } from './followPointer.js';
 import { useSession } from './useSession.js';
 
 /** Pixels beside a diamond that still hit it. */
@@ -47,6 +47,11 @@ export function DopeSheet({ dopeSheet, transforms }: { dopeSheet: DopeSheetSessi
       if (overlay.current) drawDopeSheetOverlay(overlay.current, dopeSheet, box.current);
     });
   };
+  const showBox = (b: Box | null) => {
+    box.current = b;
+    requestDraw('overlay');
+  };
+
   const latestRequest = useRef(requestDraw);
   latestRequest.current = requestDraw;
   useEffect(() => {
@@ -161,25 +166,13 @@ export function DopeSheet({ dopeSheet, transforms }: { dopeSheet: DopeSheetSessi
 
     if (!hit) {
       // Box select: Shift adds, Ctrl removes; a click in empty space selects nothing.
-      const mode = e.shiftKey ? 'add' : e.ctrlKey || e.metaKey ? 'remove' : 'replace';
-      box.current = { x0, y0, x1: x0, y1: y0 };
-      followPointer(
-        element,
-        (m) => {
-          const p = at(m);
-          box.current = { x0, y0, x1: p.x, y1: p.y };
-          requestDraw('overlay');
-        },
-        () => {
-          const b = box.current!;
-          box.current = null;
-          // A diamond touched by the box counts: the box grows by a diamond's size.
-          const [left, right] = [Math.min(b.x0, b.x1) - DIAMOND, Math.max(b.x0, b.x1) + DIAMOND];
-          const [top, bottom] = [Math.min(b.y0, b.y1) - DIAMOND, Math.max(b.y0, b.y1) + DIAMOND];
-          dopeSheet.select(dopeSheet.keysInBox(v.frameAt(left), v.frameAt(right), v.rowAt(top), v.rowAt(bottom)), mode);
-          requestDraw('overlay');
-        },
-      );
+      const mode = boxMode(e);
+      followBox(element, { x: x0, y: y0 }, at, showBox, (b) => {
+        // A diamond touched by the box counts: the box grows by a diamond's size.
+        const [left, right] = [Math.min(b.x0, b.x1) - DIAMOND, Math.max(b.x0, b.x1) + DIAMOND];
+        const [top, bottom] = [Math.min(b.y0, b.y1) - DIAMOND, Math.max(b.y0, b.y1) + DIAMOND];
+        dopeSheet.select(dopeSheet.keysInBox(v.frameAt(left), v.frameAt(right), v.rowAt(top), v.rowAt(bottom)), mode);
+      });
       return;
     }
 

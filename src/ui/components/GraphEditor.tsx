@@ -4,7 +4,7 @@ import type { GraphSession } from '../../editor/GraphSession.js';
 import type { MovingParts } from '../../editor/MovingParts.js';
 import { GraphChannelList, channelListSignature } from './GraphChannelList.js';
 import { KeyPanel } from './KeyPanel.js';
-import { followPointer } from './followPointer.js';
+import { boxMode, followBox, followPointer } from './followPointer.js';
 import { watchCanvasSize } from './crispCanvas.js';
 import { useSession } from './useSession.js';
 
@@ -46,6 +46,11 @@ export function GraphEditor({ graph }: { graph: GraphSession }) {
       if (overlay.current) drawOverlay(overlay.current, graph, box.current);
     });
   };
+  const showBox = (b: Box | null) => {
+    box.current = b;
+    requestDraw('overlay');
+  };
+
   /**
    * Everything on the main canvas; during a drag, the parts that stay there once and the moving parts on the canvas
    * above at every update. The still parts are drawn again when the view, the graph's state or the drag changes.
@@ -139,21 +144,9 @@ export function GraphEditor({ graph }: { graph: GraphSession }) {
 
     if (!hit) {
       // Box select: Shift adds, Ctrl removes.
-      const mode = e.shiftKey ? 'add' : e.ctrlKey || e.metaKey ? 'remove' : 'replace';
-      box.current = { x0, y0, x1: x0, y1: y0 };
-      followPointer(
-        element,
-        (m) => {
-          box.current = { x0, y0, x1: m.clientX - rect.left, y1: m.clientY - rect.top };
-          requestDraw('overlay');
-        },
-        () => {
-          const b = box.current!;
-          box.current = null;
-          graph.select(graph.keysInBox(b.x0, b.y0, b.x1, b.y1), mode);
-          requestDraw('overlay');
-        },
-      );
+      const mode = boxMode(e);
+      const pointAt = (m: PointerEvent) => ({ x: m.clientX - rect.left, y: m.clientY - rect.top });
+      followBox(element, { x: x0, y: y0 }, pointAt, showBox, (b) => graph.select(graph.keysInBox(b.x0, b.y0, b.x1, b.y1), mode));
       return;
     }
 

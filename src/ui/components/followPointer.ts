@@ -1,3 +1,4 @@
+import type { Box } from '../graph/drawGraph.js';
 /**
  * Calls `move` for each pointer move until the button is released, then `end`. With `cancel`, Escape or the right
  * button ends the drag there instead, as in Blender, and calls `cancel`.
@@ -126,4 +127,36 @@ function oncePerFrame(move: (e: PointerEvent) => void): { moved(e: PointerEvent)
       clearTimeout(timer);
     },
   };
+}
+
+/** What a box does to the selection: Shift adds, Ctrl (Cmd) removes, otherwise it replaces. */
+export function boxMode(e: { shiftKey: boolean; ctrlKey: boolean; metaKey: boolean }): 'add' | 'remove' | 'replace' {
+  return e.shiftKey ? 'add' : e.ctrlKey || e.metaKey ? 'remove' : 'replace';
+}
+
+/**
+ * Box select from `start`, as both key editors do it: `show` is given the box while the pointer moves and null when
+ * the button is released, then `done` the final box. `pointAt` turns a pointer event into canvas pixels.
+ */
+export function followBox(
+  element: HTMLElement,
+  start: { x: number; y: number },
+  pointAt: (e: PointerEvent) => { x: number; y: number },
+  show: (box: Box | null) => void,
+  done: (box: Box) => void,
+): void {
+  let box: Box = { x0: start.x, y0: start.y, x1: start.x, y1: start.y };
+  show(box);
+  followPointer(
+    element,
+    (m) => {
+      const p = pointAt(m);
+      box = { x0: start.x, y0: start.y, x1: p.x, y1: p.y };
+      show(box);
+    },
+    () => {
+      show(null);
+      done(box);
+    },
+  );
 }

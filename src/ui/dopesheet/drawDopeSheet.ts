@@ -1,3 +1,4 @@
+import type { Box } from '../graph/drawGraph.js';
 import { type DopeSheetRow, type DopeSheetSession, GROUPS, type RowKind } from '../../editor/DopeSheetSession.js';
 import { tickStep } from '../../editor/GraphView.js';
 import type { KeyColumns, SelectedColumns } from '../../editor/KeyColumns.js';
@@ -42,12 +43,7 @@ const ROW_TINT: Record<RowKind, string | null> = {
   channel: null,
 };
 
-export interface Box {
-  x0: number;
-  y0: number;
-  x1: number;
-  y1: number;
-}
+export type { Box } from '../graph/drawGraph.js';
 
 /** Diamonds, bars and lines of the rows on screen, collected so that each colour is filled in a few paths. */
 interface Marks {
