@@ -1,7 +1,8 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<AnimationPlaygroundFile Version="3">
+<AnimationPlaygroundFile Version="4">
   <Scene>
     <Time FrameStart="1" FrameEnd="96" FrameCurrent="0" FramesPerSecond="24"/>
+    <Render Width="1280" Height="720" Camera="6" Antialias="1" Shadows="1" Helpers="0"><Background r="0.16470588235294117" g="0.17647058823529413" b="0.2"/></Render>
     <ObjectIndex>
       <Object Type="Teapot" Id="1" Name="Teapot" Visible="1" RotationOrder="XYZ">
         <Color r="0.85" g="0.2" b="0.25"/>

@@ -6,6 +6,7 @@ import { writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { ChannelCommand } from '../src/core/commands/ChannelCommand.js';
 import { CreateObjectCommand } from '../src/core/commands/ObjectCommands.js';
+import { SetRenderCommand } from '../src/core/commands/SetRenderCommand.js';
 import { SetTimeCommand } from '../src/core/commands/SetTimeCommand.js';
 import { History } from '../src/core/History.js';
 import { createKeyframe } from '../src/core/Keyframe.js';
@@ -101,6 +102,7 @@ export function bouncingBall(): Scene {
   b.keys(locator, 'TRANSLATE_X', [{ frame: 0, value: -3 }, { frame: 48, value: 3 }]);
   const camera = b.create('Camera', { name: 'Camera', translation: { x: -2, y: 3.5, z: 12 }, target: locator });
   b.keys(camera, 'TRANSLATE_X', [{ frame: 0, value: -2 }, { frame: 48, value: 2 }]);
+  b.history.execute(new SetRenderCommand({ camera }));
   return b.scene;
 }
 
@@ -118,6 +120,7 @@ export function teapotTurntable(): Scene {
   const camera = b.create('Camera', { name: 'Orbit camera', translation: { x: 0, y: 3, z: 8 }, target: locator });
   b.keys(camera, 'TRANSLATE_X', [{ frame: 1, value: -6 }, { frame: 48, value: 6 }, { frame: 96, value: -6 }]);
   b.keys(camera, 'TRANSLATE_Y', [{ frame: 1, value: 2 }, { frame: 48, value: 4 }, { frame: 96, value: 2 }]);
+  b.history.execute(new SetRenderCommand({ camera }));
   return b.scene;
 }
 

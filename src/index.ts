@@ -16,6 +16,15 @@ export {
   SetObjectPropertiesCommand,
 } from './core/commands/ObjectCommands.js';
 export { SetTimeCommand } from './core/commands/SetTimeCommand.js';
+export { SetRenderCommand } from './core/commands/SetRenderCommand.js';
+export {
+  type RenderSettings,
+  DEFAULT_RENDER,
+  MIN_RENDER_SIZE,
+  MAX_RENDER_SIZE,
+  renderCamera,
+  renderSettingsProblem,
+} from './core/RenderSettings.js';
 export {
   RetimeCommand,
   MoveKeysInTimeCommand,

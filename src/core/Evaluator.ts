@@ -209,6 +209,7 @@ export class Evaluator {
         break;
       case 'time':
       case 'frame':
+      case 'render':
         break;
     }
   }

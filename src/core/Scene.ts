@@ -1,5 +1,6 @@
 import type { Channel } from './Channel.js';
 import { frameProblem } from './limits.js';
+import { DEFAULT_RENDER, type RenderSettings, renderSettingsProblem } from './RenderSettings.js';
 import { type ObjectProperties, SceneObject, channelIndex, keyingProblem, propertiesProblem, targetProblem } from './SceneObject.js';
 
 export interface SceneTime {
@@ -14,6 +15,7 @@ export type SceneChange =
   | { readonly kind: 'object'; readonly id: number }
   | { readonly kind: 'channel'; readonly id: number; readonly channel: number }
   | { readonly kind: 'time' }
+  | { readonly kind: 'render' }
   | { readonly kind: 'frame' };
 
 export type SceneListener = (change: SceneChange) => void;
@@ -38,6 +40,7 @@ export class Scene {
   private readonly listeners = new Set<SceneListener>();
   private timeSettings: SceneTime = DEFAULT_TIME;
   private currentFrame = 0;
+  private renderSettings: RenderSettings = DEFAULT_RENDER;
   /** Ids are unique across objects and keyframes (the seed's factories). */
   private nextFreeId = 1;
 
@@ -47,6 +50,10 @@ export class Scene {
 
   get time(): SceneTime {
     return this.timeSettings;
+  }
+
+  get render(): RenderSettings {
+    return this.renderSettings;
   }
 
   /** The frame shown; saved with the file but, as in Blender, changing it is not an undoable edit. */
@@ -127,6 +134,13 @@ export class Scene {
     checkTime(time);
     this.timeSettings = time;
     this.emit({ kind: 'time' });
+  }
+
+  setRender(settings: RenderSettings): void {
+    const problem = renderSettingsProblem(settings);
+    if (problem !== null) throw new SceneError(problem);
+    this.renderSettings = settings;
+    this.emit({ kind: 'render' });
   }
 
   setFrameCurrent(frame: number): void {

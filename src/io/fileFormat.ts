@@ -2,9 +2,10 @@
 
 /**
  * The version this program writes. Version 1 is the seed's format, which had no Version attribute; version 3 added
- * easing interpolations and cycles, which version 2 files do not have (they read as they are).
+ * easing interpolations and cycles, which version 2 files do not have (they read as they are); version 4 added the
+ * render settings (<Render>), whose absence in older files means the defaults.
  */
-export const FILE_VERSION = 3;
+export const FILE_VERSION = 4;
 
 /**
  * The limits of a file, one consistent set: a file within them reads, and the scene read writes back as a file

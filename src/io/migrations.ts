@@ -20,6 +20,8 @@ const STEPS: Record<number, Step> = {
   },
   // Version 3 added attributes and an element with defaults for their absence: a version 2 file means the same.
   2: (_element, attributes) => attributes,
+  // Version 4 added <Render>; a version 3 file renders with the default settings.
+  3: (_element, attributes) => attributes,
 };
 
 export function migrationSteps(fromVersion: number): Step[] {

@@ -3,6 +3,7 @@ import { ChannelError, DEFAULT_CYCLES, DEFAULT_EXTRAPOLATION, createChannel, key
 import { DEFAULT_AMPLITUDE, DEFAULT_BACK, DEFAULT_PERIOD } from '../core/easing.js';
 import { DEFAULT_EASING, DEFAULT_HANDLE, DEFAULT_INTERPOLATION, FLAT_TANGENT, type Keyframe } from '../core/Keyframe.js';
 import { frameProblem, nameProblem } from '../core/limits.js';
+import { DEFAULT_RENDER, type RenderSettings, renderSettingsProblem } from '../core/RenderSettings.js';
 import { DEFAULT_TIME, Scene, SceneError, type SceneTime, checkTime } from '../core/Scene.js';
 import {
   type ObjectProperties,
@@ -115,8 +116,10 @@ interface ElementRule {
 const GRAMMAR: [string, string[], string[]][] = [
   ['', [], ['AnimationPlaygroundFile!']],
   ['AnimationPlaygroundFile', ['Version'], ['Scene!']],
-  ['Scene', [], ['Time!', 'ObjectIndex']],
+  ['Scene', [], ['Time!', 'Render', 'ObjectIndex']],
   ['Time', ['FrameStart', 'FrameEnd', 'FrameCurrent', 'FramesPerSecond'], []],
+  ['Render', ['Width', 'Height', 'Camera', 'Antialias', 'Shadows', 'Helpers'], ['Background']],
+  ['Background', ['r', 'g', 'b'], []],
   ['ObjectIndex', [], ['Object*']],
   ['Object', ['Type', 'Id', 'Name', 'Visible', 'RotationOrder', 'Target'], ['Color', ...VECTOR_ELEMENTS, 'KeyframeIndex']],
   ['Color', ['r', 'g', 'b'], []],
@@ -203,6 +206,8 @@ class SceneFileReader {
   /** A file without Version is the seed's, version 1. */
   private migrations = migrationSteps(1);
   private time: SceneTime = DEFAULT_TIME;
+  private render: RenderSettings = DEFAULT_RENDER;
+  private renderLine = 0;
   private frameCurrent = 0;
   private readonly objects: ObjectDraft[] = [];
   private readonly ids = new IdSet();
@@ -306,6 +311,12 @@ class SceneFileReader {
       case 'Time':
         this.readTime(attributes);
         break;
+      case 'Render':
+        this.readRender(attributes);
+        break;
+      case 'Background':
+        this.render = { ...this.render, background: this.readColor(attributes) };
+        break;
       default:
         break;
     }
@@ -383,6 +394,22 @@ class SceneFileReader {
       this.fail((error as Error).message);
     }
     const problem = frameProblem('FrameCurrent', this.frameCurrent);
+    if (problem !== null) this.fail(problem);
+  }
+
+  private readRender(a: Record<string, string>): void {
+    const flag = (name: string, otherwise: boolean) => (a[name] === undefined ? otherwise : this.boolean(a, name));
+    this.render = {
+      width: a.Width === undefined ? DEFAULT_RENDER.width : this.integer(a, 'Width'),
+      height: a.Height === undefined ? DEFAULT_RENDER.height : this.integer(a, 'Height'),
+      camera: a.Camera === undefined ? null : this.integer(a, 'Camera'),
+      background: DEFAULT_RENDER.background,
+      antialias: flag('Antialias', DEFAULT_RENDER.antialias),
+      shadows: flag('Shadows', DEFAULT_RENDER.shadows),
+      helpers: flag('Helpers', DEFAULT_RENDER.helpers),
+    };
+    this.renderLine = this.parser.line;
+    const problem = renderSettingsProblem(this.render);
     if (problem !== null) this.fail(problem);
   }
 
@@ -523,8 +550,14 @@ class SceneFileReader {
       const problem = o.target === null ? null : targetProblem(o, o.target, byId.get(o.target));
       if (problem !== null) this.fail(problem, o.line, 'Object');
     }
+    // The camera is checked once all objects are read: it may come after <Render>.
+    const camera = this.render.camera;
+    if (camera !== null && byId.get(camera)?.type !== 'Camera') {
+      this.fail(`the render camera ${camera} is not a camera of the scene`, this.renderLine, 'Render');
+    }
     const scene = new Scene();
     try {
+      scene.setRender(this.render);
       scene.setTime(this.time);
       scene.setFrameCurrent(this.frameCurrent);
       for (const o of this.objects) scene.insertObject(new SceneObject(o.id, o.type, o.properties, o.channels));

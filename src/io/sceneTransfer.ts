@@ -1,4 +1,5 @@
 import { Channel } from '../core/Channel.js';
+import type { RenderSettings } from '../core/RenderSettings.js';
 import { Scene, type SceneTime } from '../core/Scene.js';
 import { type ObjectProperties, SceneObject } from '../core/SceneObject.js';
 import type { ChannelType, Cycles, Extrapolation, ObjectType } from '../core/types.js';
@@ -10,6 +11,7 @@ import type { ChannelType, Cycles, Extrapolation, ObjectType } from '../core/typ
  */
 export interface TransferredScene {
   readonly time: SceneTime;
+  readonly render: RenderSettings;
   readonly frameCurrent: number;
   readonly objects: readonly TransferredObject[];
 }
@@ -42,7 +44,7 @@ export function transferableScene(scene: Scene): { scene: TransferredScene; buff
       return { type: c.type, extrapolation: c.extrapolation, cycles: c.cycles, keys: c.data };
     }),
   }));
-  return { scene: { time: scene.time, frameCurrent: scene.frameCurrent, objects }, buffers: [...buffers] };
+  return { scene: { time: scene.time, render: scene.render, frameCurrent: scene.frameCurrent, objects }, buffers: [...buffers] };
 }
 
 /**
@@ -52,6 +54,7 @@ export function transferableScene(scene: Scene): { scene: TransferredScene; buff
 export function receiveScene(data: TransferredScene): Scene {
   const scene = new Scene();
   scene.setTime(data.time);
+  scene.setRender(data.render);
   scene.setFrameCurrent(data.frameCurrent);
   for (const o of data.objects) {
     const channels = o.channels.map((c) => new Channel(c.type, c.extrapolation, c.keys, c.cycles));

@@ -51,6 +51,7 @@ export function* sceneChunks(scene: Scene): Generator<string, void, undefined> {
   const { frameStart, frameEnd, framesPerSecond } = scene.time;
   yield `<?xml version="1.0" encoding="UTF-8"?>\n<AnimationPlaygroundFile Version="${FILE_VERSION}">\n  <Scene>\n` +
     `    <Time FrameStart="${n(frameStart)}" FrameEnd="${n(frameEnd)}" FrameCurrent="${n(scene.frameCurrent)}" FramesPerSecond="${n(framesPerSecond)}"/>\n` +
+    renderElement(scene) +
     '    <ObjectIndex>\n';
   for (const object of scene.objects) {
     yield objectHead(object);
@@ -58,6 +59,16 @@ export function* sceneChunks(scene: Scene): Generator<string, void, undefined> {
     yield '        </KeyframeIndex>\n      </Object>\n';
   }
   yield '    </ObjectIndex>\n  </Scene>\n</AnimationPlaygroundFile>\n';
+}
+
+/** The render settings; a camera that names no camera any more (it was deleted) is left out, meaning the first. */
+function renderElement(scene: Scene): string {
+  const { width, height, camera: id, background, antialias, shadows, helpers } = scene.render;
+  const camera = id !== null && scene.object(id)?.type === 'Camera' ? ` Camera="${id}"` : '';
+  return (
+    `    <Render Width="${width}" Height="${height}"${camera} Antialias="${antialias ? 1 : 0}" Shadows="${shadows ? 1 : 0}" Helpers="${helpers ? 1 : 0}">` +
+    `<Background r="${n(background.r)}" g="${n(background.g)}" b="${n(background.b)}"/></Render>\n`
+  );
 }
 
 function objectHead(o: SceneObject): string {

@@ -101,7 +101,7 @@ describe('animation-playground command', () => {
     const out = join(dir, 'converted.apg.xml');
     expect(run('convert', seed, out).code).toBe(0);
     const text = readFileSync(out, 'utf8');
-    expect(text).toContain('<AnimationPlaygroundFile Version="3">');
+    expect(text).toContain('<AnimationPlaygroundFile Version="4">');
     expect(text).toContain('Handle="AUTO_CLAMPED"');
     expect(run('validate', out).code).toBe(0);
   });

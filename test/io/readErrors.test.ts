@@ -159,17 +159,17 @@ describe('versions', () => {
     expect(locked!.inTangent.y / locked!.inTangent.x).toBeCloseTo(locked!.outTangent.y / locked!.outTangent.x, 12);
     // Written in the current version, and read back the same.
     const text = writeScene(scene);
-    expect(text).toContain('Version="3"');
+    expect(text).toContain('Version="4"');
     expect(writeScene(readScene(text))).toBe(text);
   });
 
   it('refuses a newer version with a clear message', () => {
-    const error = readError(BALL.replace('Version="3"', 'Version="4"'));
-    expect(error.message).toMatch(/version 4, newer than this program reads \(up to 3\)/);
+    const error = readError(BALL.replace('Version="4"', 'Version="5"'));
+    expect(error.message).toMatch(/version 5, newer than this program reads \(up to 4\)/);
     expect(error.line).toBe(2);
   });
 
   it('refuses a version that is no whole number', () => {
-    expect(readError(BALL.replace('Version="3"', 'Version="2.5"')).message).toMatch(/Version must be a whole number/);
+    expect(readError(BALL.replace('Version="4"', 'Version="2.5"')).message).toMatch(/Version must be a whole number/);
   });
 });
