@@ -9,7 +9,7 @@ import { SceneFileError } from '../../src/io/SceneFileError.js';
 import { writeScene } from '../../src/io/writeScene.js';
 
 const BALL = readFileSync('examples/bouncing-ball.apg.xml', 'utf8');
-const RENDER_LINE = /    <Render [^\n]*\n/;
+const RENDER_LINE = / {4}<Render [^\n]*\n/;
 
 function readError(text: string): SceneFileError {
   try {
