@@ -1,13 +1,14 @@
 /**
  * A plain three.js page that plays a scene file: read it with readScene, build it with createPlayer, and pose it
- * at the frame the clock says. The scene's first camera looks at it, as in the editor's renders.
+ * at the frame the clock says. It is shown as the scene's render settings say: through their camera, on their
+ * background, with their antialiasing and shadows, as the editor renders it.
  *
  * Query parameters: `scene` (a URL; the bouncing ball by default), `frame` (show that frame and stop), `width` and
  * `height` (a fixed picture size instead of the window's).
  */
 import { PerspectiveCamera, Scene, WebGLRenderer } from 'three';
 import { readScene } from 'animation-playground';
-import { BACKGROUND, CAMERA_LENS, createLights, createPlayer } from 'animation-playground/three';
+import { CAMERA_LENS, backgroundColor, createLights, createPlayer, enableShadows, fitShadows } from 'animation-playground/three';
 
 const query = new URLSearchParams(location.search);
 const url = query.get('scene') ?? new URL('../bouncing-ball.apg.xml', import.meta.url).href;
@@ -15,8 +16,10 @@ const scene = readScene(await (await fetch(url)).text());
 
 const player = createPlayer(scene);
 const world = new Scene();
-world.background = BACKGROUND;
-world.add(player.root, ...createLights());
+const settings = scene.render;
+world.background = backgroundColor(settings.background);
+const lights = createLights();
+world.add(player.root, ...lights);
 
 // Through the scene's camera, or from above and in front when it has none.
 let camera = player.camera();
@@ -26,7 +29,8 @@ if (!camera) {
   camera.lookAt(0, 0, 0);
 }
 
-const renderer = new WebGLRenderer({ antialias: true });
+const renderer = new WebGLRenderer({ antialias: settings.antialias });
+enableShadows(renderer, settings.shadows);
 renderer.setPixelRatio(query.has('width') ? 1 : devicePixelRatio);
 document.body.append(renderer.domElement);
 const resize = () => {
@@ -42,6 +46,7 @@ resize();
 const { frameStart, frameEnd, framesPerSecond } = scene.time;
 if (query.has('frame')) {
   player.setFrame(Number(query.get('frame')));
+  fitShadows(lights, world);
   renderer.render(world, camera);
   document.body.dataset.ready = 'true';
 } else {
@@ -49,6 +54,7 @@ if (query.has('frame')) {
   const length = frameEnd - frameStart + 1;
   renderer.setAnimationLoop((milliseconds) => {
     player.setFrame(frameStart + ((milliseconds / 1000) * framesPerSecond) % length);
+    fitShadows(lights, world);
     renderer.render(world, camera);
   });
 }

@@ -1,3 +1,4 @@
+import { renderCamera } from '../core/RenderSettings.js';
 import { Group, PerspectiveCamera } from 'three';
 import { Evaluator } from '../core/Evaluator.js';
 import type { Scene } from '../core/Scene.js';
@@ -19,7 +20,10 @@ export interface Player {
   setFrame(frame: number): void;
   /** The node of an object (its name is the object's), or undefined. */
   node(objectId: number): ObjectNode | undefined;
-  /** A three.js camera that looks through a scene camera (the first one when no id is given), or undefined. */
+  /**
+   * A three.js camera that looks through a scene camera (when no id is given, the render settings' camera, else
+   * the first), or undefined.
+   */
   camera(objectId?: number): PerspectiveCamera | undefined;
   /** Stops following the scene and frees the geometry and materials. */
   dispose(): void;
@@ -84,7 +88,7 @@ export function createPlayer(scene: Scene, options: PlayerOptions = {}): Player 
       root.updateMatrixWorld(true);
     },
     node: (id) => nodes.get(id),
-    camera: (id) => (id === undefined ? cameras.values().next().value : cameras.get(id)),
+    camera: (id = renderCamera(scene) ?? undefined) => (id === undefined ? undefined : cameras.get(id)),
     dispose() {
       unsubscribe();
       evaluator.dispose();

@@ -4,6 +4,6 @@
  */
 export { createPlayer, type Player, type PlayerOptions } from './Player.js';
 export { ObjectNode } from './ObjectNode.js';
-export { createLights, BACKGROUND } from './stage.js';
+export { createLights, fitShadows, enableShadows, backgroundColor, BACKGROUND } from './stage.js';
 export { CAMERA_LENS } from './shapes.js';
 export { exportGltf, GltfExportError, MAX_SUBFRAMES, type GltfExport, type GltfExportOptions } from './gltf/exportGltf.js';

@@ -5,6 +5,7 @@ import {
   GridHelper,
   Line,
   LineBasicMaterial,
+  Mesh,
   PerspectiveCamera,
   Raycaster,
   Scene as ThreeScene,
@@ -24,7 +25,7 @@ import { MotionPathView } from './MotionPathView.js';
 import { ObjectView } from './ObjectView.js';
 import { poseNodes } from '../three/ObjectNode.js';
 import { CAMERA_LENS } from '../three/shapes.js';
-import { BACKGROUND, createLights } from '../three/stage.js';
+import { BACKGROUND, backgroundColor, createLights, enableShadows, fitShadows } from '../three/stage.js';
 
 /** Milliseconds of the last frame's work, for the benchmark and the curious. */
 export interface FrameTiming {
@@ -48,6 +49,7 @@ export class Viewport implements ViewControls {
   lookThrough: number | null = null;
   private readonly sceneCamera = new PerspectiveCamera(CAMERA_LENS.fov, 1, CAMERA_LENS.near, CAMERA_LENS.far);
   private readonly motionPaths = new MotionPathView();
+  private readonly lights = createLights();
   private grid!: GridHelper;
   private axes!: AxesHelper;
   private readonly targetLines = new Map<number, Line>();
@@ -143,22 +145,32 @@ export class Viewport implements ViewControls {
     const t1 = performance.now();
     this.motionPaths.update(this.session.motionPaths.paths(), this.session.frame);
     this.manipulator.sync();
+    if (this.renderer.shadowMap.enabled) fitShadows(this.lights, this.scene3d);
     this.renderer.render(this.scene3d, this.activeCamera);
     const t2 = performance.now();
     this.timing.update = t1 - t0;
     this.timing.render = t2 - t1;
   }
 
-  /** A renderer for stills (frame export), separate from the one on screen; the caller disposes it. */
+  /**
+   * A renderer for stills (frames, video), separate from the one on screen, with the scene's render settings for
+   * antialiasing and shadows; the caller disposes it.
+   */
   createStillRenderer(width: number, height: number): WebGLRenderer {
-    const renderer = new WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    const { antialias, shadows } = this.session.scene.render;
+    const renderer = new WebGLRenderer({ antialias, preserveDrawingBuffer: true });
     renderer.setPixelRatio(1);
     renderer.setSize(width, height, false);
+    enableShadows(renderer, shadows);
     return renderer;
   }
 
-  /** Renders `frame` with `renderer`, from a scene camera or the current view, as a picture: no helpers, no selection. */
+  /**
+   * Renders `frame` with `renderer`, from a scene camera or the current view, as a picture: on the render settings'
+   * background, and without the editor's helpers and selection unless the settings show helpers.
+   */
   renderStill(renderer: WebGLRenderer, frame: number, cameraId: number | null): void {
+    const settings = this.session.scene.render;
     const { width, height } = renderer.domElement;
     this.applyFrame(frame);
     const camera = cameraId === null ? this.navigator.perspective.clone() : this.sceneCamera.clone();
@@ -171,9 +183,14 @@ export class Viewport implements ViewControls {
     const highlight = (on: boolean) => {
       for (const id of selected) this.views.get(id)?.updateProperties(this.session.scene.requireObject(id), on);
     };
-    highlight(false);
-    this.showHelpers(false);
+    if (!settings.helpers) {
+      highlight(false);
+      this.showHelpers(false);
+    }
+    this.scene3d.background = backgroundColor(settings.background);
+    if (renderer.shadowMap.enabled) fitShadows(this.lights, this.scene3d);
     renderer.render(this.scene3d, camera);
+    this.scene3d.background = BACKGROUND;
     this.showHelpers(true);
     highlight(true);
     helper.visible = true;
@@ -220,9 +237,19 @@ export class Viewport implements ViewControls {
         this.targetLines.delete(id);
       }
     }
+    this.showShadows(scene.render.shadows);
     // At once, not at the next frame: a click right after a selection change must meet the right handles.
     this.manipulator.sync();
     this.requestRender();
+  }
+
+  /** The viewport shows shadows as the renders do. Shaders are built for one or the other, so a change rebuilds them. */
+  private showShadows(on: boolean): void {
+    if (this.renderer.shadowMap.enabled === on) return;
+    enableShadows(this.renderer, on);
+    this.scene3d.traverse((o) => {
+      if (o instanceof Mesh) for (const material of [o.material].flat()) material.needsUpdate = true;
+    });
   }
 
   private removeView(view: ObjectView): void {
@@ -318,7 +345,7 @@ export class Viewport implements ViewControls {
   private addStage(): void {
     this.grid = new GridHelper(40, 40, 0x5a5f68, 0x3a3e45);
     this.axes = new AxesHelper(1.5);
-    this.scene3d.add(this.grid, this.axes, this.motionPaths.group, ...createLights());
+    this.scene3d.add(this.grid, this.axes, this.motionPaths.group, ...this.lights);
   }
 
   /**

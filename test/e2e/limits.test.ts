@@ -16,7 +16,7 @@ describe('inputs beyond what the editor can do', () => {
       ['Last frame', '300000000', /The last frame must be a whole number within ±1048574/],
       ['Last frame', '20000', /20001 frames; one export takes at most 10000/],
       ['Width', '', /Width must be a whole number of pixels, at least 16/],
-      ['Width', '40000', /draws pictures of at most \d+ × \d+ pixels here, not 40000 × 360/],
+      ['Width', '40000', /draws pictures of at most \d+ × \d+ pixels here, not 40000 × 720/],
     ];
     for (const [field, value, message] of cases) {
       await page.getByRole('menuitem', { name: 'Render' }).click();

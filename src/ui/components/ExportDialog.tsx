@@ -1,4 +1,5 @@
 import { useRef, useState } from 'react';
+import { renderCamera } from '../../core/RenderSettings.js';
 import type { UiContext } from '../UiContext.js';
 import { exportFrames, frameExportProblem, zipFrames } from '../exportFrames.js';
 import { download } from '../FileService.js';
@@ -14,9 +15,10 @@ export function ExportDialog({ app, onClose }: { app: UiContext; onClose: () => 
   const cameras = session.scene.objects.filter((o) => o.type === 'Camera');
   const [start, setStart] = useState(session.viewRange.start);
   const [end, setEnd] = useState(session.viewRange.end);
-  const [width, setWidth] = useState(640);
-  const [height, setHeight] = useState(360);
-  const [camera, setCamera] = useState<string>(cameras[0] ? String(cameras[0].id) : 'view');
+  // The scene's render settings, which the command-line renderer uses too.
+  const [width, setWidth] = useState(session.scene.render.width);
+  const [height, setHeight] = useState(session.scene.render.height);
+  const [camera, setCamera] = useState<string>(String(renderCamera(session.scene) ?? 'view'));
   const [pattern, setPattern] = useState(`${(session.fileName ?? 'scene').replace(/\.apg\.xml$|\.xml$/, '')}_####.png`);
   const [progress, setProgress] = useState<{ done: number; total: number } | null>(null);
   const [error, setError] = useState<string | null>(null);
