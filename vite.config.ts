@@ -57,6 +57,6 @@ export default defineConfig({
     emptyOutDir: true,
     chunkSizeWarningLimit: 1500,
     modulePreload: { polyfill: false },
-    rollupOptions: { input: { editor: here('index.html'), embed: here('examples/embed/index.html') } },
+    rollupOptions: { input: { editor: here('index.html'), render: here('render.html'), embed: here('examples/embed/index.html') } },
   },
 });

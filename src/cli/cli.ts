@@ -9,9 +9,12 @@ import { frameProblem } from '../core/limits.js';
 import { DEFAULT_MAX_BYTES } from '../io/fileFormat.js';
 import { readSceneBytes } from '../io/readScene.js';
 import { SceneFileError } from '../io/SceneFileError.js';
+import { writeScene } from '../io/writeScene.js';
 import { objectId, parseWholeNumber } from './arguments.js';
 import { exportGltfFile } from './exportGltfFile.js';
 import { readFileLimited } from './files.js';
+import { planRender, renderFrames } from './render.js';
+import { RenderProgress } from './RenderProgress.js';
 import { InputError } from './InputError.js';
 import { convertSceneFrameRate, scaleSceneKeys } from './retime.js';
 import { saveSceneFile } from './writeSceneFile.js';
@@ -28,6 +31,14 @@ export const USAGE = `usage: animation-playground COMMAND ...
                                 scale keys in time by K about FRAME (default 0; --about=-10 when negative),
                                 of all objects or those given
   retime IN OUT --fps N         convert to N frames per second: keys, frame range and current frame scale by N / fps
+  render FILE [--frames SPEC] [--output PATTERN] [--size WxH] [--camera NAME]
+              [--chunk-size N [--task-index K]] [--skip-existing]
+                                PNG frames with the editor's renderer in headless Chromium (CHROMIUM_PATH or
+                                /usr/bin/chromium). SPEC as render farms write it: 1-100, 1-100x5, 1,4,9-12,
+                                --frames=-10--1 (default: the scene's range). PATTERN: out/ball_####.png or
+                                out/ball_%04d.png (default: FILE's name _####.png). --chunk-size N renders the
+                                K-th run of N frames of the list (K from --task-index or JOB_COMPLETION_INDEX);
+                                --skip-existing leaves frames whose file exists
 options: --max-bytes N          refuse files larger than N bytes (default ${DEFAULT_MAX_BYTES})`;
 
 export class UsageError extends Error {}
@@ -44,6 +55,7 @@ const FILES: Record<string, { readonly names: string; readonly min: number; read
   convert: { names: 'IN and OUT', min: 2, max: 2 },
   retime: { names: 'IN and OUT', min: 2, max: 2 },
   export: { names: 'IN and OUT', min: 2, max: 2 },
+  render: { names: 'FILE', min: 1, max: 1 },
 };
 
 /**
@@ -64,6 +76,12 @@ export async function main(argv: string[], out: Output = writeStdout, errors: Ou
       fps: { type: 'string' },
       subframes: { type: 'string' },
       'include-hidden': { type: 'boolean' },
+      output: { type: 'string', short: 'o' },
+      size: { type: 'string' },
+      camera: { type: 'string' },
+      'chunk-size': { type: 'string' },
+      'task-index': { type: 'string' },
+      'skip-existing': { type: 'boolean' },
       help: { type: 'boolean', short: 'h' },
     },
   });
@@ -122,6 +140,24 @@ export async function main(argv: string[], out: Output = writeStdout, errors: Ou
     case 'export': {
       const options = { frames: values.frames, subframes: values.subframes, includeHidden: values['include-hidden'] ?? false };
       out(`${await exportGltfFile(load(input), input, output, options)}\n`);
+      return 0;
+    }
+    case 'render': {
+      const scene = load(input);
+      const plan = planRender(scene, input, {
+        frames: values.frames,
+        output: values.output,
+        size: values.size,
+        camera: values.camera,
+        chunkSize: values['chunk-size'],
+        taskIndex: values['task-index'],
+        skipExisting: values['skip-existing'] ?? false,
+      });
+      scene.setRender({ ...scene.render, ...plan.overrides });
+      const progress = new RenderProgress(plan, process.stderr);
+      // The page reads the scene as this program writes it, whatever the file's encoding and version.
+      await renderFrames(writeScene(scene), plan, (done, frame, file) => progress.frame(done, frame, file));
+      progress.finish();
       return 0;
     }
     default: {

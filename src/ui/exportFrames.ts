@@ -40,6 +40,43 @@ export function frameFileName(pattern: string, frame: number): string {
   return pattern.slice(0, match.index) + number + pattern.slice(match.index + match[0].length);
 }
 
+/** Renders frames of the scene offscreen as PNG files, at one size: the editor's export and the command line's render. */
+export interface FrameRenderer {
+  /** The PNG of `frame` through a scene camera, or the current view when `cameraId` is null. */
+  render(frame: number, cameraId: number | null): Promise<Uint8Array>;
+  dispose(): void;
+}
+
+/**
+ * A still renderer of `width` × `height` with the scene's render settings. Refuses a size the browser cannot draw:
+ * it would draw a smaller picture than asked and say nothing.
+ */
+export function createFrameRenderer(viewport: Viewport, width: number, height: number): FrameRenderer {
+  const renderer = viewport.createStillRenderer(width, height);
+  const dispose = () => {
+    renderer.dispose();
+    renderer.forceContextLoss();
+  };
+  const gl = renderer.getContext();
+  if (gl.drawingBufferWidth !== width || gl.drawingBufferHeight !== height) {
+    const [maxWidth, maxHeight] = gl.getParameter(gl.MAX_VIEWPORT_DIMS) as Int32Array;
+    dispose();
+    throw new Error(
+      `This browser draws pictures of at most ${Math.min(maxWidth!, gl.drawingBufferWidth)} × ${Math.min(maxHeight!, gl.drawingBufferHeight)} pixels here, not ${width} × ${height}.`,
+    );
+  }
+  return {
+    async render(frame, cameraId) {
+      viewport.renderStill(renderer, frame, cameraId);
+      const blob = await new Promise<Blob>((resolve, reject) =>
+        renderer.domElement.toBlob((b) => (b ? resolve(b) : reject(new Error('the frame could not be encoded'))), 'image/png'),
+      );
+      return new Uint8Array(await blob.arrayBuffer());
+    },
+    dispose,
+  };
+}
+
 /**
  * Renders each frame of the range offscreen to PNG and returns the files by name. Reports progress after each frame
  * and stops when `signal` aborts (the promise then rejects with an AbortError). The editor is untouched afterwards.
@@ -54,31 +91,18 @@ export async function exportFrames(
   if (problem) throw new Error(problem);
   const frames: number[] = [];
   for (let f = options.start; f <= options.end; f++) frames.push(f);
-  const renderer = viewport.createStillRenderer(options.width, options.height);
+  const renderer = createFrameRenderer(viewport, options.width, options.height);
   const files: Record<string, Uint8Array> = {};
   try {
-    // The browser draws no larger than its limits and says nothing: a smaller picture than asked is refused.
-    const gl = renderer.getContext();
-    if (gl.drawingBufferWidth !== options.width || gl.drawingBufferHeight !== options.height) {
-      const [maxWidth, maxHeight] = gl.getParameter(gl.MAX_VIEWPORT_DIMS) as Int32Array;
-      throw new Error(
-        `This browser draws pictures of at most ${Math.min(maxWidth!, gl.drawingBufferWidth)} × ${Math.min(maxHeight!, gl.drawingBufferHeight)} pixels here, not ${options.width} × ${options.height}.`,
-      );
-    }
     for (let i = 0; i < frames.length; i++) {
       if (signal.aborted) throw new DOMException('Export cancelled', 'AbortError');
-      viewport.renderStill(renderer, frames[i]!, options.cameraId);
-      const blob = await new Promise<Blob>((resolve, reject) =>
-        renderer.domElement.toBlob((b) => (b ? resolve(b) : reject(new Error('the frame could not be encoded'))), 'image/png'),
-      );
-      files[frameFileName(options.pattern, frames[i]!)] = new Uint8Array(await blob.arrayBuffer());
+      files[frameFileName(options.pattern, frames[i]!)] = await renderer.render(frames[i]!, options.cameraId);
       onProgress(i + 1, frames.length);
       // Let the page breathe between frames, so the progress bar and the cancel button stay live.
       await new Promise((resolve) => setTimeout(resolve, 0));
     }
   } finally {
     renderer.dispose();
-    renderer.forceContextLoss();
   }
   return files;
 }

@@ -1,32 +1,11 @@
 import { type ChildProcess, spawn } from 'node:child_process';
 import { existsSync } from 'node:fs';
-import { type Browser, chromium } from 'playwright-core';
 
 /**
  * The browser and the served app for the end-to-end tests: Debian's Chromium (never a downloaded one), launched
- * with the flags that keep it off the closed network, and the built editor served by `vite preview`.
+ * as the command-line renderer launches it, and the built editor served by `vite preview`.
  */
-export const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
-
-/** Flags for headless Chromium here: software WebGL, and nothing that reaches for the network. */
-export const CHROMIUM_FLAGS = [
-  '--no-sandbox',
-  '--disable-gpu',
-  '--disable-quic',
-  '--no-first-run',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-  '--use-angle=swiftshader',
-  '--enable-unsafe-swiftshader',
-];
-
-export async function launchBrowser(): Promise<Browser> {
-  if (!existsSync(CHROMIUM)) {
-    throw new Error(`no Chromium at ${CHROMIUM}: install Debian's chromium (apt-get install chromium) or set CHROMIUM_PATH`);
-  }
-  return chromium.launch({ executablePath: CHROMIUM, args: CHROMIUM_FLAGS });
-}
+export { CHROMIUM, CHROMIUM_FLAGS, launchChromium as launchBrowser } from '../../src/cli/chromium.js';
 
 /** Serves dist/app (built by `npm run build`) and resolves with its address once it answers. */
 export async function serveApp(port: number): Promise<{ url: string; stop: () => void }> {

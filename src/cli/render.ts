@@ -1,0 +1,169 @@
+import { existsSync, readdirSync, rmSync } from 'node:fs';
+import { basename, dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import type { Page } from 'playwright-core';
+import type { RenderSettings } from '../core/RenderSettings.js';
+import type { Scene } from '../core/Scene.js';
+import { serveFolder } from './appServer.js';
+import { parseWholeNumber } from './arguments.js';
+import { launchChromium } from './chromium.js';
+import { replaceFile } from './files.js';
+import { chunkCount, chunkOfFrames, outputPath, parseFrameSpec } from './frameSpec.js';
+import { InputError } from './InputError.js';
+
+export interface RenderOptions {
+  frames?: string;
+  output?: string;
+  size?: string;
+  camera?: string;
+  chunkSize?: string;
+  /** --task-index, else the JOB_COMPLETION_INDEX a Kubernetes Indexed Job gives each pod. */
+  taskIndex?: string;
+  skipExisting: boolean;
+}
+
+/** What the render page offers (src/ui/renderPage.ts), as the command line sees it across the browser's boundary. */
+interface RenderPage {
+  load(text: string): { width: number; height: number; camera: number | null };
+  frame(frame: number): Promise<string>;
+}
+
+type PageGlobal = { renderPage: RenderPage };
+
+/** A render's work, decided and checked before Chromium starts. The scene takes the overrides before it is rendered. */
+export interface RenderPlan {
+  /** The frames of this task, in order, with the files they go to. */
+  readonly jobs: readonly { frame: number; file: string }[];
+  /** Frames of the task left out because their file exists (--skip-existing). */
+  readonly skipped: number;
+  readonly overrides: Partial<RenderSettings>;
+  /** "frames 0..48, chunk 2 of 4" for the progress lines. */
+  readonly share: string;
+}
+
+/**
+ * The `render` command's plan: the frame list (a render-farm frame spec, the scene's range by default), this task's
+ * chunk of it, and the file of each frame. Every mistake is found here, before a browser is started.
+ */
+export function planRender(scene: Scene, input: string, options: RenderOptions, environment = process.env): RenderPlan {
+  const all = options.frames === undefined ? range(scene.time.frameStart, scene.time.frameEnd) : parseFrameSpec(options.frames);
+  const pattern = options.output ?? `${basename(input).replace(/(\.apg)?\.xml$/i, '')}_####.png`;
+  if (!/\.png$/i.test(pattern)) throw new InputError(`--output must name .png files, not "${pattern}"`);
+  const files = new Map<string, number>();
+  for (const frame of all) {
+    const file = outputPath(pattern, frame);
+    const other = files.get(file);
+    if (other !== undefined && other !== frame) throw new InputError(`--output "${pattern}" names frames ${other} and ${frame} both ${file}`);
+    files.set(file, frame);
+  }
+
+  let frames = all;
+  let share = `${all.length} frames`;
+  const index = options.taskIndex ?? environment.JOB_COMPLETION_INDEX;
+  if (options.chunkSize !== undefined) {
+    const size = parseWholeNumber('--chunk-size', options.chunkSize);
+    if (size < 1) throw new InputError('--chunk-size must be at least 1');
+    const task = index === undefined ? 0 : parseWholeNumber(options.taskIndex !== undefined ? '--task-index' : 'JOB_COMPLETION_INDEX', index);
+    frames = chunkOfFrames(all, size, task);
+    share = `chunk ${task} of ${chunkCount(all, size)} (${frames.length} of ${all.length} frames)`;
+  } else if (options.taskIndex !== undefined) {
+    throw new InputError('--task-index needs --chunk-size');
+  }
+
+  const overrides: { -readonly [K in keyof RenderSettings]?: RenderSettings[K] } = {};
+  if (options.size !== undefined) {
+    const match = /^(\d+)x(\d+)$/.exec(options.size);
+    if (!match) throw new InputError(`--size wants WIDTHxHEIGHT, such as 1280x720, not "${options.size}"`);
+    overrides.width = Number(match[1]);
+    overrides.height = Number(match[2]);
+  }
+  if (options.camera !== undefined) overrides.camera = cameraNamed(scene, options.camera);
+
+  let jobs = frames.map((frame) => ({ frame, file: outputPath(pattern, frame) }));
+  const before = jobs.length;
+  if (options.skipExisting) jobs = jobs.filter((job) => !existsSync(job.file));
+  return { jobs, skipped: before - jobs.length, overrides, share };
+}
+
+function range(start: number, end: number): number[] {
+  const frames: number[] = [];
+  for (let f = start; f <= end; f++) frames.push(f);
+  return frames;
+}
+
+/** A camera by its name or id; anything else is refused with the cameras there are. */
+function cameraNamed(scene: Scene, text: string): number {
+  const cameras = scene.objects.filter((o) => o.type === 'Camera');
+  const camera = cameras.find((o) => o.name === text) ?? cameras.find((o) => String(o.id) === text);
+  if (camera) return camera.id;
+  const names = cameras.map((o) => `"${o.name}"`).join(', ');
+  throw new InputError(`--camera "${text}" is no camera of the scene (${names ? `its cameras: ${names}` : 'it has none'})`);
+}
+
+/** The built app, beside this command in the package (dist/app next to dist/cli). */
+function appFolder(): string {
+  const folder = fileURLToPath(new URL('../app/', import.meta.url));
+  if (!existsSync(join(folder, 'render.html'))) throw new InputError(`the built app is missing at ${folder}: run npm run build`);
+  return folder;
+}
+
+/**
+ * Renders the plan's frames in headless Chromium with the editor's own renderer (the built app's render page), each
+ * written beside its file and renamed over it once complete, so that a killed task leaves no half-written picture.
+ * `progress` hears a line per frame. Resolves once every frame is written.
+ */
+export async function renderFrames(sceneText: string, plan: RenderPlan, progress: (done: number, frame: number, file: string) => void): Promise<void> {
+  if (plan.jobs.length === 0) return;
+  const folder = appFolder();
+  const server = await serveFolder(folder);
+  const browser = await launchChromium();
+  try {
+    const page = await browser.newPage();
+    const errors: string[] = [];
+    page.on('pageerror', (error) => errors.push(error.message));
+    await page.goto(`${server.url}render.html`);
+    await page.waitForFunction(() => 'renderPage' in globalThis);
+    // The functions passed to evaluate run in the page, where the render page has put its API on the global object.
+    await call(page, errors, () => page.evaluate((text) => (globalThis as unknown as PageGlobal).renderPage.load(text), sceneText));
+    for (let i = 0; i < plan.jobs.length; i++) {
+      const { frame, file } = plan.jobs[i]!;
+      const png = await call(page, errors, () => page.evaluate((f) => (globalThis as unknown as PageGlobal).renderPage.frame(f), frame));
+      removeStalePartials(file);
+      await replaceFile(file, async (handle) => {
+        await handle.writeFile(Buffer.from(png, 'base64'));
+      });
+      progress(i + 1, frame, file);
+    }
+  } finally {
+    await browser.close();
+    await server.stop();
+  }
+}
+
+/** Runs a call into the page; its error becomes the command's one line, with the page's own message. */
+async function call<T>(page: Page, errors: string[], run: () => Promise<T>): Promise<T> {
+  try {
+    return await run();
+  } catch (error) {
+    const message = (error as Error).message.replace(/^page\.evaluate: (Error: )?/, '').split('\n')[0];
+    throw new InputError(`render: ${errors[0] ?? message}`);
+  }
+}
+
+/**
+ * Removes what a task killed without warning (SIGKILL, a lost node) left beside `file` while writing it: the
+ * partial files that replaceFile names `.NAME.PID.partial`. The frame is this task's, so no one else writes it.
+ */
+function removeStalePartials(file: string): void {
+  const dir = dirname(file);
+  const prefix = `.${basename(file).slice(0, 64)}.`;
+  let names: string[];
+  try {
+    names = readdirSync(dir);
+  } catch {
+    return; // No folder yet: writing the frame says why it cannot be made.
+  }
+  for (const name of names) {
+    if (name.startsWith(prefix) && /^\d+\.partial$/.test(name.slice(prefix.length))) rmSync(join(dir, name), { force: true });
+  }
+}
