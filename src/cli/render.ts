@@ -1,4 +1,4 @@
-import { existsSync, readdirSync, rmSync } from 'node:fs';
+import { existsSync, mkdirSync, readdirSync, rmSync } from 'node:fs';
 import { basename, dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import type { Page } from 'playwright-core';
@@ -7,7 +7,7 @@ import type { Scene } from '../core/Scene.js';
 import { serveFolder } from './appServer.js';
 import { parseWholeNumber } from './arguments.js';
 import { launchChromium } from './chromium.js';
-import { replaceFile } from './files.js';
+import { replaceFile, systemReason } from './files.js';
 import { chunkCount, chunkOfFrames, outputPath, parseFrameSpec } from './frameSpec.js';
 import { InputError } from './InputError.js';
 
@@ -115,6 +115,14 @@ function appFolder(): string {
 export async function renderFrames(sceneText: string, plan: RenderPlan, progress: (done: number, frame: number, file: string) => void): Promise<void> {
   if (plan.jobs.length === 0) return;
   const folder = appFolder();
+  // As Blender does, the folders of the pattern are made; before Chromium starts, so that a bad one fails at once.
+  for (const dir of new Set(plan.jobs.map((job) => dirname(job.file)))) {
+    try {
+      mkdirSync(dir, { recursive: true });
+    } catch (error) {
+      throw new InputError(`${dir}: cannot be made: ${systemReason(error)}`);
+    }
+  }
   const server = await serveFolder(folder);
   const browser = await launchChromium();
   try {

@@ -1,0 +1,86 @@
+import { mkdtempSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { unzipSync } from 'fflate';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { History } from '../../src/core/History.js';
+import { CreateObjectCommand } from '../../src/core/commands/ObjectCommands.js';
+import { SetRenderCommand } from '../../src/core/commands/SetRenderCommand.js';
+import { Scene } from '../../src/core/Scene.js';
+import { DEFAULT_BACKGROUND } from '../../src/core/RenderSettings.js';
+import { writeScene } from '../../src/io/writeScene.js';
+import { decodePicture } from '../support/pictures.js';
+import { runCli } from '../support/runCli.js';
+import { startApp } from './app.js';
+
+const dir = mkdtempSync(join(tmpdir(), 'apg-render-'));
+let app: Awaited<ReturnType<typeof startApp>>;
+
+beforeAll(async () => {
+  app = await startApp(4334);
+});
+afterAll(async () => {
+  await app?.stop();
+});
+
+/** A camera that looks at a locator: with helpers off, a picture of it is nothing but the background. */
+function helpersOnlyScene(helpers: boolean): string {
+  const scene = new Scene();
+  const history = new History(scene);
+  const locator = new CreateObjectCommand(scene, 'Locator', { translation: { x: 0, y: 0, z: 0 } });
+  history.execute(locator);
+  history.execute(new CreateObjectCommand(scene, 'Camera', { translation: { x: 3, y: 2, z: 5 }, target: locator.objectId }));
+  history.execute(new SetRenderCommand({ width: 160, height: 90, helpers }));
+  return writeScene(scene);
+}
+
+describe('render', () => {
+  it("writes the editor's Export frames, pixel for pixel, for the same scene, frames, size and camera", async () => {
+    const page = await app.open();
+    await page.getByRole('menuitem', { name: 'Render' }).click();
+    await page.getByRole('menuitem', { name: 'Export Frames…' }).click();
+    const dialog = page.getByRole('dialog', { name: 'Export frames' });
+    for (const [field, value] of [['First frame', '10'], ['Last frame', '12'], ['Width', '320'], ['Height', '180']]) {
+      await dialog.getByRole('spinbutton', { name: field! }).fill(value!);
+    }
+    await dialog.getByRole('combobox', { name: 'Camera' }).selectOption({ label: 'Camera' });
+    const [download] = await Promise.all([page.waitForEvent('download'), dialog.getByRole('button', { name: 'Export .zip' }).click()]);
+    const zip = join(dir, 'editor.zip');
+    await download.saveAs(zip);
+    const editor = unzipSync(readFileSync(zip));
+
+    const out = join(dir, 'cli');
+    const r = await runCli(['render', 'examples/bouncing-ball.apg.xml', '--frames', '10-12', '--size', '320x180', '--camera', 'Camera', '--output', `${out}/bouncing-ball_####.png`]);
+    expect(r.stderr).toContain('3 frames written');
+    expect(r.code).toBe(0);
+    expect(readdirSync(out).sort()).toEqual(Object.keys(editor).sort());
+    for (const [name, bytes] of Object.entries(editor)) {
+      writeFileSync(join(dir, name), bytes);
+      const theirs = decodePicture(join(dir, name));
+      const ours = decodePicture(join(out, name));
+      expect([ours.width, ours.height]).toEqual([320, 180]);
+      expect(Buffer.from(ours.rgb).equals(Buffer.from(theirs.rgb)), name).toBe(true);
+    }
+    // Not a picture that any renderer would draw alike: the frames differ (the ball moves).
+    expect(Buffer.from(decodePicture(join(out, 'bouncing-ball_0010.png')).rgb).equals(Buffer.from(decodePicture(join(out, 'bouncing-ball_0012.png')).rgb))).toBe(false);
+    expect(app.errors).toEqual([]);
+  });
+
+  it('leaves the helpers out unless the render settings show them', async () => {
+    const background = [DEFAULT_BACKGROUND.r, DEFAULT_BACKGROUND.g, DEFAULT_BACKGROUND.b].map((c) => Math.round(c * 255));
+    const counts: number[] = [];
+    for (const helpers of [false, true]) {
+      const file = join(dir, `helpers-${helpers}.apg.xml`);
+      writeFileSync(file, helpersOnlyScene(helpers));
+      const r = await runCli(['render', file, '--frames', '0', '--output', join(dir, `helpers-${helpers}-#.png`)]);
+      expect(r.code, r.stderr).toBe(0);
+      const { rgb } = decodePicture(join(dir, `helpers-${helpers}-0.png`));
+      let other = 0;
+      for (let i = 0; i < rgb.length; i += 3) if (rgb[i] !== background[0] || rgb[i + 1] !== background[1] || rgb[i + 2] !== background[2]) other++;
+      counts.push(other);
+    }
+    // Off: every pixel is the background. On: the grid, the axes and the locator's cross are drawn.
+    expect(counts[0]).toBe(0);
+    expect(counts[1]).toBeGreaterThan(160 * 90 * 0.01);
+  });
+});
