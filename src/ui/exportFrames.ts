@@ -1,4 +1,5 @@
 import { zipSync } from 'fflate';
+import { framePatternName } from '../core/framePattern.js';
 import { MAX_FRAME } from '../core/limits.js';
 import type { Viewport } from '../viewport/Viewport.js';
 
@@ -31,13 +32,12 @@ export function frameExportProblem({ start, end, width, height }: FrameExportOpt
   return null;
 }
 
-/** The file name of a frame: the pattern's run of '#' replaced by the frame number, padded to the run's length. */
+/**
+ * The file name of a frame: the pattern's run of '#' (or printf %0Nd) becomes the frame number (see framePatternName);
+ * a pattern with neither is the start of the name, the number and ".png" follow, as the field names PNG files.
+ */
 export function frameFileName(pattern: string, frame: number): string {
-  const match = /#+/.exec(pattern);
-  const digits = String(Math.abs(Math.round(frame)));
-  if (!match) return `${pattern}${digits}.png`;
-  const number = (frame < 0 ? '-' : '') + digits.padStart(match[0].length, '0');
-  return pattern.slice(0, match.index) + number + pattern.slice(match.index + match[0].length);
+  return framePatternName(pattern, frame) ?? `${pattern}${frame}.png`;
 }
 
 /**

@@ -48,7 +48,7 @@ export function ExportDialog({ app, onClose }: { app: UiContext; onClose: () => 
           await writable.close();
         }
       } else {
-        download(new Blob([zipFrames(files) as BlobPart], { type: 'application/zip' }), pattern.replace(/_?#+.*$/, '') + '.zip');
+        download(new Blob([zipFrames(files) as BlobPart], { type: 'application/zip' }), pattern.replace(/_?(#+|%(0\d{1,2})?d).*$/, '') + '.zip');
       }
       onClose();
     } catch (e) {
