@@ -1,0 +1,320 @@
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import { InputError } from '../../src/cli/InputError.js';
+import { chunkCount, chunkOfFrames, outputPath, parseFrameSpec } from '../../src/cli/frameSpec.js';
+import { MAX_FRAME } from '../../src/core/limits.js';
+
+/** The frames from `start` to `end` (both included) by `step`, which has the direction's sign. */
+const range = (start: number, end: number, step = start <= end ? 1 : -1): number[] =>
+  Array.from({ length: Math.floor((end - start) / step) + 1 }, (_, i) => start + i * step);
+
+/** The message of what `run` throws, which must be an InputError. */
+function inputError(run: () => unknown): string {
+  try {
+    run();
+  } catch (error) {
+    expect(error).toBeInstanceOf(InputError);
+    return (error as InputError).message;
+  }
+  throw new Error('nothing was thrown');
+}
+
+/** The frames of `spec`, or none where it names none (which parseFrameSpec refuses). */
+function framesOrNone(spec: string): number[] {
+  try {
+    return parseFrameSpec(spec);
+  } catch (error) {
+    if (error instanceof InputError && error.message.endsWith('it names no frames')) return [];
+    throw error;
+  }
+}
+
+/**
+ * Specs and the frames fileseq's FrameSet gives for them (fileseq 3.2, Python, run on each: the specs of its test tables
+ * FRAME_SET_SHOULD_SUCCEED, LO_RANGES and testWhitespaceHandling, and a few more), in its order.
+ */
+const FILESEQ_FRAMES: [spec: string, frames: number[]][] = [
+  // Single frames; "-0" is frame 0 and zeros in front count for nothing.
+  ['0', [0]],
+  ['-0', [0]],
+  ['1', [1]],
+  ['-1', [-1]],
+  ['007', [7]],
+  // Lists keep their order; a frame listed again keeps its first place; empty parts are skipped.
+  ['1,1,1', [1]],
+  ['-1,1,-1,1', [-1, 1]],
+  ['1,3,17', [1, 3, 17]],
+  ['17,-3,1', [17, -3, 1]],
+  ['1,', [1]],
+  [',1', [1]],
+  ['1,,,,,,2,,,,,3,,,', [1, 2, 3]],
+  ['1,4,9-12', [1, 4, 9, 10, 11, 12]],
+  ['1-10,5-15', range(1, 15)],
+  ['1-5,5-1', [1, 2, 3, 4, 5]],
+  ['1-10x3,1-10', [1, 4, 7, 10, 2, 3, 5, 6, 8, 9]],
+  // Ranges include both ends and run down when the end comes first, across 0 too.
+  ['1-20', range(1, 20)],
+  ['1-100', range(1, 100)],
+  ['-1-20', range(-1, 20)],
+  ['-1--20', range(-1, -20)],
+  ['1--20', range(1, -20)],
+  ['20-1', range(20, 1)],
+  ['10-1', [10, 9, 8, 7, 6, 5, 4, 3, 2, 1]],
+  ['-20-1', range(-20, 1)],
+  ['-20--1', range(-20, -1)],
+  ['20--1', range(20, -1)],
+  ['-10--1', range(-10, -1)],
+  ['-5-5', [-5, -4, -3, -2, -1, 0, 1, 2, 3, 4, 5]],
+  // x: every STEP-th frame from the start towards the end, which it reaches only when the step lands on it.
+  ['1-20x5', [1, 6, 11, 16]],
+  ['1-100x5', range(1, 96, 5)],
+  ['-1--20x5', [-1, -6, -11, -16]],
+  ['20-1x5', [20, 15, 10, 5]],
+  ['20--1x5', [20, 15, 10, 5, 0]],
+  ['10-1x2', [10, 8, 6, 4, 2]],
+  ['1-10x99999999999', [1]],
+  // A negative step is allowed where the range descends (or is one frame), and means the same as its magnitude.
+  ['20-1x-1', range(20, 1)],
+  ['10-1x-2', [10, 8, 6, 4, 2]],
+  ['5-5x-1', [5]],
+  // y: the frames of the range that x with the same step leaves out.
+  ['1-10y3', [2, 3, 5, 6, 8, 9]],
+  ['1-20y5', [2, 3, 4, 5, 7, 8, 9, 10, 12, 13, 14, 15, 17, 18, 19, 20]],
+  ['-1--20y5', [-2, -3, -4, -5, -7, -8, -9, -10, -12, -13, -14, -15, -17, -18, -19, -20]],
+  ['20-1y5', [19, 18, 17, 16, 14, 13, 12, 11, 9, 8, 7, 6, 4, 3, 2, 1]],
+  ['10-1y3', [9, 8, 6, 5, 3, 2]],
+  // ':' staggers: x STEP, then the new frames of x STEP-1, ... down to x1, so every frame comes once.
+  ['1-10:3', [1, 4, 7, 10, 3, 5, 9, 2, 6, 8]],
+  ['1-10:3,20', [1, 4, 7, 10, 3, 5, 9, 2, 6, 8, 20]],
+  ['10-1:3', [10, 7, 4, 1, 8, 6, 2, 9, 5, 3]],
+  ['1-20:5', [1, 6, 11, 16, 5, 9, 13, 17, 4, 7, 10, 19, 3, 15, 2, 8, 12, 14, 18, 20]],
+  ['-1--20:5', [-1, -6, -11, -16, -5, -9, -13, -17, -4, -7, -10, -19, -3, -15, -2, -8, -12, -14, -18, -20]],
+  ['1-10:9', [1, 10, 9, 8, 7, 6, 5, 4, 3, 2]],
+  // A stagger beyond the range's length adds only the start again: fileseq gives what 1-10:9 gives (slowly).
+  ['1-10:99999999999', [1, 10, 9, 8, 7, 6, 5, 4, 3, 2]],
+  // Whitespace is dropped wherever it is, even between digits.
+  ['1, 2, 3', [1, 2, 3]],
+  ['1 - 10 x 2', [1, 3, 5, 7, 9]],
+  ['1-10 y 2', [2, 4, 6, 8, 10]],
+  ['1-6 : 3', [1, 4, 3, 5, 2, 6]],
+  [' -10 - -5 ', [-10, -9, -8, -7, -6, -5]],
+  [' \t1\n,\r2 , 3\t ', [1, 2, 3]],
+  ['1 0', [10]],
+];
+
+/** Specs fileseq refuses (its FRAME_SET_SHOULD_FAIL table and more), with the part the message must name. */
+const FILESEQ_REFUSES: [spec: string, part: string][] = [
+  // A step needs a range.
+  ['1x5', '1x5'],
+  ['-1x5', '-1x5'],
+  ['1y5', '1y5'],
+  ['1:5', '1:5'],
+  ['x5', 'x5'],
+  // Half a range, letters, a step kind twice or in capitals, a sign where none belongs.
+  ['1-', '1-'],
+  ['-1-', '-1-'],
+  ['1--', '1--'],
+  ['--1', '--1'],
+  ['1-2-3', '1-2-3'],
+  ['+5', '+5'],
+  ['bilbo', 'bilbo'],
+  ['a', 'a'],
+  ['a-b', 'a-b'],
+  ['a-z', 'a-z'],
+  ['1-20x:y5', '1-20x:y5'],
+  ['1-20X5', '1-20X5'],
+  ['1-20Y5', '1-20Y5'],
+  ['1-10,a-b,20', 'a-b'],
+  // A step of 0, and a negative step in an ascending range.
+  ['1-20x0', '1-20x0'],
+  ['1-10x0', '1-10x0'],
+  ['1-20y0', '1-20y0'],
+  ['1-20:0', '1-20:0'],
+  ['1-20x-5', '1-20x-5'],
+  ['1-10x-1', '1-10x-1'],
+  ['1-20y-5', '1-20y-5'],
+  ['1-20:-5', '1-20:-5'],
+  ['1,5,1-20x-5,7', '1-20x-5'],
+];
+
+/**
+ * Specs the command refuses where fileseq takes them: it reads fractions as subframes, drops the padding marks '#'
+ * and '@', and bounds only a list's length (10 million frames: 1-999999999 it refuses for that); a render takes
+ * whole frames within Blender's range.
+ */
+const COMMAND_REFUSES: [spec: string, part: string][] = [
+  ['1.5', '1.5'],
+  ['1-10x2.5', '1-10x2.5'],
+  ['1-10#', '1-10#'],
+  ['1-10@', '1-10@'],
+  ['1-999999999', '999999999'],
+  [`${MAX_FRAME + 1}`, `${MAX_FRAME + 1}`],
+  [`-${MAX_FRAME + 1}-0`, `-${MAX_FRAME + 1}`],
+  ['1,99999999999999999999999', '99999999999999999999999'],
+];
+
+describe('parseFrameSpec', () => {
+  it.each(FILESEQ_FRAMES)('%j gives the frames fileseq gives', (spec, frames) => {
+    expect(parseFrameSpec(spec)).toStrictEqual(frames);
+  });
+
+  it.each([...FILESEQ_REFUSES, ...COMMAND_REFUSES])('refuses %j, naming it and the part %j on one line', (spec, part) => {
+    const message = inputError(() => parseFrameSpec(spec));
+    expect(message).toContain(`frame spec ${JSON.stringify(spec)}`);
+    expect(message).toContain(part);
+    expect(message).not.toContain('\n');
+  });
+
+  it('says why: a step of 0, a negative step, a fraction, a frame beyond the range', () => {
+    expect(inputError(() => parseFrameSpec('1-10x0'))).toBe('frame spec "1-10x0": "1-10x0": the step may not be 0');
+    expect(inputError(() => parseFrameSpec('1-10x-1'))).toBe('frame spec "1-10x-1": "1-10x-1": a negative step needs a descending range (10-1x-2)');
+    expect(inputError(() => parseFrameSpec('1.5'))).toBe('frame spec "1.5": "1.5" has a fraction: frames and steps are whole numbers');
+    expect(inputError(() => parseFrameSpec('1-999999999'))).toBe(
+      `frame spec "1-999999999": frame 999999999 in "1-999999999" lies beyond Blender's frame range ±${MAX_FRAME}`,
+    );
+    expect(inputError(() => parseFrameSpec('1-'))).toBe(
+      'frame spec "1-": "1-" is not a frame (5), a range (1-10) or a range with a step (1-10x2, 1-10y2, 1-10:2)',
+    );
+  });
+
+  // fileseq gives the empty set for these (y1 leaves out every frame); a render of no frames is a mistake.
+  it.each(['', '   ', ',', ',,,', ' , ', '1-10y1', '5-5y2'])('refuses %j, which names no frames', (spec) => {
+    expect(inputError(() => parseFrameSpec(spec))).toBe(`frame spec ${JSON.stringify(spec)}: it names no frames`);
+  });
+
+  it('keeps a message on one line when the spec has a line break', () => {
+    expect(inputError(() => parseFrameSpec('1,\nx'))).toBe('frame spec "1,\\nx": "x" is not a frame (5), a range (1-10) or a range with a step (1-10x2, 1-10y2, 1-10:2)');
+  });
+
+  it("takes the whole of Blender's range, the longest list there is: 2 × MAX_FRAME + 1 frames", () => {
+    const frames = parseFrameSpec(`-${MAX_FRAME}-${MAX_FRAME},0,${MAX_FRAME}-${-MAX_FRAME}`);
+    expect(frames.length).toBe(2 * MAX_FRAME + 1);
+    expect([frames[0], frames[MAX_FRAME], frames.at(-1)]).toStrictEqual([-MAX_FRAME, 0, MAX_FRAME]);
+  });
+
+  it('x gives the arithmetic sequence from the start; y the rest of the range; ":" all of it, x first', () => {
+    fc.assert(
+      fc.property(fc.integer({ min: -60, max: 60 }), fc.integer({ min: -60, max: 60 }), fc.integer({ min: 1, max: 30 }), (start, end, step) => {
+        const all = range(start, end);
+        const stepped = all.filter((frame) => Math.abs(frame - start) % step === 0);
+        expect(parseFrameSpec(`${start}-${end}x${step}`)).toStrictEqual(stepped);
+        expect(framesOrNone(`${start}-${end}y${step}`)).toStrictEqual(all.filter((frame) => !stepped.includes(frame)));
+        const staggered = parseFrameSpec(`${start}-${end}:${step}`);
+        expect(staggered.slice(0, stepped.length)).toStrictEqual(stepped);
+        expect([...staggered].sort((a, b) => a - b)).toStrictEqual([...all].sort((a, b) => a - b));
+      }),
+    );
+  });
+
+  it('a list is its parts one after the other, each frame at its first place', () => {
+    const part = fc.oneof(
+      fc.integer({ min: -40, max: 40 }).map(String),
+      fc.tuple(fc.integer({ min: -40, max: 40 }), fc.integer({ min: -40, max: 40 })).map(([a, b]) => `${a}-${b}`),
+      fc
+        .tuple(fc.integer({ min: -40, max: 40 }), fc.integer({ min: -40, max: 40 }), fc.constantFrom('x', 'y', ':'), fc.integer({ min: 1, max: 9 }))
+        .map(([a, b, kind, step]) => `${a}-${b}${kind}${step}`),
+    );
+    fc.assert(
+      fc.property(fc.array(part, { minLength: 1, maxLength: 6 }), (parts) => {
+        const expected = [...new Set(parts.flatMap(framesOrNone))];
+        expect(framesOrNone(parts.join(','))).toStrictEqual(expected);
+      }),
+    );
+  });
+});
+
+describe('chunkOfFrames and chunkCount', () => {
+  const frames = parseFrameSpec('1-10');
+
+  it('splits the list into chunks of consecutive entries, the last one shorter', () => {
+    expect(chunkCount(frames, 3)).toBe(4);
+    expect([0, 1, 2, 3].map((task) => chunkOfFrames(frames, 3, task))).toStrictEqual([[1, 2, 3], [4, 5, 6], [7, 8, 9], [10]]);
+    expect(chunkCount(frames, 10)).toBe(1);
+    expect(chunkCount(frames, 50)).toBe(1);
+    expect(chunkOfFrames(frames, 50, 0)).toStrictEqual(frames);
+    expect(chunkCount(frames, 1)).toBe(10);
+    expect(chunkOfFrames(frames, 1, 9)).toStrictEqual([10]);
+  });
+
+  it("follows the list's order, so a staggered range renders every third frame first", () => {
+    expect(chunkOfFrames(parseFrameSpec('1-10:3'), 4, 0)).toStrictEqual([1, 4, 7, 10]);
+    expect(chunkOfFrames(parseFrameSpec('10-1'), 4, 2)).toStrictEqual([2, 1]);
+  });
+
+  it('refuses a task beyond the last chunk, saying how many there are', () => {
+    expect(inputError(() => chunkOfFrames(frames, 3, 4))).toBe('there is no task 4: 10 frames in chunks of 3 make 4 chunks, tasks 0 to 3');
+    expect(inputError(() => chunkOfFrames(frames, 10, 1))).toBe('there is no task 1: 10 frames in chunks of 10 make 1 chunk, task 0 only');
+    expect(inputError(() => chunkOfFrames([5], 2, 3))).toBe('there is no task 3: 1 frame in chunks of 2 make 1 chunk, task 0 only');
+    expect(inputError(() => chunkOfFrames([], 2, 0))).toBe('there is no task 0: 0 frames in chunks of 2 make 0 chunks, no tasks');
+    for (const task of [-1, 1.5, NaN]) expect(inputError(() => chunkOfFrames(frames, 3, task))).toContain(`there is no task ${task}:`);
+  });
+
+  it('refuses a chunk size that is not a whole number of frames, at least 1', () => {
+    for (const size of [0, -3, 2.5, NaN, Infinity]) {
+      expect(inputError(() => chunkCount(frames, size))).toBe(`a chunk holds a whole number of frames, at least 1, not ${size}`);
+      expect(inputError(() => chunkOfFrames(frames, size, 0))).toContain('a chunk holds a whole number of frames');
+    }
+  });
+
+  it('chunks partition the list: in order, without overlap, all of size chunkSize but the last', () => {
+    fc.assert(
+      fc.property(fc.uniqueArray(fc.integer({ min: -MAX_FRAME, max: MAX_FRAME }), { maxLength: 200 }), fc.integer({ min: 1, max: 60 }), (list, size) => {
+        const count = chunkCount(list, size);
+        expect(count).toBe(Math.ceil(list.length / size));
+        const chunks = Array.from({ length: count }, (_, task) => chunkOfFrames(list, size, task));
+        expect(chunks.flat()).toStrictEqual(list);
+        chunks.forEach((chunk, task) => (task < count - 1 ? expect(chunk.length).toBe(size) : expect(chunk.length).toBeGreaterThan(0)));
+        expect(() => chunkOfFrames(list, size, count)).toThrow(InputError);
+      }),
+    );
+  });
+});
+
+describe('outputPath', () => {
+  it("puts the frame number into the run of '#', one digit per '#' at least, the sign in front", () => {
+    expect(outputPath('out/ball_####.png', 12)).toBe('out/ball_0012.png');
+    expect(outputPath('out/ball_####.png', 0)).toBe('out/ball_0000.png');
+    expect(outputPath('out/ball_####.png', -12)).toBe('out/ball_-0012.png');
+    expect(outputPath('out/ball_####.png', 123456)).toBe('out/ball_123456.png');
+    expect(outputPath('out/ball_####.png', -MAX_FRAME)).toBe(`out/ball_-${MAX_FRAME}.png`);
+    expect(outputPath('f#.exr', 7)).toBe('f7.exr');
+    expect(outputPath('f#.exr', 70)).toBe('f70.exr');
+  });
+
+  it("or into printf's %0Nd (N the whole width, the sign included, as printf writes it) or %d", () => {
+    expect(outputPath('out/ball_%04d.png', 12)).toBe('out/ball_0012.png');
+    expect(outputPath('out/ball_%04d.png', -12)).toBe('out/ball_-012.png');
+    expect(outputPath('out/ball_%04d.png', 123456)).toBe('out/ball_123456.png');
+    expect(outputPath('out/ball_%d.png', 12)).toBe('out/ball_12.png');
+    expect(outputPath('out/ball_%d.png', -12)).toBe('out/ball_-12.png');
+  });
+
+  it("takes the first run of '#', and printf's form only where there is no '#'", () => {
+    expect(outputPath('a_##_b_###.png', 5)).toBe('a_05_b_###.png');
+    expect(outputPath('a_%03d_###.png', 5)).toBe('a_%03d_005.png');
+    expect(outputPath('a_%02d_%04d.png', 5)).toBe('a_05_%04d.png');
+  });
+
+  it('refuses a pattern without a place for the number, naming it', () => {
+    for (const pattern of ['out/ball.png', '', 'out/ball_%4d.png', 'out/ball_%s.png']) {
+      expect(inputError(() => outputPath(pattern, 1))).toBe(
+        `output pattern ${JSON.stringify(pattern)} has no place for the frame number: write a run of # (ball_####.png) or %04d`,
+      );
+    }
+  });
+
+  it('never gives two frames the same name', () => {
+    const frame = fc.integer({ min: -MAX_FRAME, max: MAX_FRAME });
+    const pattern = fc.constantFrom('b_#.png', 'b_##.png', 'b_####.png', 'b_########.png', 'b_%d.png', 'b_%01d.png', 'b_%04d.png', 'b_%08d.png');
+    fc.assert(
+      fc.property(pattern, frame, frame, (p, a, b) => {
+        fc.pre(a !== b);
+        expect(outputPath(p, a)).not.toBe(outputPath(p, b));
+      }),
+    );
+    for (const p of ['b_##.png', 'b_%02d.png']) {
+      const names = parseFrameSpec('-1000-1000').map((f) => outputPath(p, f));
+      expect(new Set(names).size).toBe(names.length);
+    }
+  });
+});
