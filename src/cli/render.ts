@@ -1,7 +1,7 @@
 import { existsSync, mkdirSync, readdirSync, rmSync } from 'node:fs';
 import { basename, dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import type { Page } from 'playwright-core';
+import type { Browser, Page } from 'playwright-core';
 import type { RenderSettings } from '../core/RenderSettings.js';
 import type { Scene } from '../core/Scene.js';
 import { serveFolder } from './appServer.js';
@@ -124,8 +124,9 @@ export async function renderFrames(sceneText: string, plan: RenderPlan, progress
     }
   }
   const server = await serveFolder(folder);
-  const browser = await launchChromium();
+  let browser: Browser | null = null;
   try {
+    browser = await launchChromium();
     const page = await browser.newPage();
     const errors: string[] = [];
     page.on('pageerror', (error) => errors.push(error.message));
@@ -143,7 +144,7 @@ export async function renderFrames(sceneText: string, plan: RenderPlan, progress
       progress(i + 1, frame, file);
     }
   } finally {
-    await browser.close();
+    await browser?.close();
     await server.stop();
   }
 }
