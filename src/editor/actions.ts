@@ -48,6 +48,7 @@ export interface AppContext {
   playback: Playback;
   showHelp(): void;
   showExport(): void;
+  showRenderSettings(): void;
   graphEditorOpen: boolean;
   toggleGraphEditor(): void;
   graph: GraphSession;
@@ -457,6 +458,7 @@ export const ACTIONS: Action[] = [
     checked: ({ session }) => session.loop,
   },
 
+  { id: 'render-settings', label: 'Render Settings…', menu: 'Render', run: ({ showRenderSettings }) => showRenderSettings() },
   { id: 'export-frames', label: 'Export Frames…', menu: 'Render', shortcuts: ['Ctrl+Shift+E'], run: ({ showExport }) => showExport() },
   { id: 'help', label: 'Keyboard Shortcuts', menu: 'Help', shortcuts: ['?'], run: ({ showHelp }) => showHelp() },
 ];

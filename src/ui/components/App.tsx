@@ -12,6 +12,7 @@ import { Playback } from '../../editor/Playback.js';
 import { Dialog } from './Dialog.js';
 import { Dock, type DockedEditor } from './Dock.js';
 import { ExportDialog } from './ExportDialog.js';
+import { RenderSettingsDialog } from './RenderSettingsDialog.js';
 import { HelpOverlay } from './HelpOverlay.js';
 import { MenuBar } from './MenuBar.js';
 import { NumberQuestion, type Question } from './NumberQuestion.js';
@@ -30,6 +31,7 @@ export function App({ session }: { session: EditorSession }) {
   const [error, setError] = useState<{ title: string; message: string } | null>(null);
   const [help, setHelp] = useState(false);
   const [exporting, setExporting] = useState(false);
+  const [renderSettings, setRenderSettings] = useState(false);
   const viewportHost = useRef<HTMLDivElement>(null);
   const [viewport, setViewport] = useState<Viewport | null>(null);
   const [panelWidth, setPanelWidth] = useState(300);
@@ -52,6 +54,7 @@ export function App({ session }: { session: EditorSession }) {
       playback: new Playback(session),
       showHelp: () => setHelp(true),
       showExport: () => setExporting(true),
+      showRenderSettings: () => setRenderSettings(true),
       graphEditorOpen: false,
       toggleGraphEditor: () => toggle('graph'),
       graph,
@@ -169,6 +172,7 @@ export function App({ session }: { session: EditorSession }) {
       {autosave && <AutosaveNotice autosave={autosave} />}
       <OpeningProgress files={app.files} />
       {exporting && <ExportDialog app={app} onClose={() => setExporting(false)} />}
+      {renderSettings && <RenderSettingsDialog app={app} onClose={() => setRenderSettings(false)} />}
       {question && <NumberQuestion question={question} onClose={() => setQuestion(null)} />}
       {error && (
         <Dialog title={error.title} onClose={() => setError(null)}>

@@ -6,6 +6,7 @@ import type { EditDrag } from '../../editor/EditDrag.js';
 import type { EditorSession } from '../../editor/EditorSession.js';
 import { NumberField } from './NumberField.js';
 import { useSession } from './useSession.js';
+import { fromHex, toHex } from '../hexColor.js';
 
 const VECTORS = [
   { name: 'Translate', first: 0, step: 0.1 },
@@ -80,7 +81,7 @@ function Properties({ session, object }: { session: EditorSession; object: Scene
         <input
           type="color"
           aria-label="Colour"
-          value={toHex(r, g, b)}
+          value={toHex({ r, g, b })}
           onChange={(e) => set({ color: fromHex(e.target.value) }, 'Set colour')}
         />
       </label>
@@ -201,13 +202,4 @@ function PivotRow({ object, set }: { object: SceneObject; set: (pivot: Vec3) => 
       ))}
     </div>
   );
-}
-
-function toHex(r: number, g: number, b: number): string {
-  return `#${[r, g, b].map((c) => Math.round(c * 255).toString(16).padStart(2, '0')).join('')}`;
-}
-
-function fromHex(hex: string) {
-  const n = Number.parseInt(hex.slice(1), 16);
-  return { r: ((n >> 16) & 255) / 255, g: ((n >> 8) & 255) / 255, b: (n & 255) / 255 };
 }
