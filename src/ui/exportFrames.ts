@@ -1,34 +1,19 @@
 import { zipSync } from 'fflate';
-import { MAX_FRAME } from '../core/limits.js';
 import type { Viewport } from '../viewport/Viewport.js';
+import { renderStills, type StillRange, stillRangeProblem } from './stills.js';
 
-export interface FrameExportOptions {
-  start: number;
-  end: number;
-  width: number;
-  height: number;
-  /** A scene camera, or null for the current view. */
-  cameraId: number | null;
+export interface FrameExportOptions extends StillRange {
   /** '#' runs become the zero-padded absolute frame number: "ball_####.png" → "ball_0012.png". */
   pattern: string;
 }
 
 /** At most this many frames in one export: they are kept in memory until the zip is made. */
 export const MAX_EXPORT_FRAMES = 10_000;
-/** The smallest picture. */
-export const MIN_FRAME_SIZE = 16;
 
 /** Why these options cannot be exported, in words for the dialog, or null when they can. */
-export function frameExportProblem({ start, end, width, height }: FrameExportOptions): string | null {
-  for (const [what, frame] of [['The first frame', start], ['The last frame', end]] as const) {
-    if (!Number.isInteger(frame) || Math.abs(frame) > MAX_FRAME) return `${what} must be a whole number within ±${MAX_FRAME}.`;
-  }
-  if (end < start) return 'The last frame comes before the first.';
-  if (end - start + 1 > MAX_EXPORT_FRAMES) return `That is ${end - start + 1} frames; one export takes at most ${MAX_EXPORT_FRAMES}.`;
-  for (const [what, size] of [['Width', width], ['Height', height]] as const) {
-    if (!Number.isInteger(size) || size < MIN_FRAME_SIZE) return `${what} must be a whole number of pixels, at least ${MIN_FRAME_SIZE}.`;
-  }
-  return null;
+export function frameExportProblem(options: FrameExportOptions): string | null {
+  const count = options.end - options.start + 1;
+  return stillRangeProblem(options) ?? (count > MAX_EXPORT_FRAMES ? `That is ${count} frames; one export takes at most ${MAX_EXPORT_FRAMES}.` : null);
 }
 
 /** The file name of a frame: the pattern's run of '#' replaced by the frame number, padded to the run's length. */
@@ -52,33 +37,13 @@ export async function exportFrames(
 ): Promise<Record<string, Uint8Array>> {
   const problem = frameExportProblem(options);
   if (problem) throw new Error(problem);
-  const frames: number[] = [];
-  for (let f = options.start; f <= options.end; f++) frames.push(f);
-  const renderer = viewport.createStillRenderer(options.width, options.height);
   const files: Record<string, Uint8Array> = {};
-  try {
-    // The browser draws no larger than its limits and says nothing: a smaller picture than asked is refused.
-    const gl = renderer.getContext();
-    if (gl.drawingBufferWidth !== options.width || gl.drawingBufferHeight !== options.height) {
-      const [maxWidth, maxHeight] = gl.getParameter(gl.MAX_VIEWPORT_DIMS) as Int32Array;
-      throw new Error(
-        `This browser draws pictures of at most ${Math.min(maxWidth!, gl.drawingBufferWidth)} × ${Math.min(maxHeight!, gl.drawingBufferHeight)} pixels here, not ${options.width} × ${options.height}.`,
-      );
-    }
-    for (let i = 0; i < frames.length; i++) {
-      if (signal.aborted) throw new DOMException('Export cancelled', 'AbortError');
-      viewport.renderStill(renderer, frames[i]!, options.cameraId);
-      const blob = await new Promise<Blob>((resolve, reject) =>
-        renderer.domElement.toBlob((b) => (b ? resolve(b) : reject(new Error('the frame could not be encoded'))), 'image/png'),
-      );
-      files[frameFileName(options.pattern, frames[i]!)] = new Uint8Array(await blob.arrayBuffer());
-      onProgress(i + 1, frames.length);
-      // Let the page breathe between frames, so the progress bar and the cancel button stay live.
-      await new Promise((resolve) => setTimeout(resolve, 0));
-    }
-  } finally {
-    renderer.dispose();
-    renderer.forceContextLoss();
+  for await (const { canvas, frame, done, total } of renderStills(viewport, options, signal)) {
+    const blob = await new Promise<Blob>((resolve, reject) =>
+      canvas.toBlob((b) => (b ? resolve(b) : reject(new Error('the frame could not be encoded'))), 'image/png'),
+    );
+    files[frameFileName(options.pattern, frame)] = new Uint8Array(await blob.arrayBuffer());
+    onProgress(done, total);
   }
   return files;
 }

@@ -1,0 +1,67 @@
+import { MAX_FRAME } from '../core/limits.js';
+import type { Viewport } from '../viewport/Viewport.js';
+
+/** Which frames to render as pictures, how large, and through which camera. */
+export interface StillRange {
+  start: number;
+  end: number;
+  width: number;
+  height: number;
+  /** A scene camera, or null for the current view. */
+  cameraId: number | null;
+}
+
+/** The smallest picture. */
+export const MIN_FRAME_SIZE = 16;
+
+/** Why these frames cannot be rendered, in words for a dialog, or null when they can. */
+export function stillRangeProblem({ start, end, width, height }: StillRange): string | null {
+  for (const [what, frame] of [['The first frame', start], ['The last frame', end]] as const) {
+    if (!Number.isInteger(frame) || Math.abs(frame) > MAX_FRAME) return `${what} must be a whole number within ±${MAX_FRAME}.`;
+  }
+  if (end < start) return 'The last frame comes before the first.';
+  for (const [what, size] of [['Width', width], ['Height', height]] as const) {
+    if (!Number.isInteger(size) || size < MIN_FRAME_SIZE) return `${what} must be a whole number of pixels, at least ${MIN_FRAME_SIZE}.`;
+  }
+  return null;
+}
+
+/** One rendered frame: the canvas holds its picture until the next one is asked for. */
+export interface Still {
+  canvas: HTMLCanvasElement;
+  frame: number;
+  /** How many frames are rendered with this one, and how many there are in all. */
+  done: number;
+  total: number;
+}
+
+/**
+ * Renders the frames start..end one after the other offscreen, with a still renderer of their own, and yields each
+ * (always the same canvas, redrawn). Between frames the page breathes, so progress bars and cancel buttons stay
+ * live. An aborted `signal` ends the run with an AbortError before the next frame; the renderer is released however
+ * the run ends, and the editor is untouched afterwards.
+ */
+export async function* renderStills(viewport: Viewport, range: StillRange, signal?: AbortSignal): AsyncGenerator<Still, void, undefined> {
+  const { start, end, width, height, cameraId } = range;
+  const renderer = viewport.createStillRenderer(width, height);
+  try {
+    // The browser draws no larger than its limits and says nothing: a smaller picture than asked is refused.
+    const gl = renderer.getContext();
+    if (gl.drawingBufferWidth !== width || gl.drawingBufferHeight !== height) {
+      const [maxWidth, maxHeight] = gl.getParameter(gl.MAX_VIEWPORT_DIMS) as Int32Array;
+      throw new Error(
+        `This browser draws pictures of at most ${Math.min(maxWidth!, gl.drawingBufferWidth)} × ${Math.min(maxHeight!, gl.drawingBufferHeight)} pixels here, not ${width} × ${height}.`,
+      );
+    }
+    const total = end - start + 1;
+    for (let frame = start; frame <= end; frame++) {
+      if (signal?.aborted) throw new DOMException('Export cancelled', 'AbortError');
+      viewport.renderStill(renderer, frame, cameraId);
+      yield { canvas: renderer.domElement, frame, done: frame - start + 1, total };
+      await new Promise((resolve) => setTimeout(resolve, 0));
+    }
+  } finally {
+    renderer.dispose();
+    renderer.forceContextLoss();
+  }
+}
