@@ -3,20 +3,17 @@ import type { UiContext } from '../UiContext.js';
 import { exportFrames, frameExportProblem, zipFrames } from '../exportFrames.js';
 import { download } from '../FileService.js';
 import { Dialog } from './Dialog.js';
+import { StillRangeFields, type StillRangeSettings, initialStillRange, stillRange } from './StillRangeFields.js';
 
 interface DirectoryPicker {
   showDirectoryPicker?: (options: object) => Promise<FileSystemDirectoryHandle>;
 }
 
 /** Render → Export frames: range, size, camera, file names; progress with cancel; a .zip or a chosen folder. */
-export function ExportDialog({ app, onClose }: { app: UiContext; onClose: () => void }) {
+export function ExportDialog({ app, onClose, initial }: { app: UiContext; onClose: () => void; initial?: StillRangeSettings }) {
   const { session } = app;
-  const cameras = session.scene.objects.filter((o) => o.type === 'Camera');
-  const [start, setStart] = useState(session.viewRange.start);
-  const [end, setEnd] = useState(session.viewRange.end);
-  const [width, setWidth] = useState(640);
-  const [height, setHeight] = useState(360);
-  const [camera, setCamera] = useState<string>(cameras[0] ? String(cameras[0].id) : 'view');
+  const [range, setRange] = useState(() => initial ?? initialStillRange(session));
+  const { start, end } = range;
   const [pattern, setPattern] = useState(`${(session.fileName ?? 'scene').replace(/\.apg\.xml$|\.xml$/, '')}_####.png`);
   const [progress, setProgress] = useState<{ done: number; total: number } | null>(null);
   const [error, setError] = useState<string | null>(null);
@@ -25,7 +22,8 @@ export function ExportDialog({ app, onClose }: { app: UiContext; onClose: () => 
 
   const run = async (target: 'zip' | 'folder') => {
     if (!app.viewport) return;
-    const problem = frameExportProblem({ start, end, width, height, pattern, cameraId: null });
+    const options = { ...stillRange(range), pattern };
+    const problem = frameExportProblem(options);
     setError(problem);
     if (problem) return;
     let folder: FileSystemDirectoryHandle | null = null;
@@ -39,7 +37,6 @@ export function ExportDialog({ app, onClose }: { app: UiContext; onClose: () => 
     abort.current = new AbortController();
     setProgress({ done: 0, total: end - start + 1 });
     try {
-      const options = { start, end, width, height, pattern, cameraId: camera === 'view' ? null : Number(camera) };
       const files = await exportFrames(app.viewport, options, (done, total) => setProgress({ done, total }), abort.current.signal);
       if (folder) {
         for (const [name, bytes] of Object.entries(files)) {
@@ -57,36 +54,9 @@ export function ExportDialog({ app, onClose }: { app: UiContext; onClose: () => 
     }
   };
 
-  const number = (label: string, value: number, set: (n: number) => void, min = -100000) => (
-    <label className="row">
-      <span>{label}</span>
-      <input
-        type="number"
-        aria-label={label}
-        value={Number.isNaN(value) ? '' : value}
-        min={min}
-        onChange={(e) => set(e.target.value.trim() === '' ? NaN : Number(e.target.value))}
-      />
-    </label>
-  );
-
   return (
     <Dialog title="Export frames" onClose={() => abort.current?.abort() ?? onClose()}>
-      {number('First frame', start, setStart)}
-      {number('Last frame', end, setEnd)}
-      {number('Width', width, setWidth, 16)}
-      {number('Height', height, setHeight, 16)}
-      <label className="row">
-        <span>Camera</span>
-        <select aria-label="Camera" value={camera} onChange={(e) => setCamera(e.target.value)}>
-          {cameras.map((c) => (
-            <option key={c.id} value={c.id}>
-              {c.name}
-            </option>
-          ))}
-          <option value="view">Current view</option>
-        </select>
-      </label>
+      <StillRangeFields session={session} value={range} onChange={setRange} />
       <label className="row">
         <span>File names</span>
         <input aria-label="File names" value={pattern} onChange={(e) => setPattern(e.target.value)} />
