@@ -48,6 +48,7 @@ export interface AppContext {
   playback: Playback;
   showHelp(): void;
   showExport(): void;
+  showExportVideo(): void;
   graphEditorOpen: boolean;
   toggleGraphEditor(): void;
   graph: GraphSession;
@@ -458,6 +459,7 @@ export const ACTIONS: Action[] = [
   },
 
   { id: 'export-frames', label: 'Export Frames…', menu: 'Render', shortcuts: ['Ctrl+Shift+E'], run: ({ showExport }) => showExport() },
+  { id: 'export-video', label: 'Export Video…', menu: 'Render', run: ({ showExportVideo }) => showExportVideo() },
   { id: 'help', label: 'Keyboard Shortcuts', menu: 'Help', shortcuts: ['?'], run: ({ showHelp }) => showHelp() },
 ];
 

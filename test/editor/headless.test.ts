@@ -36,6 +36,7 @@ function headless(answer: number | null = null): AppContext {
     transformKeys: () => {},
     showHelp: () => {},
     showExport: () => {},
+    showExportVideo: () => {},
     showPopup: () => {},
     askNumber: async () => answer,
   };

@@ -1,4 +1,4 @@
-import { useCallback, useEffect, useMemo, useRef, useState } from 'react';
+import { Suspense, lazy, useCallback, useEffect, useMemo, useRef, useState } from 'react';
 import { Viewport } from '../../viewport/Viewport.js';
 import { actionForKey } from '../../editor/actions.js';
 import type { UiContext } from '../UiContext.js';
@@ -21,15 +21,21 @@ import { type Popup, PopupMenu } from './PopupMenu.js';
 import { RecoveryDialog } from './RecoveryDialog.js';
 import { AutosaveNotice } from './AutosaveNotice.js';
 import { Splitter } from './Splitter.js';
+import type { StillRangeSettings } from './StillRangeFields.js';
 import { Timeline } from './Timeline.js';
 import { ToolBar } from './ToolBar.js';
 import { useFrame, useSession } from './useSession.js';
+
+// The video encoder's library is loaded when the dialog first opens, not with the editor.
+const ExportVideoDialog = lazy(async () => ({ default: (await import('./ExportVideoDialog.js')).ExportVideoDialog }));
 
 /** The scene editor: menu, tool bar, viewport, object panel, timeline. */
 export function App({ session }: { session: EditorSession }) {
   const [error, setError] = useState<{ title: string; message: string } | null>(null);
   const [help, setHelp] = useState(false);
-  const [exporting, setExporting] = useState(false);
+  /** Export frames is open, with the settings it starts from (none: its own). */
+  const [exporting, setExporting] = useState<{ initial?: StillRangeSettings } | null>(null);
+  const [exportingVideo, setExportingVideo] = useState(false);
   const viewportHost = useRef<HTMLDivElement>(null);
   const [viewport, setViewport] = useState<Viewport | null>(null);
   const [panelWidth, setPanelWidth] = useState(300);
@@ -51,7 +57,8 @@ export function App({ session }: { session: EditorSession }) {
       files,
       playback: new Playback(session),
       showHelp: () => setHelp(true),
-      showExport: () => setExporting(true),
+      showExport: () => setExporting({}),
+      showExportVideo: () => setExportingVideo(true),
       graphEditorOpen: false,
       toggleGraphEditor: () => toggle('graph'),
       graph,
@@ -168,7 +175,19 @@ export function App({ session }: { session: EditorSession }) {
       )}
       {autosave && <AutosaveNotice autosave={autosave} />}
       <OpeningProgress files={app.files} />
-      {exporting && <ExportDialog app={app} onClose={() => setExporting(false)} />}
+      {exporting && <ExportDialog app={app} initial={exporting.initial} onClose={() => setExporting(null)} />}
+      {exportingVideo && (
+        <Suspense fallback={null}>
+          <ExportVideoDialog
+            app={app}
+            onClose={() => setExportingVideo(false)}
+            onExportFrames={(initial) => {
+              setExportingVideo(false);
+              setExporting({ initial });
+            }}
+          />
+        </Suspense>
+      )}
       {question && <NumberQuestion question={question} onClose={() => setQuestion(null)} />}
       {error && (
         <Dialog title={error.title} onClose={() => setError(null)}>
