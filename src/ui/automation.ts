@@ -5,6 +5,7 @@ import type { UiContext } from './UiContext.js';
 import { type Autosave, autosaves } from './autosave.js';
 import { drawDopeSheet } from './dopesheet/drawDopeSheet.js';
 import { drawGraph } from './graph/drawGraph.js';
+import type { VideoExportRun, VideoTarget } from './exportVideo.js';
 
 /**
  * `window.playground`: a small scripting handle on the running editor, for tests and for users who script it
@@ -54,6 +55,12 @@ export interface PlaygroundHandle {
   /** As redrawGraph, for the dope sheet. */
   redrawDopeSheet(): number;
   channels: readonly ChannelType[];
+  /**
+   * Renders frames into a video written into `run.target`, a WritableStream of `{ type: 'write', data, position }`
+   * chunks (see VideoTarget in exportVideo.ts): for scripts that take the video out of the page, as a command-line
+   * renderer does. Resolves when the video is complete and the stream closed.
+   */
+  exportVideo(run: VideoExportRun<Exclude<VideoTarget, 'memory'>>): Promise<void>;
 }
 
 export function installAutomation(app: UiContext, autosave: Autosave): PlaygroundHandle {
@@ -108,6 +115,11 @@ export function installAutomation(app: UiContext, autosave: Autosave): Playgroun
       return performance.now() - start;
     },
     channels: CHANNEL_TYPES,
+    exportVideo: async (run) => {
+      if (!app.viewport) throw new Error('the viewport is not ready');
+      const { exportVideo } = await import('./exportVideo.js');
+      await exportVideo(app.viewport, run);
+    },
   };
   (window as unknown as { playground: PlaygroundHandle }).playground = handle;
   return handle;
