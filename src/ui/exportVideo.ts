@@ -115,7 +115,8 @@ export async function exportVideo(viewport: Viewport, run: VideoExportRun<'memor
 export async function exportVideo(viewport: Viewport, run: VideoExportRun<WritableStream<StreamTargetChunk>>): Promise<void>;
 export async function exportVideo(viewport: Viewport, run: VideoExportRun<VideoTarget>): Promise<Blob | void> {
   const { target, onProgress, signal, fps, codec, quality } = run;
-  // A stream is only closed by us, once the video is complete: mediabunny closes its stream when cancelled, too.
+  // mediabunny closes its stream when cancelled too, which would keep half a file: it writes into a stream of its
+  // own that passes the chunks on, and the caller's is closed only once the video is complete, aborted otherwise.
   const sink = target === 'memory' ? null : target.getWriter();
   try {
     await checkVideoExport(run);
