@@ -49,6 +49,7 @@ export interface AppContext {
   showHelp(): void;
   showExport(): void;
   showRenderSettings(): void;
+  showExportVideo(): void;
   graphEditorOpen: boolean;
   toggleGraphEditor(): void;
   graph: GraphSession;
@@ -460,6 +461,7 @@ export const ACTIONS: Action[] = [
 
   { id: 'render-settings', label: 'Render Settings…', menu: 'Render', run: ({ showRenderSettings }) => showRenderSettings() },
   { id: 'export-frames', label: 'Export Frames…', menu: 'Render', shortcuts: ['Ctrl+Shift+E'], run: ({ showExport }) => showExport() },
+  { id: 'export-video', label: 'Export Video…', menu: 'Render', run: ({ showExportVideo }) => showExportVideo() },
   { id: 'help', label: 'Keyboard Shortcuts', menu: 'Help', shortcuts: ['?'], run: ({ showHelp }) => showHelp() },
 ];
 

@@ -7,7 +7,7 @@ import { renderCamera } from '../core/RenderSettings.js';
 import { EditorSession } from '../editor/EditorSession.js';
 import { readScene } from '../io/readScene.js';
 import { Viewport } from '../viewport/Viewport.js';
-import { type FrameRenderer, createFrameRenderer } from './exportFrames.js';
+import { type StillRenderer, canvasPng, openStillRenderer } from './stills.js';
 
 /** What the page offers on `window.renderPage`. Messages of thrown errors are the command's error lines. */
 export interface RenderPage {
@@ -18,7 +18,7 @@ export interface RenderPage {
 }
 
 let viewport: Viewport | null = null;
-let renderer: FrameRenderer | null = null;
+let renderer: StillRenderer | null = null;
 let camera: number | null = null;
 
 const page: RenderPage = {
@@ -31,13 +31,14 @@ const page: RenderPage = {
     document.body.append(host);
     viewport = new Viewport(host, new EditorSession(scene));
     const { width, height } = scene.render;
-    renderer = createFrameRenderer(viewport, width, height);
+    renderer = openStillRenderer(viewport, width, height);
     camera = renderCamera(scene);
     return { width, height, camera };
   },
   async frame(frame) {
     if (!renderer) throw new Error('no scene is loaded');
-    return toBase64(await renderer.render(frame, camera));
+    renderer.render(frame, camera);
+    return toBase64(await canvasPng(renderer.canvas));
   },
 };
 

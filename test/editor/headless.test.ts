@@ -37,6 +37,7 @@ function headless(answer: number | null = null): AppContext {
     showHelp: () => {},
     showExport: () => {},
     showRenderSettings: () => {},
+    showExportVideo: () => {},
     showPopup: () => {},
     askNumber: async () => answer,
   };
