@@ -10,17 +10,21 @@ interface Stream {
 /** The render's progress on stderr, so that stdout stays free for what scripts read. */
 export class RenderProgress {
   private readonly started = performance.now();
+  /** Frames to render: those of the video, or the files to write. */
+  private readonly total: number;
 
   constructor(
-    private readonly plan: RenderPlan,
+    plan: RenderPlan,
     private readonly stream: Stream,
   ) {
+    this.total = plan.video ? plan.video.end - plan.video.start + 1 : plan.jobs.length;
     const skipped = plan.skipped > 0 ? `, ${plan.skipped} already there` : '';
-    stream.write(`render: ${plan.share}: ${plan.jobs.length} to render${skipped}\n`);
+    const into = plan.video ? ` into ${plan.video.file}` : '';
+    stream.write(`render: ${plan.share}: ${this.total} to render${into}${skipped}\n`);
   }
 
   frame(done: number, frame: number, file: string): void {
-    const total = this.plan.jobs.length;
+    const total = this.total;
     if (!this.stream.isTTY) {
       this.stream.write(`frame ${frame} → ${file} (${done}/${total})\n`);
       return;
@@ -32,7 +36,7 @@ export class RenderProgress {
 
   finish(): void {
     const seconds = (performance.now() - this.started) / 1000;
-    const rate = seconds > 0 ? ` (${(this.plan.jobs.length / seconds).toFixed(2)} frames/s)` : '';
-    this.stream.write(`${this.stream.isTTY ? '\n' : ''}render: ${this.plan.jobs.length} frames written in ${seconds.toFixed(1)} s${rate}\n`);
+    const rate = seconds > 0 ? ` (${(this.total / seconds).toFixed(2)} frames/s)` : '';
+    this.stream.write(`${this.stream.isTTY ? '\n' : ''}render: ${this.total} frames written in ${seconds.toFixed(1)} s${rate}\n`);
   }
 }

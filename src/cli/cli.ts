@@ -13,7 +13,7 @@ import { writeScene } from '../io/writeScene.js';
 import { objectId, parseWholeNumber } from './arguments.js';
 import { exportGltfFile } from './exportGltfFile.js';
 import { readFileLimited } from './files.js';
-import { planRender, renderFrames } from './render.js';
+import { planRender, renderScene } from './render.js';
 import { RenderProgress } from './RenderProgress.js';
 import { InputError } from './InputError.js';
 import { convertSceneFrameRate, scaleSceneKeys } from './retime.js';
@@ -31,14 +31,15 @@ export const USAGE = `usage: animation-playground COMMAND ...
                                 scale keys in time by K about FRAME (default 0; --about=-10 when negative),
                                 of all objects or those given
   retime IN OUT --fps N         convert to N frames per second: keys, frame range and current frame scale by N / fps
-  render FILE [--frames SPEC] [--output PATTERN] [--size WxH] [--camera NAME]
+  render FILE [--frames SPEC] [--output PATTERN | --video OUT.mp4|OUT.webm] [--size WxH] [--camera NAME]
               [--chunk-size N [--task-index K]] [--skip-existing]
                                 PNG frames with the editor's renderer in headless Chromium (CHROMIUM_PATH or
                                 /usr/bin/chromium). SPEC as render farms write it: 1-100, 1-100x5, 1,4,9-12,
                                 --frames=-10--1 (default: the scene's range). PATTERN: out/ball_####.png or
                                 out/ball_%04d.png (default: FILE's name _####.png). --chunk-size N renders the
                                 K-th run of N frames of the list (K from --task-index or JOB_COMPLETION_INDEX);
-                                --skip-existing leaves frames whose file exists
+                                --skip-existing leaves frames whose file exists. --video: one H.264 or VP9
+                                video of the frames (which follow one another) at the scene's frame rate
 options: --max-bytes N          refuse files larger than N bytes (default ${DEFAULT_MAX_BYTES})`;
 
 export class UsageError extends Error {}
@@ -82,6 +83,7 @@ export async function main(argv: string[], out: Output = writeStdout, errors: Ou
       'chunk-size': { type: 'string' },
       'task-index': { type: 'string' },
       'skip-existing': { type: 'boolean' },
+      video: { type: 'string' },
       help: { type: 'boolean', short: 'h' },
     },
   });
@@ -152,11 +154,12 @@ export async function main(argv: string[], out: Output = writeStdout, errors: Ou
         chunkSize: values['chunk-size'],
         taskIndex: values['task-index'],
         skipExisting: values['skip-existing'] ?? false,
+        video: values.video,
       });
       scene.setRender({ ...scene.render, ...plan.overrides });
       const progress = new RenderProgress(plan, process.stderr);
       // The page reads the scene as this program writes it, whatever the file's encoding and version.
-      await renderFrames(writeScene(scene), plan, (done, frame, file) => progress.frame(done, frame, file));
+      await renderScene(writeScene(scene), plan, (done, frame, file) => progress.frame(done, frame, file));
       progress.finish();
       return 0;
     }

@@ -1,5 +1,5 @@
 import { existsSync, mkdirSync, readdirSync, rmSync } from 'node:fs';
-import { basename, dirname, join } from 'node:path';
+import { basename, dirname, extname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import type { Browser, Page } from 'playwright-core';
 import type { RenderSettings } from '../core/RenderSettings.js';
@@ -20,12 +20,15 @@ export interface RenderOptions {
   /** --task-index, else the JOB_COMPLETION_INDEX a Kubernetes Indexed Job gives each pod. */
   taskIndex?: string;
   skipExisting: boolean;
+  /** A video file (.mp4: H.264, .webm: VP9) instead of PNG frames. */
+  video?: string;
 }
 
 /** What the render page offers (src/ui/renderPage.ts), as the command line sees it across the browser's boundary. */
 interface RenderPage {
   load(text: string): { width: number; height: number; camera: number | null };
   frame(frame: number): Promise<string>;
+  video(start: number, end: number, codec: 'avc' | 'vp9'): Promise<void>;
 }
 
 type PageGlobal = { renderPage: RenderPage };
@@ -37,9 +40,13 @@ export interface RenderPlan {
   /** Frames of the task left out because their file exists (--skip-existing). */
   readonly skipped: number;
   readonly overrides: Partial<RenderSettings>;
-  /** "frames 0..48, chunk 2 of 4" for the progress lines. */
+  /** "chunk 2 of 4 (3 of 12 frames)" for the progress lines. */
   readonly share: string;
+  /** Instead of the frames' files: one video of the frames, which follow one another. */
+  readonly video: { readonly file: string; readonly codec: 'avc' | 'vp9'; readonly start: number; readonly end: number } | null;
 }
+
+const VIDEO_CODECS: Record<string, 'avc' | 'vp9'> = { '.mp4': 'avc', '.webm': 'vp9' };
 
 /**
  * The `render` command's plan: the frame list (a render-farm frame spec, the scene's range by default), this task's
@@ -47,6 +54,8 @@ export interface RenderPlan {
  */
 export function planRender(scene: Scene, input: string, options: RenderOptions, environment = process.env): RenderPlan {
   const all = options.frames === undefined ? range(scene.time.frameStart, scene.time.frameEnd) : parseFrameSpec(options.frames);
+  const overrides = renderOverrides(scene, options);
+  if (options.video !== undefined) return { jobs: [], skipped: 0, overrides, share: `${all.length} frames`, video: videoPlan(options, all) };
   const pattern = options.output ?? `${basename(input).replace(/(\.apg)?\.xml$/i, '')}_####.png`;
   if (!/\.png$/i.test(pattern)) throw new InputError(`--output must name .png files, not "${pattern}"`);
   const files = new Map<string, number>();
@@ -70,6 +79,14 @@ export function planRender(scene: Scene, input: string, options: RenderOptions, 
     throw new InputError('--task-index needs --chunk-size');
   }
 
+  let jobs = frames.map((frame) => ({ frame, file: outputPath(pattern, frame) }));
+  const before = jobs.length;
+  if (options.skipExisting) jobs = jobs.filter((job) => !existsSync(job.file));
+  return { jobs, skipped: before - jobs.length, overrides, share, video: null };
+}
+
+/** --size and --camera, which take the place of the scene's own render settings. */
+function renderOverrides(scene: Scene, options: RenderOptions): Partial<RenderSettings> {
   const overrides: { -readonly [K in keyof RenderSettings]?: RenderSettings[K] } = {};
   if (options.size !== undefined) {
     const match = /^(\d+)x(\d+)$/.exec(options.size);
@@ -78,11 +95,24 @@ export function planRender(scene: Scene, input: string, options: RenderOptions, 
     overrides.height = Number(match[2]);
   }
   if (options.camera !== undefined) overrides.camera = cameraNamed(scene, options.camera);
+  return overrides;
+}
 
-  let jobs = frames.map((frame) => ({ frame, file: outputPath(pattern, frame) }));
-  const before = jobs.length;
-  if (options.skipExisting) jobs = jobs.filter((job) => !existsSync(job.file));
-  return { jobs, skipped: before - jobs.length, overrides, share };
+/** A video is one file of frames that follow one another: it is not split into chunks, and has no frame files. */
+function videoPlan(options: RenderOptions, frames: readonly number[]): NonNullable<RenderPlan['video']> {
+  const file = options.video!;
+  const codec = VIDEO_CODECS[extname(file).toLowerCase()];
+  if (!codec) throw new InputError(`--video writes .mp4 (H.264) or .webm (VP9), not "${basename(file)}"`);
+  for (const [option, given] of [['--output', options.output], ['--chunk-size', options.chunkSize], ['--task-index', options.taskIndex]] as const) {
+    if (given !== undefined) throw new InputError(`--video takes no ${option}: a video is one file, rendered by one task`);
+  }
+  if (options.skipExisting) throw new InputError('--video takes no --skip-existing: a video is one file, rendered by one task');
+  const start = frames[0]!;
+  const end = frames[frames.length - 1]!;
+  if (frames.some((frame, i) => frame !== start + i)) {
+    throw new InputError(`--video renders frames that follow one another (such as ${start}-${start + frames.length - 1}), not "${options.frames}"`);
+  }
+  return { file, codec, start, end };
 }
 
 function range(start: number, end: number): number[] {
@@ -112,11 +142,12 @@ function appFolder(): string {
  * written beside its file and renamed over it once complete, so that a killed task leaves no half-written picture.
  * `progress` hears a line per frame. Resolves once every frame is written.
  */
-export async function renderFrames(sceneText: string, plan: RenderPlan, progress: (done: number, frame: number, file: string) => void): Promise<void> {
-  if (plan.jobs.length === 0) return;
+export async function renderScene(sceneText: string, plan: RenderPlan, progress: (done: number, frame: number, file: string) => void): Promise<void> {
+  const files = plan.video ? [plan.video.file] : plan.jobs.map((job) => job.file);
+  if (files.length === 0) return;
   const folder = appFolder();
   // As Blender does, the folders of the pattern are made; before Chromium starts, so that a bad one fails at once.
-  for (const dir of new Set(plan.jobs.map((job) => dirname(job.file)))) {
+  for (const dir of new Set(files.map((file) => dirname(file)))) {
     try {
       mkdirSync(dir, { recursive: true });
     } catch (error) {
@@ -134,6 +165,10 @@ export async function renderFrames(sceneText: string, plan: RenderPlan, progress
     await page.waitForFunction(() => 'renderPage' in globalThis);
     // The functions passed to evaluate run in the page, where the render page has put its API on the global object.
     await call(page, errors, () => page.evaluate((text) => (globalThis as unknown as PageGlobal).renderPage.load(text), sceneText));
+    if (plan.video) {
+      await renderVideo(page, errors, plan.video, progress);
+      return;
+    }
     for (let i = 0; i < plan.jobs.length; i++) {
       const { frame, file } = plan.jobs[i]!;
       const png = await call(page, errors, () => page.evaluate((f) => (globalThis as unknown as PageGlobal).renderPage.frame(f), frame));
@@ -147,6 +182,22 @@ export async function renderFrames(sceneText: string, plan: RenderPlan, progress
     await browser?.close();
     await server.stop();
   }
+}
+
+/**
+ * Encodes the video in the page and writes it as the page hands it out: chunks at positions of the file (the
+ * container's header is filled in at the end), into a file beside the video that is renamed over it once complete.
+ */
+async function renderVideo(page: Page, errors: string[], video: NonNullable<RenderPlan['video']>, progress: (done: number, frame: number, file: string) => void) {
+  await replaceFile(video.file, async (handle) => {
+    await page.exposeFunction('writeVideoChunk', async (position: number, base64: string) => {
+      const bytes = Buffer.from(base64, 'base64');
+      for (let offset = 0; offset < bytes.length; ) offset += (await handle.write(bytes, offset, bytes.length - offset, position + offset)).bytesWritten;
+    });
+    await page.exposeFunction('videoProgress', (done: number) => progress(done, video.start + done - 1, video.file));
+    const { start, end, codec } = video;
+    await call(page, errors, () => page.evaluate(([s, e, c]) => (globalThis as unknown as PageGlobal).renderPage.video(s, e, c), [start, end, codec] as const));
+  });
 }
 
 /** Runs a call into the page; its error becomes the command's one line, with the page's own message. */

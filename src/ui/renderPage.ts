@@ -7,6 +7,8 @@ import { renderCamera } from '../core/RenderSettings.js';
 import { EditorSession } from '../editor/EditorSession.js';
 import { readScene } from '../io/readScene.js';
 import { Viewport } from '../viewport/Viewport.js';
+import type { StreamTargetChunk } from 'mediabunny';
+import { type VideoCodecChoice, exportVideo } from './exportVideo.js';
 import { type StillRenderer, canvasPng, openStillRenderer } from './stills.js';
 
 /** What the page offers on `window.renderPage`. Messages of thrown errors are the command's error lines. */
@@ -15,11 +17,24 @@ export interface RenderPage {
   load(text: string): { width: number; height: number; camera: number | null };
   /** The PNG of a frame, as base64 (what crosses from the page to the command line cheaply). */
   frame(frame: number): Promise<string>;
+  /**
+   * Encodes frames start..end as a video at the scene's frame rate, handing the file out in positioned chunks to the
+   * page's `writeVideoChunk(position, base64)` and its progress to `videoProgress(done, total)`, both given to the
+   * page by the command line.
+   */
+  video(start: number, end: number, codec: VideoCodecChoice): Promise<void>;
+}
+
+/** What the command line gives the page (Playwright's exposeFunction) for a video. */
+interface VideoOutlet {
+  writeVideoChunk(position: number, base64: string): Promise<void>;
+  videoProgress(done: number, total: number): Promise<void>;
 }
 
 let viewport: Viewport | null = null;
 let renderer: StillRenderer | null = null;
 let camera: number | null = null;
+let fps = 24;
 
 const page: RenderPage = {
   load(text) {
@@ -33,12 +48,21 @@ const page: RenderPage = {
     const { width, height } = scene.render;
     renderer = openStillRenderer(viewport, width, height);
     camera = renderCamera(scene);
+    fps = scene.time.framesPerSecond;
     return { width, height, camera };
   },
   async frame(frame) {
     if (!renderer) throw new Error('no scene is loaded');
     renderer.render(frame, camera);
     return toBase64(await canvasPng(renderer.canvas));
+  },
+  async video(start, end, codec) {
+    if (!viewport || !renderer) throw new Error('no scene is loaded');
+    const outlet = window as unknown as VideoOutlet;
+    const { width, height } = renderer.canvas;
+    const target = new WritableStream<StreamTargetChunk>({ write: ({ data, position }) => outlet.writeVideoChunk(position, toBase64(data)) });
+    const options = { start, end, width, height, cameraId: camera, fps, codec, quality: 'high' as const };
+    await exportVideo(viewport, { ...options, target, onProgress: (done, total) => void outlet.videoProgress(done, total) });
   },
 };
 

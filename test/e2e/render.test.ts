@@ -9,7 +9,8 @@ import { SetRenderCommand } from '../../src/core/commands/SetRenderCommand.js';
 import { Scene } from '../../src/core/Scene.js';
 import { DEFAULT_BACKGROUND } from '../../src/core/RenderSettings.js';
 import { writeScene } from '../../src/io/writeScene.js';
-import { decodePicture } from '../support/pictures.js';
+import { execFileSync } from 'node:child_process';
+import { decodePicture, psnr } from '../support/pictures.js';
 import { runCli } from '../support/runCli.js';
 import { startApp } from './app.js';
 
@@ -82,5 +83,27 @@ describe('render', () => {
     // Off: every pixel is the background. On: the grid, the axes and the locator's cross are drawn.
     expect(counts[0]).toBe(0);
     expect(counts[1]).toBeGreaterThan(160 * 90 * 0.01);
+  });
+
+  it.each([
+    ['mp4', 'h264'],
+    ['webm', 'vp9'],
+  ])('--video writes a .%s (%s) that ffprobe reads with the frames, rate and size asked, frame 10 as its PNG', async (extension, codec) => {
+    const video = join(dir, `ball.${extension}`);
+    const r = await runCli(['render', 'examples/bouncing-ball.apg.xml', '--frames', '0-23', '--size', '320x180', '--video', video]);
+    expect(r.code, r.stderr).toBe(0);
+    const probe = JSON.parse(execFileSync('ffprobe', ['-v', 'error', '-count_frames', '-show_streams', '-of', 'json', video], { encoding: 'utf8' }));
+    const stream = probe.streams[0];
+    expect(stream.codec_name).toBe(codec);
+    expect([stream.width, stream.height]).toEqual([320, 180]);
+    expect(Number(stream.nb_read_frames)).toBe(24);
+    expect(stream.r_frame_rate).toBe('24/1');
+    // Frame 10 of the video is the scene's frame 10 (the range starts at 0), as the PNG renderer draws it.
+    const png = join(dir, 'still');
+    expect((await runCli(['render', 'examples/bouncing-ball.apg.xml', '--frames', '9-11', '--size', '320x180', '--output', `${png}/f_##.png`])).code).toBe(0);
+    const decoded = decodePicture(video, 10);
+    expect(psnr(decoded, decodePicture(join(png, 'f_10.png')))).toBeGreaterThan(30);
+    // And not any frame would do: its neighbours differ more.
+    expect(psnr(decoded, decodePicture(join(png, 'f_10.png')))).toBeGreaterThan(psnr(decoded, decodePicture(join(png, 'f_11.png'))));
   });
 });

@@ -74,6 +74,9 @@ describe('render on a farm', () => {
     [['--size', '640-480'], /--size wants WIDTHxHEIGHT/],
     [['--size', '8x8'], /render width must be a whole number of pixels from 16/],
     [['--output', 'out/ball.png'], /has no place for the frame number/],
+    [['--video', 'out/ball.avi'], /--video writes \.mp4 \(H\.264\) or \.webm \(VP9\), not "ball\.avi"/],
+    [['--video', 'out/ball.mp4', '--chunk-size', '4'], /--video takes no --chunk-size: a video is one file/],
+    [['--video', 'out/ball.mp4', '--frames', '1-10x2'], /--video renders frames that follow one another \(such as 1-5\), not "1-10x2"/],
   ])('refuses %j in one line, before Chromium starts', async (args, message) => {
     const r = await runCli(['render', BALL, ...args], { CHROMIUM_PATH: '/nonexistent/chromium' });
     expect(r.code).toBe(1);
