@@ -12,7 +12,7 @@ import { writeScene } from '../../src/io/writeScene.js';
 import { execFileSync } from 'node:child_process';
 import { decodePicture, psnr } from '../support/pictures.js';
 import { runCli } from '../support/runCli.js';
-import { startApp } from './app.js';
+import { pg, startApp } from './app.js';
 
 const dir = mkdtempSync(join(tmpdir(), 'apg-render-'));
 let app: Awaited<ReturnType<typeof startApp>>;
@@ -105,5 +105,53 @@ describe('render', () => {
     expect(psnr(decoded, decodePicture(join(png, 'f_10.png')))).toBeGreaterThan(30);
     // And not any frame would do: its neighbours differ more.
     expect(psnr(decoded, decodePicture(join(png, 'f_10.png')))).toBeGreaterThan(psnr(decoded, decodePicture(join(png, 'f_11.png'))));
+  });
+
+  it('Render Settings… changes the scene\'s settings in one undo step, and the export dialog starts from them', async () => {
+    const page = await app.open();
+    await page.getByRole('menuitem', { name: 'Render' }).click();
+    await page.getByRole('menuitem', { name: 'Render Settings…' }).click();
+    const dialog = page.getByRole('dialog', { name: 'Render settings' });
+    await dialog.getByRole('spinbutton', { name: 'Width' }).fill('400');
+    await dialog.getByRole('spinbutton', { name: 'Height' }).fill('300');
+    await dialog.getByRole('checkbox', { name: 'Shadows' }).uncheck();
+    await dialog.getByRole('button', { name: 'OK' }).click();
+    expect(await pg(page, (p) => p.getSceneXML())).toContain('<Render Width="400" Height="300" Camera="40" Antialias="1" Shadows="0" Helpers="0">');
+    await page.getByRole('menuitem', { name: 'Render' }).click();
+    await page.getByRole('menuitem', { name: 'Export Frames…' }).click();
+    const frames = page.getByRole('dialog', { name: 'Export frames' });
+    expect(await frames.getByRole('spinbutton', { name: 'Width' }).inputValue()).toBe('400');
+    await frames.getByRole('button', { name: 'Close' }).click();
+    await page.keyboard.press('Control+z');
+    expect(await pg(page, (p) => p.getSceneXML())).toContain('<Render Width="1280" Height="720" Camera="40" Antialias="1" Shadows="1" Helpers="0">');
+
+    // A size the renders cannot have is refused in the dialog, and nothing changes.
+    await page.getByRole('menuitem', { name: 'Render' }).click();
+    await page.getByRole('menuitem', { name: 'Render Settings…' }).click();
+    await dialog.getByRole('spinbutton', { name: 'Width' }).fill('8');
+    await dialog.getByRole('button', { name: 'OK' }).click();
+    await expect.poll(() => dialog.getByRole('alert').textContent()).toMatch(/render width must be a whole number of pixels from 16/);
+    expect(await pg(page, (p) => p.getSceneXML())).toContain('<Render Width="1280"');
+    expect(app.errors).toEqual([]);
+  });
+
+  it('with shadows on, the ball landing at frame 12 casts a shadow on its floor', async () => {
+    const pictures = [];
+    for (const shadows of ['1', '0']) {
+      const file = join(dir, `shadows-${shadows}.apg.xml`);
+      writeFileSync(file, readFileSync('examples/bouncing-ball.apg.xml', 'utf8').replace('Shadows="1"', `Shadows="${shadows}"`));
+      expect((await runCli(['render', file, '--frames', '12', '--size', '640x360', '--output', join(dir, `shadows-${shadows}-#.png`)])).code).toBe(0);
+      pictures.push(decodePicture(join(dir, `shadows-${shadows}-12.png`)).rgb);
+    }
+    const [on, off] = pictures as [Uint8Array, Uint8Array];
+    // Pixels the shadow darkens (by more than 30 of 765); nothing is lighter with shadows on.
+    let darker = 0;
+    for (let i = 0; i < on.length; i += 3) {
+      const difference = off[i]! + off[i + 1]! + off[i + 2]! - (on[i]! + on[i + 1]! + on[i + 2]!);
+      if (difference > 30) darker++;
+      expect(difference).toBeGreaterThanOrEqual(-3);
+    }
+    // A contact shadow around the squashed ball: about 250 pixels of the 230,400 here.
+    expect(darker).toBeGreaterThan(640 * 360 * 0.0005);
   });
 });
