@@ -4,9 +4,12 @@ import { keyIndexAtFrame } from '../core/Channel.js';
 import { Evaluator } from '../core/Evaluator.js';
 import { History } from '../core/History.js';
 import { deleteKeys } from '../core/keyEdits.js';
+import { SetObjectPropertiesCommand } from '../core/commands/ObjectCommands.js';
+import { nameProblem } from '../core/limits.js';
 import type { Scene } from '../core/Scene.js';
 import type { SceneObject } from '../core/SceneObject.js';
 import { EditDrag } from './EditDrag.js';
+import type { Keymap } from './keymap.js';
 import { type ChannelEdit, type KeyingPlan, type PropertyEdit, keyCommand, planEdit } from './keying.js';
 import { MotionPaths } from './MotionPaths.js';
 import { Selection } from './Selection.js';
@@ -26,6 +29,7 @@ interface EditorState {
   readonly loop: boolean;
   readonly fileName: string | null;
   readonly viewRange: FrameRange;
+  readonly keymap: Keymap;
 }
 
 /** What a channel's field shows about it. */
@@ -46,7 +50,7 @@ export class EditorSession {
   readonly selection = new Selection();
   /** The paths of the selected objects' pivots, for the viewport to draw. */
   readonly motionPaths = new MotionPaths(this);
-  private state: EditorState = { tool: 'translate', autoKey: false, playing: false, loop: true, fileName: null, viewRange: { start: 0, end: 48 } };
+  private state: EditorState = { tool: 'translate', autoKey: false, playing: false, loop: true, fileName: null, viewRange: { start: 0, end: 48 }, keymap: 'maya' };
   /** Values shown instead of the curve until the frame changes (Blender's behaviour without auto-key). */
   private readonly overrides = new Map<number, number>();
   private readonly listeners = new Set<() => void>();
@@ -157,6 +161,15 @@ export class EditorSession {
     return this.state.viewRange;
   }
 
+  /** The key bindings in use: Maya's or Blender's. */
+  get keymap(): Keymap {
+    return this.state.keymap;
+  }
+
+  setKeymap(keymap: Keymap): void {
+    this.setState({ keymap });
+  }
+
   setTool(tool: Tool): void {
     this.setState({ tool });
   }
@@ -183,6 +196,12 @@ export class EditorSession {
     this.setState({ viewRange: { start: Math.max(frameStart, Math.min(start, end)), end: Math.min(frameEnd, Math.max(start, end)) } });
   }
 
+  /** One frame on (1) or back (-1) from the current one, to a whole frame, inside the timeline's range. */
+  stepFrame(direction: 1 | -1): void {
+    const { start, end } = this.viewRange;
+    this.setFrame(direction > 0 ? Math.min(end, Math.floor(this.frame) + 1) : Math.max(start, Math.ceil(this.frame) - 1));
+  }
+
   private setState(change: Partial<EditorState>): void {
     this.state = { ...this.state, ...change };
     this.changed();
@@ -199,6 +218,14 @@ export class EditorSession {
 
   execute(command: Command): void {
     this.history.execute(command);
+  }
+
+  /** Renames an object as one undo step; or, for an empty name or one the file cannot hold, says why and changes nothing. */
+  rename(id: number, name: string): string | null {
+    const problem = name.trim() === '' ? 'a name may not be empty' : nameProblem(name);
+    if (problem !== null) return problem;
+    if (this.scene.requireObject(id).name !== name) this.execute(new SetObjectPropertiesCommand(id, { name }, 'Rename'));
+    return null;
   }
 
   /** The value a channel shows at the current frame: an unkeyed change, or the curve, or the static value. */

@@ -1,11 +1,13 @@
 import { CompositeCommand } from '../core/commands/Command.js';
-import { CreateObjectCommand, DeleteObjectsCommand, DuplicateObjectCommand } from '../core/commands/ObjectCommands.js';
+import { CreateObjectCommand, DeleteObjectsCommand, DuplicateObjectCommand, SetObjectPropertiesCommand } from '../core/commands/ObjectCommands.js';
 import { isRotation } from '../core/SceneObject.js';
 import { EASINGS, type Easing, type Extrapolation, type HandleType, type Interpolation, type ObjectType, type Vec3 } from '../core/types.js';
 import type { DopeSheetSession, KeyTransform } from './DopeSheetSession.js';
 import type { GraphSession } from './GraphSession.js';
 import type { EditorSession, Tool } from './EditorSession.js';
+import type { Keymap } from './keymap.js';
 import type { Playback } from './Playback.js';
+import type { TransformKind } from './TransformInput.js';
 
 export type ViewName = 'perspective' | 'front' | 'side' | 'top';
 
@@ -57,10 +59,19 @@ export interface AppContext {
   dopeSheet: DopeSheetSession;
   /** Starts an edit of the dope sheet's selected keys that follows the pointer until a click (G, S, E, Shift+D). */
   transformKeys(kind: KeyTransform): void;
-  /** A menu of some actions at the pointer, as Blender's T and V menus are. */
-  showPopup(title: string, actionIds: readonly string[]): void;
+  /** A menu of some actions at the pointer (or at `at`, client pixels), as Blender's T and V menus are. */
+  showPopup(title: string, actionIds: readonly string[], at?: { x: number; y: number }): void;
   /** Asks for a number, with `initial` filled in; null when the question is dismissed. */
   askNumber(title: string, question: string, initial: number): Promise<number | null>;
+  /** Starts a move, rotation or scale of the selected objects that follows the pointer (Blender's G, R, S). */
+  transformObjects(kind: TransformKind): void;
+  /** Lets the active object's name be typed (F2). */
+  renameActive(): void;
+  showPreferences(): void;
+  /** Whether one area (the viewport or the dock) fills the window. */
+  maximised: boolean;
+  /** Maximises the area under the pointer, or restores the layout when one is maximised (Ctrl+Space). */
+  toggleMaximised(): void;
 }
 
 /** The editors of the dock whose shortcuts win while the pointer or the focus is in them. */
@@ -81,6 +92,8 @@ export interface Action {
   scope?: EditorScope;
   /** "Ctrl+Shift+Z", "Shift+D", "Space", "?"; Ctrl also matches Cmd. The first is the one shown. */
   shortcuts?: string[];
+  /** The shortcuts of a keymap where they differ from `shortcuts` (an empty list: none there). */
+  keymaps?: Partial<Record<Keymap, string[]>>;
   /** Shown in the tool bar, with this short text. */
   toolbar?: string;
   run(app: AppContext): void;
@@ -180,6 +193,8 @@ function tool(id: Tool, label: string, key: string, short: string): Action {
     label,
     menu: 'Edit',
     shortcuts: [key],
+    // Blender's Q, W, E, R and D mean other things (R rotates at once); its tools are in the tool bar.
+    keymaps: { blender: [] },
     toolbar: short,
     run: ({ session }) => session.setTool(id),
     checked: ({ session }) => session.tool === id,
@@ -191,6 +206,41 @@ function round(x: number): number {
   return Math.round(x * 1000) / 1000;
 }
 
+/** Keys channels of the selected objects at the current frame (Blender's I menu); rotation and scale where they have them. */
+function insertKey(id: string, label: string, channels: readonly number[], extra: Partial<Action> = {}): Action {
+  return {
+    id,
+    label: `Insert Key: ${label}`,
+    menu: 'Edit',
+    run: ({ session }) => {
+      for (const o of session.selectedObjects()) {
+        const own = o.usesRotationAndScale ? channels : channels.filter((c) => c < 3);
+        if (own.length > 0) session.keyChannels(o.id, own);
+      }
+    },
+    enabled: hasSelection,
+    ...extra,
+  };
+}
+
+/** A move, rotation or scale of the selected objects that follows the pointer: Blender's G, R and S. */
+function transform(kind: TransformKind, label: string, key: string): Action {
+  return {
+    id: `transform-${kind}`,
+    label,
+    menu: 'Edit',
+    keymaps: { blender: [key] },
+    run: (app) => app.transformObjects(kind),
+    enabled: hasSelection,
+  };
+}
+
+/** Shows or hides objects as one undo step. */
+function setVisible(session: EditorSession, ids: readonly number[], visible: boolean): void {
+  const commands = ids.map((id) => new SetObjectPropertiesCommand(id, { visible }, visible ? 'Unhide' : 'Hide'));
+  session.execute(new CompositeCommand(visible ? 'Unhide' : 'Hide', commands));
+}
+
 /** All keys of the selected objects (or of all objects), sorted and unique. */
 function keyFrames(app: AppContext): number[] {
   const objects = app.session.selectedObjects();
@@ -199,6 +249,21 @@ function keyFrames(app: AppContext): number[] {
   for (const o of source) for (const c of o.channels) for (let i = 0; i < c.keyCount; i++) frames.add(c.frame(i));
   return [...frames].sort((a, b) => a - b);
 }
+
+const CREATABLE = ['Cube', 'Sphere', 'Teapot', 'Plane', 'Camera', 'Locator'] as const;
+
+/** Blender's I menu. */
+const INSERT_KEY_MENU = ['insert-key-location', 'insert-key-rotation', 'insert-key-scale', 'key-selected'];
+
+/** The menus the right button opens, by what is under the pointer; their entries are actions of the list. */
+export const CONTEXT_MENUS = {
+  /** On an object, in the viewport or the outliner (it is selected first). */
+  object: ['insert-key-menu', 'delete', 'duplicate', 'rename', 'hide-selected', 'unhide-all', 'frame-selected'],
+  /** On empty space in the viewport: what the Create menu adds, as Blender's Shift+A. */
+  empty: CREATABLE.map((type) => `create-${type.toLowerCase()}`),
+  /** On keys in the graph editor. */
+  keys: ['keys-interpolation', 'keys-handle', 'keys-delete', 'keys-copy', 'keys-paste'],
+} satisfies Record<string, readonly string[]>;
 
 export const ACTIONS: Action[] = [
   { id: 'new', label: 'New', menu: 'File', run: ({ files }) => files.newScene() },
@@ -229,7 +294,16 @@ export const ACTIONS: Action[] = [
     label: 'Delete',
     menu: 'Edit',
     shortcuts: ['Delete', 'Backspace'],
+    keymaps: { blender: [] },
     run: ({ session }) => session.execute(new DeleteObjectsCommand(session.selection.all)),
+    enabled: hasSelection,
+  },
+  {
+    id: 'delete-confirm',
+    label: 'Delete…',
+    menu: 'Edit',
+    keymaps: { blender: ['X', 'Delete'] },
+    run: (app) => app.showPopup('Delete the selected objects?', ['delete']),
     enabled: hasSelection,
   },
   {
@@ -249,21 +323,68 @@ export const ACTIONS: Action[] = [
     label: 'Select All',
     menu: 'Edit',
     shortcuts: ['Ctrl+A'],
+    keymaps: { blender: ['A'] },
     run: ({ session }) => session.select(session.scene.objects.map((o) => o.id)),
   },
+  {
+    id: 'rename',
+    label: 'Rename…',
+    menu: 'Edit',
+    shortcuts: ['F2'],
+    run: (app) => app.renameActive(),
+    enabled: ({ session }) => session.selection.active !== null,
+  },
+  {
+    id: 'hide-selected',
+    label: 'Hide Selected',
+    menu: 'Edit',
+    keymaps: { blender: ['H'] },
+    run: ({ session }) => {
+      setVisible(session, session.selection.all, false);
+      session.select([]);
+    },
+    enabled: hasSelection,
+  },
+  {
+    id: 'unhide-all',
+    label: 'Unhide All',
+    menu: 'Edit',
+    keymaps: { blender: ['Alt+H'] },
+    run: ({ session }) => {
+      const hidden = session.scene.objects.filter((o) => !o.visible).map((o) => o.id);
+      setVisible(session, hidden, true);
+      session.select(hidden);
+    },
+    enabled: ({ session }) => session.scene.objects.some((o) => !o.visible),
+  },
+  transform('move', 'Move with Mouse', 'G'),
+  transform('rotate', 'Rotate with Mouse', 'R'),
+  transform('scale', 'Scale with Mouse', 'S'),
   tool('select', 'Select', 'Q', 'Select'),
   tool('translate', 'Move', 'W', 'Move'),
   tool('rotate', 'Rotate', 'E', 'Rotate'),
   tool('scale', 'Scale', 'R', 'Scale'),
   tool('pivot', 'Move Pivot', 'D', 'Pivot'),
   {
-    id: 'key-selected',
+    id: 'insert-key-menu',
     separator: true,
-    label: 'Key Selected',
+    label: 'Insert Keyframe…',
     menu: 'Edit',
-    shortcuts: ['K'],
+    keymaps: { blender: ['I'] },
+    run: (app) => app.showPopup('Insert Keyframe', INSERT_KEY_MENU),
+    enabled: hasSelection,
+  },
+  insertKey('insert-key-location', 'Location', [0, 1, 2]),
+  insertKey('insert-key-rotation', 'Rotation', [3, 4, 5]),
+  insertKey('insert-key-scale', 'Scale', [6, 7, 8]),
+  insertKey('key-selected', 'LocRotScale', [0, 1, 2, 3, 4, 5, 6, 7, 8], { shortcuts: ['K'] }),
+  {
+    id: 'delete-keys-at-frame',
+    label: 'Delete Keys at Current Frame',
+    menu: 'Edit',
+    keymaps: { blender: ['Alt+I'] },
     run: ({ session }) => {
-      for (const o of session.selectedObjects()) session.keyChannels(o.id, o.usesRotationAndScale ? [0, 1, 2, 3, 4, 5, 6, 7, 8] : [0, 1, 2]);
+      for (const o of session.selectedObjects()) session.unkeyChannels(o.id, [0, 1, 2, 3, 4, 5, 6, 7, 8]);
     },
     enabled: hasSelection,
   },
@@ -276,14 +397,24 @@ export const ACTIONS: Action[] = [
     run: ({ session }) => session.setAutoKey(!session.autoKey),
     checked: ({ session }) => session.autoKey,
   },
+  { id: 'preferences', separator: true, label: 'Preferences…', menu: 'Edit', run: (app) => app.showPreferences() },
 
-  ...(['Cube', 'Sphere', 'Teapot', 'Plane', 'Camera', 'Locator'] as const).map(create),
+  ...CREATABLE.map(create),
+  {
+    id: 'add-menu',
+    separator: true,
+    label: 'Add Menu at the Pointer…',
+    menu: 'Create',
+    keymaps: { blender: ['Shift+A'] },
+    run: (app) => app.showPopup('Add', CONTEXT_MENUS.empty),
+  },
 
   {
     id: 'graph-editor',
     label: 'Graph Editor',
     menu: 'View',
     shortcuts: ['G'],
+    keymaps: { blender: ['Shift+F6'] },
     toolbar: 'Graph',
     run: (app) => app.toggleGraphEditor(),
     checked: (app) => app.graphEditorOpen,
@@ -293,6 +424,7 @@ export const ACTIONS: Action[] = [
     label: 'Dope Sheet',
     menu: 'View',
     shortcuts: ['Shift+G'],
+    keymaps: { blender: ['Shift+F12'] },
     toolbar: 'Dope sheet',
     run: (app) => app.toggleDopeSheet(),
     checked: (app) => app.dopeSheetOpen,
@@ -324,7 +456,14 @@ export const ACTIONS: Action[] = [
     checked: ({ session }) => session.selection.all.length > 0 && session.selection.all.every((id) => session.motionPaths.isPinned(id)),
   },
   { id: 'frame-selected', separator: true, label: 'Frame Selected', menu: 'View', shortcuts: ['F'], run: ({ viewport }) => viewport?.frameObjects(false) },
-  { id: 'frame-all', label: 'Frame All', menu: 'View', shortcuts: ['A', 'Home'], run: ({ viewport }) => viewport?.frameObjects(true) },
+  {
+    id: 'frame-all',
+    label: 'Frame All',
+    menu: 'View',
+    shortcuts: ['A', 'Home'],
+    keymaps: { blender: ['Home'] },
+    run: ({ viewport }) => viewport?.frameObjects(true),
+  },
   { id: 'view-perspective', separator: true, label: 'Perspective', menu: 'View', shortcuts: ['5'], run: ({ viewport }) => viewport?.setView('perspective') },
   { id: 'view-front', label: 'Front', menu: 'View', shortcuts: ['1'], run: ({ viewport }) => viewport?.setView('front') },
   { id: 'view-side', label: 'Side', menu: 'View', shortcuts: ['3'], run: ({ viewport }) => viewport?.setView('side') },
@@ -348,6 +487,15 @@ export const ACTIONS: Action[] = [
     },
     checked: ({ viewport }) => viewport?.lookThrough != null,
     enabled: ({ session }) => session.scene.objects.some((o) => o.type === 'Camera'),
+  },
+  {
+    id: 'maximise',
+    separator: true,
+    label: 'Maximise Area Under the Pointer',
+    menu: 'View',
+    shortcuts: ['Ctrl+Space'],
+    run: (app) => app.toggleMaximised(),
+    checked: (app) => app.maximised,
   },
 
   keys('frame-all', 'Frame All Curves', (g) => g.frameAll(), { shortcuts: ['Home', 'A'], enabled: graphOpen }),
@@ -418,14 +566,14 @@ export const ACTIONS: Action[] = [
     label: 'Previous Frame',
     menu: 'Playback',
     shortcuts: ['ArrowLeft', ','],
-    run: ({ session }) => session.setFrame(Math.max(session.viewRange.start, Math.ceil(session.frame) - 1)),
+    run: ({ session }) => session.stepFrame(-1),
   },
   {
     id: 'step-forward',
     label: 'Next Frame',
     menu: 'Playback',
     shortcuts: ['ArrowRight', '.'],
-    run: ({ session }) => session.setFrame(Math.min(session.viewRange.end, Math.floor(session.frame) + 1)),
+    run: ({ session }) => session.stepFrame(1),
   },
   {
     id: 'previous-key',
@@ -461,6 +609,11 @@ export const ACTIONS: Action[] = [
   { id: 'help', label: 'Keyboard Shortcuts', menu: 'Help', shortcuts: ['?'], run: ({ showHelp }) => showHelp() },
 ];
 
+/** An action's shortcuts in a keymap; the first is the one shown. */
+export function shortcutsOf(action: Action, keymap: Keymap): readonly string[] {
+  return action.keymaps?.[keymap] ?? action.shortcuts ?? [];
+}
+
 /** Whether a key event is one of an action's shortcuts. */
 export function matchesShortcut(shortcut: string, event: KeyStroke): boolean {
   const parts = shortcut.split('+');
@@ -476,11 +629,11 @@ export function matchesShortcut(shortcut: string, event: KeyStroke): boolean {
 }
 
 /**
- * The action a key event triggers, if any. In an editor of the dock (`scope`) its own actions win (F frames keys in
+ * The action a key event triggers in a keymap, if any. In an editor of the dock (`scope`) its own actions win (F frames keys in
  * the graph editor, objects in the viewport); elsewhere they do not answer.
  */
-export function actionForKey(event: KeyStroke, scope?: EditorScope): Action | undefined {
-  const matching = ACTIONS.filter((a) => a.shortcuts?.some((s) => matchesShortcut(s, event)));
+export function actionForKey(event: KeyStroke, scope?: EditorScope, keymap: Keymap = 'maya'): Action | undefined {
+  const matching = ACTIONS.filter((a) => shortcutsOf(a, keymap).some((s) => matchesShortcut(s, event)));
   return (scope && matching.find((a) => a.scope === scope)) || matching.find((a) => a.scope === undefined);
 }
 

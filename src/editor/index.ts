@@ -14,9 +14,12 @@ export { DopeSheetSession, type DopeSheetRow, type RowKind, type Diamond, type K
 export { DopeSheetView } from './DopeSheetView.js';
 export { KeyColumns, SelectedColumns } from './KeyColumns.js';
 export { type MovingParts, movingKeys } from './MovingParts.js';
+export { type Keymap, KEYMAPS, isKeymap } from './keymap.js';
+export { TransformInput, type TransformKind, type Axis } from './TransformInput.js';
 export {
   ACTIONS,
   MENUS,
+  CONTEXT_MENUS,
   type Action,
   type AppContext,
   type ViewControls,
@@ -25,6 +28,7 @@ export {
   type ViewName,
   type EditorScope,
   actionForKey,
+  shortcutsOf,
   inMenu,
   matchesShortcut,
 } from './actions.js';

@@ -38,6 +38,11 @@ function headless(answer: number | null = null): AppContext {
     showExport: () => {},
     showPopup: () => {},
     askNumber: async () => answer,
+    transformObjects: () => {},
+    renameActive: () => {},
+    showPreferences: () => {},
+    maximised: false,
+    toggleMaximised: () => {},
   };
 }
 
