@@ -1,17 +1,21 @@
 import { type Camera, OrthographicCamera, PerspectiveCamera, Sphere, Spherical, Vector3 } from 'three';
 
 import type { ViewName } from '../editor/actions.js';
+import type { Keymap } from '../editor/keymap.js';
 
 /**
  * The viewport's own camera and how the mouse moves it, in both schemes animators know:
  * Maya: Alt+left orbit, Alt+middle pan, Alt+right or wheel dolly.
  * Blender: middle orbit, Shift+middle pan, Ctrl+middle or wheel zoom.
+ * The Maya keymap answers both; the Blender keymap leaves Alt with the buttons to other uses.
  * Front, side and top are orthographic; orbiting from them returns to perspective, as Blender does.
  */
 export class CameraNavigator {
   readonly perspective = new PerspectiveCamera(40, 1, 0.05, 2000);
   readonly orthographic = new OrthographicCamera(-1, 1, 1, -1, -1000, 1000);
   view: ViewName = 'perspective';
+  /** The keymap in use: the viewport keeps it the session's. */
+  keymap: Keymap = 'maya';
   /** The orbit centre; new objects appear here. */
   readonly target = new Vector3(0, 1, 0);
   private readonly spherical = new Spherical(16, 1.15, 0.5);
@@ -60,7 +64,7 @@ export class CameraNavigator {
   }
 
   private readonly onPointerDown = (event: PointerEvent): void => {
-    const mode = navigationMode(event);
+    const mode = navigationMode(event, this.keymap);
     if (!mode) return;
     event.preventDefault();
     event.stopImmediatePropagation();
@@ -131,8 +135,8 @@ export class CameraNavigator {
   }
 }
 
-function navigationMode(e: PointerEvent): 'orbit' | 'pan' | 'dolly' | null {
-  if (e.altKey) return e.button === 0 ? 'orbit' : e.button === 1 ? 'pan' : e.button === 2 ? 'dolly' : null;
+function navigationMode(e: PointerEvent, keymap: Keymap): 'orbit' | 'pan' | 'dolly' | null {
+  if (e.altKey && keymap === 'maya') return e.button === 0 ? 'orbit' : e.button === 1 ? 'pan' : e.button === 2 ? 'dolly' : null;
   if (e.button === 1) return e.shiftKey ? 'pan' : e.ctrlKey ? 'dolly' : 'orbit';
   return null;
 }

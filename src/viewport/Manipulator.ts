@@ -1,23 +1,10 @@
-import { Box3, type Camera, Euler, Group, Matrix4, type Object3D, Quaternion, Raycaster, type Scene as ThreeScene, Vector3 } from 'three';
+import { Box3, type Camera, Group, Matrix4, type Object3D, Quaternion, Raycaster, type Scene as ThreeScene, Vector3 } from 'three';
 import { TransformControls } from 'three/examples/jsm/controls/TransformControls.js';
 import type { EditDrag } from '../editor/EditDrag.js';
 import type { EditorSession, Tool } from '../editor/EditorSession.js';
 import type { ChannelEdit } from '../editor/keying.js';
-import type { Vec3 } from '../core/types.js';
 import type { ObjectView } from './ObjectView.js';
-import { DEGREES, threeOrder } from '../three/rotation.js';
-
-interface StartState {
-  id: number;
-  translation: Vector3;
-  /** Degrees. */
-  rotation: Vector3;
-  scale: Vector3;
-  pivot: Vec3;
-  /** World position of the pivot point. */
-  pivotWorld: Vector3;
-  quaternion: Quaternion;
-}
+import { type StartState, moveEdits, pivotWorld, rotateEdits, scaleEdits, startStates } from './poseEdits.js';
 
 /**
  * Translate, rotate, scale and pivot handles for the selection (three.js TransformControls on a proxy at the
@@ -111,19 +98,7 @@ export class Manipulator {
   }
 
   private begin(): void {
-    const states: StartState[] = this.session.selectedObjects().map((o) => {
-      const value = (c: number) => this.session.channelValue(o.id, c);
-      const view = this.views.get(o.id)!;
-      return {
-        id: o.id,
-        translation: new Vector3(value(0), value(1), value(2)),
-        rotation: new Vector3(value(3), value(4), value(5)),
-        scale: new Vector3(value(6), value(7), value(8)),
-        pivot: o.pivot,
-        pivotWorld: pivotWorld(view),
-        quaternion: view.root.getWorldQuaternion(new Quaternion()),
-      };
-    });
+    const states = startStates(this.session, this.views, this.session.selection.all);
     const label = { translate: 'Move', rotate: 'Rotate', scale: 'Scale', pivot: 'Move pivot', select: 'Edit' }[this.session.tool];
     this.start = {
       states,
@@ -137,34 +112,14 @@ export class Manipulator {
     const start = this.start;
     if (!start) return;
     const tool = this.session.tool;
-    const edits: ChannelEdit[] = [];
-    const push = (id: number, first: number, v: Vector3) => {
-      edits.push({ id, channel: first, value: v.x }, { id, channel: first + 1, value: v.y }, { id, channel: first + 2, value: v.z });
-    };
+    // Several objects turn and scale about the active one's pivot.
     if (tool === 'translate') {
-      const delta = this.proxy.position.clone().sub(start.position);
-      for (const s of start.states) push(s.id, 0, s.translation.clone().add(delta));
+      start.edit.update(moveEdits(start.states, this.proxy.position.clone().sub(start.position)));
     } else if (tool === 'rotate') {
       const turn = this.proxy.quaternion.clone().multiply(start.quaternion.clone().invert());
-      for (const s of start.states) {
-        const object = this.session.scene.requireObject(s.id);
-        const q = turn.clone().multiply(s.quaternion);
-        const euler = new Euler().setFromQuaternion(q, threeOrder(object.rotationOrder));
-        const degrees = new Vector3(euler.x, euler.y, euler.z).divideScalar(DEGREES);
-        push(s.id, 3, nearestAngles(degrees, s.rotation));
-        // Several objects turn about the active one's pivot: their pivots move around it.
-        const moved = s.pivotWorld.clone().sub(start.position).applyQuaternion(turn).add(start.position);
-        if (start.states.length > 1) push(s.id, 0, s.translation.clone().add(moved.sub(s.pivotWorld)));
-      }
+      start.edit.update(rotateEdits(this.session, start.states, start.position, turn));
     } else if (tool === 'scale') {
-      const factor = this.proxy.scale;
-      for (const s of start.states) {
-        push(s.id, 6, s.scale.clone().multiply(factor));
-        if (start.states.length > 1) {
-          const moved = s.pivotWorld.clone().sub(start.position).multiply(factor).add(start.position);
-          push(s.id, 0, s.translation.clone().add(moved.sub(s.pivotWorld)));
-        }
-      }
+      start.edit.update(scaleEdits(start.states, start.position, this.proxy.scale));
     } else if (tool === 'pivot') {
       const delta = this.proxy.position.clone().sub(start.position);
       const s = start.states.at(-1)!;
@@ -174,11 +129,9 @@ export class Manipulator {
       const local = delta.clone().applyMatrix4(linear.clone().invert());
       const pivot = { x: s.pivot.x + local.x, y: s.pivot.y + local.y, z: s.pivot.z + local.z };
       const translation = s.translation.clone().sub(local).add(delta);
-      push(s.id, 0, translation);
+      const edits: ChannelEdit[] = [0, 1, 2].map((c) => ({ id: s.id, channel: c, value: translation.getComponent(c) }));
       start.edit.update(edits, [{ id: s.id, properties: { pivot } }]);
-      return;
     }
-    start.edit.update(edits);
   }
 
   private end(): void {
@@ -189,12 +142,3 @@ export class Manipulator {
   }
 }
 
-function pivotWorld(view: ObjectView): Vector3 {
-  return view.root.getWorldPosition(new Vector3());
-}
-
-/** Each angle shifted by whole turns to lie nearest the angle it started from, so a rotation never jumps 360°. */
-function nearestAngles(angles: Vector3, reference: Vector3): Vector3 {
-  const near = (a: number, r: number) => a + 360 * Math.round((r - a) / 360);
-  return new Vector3(near(angles.x, reference.x), near(angles.y, reference.y), near(angles.z, reference.z));
-}

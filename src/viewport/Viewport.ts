@@ -18,13 +18,18 @@ import type { Scene } from '../core/Scene.js';
 import type { Vec3 } from '../core/types.js';
 import type { EditorSession } from '../editor/EditorSession.js';
 import type { ViewControls, ViewName } from '../editor/actions.js';
+import type { TransformKind } from '../editor/TransformInput.js';
 import { CameraNavigator } from './CameraNavigator.js';
 import { Manipulator } from './Manipulator.js';
 import { MotionPathView } from './MotionPathView.js';
+import { ObjectTransform } from './ObjectTransform.js';
 import { ObjectView } from './ObjectView.js';
 import { poseNodes } from '../three/ObjectNode.js';
 import { CAMERA_LENS } from '../three/shapes.js';
 import { BACKGROUND, createLights } from '../three/stage.js';
+
+/** Pixels a press may wander and still be a click (a pick, or the right button's menu). */
+const CLICK_SLOP = 4;
 
 /** Milliseconds of the last frame's work, for the benchmark and the curious. */
 export interface FrameTiming {
@@ -46,6 +51,11 @@ export class Viewport implements ViewControls {
   readonly timing: FrameTiming = { update: 0, render: 0 };
   /** A scene camera to look through, or null for the viewport's own camera. */
   lookThrough: number | null = null;
+  /**
+   * Hears a click of the right button (without Alt, not during a drag or a navigation): on an object (its id) or on
+   * empty space (null), at client pixels. The editor opens its context menu there.
+   */
+  onContextMenu: ((objectId: number | null, clientX: number, clientY: number) => void) | null = null;
   private readonly sceneCamera = new PerspectiveCamera(CAMERA_LENS.fov, 1, CAMERA_LENS.near, CAMERA_LENS.far);
   private readonly motionPaths = new MotionPathView();
   private grid!: GridHelper;
@@ -72,6 +82,7 @@ export class Viewport implements ViewControls {
     this.navigator = new CameraNavigator(this.renderer.domElement, () => this.requestRender());
     this.manipulator = new Manipulator(this.navigator.camera, this.renderer.domElement, this.scene3d, session, this.views, () => this.requestRender());
     this.listenForPicks();
+    this.listenForFrameSteps();
     this.unsubscribe.push(
       session.subscribe(() => this.sync()),
       session.subscribeFrame(() => this.requestRender()),
@@ -113,6 +124,19 @@ export class Viewport implements ViewControls {
   setLookThrough(cameraId: number | null): void {
     this.lookThrough = cameraId;
     this.requestRender();
+  }
+
+  /**
+   * Starts a move, rotation or scale of the selected visible objects that follows the pointer from a client
+   * position (Blender's G, R, S); null when none can be transformed so (cameras and locators neither turn nor scale).
+   */
+  beginTransform(kind: TransformKind, clientX: number, clientY: number): ObjectTransform | null {
+    const ids = this.session
+      .selectedObjects()
+      .filter((o) => o.visible && this.views.has(o.id) && (kind === 'move' || o.usesRotationAndScale))
+      .map((o) => o.id);
+    if (ids.length === 0) return null;
+    return new ObjectTransform(kind, this.session, this.views, ids, this.activeCamera, this.renderer.domElement, clientX, clientY);
   }
 
   /** Frames the selected objects, or all when none is selected or `all` is set. */
@@ -194,6 +218,7 @@ export class Viewport implements ViewControls {
 
   /** Makes the three.js scene match the session's objects and their properties. */
   private sync(): void {
+    this.navigator.keymap = this.session.keymap;
     const scene = this.session.scene;
     if (scene !== this.boundScene) {
       for (const view of this.views.values()) this.removeView(view);
@@ -269,11 +294,26 @@ export class Viewport implements ViewControls {
   private listenForPicks(): void {
     const element = this.renderer.domElement;
     let down: { x: number; y: number } | null = null;
+    // The right button's menu: a press alone (a second button during a drag comes as a move, never as a press).
+    let menuDown: { x: number; y: number } | null = null;
     element.addEventListener('pointerdown', (e) => {
-      down = e.button === 0 && !e.altKey && !this.manipulator.dragging ? { x: e.clientX, y: e.clientY } : null;
+      const free = !e.altKey && !this.manipulator.dragging && !this.navigator.navigating;
+      down = e.button === 0 && free ? { x: e.clientX, y: e.clientY } : null;
+      menuDown = e.button === 2 && e.buttons === 2 && free ? { x: e.clientX, y: e.clientY } : null;
+    });
+    element.addEventListener('pointermove', (e) => {
+      // Another button joined the press (a chord): it is not a click of the right button any more.
+      if (menuDown && e.buttons !== 2) menuDown = null;
     });
     element.addEventListener('pointerup', (e) => {
-      if (!down || Math.hypot(e.clientX - down.x, e.clientY - down.y) > 4 || this.navigator.navigating) return;
+      const press = menuDown;
+      menuDown = null;
+      if (e.button !== 2 || !press || Math.hypot(e.clientX - press.x, e.clientY - press.y) > CLICK_SLOP) return;
+      if (this.manipulator.dragging || this.navigator.navigating) return;
+      this.onContextMenu?.(this.pick(e.clientX, e.clientY), e.clientX, e.clientY);
+    });
+    element.addEventListener('pointerup', (e) => {
+      if (e.button !== 0 || !down || Math.hypot(e.clientX - down.x, e.clientY - down.y) > CLICK_SLOP || this.navigator.navigating) return;
       down = null;
       const id = this.pick(e.clientX, e.clientY);
       if (e.shiftKey) {
@@ -282,6 +322,17 @@ export class Viewport implements ViewControls {
         this.session.select(id === null ? [] : [id], 'replace');
       }
     });
+  }
+
+  /** Blender's Alt+wheel steps frames (down: the next); it comes before the wheel's zoom. */
+  private listenForFrameSteps(): void {
+    const stepFrames = (e: WheelEvent) => {
+      if (this.session.keymap !== 'blender' || !e.altKey || e.deltaY === 0) return;
+      e.preventDefault();
+      e.stopImmediatePropagation();
+      this.session.stepFrame(e.deltaY > 0 ? 1 : -1);
+    };
+    this.renderer.domElement.addEventListener('wheel', stepFrames, { capture: true, passive: false });
   }
 
   /** The id of the nearest visible object under a client position, or null. */
