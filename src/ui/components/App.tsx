@@ -1,6 +1,6 @@
 import { useCallback, useEffect, useMemo, useRef, useState } from 'react';
 import { Viewport } from '../../viewport/Viewport.js';
-import { actionForKey } from '../../editor/actions.js';
+import { CONTEXT_MENUS, actionForKey } from '../../editor/actions.js';
 import type { UiContext } from '../UiContext.js';
 import { installAutomation } from '../automation.js';
 import { Autosave, type Recoverable, announceTab, recoverable } from '../autosave.js';
@@ -18,12 +18,23 @@ import { NumberQuestion, type Question } from './NumberQuestion.js';
 import { ObjectPanel } from './ObjectPanel.js';
 import { OpeningProgress } from './OpeningProgress.js';
 import { type Popup, PopupMenu } from './PopupMenu.js';
+import { PreferencesDialog } from './PreferencesDialog.js';
+import { followPointerUntilClick } from './followPointer.js';
 import { RecoveryDialog } from './RecoveryDialog.js';
 import { AutosaveNotice } from './AutosaveNotice.js';
 import { Splitter } from './Splitter.js';
 import { Timeline } from './Timeline.js';
 import { ToolBar } from './ToolBar.js';
 import { useFrame, useSession } from './useSession.js';
+
+/** The areas Ctrl+Space maximises: the viewport, or the dock with the graph editor or the dope sheet. */
+type Area = 'viewport' | 'dock';
+
+/** The area under a client position, if it is one that maximises. */
+function areaAt(x: number, y: number): Area | null {
+  const under = document.elementFromPoint(x, y);
+  return under?.closest('.dock') ? 'dock' : under?.closest('.viewport') ? 'viewport' : null;
+}
 
 /** The scene editor: menu, tool bar, viewport, object panel, timeline. */
 export function App({ session }: { session: EditorSession }) {
@@ -38,8 +49,13 @@ export function App({ session }: { session: EditorSession }) {
   const [docked, setDocked] = useState<DockedEditor | null>(null);
   const [popup, setPopup] = useState<Popup | null>(null);
   const [question, setQuestion] = useState<Question | null>(null);
+  const [preferences, setPreferences] = useState(false);
+  const [maximised, setMaximised] = useState<Area | null>(null);
+  /** The object whose name is being typed in the outliner (F2, double-click). */
+  const [renaming, setRenaming] = useState<number | null>(null);
   const pointer = useRef({ x: 200, y: 200 });
   const transforms = useRef<((kind: KeyTransform) => void) | null>(null);
+  const viewportRef = useRef<Viewport | null>(null);
 
   const app: UiContext = useMemo(() => {
     const files = new FileService(session, (title, message) => setError({ title, message }));
@@ -59,19 +75,56 @@ export function App({ session }: { session: EditorSession }) {
       toggleDopeSheet: () => toggle('dopesheet'),
       dopeSheet: new DopeSheetSession(graph),
       transformKeys: (kind: KeyTransform) => transforms.current?.(kind),
-      showPopup: (title, actionIds) => setPopup({ title, actionIds, ...pointer.current }),
+      showPopup: (title, actionIds, at = pointer.current) => setPopup({ title, actionIds, x: at.x, y: at.y }),
       askNumber: (title, text, initial) => new Promise((answer) => setQuestion({ title, question: text, initial, answer })),
+      transformObjects: (kind) => {
+        const transform = viewportRef.current?.beginTransform(kind, pointer.current.x, pointer.current.y);
+        if (!transform) return;
+        followPointerUntilClick(
+          (m) => transform.move(m.clientX, m.clientY),
+          () => transform.commit(),
+          () => transform.cancel(),
+          (e) => transform.key(e),
+        );
+      },
+      renameActive: () => {
+        // The name is typed in the outliner: show it.
+        setMaximised(null);
+        setRenaming(session.selection.active);
+      },
+      showPreferences: () => setPreferences(true),
+      maximised: false,
+      toggleMaximised: () => {
+        const area = areaAt(pointer.current.x, pointer.current.y);
+        setMaximised((current) => (current ? null : area));
+      },
     };
   }, [session]);
   app.viewport = viewport;
   app.graphEditorOpen = docked === 'graph';
   app.dopeSheetOpen = docked === 'dopesheet';
+  // A maximised dock that was closed leaves the layout as it was.
+  const shownMaximised = maximised === 'dock' && !docked ? null : maximised;
+  app.maximised = shownMaximised !== null;
 
   useEffect(() => {
     const v = new Viewport(viewportHost.current!, session);
     app.files.aspectRatio = () => v.aspect;
+    // The right button on an object selects it (keeping a selection it belongs to) and offers what to do with it.
+    v.onContextMenu = (id, x, y) => {
+      if (id === null) {
+        app.showPopup('Add', CONTEXT_MENUS.empty, { x, y });
+        return;
+      }
+      if (!session.selection.has(id)) session.select([id]);
+      app.showPopup(session.scene.object(id)?.name ?? 'Object', CONTEXT_MENUS.object, { x, y });
+    };
+    viewportRef.current = v;
     setViewport(v);
-    return () => v.dispose();
+    return () => {
+      viewportRef.current = null;
+      v.dispose();
+    };
   }, [app, session]);
 
   useEffect(() => {
@@ -96,7 +149,7 @@ export function App({ session }: { session: EditorSession }) {
       const under = document.elementFromPoint(pointer.current.x, pointer.current.y);
       const within = (selector: string) => under?.closest(selector) != null || target.closest(selector) !== null;
       const scope = app.graphEditorOpen && within('.graph-editor') ? 'graph' : app.dopeSheetOpen && within('.dope-sheet') ? 'dopesheet' : undefined;
-      const action = actionForKey(e, scope);
+      const action = actionForKey(e, scope, session.keymap);
       if (!action || action.enabled?.(app) === false) return;
       e.preventDefault();
       action.run(app);
@@ -135,6 +188,7 @@ export function App({ session }: { session: EditorSession }) {
   return (
     <div
       className="app"
+      data-maximised={shownMaximised ?? undefined}
       style={{ '--panel-width': `${panelWidth}px` } as React.CSSProperties}
       onDragOver={(e) => e.preventDefault()}
       onDrop={onDrop}
@@ -146,11 +200,12 @@ export function App({ session }: { session: EditorSession }) {
         <ViewportCorner app={app} />
       </main>
       <Splitter label="Resize object panel" orientation="vertical" size={panelWidth} min={220} max={640} onResize={setPanelWidth} />
-      <ObjectPanel session={session} />
+      <ObjectPanel app={app} renaming={renaming} onRename={setRenaming} />
       {docked && <Dock app={app} editor={docked} onShow={setDocked} transforms={transforms} />}
       <Timeline app={app} />
       {popup && <PopupMenu app={app} popup={popup} onClose={closePopup} />}
-      {help && <HelpOverlay onClose={() => setHelp(false)} />}
+      {help && <HelpOverlay keymap={session.keymap} onClose={() => setHelp(false)} />}
+      {preferences && <PreferencesDialog session={session} onClose={() => setPreferences(false)} />}
       {recovery && (
         <RecoveryDialog
           found={recovery}

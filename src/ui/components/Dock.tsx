@@ -1,3 +1,4 @@
+import { CONTEXT_MENUS } from '../../editor/actions.js';
 import type { UiContext } from '../UiContext.js';
 import { DopeSheet, type KeyTransforms } from './DopeSheet.js';
 import { GraphEditor } from './GraphEditor.js';
@@ -25,7 +26,11 @@ export function Dock({ app, editor, onShow, transforms }: { app: UiContext; edit
           ×
         </button>
       </div>
-      {editor === 'graph' ? <GraphEditor graph={app.graph} /> : <DopeSheet dopeSheet={app.dopeSheet} transforms={transforms} />}
+      {editor === 'graph' ? (
+        <GraphEditor graph={app.graph} onContextMenu={(x, y) => app.showPopup('Keys', CONTEXT_MENUS.keys, { x, y })} />
+      ) : (
+        <DopeSheet dopeSheet={app.dopeSheet} transforms={transforms} />
+      )}
     </div>
   );
 }

@@ -1,71 +1,98 @@
-import { ACTIONS, type Action, MENUS } from '../../editor/actions.js';
+import { ACTIONS, type Action, MENUS, shortcutsOf } from '../../editor/actions.js';
+import type { Keymap } from '../../editor/keymap.js';
 import { Dialog } from './Dialog.js';
 
-/** Every action with its shortcuts, from ACTIONS (the dope sheet's apart: its keys mean other things there); plus the mouse. */
-export function HelpOverlay({ onClose }: { onClose: () => void }) {
+type Rows = readonly (readonly [string, readonly string[]])[];
+
+/** The mouse in the viewport, per keymap (Maya's also answers Blender's middle button). */
+const VIEWPORT_MOUSE: Record<Keymap, Rows> = {
+  maya: [
+    ['Select / add or remove', ['Click', 'Shift+Click']],
+    ['Orbit', ['Alt+Left', 'Middle']],
+    ['Pan', ['Alt+Middle', 'Shift+Middle']],
+    ['Dolly', ['Alt+Right', 'Wheel']],
+    ['Context menu', ['Right click']],
+  ],
+  blender: [
+    ['Select / add or remove', ['Click', 'Shift+Click']],
+    ['Orbit', ['Middle']],
+    ['Pan', ['Shift+Middle']],
+    ['Zoom', ['Wheel', 'Ctrl+Middle']],
+    ['Step frames', ['Alt+Wheel']],
+    ['Context menu', ['Right click']],
+  ],
+};
+
+/** Keys while G, R or S follows the pointer. */
+const MODAL_TRANSFORM: Rows = [
+  ['Keep to an axis (again: free)', ['X', 'Y', 'Z']],
+  ['Type the amount', ['0–9', '.', '-', 'Backspace']],
+  ['Confirm', ['Enter', 'Click']],
+  ['Cancel', ['Escape', 'Right click']],
+];
+
+const GRAPH_MOUSE: Rows = [
+  ['Select keys / add or remove', ['Click', 'Shift+Click']],
+  ['Box select / add / remove', ['Drag', 'Shift+Drag', 'Ctrl+Drag']],
+  ['Move keys / one axis', ['Drag a key', 'Shift']],
+  ['Cancel a drag', ['Escape', 'Right button']],
+  ['Insert a key', ['Ctrl+Click']],
+  ['Scrub', ['Drag the frame line']],
+  ['Pan / zoom', ['Middle', 'Alt+Left', 'Wheel']],
+  ['Context menu', ['Right click']],
+];
+
+const DOPE_SHEET_MOUSE: Rows = [
+  ['Select keys / add or remove', ['Click', 'Shift+Click']],
+  ['Box select / add / remove', ['Drag', 'Shift+Drag', 'Ctrl+Drag']],
+  ['Select a column (all keys on a frame)', ['Alt+Click']],
+  ['Move keys / without snapping', ['Drag a key', 'Shift']],
+  ['End a transform (G, S, E, Shift+D) / cancel', ['Click', 'Escape', 'Right button']],
+  ['Expand a row / select its keys', ['Click the triangle', 'Click the name']],
+  ['Scrub', ['Drag on the ruler']],
+  ['Scroll / pan / zoom', ['Wheel', 'Shift+Wheel', 'Ctrl+Wheel', 'Middle']],
+];
+
+/**
+ * A cheat sheet of the active keymap: every action with keys there, once, with its keys (from ACTIONS: the editors
+ * of the dock apart, since their keys mean other things over them); then the mouse. Sections flow in columns.
+ */
+export function HelpOverlay({ keymap, onClose }: { keymap: Keymap; onClose: () => void }) {
+  const keyed = ACTIONS.filter((a) => shortcutsOf(a, keymap).length > 0);
+  const rows = (actions: readonly Action[]): Rows => actions.map((a) => [a.label, shortcutsOf(a, keymap)]);
   return (
-    <Dialog title="Keyboard shortcuts" onClose={onClose}>
+    <Dialog title={`Keyboard shortcuts (${keymap === 'maya' ? 'Maya' : 'Blender'} keymap)`} className="help" onClose={onClose}>
       <div className="help-columns">
         {MENUS.map((menu) => (
-          <ShortcutTable key={menu} caption={menu} actions={ACTIONS.filter((a) => a.menu === menu && a.scope !== 'dopesheet')} />
+          <Section key={menu} caption={menu} rows={rows(keyed.filter((a) => a.menu === menu && a.scope === undefined))} />
         ))}
-        <ShortcutTable caption="Dope sheet" actions={ACTIONS.filter((a) => a.scope === 'dopesheet')} />
-        <table>
-          <caption>Mouse in the viewport</caption>
-          <tbody>
-            <tr><td>Select / add or remove</td><td><kbd>Click</kbd> <kbd>Shift+Click</kbd></td></tr>
-            <tr><td>Orbit</td><td><kbd>Alt+Left</kbd> <kbd>Middle</kbd></td></tr>
-            <tr><td>Pan</td><td><kbd>Alt+Middle</kbd> <kbd>Shift+Middle</kbd></td></tr>
-            <tr><td>Dolly</td><td><kbd>Alt+Right</kbd> <kbd>Wheel</kbd></td></tr>
-          </tbody>
-        </table>
-        <table>
-          <caption>Mouse in the graph editor</caption>
-          <tbody>
-            <tr><td>Select keys / add or remove</td><td><kbd>Click</kbd> <kbd>Shift+Click</kbd></td></tr>
-            <tr><td>Box select / add / remove</td><td><kbd>Drag</kbd> <kbd>Shift+Drag</kbd> <kbd>Ctrl+Drag</kbd></td></tr>
-            <tr><td>Move keys / one axis</td><td><kbd>Drag a key</kbd> <kbd>Shift</kbd></td></tr>
-            <tr><td>Cancel a drag</td><td><kbd>Escape</kbd> <kbd>Right button</kbd></td></tr>
-            <tr><td>Insert a key</td><td><kbd>Ctrl+Click</kbd></td></tr>
-            <tr><td>Scrub</td><td><kbd>Drag the frame line</kbd></td></tr>
-            <tr><td>Pan / zoom</td><td><kbd>Middle</kbd> <kbd>Alt+Left</kbd> <kbd>Wheel</kbd></td></tr>
-          </tbody>
-        </table>
-        <table>
-          <caption>Mouse in the dope sheet</caption>
-          <tbody>
-            <tr><td>Select keys / add or remove</td><td><kbd>Click</kbd> <kbd>Shift+Click</kbd></td></tr>
-            <tr><td>Box select / add / remove</td><td><kbd>Drag</kbd> <kbd>Shift+Drag</kbd> <kbd>Ctrl+Drag</kbd></td></tr>
-            <tr><td>Select a column (all keys on a frame)</td><td><kbd>Alt+Click</kbd></td></tr>
-            <tr><td>Move keys / without snapping</td><td><kbd>Drag a key</kbd> <kbd>Shift</kbd></td></tr>
-            <tr><td>End a transform (G, S, E, Shift+D) / cancel</td><td><kbd>Click</kbd> <kbd>Escape</kbd> <kbd>Right button</kbd></td></tr>
-            <tr><td>Expand a row / select its keys</td><td><kbd>Click the triangle</kbd> <kbd>Click the name</kbd></td></tr>
-            <tr><td>Scrub</td><td><kbd>Drag on the ruler</kbd></td></tr>
-            <tr><td>Scroll / pan / zoom</td><td><kbd>Wheel</kbd> <kbd>Shift+Wheel</kbd> <kbd>Ctrl+Wheel</kbd> <kbd>Middle</kbd></td></tr>
-          </tbody>
-        </table>
+        <Section caption="Graph editor (pointer over it)" rows={rows(keyed.filter((a) => a.scope === 'graph'))} />
+        <Section caption="Dope sheet (pointer over it)" rows={rows(keyed.filter((a) => a.scope === 'dopesheet'))} />
+        {keymap === 'blender' && <Section caption="While moving, rotating, scaling" rows={MODAL_TRANSFORM} mouse />}
+        <Section caption="Mouse in the viewport" rows={VIEWPORT_MOUSE[keymap]} mouse />
+        <Section caption="Mouse in the graph editor" rows={GRAPH_MOUSE} mouse />
+        <Section caption="Mouse in the dope sheet" rows={DOPE_SHEET_MOUSE} mouse />
       </div>
-      <form method="dialog">
+      <form method="dialog" className="buttons">
         <button type="submit">Close</button>
       </form>
     </Dialog>
   );
 }
 
-/** The actions that have shortcuts, each with its keys; nothing when none has one. */
-function ShortcutTable({ caption, actions }: { caption: string; actions: readonly Action[] }) {
-  const shown = actions.filter((a) => a.shortcuts);
-  if (shown.length === 0) return null;
+/** One table of the sheet; nothing when it has no rows. `mouse`: not actions, so the tests of the action rows skip it. */
+function Section({ caption, rows, mouse = false }: { caption: string; rows: Rows; mouse?: boolean }) {
+  if (rows.length === 0) return null;
   return (
-    <table>
+    <table className={mouse ? 'mouse' : 'actions'}>
       <caption>{caption}</caption>
       <tbody>
-        {shown.map((a) => (
-          <tr key={a.id}>
-            <td>{a.label}</td>
+        {rows.map(([label, keys]) => (
+          <tr key={label}>
+            <th scope="row">{label}</th>
             <td>
-              {a.shortcuts!.map((s) => (
-                <kbd key={s}>{s}</kbd>
+              {keys.map((k) => (
+                <kbd key={k}>{k}</kbd>
               ))}
             </td>
           </tr>

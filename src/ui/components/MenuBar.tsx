@@ -1,5 +1,5 @@
 import { Fragment, useEffect, useState } from 'react';
-import { ACTIONS, MENUS, inMenu } from '../../editor/actions.js';
+import { ACTIONS, MENUS, inMenu, shortcutsOf } from '../../editor/actions.js';
 import type { UiContext } from '../UiContext.js';
 import { type RecentFile, recentFiles } from '../recentFiles.js';
 import { useSession } from './useSession.js';
@@ -54,7 +54,7 @@ export function MenuBar({ app }: { app: UiContext }) {
                     >
                       <span className="check" aria-hidden="true">{checked ? '✓' : ''}</span>
                       <span className="label">{a.label}</span>
-                      <span className="shortcut">{a.shortcuts?.[0] ?? ''}</span>
+                      <span className="shortcut">{shortcutsOf(a, app.session.keymap)[0] ?? ''}</span>
                     </button>
                   </Fragment>
                 );

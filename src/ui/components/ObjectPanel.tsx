@@ -1,7 +1,8 @@
-import { useRef } from 'react';
+import { useRef, useState } from 'react';
 import { SetObjectPropertiesCommand } from '../../core/commands/ObjectCommands.js';
 import type { ObjectProperties, SceneObject } from '../../core/SceneObject.js';
 import { ROTATION_ORDERS, type RotationOrder, type Vec3 } from '../../core/types.js';
+import { type AppContext, CONTEXT_MENUS } from '../../editor/actions.js';
 import type { EditDrag } from '../../editor/EditDrag.js';
 import type { EditorSession } from '../../editor/EditorSession.js';
 import { NumberField } from './NumberField.js';
@@ -14,19 +15,24 @@ const VECTORS = [
 ] as const;
 const AXES = ['X', 'Y', 'Z'] as const;
 
-/** The outliner and the properties of the active object, with a key button per channel and per vector. */
-export function ObjectPanel({ session }: { session: EditorSession }) {
+/**
+ * The outliner and the properties of the active object, with a key button per channel and per vector. `renaming` is
+ * the object whose name is typed in its row (F2 or a double-click); `onRename` starts that, or ends it with null.
+ */
+export function ObjectPanel({ app, renaming, onRename }: { app: AppContext; renaming: number | null; onRename: (id: number | null) => void }) {
+  const { session } = app;
   useSession(session);
   const active = session.selection.active === null ? undefined : session.scene.object(session.selection.active);
   return (
     <aside className="panel" aria-label="Object panel">
-      <Outliner session={session} />
+      <Outliner app={app} renaming={renaming} onRename={onRename} />
       {active ? <Properties session={session} object={active} /> : <p className="hint">Select an object to edit it.</p>}
     </aside>
   );
 }
 
-function Outliner({ session }: { session: EditorSession }) {
+function Outliner({ app, renaming, onRename }: { app: AppContext; renaming: number | null; onRename: (id: number | null) => void }) {
+  const { session } = app;
   return (
     <section>
       <h2>Objects</h2>
@@ -38,12 +44,51 @@ function Outliner({ session }: { session: EditorSession }) {
             aria-selected={session.selection.has(o.id)}
             className={`${session.selection.has(o.id) ? 'selected' : ''} ${o.visible ? '' : 'hidden-object'}`}
             onClick={(e) => session.select([o.id], e.shiftKey ? 'toggle' : 'replace')}
+            onDoubleClick={() => onRename(o.id)}
+            onContextMenu={(e) => {
+              e.preventDefault();
+              if (!session.selection.has(o.id)) session.select([o.id]);
+              app.showPopup(o.name, CONTEXT_MENUS.object, { x: e.clientX, y: e.clientY });
+            }}
           >
-            <span className="type">{o.type}</span> {o.name}
+            <span className="type">{o.type}</span>{' '}
+            {renaming === o.id ? <RenameField session={session} object={o} onDone={() => onRename(null)} /> : o.name}
           </li>
         ))}
       </ul>
     </section>
+  );
+}
+
+/**
+ * The name of an object being typed, in its row of the outliner: Enter renames it (one undo step), Escape leaves it; a
+ * name that cannot be (empty, too long) is refused with the reason, and the field stays for another try.
+ */
+function RenameField({ session, object, onDone }: { session: EditorSession; object: SceneObject; onDone: () => void }) {
+  const [problem, setProblem] = useState<string | null>(null);
+  return (
+    <span className="rename">
+      <input
+        aria-label={`Rename ${object.name}`}
+        defaultValue={object.name}
+        autoFocus
+        onFocus={(e) => e.currentTarget.select()}
+        onBlur={onDone}
+        onKeyDown={(e) => {
+          e.stopPropagation();
+          if (e.key === 'Escape') onDone();
+          if (e.key !== 'Enter') return;
+          const refused = session.rename(object.id, e.currentTarget.value);
+          if (refused === null) onDone();
+          else setProblem(`Not renamed: ${refused}.`);
+        }}
+      />
+      {problem && (
+        <span role="alert" className="error-message">
+          {problem}
+        </span>
+      )}
+    </span>
   );
 }
 

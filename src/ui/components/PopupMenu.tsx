@@ -1,5 +1,5 @@
 import { useEffect, useRef } from 'react';
-import { ACTIONS, type AppContext } from '../../editor/actions.js';
+import { ACTIONS, type AppContext, shortcutsOf } from '../../editor/actions.js';
 
 export interface Popup {
   title: string;
@@ -8,7 +8,10 @@ export interface Popup {
   y: number;
 }
 
-/** A small menu of actions at the pointer (Blender's T and V menus); Escape or a click elsewhere closes it. */
+/**
+ * A small menu of actions at the pointer (Blender's T and V menus, the right button's menus), each with its key in
+ * the active keymap; Escape or a click elsewhere closes it.
+ */
 export function PopupMenu({ app, popup, onClose }: { app: AppContext; popup: Popup; onClose: () => void }) {
   const element = useRef<HTMLDivElement>(null);
   useEffect(() => {
@@ -26,6 +29,7 @@ export function PopupMenu({ app, popup, onClose }: { app: AppContext; popup: Pop
       className="dropdown popup"
       role="menu"
       aria-label={popup.title}
+      onContextMenu={(e) => e.preventDefault()}
       style={{ left: Math.min(popup.x, window.innerWidth - 220), top: Math.max(0, Math.min(popup.y, window.innerHeight - 40 - 28 * actions.length - 24 * actions.filter((a) => a.group).length)) }}
       onKeyDown={(e) => {
         e.stopPropagation();
@@ -57,6 +61,7 @@ export function PopupMenu({ app, popup, onClose }: { app: AppContext; popup: Pop
         >
           <span className="check" />
           <span className="label">{a.label.replace(/^[^:]+: /, '')}</span>
+          <span className="shortcut">{shortcutsOf(a, app.session.keymap)[0] ?? ''}</span>
         </button>,
       ])}
     </div>

@@ -1,7 +1,7 @@
 import { useEffect, useRef } from 'react';
 import { SetTimeCommand } from '../../core/commands/SetTimeCommand.js';
 import type { AppContext } from '../../editor/actions.js';
-import { ACTIONS } from '../../editor/actions.js';
+import { ACTIONS, shortcutsOf } from '../../editor/actions.js';
 import type { EditorSession } from '../../editor/EditorSession.js';
 import type { GraphSession } from '../../editor/GraphSession.js';
 import { NumberField } from './NumberField.js';
@@ -42,7 +42,7 @@ export function Timeline({ app }: { app: AppContext }) {
           const a = action(id);
           const label = id === 'play' ? (playback.playing ? 'Pause' : 'Play') : a.label;
           return (
-            <button type="button" key={id} aria-label={label} title={`${label} (${a.shortcuts?.[0] ?? ''})`} onClick={() => a.run(app)}>
+            <button type="button" key={id} aria-label={label} title={`${label} (${shortcutsOf(a, session.keymap)[0] ?? ''})`} onClick={() => a.run(app)}>
               {id === 'play' && playback.playing ? '❚❚' : glyph}
             </button>
           );

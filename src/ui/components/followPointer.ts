@@ -42,15 +42,16 @@ export function followPointer(element: HTMLElement, move: (e: PointerEvent) => v
 /**
  * A transform started from the keyboard (G, S, E, Shift+D), as in Blender: `move` follows the pointer, no button
  * held, until a left click or Enter ends it with `end`; the right button or Escape ends it with `cancel`. Other
- * keys do nothing meanwhile: an undo in the middle of a transform would undo beneath it.
+ * keys go to `key` (an axis, a typed number) or do nothing meanwhile: an undo in the middle of a transform would
+ * undo beneath it.
  */
-export function followPointerUntilClick(move: (e: PointerEvent) => void, end: () => void, cancel: () => void): void {
+export function followPointerUntilClick(move: (e: PointerEvent) => void, end: () => void, cancel: () => void, key?: (e: KeyboardEvent) => void): void {
   const moves = oncePerFrame(move);
   const stop = () => {
     moves.stop();
     window.removeEventListener('pointermove', moves.moved, true);
     window.removeEventListener('pointerdown', down, true);
-    window.removeEventListener('keydown', key, true);
+    window.removeEventListener('keydown', typed, true);
   };
   const down = (e: PointerEvent) => {
     // The click ends the transform and does nothing else: it selects nothing under the pointer.
@@ -68,7 +69,7 @@ export function followPointerUntilClick(move: (e: PointerEvent) => void, end: ()
     window.addEventListener('pointerup', () => setTimeout(() => window.removeEventListener('contextmenu', noMenu, true)), { once: true });
     cancel();
   };
-  const key = (e: KeyboardEvent) => {
+  const typed = (e: KeyboardEvent) => {
     if (e.key === 'Shift' || e.key === 'Control' || e.key === 'Alt' || e.key === 'Meta') return;
     e.preventDefault();
     e.stopPropagation();
@@ -79,11 +80,13 @@ export function followPointerUntilClick(move: (e: PointerEvent) => void, end: ()
       moves.flush();
       stop();
       end();
+    } else {
+      key?.(e);
     }
   };
   window.addEventListener('pointermove', moves.moved, true);
   window.addEventListener('pointerdown', down, true);
-  window.addEventListener('keydown', key, true);
+  window.addEventListener('keydown', typed, true);
 }
 
 /**
