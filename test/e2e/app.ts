@@ -12,9 +12,12 @@ export async function startApp(port: number) {
   const browser: Browser = await launchBrowser();
   const errors: string[] = [];
 
-  /** A new page of the editor; `initScript` runs in it before the editor's own scripts (to take a browser API away). */
-  async function open(options: { pickers?: boolean; initScript?: string } = {}): Promise<Page> {
-    const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, acceptDownloads: true });
+  /**
+   * A new page of the editor; `initScript` runs in it before the editor's own scripts (to take a browser API away).
+   * `bypassCSP` lets a test add a script of its own (the accessibility audit's), which the editor's policy refuses.
+   */
+  async function open(options: { pickers?: boolean; initScript?: string; bypassCSP?: boolean } = {}): Promise<Page> {
+    const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, acceptDownloads: true, bypassCSP: options.bypassCSP ?? false });
     if (options.initScript) await context.addInitScript({ content: options.initScript });
     if (!options.pickers) {
       await context.addInitScript(() => {

@@ -15,12 +15,14 @@ const TABS: readonly [DockedEditor, string][] = [
 export function Dock({ app, editor, onShow, transforms }: { app: UiContext; editor: DockedEditor; onShow: (editor: DockedEditor | null) => void; transforms: KeyTransforms }) {
   return (
     <div className="dock">
-      <div className="dock-tabs" role="tablist" aria-label="Docked editor">
-        {TABS.map(([id, label]) => (
-          <button type="button" role="tab" key={id} aria-selected={editor === id} onClick={() => onShow(id)}>
-            {label}
-          </button>
-        ))}
+      <div className="dock-tabs">
+        <div role="tablist" aria-label="Docked editor">
+          {TABS.map(([id, label]) => (
+            <button type="button" role="tab" key={id} aria-selected={editor === id} onClick={() => onShow(id)}>
+              {label}
+            </button>
+          ))}
+        </div>
         <span className="spacer" />
         <button type="button" className="close" aria-label="Close the docked editor" title="Close" onClick={() => onShow(null)}>
           ×

@@ -19,7 +19,7 @@ export const GraphChannelList = memo(
   function GraphChannelList({ graph }: { graph: GraphSession; signature: string }) {
     const objects = graph.objects();
     return (
-      <div className="graph-channels" role="tree" aria-label="Channels">
+      <div className="graph-channels">
         <div className="graph-tools" role="toolbar" aria-label="Graph tools">
           <label title="Key frames snap to whole frames">
             <input type="checkbox" checked={graph.snap} onChange={(e) => graph.set('snap', e.target.checked)} aria-label="Snap to frames" /> Snap
@@ -31,58 +31,74 @@ export const GraphChannelList = memo(
             <input type="checkbox" checked={graph.normalised} onChange={(e) => graph.set('normalised', e.target.checked)} aria-label="Normalised view" /> Norm
           </label>
         </div>
-        {objects.map((o) => (
-          <div key={o.id} role="group" aria-label={o.name}>
-            <div className="graph-object">{o.name}</div>
-            {GROUPS.map((group, g) =>
-              g > 0 && !o.usesRotationAndScale
-                ? null
-                : [0, 1, 2].map((axis) => {
-                    const channel = g * 3 + axis;
-                    const name = channelName(o.id, channel);
-                    const label = `${o.name} ${group} ${'XYZ'[axis]}`;
-                    const shownNow = !graph.hidden.has(name);
-                    const locked = graph.locked.has(name);
-                    const keyed = o.channels[channel]!.keyCount > 0;
-                    return (
-                      <div key={name} className={`graph-channel${graph.active === name ? ' active' : ''}${keyed ? '' : ' unkeyed'}`}>
-                        <button
-                          type="button"
-                          className={`eye${shownNow ? '' : ' off'}`}
-                          aria-label={`Show ${label}`}
-                          aria-pressed={shownNow}
-                          title="Show or hide the curve"
-                          onClick={() => graph.toggleShown(name, false)}
-                        >
-                          ◉
-                        </button>
-                        <button
-                          type="button"
-                          className={`lock${locked ? ' on' : ''}`}
-                          aria-label={`Lock ${label}`}
-                          aria-pressed={locked}
-                          title="Lock: the curve shows but its keys cannot be edited"
-                          onClick={() => graph.toggleLocked(name)}
-                        >
-                          <LockIcon locked={locked} />
-                        </button>
-                        <button
-                          type="button"
+        {/* The tree holds the channels alone: a group per object, an item per channel with its two toggles. */}
+        <div role="tree" aria-label="Channels" aria-multiselectable="true">
+          {objects.map((o) => (
+            <div key={o.id} role="group" aria-label={o.name}>
+              <div className="graph-object">{o.name}</div>
+              {GROUPS.map((group, g) =>
+                g > 0 && !o.usesRotationAndScale
+                  ? null
+                  : [0, 1, 2].map((axis) => {
+                      const channel = g * 3 + axis;
+                      const name = channelName(o.id, channel);
+                      const label = `${o.name} ${group} ${'XYZ'[axis]}`;
+                      const shownNow = !graph.hidden.has(name);
+                      const locked = graph.locked.has(name);
+                      const keyed = o.channels[channel]!.keyCount > 0;
+                      const showOnly = (e: React.MouseEvent | React.KeyboardEvent) => graph.toggleShown(name, !e.shiftKey);
+                      return (
+                        <div
+                          key={name}
                           role="treeitem"
                           aria-selected={shownNow}
                           aria-label={label}
-                          className={`name${shownNow ? '' : ' off'}`}
+                          tabIndex={0}
+                          className={`graph-channel${graph.active === name ? ' active' : ''}${keyed ? '' : ' unkeyed'}`}
                           title="Click: show only this channel; Shift+click: show or hide it"
-                          onClick={(e) => graph.toggleShown(name, !e.shiftKey)}
+                          onClick={showOnly}
+                          onKeyDown={(e) => {
+                            if (e.target !== e.currentTarget || (e.key !== 'Enter' && e.key !== ' ')) return;
+                            e.preventDefault();
+                            showOnly(e);
+                          }}
                         >
-                          {axis === 0 ? group : ''} <span style={{ color: AXIS_COLOURS[axis] }}>{'XYZ'[axis]}</span>
-                        </button>
-                      </div>
-                    );
-                  }),
-            )}
-          </div>
-        ))}
+                          <button
+                            type="button"
+                            className={`eye${shownNow ? '' : ' off'}`}
+                            aria-label={`Show ${label}`}
+                            aria-pressed={shownNow}
+                            title="Show or hide the curve"
+                            onClick={(e) => {
+                              e.stopPropagation();
+                              graph.toggleShown(name, false);
+                            }}
+                          >
+                            ◉
+                          </button>
+                          <button
+                            type="button"
+                            className={`lock${locked ? ' on' : ''}`}
+                            aria-label={`Lock ${label}`}
+                            aria-pressed={locked}
+                            title="Lock: the curve shows but its keys cannot be edited"
+                            onClick={(e) => {
+                              e.stopPropagation();
+                              graph.toggleLocked(name);
+                            }}
+                          >
+                            <LockIcon locked={locked} />
+                          </button>
+                          <span className={`name${shownNow ? '' : ' off'}`}>
+                            {axis === 0 ? group : ''} <span style={{ color: AXIS_COLOURS[axis] }}>{'XYZ'[axis]}</span>
+                          </span>
+                        </div>
+                      );
+                    }),
+              )}
+            </div>
+          ))}
+        </div>
       </div>
     );
   },

@@ -2,6 +2,7 @@ import { Fragment, useEffect, useState } from 'react';
 import { ACTIONS, MENUS, inMenu, shortcutsOf } from '../../editor/actions.js';
 import type { UiContext } from '../UiContext.js';
 import { type RecentFile, recentFiles } from '../recentFiles.js';
+import { ariaKeys } from './ariaKeys.js';
 import { useSession } from './useSession.js';
 
 /** The menu bar, generated from ACTIONS. */
@@ -39,6 +40,7 @@ export function MenuBar({ app }: { app: UiContext }) {
               {ACTIONS.filter((a) => a.menu === menu && inMenu(a, app)).map((a) => {
                 const enabled = a.enabled?.(app) ?? true;
                 const checked = a.checked?.(app);
+                const key = shortcutsOf(a, app.session.keymap)[0];
                 return (
                   <Fragment key={a.id}>
                     {a.separator && <div className="separator" role="separator" />}
@@ -46,6 +48,7 @@ export function MenuBar({ app }: { app: UiContext }) {
                       type="button"
                       role={checked === undefined ? 'menuitem' : 'menuitemcheckbox'}
                       aria-checked={checked}
+                      aria-keyshortcuts={ariaKeys(key)}
                       disabled={!enabled}
                       onClick={() => {
                         setOpen(null);
@@ -54,7 +57,10 @@ export function MenuBar({ app }: { app: UiContext }) {
                     >
                       <span className="check" aria-hidden="true">{checked ? '✓' : ''}</span>
                       <span className="label">{a.label}</span>
-                      <span className="shortcut">{shortcutsOf(a, app.session.keymap)[0] ?? ''}</span>
+                      {/* Named by its label alone; the key is told by aria-keyshortcuts. */}
+                      <span className="shortcut" aria-hidden="true">
+                        {key ?? ''}
+                      </span>
                     </button>
                   </Fragment>
                 );

@@ -1,5 +1,6 @@
 import { useEffect, useRef } from 'react';
 import { ACTIONS, type AppContext, shortcutsOf } from '../../editor/actions.js';
+import { ariaKeys } from './ariaKeys.js';
 
 export interface Popup {
   title: string;
@@ -23,6 +24,7 @@ export function PopupMenu({ app, popup, onClose }: { app: AppContext; popup: Pop
     return () => window.removeEventListener('pointerdown', close);
   }, [onClose]);
   const actions = popup.actionIds.map((id) => ACTIONS.find((a) => a.id === id)!);
+  const keys = actions.map((a) => shortcutsOf(a, app.session.keymap)[0]);
   return (
     <div
       ref={element}
@@ -43,7 +45,7 @@ export function PopupMenu({ app, popup, onClose }: { app: AppContext; popup: Pop
       }}
     >
       <div className="popup-title">{popup.title}</div>
-      {actions.map((a) => [
+      {actions.map((a, i) => [
         a.group && (
           <div key={`${a.id}-group`} className="popup-group" role="presentation">
             {a.group}
@@ -53,6 +55,7 @@ export function PopupMenu({ app, popup, onClose }: { app: AppContext; popup: Pop
           type="button"
           role="menuitem"
           key={a.id}
+          aria-keyshortcuts={ariaKeys(keys[i])}
           disabled={a.enabled?.(app) === false}
           onClick={() => {
             onClose();
@@ -61,7 +64,9 @@ export function PopupMenu({ app, popup, onClose }: { app: AppContext; popup: Pop
         >
           <span className="check" />
           <span className="label">{a.label.replace(/^[^:]+: /, '')}</span>
-          <span className="shortcut">{shortcutsOf(a, app.session.keymap)[0] ?? ''}</span>
+          <span className="shortcut" aria-hidden="true">
+            {keys[i] ?? ''}
+          </span>
         </button>,
       ])}
     </div>

@@ -1,4 +1,5 @@
 import { ACTIONS, type AppContext, shortcutsOf } from '../../editor/actions.js';
+import { ariaKeys } from './ariaKeys.js';
 import { useSession } from './useSession.js';
 
 /**
@@ -17,7 +18,7 @@ export function ToolBar({ app }: { app: AppContext }) {
             type="button"
             key={a.id}
             aria-pressed={checked}
-            aria-keyshortcuts={key}
+            aria-keyshortcuts={ariaKeys(key)}
             className={`${checked ? 'on' : ''} ${a.id === 'auto-key' ? 'record' : ''}`}
             title={`${a.label}${key ? ` (${key})` : ''}`}
             onClick={() => a.run(app)}
