@@ -46,7 +46,7 @@ function headless() {
     session,
     viewport: null,
     files: { newScene: () => {}, open: none, save: none, saveAs: none, exportGltf: none },
-    playback: new Playback(session, { now: () => 0, request: () => {}, cancel: () => {} }),
+    playback: new Playback(session, { now: () => 0, request: () => 0, cancel: () => {} }),
     graph,
     graphEditorOpen: false,
     toggleGraphEditor: () => {},

@@ -14,7 +14,7 @@ const FRAME_LINE_GRIP = 5;
 /**
  * The interpolation editor: the channel list, the curves on a canvas and the value panel of the selected keys.
  * State and edits live in GraphSession; this component turns pointer input into its calls and draws, at most once
- * per animation frame however many changes arrive. A press of the right button alone (not during a drag) selects
+ * per animation frame however many changes arrive. A click of the right button alone (not during a drag) selects
  * the key under it, if it is not selected, and calls `onContextMenu` there (client pixels).
  */
 export function GraphEditor({ graph, onContextMenu }: { graph: GraphSession; onContextMenu: (x: number, y: number) => void }) {
@@ -129,7 +129,11 @@ export function GraphEditor({ graph, onContextMenu }: { graph: GraphSession; onC
     if (e.button === 2) {
       const hit = graph.hitTest(x0, y0);
       if (hit?.kind === 'key' && !graph.selection.has(hit.key.id)) graph.select([hit.key.id], 'replace');
-      onContextMenu(e.clientX, e.clientY);
+      // At the release: the press would close at once a menu that opened with it.
+      const release = (up: PointerEvent) => {
+        if (up.button === 2) onContextMenu(up.clientX, up.clientY);
+      };
+      element.addEventListener('pointerup', release, { once: true });
       return;
     }
     if (e.button !== 0) return;

@@ -23,8 +23,7 @@ export function ToolBar({ app }: { app: AppContext }) {
             title={`${a.label}${key ? ` (${key})` : ''}`}
             onClick={() => a.run(app)}
           >
-            {a.toolbar}
-            {key && <kbd>{key}</kbd>}
+            {a.toolbar} {key && <kbd>{key}</kbd>}
           </button>
         );
       })}
