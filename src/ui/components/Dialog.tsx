@@ -1,11 +1,17 @@
 import { type ReactNode, useEffect, useRef } from 'react';
 
-/** A modal dialog (the native <dialog>, so focus and Escape behave as the platform does). */
+/**
+ * A modal dialog (the native <dialog>, so focus and Escape behave as the platform does). Focus starts on the first
+ * control, or on the one marked `data-initial-focus`.
+ */
 export function Dialog({ title, className, onClose, children }: { title: string; className?: string; onClose: () => void; children: ReactNode }) {
   const ref = useRef<HTMLDialogElement>(null);
   useEffect(() => {
     const dialog = ref.current!;
-    if (!dialog.open) dialog.showModal();
+    if (!dialog.open) {
+      dialog.showModal();
+      dialog.querySelector<HTMLElement>('[data-initial-focus]')?.focus();
+    }
     const close = () => onClose();
     dialog.addEventListener('close', close);
     return () => dialog.removeEventListener('close', close);

@@ -74,7 +74,10 @@ export function HelpOverlay({ keymap, onClose }: { keymap: Keymap; onClose: () =
         <Section caption="Mouse in the dope sheet" rows={DOPE_SHEET_MOUSE} mouse />
       </div>
       <form method="dialog" className="buttons">
-        <button type="submit">Close</button>
+        {/* Focus on Close, not on the sheet: Escape or Enter closes it at once. */}
+        <button type="submit" data-initial-focus>
+          Close
+        </button>
       </form>
     </Dialog>
   );
