@@ -31,6 +31,11 @@ export class History {
     return this.undone.length > 0;
   }
 
+  /** Whether a drag is in progress: another cannot begin until it ends. */
+  get dragging(): boolean {
+    return this.activeDrag !== null;
+  }
+
   get undoLabel(): string | undefined {
     return this.done.at(-1)?.label;
   }

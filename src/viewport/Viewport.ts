@@ -128,9 +128,11 @@ export class Viewport implements ViewControls {
 
   /**
    * Starts a move, rotation or scale of the selected visible objects that follows the pointer from a client
-   * position (Blender's G, R, S); null when none can be transformed so (cameras and locators neither turn nor scale).
+   * position (Blender's G, R, S); null when none can be transformed so (cameras and locators neither turn nor scale)
+   * or another drag is in progress (of a manipulator, of keys).
    */
   beginTransform(kind: TransformKind, clientX: number, clientY: number): ObjectTransform | null {
+    if (this.session.history.dragging) return null;
     const ids = this.session
       .selectedObjects()
       .filter((o) => o.visible && this.views.has(o.id) && (kind === 'move' || o.usesRotationAndScale))

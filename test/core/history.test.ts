@@ -194,11 +194,14 @@ describe('History', () => {
     const start = writeScene(scene);
     const move = (x: number) => new SetObjectPropertiesCommand(create.objectId, { translation: { x, y: 0, z: 0 } });
 
+    expect(history.dragging).toBe(false);
     const drag = history.beginDrag();
     for (let x = 1; x <= 10; x++) drag.update(move(x));
     expect(scene.object(create.objectId)!.translation.x).toBe(10);
+    expect(history.dragging).toBe(true);
     expect(() => history.undo()).toThrow(/drag is in progress/);
     drag.commit();
+    expect(history.dragging).toBe(false);
     expect(history.undoLabel).toBe('Set translation');
     history.undo();
     expect(writeScene(scene)).toBe(start);
@@ -208,6 +211,7 @@ describe('History', () => {
     const cancelled = history.beginDrag();
     cancelled.update(move(99));
     cancelled.cancel();
+    expect(history.dragging).toBe(false);
     expect(scene.object(create.objectId)!.translation.x).toBe(10);
     expect(history.undoLabel).toBe('Set translation');
   });

@@ -155,6 +155,7 @@ describe('Blender habits, with real input', () => {
     await page.keyboard.press('Control+z');
     expect(await translation(page, cube)).toEqual(start);
     expect(await exists(page, cube)).toBe(true);
+    expect(app.errors).toEqual([]);
   });
 
   it('R Z 90 Enter turns about Z; S 2 Enter doubles the scale', async () => {
@@ -190,6 +191,25 @@ describe('Blender habits, with real input', () => {
     // The step to undo is the cube's creation: the grabs left none.
     await page.keyboard.press('Control+z');
     expect(await exists(page, cube)).toBe(false);
+  });
+
+  it('G during a manipulator drag starts nothing: the drag goes on and is one undo step', async () => {
+    const page = await blender();
+    const cube = await newCube(page);
+    const start = await translation(page, cube);
+    const grab = (await pg(page, (p) => p.handlePosition('Y')))!;
+    await page.mouse.move(grab.x, grab.y);
+    await page.mouse.down();
+    await page.mouse.move(grab.x, grab.y - 20, { steps: 3 });
+    await page.keyboard.press('g');
+    await page.mouse.move(grab.x, grab.y - 60, { steps: 3 });
+    await page.mouse.up();
+    const moved = await translation(page, cube);
+    expect(moved[1]).toBeGreaterThan(start[1]!);
+    expect([moved[0], moved[2]]).toEqual([start[0], start[2]]);
+    expect(app.errors).toEqual([]);
+    await page.keyboard.press('Control+z');
+    expect(await translation(page, cube)).toEqual(start);
   });
 
   it('I → Location keys the location at the current frame, and only it; Alt+I deletes the keys there', async () => {
