@@ -31,6 +31,14 @@ export class TransformInput {
     return this.negative ? -value : value;
   }
 
+  /** What a transform of `kind` is doing, for the status line: "Move along X: 2", "Rotate", "Scale: 1.5". */
+  describe(kind: TransformKind): string {
+    const name = { move: 'Move', rotate: 'Rotate', scale: 'Scale' }[kind];
+    const along = this.constraint === null ? '' : ` ${kind === 'rotate' ? 'about' : 'along'} ${this.constraint}`;
+    const typed = this.typed === '' ? '' : `: ${this.typed}`;
+    return `${name}${along}${typed}`;
+  }
+
   /** Reads one key; true when it changed the constraint or the number, false when it means nothing here. */
   key(stroke: KeyStroke): boolean {
     if (stroke.ctrlKey || stroke.metaKey || stroke.altKey) return false;

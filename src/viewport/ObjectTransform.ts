@@ -58,6 +58,11 @@ export class ObjectTransform {
     return true;
   }
 
+  /** What it is doing, for the status line: "Move along X: 2". */
+  describe(): string {
+    return this.input.describe(this.kind);
+  }
+
   commit(): void {
     this.edit.commit();
   }

@@ -150,7 +150,10 @@ describe('Blender habits, with real input', () => {
     expect(await translation(page, cube)).not.toEqual(start);
     await page.keyboard.press('x');
     await page.keyboard.press('2');
+    // What is typed shows over the viewport while the move runs.
+    expect(await page.locator('output.transform-status').textContent()).toBe('Move along X: 2');
     await page.keyboard.press('Enter');
+    expect(await page.locator('output.transform-status').count()).toBe(0);
     expect(await translation(page, cube)).toEqual([start[0]! + 2, start[1], start[2]]);
     await page.keyboard.press('Control+z');
     expect(await translation(page, cube)).toEqual(start);

@@ -195,6 +195,9 @@ describe('TransformInput: what keys mean during G, R, S', () => {
     // Keys that mean nothing here, and Ctrl or Alt with any key, change nothing.
     expect([input.key(stroke('q')), input.key(stroke('Ctrl+z')), input.key(stroke('Backspace'))]).toEqual([false, false, false]);
     expect(input.axis).toBe('Z');
+    expect(input.describe('rotate')).toBe('Rotate about Z');
+    input.key(stroke('3'));
+    expect([input.describe('move'), new TransformInput().describe('scale')]).toEqual(['Move along Z: 3', 'Scale']);
   });
 });
 

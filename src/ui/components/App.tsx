@@ -53,6 +53,8 @@ export function App({ session }: { session: EditorSession }) {
   const [maximised, setMaximised] = useState<Area | null>(null);
   /** The object whose name is being typed in the outliner (F2, double-click). */
   const [renaming, setRenaming] = useState<number | null>(null);
+  /** What a running G, R or S is doing ("Move along X: 2"), shown over the viewport. */
+  const [transforming, setTransforming] = useState<string | null>(null);
   const pointer = useRef({ x: 200, y: 200 });
   const transforms = useRef<((kind: KeyTransform) => void) | null>(null);
   const viewportRef = useRef<Viewport | null>(null);
@@ -80,11 +82,18 @@ export function App({ session }: { session: EditorSession }) {
       transformObjects: (kind) => {
         const transform = viewportRef.current?.beginTransform(kind, pointer.current.x, pointer.current.y);
         if (!transform) return;
+        setTransforming(transform.describe());
+        const end = (finish: () => void) => () => {
+          finish();
+          setTransforming(null);
+        };
         followPointerUntilClick(
           (m) => transform.move(m.clientX, m.clientY),
-          () => transform.commit(),
-          () => transform.cancel(),
-          (e) => transform.key(e),
+          end(() => transform.commit()),
+          end(() => transform.cancel()),
+          (e) => {
+            if (transform.key(e)) setTransforming(transform.describe());
+          },
         );
       },
       renameActive: () => {
@@ -198,6 +207,11 @@ export function App({ session }: { session: EditorSession }) {
       <main className="viewport" aria-label="Viewport">
         <div className="viewport-host" ref={viewportHost} />
         <ViewportCorner app={app} />
+        {transforming && (
+          <output className="transform-status" aria-live="polite">
+            {transforming}
+          </output>
+        )}
       </main>
       <Splitter label="Resize object panel" orientation="vertical" size={panelWidth} min={220} max={640} onResize={setPanelWidth} />
       <ObjectPanel app={app} renaming={renaming} onRename={setRenaming} />
