@@ -63,4 +63,17 @@ describe('accessibility (axe-core, WCAG 2.1 A and AA)', () => {
     await page.getByRole('dialog', { name: 'Export frames' }).waitFor();
     expect(await audit(page)).toEqual([]);
   });
+
+  it('with the help overlay open, and with a context menu open', async () => {
+    const page = await app.open({ bypassCSP: true });
+    await page.keyboard.press('?');
+    await page.getByRole('dialog', { name: /^Keyboard shortcuts/ }).waitFor();
+    expect(await audit(page)).toEqual([]);
+    await page.keyboard.press('Escape');
+    await settle(page);
+    const ball = await pg(page, (p) => p.screenPosition(2)!);
+    await page.mouse.click(ball.x, ball.y - 15, { button: 'right' });
+    await page.getByRole('menu', { name: 'Ball' }).waitFor();
+    expect(await audit(page)).toEqual([]);
+  });
 });

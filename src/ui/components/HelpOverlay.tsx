@@ -62,7 +62,8 @@ export function HelpOverlay({ keymap, onClose }: { keymap: Keymap; onClose: () =
   const rows = (actions: readonly Action[]): Rows => actions.map((a) => [a.label, shortcutsOf(a, keymap)]);
   return (
     <Dialog title={`Keyboard shortcuts (${keymap === 'maya' ? 'Maya' : 'Blender'} keymap)`} className="help" onClose={onClose}>
-      <div className="help-columns">
+      {/* Focusable, so the keyboard scrolls it too. */}
+      <div className="help-columns" role="region" aria-label="Shortcuts" tabIndex={0}>
         {MENUS.map((menu) => (
           <Section key={menu} caption={menu} rows={rows(keyed.filter((a) => a.menu === menu && a.scope === undefined))} />
         ))}
