@@ -40,6 +40,11 @@ function headless(answer: number | null = null): AppContext {
     showExportVideo: () => {},
     showPopup: () => {},
     askNumber: async () => answer,
+    transformObjects: () => {},
+    renameActive: () => {},
+    showPreferences: () => {},
+    maximised: false,
+    toggleMaximised: () => {},
   };
 }
 

@@ -1,3 +1,4 @@
+import { CONTEXT_MENUS } from '../../editor/actions.js';
 import type { UiContext } from '../UiContext.js';
 import { DopeSheet, type KeyTransforms } from './DopeSheet.js';
 import { GraphEditor } from './GraphEditor.js';
@@ -14,18 +15,24 @@ const TABS: readonly [DockedEditor, string][] = [
 export function Dock({ app, editor, onShow, transforms }: { app: UiContext; editor: DockedEditor; onShow: (editor: DockedEditor | null) => void; transforms: KeyTransforms }) {
   return (
     <div className="dock">
-      <div className="dock-tabs" role="tablist" aria-label="Docked editor">
-        {TABS.map(([id, label]) => (
-          <button type="button" role="tab" key={id} aria-selected={editor === id} onClick={() => onShow(id)}>
-            {label}
-          </button>
-        ))}
+      <div className="dock-tabs">
+        <div role="tablist" aria-label="Docked editor">
+          {TABS.map(([id, label]) => (
+            <button type="button" role="tab" key={id} aria-selected={editor === id} onClick={() => onShow(id)}>
+              {label}
+            </button>
+          ))}
+        </div>
         <span className="spacer" />
         <button type="button" className="close" aria-label="Close the docked editor" title="Close" onClick={() => onShow(null)}>
           ×
         </button>
       </div>
-      {editor === 'graph' ? <GraphEditor graph={app.graph} /> : <DopeSheet dopeSheet={app.dopeSheet} transforms={transforms} />}
+      {editor === 'graph' ? (
+        <GraphEditor graph={app.graph} onContextMenu={(x, y) => app.showPopup('Keys', CONTEXT_MENUS.keys, { x, y })} />
+      ) : (
+        <DopeSheet dopeSheet={app.dopeSheet} transforms={transforms} />
+      )}
     </div>
   );
 }

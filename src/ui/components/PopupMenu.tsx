@@ -1,5 +1,6 @@
 import { useEffect, useRef } from 'react';
-import { ACTIONS, type AppContext } from '../../editor/actions.js';
+import { ACTIONS, type AppContext, shortcutsOf } from '../../editor/actions.js';
+import { ariaKeys } from './ariaKeys.js';
 
 export interface Popup {
   title: string;
@@ -8,7 +9,10 @@ export interface Popup {
   y: number;
 }
 
-/** A small menu of actions at the pointer (Blender's T and V menus); Escape or a click elsewhere closes it. */
+/**
+ * A small menu of actions at the pointer (Blender's T and V menus, the right button's menus), each with its key in
+ * the active keymap; Escape or a click elsewhere closes it.
+ */
 export function PopupMenu({ app, popup, onClose }: { app: AppContext; popup: Popup; onClose: () => void }) {
   const element = useRef<HTMLDivElement>(null);
   useEffect(() => {
@@ -20,12 +24,14 @@ export function PopupMenu({ app, popup, onClose }: { app: AppContext; popup: Pop
     return () => window.removeEventListener('pointerdown', close);
   }, [onClose]);
   const actions = popup.actionIds.map((id) => ACTIONS.find((a) => a.id === id)!);
+  const keys = actions.map((a) => shortcutsOf(a, app.session.keymap)[0]);
   return (
     <div
       ref={element}
       className="dropdown popup"
       role="menu"
       aria-label={popup.title}
+      onContextMenu={(e) => e.preventDefault()}
       style={{ left: Math.min(popup.x, window.innerWidth - 220), top: Math.max(0, Math.min(popup.y, window.innerHeight - 40 - 28 * actions.length - 24 * actions.filter((a) => a.group).length)) }}
       onKeyDown={(e) => {
         e.stopPropagation();
@@ -39,7 +45,7 @@ export function PopupMenu({ app, popup, onClose }: { app: AppContext; popup: Pop
       }}
     >
       <div className="popup-title">{popup.title}</div>
-      {actions.map((a) => [
+      {actions.map((a, i) => [
         a.group && (
           <div key={`${a.id}-group`} className="popup-group" role="presentation">
             {a.group}
@@ -49,6 +55,7 @@ export function PopupMenu({ app, popup, onClose }: { app: AppContext; popup: Pop
           type="button"
           role="menuitem"
           key={a.id}
+          aria-keyshortcuts={ariaKeys(keys[i])}
           disabled={a.enabled?.(app) === false}
           onClick={() => {
             onClose();
@@ -57,6 +64,9 @@ export function PopupMenu({ app, popup, onClose }: { app: AppContext; popup: Pop
         >
           <span className="check" />
           <span className="label">{a.label.replace(/^[^:]+: /, '')}</span>
+          <span className="shortcut" aria-hidden="true">
+            {keys[i] ?? ''}
+          </span>
         </button>,
       ])}
     </div>
