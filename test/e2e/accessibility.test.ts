@@ -51,7 +51,7 @@ describe('accessibility (axe-core, WCAG 2.1 A and AA)', () => {
     expect(await audit(page)).toEqual([]);
   });
 
-  it('with a dialog open: Preferences, and Export Frames', async () => {
+  it('with a dialog open: Preferences, Export Frames, Export Video and Render Settings', async () => {
     const page = await app.open({ bypassCSP: true });
     await page.getByRole('menuitem', { name: 'Edit' }).click();
     await page.getByRole('menuitem', { name: 'Preferences…' }).click();
@@ -62,6 +62,15 @@ describe('accessibility (axe-core, WCAG 2.1 A and AA)', () => {
     await page.getByRole('menuitem', { name: 'Export Frames…' }).click();
     await page.getByRole('dialog', { name: 'Export frames' }).waitFor();
     expect(await audit(page)).toEqual([]);
+    await page.getByRole('dialog', { name: 'Export frames' }).getByRole('button', { name: 'Close' }).click();
+    for (const [entry, title] of [['Export Video…', 'Export video'], ['Render Settings…', 'Render settings']]) {
+      await page.getByRole('menuitem', { name: 'Render' }).click();
+      await page.getByRole('menuitem', { name: entry! }).click();
+      await page.getByRole('dialog', { name: title! }).waitFor();
+      expect(await audit(page)).toEqual([]);
+      await page.keyboard.press('Escape');
+      await page.getByRole('dialog', { name: title! }).waitFor({ state: 'detached' });
+    }
   });
 
   it('with the help overlay open, and with a context menu open', async () => {
