@@ -23,8 +23,9 @@ export class History {
 
   constructor(readonly scene: Scene) {}
 
+  /** Whether there is a step to undo: a drag in progress is one (an undo cancels it). */
   get canUndo(): boolean {
-    return this.done.length > 0;
+    return this.done.length > 0 || this.activeDrag !== null;
   }
 
   get canRedo(): boolean {
@@ -77,8 +78,15 @@ export class History {
     this.push(command);
   }
 
+  /**
+   * Undoes the last step. A drag in progress is the step an undo means: it is cancelled, as Escape cancels it, and
+   * nothing before it is undone.
+   */
   undo(): boolean {
-    this.assertNoDrag();
+    if (this.activeDrag) {
+      this.activeDrag.cancel();
+      return true;
+    }
     const command = this.done.pop();
     if (!command) return false;
     command.revert(this.scene);
@@ -87,8 +95,9 @@ export class History {
     return true;
   }
 
+  /** Redoes the last undone step; a drag in progress is cancelled first, as Escape cancels it. */
   redo(): boolean {
-    this.assertNoDrag();
+    this.activeDrag?.cancel();
     const command = this.undone.pop();
     if (!command) return false;
     command.apply(this.scene);
@@ -132,6 +141,7 @@ export class History {
 export class Drag {
   private current: Command | null = null;
   private ended = false;
+  private readonly cancelListeners: (() => void)[] = [];
 
   constructor(
     private readonly scene: Scene,
@@ -159,13 +169,22 @@ export class Drag {
     this.finish(this.current);
   }
 
-  /** Ends the drag and restores the scene as it was at its start. */
+  /** Ends the drag and restores the scene as it was at its start; then the `onCancel` listeners hear of it. */
   cancel(): void {
     this.assertOpen();
     this.current?.revert(this.scene);
     this.current = null;
     this.ended = true;
     this.finish(null);
+    for (const listener of this.cancelListeners) listener();
+  }
+
+  /**
+   * Calls `listener` when the drag is cancelled, by whoever cancels it: its owner (Escape), or an undo pressed in
+   * the middle of it. What follows the pointer for the drag stops there.
+   */
+  onCancel(listener: () => void): void {
+    this.cancelListeners.push(listener);
   }
 
   private assertOpen(): void {

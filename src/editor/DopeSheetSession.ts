@@ -49,6 +49,8 @@ export interface KeyDrag {
   update(pointerFrame: number, fine: boolean): void;
   commit(): void;
   cancel(): void;
+  /** Calls `listener` when the edit is cancelled, by its owner or by an undo in the middle of it. */
+  onCancel(listener: () => void): void;
 }
 
 interface ClipboardEntry {
@@ -460,13 +462,17 @@ export class DopeSheetSession extends Notifier {
     this.message = null;
     const drag = this.session.history.beginDrag();
     let changes = false;
-    const end = (how: 'commit' | 'cancel') => {
-      if (how === 'commit' && changes) {
-        drag.commit();
-      } else {
+    // However it is cancelled (Escape, a click that moved nothing, or an undo in the middle of it).
+    drag.onCancel(() => {
+      restore?.();
+      this.changed();
+    });
+    const commit = () => {
+      if (!changes) {
         drag.cancel();
-        restore?.();
+        return;
       }
+      drag.commit();
       this.changed();
     };
     return {
@@ -484,8 +490,9 @@ export class DopeSheetSession extends Notifier {
         }
         if (this.message !== message) this.changed();
       },
-      commit: () => end('commit'),
-      cancel: () => end('cancel'),
+      commit,
+      cancel: () => drag.cancel(),
+      onCancel: (listener) => drag.onCancel(listener),
     };
   }
 

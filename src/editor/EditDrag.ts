@@ -10,7 +10,13 @@ export class EditDrag {
     private readonly session: EditorSession,
     private readonly drag: Drag,
     private readonly label: string,
-  ) {}
+  ) {
+    // However the drag is cancelled (Escape, or an undo in the middle of it), the values it showed go too.
+    drag.onCancel(() => {
+      this.session.showUnkeyed([], this.unkeyed);
+      this.unkeyed = [];
+    });
+  }
 
   update(edits: readonly ChannelEdit[], properties: readonly PropertyEdit[] = []): void {
     const { command, unkeyed } = this.session.planEdit(edits, this.label, properties);
@@ -25,7 +31,10 @@ export class EditDrag {
 
   cancel(): void {
     this.drag.cancel();
-    this.session.showUnkeyed([], this.unkeyed);
-    this.unkeyed = [];
+  }
+
+  /** Calls `listener` when the drag is cancelled, by its owner or by an undo in the middle of it. */
+  onCancel(listener: () => void): void {
+    this.drag.onCancel(listener);
   }
 }

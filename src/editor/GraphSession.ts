@@ -55,6 +55,8 @@ export interface GraphDrag {
   update(a: number, b: number): void;
   commit(): void;
   cancel(): void;
+  /** Calls `listener` when the drag is cancelled, by its owner or by an undo in the middle of it. */
+  onCancel(listener: () => void): void;
 }
 
 /** Keys of one curve, as a selection or the clipboard holds them. */
@@ -479,15 +481,16 @@ export class GraphSession extends Notifier {
       min = Math.max(min, limits.min);
       max = Math.min(max, limits.max);
     }
-    const drag = this.session.history.beginDrag();
+    const drag = this.beginDrag();
     return {
       update: (dFrame, dValue) => {
         const shift = limitShift(dFrame, min, max, this.snap ? grabbed.frame : null);
         const parts = selected.map(({ curve, ids }) => this.channelCommand('Move keys', curve, (c) => moveKeys(c, ids, shift, dValue / curve.scale)));
         this.updateDrag(drag, new CompositeCommand('Move keys', parts));
       },
-      commit: () => this.endDrag(drag, 'commit'),
-      cancel: () => this.endDrag(drag, 'cancel'),
+      commit: () => this.commitDrag(drag),
+      cancel: () => drag.cancel(),
+      onCancel: (listener) => drag.onCancel(listener),
     };
   }
 
@@ -497,14 +500,15 @@ export class GraphSession extends Notifier {
     this.frozenMaps = new Map([[curve.name, { scale: curve.scale, offset: curve.offset }]]);
     this.moving = new Map([[curve.name, movingKeys(channelOf(curve), new Set([key.id]))]]);
     const length = this.thirds ? 3 : 1;
-    const drag = this.session.history.beginDrag();
+    const drag = this.beginDrag();
     return {
       update: (frame, value) => {
         const tangent = { x: (frame - key.frame) * length, y: (value / curve.scale + curve.offset - key.value) * length };
         this.updateDrag(drag, this.channelCommand('Drag tangent', curve, (c) => setTangent(c, key.id, side, tangent)));
       },
-      commit: () => this.endDrag(drag, 'commit'),
-      cancel: () => this.endDrag(drag, 'cancel'),
+      commit: () => this.commitDrag(drag),
+      cancel: () => drag.cancel(),
+      onCancel: (listener) => drag.onCancel(listener),
     };
   }
 
@@ -518,9 +522,19 @@ export class GraphSession extends Notifier {
     }
   }
 
-  private endDrag(drag: Drag, how: 'commit' | 'cancel'): void {
-    if (how === 'commit') drag.commit();
-    else drag.cancel();
+  /** A drag on the history; however it is cancelled (Escape, or an undo in the middle of it), the drag state goes. */
+  private beginDrag(): Drag {
+    const drag = this.session.history.beginDrag();
+    drag.onCancel(() => this.dragEnded());
+    return drag;
+  }
+
+  private commitDrag(drag: Drag): void {
+    drag.commit();
+    this.dragEnded();
+  }
+
+  private dragEnded(): void {
     this.frozenMaps = null;
     this.moving = null;
     this.changed();

@@ -22,7 +22,8 @@ interface StartState {
 /**
  * Translate, rotate, scale and pivot handles for the selection (three.js TransformControls on a proxy at the
  * active object's pivot). A drag is one edit of the session: every pointer move replaces the previous update,
- * and releasing commits one undo step. With several objects selected all of them move.
+ * and releasing commits one undo step. With several objects selected all of them move. An undo during a drag
+ * cancels it: everything goes back to where it was.
  */
 export class Manipulator {
   readonly controls: TransformControls;
@@ -125,12 +126,23 @@ export class Manipulator {
       };
     });
     const label = { translate: 'Move', rotate: 'Rotate', scale: 'Scale', pivot: 'Move pivot', select: 'Edit' }[this.session.tool];
-    this.start = {
-      states,
-      position: this.proxy.position.clone(),
-      quaternion: this.proxy.quaternion.clone(),
-      edit: this.session.beginEdit(label),
-    };
+    const edit = this.session.beginEdit(label);
+    edit.onCancel(() => this.cancelled());
+    this.start = { states, position: this.proxy.position.clone(), quaternion: this.proxy.quaternion.clone(), edit };
+  }
+
+  /** The drag was cancelled (by an undo): the handles let go and go back to where it began. */
+  private cancelled(): void {
+    const start = this.start;
+    if (!start) return;
+    this.start = null;
+    // TransformControls would follow the pointer until the button is released; not dragging, it only hovers.
+    this.controls.dragging = false;
+    this.proxy.position.copy(start.position);
+    this.proxy.quaternion.copy(start.quaternion);
+    this.proxy.scale.set(1, 1, 1);
+    this.sync();
+    this.onChange();
   }
 
   private update(): void {

@@ -197,7 +197,7 @@ describe('History', () => {
     const drag = history.beginDrag();
     for (let x = 1; x <= 10; x++) drag.update(move(x));
     expect(scene.object(create.objectId)!.translation.x).toBe(10);
-    expect(() => history.undo()).toThrow(/drag is in progress/);
+    expect(() => history.execute(move(3))).toThrow(/drag is in progress/);
     drag.commit();
     expect(history.undoLabel).toBe('Set translation');
     history.undo();
@@ -210,6 +210,46 @@ describe('History', () => {
     cancelled.cancel();
     expect(scene.object(create.objectId)!.translation.x).toBe(10);
     expect(history.undoLabel).toBe('Set translation');
+  });
+
+  it('an undo during a drag cancels the drag and nothing else; a redo cancels it and redoes', () => {
+    const scene = fc.sample(randomScene, { numRuns: 1, seed: 7 })[0]!;
+    const history = new History(scene);
+    const create = new CreateObjectCommand(scene, 'Cube');
+    history.execute(create);
+    const move = (x: number) => new SetObjectPropertiesCommand(create.objectId, { translation: { x, y: 0, z: 0 } });
+    history.execute(move(1));
+    const start = writeScene(scene);
+    const revision = history.revision;
+
+    const drag = history.beginDrag();
+    const heard: string[] = [];
+    drag.onCancel(() => heard.push('cancelled'));
+    drag.update(move(5));
+    expect(history.undo()).toBe(true);
+    expect(heard).toEqual(['cancelled']);
+    expect(writeScene(scene)).toBe(start);
+    // Nothing was done or undone: autosave and the unsaved mark see no change.
+    expect(history.revision).toBe(revision);
+    expect(stackDepths(history)).toEqual({ undo: 2, redo: 0 });
+    expect(history.undoLabel).toBe('Set translation');
+    expect(() => drag.update(move(6))).toThrow(/ended/);
+
+    // With nothing else to undo, an undo still means the drag.
+    const empty = new History(scene);
+    const only = empty.beginDrag();
+    expect(empty.canUndo).toBe(true);
+    only.update(move(7));
+    expect(empty.undo()).toBe(true);
+    expect(writeScene(scene)).toBe(start);
+    expect(empty.canUndo).toBe(false);
+
+    history.undo();
+    const redoing = history.beginDrag();
+    redoing.update(move(8));
+    expect(history.redo()).toBe(true);
+    expect(writeScene(scene)).toBe(start);
+    expect(stackDepths(history)).toEqual({ undo: 2, redo: 0 });
   });
 
   it('a drag update replaces the last one: relative edits do not add up, and a refused update keeps the last shown', () => {

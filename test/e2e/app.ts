@@ -85,3 +85,12 @@ export async function drag(page: Page, from: { x: number; y: number }, to: { x: 
   await page.mouse.up();
   for (const m of modifiers) await page.keyboard.up(m);
 }
+
+/** Where a (frame, value) point of the curves is on the page, from the window the graph editor shows. */
+export async function graphPoint(page: Page, frame: number, value: number): Promise<{ x: number; y: number }> {
+  await settle(page);
+  const canvas = page.getByRole('application', { name: 'Curves' });
+  const box = (await canvas.boundingBox())!;
+  const [f0, f1, v0, v1] = (await canvas.getAttribute('data-view'))!.split(',').map(Number) as [number, number, number, number];
+  return { x: box.x + ((frame - f0) / (f1 - f0)) * box.width, y: box.y + box.height - ((value - v0) / (v1 - v0)) * box.height };
+}

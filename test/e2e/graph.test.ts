@@ -1,6 +1,6 @@
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { drag, pg, settle, startApp } from './app.js';
+import { drag, graphPoint, pg, settle, startApp } from './app.js';
 
 let app: Awaited<ReturnType<typeof startApp>>;
 beforeAll(async () => {
@@ -9,15 +9,6 @@ beforeAll(async () => {
 afterAll(async () => {
   await app?.stop();
 });
-
-/** Where a (frame, value) point of the curves is on the page, from the window the graph editor shows. */
-async function graphPoint(page: Page, frame: number, value: number): Promise<{ x: number; y: number }> {
-  await settle(page);
-  const canvas = page.getByRole('application', { name: 'Curves' });
-  const box = (await canvas.boundingBox())!;
-  const [f0, f1, v0, v1] = (await canvas.getAttribute('data-view'))!.split(',').map(Number) as [number, number, number, number];
-  return { x: box.x + ((frame - f0) / (f1 - f0)) * box.width, y: box.y + box.height - ((value - v0) / (v1 - v0)) * box.height };
-}
 
 type Point = { x: number; y: number };
 

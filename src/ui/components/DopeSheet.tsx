@@ -185,7 +185,7 @@ export function DopeSheet({ dopeSheet, transforms }: { dopeSheet: DopeSheetSessi
     if (!hit.ids.some((id) => selection.has(id))) dopeSheet.select(hit.ids, 'replace');
     const drag = dopeSheet.beginMove(frame);
     let moved = false;
-    followPointer(
+    const stop = followPointer(
       element,
       (m) => {
         const p = at(m);
@@ -204,6 +204,7 @@ export function DopeSheet({ dopeSheet, transforms }: { dopeSheet: DopeSheetSessi
       },
       () => drag.cancel(),
     );
+    drag.onCancel(stop);
   };
 
   return (

@@ -153,12 +153,13 @@ export function GraphEditor({ graph }: { graph: GraphSession }) {
     graph.setActive(hit.curve.name);
     if (hit.kind === 'handle') {
       const drag = graph.beginHandleDrag(hit);
-      followPointer(
+      const stop = followPointer(
         element,
         (m) => drag.update(v.frameAt(m.clientX - rect.left), v.valueAt(m.clientY - rect.top)),
         () => drag.commit(),
         () => drag.cancel(),
       );
+      drag.onCancel(stop);
       return;
     }
 
@@ -168,7 +169,7 @@ export function GraphEditor({ graph }: { graph: GraphSession }) {
     }
     if (!graph.selection.has(hit.key.id)) graph.select([hit.key.id], 'replace');
     const drag = graph.beginKeyDrag(hit.key);
-    followPointer(
+    const stop = followPointer(
       element,
       (m) => {
         const dx = m.clientX - rect.left - x0;
@@ -182,6 +183,7 @@ export function GraphEditor({ graph }: { graph: GraphSession }) {
       () => drag.commit(),
       () => drag.cancel(),
     );
+    drag.onCancel(stop);
   };
 
   return (

@@ -162,8 +162,12 @@ function VectorRow({ session, object, name, first, step }: { session: EditorSess
               step={step}
               onCommit={(value) => session.edit([{ id: object.id, channel: c, value }], `Set ${label}`)}
               onScrub={(value, phase) => {
-                if (phase === 'start') drag.current = session.beginEdit(`Set ${label}`);
-                else if (phase === 'move') drag.current?.update([{ id: object.id, channel: c, value }]);
+                if (phase === 'start') {
+                  const edit = session.beginEdit(`Set ${label}`);
+                  // An undo in the middle of the scrub cancels it: the rest of the scrub changes nothing.
+                  edit.onCancel(() => (drag.current = null));
+                  drag.current = edit;
+                } else if (phase === 'move') drag.current?.update([{ id: object.id, channel: c, value }]);
                 else {
                   drag.current?.commit();
                   drag.current = null;

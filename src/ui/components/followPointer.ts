@@ -1,9 +1,10 @@
 import type { Box } from '../graph/drawGraph.js';
 /**
  * Calls `move` for each pointer move until the button is released, then `end`. With `cancel`, Escape or the right
- * button ends the drag there instead, as in Blender, and calls `cancel`.
+ * button ends the drag there instead, as in Blender, and calls `cancel`. Returns a function that stops following
+ * without calling either (for a drag cancelled elsewhere: by an undo in the middle of it).
  */
-export function followPointer(element: HTMLElement, move: (e: PointerEvent) => void, end?: () => void, cancel?: () => void): void {
+export function followPointer(element: HTMLElement, move: (e: PointerEvent) => void, end?: () => void, cancel?: () => void): () => void {
   const moves = oncePerFrame(move);
   const stop = () => {
     moves.stop();
@@ -37,6 +38,7 @@ export function followPointer(element: HTMLElement, move: (e: PointerEvent) => v
   element.addEventListener('pointerup', up);
   element.addEventListener('pointercancel', up);
   window.addEventListener('keydown', escape, true);
+  return stop;
 }
 
 /**

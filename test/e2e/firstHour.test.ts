@@ -1,0 +1,111 @@
+import type { Page } from 'playwright-core';
+import { afterAll, beforeAll, beforeEach, describe, expect, it } from 'vitest';
+import { graphPoint, pg, settle, startApp } from './app.js';
+
+/**
+ * What a new user met in the first hour with the editor, each driven as they did it: with the mouse and the
+ * keyboard.
+ */
+let app: Awaited<ReturnType<typeof startApp>>;
+beforeAll(async () => {
+  app = await startApp(4331);
+});
+afterAll(async () => {
+  await app?.stop();
+});
+beforeEach(() => {
+  app.errors.length = 0;
+});
+
+/** The bouncing-ball example's ball. */
+const BALL = 2;
+
+/** Whether the Edit menu offers Undo and Redo, read from the menu as the user sees it. */
+async function undoRedo(page: Page): Promise<{ undo: boolean; redo: boolean }> {
+  const edit = page.getByRole('menuitem', { name: 'Edit', exact: true });
+  await edit.click();
+  const menu = page.getByRole('menu', { name: 'Edit' });
+  const state = {
+    undo: await menu.getByRole('menuitem', { name: /^Undo/ }).isEnabled(),
+    redo: await menu.getByRole('menuitem', { name: /^Redo/ }).isEnabled(),
+  };
+  await edit.click();
+  return state;
+}
+
+/** Presses the left button on a handle of the manipulator and moves the pointer in steps, without letting go. */
+async function grabAndMove(page: Page, axis: string, dx: number, dy: number): Promise<{ x: number; y: number }> {
+  await settle(page);
+  const grab = (await pg(page, (p, a) => p.handlePosition(a), axis))!;
+  await page.mouse.move(grab.x, grab.y);
+  await page.mouse.down();
+  for (let i = 1; i <= 6; i++) await page.mouse.move(grab.x + (dx * i) / 6, grab.y + (dy * i) / 6);
+  await settle(page);
+  return grab;
+}
+
+const height = (page: Page) => pg(page, (p, id) => p.shownValue(id, 'TRANSLATE_Y'), BALL);
+
+describe('cancelling a drag', () => {
+  it('Ctrl+Z during a manipulator drag cancels it: no error, the ball where it was, nothing to redo', async () => {
+    const page = await app.open();
+    await pg(page, (p, id) => p.select([id]), BALL);
+    const before = await pg(page, (p) => p.getSceneXML());
+    const y0 = await height(page);
+    const grab = await grabAndMove(page, 'Y', 0, -80);
+    expect(await height(page)).toBeGreaterThan(y0 + 0.5);
+    await page.keyboard.press('Control+z');
+    expect(await height(page)).toBe(y0);
+    // The rest of the gesture moves nothing.
+    await page.mouse.move(grab.x, grab.y - 120);
+    await page.mouse.up();
+    await settle(page);
+    expect(await height(page)).toBe(y0);
+    expect(await pg(page, (p) => p.getSceneXML())).toBe(before);
+    expect(await undoRedo(page)).toEqual({ undo: false, redo: false });
+    expect(app.errors).toEqual([]);
+  });
+
+  it('Ctrl+Z during a graph editor key drag puts the key back, with nothing to redo', async () => {
+    const page = await app.open();
+    await pg(page, (p, id) => p.select([id]), BALL);
+    await page.keyboard.press('g');
+    await page.getByRole('treeitem', { name: 'Ball Translate Y' }).click();
+    const before = await pg(page, (p) => p.getSceneXML());
+    const key = await graphPoint(page, 24, 3);
+    await page.mouse.move(key.x, key.y);
+    await page.mouse.down();
+    for (let i = 1; i <= 5; i++) await page.mouse.move(key.x + i * 6, key.y - i * 12);
+    expect(await pg(page, (p) => p.evaluate(2, 'TRANSLATE_Y', 24))).not.toBe(3);
+    await page.keyboard.press('Control+z');
+    expect(await pg(page, (p) => p.getSceneXML())).toBe(before);
+    await page.mouse.move(key.x, key.y - 90);
+    await page.mouse.up();
+    await settle(page);
+    expect(await pg(page, (p) => p.getSceneXML())).toBe(before);
+    expect(await undoRedo(page)).toEqual({ undo: false, redo: false });
+    expect(app.errors).toEqual([]);
+  });
+
+  it('Ctrl+Z during a dope sheet drag puts the keys back, with nothing to redo', async () => {
+    const page = await app.open();
+    await pg(page, (p, id) => p.select([id]), BALL);
+    await page.keyboard.press('Shift+G');
+    await settle(page);
+    const before = await pg(page, (p) => p.getSceneXML());
+    const diamond = (await pg(page, (p) => p.dopeSheetPoint('Ball', 24)))!;
+    await page.mouse.move(diamond.x, diamond.y);
+    await page.mouse.down();
+    for (let i = 1; i <= 5; i++) await page.mouse.move(diamond.x + i * 8, diamond.y);
+    await settle(page);
+    expect(await pg(page, (p) => p.getSceneXML())).not.toBe(before);
+    await page.keyboard.press('Control+z');
+    expect(await pg(page, (p) => p.getSceneXML())).toBe(before);
+    await page.mouse.move(diamond.x + 80, diamond.y);
+    await page.mouse.up();
+    await settle(page);
+    expect(await pg(page, (p) => p.getSceneXML())).toBe(before);
+    expect(await undoRedo(page)).toEqual({ undo: false, redo: false });
+    expect(app.errors).toEqual([]);
+  });
+});
