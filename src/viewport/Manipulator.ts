@@ -22,8 +22,8 @@ interface StartState {
 /**
  * Translate, rotate, scale and pivot handles for the selection (three.js TransformControls on a proxy at the
  * active object's pivot). A drag is one edit of the session: every pointer move replaces the previous update,
- * and releasing commits one undo step. With several objects selected all of them move. An undo during a drag
- * cancels it: everything goes back to where it was.
+ * and releasing commits one undo step. With several objects selected all of them move. Escape, the right button or
+ * an undo during a drag cancel it, as in the graph editor: everything goes back to where it was.
  */
 export class Manipulator {
   readonly controls: TransformControls;
@@ -32,7 +32,7 @@ export class Manipulator {
 
   constructor(
     camera: Camera,
-    element: HTMLElement,
+    private readonly element: HTMLElement,
     scene: ThreeScene,
     private readonly session: EditorSession,
     private readonly views: Map<number, ObjectView>,
@@ -129,12 +129,27 @@ export class Manipulator {
     const edit = this.session.beginEdit(label);
     edit.onCancel(() => this.cancelled());
     this.start = { states, position: this.proxy.position.clone(), quaternion: this.proxy.quaternion.clone(), edit };
+    window.addEventListener('keydown', this.escape, true);
+    this.element.addEventListener('pointermove', this.secondButton);
   }
 
-  /** The drag was cancelled (by an undo): the handles let go and go back to where it began. */
+  private readonly escape = (e: KeyboardEvent): void => {
+    if (e.key !== 'Escape') return;
+    e.preventDefault();
+    e.stopPropagation();
+    this.start?.edit.cancel();
+  };
+
+  /** The right button pressed during a drag arrives as a move with more buttons down. */
+  private readonly secondButton = (e: PointerEvent): void => {
+    if (e.buttons & 2) this.start?.edit.cancel();
+  };
+
+  /** The drag was cancelled (Escape, the right button, an undo): the handles let go and go back to where it began. */
   private cancelled(): void {
     const start = this.start;
     if (!start) return;
+    this.stopListening();
     this.start = null;
     // TransformControls would follow the pointer until the button is released; not dragging, it only hovers.
     this.controls.dragging = false;
@@ -143,6 +158,11 @@ export class Manipulator {
     this.proxy.scale.set(1, 1, 1);
     this.sync();
     this.onChange();
+  }
+
+  private stopListening(): void {
+    window.removeEventListener('keydown', this.escape, true);
+    this.element.removeEventListener('pointermove', this.secondButton);
   }
 
   private update(): void {
@@ -196,6 +216,7 @@ export class Manipulator {
   private end(): void {
     const start = this.start;
     this.start = null;
+    this.stopListening();
     if (start) start.edit.commit();
     this.sync();
   }

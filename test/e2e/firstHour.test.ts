@@ -66,6 +66,35 @@ describe('cancelling a drag', () => {
     expect(app.errors).toEqual([]);
   });
 
+  it('Escape or the right button during a manipulator drag puts the ball back, with nothing to undo', async () => {
+    const page = await app.open();
+    await pg(page, (p, id) => p.select([id]), BALL);
+    const before = await pg(page, (p) => p.getSceneXML());
+    const y0 = await height(page);
+    let grab = await grabAndMove(page, 'Y', 0, -80);
+    expect(await height(page)).toBeGreaterThan(y0 + 0.5);
+    await page.keyboard.press('Escape');
+    expect(await height(page)).toBe(y0);
+    await page.mouse.move(grab.x, grab.y - 120);
+    await page.mouse.up();
+    expect(await height(page)).toBe(y0);
+
+    grab = await grabAndMove(page, 'Y', 0, -80);
+    expect(await height(page)).toBeGreaterThan(y0 + 0.5);
+    await page.mouse.down({ button: 'right' });
+    await page.mouse.up({ button: 'right' });
+    expect(await height(page)).toBe(y0);
+    await page.mouse.move(grab.x, grab.y - 120);
+    await page.mouse.up();
+    await settle(page);
+    expect(await height(page)).toBe(y0);
+    expect(await pg(page, (p) => p.getSceneXML())).toBe(before);
+    expect(await undoRedo(page)).toEqual({ undo: false, redo: false });
+    // The selection stays; no context menu opened over the viewport.
+    expect(await pg(page, (p) => p.selectedIds())).toEqual([BALL]);
+    expect(app.errors).toEqual([]);
+  });
+
   it('Ctrl+Z during a graph editor key drag puts the key back, with nothing to redo', async () => {
     const page = await app.open();
     await pg(page, (p, id) => p.select([id]), BALL);

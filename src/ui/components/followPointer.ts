@@ -44,7 +44,7 @@ export function followPointer(element: HTMLElement, move: (e: PointerEvent) => v
 /**
  * A transform started from the keyboard (G, S, E, Shift+D), as in Blender: `move` follows the pointer, no button
  * held, until a left click or Enter ends it with `end`; the right button or Escape ends it with `cancel`. Other
- * keys do nothing meanwhile: an undo in the middle of a transform would undo beneath it.
+ * keys do nothing meanwhile.
  */
 export function followPointerUntilClick(move: (e: PointerEvent) => void, end: () => void, cancel: () => void): void {
   const moves = oncePerFrame(move);
