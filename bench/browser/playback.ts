@@ -3,6 +3,11 @@
  * update, and the time for rendering (medians). Also the time from navigation to an interactive editor, the DOM
  * mutations of the panels during playback, and the size of the app's bundle.
  *
+ * The panels follow playback: the frame field and the selected object's fields show every played frame. So the
+ * mutations are told apart by what they change: those on a field or a key button whose text, state or pressed
+ * state changed in that frame show the frame; any other (a write of what was already there, a panel drawn anew)
+ * is waste, and should be none.
+ *
  * Run: npm run build && npm run bench:browser   (uses Debian's Chromium, as the tests do)
  */
 import { readdirSync, readFileSync, statSync } from 'node:fs';
@@ -48,16 +53,51 @@ try {
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
   const interactive = Date.now() - t0;
 
-  await page.evaluate((text) => (window as never as { playground: { loadSceneXML(t: string): boolean } }).playground.loadSceneXML(text), xml);
+  await page.evaluate((text) => {
+    const p = (window as never as { playground: { loadSceneXML(t: string): boolean; select(ids: number[]): void } }).playground;
+    p.loadSceneXML(text);
+    // The first object: the object panel shows its animated fields.
+    p.select([1]);
+  }, xml);
   const result = (await page.evaluate(async (frames) => {
     const p = (window as never as { playground: { frameTiming(): { update: number; render: number }; getFrame(): number } }).playground;
     (document.querySelector('button[aria-label="Play"]') as HTMLButtonElement).click();
     // (No local function declarations in here: the script runner would wrap them in a helper the page lacks.)
     await new Promise((r) => requestAnimationFrame(r));
     await new Promise((r) => requestAnimationFrame(r));
-    // From here on, count DOM changes in the panels (the frame counter in the viewport corner may change).
-    let mutations = 0;
-    const observer = new MutationObserver((records) => (mutations += records.length));
+    // From here on, count DOM changes in the panels (the frame counter in the viewport corner may change). A field
+    // or a key button is one thing shown: what it shows is its text, its input's text, its classes and state.
+    // (Methods, not arrow functions in constants: those the script runner would wrap in a helper too.)
+    const shown = {
+      by(node: Node): Element {
+        const element = node instanceof Element ? node : node.parentElement!;
+        return element.closest('.number-field, button') ?? element;
+      },
+      looks(element: Element): string {
+        const inputs = [...element.querySelectorAll('input')].map((i) => `${i.value} ${i.dataset.state}`);
+        return [element.textContent, element.className, element.getAttribute('aria-pressed'), ...inputs].join('|');
+      },
+    };
+    const before = new Map<Element, string>();
+    for (const element of document.querySelectorAll('.panel .number-field, .panel button, .timeline-controls .number-field, .timeline-controls button')) {
+      before.set(element, shown.looks(element));
+    }
+    let showing = 0;
+    let waste = 0;
+    const observer = new MutationObserver((records) => {
+      // The records of one commit of the panels: at most one a frame drawn.
+      const changed = new Map<Element, boolean>();
+      for (const record of records) {
+        const element = shown.by(record.target);
+        if (!changed.has(element)) {
+          const now = shown.looks(element);
+          changed.set(element, before.get(element) !== now);
+          before.set(element, now);
+        }
+        if (changed.get(element)) showing++;
+        else waste++;
+      }
+    });
     for (const selector of ['.panel', '.timeline-controls', '.menubar', '.toolbar']) {
       observer.observe(document.querySelector(selector)!, { subtree: true, childList: true, attributes: true, characterData: true });
     }
@@ -77,9 +117,9 @@ try {
     }
     observer.disconnect();
     (document.querySelector('button[aria-label="Pause"]') as HTMLButtonElement).click();
-    return { samples, mutations };
-  }, 60)) as { samples: { update: number; render: number; interval: number }[]; mutations: number };
-  const { samples, mutations } = result;
+    return { samples, showing, waste };
+  }, 60)) as { samples: { update: number; render: number; interval: number }[]; showing: number; waste: number };
+  const { samples, showing, waste } = result;
 
   const assets = 'dist/app/assets';
   const gzip = readdirSync(assets)
@@ -91,7 +131,7 @@ try {
   console.log(`evaluation + update   median ${median(samples.map((s) => s.update)).toFixed(2)} ms per frame`);
   console.log(`rendering (CPU side)  median ${median(samples.map((s) => s.render)).toFixed(2)} ms per frame`);
   console.log(`frame to frame        median ${median(samples.map((s) => s.interval)).toFixed(1)} ms (software rendering, no GPU)`);
-  console.log(`DOM changes in the panels during playback: ${mutations}`);
+  console.log(`DOM changes in the panels during playback: ${waste}, besides ${showing} on fields and key buttons whose text or state changed`);
   console.log(`navigation to interactive editor with the example: ${interactive} ms`);
   console.log(`bundle: ${(raw / 1024).toFixed(0)} KiB, ${(gzip / 1024).toFixed(0)} KiB gzip`);
 } finally {

@@ -138,3 +138,41 @@ describe('cancelling a drag', () => {
     expect(app.errors).toEqual([]);
   });
 });
+
+describe('playback', () => {
+  it('the frame field and the object panel show the played frame while playing, and its key state', async () => {
+    const page = await app.open();
+    await pg(page, (p, id) => p.select([id]), BALL);
+    const keys = await pg(page, (p, id) => p.keyFrames(id, 'TRANSLATE_Y'), BALL);
+    await page.keyboard.press('Space');
+    await expect.poll(() => pg(page, (p) => p.getFrame())).toBeGreaterThan(3);
+    // Read in one go, as a look at the screen does: the fields against the session at the same moment.
+    const seen = [];
+    for (let i = 0; i < 3; i++) {
+      seen.push(
+        await pg(page, (p) => {
+          const field = (name: string) => document.querySelector(`input[aria-label="${name}"]`) as HTMLInputElement;
+          return {
+            playing: p.isPlaying(),
+            frame: p.getFrame(),
+            frameField: field('Current frame').value,
+            height: p.shownValue(2, 'TRANSLATE_Y'),
+            heightField: field('Translate Y').value,
+            heightState: field('Translate Y').dataset.state,
+          };
+        }),
+      );
+      await settle(page);
+    }
+    for (const s of seen) {
+      expect(s.playing).toBe(true);
+      expect(s.frameField).toBe(String(s.frame));
+      expect(Number(s.heightField)).toBeCloseTo(s.height, 3);
+      expect(s.heightState).toBe(keys.includes(s.frame) ? 'keyed' : 'animated');
+    }
+    await page.keyboard.press('Space');
+    const paused = await pg(page, (p) => p.getFrame());
+    expect(await page.getByRole('spinbutton', { name: 'Current frame' }).inputValue()).toBe(String(paused));
+    expect(app.errors).toEqual([]);
+  });
+});

@@ -1,4 +1,4 @@
-import { useEffect, useRef, useState } from 'react';
+import { useRef, useState } from 'react';
 import { MAX_VALUE } from '../../core/limits.js';
 
 interface Props {
@@ -27,23 +27,22 @@ const STATE_TEXT: Record<string, string> = {
 /**
  * A numeric field as in 3D tools: type a value and press Enter, drag the grip to scrub, arrow keys step
  * (Shift: ten steps). Escape restores the value.
+ *
+ * Rendered at every played frame by the fields that follow the frame: what it writes into the page (the text, the
+ * value read out, the state) changes only when the text shown or the state does, and none of it while it is typed in.
  */
 export function NumberField({ label, value, state = 'static', step = 0.1, max = MAX_VALUE, disabled, mixed = false, onScrub, onCommit }: Props) {
   const clamp = (x: number) => Math.max(-max, Math.min(max, x));
-  const shown = mixed ? '' : format(value);
+  const shown = mixed ? '' : fieldText(value);
+  // What is typed, while the field has the focus; otherwise the field shows the value.
   const [text, setText] = useState(shown);
   const [editing, setEditing] = useState(false);
   const scrub = useRef<{ x: number; start: number; moved: boolean } | null>(null);
-
-  useEffect(() => {
-    if (!editing) setText(shown);
-  }, [shown, editing]);
 
   const commitText = () => {
     setEditing(false);
     const parsed = clamp(Number(text.trim()));
     if (text.trim() !== '' && Number.isFinite(parsed) && (mixed || parsed !== value)) onCommit(parsed);
-    else setText(shown);
   };
 
   return (
@@ -76,13 +75,14 @@ export function NumberField({ label, value, state = 'static', step = 0.1, max = 
         inputMode="decimal"
         role="spinbutton"
         aria-label={label}
-        aria-valuenow={value}
+        aria-valuenow={mixed ? undefined : Number(shown)}
         aria-description={mixed ? 'mixed values' : STATE_TEXT[state]}
         placeholder={mixed ? '—' : undefined}
         data-state={state}
         disabled={disabled}
-        value={text}
+        value={editing ? text : shown}
         onFocus={(e) => {
+          setText(shown);
           setEditing(true);
           e.currentTarget.select();
         }}
@@ -99,7 +99,7 @@ export function NumberField({ label, value, state = 'static', step = 0.1, max = 
             // A step stops at the largest value the field takes, rather than stepping past it.
             const next = clamp(round(value + (e.key === 'ArrowUp' ? 1 : -1) * step * (e.shiftKey ? 10 : 1)));
             if (next !== value) onCommit(next);
-            setText(format(next));
+            setText(fieldText(next));
           }
           e.stopPropagation();
         }}
@@ -113,6 +113,7 @@ function round(x: number): number {
   return Math.abs(x) < 1e9 ? Math.round(x * 1e6) / 1e6 : x;
 }
 
-function format(x: number): string {
+/** The text a field shows for a value: to a thousandth. */
+export function fieldText(x: number): string {
   return Math.abs(x) < 1e9 ? String(Math.round(x * 1000) / 1000) : String(x);
 }

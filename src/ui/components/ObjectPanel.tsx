@@ -4,8 +4,8 @@ import type { ObjectProperties, SceneObject } from '../../core/SceneObject.js';
 import { ROTATION_ORDERS, type RotationOrder, type Vec3 } from '../../core/types.js';
 import type { EditDrag } from '../../editor/EditDrag.js';
 import type { EditorSession } from '../../editor/EditorSession.js';
-import { NumberField } from './NumberField.js';
-import { useSession } from './useSession.js';
+import { NumberField, fieldText } from './NumberField.js';
+import { useFrameShown, useSession } from './useSession.js';
 
 const VECTORS = [
   { name: 'Translate', first: 0, step: 0.1 },
@@ -129,11 +129,11 @@ function Properties({ session, object }: { session: EditorSession; object: Scene
   );
 }
 
+/** A vector's three channels, with a key button for all three. */
 function VectorRow({ session, object, name, first, step }: { session: EditorSession; object: SceneObject; name: string; first: number; step: number }) {
-  const drag = useRef<EditDrag | null>(null);
   const channels = [first, first + 1, first + 2];
-  const states = channels.map((c) => session.channelState(object.id, c));
-  const allKeyed = states.every((s) => s === 'keyed');
+  // Follows playback: renders again when the frame has keys on all three channels or stops having them.
+  const allKeyed = useFrameShown(session, () => channels.every((c) => session.channelState(object.id, c) === 'keyed'));
   return (
     <div className="vector" role="group" aria-label={name}>
       <div className="vector-head">
@@ -149,43 +149,54 @@ function VectorRow({ session, object, name, first, step }: { session: EditorSess
           ◆
         </button>
       </div>
-      {channels.map((c, i) => {
-        const label = `${name} ${AXES[i]}`;
-        const keyed = states[i] === 'keyed';
-        return (
-          <div className={`channel axis-${AXES[i]!.toLowerCase()}`} key={c}>
-            <span className="axis">{AXES[i]}</span>
-            <NumberField
-              label={label}
-              value={session.channelValue(object.id, c)}
-              state={states[i]}
-              step={step}
-              onCommit={(value) => session.edit([{ id: object.id, channel: c, value }], `Set ${label}`)}
-              onScrub={(value, phase) => {
-                if (phase === 'start') {
-                  const edit = session.beginEdit(`Set ${label}`);
-                  // An undo in the middle of the scrub cancels it: the rest of the scrub changes nothing.
-                  edit.onCancel(() => (drag.current = null));
-                  drag.current = edit;
-                } else if (phase === 'move') drag.current?.update([{ id: object.id, channel: c, value }]);
-                else {
-                  drag.current?.commit();
-                  drag.current = null;
-                }
-              }}
-            />
-            <button
-              type="button"
-              className={`key-button small ${keyed ? 'on' : ''}`}
-              aria-label={keyed ? `Remove key ${label}` : `Key ${label}`}
-              aria-pressed={keyed}
-              onClick={() => (keyed ? session.unkeyChannels(object.id, [c]) : session.keyChannels(object.id, [c]))}
-            >
-              ◆
-            </button>
-          </div>
-        );
-      })}
+      {channels.map((c, i) => (
+        <ChannelRow key={c} session={session} object={object} channel={c} axis={AXES[i]!} label={`${name} ${AXES[i]}`} step={step} />
+      ))}
+    </div>
+  );
+}
+
+/**
+ * One channel's field and key button. It follows playback, and renders again only in the frames where its text or
+ * its state (animated, on a key, changed) changes: a field whose text stays writes nothing to the page.
+ */
+function ChannelRow(props: { session: EditorSession; object: SceneObject; channel: number; axis: string; label: string; step: number }) {
+  const { session, object, channel: c, axis, label, step } = props;
+  const drag = useRef<EditDrag | null>(null);
+  useFrameShown(session, () => `${fieldText(session.channelValue(object.id, c))} ${session.channelState(object.id, c)}`);
+  const state = session.channelState(object.id, c);
+  const keyed = state === 'keyed';
+  return (
+    <div className={`channel axis-${axis.toLowerCase()}`}>
+      <span className="axis">{axis}</span>
+      <NumberField
+        label={label}
+        value={session.channelValue(object.id, c)}
+        state={state}
+        step={step}
+        onCommit={(value) => session.edit([{ id: object.id, channel: c, value }], `Set ${label}`)}
+        onScrub={(value, phase) => {
+          if (phase === 'start') {
+            const edit = session.beginEdit(`Set ${label}`);
+            // An undo in the middle of the scrub cancels it: the rest of the scrub changes nothing.
+            edit.onCancel(() => (drag.current = null));
+            drag.current = edit;
+          } else if (phase === 'move') drag.current?.update([{ id: object.id, channel: c, value }]);
+          else {
+            drag.current?.commit();
+            drag.current = null;
+          }
+        }}
+      />
+      <button
+        type="button"
+        className={`key-button small ${keyed ? 'on' : ''}`}
+        aria-label={keyed ? `Remove key ${label}` : `Key ${label}`}
+        aria-pressed={keyed}
+        onClick={() => (keyed ? session.unkeyChannels(object.id, [c]) : session.keyChannels(object.id, [c]))}
+      >
+        ◆
+      </button>
     </div>
   );
 }

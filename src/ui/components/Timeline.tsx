@@ -7,7 +7,7 @@ import type { GraphSession } from '../../editor/GraphSession.js';
 import { NumberField } from './NumberField.js';
 import { MAX_FRAME } from '../../core/limits.js';
 import { crispCanvas, watchCanvasSize } from './crispCanvas.js';
-import { useSession } from './useSession.js';
+import { useFrame, useSession } from './useSession.js';
 
 const CONTROLS: [string, string][] = [
   ['stop', '■'],
@@ -51,7 +51,7 @@ export function Timeline({ app }: { app: AppContext }) {
           ⟳
         </button>
         <label>
-          Frame <NumberField label="Current frame" value={session.frame} step={1} max={MAX_FRAME} onCommit={(f) => session.setFrame(f)} />
+          Frame <CurrentFrame session={session} />
         </label>
         <label>
           Start <NumberField label="Start frame" value={frameStart} step={1} max={MAX_FRAME} onCommit={(f) => setTime({ frameStart: f })} />
@@ -70,6 +70,12 @@ export function Timeline({ app }: { app: AppContext }) {
       <Ruler session={session} graph={app.graph} />
     </footer>
   );
+}
+
+/** The current frame as a field; it follows every played frame (and writes only when the text changes). */
+function CurrentFrame({ session }: { session: EditorSession }) {
+  const frame = useFrame(session);
+  return <NumberField label="Current frame" value={frame} step={1} max={MAX_FRAME} onCommit={(f) => session.setFrame(f)} />;
 }
 
 function Ruler({ session, graph }: { session: EditorSession; graph: GraphSession }) {
