@@ -212,7 +212,9 @@ export function insertKeyOnCurve(channel: Channel, id: number, frame: number, va
   const [px, py] = [lerp(dx, ex), lerp(dy, ey)];
   const inTangent = { x: dx - px, y: dy - py };
   const outTangent = { x: ex - px, y: ey - py };
-  const split = createKeyframe(id, start.frame + px, start.value + py, {
+  // On the frame asked for, exactly: the solve finds x(u) within SOLVE_TOLERANCE of it, and a snapped key on frame
+  // 16 must not be stored at 16.000000000000004. The curve moves by no more than that tolerance.
+  const split = createKeyframe(id, frame, start.value + py, {
     handle: keepsShapeAligned(inTangent, outTangent) ? 'ALIGNED' : 'FREE',
     interpolation: 'BEZIER',
     inTangent,

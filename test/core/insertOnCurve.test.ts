@@ -1,3 +1,4 @@
+import { readFileSync } from 'node:fs';
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { createChannel } from '../../src/core/Channel.js';
@@ -7,6 +8,7 @@ import { insertKeyOnCurve } from '../../src/core/keyEdits.js';
 import { Scene } from '../../src/core/Scene.js';
 import { SceneObject } from '../../src/core/SceneObject.js';
 import { HANDLE_TYPES } from '../../src/core/types.js';
+import { readScene } from '../../src/io/readScene.js';
 
 /** Animation magnitudes: denormal tangents (1e-320) are a different story, checked by the handle tests. */
 const tidy = (x: number) => (Math.abs(x) < 1e-6 ? 0 : x);
@@ -29,6 +31,37 @@ function sceneOf(channel: ReturnType<typeof createChannel>): { scene: Scene; eva
 }
 
 describe('inserting a key on a curve', () => {
+  it('puts the key exactly on the frame asked for, a whole frame or a fraction', () => {
+    fc.assert(
+      fc.property(fc.array(key, { minLength: 2, maxLength: 5 }), fc.integer({ min: 1, max: 999 }), fc.boolean(), (specs, at, whole) => {
+        const keys = specs.map((s, i) =>
+          createKeyframe(i + 1, i * 10, s.value, {
+            handle: s.handle,
+            interpolation: 'BEZIER',
+            inTangent: { x: s.t[0], y: s.t[1] },
+            outTangent: { x: s.t[2], y: s.t[3] },
+          }),
+        );
+        const channel = createChannel('TRANSLATE_X', keys, 'CONSTANT');
+        const span = (keys.length - 1) * 10;
+        const frame = whole ? 1 + (at % (span - 1)) : Math.round(((at / 1000) * span) * 1000) / 1000;
+        if (frame % 10 === 0) return;
+        const before = sceneOf(channel).evaluator;
+        const inserted = insertKeyOnCurve(channel, 99, frame, (f) => before.evaluateChannel(1, 'TRANSLATE_X', f));
+        expect(inserted.keys.find((k) => k.id === 99)!.frame).toBe(frame);
+      }),
+      { numRuns: 500 },
+    );
+    // The bouncing ball's height, which the solve alone put at 9.000000000004562, 16.000000000000014 and so on.
+    const scene = readScene(readFileSync('examples/bouncing-ball.apg.xml', 'utf8'));
+    const evaluator = new Evaluator(scene);
+    const height = scene.requireObject(2).channel('TRANSLATE_Y');
+    for (let frame = 1; frame < 48; frame++) {
+      const inserted = insertKeyOnCurve(height, 999, frame, (f) => evaluator.evaluateChannel(2, 'TRANSLATE_Y', f));
+      expect(inserted.keys.map((k) => k.frame)).toContain(frame);
+    }
+  });
+
   it('keeps the curve: values at 50 frames between the keys are unchanged, for every handle type and overshooting tangents', () => {
     fc.assert(
       fc.property(fc.array(key, { minLength: 2, maxLength: 5 }), fc.double({ min: 0.01, max: 0.99, noNaN: true }), fc.nat(), (specs, where, pickSegment) => {

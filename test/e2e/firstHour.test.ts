@@ -176,3 +176,31 @@ describe('playback', () => {
     expect(app.errors).toEqual([]);
   });
 });
+
+/** The editor with the ball selected and the graph editor showing its height curve alone. */
+async function ballHeightCurve(): Promise<Page> {
+  const page = await app.open();
+  await pg(page, (p, id) => p.select([id]), BALL);
+  await page.keyboard.press('g');
+  await page.getByRole('treeitem', { name: 'Ball Translate Y' }).click();
+  await settle(page);
+  return page;
+}
+
+async function ctrlClick(page: Page, at: { x: number; y: number }): Promise<void> {
+  await page.keyboard.down('Control');
+  await page.mouse.click(at.x, at.y);
+  await page.keyboard.up('Control');
+}
+
+describe('the graph editor', () => {
+  it('with Snap on, Ctrl+click on the curve near frame 16 inserts a key on frame 16 exactly', async () => {
+    const page = await ballHeightCurve();
+    expect(await page.getByRole('checkbox', { name: 'Snap to frames' }).first().isChecked()).toBe(true);
+    const value = await pg(page, (p) => p.evaluate(2, 'TRANSLATE_Y', 16.2));
+    // A little off the whole frame, as a hand clicks.
+    await ctrlClick(page, await graphPoint(page, 16.2, value));
+    expect(await pg(page, (p, id) => p.keyFrames(id, 'TRANSLATE_Y'), BALL)).toContain(16);
+    expect(await pg(page, (p) => p.getSceneXML())).toMatch(/<Keyframe Id="\d+" Frame="16" /);
+  });
+});
