@@ -3,6 +3,17 @@ import { type Camera, OrthographicCamera, PerspectiveCamera, Sphere, Spherical, 
 import type { ViewName } from '../editor/actions.js';
 
 /**
+ * What Blender's viewport calls each view in its corner: the front, side and top views are orthographic, and the
+ * side one looks from the right (+X), as Blender's numpad 3 does.
+ */
+export const VIEW_LABELS: Record<ViewName, string> = {
+  perspective: 'User Perspective',
+  front: 'Front Orthographic',
+  side: 'Right Orthographic',
+  top: 'Top Orthographic',
+};
+
+/**
  * The viewport's own camera and how the mouse moves it, in both schemes animators know:
  * Maya: Alt+left orbit, Alt+middle pan, Alt+right or wheel dolly.
  * Blender: middle orbit, Shift+middle pan, Ctrl+middle or wheel zoom.

@@ -18,7 +18,7 @@ import type { Scene } from '../core/Scene.js';
 import type { Vec3 } from '../core/types.js';
 import type { EditorSession } from '../editor/EditorSession.js';
 import type { ViewControls, ViewName } from '../editor/actions.js';
-import { CameraNavigator } from './CameraNavigator.js';
+import { CameraNavigator, VIEW_LABELS } from './CameraNavigator.js';
 import { Manipulator } from './Manipulator.js';
 import { MotionPathView } from './MotionPathView.js';
 import { ObjectView } from './ObjectView.js';
@@ -55,6 +55,7 @@ export class Viewport implements ViewControls {
   private boundScene: Scene | null = null;
   private renderQueued = false;
   private readonly unsubscribe: (() => void)[] = [];
+  private readonly viewListeners = new Set<() => void>();
   private readonly resizeObserver: ResizeObserver;
 
   constructor(
@@ -69,7 +70,11 @@ export class Viewport implements ViewControls {
     container.appendChild(this.renderer.domElement);
     this.scene3d.background = BACKGROUND;
     this.addStage();
-    this.navigator = new CameraNavigator(this.renderer.domElement, () => this.requestRender());
+    this.navigator = new CameraNavigator(this.renderer.domElement, () => {
+      this.requestRender();
+      // Orbiting from the front, side or top view turns it into a perspective one.
+      this.viewChanged();
+    });
     this.manipulator = new Manipulator(this.navigator.camera, this.renderer.domElement, this.scene3d, session, this.views, () => this.requestRender());
     this.listenForPicks();
     this.unsubscribe.push(
@@ -104,15 +109,33 @@ export class Viewport implements ViewControls {
     return this.lookThrough !== null && this.views.has(this.lookThrough) ? this.sceneCamera : this.navigator.camera;
   }
 
+  /** What the view shows, named as Blender's viewport names it: the camera looked through, or "Front Orthographic"… */
+  get viewLabel(): string {
+    const camera = this.lookThrough === null ? undefined : this.session.scene.object(this.lookThrough);
+    return camera ? camera.name : VIEW_LABELS[this.navigator.view];
+  }
+
+  /** Calls `listener` when the view may have changed: another view, another camera, the camera renamed. */
+  subscribeView(listener: () => void): () => void {
+    this.viewListeners.add(listener);
+    return () => this.viewListeners.delete(listener);
+  }
+
   setView(view: ViewName): void {
     this.lookThrough = null;
     this.navigator.setView(view);
     this.manipulator.setCamera(this.navigator.camera);
+    this.viewChanged();
   }
 
   setLookThrough(cameraId: number | null): void {
     this.lookThrough = cameraId;
     this.requestRender();
+    this.viewChanged();
+  }
+
+  private viewChanged(): void {
+    for (const listener of this.viewListeners) listener();
   }
 
   /** Frames the selected objects, or all when none is selected or `all` is set. */
@@ -223,6 +246,8 @@ export class Viewport implements ViewControls {
     // At once, not at the next frame: a click right after a selection change must meet the right handles.
     this.manipulator.sync();
     this.requestRender();
+    // The camera looked through may have been renamed or deleted.
+    this.viewChanged();
   }
 
   private removeView(view: ObjectView): void {

@@ -204,3 +204,32 @@ describe('the graph editor', () => {
     expect(await pg(page, (p) => p.getSceneXML())).toMatch(/<Keyframe Id="\d+" Frame="16" /);
   });
 });
+
+describe('the viewport', () => {
+  it('names the view as Blender does, and drops the camera’s name once the view leaves the camera', async () => {
+    const page = await app.open();
+    const label = page.getByLabel('Active camera');
+    await expect.poll(() => label.textContent()).toBe('User Perspective');
+    for (const [key, name] of [
+      ['0', 'Camera'],
+      ['1', 'Front Orthographic'],
+      ['0', 'Camera'],
+      ['3', 'Right Orthographic'],
+      ['7', 'Top Orthographic'],
+      ['0', 'Camera'],
+      ['5', 'User Perspective'],
+      ['7', 'Top Orthographic'],
+    ] as const) {
+      await page.keyboard.press(key);
+      await expect.poll(() => label.textContent()).toBe(name);
+    }
+    // Orbiting out of the top view (middle button, as in Blender) makes it a perspective view again.
+    const canvas = (await page.locator('.viewport-host canvas').boundingBox())!;
+    await page.mouse.move(canvas.x + canvas.width / 2, canvas.y + canvas.height / 2);
+    await page.mouse.down({ button: 'middle' });
+    for (let i = 1; i <= 5; i++) await page.mouse.move(canvas.x + canvas.width / 2 + i * 10, canvas.y + canvas.height / 2 + i * 6);
+    await page.mouse.up({ button: 'middle' });
+    await expect.poll(() => label.textContent()).toBe('User Perspective');
+    expect(app.errors).toEqual([]);
+  });
+});

@@ -54,7 +54,7 @@ describe('inputs beyond what the editor can do', () => {
     await expect.poll(() => page.getByLabel('Active camera').textContent()).toBe('Camera');
     await page.getByRole('menuitem', { name: 'Edit' }).click();
     await page.getByRole('menuitem', { name: /^Delete/ }).click();
-    await expect.poll(() => page.getByLabel('Active camera').textContent()).toBe('Perspective');
+    await expect.poll(() => page.getByLabel('Active camera').textContent()).toBe('User Perspective');
     expect(app.errors).toEqual([]);
   });
 });

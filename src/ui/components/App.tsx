@@ -1,4 +1,4 @@
-import { useCallback, useEffect, useMemo, useRef, useState } from 'react';
+import { useCallback, useEffect, useMemo, useRef, useState, useSyncExternalStore } from 'react';
 import { Viewport } from '../../viewport/Viewport.js';
 import { actionForKey } from '../../editor/actions.js';
 import type { UiContext } from '../UiContext.js';
@@ -184,16 +184,16 @@ export function App({ session }: { session: EditorSession }) {
   );
 }
 
-/** Frame counter and the camera being looked through; the only view that follows every played frame. */
+/** Frame counter and what the view shows (the camera looked through, or Blender's name of the view). */
 function ViewportCorner({ app }: { app: UiContext }) {
   const frame = useFrame(app.session);
-  useSession(app.session);
-  const id = app.viewport?.lookThrough ?? null;
-  const camera = id === null ? 'Perspective' : (app.session.scene.object(id)?.name ?? 'Camera');
+  const viewport = app.viewport;
+  const subscribe = useCallback((listener: () => void) => viewport?.subscribeView(listener) ?? (() => {}), [viewport]);
+  const view = useSyncExternalStore(subscribe, () => viewport?.viewLabel ?? '');
   return (
     <div className="corner" aria-live="off">
       <span aria-label="Frame counter">Frame {Math.round(frame)}</span>
-      <span aria-label="Active camera">{camera}</span>
+      <span aria-label="Active camera">{view}</span>
     </div>
   );
 }
