@@ -1,5 +1,5 @@
 import { KEY_STRIDE, KeyField, easingAt, interpolationAt } from './Channel.js';
-import { type Ease, easeFunction } from './easing.js';
+import { type Ease, easeFunction, easedSegmentValue } from './easing.js';
 import type { Keyframe } from './Keyframe.js';
 import { EASINGS, EASING_INTERPOLATIONS, isEased } from './types.js';
 
@@ -176,4 +176,51 @@ export function evaluateEased(seg: Float64Array, offset: number, dt: number): nu
   if (dt === 0) return seg[offset + 1]!;
   const ease = EASES[seg[offset + 2]!]!;
   return ease(dt, seg[offset + 1]!, seg[offset + 5]!, seg[offset]!, seg[offset + 3]!, seg[offset + 4]!, seg[offset + 6]!);
+}
+
+/**
+ * Samples per frame, and at least and at most per segment, of an eased segment whose values bound it for framing:
+ * ELASTIC's period is measured in frames (4.1 by default), so its swings come a few frames apart however long
+ * the segment; at eight samples a frame a swing's peak is missed by less than one percent.
+ */
+const EASED_RANGE_SAMPLING = { perFrame: 8, min: 64, max: 4096 } as const;
+
+/**
+ * The lowest and highest values the curve takes from `start` to the next key `end`, overshoot included: exact for
+ * a Bezier (its ends and the turning points of y(u)), sampled for an easing. For framing a view of the curve.
+ */
+export function segmentValueRange(start: Keyframe, end: Keyframe, out: ControlPoints = [0, 0, 0, 0]): { min: number; max: number } {
+  let min = Math.min(start.value, end.value);
+  let max = Math.max(start.value, end.value);
+  if (start.interpolation === 'BEZIER') {
+    const [, y1, , y2] = bezierControlPoints(start, end, out);
+    const y3 = end.value - start.value;
+    // y(u) - y0 = ((c3·u + c2)·u + c1)·u; its turning points solve 3·c3·u² + 2·c2·u + c1 = 0.
+    const [c1, c2, c3] = [3 * y1, 3 * (y2 - 2 * y1), y3 + 3 * (y1 - y2)];
+    const [a, b, c] = [3 * c3, 2 * c2, c1];
+    const roots = Math.abs(a) < 1e-12 ? (b === 0 ? [] : [-c / b]) : quadraticRoots(a, b, c);
+    for (const u of roots) {
+      if (!(u > 0 && u < 1)) continue;
+      const y = start.value + ((c3 * u + c2) * u + c1) * u;
+      min = Math.min(min, y);
+      max = Math.max(max, y);
+    }
+  } else if (isEased(start.interpolation)) {
+    const duration = end.frame - start.frame;
+    const { perFrame, min: fewest, max: most } = EASED_RANGE_SAMPLING;
+    const samples = Math.min(most, Math.max(fewest, Math.ceil(duration * perFrame)));
+    for (let i = 1; i < samples; i++) {
+      const y = easedSegmentValue(start, end, start.frame + (duration * i) / samples);
+      min = Math.min(min, y);
+      max = Math.max(max, y);
+    }
+  }
+  return { min, max };
+}
+
+function quadraticRoots(a: number, b: number, c: number): number[] {
+  const discriminant = b * b - 4 * a * c;
+  if (discriminant < 0) return [];
+  const root = Math.sqrt(discriminant);
+  return [(-b - root) / (2 * a), (-b + root) / (2 * a)];
 }

@@ -1,5 +1,5 @@
 import { Notifier } from './Notifier.js';
-import { ChannelError, DEFAULT_CYCLES, type Channel } from '../core/Channel.js';
+import { ChannelError, DEFAULT_CYCLES, type Channel, keyIndexAtFrame } from '../core/Channel.js';
 import { ChannelCommand } from '../core/commands/ChannelCommand.js';
 import { type Command, CompositeCommand } from '../core/commands/Command.js';
 import { eulerFilter } from '../core/eulerFilter.js';
@@ -23,6 +23,7 @@ import {
   snapKeys,
 } from '../core/keyEdits.js';
 import type { Scene } from '../core/Scene.js';
+import { type ControlPoints, segmentValueRange } from '../core/Segment.js';
 import { type SceneObject, isRotation } from '../core/SceneObject.js';
 import type { Cycles, Extrapolation, HandleType, Interpolation } from '../core/types.js';
 import type { EditorSession } from './EditorSession.js';
@@ -112,6 +113,10 @@ export class GraphSession extends Notifier {
   moving: MovingParts | null = null;
   /** Normalisation frozen during a drag, so the curve under the pointer does not rescale while it moves. */
   private frozenMaps: Map<string, { scale: number; offset: number }> | null = null;
+  /** Whether the view was last framed on all curves (not on the selected keys); see followKeys. */
+  private framedAll = false;
+  /** How many keys the curves had when they were last framed or followed. */
+  private keysFramed = 0;
 
   constructor(readonly session: EditorSession) {
     super();
@@ -293,29 +298,68 @@ export class GraphSession extends Notifier {
   // View.
 
   frameAll(): void {
-    this.fit(this.curves().map((curve) => ({ curve, keys: channelOf(curve).keys })));
+    const curves = this.curves();
+    this.fit(curves.map((curve) => ({ curve, keys: channelOf(curve).keys })));
+    this.framedAll = true;
+    this.keysFramed = keyCount(curves);
   }
 
   /** Frames the selected keys, or all when none is selected. */
   frameSelected(): void {
     const selected = this.selectedKeys();
-    if (selected.length === 0) this.frameAll();
-    else this.fit(selected);
+    if (selected.length === 0) {
+      this.frameAll();
+      return;
+    }
+    this.fit(selected);
+    this.framedAll = false;
   }
 
-  /** Shows the keys with their handles at a third (a loop, not Math.min(...): a spread of 100,000 keys overflows). */
+  /**
+   * Frames all curves again when keys have been added or removed since they were framed, if the view still shows
+   * them as frameAll left it (not panned, zoomed or framed on the selected keys since): a view framed on a first
+   * key widens to show the keys that follow. Never during a drag, which must not move the view under the pointer.
+   * The editor calls it whenever the document may have changed.
+   */
+  followKeys(): void {
+    const keys = keyCount(this.curves());
+    if (keys === this.keysFramed) return;
+    this.keysFramed = keys;
+    if (this.framedAll && this.view.fitted && !this.moving) this.frameAll();
+  }
+
+  /**
+   * Shows the keys, the curve between them (a Bezier's or an easing's overshoot too) and the handles drawn (those of
+   * selected keys, at the length drawn). A loop, not Math.min(...): a spread of 100,000 keys overflows.
+   */
   private fit(groups: readonly CurveKeys[]): void {
     let [f0, f1, v0, v1] = [Infinity, -Infinity, Infinity, -Infinity];
+    const include = (curve: CurveRef, frame: number, value: number) => {
+      f0 = Math.min(f0, frame);
+      f1 = Math.max(f1, frame);
+      const y = screenValue(curve, value);
+      v0 = Math.min(v0, y);
+      v1 = Math.max(v1, y);
+    };
+    const third = this.thirds ? 1 / 3 : 1;
+    const controlPoints: ControlPoints = [0, 0, 0, 0];
     for (const { curve, keys } of groups) {
-      for (const k of keys) {
-        f0 = Math.min(f0, k.frame);
-        f1 = Math.max(f1, k.frame);
-        for (const v of [k.value, k.value + k.inTangent.y / 3, k.value + k.outTangent.y / 3]) {
-          const y = screenValue(curve, v);
-          v0 = Math.min(v0, y);
-          v1 = Math.max(v1, y);
+      const framed = new Set(keys.map((k) => k.id));
+      const all = channelOf(curve).keys;
+      all.forEach((k, i) => {
+        if (!framed.has(k.id)) return;
+        include(curve, k.frame, k.value);
+        if (this.selection.has(k.id)) {
+          include(curve, k.frame + k.inTangent.x * third, k.value + k.inTangent.y * third);
+          include(curve, k.frame + k.outTangent.x * third, k.value + k.outTangent.y * third);
         }
-      }
+        const next = all[i + 1];
+        if (next && framed.has(next.id)) {
+          const { min, max } = segmentValueRange(k, next, controlPoints);
+          include(curve, k.frame, min);
+          include(curve, k.frame, max);
+        }
+      });
     }
     if (f0 > f1) return;
     this.view.fit(f0, f1, v0, v1);
@@ -448,7 +492,9 @@ export class GraphSession extends Notifier {
     const frame = this.snap ? Math.round(rawFrame) : Math.round(rawFrame * 1000) / 1000;
     if (near) {
       const valueAt = (f: number) => this.session.evaluator.evaluateChannel(near.object.id, near.channel, f);
-      this.run('Insert key', [this.channelCommand('Insert key', near, (c, scene) => insertKeyOnCurve(c, scene.allocateId(), frame, valueAt))]);
+      if (this.run('Insert key', [this.channelCommand('Insert key', near, (c, scene) => insertKeyOnCurve(c, scene.allocateId(), frame, valueAt))])) {
+        this.selectKeyAt(near.object.id, near.channel, frame);
+      }
       return;
     }
     // The active channel, or the first curve shown; an unkeyed channel has no curve and takes the value as it is.
@@ -459,9 +505,16 @@ export class GraphSession extends Notifier {
     const curve = curves.find((c) => c.name === name);
     const value = this.view.valueAt(y);
     const real = curve ? value / curve.scale + curve.offset : value;
-    this.run('Insert key', [
-      new ChannelCommand('Insert key', objectId, channel, (c, scene) => insertKey(c, scene.allocateId(), frame, real)),
-    ]);
+    if (this.run('Insert key', [new ChannelCommand('Insert key', objectId, channel, (c, scene) => insertKey(c, scene.allocateId(), frame, real))])) {
+      this.selectKeyAt(objectId, channel, frame);
+    }
+  }
+
+  /** The key just inserted becomes the selection, as in Blender, ready to be dragged or typed into. */
+  private selectKeyAt(objectId: number, channel: number, frame: number): void {
+    const keys = this.session.scene.requireObject(objectId).channels[channel]!;
+    const index = keyIndexAtFrame(keys, frame);
+    if (index >= 0) this.select([keys.keyId(index)], 'replace');
   }
 
   // Drags.
@@ -576,6 +629,10 @@ export class GraphSession extends Notifier {
 }
 
 const IDENTITY = { scale: 1, offset: 0 };
+
+function keyCount(curves: readonly CurveRef[]): number {
+  return curves.reduce((n, curve) => n + channelOf(curve).keyCount, 0);
+}
 
 function channelOf(curve: CurveRef): Channel {
   return curve.object.channels[curve.channel]!;

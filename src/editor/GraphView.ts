@@ -9,6 +9,8 @@ export class GraphView {
   valueMax = 6;
   width = 1;
   height = 1;
+  /** Whether the window is as the last `fit` left it: panning and zooming take it elsewhere. */
+  fitted = false;
 
   x(frame: number): number {
     return ((frame - this.frameStart) / (this.frameEnd - this.frameStart)) * this.width;
@@ -33,6 +35,7 @@ export class GraphView {
 
   /** Moves the window by a drag of (dx, dy) pixels: the content follows the pointer. */
   pan(dx: number, dy: number): void {
+    this.fitted = false;
     const { frames, values } = this.scale;
     this.frameStart -= dx * frames;
     this.frameEnd -= dx * frames;
@@ -42,6 +45,7 @@ export class GraphView {
 
   /** Zooms about a canvas point, which stays where it is; factor < 1 zooms in. */
   zoom(factor: number, x: number, y: number, axis: 'both' | 'frames' | 'values' = 'both'): void {
+    this.fitted = false;
     if (axis !== 'values') {
       const f = this.frameAt(x);
       this.frameStart = f + (this.frameStart - f) * factor;
@@ -63,6 +67,7 @@ export class GraphView {
     this.frameEnd = frame + frames / 2;
     this.valueMin = value - values / 2;
     this.valueMax = value + values / 2;
+    this.fitted = true;
   }
 }
 

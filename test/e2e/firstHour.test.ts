@@ -203,6 +203,110 @@ describe('the graph editor', () => {
     expect(await pg(page, (p, id) => p.keyFrames(id, 'TRANSLATE_Y'), BALL)).toContain(16);
     expect(await pg(page, (p) => p.getSceneXML())).toMatch(/<Keyframe Id="\d+" Frame="16" /);
   });
+
+  it('selects the key a Ctrl+click inserts, as Blender does', async () => {
+    const page = await ballHeightCurve();
+    const key24 = await graphPoint(page, 24, 3);
+    await page.mouse.click(key24.x, key24.y);
+    const value = await pg(page, (p) => p.evaluate(2, 'TRANSLATE_Y', 30));
+    await ctrlClick(page, await graphPoint(page, 30, value));
+    const id = Number((await pg(page, (p) => p.getSceneXML())).match(/<Keyframe Id="(\d+)" Frame="30" /)![1]);
+    expect(await pg(page, (p) => p.selectedKeys())).toEqual([id]);
+    // The value panel shows it, ready to be typed into.
+    expect(await page.getByRole('spinbutton', { name: 'Key frame' }).inputValue()).toBe('30');
+  });
+
+  it('Home frames the whole curve, its overshoot and the handles drawn', async () => {
+    const page = await app.open();
+    // The first key's free handles: the curve rises far above both keys, the left handle reaches before the keys.
+    const xml = (await pg(page, (p) => p.getSceneXML())).replace(
+      '<Keyframe Id="5" Frame="0" Value="4" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>',
+      '<Keyframe Id="5" Frame="0" Value="4" Handle="FREE" Interpolation="BEZIER"><InTangent x="-12" y="12"/><OutTangent x="4" y="8"/></Keyframe>',
+    );
+    expect(await pg(page, (p, text) => p.loadSceneXML(text), xml)).toBe(true);
+    await pg(page, (p, id) => p.select([id]), BALL);
+    await page.keyboard.press('g');
+    await page.getByRole('treeitem', { name: 'Ball Translate Y' }).click();
+    const key0 = await graphPoint(page, 0, 4);
+    await page.mouse.click(key0.x, key0.y);
+    expect(await pg(page, (p) => p.selectedKeys())).toEqual([5]);
+    await page.keyboard.press('Home');
+    await settle(page);
+    const [f0, f1, v0, v1] = (await page.getByRole('application', { name: 'Curves' }).getAttribute('data-view'))!.split(',').map(Number) as number[];
+    const heights = await pg(page, (p) => Array.from({ length: 193 }, (_, i) => p.evaluate(2, 'TRANSLATE_Y', i / 4)));
+    expect(Math.max(...heights)).toBeGreaterThan(5);
+    for (const h of heights) expect(h >= v0! && h <= v1!).toBe(true);
+    // The selected key's left handle, drawn at a third of its length: at frame -4, value 8.
+    expect(f0).toBeLessThan(-4);
+    expect(v1).toBeGreaterThan(8);
+    expect(f1).toBeGreaterThan(48);
+  });
+
+  it('a view framed on one key frames again when more keys arrive, and stays where the user put it', async () => {
+    const page = await app.open();
+    await page.getByRole('menuitem', { name: 'File' }).click();
+    page.once('dialog', (d) => void d.accept());
+    await page.getByRole('menuitem', { name: 'New' }).click();
+    await page.getByRole('menuitem', { name: 'Create' }).click();
+    await page.getByRole('menuitem', { name: 'Cube', exact: true }).click();
+    await page.keyboard.press('g');
+    await page.keyboard.press('k');
+    const view = async () => (await page.getByRole('application', { name: 'Curves' }).getAttribute('data-view'))!.split(',').map(Number) as number[];
+    await settle(page);
+    expect((await view())[1]).toBeLessThan(24);
+    const frame = page.getByRole('spinbutton', { name: 'Current frame' });
+    await frame.fill('24');
+    await frame.press('Enter');
+    const height = page.getByRole('spinbutton', { name: 'Translate Y' });
+    await height.fill('3');
+    await height.press('Enter');
+    await page.keyboard.press('k');
+    await settle(page);
+    const [f0, f1, v0, v1] = await view();
+    expect(f0).toBeLessThan(0);
+    expect(f1).toBeGreaterThan(24);
+    expect(v0).toBeLessThan(1);
+    expect(v1).toBeGreaterThan(3);
+
+    // Panned by the user, the view stays where it is when keys arrive.
+    const canvas = (await page.getByRole('application', { name: 'Curves' }).boundingBox())!;
+    await page.mouse.move(canvas.x + canvas.width / 2, canvas.y + canvas.height / 2);
+    await page.mouse.down({ button: 'middle' });
+    for (let i = 1; i <= 5; i++) await page.mouse.move(canvas.x + canvas.width / 2 - i * 20, canvas.y + canvas.height / 2);
+    await page.mouse.up({ button: 'middle' });
+    await settle(page);
+    const panned = await view();
+    await frame.fill('60');
+    await frame.press('Enter');
+    await page.keyboard.press('k');
+    await settle(page);
+    expect(await view()).toEqual(panned);
+  });
+
+  it('the value panel’s menus are wide enough for their choices (Auto clamped, Ease in and out, Repeat with offset)', async () => {
+    const page = await ballHeightCurve();
+    const key24 = await graphPoint(page, 24, 3);
+    await page.mouse.click(key24.x, key24.y);
+    await page.keyboard.press('Shift+C');
+    await page.getByRole('combobox', { name: 'Key handle' }).selectOption('AUTO_CLAMPED');
+    await page.getByRole('combobox', { name: 'Key interpolation' }).selectOption('ELASTIC');
+    await page.getByRole('combobox', { name: 'Key easing' }).selectOption('EASE_IN_OUT');
+    await page.getByRole('combobox', { name: 'Key cycles before' }).selectOption('REPEAT_OFFSET');
+    // Each menu against the same menu sized by the browser to fit its longest choice.
+    const menus = await page.evaluate(() =>
+      [...document.querySelectorAll<HTMLSelectElement>('.key-panel select')].map((select) => {
+        const fitted = select.cloneNode(true) as HTMLSelectElement;
+        fitted.style.cssText = 'position: absolute; width: auto';
+        select.parentElement!.append(fitted);
+        const needs = fitted.getBoundingClientRect().width;
+        fitted.remove();
+        return { menu: select.getAttribute('aria-label'), shows: select.selectedOptions[0]?.text, width: select.getBoundingClientRect().width, needs };
+      }),
+    );
+    expect(menus.map((m) => m.menu)).toEqual(expect.arrayContaining(['Key handle', 'Key easing', 'Key cycles before']));
+    expect(menus.find((m) => m.menu === 'Key handle')!.shows).toBe('Auto clamped');
+    for (const m of menus) expect(m.width, `${m.menu} (${m.shows})`).toBeGreaterThanOrEqual(m.needs);
+  });
 });
 
 describe('the viewport', () => {

@@ -97,13 +97,15 @@ export function GraphEditor({ graph }: { graph: GraphSession }) {
   }, [session]);
   useEffect(() => requestDraw());
 
-  // Frame the curves when the selection brings new ones.
+  // Frame the curves when the selection brings new ones, and again when keys arrive while the view shows them all.
   const shown = curves.map((c) => c.name).join(',');
   const lastShown = useRef('');
   useEffect(() => {
     if (shown !== lastShown.current) {
       lastShown.current = shown;
       graph.frameAll();
+    } else {
+      graph.followKeys();
     }
   });
 
