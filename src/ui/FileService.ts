@@ -17,6 +17,25 @@ interface FilePickers {
 const pickers = (): FilePickers => window as unknown as FilePickers;
 
 /**
+ * Asks a file picker for a file. A cancel (the picker's AbortError) answers null and says nothing; any other failure
+ * (a SecurityError, NotAllowedError: the browser refused the picker) is reported as `title`, and answers null.
+ */
+async function pick<T>(picker: () => Promise<T>, report: (title: string, message: string) => void, title: string): Promise<T | null> {
+  try {
+    return await picker();
+  } catch (error) {
+    if (!(error instanceof DOMException && error.name === 'AbortError')) report(title, describeError(error));
+    return null;
+  }
+}
+
+/** An error as a user reads it: a DOMException's name says what kind of failure it was. */
+function describeError(error: unknown): string {
+  if (error instanceof DOMException) return `${error.name}: ${error.message}`;
+  return error instanceof Error ? error.message : String(error);
+}
+
+/**
  * New, open, save and save as: through the File System Access API where the browser has it, otherwise by upload
  * and download. A file that fails to load reports what and where, and the open scene stays as it was.
  */
@@ -52,13 +71,17 @@ export class FileService {
   async open(): Promise<void> {
     if (!this.confirmDiscard()) return;
     if (pickers().showOpenFilePicker) {
-      let handle: FileSystemFileHandle;
+      const picked = await pick(() => pickers().showOpenFilePicker!({ types: FILE_TYPES }), this.report, 'Cannot open a file');
+      const handle = picked?.[0];
+      if (!handle) return;
+      let file: File;
       try {
-        [handle] = (await pickers().showOpenFilePicker!({ types: FILE_TYPES })) as [FileSystemFileHandle];
-      } catch {
-        return; // cancelled
+        file = await handle.getFile();
+      } catch (error) {
+        this.report(`${handle.name} could not be opened`, describeError(error));
+        return;
       }
-      await this.openFile(await handle.getFile(), handle);
+      await this.openFile(file, handle);
       return;
     }
     const input = document.createElement('input');
@@ -157,14 +180,9 @@ export class FileService {
   async saveAs(): Promise<void> {
     const suggested = this.session.fileName ?? 'scene.apg.xml';
     if (pickers().showSaveFilePicker) {
-      let handle: FileSystemFileHandle;
-      try {
-        handle = await pickers().showSaveFilePicker!({ suggestedName: suggested, types: FILE_TYPES });
-      } catch {
-        return;
-      }
-      await this.write(handle);
-      this.handle = handle;
+      const handle = await pick(() => pickers().showSaveFilePicker!({ suggestedName: suggested, types: FILE_TYPES }), this.report, 'Cannot save');
+      if (!handle) return;
+      if (await this.write(handle)) this.handle = handle;
       return;
     }
     const saving = this.startSave();
@@ -181,11 +199,8 @@ export class FileService {
     const name = `${(this.session.fileName ?? 'scene').replace(/(\.apg)?\.xml$/i, '')}.glb`;
     let handle: FileSystemFileHandle | null = null;
     if (pickers().showSaveFilePicker) {
-      try {
-        handle = await pickers().showSaveFilePicker!({ suggestedName: name, types: GLB_TYPES });
-      } catch {
-        return;
-      }
+      handle = await pick(() => pickers().showSaveFilePicker!({ suggestedName: name, types: GLB_TYPES }), this.report, 'Cannot export');
+      if (!handle) return;
     }
     let file: Blob;
     try {
@@ -199,7 +214,13 @@ export class FileService {
       download(file, name);
       return;
     }
-    const writable = await handle.createWritable();
+    let writable: FileSystemWritableFileStream;
+    try {
+      writable = await handle.createWritable();
+    } catch (error) {
+      this.report('Export failed', describeError(error));
+      return;
+    }
     try {
       await writable.write(file);
       await writable.close();
@@ -209,20 +230,29 @@ export class FileService {
     }
   }
 
-  private async write(handle: FileSystemFileHandle): Promise<void> {
+  /** Writes the scene into a picked file; false, with the failure reported, when it could not. */
+  private async write(handle: FileSystemFileHandle): Promise<boolean> {
     const saving = this.startSave();
     // The writable stream replaces the file only when it closes: a failed save never leaves half a file.
-    const writable = await handle.createWritable();
+    let writable: FileSystemWritableFileStream;
+    try {
+      writable = await handle.createWritable();
+    } catch (error) {
+      // Permission to write refused, or the file gone.
+      this.report('Saving failed', describeError(error));
+      return false;
+    }
     try {
       await writable.write(await saving.file);
       await writable.close();
     } catch (error) {
       await writable.abort();
       this.report('Saving failed', String(error));
-      return;
+      return false;
     }
     saving.done(handle.name);
     await rememberFile(handle.name, handle);
+    return true;
   }
 
   /**

@@ -337,3 +337,49 @@ describe('the viewport', () => {
     expect(app.errors).toEqual([]);
   });
 });
+
+describe('files', () => {
+  /** File pickers that fail as the test asks (window.pickerFailure: a DOMException's name), counting their calls. */
+  const failingPickers = `
+    window.pickerCalls = 0;
+    const fail = async () => {
+      window.pickerCalls++;
+      throw new DOMException('The request is not allowed by the user agent or the platform in the current context.', window.pickerFailure);
+    };
+    window.showOpenFilePicker = fail;
+    window.showSaveFilePicker = fail;
+  `;
+  const calls = (page: Page) => page.evaluate(() => (window as unknown as { pickerCalls: number }).pickerCalls);
+  const failWith = (page: Page, name: string) => page.evaluate((n) => ((window as unknown as { pickerFailure: string }).pickerFailure = n), name);
+
+  it('Open and Save say what happened when the file picker fails, and nothing when it is cancelled', async () => {
+    const page = await app.open({ pickers: true, initScript: failingPickers });
+    const dialog = page.getByRole('dialog');
+
+    await failWith(page, 'AbortError');
+    await page.keyboard.press('Control+o');
+    await expect.poll(() => calls(page)).toBe(1);
+    await page.keyboard.press('Control+Shift+s');
+    await expect.poll(() => calls(page)).toBe(2);
+    await settle(page);
+    expect(await dialog.count()).toBe(0);
+
+    await failWith(page, 'SecurityError');
+    await page.keyboard.press('Control+o');
+    await expect.poll(() => dialog.count()).toBe(1);
+    expect(await dialog.getAttribute('aria-label')).toBe('Cannot open a file');
+    expect(await dialog.getByRole('alert').textContent()).toMatch(/^SecurityError: The request is not allowed/);
+    await dialog.getByRole('button', { name: 'OK' }).click();
+    await expect.poll(() => dialog.count()).toBe(0);
+
+    await failWith(page, 'NotAllowedError');
+    await page.keyboard.press('Control+s');
+    await expect.poll(() => dialog.count()).toBe(1);
+    expect(await dialog.getAttribute('aria-label')).toBe('Cannot save');
+    expect(await dialog.getByRole('alert').textContent()).toMatch(/^NotAllowedError: /);
+    expect(await calls(page)).toBe(4);
+    // Nothing was saved: the scene keeps its name and stays as it was.
+    expect(await page.title()).toMatch(/^bouncing-ball\.apg\.xml/);
+    expect(app.errors).toEqual([]);
+  });
+});
