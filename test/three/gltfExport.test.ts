@@ -12,7 +12,7 @@ import { INTERPOLATIONS, type Interpolation } from '../../src/core/types.js';
 import { readScene } from '../../src/io/readScene.js';
 import { createPlayer } from '../../src/three/Player.js';
 import { exportGltf, type GltfExportOptions } from '../../src/three/gltf/exportGltf.js';
-import { uniqueNames } from '../../src/three/gltf/uniqueNames.js';
+import { uniqueNames } from '../../src/core/uniqueNames.js';
 import { animatedScene } from '../support/animatedScene.js';
 import '../support/fastCheckSetup.js';
 

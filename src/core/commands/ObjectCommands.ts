@@ -1,8 +1,8 @@
 import type { Scene } from '../Scene.js';
 import { type ObjectProperties, SceneObject, propertiesProblem } from '../SceneObject.js';
 import { withKeys } from '../Channel.js';
-import { MAX_NAME_LENGTH } from '../limits.js';
 import type { ObjectType } from '../types.js';
+import { uniqueName } from '../uniqueNames.js';
 import type { Command } from './Command.js';
 
 /** Creates one object at the end of the list. Its id is taken when the command is made, so callers can select it. */
@@ -11,9 +11,11 @@ export class CreateObjectCommand implements Command {
   readonly objectId: number;
   private readonly object: SceneObject;
 
+  /** Without a name, the object is named as Blender names it: "Cube", then "Cube.001", "Cube.002"… */
   constructor(scene: Scene, type: ObjectType, properties: Partial<ObjectProperties> = {}) {
     this.objectId = scene.allocateId();
-    this.object = new SceneObject(this.objectId, type, properties);
+    const name = properties.name ?? uniqueName(type, new Set(scene.objects.map((o) => o.name)));
+    this.object = new SceneObject(this.objectId, type, { ...properties, name });
     this.label = `Create ${type}`;
   }
 
@@ -75,7 +77,7 @@ export class DuplicateObjectCommand implements Command {
     const source = scene.requireObject(sourceId);
     this.objectId = scene.allocateId();
     const channels = source.channels.map((channel) => withKeys(channel, channel.keys.map((key) => ({ ...key, id: scene.allocateId() }))));
-    const name = uniqueCopyName(scene, source.name);
+    const name = uniqueName(source.name, new Set(scene.objects.map((o) => o.name)));
     this.copy = new SceneObject(this.objectId, source.type, { ...source.properties(), name }, channels);
   }
 
@@ -85,22 +87,6 @@ export class DuplicateObjectCommand implements Command {
 
   revert(scene: Scene): void {
     scene.removeObject(this.objectId);
-  }
-}
-
-/**
- * "Ball" → "Ball.001", "Ball.001" → "Ball.002", skipping names in use; a name at the length limit loses characters
- * at its end to make room for the number (never half of a character pair).
- */
-function uniqueCopyName(scene: Scene, name: string): string {
-  const base = name.replace(/\.\d{3,}$/, '');
-  const used = new Set(scene.objects.map((o) => o.name));
-  for (let n = 1; ; n++) {
-    const suffix = `.${String(n).padStart(3, '0')}`;
-    let kept = base.slice(0, MAX_NAME_LENGTH - suffix.length);
-    if (kept.length < base.length && /[\ud800-\udbff]$/.test(kept)) kept = kept.slice(0, -1);
-    const candidate = kept + suffix;
-    if (!used.has(candidate)) return candidate;
   }
 }
 

@@ -8,7 +8,7 @@ import { GltfBuilder } from './GltfBuilder.js';
 import { MeshLibrary } from './MeshLibrary.js';
 import { type Path, type SampleRequest, gltfTime, sampleTracks } from './sampledTracks.js';
 import { encodeGlb, encodeGltfJson } from './container.js';
-import { uniqueNames } from './uniqueNames.js';
+import { uniqueNames } from '../../core/uniqueNames.js';
 
 export interface GltfExportOptions {
   /** The first and last frame of the animation (default: the scene's range). glTF time 0 is `start`. */
