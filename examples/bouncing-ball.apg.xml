@@ -100,7 +100,7 @@
         </KeyframeIndex>
       </Object>
       <Object Type="Camera" Id="40" Name="Camera" Visible="1" RotationOrder="XYZ" Target="37">
-        <Color r="0.2" g="0.2" b="0.2"/>
+        <Color r="0.8" g="0.8" b="0.8"/>
         <CurrentTransformation><Vector3D x="-2" y="3.5" z="12"/></CurrentTransformation>
         <CurrentRotation><Vector3D x="0" y="0" z="0"/></CurrentRotation>
         <CurrentScale><Vector3D x="1" y="1" z="1"/></CurrentScale>

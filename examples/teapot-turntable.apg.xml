@@ -61,7 +61,7 @@
         </KeyframeIndex>
       </Object>
       <Object Type="Camera" Id="6" Name="Orbit camera" Visible="1" RotationOrder="XYZ" Target="5">
-        <Color r="0.2" g="0.2" b="0.2"/>
+        <Color r="0.8" g="0.8" b="0.8"/>
         <CurrentTransformation><Vector3D x="0" y="3" z="8"/></CurrentTransformation>
         <CurrentRotation><Vector3D x="0" y="0" z="0"/></CurrentRotation>
         <CurrentScale><Vector3D x="1" y="1" z="1"/></CurrentScale>

@@ -91,7 +91,8 @@ const DEFAULT_COLORS: Record<ObjectType, Color> = {
   Sphere: { r: 0.8, g: 0.8, b: 0.8 },
   Teapot: { r: 0.8, g: 0.8, b: 0.8 },
   Plane: { r: 0.5, g: 0.5, b: 0.5 },
-  Camera: { r: 0.2, g: 0.2, b: 0.2 },
+  // Light: a camera is drawn on the editor's dark background.
+  Camera: { r: 0.8, g: 0.8, b: 0.8 },
   Locator: { r: 1, g: 1, b: 0 },
 };
 

@@ -1,4 +1,4 @@
-import { type Camera, OrthographicCamera, PerspectiveCamera, Sphere, Spherical, Vector3 } from 'three';
+import { type Camera, OrthographicCamera, PerspectiveCamera, Spherical, Vector3 } from 'three';
 
 import type { ViewName } from '../editor/actions.js';
 
@@ -61,12 +61,49 @@ export class CameraNavigator {
     this.update();
   }
 
-  /** Centres the view on a sphere and backs off until it fits. */
-  frame(bounds: Sphere): void {
-    if (bounds.isEmpty() || !Number.isFinite(bounds.radius)) return;
-    this.target.copy(bounds.center);
-    const radius = Math.max(bounds.radius, 0.5);
-    this.spherical.radius = radius / Math.sin(((this.perspective.fov / 2) * Math.PI) / 180) * 1.15;
+  /**
+   * Frames points (the corners of objects' boxes), looking from where the view looks now: centred on them as the view
+   * sees them, and as close as lets every point in, with a margin, whichever of the width and the height binds. (A
+   * bounding sphere, or one box around all, would leave a flat or spread-out scene small in the middle.)
+   */
+  frame(points: readonly Vector3[]): void {
+    if (points.length === 0 || !points.every((p) => Number.isFinite(p.x + p.y + p.z))) return;
+    // The view's axes: right, up, and back towards the eye.
+    const back = new Vector3().setFromSpherical(this.spherical).normalize();
+    const right = new Vector3(0, 1, 0).cross(back).normalize();
+    const up = back.clone().cross(right);
+    const axes = [right, up, back];
+    const low = [Infinity, Infinity, Infinity];
+    const high = [-Infinity, -Infinity, -Infinity];
+    for (const p of points) {
+      axes.forEach((axis, i) => {
+        const d = p.dot(axis);
+        low[i] = Math.min(low[i]!, d);
+        high[i] = Math.max(high[i]!, d);
+      });
+    }
+    const centre = axes.map((_, i) => (low[i]! + high[i]!) / 2) as [number, number, number];
+    const tanV = Math.tan(((this.perspective.fov / 2) * Math.PI) / 180) * FRAME_FILL;
+    const tanH = tanV * this.aspect;
+    const perspective = this.view === 'perspective';
+    /** Each point in the view's axes, from the centre: right, up, towards the eye. */
+    const offsets = () => points.map((p) => axes.map((axis, i) => p.dot(axis) - centre[i]!) as [number, number, number]);
+    // A point nearer the eye needs the eye further back in perspective; an orthographic view only widens.
+    // (Reduced, not spread into Math.max: 20,000 objects have 160,000 corners.)
+    const distanceNeeded = () => offsets().reduce((d, [x, y, z]) => Math.max(d, Math.max(Math.abs(x) / tanH, Math.abs(y) / tanV) + (perspective ? z : 0)), 0);
+    // In perspective nearer points look larger, so the middle of the points as seen is not the middle of their
+    // extent: a few steps move the centre across, by the middle of where they are seen, until they sit evenly.
+    for (let step = 0; perspective && step < 4; step++) {
+      const distance = distanceNeeded();
+      const seen = offsets().map(([x, y, z]) => [x / Math.max(distance - z, 1e-6), y / Math.max(distance - z, 1e-6)] as const);
+      const middle = (values: number[]) => (values.reduce((a, b) => Math.min(a, b)) + values.reduce((a, b) => Math.max(a, b))) / 2;
+      centre[0] += middle(seen.map(([x]) => x)) * distance;
+      centre[1] += middle(seen.map(([, y]) => y)) * distance;
+    }
+    const distance = distanceNeeded();
+    this.target.set(0, 0, 0);
+    axes.forEach((axis, i) => this.target.addScaledVector(axis, centre[i]!));
+    this.spherical.radius = clamp(distance, MIN_FRAMED_DISTANCE, 1500);
     this.update();
   }
 
@@ -141,6 +178,11 @@ export class CameraNavigator {
     this.onChange();
   }
 }
+
+/** How much of the view's height (or width) a framed box fills. */
+const FRAME_FILL = 0.9;
+/** The closest a framed view comes: a point or a tiny object is not shown from inside it. */
+const MIN_FRAMED_DISTANCE = 1;
 
 function navigationMode(e: PointerEvent): 'orbit' | 'pan' | 'dolly' | null {
   if (e.altKey) return e.button === 0 ? 'orbit' : e.button === 1 ? 'pan' : e.button === 2 ? 'dolly' : null;

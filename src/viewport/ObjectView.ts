@@ -21,6 +21,9 @@ export class ObjectView extends ObjectNode {
     this.outline = selectionOutline(this.shape.object);
     this.outline.visible = false;
     this.body.add(this.outline);
+    // A plane on the ground lies where the grid and the axes are drawn: pushed back in depth by a hair, it lets
+    // their lines show on it whole, instead of fighting them for the same depth (dashed lines on the floor).
+    if (type === 'Plane') Object.assign(this.shape.material, { polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1 });
   }
 
   updateProperties(object: SceneObject, selected: boolean): void {
@@ -31,9 +34,17 @@ export class ObjectView extends ObjectNode {
   }
 }
 
-/** A box around the object's shape in the selection colour (computed once: the shape never changes). */
+/**
+ * A box around the object's surfaces in the selection colour (computed once: the shape never changes); a camera's
+ * frustum lines are left out, its body is what the box marks.
+ */
 function selectionOutline(object: Object3D): Box3Helper {
-  const box = new Box3().setFromObject(object);
+  const box = new Box3();
+  object.updateMatrixWorld(true);
+  object.traverse((o) => {
+    if ((o as Mesh).isMesh) box.expandByObject(o);
+  });
+  if (box.isEmpty()) box.setFromObject(object);
   box.expandByScalar(0.03);
   return new Box3Helper(box, SELECTED);
 }

@@ -8,7 +8,6 @@ import {
   PerspectiveCamera,
   Raycaster,
   Scene as ThreeScene,
-  Sphere,
   Box3,
   Vector2,
   Vector3,
@@ -138,16 +137,18 @@ export class Viewport implements ViewControls {
     for (const listener of this.viewListeners) listener();
   }
 
-  /** Frames the selected objects, or all when none is selected or `all` is set. */
+  /** Frames the selected objects, or all when none is selected or `all` is set: each object's box fills the view. */
   frameObjects(all: boolean): void {
     const ids = all || this.session.selection.all.length === 0 ? [...this.views.keys()] : this.session.selection.all;
-    const box = new Box3();
+    const corners: Vector3[] = [];
     for (const id of ids) {
       const view = this.views.get(id);
-      if (view?.root.visible) box.expandByObject(view.root);
+      if (!view?.root.visible) continue;
+      const { min, max } = new Box3().setFromObject(view.root);
+      if (min.x > max.x) continue;
+      for (let i = 0; i < 8; i++) corners.push(new Vector3(i & 1 ? max.x : min.x, i & 2 ? max.y : min.y, i & 4 ? max.z : min.z));
     }
-    if (box.isEmpty()) return;
-    this.navigator.frame(box.getBoundingSphere(new Sphere()));
+    this.navigator.frame(corners);
   }
 
   requestRender(): void {
@@ -340,9 +341,17 @@ export class Viewport implements ViewControls {
     return { x: rect.left + ((p.x + 1) / 2) * rect.width, y: rect.top + ((1 - p.y) / 2) * rect.height };
   }
 
+  /**
+   * The grid and the axes lie in the ground plane, on each other and on any plane there (which ObjectView pushes back
+   * in depth). Lines at one depth fight for it, and show dashed: so the grid is drawn after the objects, tested
+   * against them but writing no depth, and the axes after the grid, over it.
+   */
   private addStage(): void {
     this.grid = new GridHelper(40, 40, 0x5a5f68, 0x3a3e45);
+    this.grid.material.depthWrite = false;
+    this.grid.renderOrder = 1;
     this.axes = new AxesHelper(1.5);
+    this.axes.renderOrder = 2;
     this.scene3d.add(this.grid, this.axes, this.motionPaths.group, ...createLights());
   }
 

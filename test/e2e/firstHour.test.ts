@@ -383,3 +383,143 @@ describe('files', () => {
     expect(app.errors).toEqual([]);
   });
 });
+
+/** A new, empty scene, as File → New makes it. */
+async function newScene(page: Page): Promise<void> {
+  await page.getByRole('menuitem', { name: 'File' }).click();
+  page.once('dialog', (d) => void d.accept());
+  await page.getByRole('menuitem', { name: 'New' }).click();
+}
+
+async function create(page: Page, type: string): Promise<number> {
+  await page.getByRole('menuitem', { name: 'Create' }).click();
+  await page.getByRole('menuitem', { name: type, exact: true }).click();
+  return (await pg(page, (p) => p.selectedIds()))[0]!;
+}
+
+/**
+ * The viewport's pixels of a kind, counted in a box of page pixels (the whole view by default), with the box around
+ * them; read in one go from the canvas. `surface`: light grey, a lit surface (brighter than the grid and the
+ * background); `light`: near white, lighter than the lines from cameras to their targets (#9aa0a6); `red`: the X axis.
+ */
+async function pixels(page: Page, kind: 'surface' | 'light' | 'red', box?: { x0: number; y0: number; x1: number; y1: number }) {
+  await settle(page);
+  return page.evaluate(
+    ([source, area]) => {
+      const canvas = document.querySelector('.viewport-host canvas') as HTMLCanvasElement;
+      const rect = canvas.getBoundingClientRect();
+      const scale = canvas.width / rect.width;
+      const copy = document.createElement('canvas');
+      copy.width = canvas.width;
+      copy.height = canvas.height;
+      const g = copy.getContext('2d')!;
+      g.drawImage(canvas, 0, 0);
+      const data = g.getImageData(0, 0, copy.width, copy.height).data;
+      const kinds = {
+        surface: (r: number, g: number, b: number) => r > 100 && g > 100 && b > 100 && Math.abs(r - b) < 40,
+        light: (r: number, g: number, b: number) => r > 190 && g > 190 && b > 190,
+        red: (r: number, g: number, b: number) => r > g + 30 && r > b + 60,
+      };
+      const passes = kinds[source];
+      const [x0, y0, x1, y1] = area ? [area.x0, area.y0, area.x1, area.y1] : [rect.left, rect.top, rect.right, rect.bottom];
+      let count = 0;
+      const found = { left: Infinity, right: -Infinity, top: Infinity, bottom: -Infinity };
+      for (let py = Math.max(0, Math.round((y0 - rect.top) * scale)); py < Math.min(copy.height, Math.round((y1 - rect.top) * scale)); py++) {
+        for (let px = Math.max(0, Math.round((x0 - rect.left) * scale)); px < Math.min(copy.width, Math.round((x1 - rect.left) * scale)); px++) {
+          const i = (py * copy.width + px) * 4;
+          if (!passes(data[i]!, data[i + 1]!, data[i + 2]!)) continue;
+          count++;
+          found.left = Math.min(found.left, rect.left + px / scale);
+          found.right = Math.max(found.right, rect.left + px / scale);
+          found.top = Math.min(found.top, rect.top + py / scale);
+          found.bottom = Math.max(found.bottom, rect.top + py / scale);
+        }
+      }
+      return { count, ...found, width: rect.width, height: rect.height };
+    },
+    [kind, box] as const,
+  );
+}
+
+describe('the viewport’s objects', () => {
+  it('names new objects as Blender does: Cube, Cube.001, Camera', async () => {
+    const page = await app.open();
+    await newScene(page);
+    await create(page, 'Cube');
+    await create(page, 'Cube');
+    await create(page, 'Camera (with locator)');
+    await create(page, 'Cube');
+    const names = await page.getByRole('listbox', { name: 'Objects' }).getByRole('option').allTextContents();
+    expect(names).toEqual(['Cube Cube', 'Cube Cube.001', 'Locator Locator', 'Camera Camera', 'Cube Cube.002']);
+    expect(app.errors).toEqual([]);
+  });
+
+  it('A frames a small scene to fill the view', async () => {
+    const page = await app.open();
+    await newScene(page);
+    const ids = [];
+    for (const x of [-2, 2]) {
+      ids.push(await create(page, 'Cube'));
+      const field = page.getByRole('spinbutton', { name: 'Translate X' });
+      await field.fill(String(x));
+      await field.press('Enter');
+    }
+    await pg(page, (p) => p.select([]));
+    await page.keyboard.press('a');
+    await settle(page);
+    const [a, b] = [await pg(page, (p, id) => p.screenPosition(id)!, ids[0]!), await pg(page, (p, id) => p.screenPosition(id)!, ids[1]!)];
+    const canvas = (await page.locator('.viewport-host canvas').boundingBox())!;
+    // The cubes' centres are 4 apart and the cubes 5 across: framed, the centres are most of the width apart.
+    expect(Math.hypot(b!.x - a!.x, b!.y - a!.y) / canvas.width).toBeGreaterThan(0.6);
+    for (const p of [a!, b!]) expect(p.x > canvas.x && p.x < canvas.x + canvas.width && p.y > canvas.y && p.y < canvas.y + canvas.height).toBe(true);
+  });
+
+  it('a new teapot sits centred on its pivot, as a cube does', async () => {
+    const page = await app.open();
+    await newScene(page);
+    const pot = await create(page, 'Teapot');
+    await pg(page, (p) => p.select([]));
+    await page.keyboard.press('1');
+    await page.keyboard.press('a');
+    const pivot = (await pg(page, (p, id) => p.screenPosition(id)!, pot))!;
+    const drawn = await pixels(page, 'surface');
+    expect(drawn.count).toBeGreaterThan(1000);
+    // Seen from the front, spout to handle (its lower half is in shade, so only across).
+    expect(Math.abs((drawn.left + drawn.right) / 2 - pivot.x)).toBeLessThan(4);
+  });
+
+  it('draws a camera light, with the outline of its view', async () => {
+    const page = await app.open();
+    await page.keyboard.press('a');
+    const camera = (await pg(page, (p) => p.screenPosition(40)))!;
+    const around = { x0: camera.x - 120, y0: camera.y - 120, x1: camera.x + 120, y1: camera.y + 120 };
+    // Lines and a body lighter than the line from the camera to its target.
+    const light = await pixels(page, 'light', around);
+    expect(light.count).toBeGreaterThan(150);
+    // The frustum reaches out in front of the body, towards where the camera looks.
+    expect(light.right - light.left).toBeGreaterThan(60);
+  });
+
+  it('the grid and the axes are drawn whole on a floor plane, not dashed by it', async () => {
+    const page = await app.open();
+    // A hidden locator on the X axis, 1.2 from the origin, to find the axis on screen.
+    const xml = (await pg(page, (p) => p.getSceneXML())).replace(
+      '</ObjectIndex>',
+      '<Object Type="Locator" Id="900" Name="On the axis" Visible="0" RotationOrder="XYZ"><Color r="1" g="1" b="0"/><CurrentTransformation><Vector3D x="1.2" y="0" z="0"/></CurrentTransformation><CurrentRotation><Vector3D x="0" y="0" z="0"/></CurrentRotation><CurrentScale><Vector3D x="1" y="1" z="1"/></CurrentScale><Pivot><Vector3D x="0" y="0" z="0"/></Pivot><KeyframeIndex/></Object></ObjectIndex>',
+    );
+    expect(await pg(page, (p, text) => p.loadSceneXML(text), xml)).toBe(true);
+    await settle(page);
+    const origin = (await pg(page, (p) => p.screenPosition(1)))!;
+    const end = (await pg(page, (p) => p.screenPosition(900)))!;
+    // Along the red X axis where it lies on the floor: red at every step (within a pixel), no gaps.
+    let red = 0;
+    const steps = 24;
+    for (let i = 2; i < steps; i++) {
+      const x = origin.x + ((end.x - origin.x) * i) / steps;
+      const y = origin.y + ((end.y - origin.y) * i) / steps;
+      const found = await pixels(page, 'red', { x0: x - 1.5, y0: y - 1.5, x1: x + 1.5, y1: y + 1.5 });
+      if (found.count > 0) red++;
+    }
+    expect(red).toBe(steps - 2);
+  });
+});
