@@ -3,8 +3,8 @@ import { afterAll, beforeAll, beforeEach, describe, expect, it } from 'vitest';
 import { graphPoint, pg, settle, startApp } from './app.js';
 
 /**
- * What a new user met in the first hour with the editor, each driven as they did it: with the mouse and the
- * keyboard.
+ * What anyone meets in a first hour with the editor: cancelling drags, playing, inserting and framing keys, the
+ * views, new objects, the file pickers. Each driven with the mouse and the keyboard.
  */
 let app: Awaited<ReturnType<typeof startApp>>;
 beforeAll(async () => {
