@@ -9,7 +9,6 @@ import {
   PerspectiveCamera,
   Raycaster,
   Scene as ThreeScene,
-  Sphere,
   Box3,
   Vector2,
   Vector3,
@@ -20,7 +19,7 @@ import type { Vec3 } from '../core/types.js';
 import type { EditorSession } from '../editor/EditorSession.js';
 import type { ViewControls, ViewName } from '../editor/actions.js';
 import type { TransformKind } from '../editor/TransformInput.js';
-import { CameraNavigator } from './CameraNavigator.js';
+import { CameraNavigator, VIEW_LABELS } from './CameraNavigator.js';
 import { Manipulator } from './Manipulator.js';
 import { MotionPathView } from './MotionPathView.js';
 import { ObjectTransform } from './ObjectTransform.js';
@@ -67,6 +66,7 @@ export class Viewport implements ViewControls {
   private boundScene: Scene | null = null;
   private renderQueued = false;
   private readonly unsubscribe: (() => void)[] = [];
+  private readonly viewListeners = new Set<() => void>();
   private readonly resizeObserver: ResizeObserver;
 
   constructor(
@@ -81,7 +81,11 @@ export class Viewport implements ViewControls {
     container.appendChild(this.renderer.domElement);
     this.scene3d.background = BACKGROUND;
     this.addStage();
-    this.navigator = new CameraNavigator(this.renderer.domElement, () => this.requestRender());
+    this.navigator = new CameraNavigator(this.renderer.domElement, () => {
+      this.requestRender();
+      // Orbiting from the front, side or top view turns it into a perspective one.
+      this.viewChanged();
+    });
     this.manipulator = new Manipulator(this.navigator.camera, this.renderer.domElement, this.scene3d, session, this.views, () => this.requestRender());
     this.listenForPicks();
     this.listenForFrameSteps();
@@ -117,15 +121,29 @@ export class Viewport implements ViewControls {
     return this.lookThrough !== null && this.views.has(this.lookThrough) ? this.sceneCamera : this.navigator.camera;
   }
 
+  /** What the view shows, named as Blender's viewport names it: the camera looked through, or "Front Orthographic"… */
+  get viewLabel(): string {
+    const camera = this.lookThrough === null ? undefined : this.session.scene.object(this.lookThrough);
+    return camera ? camera.name : VIEW_LABELS[this.navigator.view];
+  }
+
+  /** Calls `listener` when the view may have changed: another view, another camera, the camera renamed. */
+  subscribeView(listener: () => void): () => void {
+    this.viewListeners.add(listener);
+    return () => this.viewListeners.delete(listener);
+  }
+
   setView(view: ViewName): void {
     this.lookThrough = null;
     this.navigator.setView(view);
     this.manipulator.setCamera(this.navigator.camera);
+    this.viewChanged();
   }
 
   setLookThrough(cameraId: number | null): void {
     this.lookThrough = cameraId;
     this.requestRender();
+    this.viewChanged();
   }
 
   /**
@@ -143,16 +161,23 @@ export class Viewport implements ViewControls {
     return new ObjectTransform(kind, this.session, this.views, ids, this.activeCamera, this.renderer.domElement, clientX, clientY);
   }
 
-  /** Frames the selected objects, or all when none is selected or `all` is set. */
+
+  private viewChanged(): void {
+    for (const listener of this.viewListeners) listener();
+  }
+
+  /** Frames the selected objects, or all when none is selected or `all` is set: each object's box fills the view. */
   frameObjects(all: boolean): void {
     const ids = all || this.session.selection.all.length === 0 ? [...this.views.keys()] : this.session.selection.all;
-    const box = new Box3();
+    const corners: Vector3[] = [];
     for (const id of ids) {
       const view = this.views.get(id);
-      if (view?.root.visible) box.expandByObject(view.root);
+      if (!view?.root.visible) continue;
+      const { min, max } = new Box3().setFromObject(view.root);
+      if (min.x > max.x) continue;
+      for (let i = 0; i < 8; i++) corners.push(new Vector3(i & 1 ? max.x : min.x, i & 2 ? max.y : min.y, i & 4 ? max.z : min.z));
     }
-    if (box.isEmpty()) return;
-    this.navigator.frame(box.getBoundingSphere(new Sphere()));
+    this.navigator.frame(corners);
   }
 
   requestRender(): void {
@@ -268,6 +293,8 @@ export class Viewport implements ViewControls {
     // At once, not at the next frame: a click right after a selection change must meet the right handles.
     this.manipulator.sync();
     this.requestRender();
+    // The camera looked through may have been renamed or deleted.
+    this.viewChanged();
   }
 
   /** The viewport shows shadows as the renders do. Shaders are built for one or the other, so a change rebuilds them. */
@@ -395,9 +422,17 @@ export class Viewport implements ViewControls {
     return { x: rect.left + ((p.x + 1) / 2) * rect.width, y: rect.top + ((1 - p.y) / 2) * rect.height };
   }
 
+  /**
+   * The grid and the axes lie in the ground plane, on each other and on any plane there (which ObjectView pushes back
+   * in depth). Lines at one depth fight for it, and show dashed: so the grid is drawn after the objects, tested
+   * against them but writing no depth, and the axes after the grid, over it.
+   */
   private addStage(): void {
     this.grid = new GridHelper(40, 40, 0x5a5f68, 0x3a3e45);
+    this.grid.material.depthWrite = false;
+    this.grid.renderOrder = 1;
     this.axes = new AxesHelper(1.5);
+    this.axes.renderOrder = 2;
     this.scene3d.add(this.grid, this.axes, this.motionPaths.group, ...this.lights);
   }
 

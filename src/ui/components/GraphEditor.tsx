@@ -98,13 +98,15 @@ export function GraphEditor({ graph, onContextMenu }: { graph: GraphSession; onC
   }, [session]);
   useEffect(() => requestDraw());
 
-  // Frame the curves when the selection brings new ones.
+  // Frame the curves when the selection brings new ones, and again when keys arrive while the view shows them all.
   const shown = curves.map((c) => c.name).join(',');
   const lastShown = useRef('');
   useEffect(() => {
     if (shown !== lastShown.current) {
       lastShown.current = shown;
       graph.frameAll();
+    } else {
+      graph.followKeys();
     }
   });
 
@@ -164,12 +166,13 @@ export function GraphEditor({ graph, onContextMenu }: { graph: GraphSession; onC
     graph.setActive(hit.curve.name);
     if (hit.kind === 'handle') {
       const drag = graph.beginHandleDrag(hit);
-      followPointer(
+      const stop = followPointer(
         element,
         (m) => drag.update(v.frameAt(m.clientX - rect.left), v.valueAt(m.clientY - rect.top)),
         () => drag.commit(),
         () => drag.cancel(),
       );
+      drag.onCancel(stop);
       return;
     }
 
@@ -179,7 +182,7 @@ export function GraphEditor({ graph, onContextMenu }: { graph: GraphSession; onC
     }
     if (!graph.selection.has(hit.key.id)) graph.select([hit.key.id], 'replace');
     const drag = graph.beginKeyDrag(hit.key);
-    followPointer(
+    const stop = followPointer(
       element,
       (m) => {
         const dx = m.clientX - rect.left - x0;
@@ -193,6 +196,7 @@ export function GraphEditor({ graph, onContextMenu }: { graph: GraphSession; onC
       () => drag.commit(),
       () => drag.cancel(),
     );
+    drag.onCancel(stop);
   };
 
   return (
