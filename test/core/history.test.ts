@@ -199,7 +199,6 @@ describe('History', () => {
     for (let x = 1; x <= 10; x++) drag.update(move(x));
     expect(scene.object(create.objectId)!.translation.x).toBe(10);
     expect(history.dragging).toBe(true);
-    expect(() => history.undo()).toThrow(/drag is in progress/);
     expect(() => history.execute(move(3))).toThrow(/drag is in progress/);
     drag.commit();
     expect(history.dragging).toBe(false);

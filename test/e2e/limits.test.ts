@@ -53,7 +53,7 @@ describe('inputs beyond what the editor can do', () => {
     await page.keyboard.press('0');
     await expect.poll(() => page.getByLabel('Active camera').textContent()).toBe('Camera');
     await page.getByRole('menuitem', { name: 'Edit' }).click();
-    await page.getByRole('menuitem', { name: /^Delete/ }).click();
+    await page.getByRole('menuitem', { name: 'Delete', exact: true }).click();
     await expect.poll(() => page.getByLabel('Active camera').textContent()).toBe('User Perspective');
     expect(app.errors).toEqual([]);
   });
