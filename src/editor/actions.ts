@@ -468,7 +468,7 @@ export const ACTIONS: Action[] = [
   },
   { id: 'view-perspective', separator: true, label: 'Perspective', menu: 'View', shortcuts: ['5'], run: ({ viewport }) => viewport?.setView('perspective') },
   { id: 'view-front', label: 'Front', menu: 'View', shortcuts: ['1'], run: ({ viewport }) => viewport?.setView('front') },
-  { id: 'view-side', label: 'Side', menu: 'View', shortcuts: ['3'], run: ({ viewport }) => viewport?.setView('side') },
+  { id: 'view-side', label: 'Right', menu: 'View', shortcuts: ['3'], run: ({ viewport }) => viewport?.setView('side') },
   { id: 'view-top', label: 'Top', menu: 'View', shortcuts: ['7'], run: ({ viewport }) => viewport?.setView('top') },
   {
     id: 'look-through',

@@ -334,6 +334,10 @@ describe('the viewport', () => {
     for (let i = 1; i <= 5; i++) await page.mouse.move(canvas.x + canvas.width / 2 + i * 10, canvas.y + canvas.height / 2 + i * 6);
     await page.mouse.up({ button: 'middle' });
     await expect.poll(() => label.textContent()).toBe('User Perspective');
+    // The View menu names the view as the label does.
+    await page.getByRole('menuitem', { name: 'View', exact: true }).click();
+    await page.getByRole('menuitem', { name: 'Right', exact: true }).click();
+    await expect.poll(() => label.textContent()).toBe('Right Orthographic');
     expect(app.errors).toEqual([]);
   });
 });
