@@ -47,6 +47,26 @@ async function grabAndMove(page: Page, axis: string, dx: number, dy: number): Pr
 const height = (page: Page) => pg(page, (p, id) => p.shownValue(id, 'TRANSLATE_Y'), BALL);
 
 describe('cancelling a drag', () => {
+  it('other shortcuts wait while a drag lasts: K (key) and Delete change nothing and throw nothing', async () => {
+    const page = await app.open();
+    await pg(page, (p, id) => p.select([id]), BALL);
+    const keys = (xml: string) => xml.split('<Keyframe ').length - 1;
+    const before = keys(await pg(page, (p) => p.getSceneXML()));
+    const y0 = await height(page);
+    const grab = await grabAndMove(page, 'Y', 0, -80);
+    await page.keyboard.press('k');
+    await page.keyboard.press('Delete');
+    expect(app.errors).toEqual([]);
+    await page.mouse.move(grab.x, grab.y - 100);
+    await page.mouse.up();
+    await settle(page);
+    // The drag went on to its end; the ball is still there, and the K pressed meanwhile keyed nothing.
+    expect(await height(page)).toBeGreaterThan(y0 + 0.5);
+    expect(keys(await pg(page, (p) => p.getSceneXML()))).toBe(before);
+    expect(await pg(page, (p) => p.getSceneXML())).toContain('Name="Ball"');
+    expect(app.errors).toEqual([]);
+  });
+
   it('Ctrl+Z during a manipulator drag cancels it: no error, the ball where it was, nothing to redo', async () => {
     const page = await app.open();
     await pg(page, (p, id) => p.select([id]), BALL);

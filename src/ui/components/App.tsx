@@ -171,6 +171,8 @@ export function App({ session }: { session: EditorSession }) {
       const action = actionForKey(e, scope, session.keymap);
       if (!action || action.enabled?.(app) === false) return;
       e.preventDefault();
+      // A drag has the keys while it lasts, as Blender's modal tools do: only undo and redo, which cancel it, act.
+      if (session.history.dragging && action.id !== 'undo' && action.id !== 'redo') return;
       action.run(app);
     };
     const beforeUnload = (e: BeforeUnloadEvent) => {
