@@ -1,52 +1,16 @@
-import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { readScene } from '../../src/io/readScene.js';
 import { writeScene } from '../../src/io/writeScene.js';
 import {
   ACTIONS,
   type AppContext,
-  DopeSheetSession,
-  EditorSession,
-  type FrameClock,
-  GraphSession,
-  Playback,
   actionForKey,
 } from '../../src/editor/index.js';
+import { headlessApp } from '../support/headlessApp.js';
 
 const BALL = 2;
 
-/** A context for the actions with no viewport, no files and no dialogs: the editor driven as a tool would. */
-function headless(answer: number | null = null): AppContext {
-  const session = new EditorSession(readScene(readFileSync('examples/bouncing-ball.apg.xml', 'utf8')), 'ball');
-  const ticks: (() => void)[] = [];
-  const clock: FrameClock = { now: () => 0, request: (tick) => ticks.push(tick), cancel: () => {} };
-  const noFiles = async () => {};
-  const graph = new GraphSession(session);
-  return {
-    session,
-    viewport: null,
-    files: { newScene: () => {}, open: noFiles, save: noFiles, saveAs: noFiles, exportGltf: noFiles },
-    playback: new Playback(session, clock),
-    graph,
-    graphEditorOpen: true,
-    toggleGraphEditor: () => {},
-    dopeSheet: new DopeSheetSession(graph),
-    dopeSheetOpen: false,
-    toggleDopeSheet: () => {},
-    transformKeys: () => {},
-    showHelp: () => {},
-    showExport: () => {},
-    showRenderSettings: () => {},
-    showExportVideo: () => {},
-    showPopup: () => {},
-    askNumber: async () => answer,
-    transformObjects: () => {},
-    renameActive: () => {},
-    showPreferences: () => {},
-    maximised: false,
-    toggleMaximised: () => {},
-  };
-}
+/** The actions' context without a UI, with the graph editor open and `answer` to every question. */
+const headless = (answer: number | null = null): AppContext => headlessApp({ graphEditorOpen: true, askNumber: async () => answer });
 
 const run = (app: AppContext, id: string) => ACTIONS.find((a) => a.id === id)!.run(app);
 const key = (k: string, modifiers: { ctrl?: boolean; shift?: boolean } = {}) => ({

@@ -1,22 +1,17 @@
-import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { readScene } from '../../src/io/readScene.js';
 import {
   ACTIONS,
   type AppContext,
   CONTEXT_MENUS,
-  DopeSheetSession,
-  EditorSession,
-  GraphSession,
   KEYMAPS,
   type KeyStroke,
-  Playback,
   TransformInput,
   actionForKey,
   matchesShortcut,
   shortcutsOf,
 } from '../../src/editor/index.js';
 import { MAX_NAME_LENGTH } from '../../src/core/limits.js';
+import { headlessApp } from '../support/headlessApp.js';
 
 const BALL = 2;
 const FLOOR = 1;
@@ -35,38 +30,15 @@ function stroke(text: string): KeyStroke {
   };
 }
 
-/** The actions' context without a UI; `popups` records the menus the actions open. */
+/** The actions' context without a UI; `popups` records the menus the actions open, `transforms` the G/R/S started. */
 function headless() {
-  const session = new EditorSession(readScene(readFileSync('examples/bouncing-ball.apg.xml', 'utf8')), 'ball');
-  const graph = new GraphSession(session);
   const popups: { title: string; ids: readonly string[] }[] = [];
   const transforms: string[] = [];
-  const none = async () => {};
-  const app: AppContext = {
-    session,
-    viewport: null,
-    files: { newScene: () => {}, open: none, save: none, saveAs: none, exportGltf: none },
-    playback: new Playback(session, { now: () => 0, request: () => 0, cancel: () => {} }),
-    graph,
-    graphEditorOpen: false,
-    toggleGraphEditor: () => {},
-    dopeSheet: new DopeSheetSession(graph),
-    dopeSheetOpen: false,
-    toggleDopeSheet: () => {},
-    transformKeys: () => {},
-    showHelp: () => {},
-    showExport: () => {},
-    showExportVideo: () => {},
-    showRenderSettings: () => {},
+  const app = headlessApp({
     showPopup: (title, ids) => popups.push({ title, ids }),
-    askNumber: async () => null,
     transformObjects: (kind) => transforms.push(kind),
-    renameActive: () => {},
-    showPreferences: () => {},
-    maximised: false,
-    toggleMaximised: () => {},
-  };
-  return { app, session, popups, transforms };
+  });
+  return { app, session: app.session, popups, transforms };
 }
 
 const press = (app: AppContext, text: string, scope?: 'graph' | 'dopesheet') => {
