@@ -3,6 +3,7 @@ import type { UiContext } from '../UiContext.js';
 import { exportFrames, frameExportProblem, zipFrames } from '../exportFrames.js';
 import { download } from '../FileService.js';
 import { Dialog } from './Dialog.js';
+import { ExportProgress } from './ExportProgress.js';
 import { StillRangeFields, type StillRangeSettings, initialStillRange, stillRange } from './StillRangeFields.js';
 
 interface DirectoryPicker {
@@ -61,12 +62,7 @@ export function ExportDialog({ app, onClose, initial }: { app: UiContext; onClos
         <span>File names</span>
         <input aria-label="File names" value={pattern} onChange={(e) => setPattern(e.target.value)} />
       </label>
-      {progress && (
-        <progress aria-label="Export progress" max={progress.total} value={progress.done}>
-          {progress.done} / {progress.total}
-        </progress>
-      )}
-      {error && <p role="alert">{error}</p>}
+      <ExportProgress progress={progress} error={error} />
       <div className="buttons">
         {progress ? (
           <button type="button" onClick={() => abort.current?.abort()}>

@@ -4,6 +4,7 @@ import type { UiContext } from '../UiContext.js';
 import { download } from '../FileService.js';
 import { VIDEO_FORMATS, type VideoCodecChoice, VideoEncoderMissing, canEncode, checkVideoExport, exportVideo } from '../exportVideo.js';
 import { Dialog } from './Dialog.js';
+import { ExportProgress } from './ExportProgress.js';
 import { StillRangeFields, type StillRangeSettings, initialStillRange, stillRange } from './StillRangeFields.js';
 
 interface SavePicker {
@@ -146,12 +147,7 @@ export function ExportVideoDialog({
         <span>File name</span>
         <input aria-label="File name" value={fileName} onChange={(e) => setFileName(e.target.value)} />
       </label>
-      {progress && (
-        <progress aria-label="Export progress" max={progress.total} value={progress.done}>
-          {progress.done} / {progress.total}
-        </progress>
-      )}
-      {error && <p role="alert">{error}</p>}
+      <ExportProgress progress={progress} error={error} />
       {noEncoder && (
         <div role="alert">
           <p>{noEncoder.message}</p>
