@@ -1,4 +1,17 @@
-import { closeSync, constants, fchmodSync, fstatSync, lstatSync, openSync, readSync, readlinkSync, renameSync, rmSync, writeSync } from 'node:fs';
+import {
+  closeSync,
+  constants,
+  fchmodSync,
+  fstatSync,
+  lstatSync,
+  openSync,
+  readSync,
+  readdirSync,
+  readlinkSync,
+  renameSync,
+  rmSync,
+  writeSync,
+} from 'node:fs';
 import { type FileHandle, open } from 'node:fs/promises';
 import { constants as os } from 'node:os';
 import { basename, dirname, join, resolve } from 'node:path';
@@ -80,8 +93,35 @@ function replacedFile(path: string): { target: string; mode: number | null } {
 }
 
 /** The file written beside `target` until it is complete: short, whatever the target's name, so it never is too long. */
-function partialName(target: string): string {
-  return join(dirname(target), `.${basename(target).slice(0, 64)}.${process.pid}.partial`);
+function partialName(target: string, pid: number | string = process.pid): string {
+  return join(dirname(target), `.${basename(target).slice(0, 64)}.${pid}.partial`);
+}
+
+/** A partial file's name with its process id taken out, as it is for whatever process wrote it. */
+const anyPid = (name: string) => name.replace(/\.\d+\.partial$/, '.*.partial');
+
+/**
+ * Removes the partial files that writes of `paths` left behind when they were killed without warning (SIGKILL, a lost
+ * machine), so that only complete files remain. Each folder is read once, however many paths lie in it; the
+ * paths must be the caller's to write (no one else is writing them now).
+ */
+export function removeLeftPartials(paths: readonly string[]): void {
+  const wanted = new Map<string, Set<string>>();
+  for (const path of paths) {
+    const partial = partialName(resolve(path), '*');
+    const folder = dirname(partial);
+    if (!wanted.has(folder)) wanted.set(folder, new Set());
+    wanted.get(folder)!.add(basename(partial));
+  }
+  for (const [folder, names] of wanted) {
+    let present: string[];
+    try {
+      present = readdirSync(folder);
+    } catch {
+      continue; // No folder: nothing was left there, and writing says why it cannot be made.
+    }
+    for (const name of present) if (name.endsWith('.partial') && names.has(anyPid(name))) rmSync(join(folder, name), { force: true });
+  }
 }
 
 /** Exclusive, so no other file is ever overwritten; an existing file's content stays private until it has its mode. */

@@ -1,4 +1,4 @@
-import { existsSync, mkdirSync, readdirSync, rmSync } from 'node:fs';
+import { existsSync, mkdirSync } from 'node:fs';
 import { basename, dirname, extname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import type { Browser, Page } from 'playwright-core';
@@ -7,7 +7,7 @@ import type { Scene } from '../core/Scene.js';
 import { serveFolder } from './appServer.js';
 import { parseWholeNumber } from './arguments.js';
 import { launchChromium } from './chromium.js';
-import { replaceFile, systemReason } from './files.js';
+import { removeLeftPartials, replaceFile, systemReason } from './files.js';
 import { chunkCount, chunkOfFrames, outputPath, parseFrameSpec } from './frameSpec.js';
 import { InputError } from './InputError.js';
 
@@ -154,6 +154,8 @@ export async function renderScene(sceneText: string, plan: RenderPlan, progress:
       throw new InputError(`${dir}: cannot be made: ${systemReason(error)}`);
     }
   }
+  // What a killed run of these frames left half-written goes, once, before anything is rendered.
+  removeLeftPartials(files);
   const server = await serveFolder(folder);
   let browser: Browser | null = null;
   try {
@@ -172,7 +174,6 @@ export async function renderScene(sceneText: string, plan: RenderPlan, progress:
     for (let i = 0; i < plan.jobs.length; i++) {
       const { frame, file } = plan.jobs[i]!;
       const png = await call(page, errors, () => page.evaluate((f) => (globalThis as unknown as PageGlobal).renderPage.frame(f), frame));
-      removeStalePartials(file);
       await replaceFile(file, async (handle) => {
         await handle.writeFile(Buffer.from(png, 'base64'));
       });
@@ -207,23 +208,5 @@ async function call<T>(page: Page, errors: string[], run: () => Promise<T>): Pro
   } catch (error) {
     const message = (error as Error).message.replace(/^page\.evaluate: (Error: )?/, '').split('\n')[0];
     throw new InputError(`render: ${errors[0] ?? message}`);
-  }
-}
-
-/**
- * Removes what a task killed without warning (SIGKILL, a lost node) left beside `file` while writing it: the
- * partial files that replaceFile names `.NAME.PID.partial`. The frame is this task's, so no one else writes it.
- */
-function removeStalePartials(file: string): void {
-  const dir = dirname(file);
-  const prefix = `.${basename(file).slice(0, 64)}.`;
-  let names: string[];
-  try {
-    names = readdirSync(dir);
-  } catch {
-    return; // No folder yet: writing the frame says why it cannot be made.
-  }
-  for (const name of names) {
-    if (name.startsWith(prefix) && /^\d+\.partial$/.test(name.slice(prefix.length))) rmSync(join(dir, name), { force: true });
   }
 }
