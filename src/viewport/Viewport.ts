@@ -2,6 +2,7 @@ import {
   AxesHelper,
   BufferGeometry,
   type Camera,
+  Color,
   GridHelper,
   Line,
   LineBasicMaterial,
@@ -59,6 +60,8 @@ export class Viewport implements ViewControls {
   private readonly sceneCamera = new PerspectiveCamera(CAMERA_LENS.fov, 1, CAMERA_LENS.near, CAMERA_LENS.far);
   private readonly motionPaths = new MotionPathView();
   private readonly lights = createLights();
+  /** The render settings' background, behind stills only. */
+  private readonly stillBackground = new Color();
   private grid!: GridHelper;
   private axes!: AxesHelper;
   private readonly targetLines = new Map<number, Line>();
@@ -238,7 +241,7 @@ export class Viewport implements ViewControls {
       highlight(false);
       this.showHelpers(false);
     }
-    this.scene3d.background = backgroundColor(settings.background);
+    this.scene3d.background = backgroundColor(settings.background, this.stillBackground);
     if (renderer.shadowMap.enabled) fitShadows(this.lights, this.scene3d);
     renderer.render(this.scene3d, camera);
     this.scene3d.background = BACKGROUND;
