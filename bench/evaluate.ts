@@ -12,7 +12,10 @@ import { Evaluator } from '../src/core/Evaluator.js';
 import { createChannel } from '../src/core/Channel.js';
 import { Scene } from '../src/core/Scene.js';
 import { SceneObject } from '../src/core/SceneObject.js';
-import { CHANNEL_TYPES, EASINGS, EASING_INTERPOLATIONS } from '../src/core/types.js';
+import { SEED_CHANNEL_TYPES } from '../src/core/properties.js';
+import { placeChannels } from '../src/core/SceneObject.js';
+import { EASINGS, EASING_INTERPOLATIONS } from '../src/core/types.js';
+import { createKeyframe } from '../src/core/Keyframe.js';
 import { KEYS, KEY_SPACING, buildScene, keyFrames, keyValues } from './evaluationScene.js';
 import { format, median, random } from './stats.js';
 
@@ -20,7 +23,8 @@ const OBJECTS = Number(process.argv[2] ?? 10_000);
 const FRAMES = 240;
 const ROUNDS = 5;
 const FPS = 24;
-const CHANNELS = OBJECTS * 9;
+/** The channels with keys: the nine of the seed on every object. */
+const CHANNELS = OBJECTS * SEED_CHANNEL_TYPES.length;
 
 /** values[o][c][k] */
 const values = keyValues(OBJECTS);
@@ -34,7 +38,7 @@ function buildMixer(): AnimationMixer {
     const child = new Object3D();
     child.name = `o${o}`;
     root.add(child);
-    CHANNEL_TYPES.forEach((_, c) => {
+    SEED_CHANNEL_TYPES.forEach((_, c) => {
       const name = `o${o}.${properties[Math.floor(c / 3)]}[${'xyz'[c % 3]}]`;
       const times = keyFrames.map((f) => f / FPS);
       tracks.push(new NumberKeyframeTrack(name, times, values[o]![c]!, InterpolateSmooth));
@@ -122,5 +126,41 @@ const perSecond = (ms: number) => ((CHANNELS / ms) * 1000).toExponential(2);
 console.log(
   `\nOver three spans of the keys: plain Bezier ${format(plainMs)} ms/frame (${perSecond(plainMs)} evals/s), ` +
     `all eased and cyclic ${format(easedMs)} ms/frame (${perSecond(easedMs)} evals/s), ${(easedMs / plainMs).toFixed(2)}× the time`,
+);
+/**
+ * The scene with colour animated on every shape beside its nine, and a camera with an animated position and focal
+ * length for every ten shapes: the properties beyond the seed's cost what their keys cost.
+ */
+function colourAndLensScene(): { scene: Scene; channels: number } {
+  const scene = buildScene(values);
+  let channels = CHANNELS;
+  const keyed = (type: 'COLOR_R' | 'COLOR_G' | 'COLOR_B' | 'LENS' | 'TRANSLATE_X', o: number, base: number, size: number) =>
+    createChannel(type, keyFrames.map((f, k) => createKeyframe(scene.allocateId(), f, base + size * Math.abs(values[o]![k % 9]![k]!) / 10)), 'CONSTANT');
+  scene.objects.forEach((object, o) => {
+    for (const type of ['COLOR_R', 'COLOR_G', 'COLOR_B'] as const) scene.setChannel(object.id, keyed(type, o, 0, 1));
+    channels += 3;
+  });
+  for (let o = 0; o < OBJECTS / 10; o++) {
+    const camera = new SceneObject(scene.allocateId(), 'Camera', {}, placeChannels('Camera', [keyed('TRANSLATE_X', o, -5, 10), keyed('LENS', o, 18, 80)]));
+    scene.insertObject(camera);
+    channels += 2;
+  }
+  return { scene, channels };
+}
+
+const coloured = colourAndLensScene();
+const colouredEvaluator = new Evaluator(coloured.scene);
+const colouredOut = new Float64Array(colouredEvaluator.outputLength);
+const colouredMs = measure(successive, (f) => {
+  colouredEvaluator.evaluate(f, colouredOut);
+  checksum += colouredOut[OBJECTS]!;
+});
+const plainPlayback = measure(successive, ours);
+const rateOf = (channels: number, ms: number) => ((channels / ms) * 1000).toExponential(2);
+console.log(
+  `
+Colour on every shape and ${OBJECTS / 10} cameras with animated lenses (${coloured.channels} animated channels of ${colouredEvaluator.outputLength}): ` +
+    `${format(colouredMs)} ms/frame, ${rateOf(coloured.channels, colouredMs)} evals/s; ` +
+    `the plain scene beside it ${format(plainPlayback)} ms/frame, ${rateOf(CHANNELS, plainPlayback)} evals/s`,
 );
 if (!Number.isFinite(checksum)) throw new Error('evaluation produced a non-finite value');

@@ -1,27 +1,29 @@
 /**
- * glTF export benchmark, on the evaluation benchmark's scene (10,000 cubes × 9 channels × 10 Bezier keys, frames 0
+ * glTF export benchmark, on the evaluation benchmark's scene (10,000 cubes, every channel × 10 Bezier keys, frames 0
  * to 216): our exportGltf writing the .glb from the scene (classifying every curve, sampling what no sampler writes
  * exactly, the meshes and the JSON), beside three.js's own GLTFExporter writing a .glb of the same objects and the same animation
- * given to it as an AnimationClip of sampled tracks (position, quaternion and scale per object at every frame,
- * sampled beforehand and not timed). Both in this process, interleaved; medians (target: ours at most theirs).
+ * given to it as an AnimationClip of sampled tracks (position, quaternion and scale per object at every frame, from
+ * the world pose, sampled beforehand and not timed). Both in this process, interleaved; medians (target: ours at most theirs).
  *
  * Run: npm run bench:gltf  (or node --import tsx bench/gltf.ts [objects] [rounds])
  */
 import {
   AnimationClip,
   BoxGeometry,
+  Matrix4,
   Mesh,
   MeshStandardMaterial,
   Quaternion,
   QuaternionKeyframeTrack,
   Scene as ThreeScene,
+  Vector3,
   VectorKeyframeTrack,
 } from 'three';
 import { GLTFExporter } from 'three/examples/jsm/exporters/GLTFExporter.js';
 import { Evaluator } from '../src/core/Evaluator.js';
 import type { Scene } from '../src/core/Scene.js';
+import { worldMatrices } from '../src/core/worldPose.js';
 import { exportGltf } from '../src/three/gltf/exportGltf.js';
-import { eulerQuaternion } from '../src/three/rotation.js';
 import { buildScene, keyFrames, keyValues } from './evaluationScene.js';
 import { format, median } from './stats.js';
 
@@ -54,25 +56,28 @@ function referenceScene(scene: Scene): { root: ThreeScene; clip: AnimationClip }
   const times = frames.map((f) => (f - frameStart) / framesPerSecond);
   const evaluator = new Evaluator(scene);
   const values = new Float64Array(evaluator.outputLength);
-  const n = scene.objects.length;
-  const position = scene.objects.map(() => new Float32Array(frames.length * 3));
-  const rotation = scene.objects.map(() => new Float32Array(frames.length * 4));
-  const scale = scene.objects.map(() => new Float32Array(frames.length * 3));
-  const q = new Quaternion();
+  const objects = evaluator.objectIds.map((id) => scene.requireObject(id));
+  const matrices = new Float64Array(objects.length * 16);
+  const n = objects.length;
+  const position = objects.map(() => new Float32Array(frames.length * 3));
+  const rotation = objects.map(() => new Float32Array(frames.length * 4));
+  const scale = objects.map(() => new Float32Array(frames.length * 3));
+  const matrix = new Matrix4();
+  const [t, q, s] = [new Vector3(), new Quaternion(), new Vector3()];
   frames.forEach((frame, j) => {
     evaluator.evaluate(frame, values);
+    worldMatrices(objects, values, evaluator.objectOffsets, matrices);
     for (let i = 0; i < n; i++) {
-      const v = i * 9;
-      position[i]!.set(values.subarray(v, v + 3), j * 3);
-      eulerQuaternion(values[v + 3]!, values[v + 4]!, values[v + 5]!, scene.objects[i]!.rotationOrder, q);
+      matrix.fromArray(matrices, i * 16).decompose(t, q, s);
+      position[i]!.set([t.x, t.y, t.z], j * 3);
       rotation[i]!.set([q.x, q.y, q.z, q.w], j * 4);
-      scale[i]!.set(values.subarray(v + 6, v + 9), j * 3);
+      scale[i]!.set([s.x, s.y, s.z], j * 3);
     }
   });
   const root = new ThreeScene();
   const geometry = new BoxGeometry(1, 1, 1);
   const material = new MeshStandardMaterial({ color: 0xcccccc });
-  const tracks = scene.objects.flatMap((object, i) => {
+  const tracks = objects.flatMap((_, i) => {
     const mesh = new Mesh(geometry, material);
     mesh.name = `Cube${i}`;
     root.add(mesh);

@@ -1,29 +1,20 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<AnimationPlaygroundFile Version="4">
+<AnimationPlaygroundFile Version="5">
   <Scene>
     <Time FrameStart="0" FrameEnd="48" FrameCurrent="0" FramesPerSecond="24"/>
     <Render Width="1280" Height="720" Camera="40" Antialias="1" Shadows="1" Helpers="0"><Background r="0.16470588235294117" g="0.17647058823529413" b="0.2"/></Render>
     <ObjectIndex>
-      <Object Type="Plane" Id="1" Name="Floor" Visible="1" RotationOrder="XYZ">
-        <Color r="0.35" g="0.37" b="0.4"/>
+      <Object Type="Plane" Id="1" Name="Floor" Visible="1" RotationMode="XYZ">
+        <Color r="0.6262096812245096" g="0.6421665015330558" b="0.6651850846308363"/>
         <CurrentTransformation><Vector3D x="0" y="0" z="0"/></CurrentTransformation>
         <CurrentRotation><Vector3D x="0" y="0" z="0"/></CurrentRotation>
         <CurrentScale><Vector3D x="16" y="1" z="6"/></CurrentScale>
         <Pivot><Vector3D x="0" y="0" z="0"/></Pivot>
         <KeyframeIndex>
-          <Channel Type="TRANSLATE_X" Extrapolation="CONSTANT"/>
-          <Channel Type="TRANSLATE_Y" Extrapolation="CONSTANT"/>
-          <Channel Type="TRANSLATE_Z" Extrapolation="CONSTANT"/>
-          <Channel Type="ROTATE_X" Extrapolation="CONSTANT"/>
-          <Channel Type="ROTATE_Y" Extrapolation="CONSTANT"/>
-          <Channel Type="ROTATE_Z" Extrapolation="CONSTANT"/>
-          <Channel Type="SCALE_X" Extrapolation="CONSTANT"/>
-          <Channel Type="SCALE_Y" Extrapolation="CONSTANT"/>
-          <Channel Type="SCALE_Z" Extrapolation="CONSTANT"/>
         </KeyframeIndex>
       </Object>
-      <Object Type="Sphere" Id="2" Name="Ball" Visible="1" RotationOrder="XYZ">
-        <Color r="1" g="0.5" b="0"/>
+      <Object Type="Sphere" Id="2" Name="Ball" Visible="1" RotationMode="XYZ">
+        <Color r="1" g="0.7353569830524495" b="0"/>
         <CurrentTransformation><Vector3D x="-6" y="4" z="0"/></CurrentTransformation>
         <CurrentRotation><Vector3D x="0" y="0" z="0"/></CurrentRotation>
         <CurrentScale><Vector3D x="1" y="1" z="1"/></CurrentScale>
@@ -40,10 +31,6 @@
             <Keyframe Id="8" Frame="36" Value="0.5" Handle="FREE" Interpolation="BEZIER"><InTangent x="-4" y="1.6666666666666667"/><OutTangent x="4" y="1"/></Keyframe>
             <Keyframe Id="9" Frame="48" Value="2" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
           </Channel>
-          <Channel Type="TRANSLATE_Z" Extrapolation="CONSTANT"/>
-          <Channel Type="ROTATE_X" Extrapolation="CONSTANT"/>
-          <Channel Type="ROTATE_Y" Extrapolation="CONSTANT"/>
-          <Channel Type="ROTATE_Z" Extrapolation="CONSTANT"/>
           <Channel Type="SCALE_X" Extrapolation="CONSTANT">
             <Keyframe Id="19" Frame="0" Value="1" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
             <Keyframe Id="20" Frame="9" Value="0.921" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
@@ -79,7 +66,7 @@
           </Channel>
         </KeyframeIndex>
       </Object>
-      <Object Type="Locator" Id="37" Name="Camera target" Visible="1" RotationOrder="XYZ">
+      <Object Type="Locator" Id="37" Name="Camera target" Visible="1" RotationMode="XYZ">
         <Color r="1" g="1" b="0"/>
         <CurrentTransformation><Vector3D x="-3" y="1.5" z="0"/></CurrentTransformation>
         <CurrentRotation><Vector3D x="0" y="0" z="0"/></CurrentRotation>
@@ -90,35 +77,20 @@
             <Keyframe Id="38" Frame="0" Value="-3" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
             <Keyframe Id="39" Frame="48" Value="3" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
           </Channel>
-          <Channel Type="TRANSLATE_Y" Extrapolation="CONSTANT"/>
-          <Channel Type="TRANSLATE_Z" Extrapolation="CONSTANT"/>
-          <Channel Type="ROTATE_X" Extrapolation="CONSTANT"/>
-          <Channel Type="ROTATE_Y" Extrapolation="CONSTANT"/>
-          <Channel Type="ROTATE_Z" Extrapolation="CONSTANT"/>
-          <Channel Type="SCALE_X" Extrapolation="CONSTANT"/>
-          <Channel Type="SCALE_Y" Extrapolation="CONSTANT"/>
-          <Channel Type="SCALE_Z" Extrapolation="CONSTANT"/>
         </KeyframeIndex>
       </Object>
-      <Object Type="Camera" Id="40" Name="Camera" Visible="1" RotationOrder="XYZ" Target="37">
-        <Color r="0.8" g="0.8" b="0.8"/>
+      <Object Type="Camera" Id="40" Name="Camera" Visible="1" RotationMode="XYZ" Target="37">
+        <Color r="0.9063317533440594" g="0.9063317533440594" b="0.9063317533440594"/>
         <CurrentTransformation><Vector3D x="-2" y="3.5" z="12"/></CurrentTransformation>
         <CurrentRotation><Vector3D x="0" y="0" z="0"/></CurrentRotation>
         <CurrentScale><Vector3D x="1" y="1" z="1"/></CurrentScale>
         <Pivot><Vector3D x="0" y="0" z="0"/></Pivot>
+        <Value Channel="LENS" Value="28"/>
         <KeyframeIndex>
           <Channel Type="TRANSLATE_X" Extrapolation="CONSTANT">
             <Keyframe Id="41" Frame="0" Value="-2" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
             <Keyframe Id="42" Frame="48" Value="2" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
           </Channel>
-          <Channel Type="TRANSLATE_Y" Extrapolation="CONSTANT"/>
-          <Channel Type="TRANSLATE_Z" Extrapolation="CONSTANT"/>
-          <Channel Type="ROTATE_X" Extrapolation="CONSTANT"/>
-          <Channel Type="ROTATE_Y" Extrapolation="CONSTANT"/>
-          <Channel Type="ROTATE_Z" Extrapolation="CONSTANT"/>
-          <Channel Type="SCALE_X" Extrapolation="CONSTANT"/>
-          <Channel Type="SCALE_Y" Extrapolation="CONSTANT"/>
-          <Channel Type="SCALE_Z" Extrapolation="CONSTANT"/>
         </KeyframeIndex>
       </Object>
     </ObjectIndex>

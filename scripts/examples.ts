@@ -13,7 +13,8 @@ import { createKeyframe } from '../src/core/Keyframe.js';
 import { Scene } from '../src/core/Scene.js';
 import type { ObjectProperties } from '../src/core/SceneObject.js';
 import { createChannel } from '../src/core/Channel.js';
-import type { ChannelType, Extrapolation, HandleType, Interpolation, ObjectType, Tangent } from '../src/core/types.js';
+import type { ChannelType, Color, Extrapolation, HandleType, Interpolation, ObjectType, Tangent } from '../src/core/types.js';
+import { srgbFromLinear } from '../src/core/colour.js';
 import { writeScene } from '../src/io/writeScene.js';
 
 interface KeySpec {
@@ -23,6 +24,11 @@ interface KeySpec {
   interpolation?: Interpolation;
   inTangent?: Tangent;
   outTangent?: Tangent;
+}
+
+/** The sRGB colour of linear components: these examples' colours were chosen in linear light. */
+function lit(r: number, g: number, b: number): Color {
+  return { r: srgbFromLinear(r), g: srgbFromLinear(g), b: srgbFromLinear(b) };
 }
 
 class SceneBuilder {
@@ -58,10 +64,10 @@ class SceneBuilder {
 export function bouncingBall(): Scene {
   const b = new SceneBuilder();
   b.history.execute(new SetTimeCommand({ frameStart: 0, frameEnd: 48, framesPerSecond: 24 }));
-  b.create('Plane', { name: 'Floor', scale: { x: 16, y: 1, z: 6 }, color: { r: 0.35, g: 0.37, b: 0.4 } });
+  b.create('Plane', { name: 'Floor', scale: { x: 16, y: 1, z: 6 }, color: lit(0.35, 0.37, 0.4) });
   const ball = b.create('Sphere', {
     name: 'Ball',
-    color: { r: 1, g: 0.5, b: 0 },
+    color: lit(1, 0.5, 0),
     pivot: { x: 0, y: -0.5, z: 0 },
     translation: { x: -6, y: 4, z: 0 },
   });
@@ -100,7 +106,8 @@ export function bouncingBall(): Scene {
 
   const locator = b.create('Locator', { name: 'Camera target', translation: { x: -3, y: 1.5, z: 0 } });
   b.keys(locator, 'TRANSLATE_X', [{ frame: 0, value: -3 }, { frame: 48, value: 3 }]);
-  const camera = b.create('Camera', { name: 'Camera', translation: { x: -2, y: 3.5, z: 12 }, target: locator });
+  // 28 mm: about the 40° vertical view at 16:9 of cameras from before lenses.
+  const camera = b.create('Camera', { name: 'Camera', translation: { x: -2, y: 3.5, z: 12 }, target: locator, lens: 28 });
   b.keys(camera, 'TRANSLATE_X', [{ frame: 0, value: -2 }, { frame: 48, value: 2 }]);
   b.history.execute(new SetRenderCommand({ camera }));
   return b.scene;
@@ -110,16 +117,42 @@ export function bouncingBall(): Scene {
 export function teapotTurntable(): Scene {
   const b = new SceneBuilder();
   b.history.execute(new SetTimeCommand({ frameStart: 1, frameEnd: 96, framesPerSecond: 24 }));
-  const pot = b.create('Teapot', { name: 'Teapot', color: { r: 0.85, g: 0.2, b: 0.25 }, translation: { x: 0, y: 0.75, z: 0 } });
+  const pot = b.create('Teapot', { name: 'Teapot', color: lit(0.85, 0.2, 0.25), translation: { x: 0, y: 0.75, z: 0 } });
   b.keys(pot, 'ROTATE_Y', [
     { frame: 1, value: 0, interpolation: 'LINEAR' },
     { frame: 96, value: 360, interpolation: 'LINEAR' },
   ], 'LINEAR');
   b.create('Cube', { name: 'Turntable', scale: { x: 3, y: 0.2, z: 3 }, translation: { x: 0, y: 0.1, z: 0 } });
   const locator = b.create('Locator', { name: 'Look here', translation: { x: 0, y: 1, z: 0 } });
-  const camera = b.create('Camera', { name: 'Orbit camera', translation: { x: 0, y: 3, z: 8 }, target: locator });
+  const camera = b.create('Camera', { name: 'Orbit camera', translation: { x: 0, y: 3, z: 8 }, target: locator, lens: 28 });
   b.keys(camera, 'TRANSLATE_X', [{ frame: 1, value: -6 }, { frame: 48, value: 6 }, { frame: 96, value: -6 }]);
   b.keys(camera, 'TRANSLATE_Y', [{ frame: 1, value: 2 }, { frame: 48, value: 4 }, { frame: 96, value: 2 }]);
+  b.history.execute(new SetRenderCommand({ camera }));
+  return b.scene;
+}
+
+/**
+ * A sphere under a spot light that swells and dims, changing colour as it turns in quaternions, seen by a camera
+ * that zooms in: colour, light, lens and quaternion rotation animated.
+ */
+export function stageLights(): Scene {
+  const b = new SceneBuilder();
+  b.history.execute(new SetTimeCommand({ frameStart: 0, frameEnd: 72, framesPerSecond: 24 }));
+  b.create('Plane', { name: 'Stage', scale: { x: 12, y: 1, z: 12 } });
+  const ball = b.create('Sphere', { name: 'Ball', translation: { x: 0, y: 1, z: 0 }, rotationMode: 'QUATERNION' });
+  b.keys(ball, 'COLOR_R', [{ frame: 0, value: 0.9 }, { frame: 36, value: 0.2 }, { frame: 72, value: 0.9 }]);
+  b.keys(ball, 'COLOR_G', [{ frame: 0, value: 0.3 }, { frame: 36, value: 0.6 }, { frame: 72, value: 0.3 }]);
+  b.keys(ball, 'COLOR_B', [{ frame: 0, value: 0.1 }, { frame: 36, value: 0.9 }, { frame: 72, value: 0.1 }]);
+  // Half a turn about Y: W from 1 to 0 while Y goes from 0 to 1, normalised in between.
+  b.keys(ball, 'QUATERNION_W', [{ frame: 0, value: 1 }, { frame: 72, value: 0 }]);
+  b.keys(ball, 'QUATERNION_Y', [{ frame: 0, value: 0 }, { frame: 72, value: 1 }]);
+  const spot = b.create('SpotLight', { name: 'Spot', translation: { x: 0, y: 6, z: 0 }, rotation: { x: -90, y: 0, z: 0 }, spotSize: 50 });
+  b.keys(spot, 'INTENSITY', [{ frame: 0, value: 20 }, { frame: 36, value: 150 }, { frame: 72, value: 20 }]);
+  b.keys(spot, 'SPOT_SIZE', [{ frame: 0, value: 30 }, { frame: 36, value: 70 }, { frame: 72, value: 30 }]);
+  b.create('PointLight', { name: 'Fill', translation: { x: -4, y: 3, z: 4 }, color: { r: 0.6, g: 0.7, b: 1 }, intensity: 15 });
+  const locator = b.create('Locator', { name: 'Look here', translation: { x: 0, y: 1, z: 0 } });
+  const camera = b.create('Camera', { name: 'Camera', translation: { x: 0, y: 3, z: 9 }, target: locator, lens: 24 });
+  b.keys(camera, 'LENS', [{ frame: 0, value: 24 }, { frame: 72, value: 60 }]);
   b.history.execute(new SetRenderCommand({ camera }));
   return b.scene;
 }
@@ -127,6 +160,7 @@ export function teapotTurntable(): Scene {
 export const EXAMPLES: Record<string, () => Scene> = {
   'bouncing-ball.apg.xml': bouncingBall,
   'teapot-turntable.apg.xml': teapotTurntable,
+  'stage-lights.apg.xml': stageLights,
 };
 
 if (process.argv[1] === fileURLToPath(import.meta.url)) {

@@ -8,7 +8,7 @@
  */
 import { PerspectiveCamera, Scene, WebGLRenderer } from 'three';
 import { readScene } from 'animation-playground';
-import { CAMERA_LENS, backgroundColor, createLights, createPlayer, enableShadows, fitShadows } from 'animation-playground/three';
+import { CAMERA_LENS, backgroundColor, createLights, createPlayer, enableShadows, fitShadows, hasSceneLights, lightStage } from 'animation-playground/three';
 
 const query = new URLSearchParams(location.search);
 const url = query.get('scene') ?? new URL('../bouncing-ball.apg.xml', import.meta.url).href;
@@ -19,12 +19,14 @@ const world = new Scene();
 const settings = scene.render;
 world.background = backgroundColor(settings.background);
 const lights = createLights();
+// A scene with lights of its own is lit by them, the stage only fills in.
+lightStage(lights, hasSceneLights(scene));
 world.add(player.root, ...lights);
 
 // Through the scene's camera, or from above and in front when it has none.
-let camera = player.camera();
-if (!camera) {
-  camera = new PerspectiveCamera(CAMERA_LENS.fov, 1, CAMERA_LENS.near, CAMERA_LENS.far);
+const sceneCamera = player.camera();
+const camera: PerspectiveCamera = sceneCamera ?? new PerspectiveCamera(CAMERA_LENS.fov, 1, CAMERA_LENS.near, CAMERA_LENS.far);
+if (!sceneCamera) {
   camera.position.set(8, 6, 10);
   camera.lookAt(0, 0, 0);
 }

@@ -4,7 +4,9 @@ import { parseArgs } from 'node:util';
 import { Evaluator } from '../core/Evaluator.js';
 import type { Scene } from '../core/Scene.js';
 import type { Channel } from '../core/Channel.js';
-import { CHANNEL_TYPES, isEased } from '../core/types.js';
+import { kindChannels } from '../core/kinds.js';
+import { isEased } from '../core/types.js';
+import { worldMatrices } from '../core/worldPose.js';
 import { frameProblem } from '../core/limits.js';
 import { DEFAULT_MAX_BYTES } from '../io/fileFormat.js';
 import { readSceneBytes } from '../io/readScene.js';
@@ -22,8 +24,10 @@ import { saveSceneFile } from './writeSceneFile.js';
 export const USAGE = `usage: animation-playground COMMAND ...
   validate FILE ...             check scene files; prints a summary of each, exit 1 if one is refused
   info FILE                     objects, their channels and key counts, frame range
-  eval FILE [--frames START:END:STEP] [--object ID ...]
-                                evaluated channels as JSON (END included; default: the scene's range, step 1)
+  eval FILE [--frames START:END:STEP] [--object ID ...] [--world]
+                                evaluated channels as JSON (END included; default: the scene's range, step 1);
+                                --world adds each object's world matrix per frame (WORLD: 16 numbers each,
+                                column-major, the matrix that places its shape, pivot included)
   convert IN OUT                rewrite a scene file in the current version
   export IN OUT.glb|OUT.gltf [--frames START:END] [--subframes N] [--include-hidden]
                                 glTF 2.0 with the animation (default: the scene's range, one sample a frame)
@@ -71,6 +75,7 @@ export async function main(argv: string[], out: Output = writeStdout, errors: Ou
     options: {
       frames: { type: 'string' },
       object: { type: 'string', multiple: true },
+      world: { type: 'boolean' },
       'max-bytes': { type: 'string' },
       scale: { type: 'string' },
       about: { type: 'string' },
@@ -122,7 +127,7 @@ export async function main(argv: string[], out: Output = writeStdout, errors: Ou
       const scene = load(input);
       const frames = parseFrames(values.frames, scene);
       const ids = values.object === undefined ? scene.objects.map((o) => o.id) : values.object.map((text) => objectId(scene, text));
-      writeEvaluation(scene, frames, ids, out);
+      writeEvaluation(scene, frames, ids, values.world ?? false, out);
       return 0;
     }
     case 'convert':
@@ -169,11 +174,14 @@ export async function main(argv: string[], out: Output = writeStdout, errors: Ou
       out(info(scene));
       const evaluator = new Evaluator(scene);
       const values = new Float64Array(evaluator.outputLength);
+      const matrices = new Float64Array(scene.objects.length * 16);
       out('\nframe  ' + scene.objects.map((o) => `${o.name} (x, y, z)`).join('   ') + '\n');
       for (let f = scene.time.frameStart; f <= scene.time.frameEnd; f += 4) {
         evaluator.evaluate(f, values);
+        worldMatrices(scene.objects, values, evaluator.objectOffsets, matrices);
+        // Where each object stands in the world: its matrix's translation.
         const cells = scene.objects.map((_, i) =>
-          [0, 1, 2].map((c) => values[i * 9 + c]!.toFixed(2).padStart(6)).join(' '),
+          [12, 13, 14].map((c) => matrices[i * 16 + c]!.toFixed(2).padStart(6)).join(' '),
         );
         out(`${String(f).padStart(5)}  ${cells.join('   ')}\n`);
       }
@@ -282,10 +290,12 @@ const OUTPUT_PIECE = 1 << 16;
 
 /**
  * Writes the JSON of `eval` as it evaluates: {"frames": [...], "objects": {"ID": {"TRANSLATE_X": [...], ...}}},
- * objects in the order of their ids, as JSON.stringify orders them. Channel after channel, frame after frame, so
- * that nothing of the size of the output is ever held: a million frames take as little memory as ten.
+ * objects in the order of their ids, as JSON.stringify orders them, each with its kind's channels. Channel after
+ * channel, frame after frame, so that nothing of the size of the output is ever held: a million frames take as
+ * little memory as ten. With `world`, each object also has "WORLD": [[16 numbers], ...], a matrix per frame from
+ * the world pose (which needs every object's values of the frame, so the whole scene is evaluated per matrix).
  */
-function writeEvaluation(scene: Scene, frames: FrameRange, objectIds: readonly number[], out: Output): void {
+function writeEvaluation(scene: Scene, frames: FrameRange, objectIds: readonly number[], world: boolean, out: Output): void {
   const evaluator = new Evaluator(scene);
   let text = '{"frames":';
   const put = (piece: string) => {
@@ -305,10 +315,22 @@ function writeEvaluation(scene: Scene, frames: FrameRange, objectIds: readonly n
   put(',"objects":{');
   [...new Set(objectIds)].sort((a, b) => a - b).forEach((id, o) => {
     put(`${o === 0 ? '' : ','}"${id}":{`);
-    CHANNEL_TYPES.forEach((channel, c) => {
-      put(`${c === 0 ? '' : ','}"${channel}":`);
+    kindChannels(scene.requireObject(id).type).forEach((slot, c) => {
+      put(`${c === 0 ? '' : ','}"${slot.type}":`);
       list((i) => evaluator.evaluateChannel(id, c, frame(i)));
     });
+    if (world) {
+      const index = scene.indexOf(id);
+      const values = new Float64Array(evaluator.outputLength);
+      const matrices = new Float64Array(scene.objects.length * 16);
+      put(',"WORLD":[');
+      for (let i = 0; i < frames.count; i++) {
+        evaluator.evaluate(frame(i), values);
+        worldMatrices(scene.objects, values, evaluator.objectOffsets, matrices);
+        put(`${i === 0 ? '' : ','}[${Array.from(matrices.subarray(index * 16, index * 16 + 16)).join(',')}]`);
+      }
+      put(']');
+    }
     put('}');
   });
   out(`${text}}}\n`);

@@ -2,7 +2,7 @@ import { existsSync, mkdirSync } from 'node:fs';
 import { basename, dirname, extname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import type { Browser, Page } from 'playwright-core';
-import type { RenderSettings } from '../core/RenderSettings.js';
+import { type RenderSettings, sceneCameras } from '../core/RenderSettings.js';
 import type { Scene } from '../core/Scene.js';
 import { serveFolder } from './appServer.js';
 import { parseWholeNumber } from './arguments.js';
@@ -123,7 +123,7 @@ function range(start: number, end: number): number[] {
 
 /** A camera by its name or id; anything else is refused with the cameras there are. */
 function cameraNamed(scene: Scene, text: string): number {
-  const cameras = scene.objects.filter((o) => o.type === 'Camera');
+  const cameras = sceneCameras(scene);
   const camera = cameras.find((o) => o.name === text) ?? cameras.find((o) => String(o.id) === text);
   if (camera) return camera.id;
   const names = cameras.map((o) => `"${o.name}"`).join(', ');

@@ -4,7 +4,7 @@ import type { Scene, SceneChange } from './Scene.js';
 import type { SceneObject } from './SceneObject.js';
 import { SEGMENT_STRIDE, SegmentKind, compileSegment, evaluateEased, evaluateSegment } from './Segment.js';
 import { channelIndex } from './SceneObject.js';
-import { CHANNEL_COUNT, type ChannelRef } from './types.js';
+import type { ChannelRef } from './types.js';
 
 /**
  * Evaluates every channel of every object at a frame, as Blender evaluates its F-curves. Each channel is compiled
@@ -15,13 +15,21 @@ import { CHANNEL_COUNT, type ChannelRef } from './types.js';
  * - a change of the object list reorders the per-channel tables and compiles only objects it has not seen.
  * Regions left behind are reclaimed by compacting when they are as large as those in use.
  *
- * Channel c of object i is at index i * 9 + c, channels in CHANNEL_TYPES order. Each channel remembers the segment
- * it used last, so playback (successive frames) finds its segment in one or two comparisons and scrubbing
+ * Object i's channels start at `objectOffsets[i]`, in its kind's channel order (kindChannels): a Cube has fifteen, a
+ * Locator three. Channels without keys are copied from a table of static values; only animated channels are
+ * evaluated one by one, so properties a scene does not animate cost nothing per frame. Each channel remembers the
+ * segment it used last, so playback (successive frames) finds its segment in one or two comparisons and scrubbing
  * (random frames) falls back to a binary search.
  */
 export class Evaluator {
   private ids: number[] = [];
   private indexById = new Map<number, number>();
+  /** Where each object's channels start, and (at the end) the number of channels: objects + 1 entries. */
+  private offsets = new Int32Array(1);
+  /** The channels with keys, in index order; rebuilt when one gains or loses its keys or channels move. */
+  private animated = new Int32Array(0);
+  private animatedCount = 0;
+  private animatedStale = true;
   /** The objects and channels compiled, by channel index: what an event's change is compared with. */
   private compiledObjects: SceneObject[] = [];
   private compiledChannels: (Channel | null)[] = [];
@@ -65,23 +73,37 @@ export class Evaluator {
     this.unsubscribe();
   }
 
-  /** Object ids in the order of the output: object i's channels start at i * 9. */
+  /** Object ids in the order of the output: object i's channels start at `objectOffsets[i]`. */
   get objectIds(): readonly number[] {
     this.sync();
     return this.ids;
   }
 
-  /** Number of values `evaluate` writes: objects × 9. */
+  /** Where each object's channels start in the output, in the order of objectIds, and then the output's length. */
+  get objectOffsets(): Int32Array {
+    this.sync();
+    return this.offsets;
+  }
+
+  /** Where the channels of the object with id `objectId` start in the output. */
+  offsetOf(objectId: number): number {
+    this.sync();
+    const index = this.indexById.get(objectId);
+    if (index === undefined) throw new RangeError(`no object with id ${objectId}`);
+    return this.offsets[index]!;
+  }
+
+  /** Number of values `evaluate` writes: every channel of every object. */
   get outputLength(): number {
     this.sync();
-    return this.ids.length * CHANNEL_COUNT;
+    return this.offsets[this.ids.length]!;
   }
 
   /** Bytes of the compiled arrays, for memory reports. */
   get byteLength(): number {
     this.sync();
-    const perChannel = this.keyStart.byteLength * 3 + this.staticValues.byteLength * 3 + this.cursor.byteLength;
-    return perChannel + this.frames.byteLength + this.segments.byteLength + this.kinds.byteLength;
+    const perChannel = this.keyStart.byteLength * 3 + this.staticValues.byteLength * 3 + this.cursor.byteLength + this.animated.byteLength;
+    return perChannel + this.offsets.byteLength + this.frames.byteLength + this.segments.byteLength + this.kinds.byteLength;
   }
 
   /** How many channels have been compiled so far (a rebuild compiles them all, an edit only those it changed). */
@@ -92,11 +114,26 @@ export class Evaluator {
   /** Writes all channels of all objects at `frame` into `out` (length at least `outputLength`). */
   evaluate(frame: number, out: Float64Array): void {
     this.sync();
-    const count = this.ids.length * CHANNEL_COUNT;
+    const count = this.offsets[this.ids.length]!;
     if (out.length < count) throw new RangeError(`output holds ${out.length} values, the scene has ${count}`);
+    if (this.animatedStale) this.collectAnimated(count);
+    out.set(this.staticValues.subarray(0, count));
+    const animated = this.animated;
     // Channels with eased segments or cycles take a path of their own, so that the path every other channel takes
     // stays as small as the JIT needs it to be fast (one more segment kind there costs plain channels 13 %).
-    for (let c = 0; c < count; c++) out[c] = this.special[c] === 1 ? this.specialValue(c, frame) : this.channelValue(c, frame);
+    for (let a = 0; a < this.animatedCount; a++) {
+      const c = animated[a]!;
+      out[c] = this.special[c] === 1 ? this.specialValue(c, frame) : this.channelValue(c, frame);
+    }
+  }
+
+  /** Lists the channels with keys. */
+  private collectAnimated(count: number): void {
+    if (this.animated.length < count) this.animated = new Int32Array(Math.max(count, this.animated.length * 2));
+    let n = 0;
+    for (let c = 0; c < count; c++) if (this.keyCount[c]! > 0) this.animated[n++] = c;
+    this.animatedCount = n;
+    this.animatedStale = false;
   }
 
   /** The value of one channel (by name or index) of one object at `frame`. */
@@ -104,7 +141,7 @@ export class Evaluator {
     this.sync();
     const index = this.indexById.get(objectId);
     if (index === undefined) throw new RangeError(`no object with id ${objectId}`);
-    const c = index * CHANNEL_COUNT + channelIndex(channel);
+    const c = this.offsets[index]! + channelIndex(this.compiledObjects[index]!.type, channel);
     return this.special[c] === 1 ? this.specialValue(c, frame) : this.channelValue(c, frame);
   }
 
@@ -205,7 +242,7 @@ export class Evaluator {
         break;
       case 'channel':
         // An object inserted since the last sync is compiled whole when the object list is synced.
-        if (this.indexById.has(change.id)) this.dirtyChannels.add(this.indexById.get(change.id)! * CHANNEL_COUNT + change.channel);
+        if (this.indexById.has(change.id)) this.dirtyChannels.add(this.offsets[this.indexById.get(change.id)!]! + change.channel);
         break;
       case 'time':
       case 'frame':
@@ -221,8 +258,8 @@ export class Evaluator {
     }
     // Channels first, at the indices they were marked at; then the object list, which may reorder them.
     for (const c of this.dirtyChannels) {
-      const object = this.compiledObjects[Math.floor(c / CHANNEL_COUNT)]!;
-      this.compileChannel(c, object.channels[c % CHANNEL_COUNT]!);
+      const index = objectAt(this.offsets, this.ids.length, c);
+      this.compileChannel(c, this.compiledObjects[index]!.channels[c - this.offsets[index]!]!);
     }
     this.dirtyChannels.clear();
     for (const id of this.dirtyObjects) {
@@ -238,8 +275,15 @@ export class Evaluator {
   private rebuild(): void {
     const objects = this.scene.objects;
     let keyTotal = 0;
-    for (const object of objects) for (const channel of object.channels) keyTotal += channel.keyCount;
-    this.resizeChannelTables(objects.length * CHANNEL_COUNT);
+    let channelTotal = 0;
+    this.offsets = new Int32Array(objects.length + 1);
+    for (let i = 0; i < objects.length; i++) {
+      this.offsets[i] = channelTotal;
+      channelTotal += objects[i]!.channels.length;
+      for (const channel of objects[i]!.channels) keyTotal += channel.keyCount;
+    }
+    this.offsets[objects.length] = channelTotal;
+    this.resizeChannelTables(channelTotal);
     // Room to grow: a channel that outgrows its region moves to the end without copying the arrays at once.
     const capacity = keyTotal + (keyTotal >> 3) + 64;
     this.frames = new Float64Array(capacity);
@@ -250,7 +294,8 @@ export class Evaluator {
     this.ids = objects.map((o) => o.id);
     this.indexById = new Map(this.ids.map((id, i) => [id, i]));
     this.compiledObjects = objects.slice();
-    this.compiledChannels = new Array(objects.length * CHANNEL_COUNT).fill(null);
+    this.compiledChannels = new Array(channelTotal).fill(null);
+    this.animatedStale = true;
     for (let i = 0; i < objects.length; i++) this.compileObject(i, objects[i]!);
     this.needsRebuild = false;
     this.objectsChanged = false;
@@ -278,23 +323,33 @@ export class Evaluator {
       return;
     }
 
-    for (let i = head; i < oldEnd; i++) {
-      for (let k = 0; k < CHANNEL_COUNT; k++) this.slotsFree += this.keyCapacity[i * CHANNEL_COUNT + k]!;
-      this.indexById.delete(old[i]!.id);
-    }
-    this.growChannelTables(objects.length * CHANNEL_COUNT);
-    if (oldEnd !== newEnd) {
-      for (const table of this.channelTables()) table.copyWithin(newEnd * CHANNEL_COUNT, oldEnd * CHANNEL_COUNT, old.length * CHANNEL_COUNT);
-    }
+    const oldOffsets = this.offsets;
+    const from = oldOffsets[head]!;
+    const oldTailStart = oldOffsets[oldEnd]!;
+    const oldTotal = oldOffsets[old.length]!;
+    for (let c = from; c < oldTailStart; c++) this.slotsFree += this.keyCapacity[c]!;
+    for (let i = head; i < oldEnd; i++) this.indexById.delete(old[i]!.id);
     const added = objects.slice(head, newEnd);
-    this.compiledObjects.splice(head, oldEnd - head, ...added);
-    this.compiledChannels.splice(head * CHANNEL_COUNT, (oldEnd - head) * CHANNEL_COUNT, ...new Array<null>(added.length * CHANNEL_COUNT).fill(null));
-    this.ids.splice(head, oldEnd - head, ...added.map((o) => o.id));
-    for (let i = head; i < newEnd; i++) {
-      // A new object has no region yet.
-      for (let k = 0; k < CHANNEL_COUNT; k++) this.keyCapacity[i * CHANNEL_COUNT + k] = 0;
-      this.compileObject(i, objects[i]!);
+    let addedChannels = 0;
+    for (const object of added) addedChannels += object.channels.length;
+    const newTailStart = from + addedChannels;
+    const newTotal = newTailStart + (oldTotal - oldTailStart);
+    this.growChannelTables(newTotal);
+    if (oldTailStart !== newTailStart) {
+      for (const table of this.channelTables()) table.copyWithin(newTailStart, oldTailStart, oldTotal);
     }
+    const offsets = new Int32Array(objects.length + 1);
+    offsets.set(oldOffsets.subarray(0, head + 1));
+    for (let i = head; i < newEnd; i++) offsets[i + 1] = offsets[i]! + objects[i]!.channels.length;
+    for (let i = newEnd; i < objects.length; i++) offsets[i + 1] = oldOffsets[i - newEnd + oldEnd + 1]! - oldTailStart + newTailStart;
+    this.offsets = offsets;
+    this.compiledObjects.splice(head, oldEnd - head, ...added);
+    this.compiledChannels.splice(from, oldTailStart - from, ...new Array<null>(addedChannels).fill(null));
+    this.ids.splice(head, oldEnd - head, ...added.map((o) => o.id));
+    // A new object has no region yet.
+    this.keyCapacity.fill(0, from, newTailStart);
+    for (let i = head; i < newEnd; i++) this.compileObject(i, objects[i]!);
+    this.animatedStale = true;
     const moved = oldEnd === newEnd ? newEnd : objects.length;
     for (let i = head; i < moved; i++) this.indexById.set(objects[i]!.id, i);
     this.objectsChanged = false;
@@ -337,17 +392,25 @@ export class Evaluator {
 
   private compileObject(index: number, object: SceneObject): void {
     this.compileStaticValues(index, object);
-    for (let k = 0; k < CHANNEL_COUNT; k++) this.compileChannel(index * CHANNEL_COUNT + k, object.channels[k]!);
+    const offset = this.offsets[index]!;
+    for (let k = 0; k < object.channels.length; k++) this.compileChannel(offset + k, object.channels[k]!);
   }
 
   private compileStaticValues(index: number, object: SceneObject): void {
     this.compiledObjects[index] = object;
-    for (let k = 0; k < CHANNEL_COUNT; k++) this.staticValues[index * CHANNEL_COUNT + k] = object.staticValue(k);
+    const offset = this.offsets[index]!;
+    // A property at a time: reading one makes its array of components.
+    for (const slot of object.slots) {
+      if (slot.component !== 0) continue;
+      const values = slot.property.read(object);
+      for (let k = 0; k < values.length; k++) this.staticValues[offset + slot.index + k] = values[k]!;
+    }
   }
 
   /** Compiles a channel into its region, or into a new one when it has outgrown it. */
   private compileChannel(c: number, channel: Channel): void {
     if (this.compiledChannels[c] === channel) return;
+    if ((channel.keyCount > 0) !== (this.keyCount[c]! > 0)) this.animatedStale = true;
     this.compiledChannels[c] = channel;
     this.compiled++;
     const n = channel.keyCount;
@@ -428,6 +491,18 @@ export function endSlope(channel: Channel, end: 'start' | 'end'): number {
     dy = keys[at + (end === 'start' ? KeyField.inY : KeyField.outY)]!;
   }
   return Math.abs(dx) < MIN_SPAN ? 0 : dy / dx;
+}
+
+/** The index of the object whose channels (from `offsets`, `count` objects) hold channel `c`. */
+function objectAt(offsets: Int32Array, count: number, c: number): number {
+  let lo = 0;
+  let hi = count;
+  while (hi - lo > 1) {
+    const mid = (lo + hi) >>> 1;
+    if (offsets[mid]! <= c) lo = mid;
+    else hi = mid;
+  }
+  return lo;
 }
 
 /** The index of the last key at or before `frame`, by binary search between `lo` (before it) and `hi` (after it). */

@@ -1,4 +1,6 @@
+import { kind } from './kinds.js';
 import type { Scene } from './Scene.js';
+import type { SceneObject } from './SceneObject.js';
 import { colorProblem } from './SceneObject.js';
 import type { Color } from './types.js';
 
@@ -62,6 +64,12 @@ export function renderSettingsProblem(settings: Partial<RenderSettings>): string
  * camera, else null (the editor's view). Blender renders through the scene camera in the same way.
  */
 export function renderCamera(scene: Scene, settings: RenderSettings = scene.render): number | null {
-  if (settings.camera !== null && scene.object(settings.camera)?.type === 'Camera') return settings.camera;
-  return scene.objects.find((o) => o.type === 'Camera')?.id ?? null;
+  const cameras = sceneCameras(scene);
+  if (settings.camera !== null && cameras.some((o) => o.id === settings.camera)) return settings.camera;
+  return cameras[0]?.id ?? null;
+}
+
+/** The scene's cameras, in the scene's order. */
+export function sceneCameras(scene: Scene): SceneObject[] {
+  return scene.objects.filter((o) => kind(o.type).role === 'camera');
 }

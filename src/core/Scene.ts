@@ -91,6 +91,8 @@ export class Scene {
 
   insertObject(object: SceneObject, index = this.objectList.length): void {
     if (this.byId.has(object.id)) throw new SceneError(`object id ${object.id} is already used`);
+    const misplaced = object.slots.find((slot, i) => object.channels[i]!.type !== slot.type);
+    if (misplaced) throw new SceneError(`object ${object.id}'s channel ${misplaced.index} must be ${misplaced.type}, not ${object.channels[misplaced.index]!.type}`);
     this.checkProperties(object.properties());
     this.checkTarget(object, object.target);
     this.objectList.splice(index, 0, object);
@@ -122,8 +124,8 @@ export class Scene {
 
   setChannel(id: number, channel: Channel): void {
     const object = this.requireObject(id);
-    const index = channelIndex(channel.type);
-    const problem = channel.keyCount > 0 ? keyingProblem(object.type, index) : null;
+    const index = channelIndex(object.type, channel.type);
+    const problem = channel.keyCount > 0 ? keyingProblem(object.type, channel.type) : null;
     if (problem !== null) throw new SceneError(problem);
     object.channels[index] = channel;
     this.reserveKeyIds(channel);

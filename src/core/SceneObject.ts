@@ -1,125 +1,155 @@
 import { type Channel, DEFAULT_EXTRAPOLATION, createChannel } from './Channel.js';
+import { type ChannelSlot, type ObjectType, findChannel, kind, kindChannels, kindDefault } from './kinds.js';
 import { nameProblem, valueProblem } from './limits.js';
-import {
-  CHANNEL_COUNT,
-  CHANNEL_TYPES,
-  type ChannelRef,
-  type ChannelType,
-  type Color,
-  type ObjectType,
-  type RotationOrder,
-  type Vec3,
-} from './types.js';
+import { PROPERTIES, PROPERTY_NAMES } from './properties.js';
+import type { ChannelRef, ChannelType, Color, Quaternion, RotationMode, Vec3 } from './types.js';
 
 /** The properties of an object that are set as a whole, without keys (the Scene replaces them through commands). */
 export interface ObjectProperties {
   name: string;
   color: Color;
   visible: boolean;
-  rotationOrder: RotationOrder;
+  /** An Euler order for the rotation channels, or QUATERNION for the quaternion channels. */
+  rotationMode: RotationMode;
   pivot: Vec3;
   translation: Vec3;
-  /** Degrees, applied in `rotationOrder`. */
+  /** Degrees, applied in `rotationMode` when it is an Euler order. */
   rotation: Vec3;
+  quaternion: Quaternion;
   scale: Vec3;
+  /** A camera's focal length in millimetres, and its clipping distances. */
+  lens: number;
+  clipStart: number;
+  clipEnd: number;
+  /** A light's intensity (candela, or lux for the sun) and a spot's cone (degrees) and blend. */
+  intensity: number;
+  spotSize: number;
+  spotBlend: number;
   /** A Camera looks at this Locator; null for other types or a camera without target. */
   target: number | null;
 }
 
 /**
- * An object of the scene. Its static transform is the value of each channel without keys. Change it only through
- * the Scene's methods (which commands call), so that every change is seen by the Evaluator and the history.
+ * An object of the scene. Its static values are each channel's value without keys. Change it only through the
+ * Scene's methods (which commands call), so that every change is seen by the Evaluator and the history.
  */
 export class SceneObject implements ObjectProperties {
   name: string;
   color: Color;
   visible: boolean;
-  rotationOrder: RotationOrder;
+  rotationMode: RotationMode;
   pivot: Vec3;
   translation: Vec3;
   rotation: Vec3;
+  quaternion: Quaternion;
   scale: Vec3;
+  lens: number;
+  clipStart: number;
+  clipEnd: number;
+  intensity: number;
+  spotSize: number;
+  spotBlend: number;
   target: number | null;
-  /** The nine channels in CHANNEL_TYPES order. */
+  /** The channels of the object's kind, in its layout (kindChannels). */
   readonly channels: Channel[];
 
   constructor(
     readonly id: number,
     readonly type: ObjectType,
     properties: Partial<ObjectProperties> = {},
-    /** In CHANNEL_TYPES order; a channel not given (or null) has no keys. */
+    /** In the kind's channel order; a channel not given (or null) has no keys. */
     channels: readonly (Channel | null)[] = [],
   ) {
+    const defaults = defaultProperties(type);
     this.name = properties.name ?? `${type} ${id}`;
-    this.color = properties.color ?? DEFAULT_COLORS[type];
+    this.color = properties.color ?? defaults.color;
     this.visible = properties.visible ?? true;
-    this.rotationOrder = properties.rotationOrder ?? 'XYZ';
+    this.rotationMode = properties.rotationMode ?? 'XYZ';
     this.pivot = properties.pivot ?? ZERO;
-    this.translation = properties.translation ?? ZERO;
-    this.rotation = properties.rotation ?? ZERO;
-    this.scale = properties.scale ?? ONE;
+    this.translation = properties.translation ?? defaults.translation;
+    this.rotation = properties.rotation ?? defaults.rotation;
+    this.quaternion = properties.quaternion ?? defaults.quaternion;
+    this.scale = properties.scale ?? defaults.scale;
+    this.lens = properties.lens ?? defaults.lens;
+    this.clipStart = properties.clipStart ?? defaults.clipStart;
+    this.clipEnd = properties.clipEnd ?? defaults.clipEnd;
+    this.intensity = properties.intensity ?? defaults.intensity;
+    this.spotSize = properties.spotSize ?? defaults.spotSize;
+    this.spotBlend = properties.spotBlend ?? defaults.spotBlend;
     this.target = properties.target ?? null;
-    this.channels = CHANNEL_TYPES.map((type, i) => channels[i] ?? createChannel(type, [], DEFAULT_EXTRAPOLATION));
+    this.channels = kindChannels(type).map((slot, i) => channels[i] ?? createChannel(slot.type, [], DEFAULT_EXTRAPOLATION));
   }
 
-  channel(type: ChannelType): Channel {
-    return this.channels[channelIndex(type)]!;
+  /** The slots of this object's channels: property, component and name of each. */
+  get slots(): readonly ChannelSlot[] {
+    return kindChannels(this.type);
   }
 
-  /** The value of a channel when it has no keys: the matching component of translation, rotation or scale. */
+  /** The point of its own frame that it turns and scales about: a shape's pivot; the other kinds' origin (kinds.ts). */
+  get localPivot(): Vec3 {
+    return kind(this.type).pivot ? this.pivot : ZERO;
+  }
+
+  channel(type: ChannelRef): Channel {
+    return this.channels[channelIndex(this.type, type)]!;
+  }
+
+  /** The value of a channel when it has no keys: its component of the property's static value. */
   staticValue(index: number): number {
-    const vector = index < 3 ? this.translation : index < 6 ? this.rotation : this.scale;
-    const axis = index % 3;
-    return axis === 0 ? vector.x : axis === 1 ? vector.y : vector.z;
-  }
-
-  get usesRotationAndScale(): boolean {
-    return usesRotationAndScale(this.type);
+    const slot = kindChannels(this.type)[index]!;
+    return slot.property.read(this)[slot.component]!;
   }
 
   properties(): ObjectProperties {
-    const { name, color, visible, rotationOrder, pivot, translation, rotation, scale, target } = this;
-    return { name, color, visible, rotationOrder, pivot, translation, rotation, scale, target };
+    const { name, color, visible, rotationMode, pivot, translation, rotation, quaternion, scale } = this;
+    const { lens, clipStart, clipEnd, intensity, spotSize, spotBlend, target } = this;
+    return { name, color, visible, rotationMode, pivot, translation, rotation, quaternion, scale, lens, clipStart, clipEnd, intensity, spotSize, spotBlend, target };
   }
 }
 
 const ZERO: Vec3 = Object.freeze({ x: 0, y: 0, z: 0 });
-const ONE: Vec3 = Object.freeze({ x: 1, y: 1, z: 1 });
 
-const DEFAULT_COLORS: Record<ObjectType, Color> = {
-  Cube: { r: 0.8, g: 0.8, b: 0.8 },
-  Sphere: { r: 0.8, g: 0.8, b: 0.8 },
-  Teapot: { r: 0.8, g: 0.8, b: 0.8 },
-  Plane: { r: 0.5, g: 0.5, b: 0.5 },
-  // Light: a camera is drawn on the editor's dark background.
-  Camera: { r: 0.8, g: 0.8, b: 0.8 },
-  Locator: { r: 1, g: 1, b: 0 },
-};
+/** The static values of a new object of a kind, from the kind's and the properties' defaults. */
+function defaultProperties(type: ObjectType): Omit<ObjectProperties, 'name' | 'visible' | 'rotationMode' | 'pivot' | 'target'> {
+  let values: Partial<ObjectProperties> = {};
+  for (const name of PROPERTY_NAMES) values = { ...values, ...PROPERTIES[name].write(kindDefault(type, name)) };
+  return values as Omit<ObjectProperties, 'name' | 'visible' | 'rotationMode' | 'pivot' | 'target'>;
+}
 
-const CHANNEL_INDEX = new Map<ChannelType, number>(CHANNEL_TYPES.map((type, i) => [type, i]));
-
-/** The index of a channel given by name or by index; a RangeError for a channel that does not exist. */
-export function channelIndex(channel: ChannelRef): number {
-  const index = typeof channel === 'number' ? channel : CHANNEL_INDEX.get(channel);
-  if (index === undefined || !Number.isInteger(index) || index < 0 || index >= CHANNEL_COUNT) {
-    throw new RangeError(`no channel ${String(channel)} (expected ${CHANNEL_TYPES.join(', ')} or 0 to ${CHANNEL_COUNT - 1})`);
+/**
+ * The index of a channel of an object of `type`, given by name or by index; a RangeError for a channel the kind
+ * does not have.
+ */
+export function channelIndex(type: ObjectType, channel: ChannelRef): number {
+  const count = kindChannels(type).length;
+  const index = typeof channel === 'number' ? channel : findChannel(type, channel);
+  if (index === undefined || !Number.isInteger(index) || index < 0 || index >= count) {
+    const names = kindChannels(type).map((s) => s.type);
+    throw new RangeError(`a ${type} has no channel ${String(channel)} (it has ${names.join(', ')}, or 0 to ${count - 1})`);
   }
   return index;
 }
 
-/** ROTATE_X, ROTATE_Y and ROTATE_Z, by index. */
-export function isRotation(channel: number): boolean {
-  return channel >= 3 && channel < 6;
+/**
+ * Channels given in any order (each names its channel), placed where an object of `type` holds them, for
+ * SceneObject's constructor; a RangeError for a channel the kind does not have.
+ */
+export function placeChannels(type: ObjectType, channels: readonly Channel[]): (Channel | null)[] {
+  const placed: (Channel | null)[] = kindChannels(type).map(() => null);
+  for (const channel of channels) placed[channelIndex(type, channel.type)] = channel;
+  return placed;
 }
 
-/** Camera and Locator have a position only (seed 5.3): their rotation and scale channels are there, without keys. */
-export function usesRotationAndScale(type: ObjectType): boolean {
-  return type !== 'Camera' && type !== 'Locator';
+/** The slot of channel `index` of an object of `type`. */
+export function channelSlot(type: ObjectType, index: number): ChannelSlot {
+  return kindChannels(type)[channelIndex(type, index)]!;
 }
 
-/** Why an object of `type` cannot have keys on channel `index` (TRANSLATE_* are 0 to 2), or null when it can. */
-export function keyingProblem(type: ObjectType, index: number): string | null {
-  return index < 3 || usesRotationAndScale(type) ? null : `a ${type} has no ${CHANNEL_TYPES[index]} channel to key`;
+/** Why an object of `type` cannot have keys on a channel named `channel`, or null when it can. */
+export function keyingProblem(type: ObjectType, channel: ChannelType): string | null {
+  const index = findChannel(type, channel);
+  if (index === undefined) return `a ${type} has no ${channel} channel to key`;
+  return kindChannels(type)[index]!.property.keyable ? null : `${channel} cannot be keyed`;
 }
 
 /**
@@ -131,30 +161,37 @@ export function targetProblem(
   targetId: number,
   target: { readonly type: ObjectType } | undefined,
 ): string | null {
-  if (object.type !== 'Camera') return `only a Camera has a target, not ${object.type} ${object.id}`;
-  if (target?.type !== 'Locator') return `camera ${object.id} targets ${targetId}, which is no Locator`;
+  if (!kind(object.type).aims) return `only a Camera has a target, not ${object.type} ${object.id}`;
+  if (target === undefined || !kind(target.type).canBeTarget) return `camera ${object.id} targets ${targetId}, which is no Locator`;
   return null;
 }
 
 /**
- * Why properties cannot be an object's, or null when they can: a name a file cannot hold, a static value beyond
- * the bounds of limits.ts, a colour component outside 0..1.
+ * Why properties cannot be an object's, or null when they can: a name a file cannot hold, a static value beyond its
+ * property's bounds (properties.ts) or the bounds of limits.ts.
  */
 export function propertiesProblem(p: Partial<ObjectProperties>): string | null {
   const problem = p.name === undefined ? null : nameProblem(p.name);
   if (problem !== null) return problem;
-  const vectors = [
-    ['translation', p.translation],
-    ['rotation', p.rotation],
-    ['scale', p.scale],
-    ['pivot', p.pivot],
-  ] as const;
-  for (const [what, v] of vectors) {
-    if (v === undefined) continue;
-    const vectorProblem = valueProblem(`the ${what} x`, v.x) ?? valueProblem(`the ${what} y`, v.y) ?? valueProblem(`the ${what} z`, v.z);
-    if (vectorProblem !== null) return vectorProblem;
+  if (p.pivot !== undefined) {
+    const v = p.pivot;
+    const pivotProblem = valueProblem('the pivot x', v.x) ?? valueProblem('the pivot y', v.y) ?? valueProblem('the pivot z', v.z);
+    if (pivotProblem !== null) return pivotProblem;
   }
-  return p.color ? colorProblem(p.color) : null;
+  // Each property is the field of its name in ObjectProperties.
+  for (const name of PROPERTY_NAMES) {
+    if (p[name] === undefined) continue;
+    const property = PROPERTIES[name];
+    const values = property.read(p as ObjectProperties);
+    for (let i = 0; i < values.length; i++) {
+      const what = `the ${property.noun}${property.components[i] === '' ? '' : ` ${property.components[i]!.toLowerCase()}`}`;
+      const v = values[i]!;
+      const valueIssue = valueProblem(what, v);
+      if (valueIssue !== null) return valueIssue;
+      if (v < property.min || v > property.max) return `${what} lies between ${property.min} and ${property.max}, not ${v}`;
+    }
+  }
+  return null;
 }
 
 /** Why a colour cannot be an object's, or null when it can. */

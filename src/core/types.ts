@@ -1,25 +1,12 @@
 /** The vocabulary of the scene model, as string unions so files and code read the same words. */
 
-export const OBJECT_TYPES = ['Cube', 'Sphere', 'Teapot', 'Plane', 'Camera', 'Locator'] as const;
-export type ObjectType = (typeof OBJECT_TYPES)[number];
+export { OBJECT_TYPES, type ObjectType } from './kinds.js';
+export { CHANNEL_TYPES, type ChannelType } from './properties.js';
+import type { ChannelType } from './properties.js';
 
-/** The nine animatable channels of every object (seed 5.3), in the order the Evaluator writes them. */
-export const CHANNEL_TYPES = [
-  'TRANSLATE_X',
-  'TRANSLATE_Y',
-  'TRANSLATE_Z',
-  'ROTATE_X',
-  'ROTATE_Y',
-  'ROTATE_Z',
-  'SCALE_X',
-  'SCALE_Y',
-  'SCALE_Z',
-] as const;
-export type ChannelType = (typeof CHANNEL_TYPES)[number];
-export const CHANNEL_COUNT = CHANNEL_TYPES.length;
 /**
- * A channel as the public API takes it: by name, as people and files say it, or by its index in CHANNEL_TYPES, as
- * the editor and the Evaluator address channels. channelIndex resolves it.
+ * A channel as the public API takes it: by name, as people and files say it (TRANSLATE_X, COLOR_R, LENS), or by its
+ * index in its object's channels (the kind's layout, kinds.ts), as the editor addresses channels.
  */
 export type ChannelRef = ChannelType | number;
 
@@ -63,7 +50,24 @@ export type Extrapolation = (typeof EXTRAPOLATIONS)[number];
 export const ROTATION_ORDERS = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'] as const;
 export type RotationOrder = (typeof ROTATION_ORDERS)[number];
 
+/** Blender's rotation modes: an Euler order (the rotation channels) or QUATERNION (the quaternion channels). */
+export const ROTATION_MODES = [...ROTATION_ORDERS, 'QUATERNION'] as const;
+export type RotationMode = (typeof ROTATION_MODES)[number];
+
+/** Whether a rotation mode is one of the Euler orders. */
+export function isEuler(mode: RotationMode): mode is RotationOrder {
+  return mode !== 'QUATERNION';
+}
+
 export interface Vec3 {
+  readonly x: number;
+  readonly y: number;
+  readonly z: number;
+}
+
+/** A rotation as Blender's rotation_quaternion holds it: W first. */
+export interface Quaternion {
+  readonly w: number;
   readonly x: number;
   readonly y: number;
   readonly z: number;

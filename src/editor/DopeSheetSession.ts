@@ -4,34 +4,41 @@ import { ChannelCommand } from '../core/commands/ChannelCommand.js';
 import { type Command, CompositeCommand } from '../core/commands/Command.js';
 import { InsertTimeCommand, type KeySelection, MoveKeysInTimeCommand, ScaleKeysInTimeCommand } from '../core/commands/RetimeCommand.js';
 import type { Keyframe } from '../core/Keyframe.js';
+import { type ChannelSlot, kind } from '../core/kinds.js';
+import { type PropertyDefinition, PROPERTIES } from '../core/properties.js';
 import { deleteKeys, duplicateKeys, pasteKeys, snapKeys } from '../core/keyEdits.js';
 import type { Scene } from '../core/Scene.js';
 import { type SceneObject, channelIndex, keyingProblem } from '../core/SceneObject.js';
+import type { ChannelType } from '../core/types.js';
 import { DopeSheetView } from './DopeSheetView.js';
 import type { EditorSession } from './EditorSession.js';
 import type { GraphSession } from './GraphSession.js';
 import { KeyColumns, SelectedColumns } from './KeyColumns.js';
+import { propertyChannels } from './shownProperties.js';
 
 export type RowKind = 'summary' | 'object' | 'group' | 'channel';
 
-/** One row of the dope sheet: the summary of all objects shown, an object, a group of three channels, a channel. */
+/**
+ * One row of the dope sheet: the summary of all objects shown, an object, a group (a property of several components,
+ * Translate or Colour) or a channel (a component, or a property of one: Focal Length).
+ */
 export interface DopeSheetRow {
   readonly kind: RowKind;
   /** Unique among the rows and the same when they are built anew, so that a row stays expanded. */
   readonly key: string;
-  /** The row's full name: "Summary", "Ball", "Ball Translate", "Ball Translate Y". */
+  /** The row's full name: "Summary", "Ball", "Ball Translate", "Ball Translate Y", "Camera Focal Length". */
   readonly label: string;
-  /** Indentation: 0 for the summary, 3 for a channel. */
+  /** Indentation: 0 for the summary, 1 for an object, 3 for a channel in a group. */
   readonly depth: number;
   /** The object the row belongs to; null for the summary. */
   readonly object: SceneObject | null;
-  /** A group's index in GROUPS, a channel's in CHANNEL_TYPES; null for the summary and objects. */
-  readonly index: number | null;
+  /** A group's property and a channel's; null for the summary and objects. */
+  readonly property: PropertyDefinition | null;
+  /** A channel's place in its object's channels, property and name; null for the other rows. */
+  readonly slot: ChannelSlot | null;
   /** The rows it stands for and shows when expanded; none for a channel. */
   readonly children: readonly DopeSheetRow[];
 }
-
-export const GROUPS = ['Translate', 'Rotate', 'Scale'] as const;
 
 /** A diamond: its row, its frame and the keys it stands for. */
 export interface Diamond {
@@ -55,7 +62,8 @@ export interface KeyDrag {
 
 interface ClipboardEntry {
   readonly objectId: number;
-  readonly channel: number;
+  /** By name, so that keys paste onto the same channel of objects of other kinds. */
+  readonly channel: ChannelType;
   readonly keys: readonly Keyframe[];
 }
 
@@ -63,11 +71,12 @@ interface ClipboardEntry {
 const NOTHING: Command = new CompositeCommand('Nothing', []);
 
 /**
- * The state and the edits of the dope sheet, without DOM: its rows (a summary, the objects, their Translate, Rotate
- * and Scale groups and their channels), which rows are expanded, hit testing in frame and row space, selecting, and
- * every edit as a command on the session's history. The key selection is the graph editor's (GraphSession), so
- * both editors and the timeline show the same keys selected; snapping is its setting too. An edit a rule refuses
- * (two keys on one frame) changes nothing and leaves its reason in `message`.
+ * The state and the edits of the dope sheet, without DOM: its rows (a summary, the objects, their properties in the
+ * registry's order, a group for a property of several components, and the channels), which rows are expanded, hit
+ * testing in frame and row space, selecting, and every edit as a command on the session's history. The key
+ * selection is the graph editor's (GraphSession), so both editors and the timeline show the same keys selected;
+ * snapping is its setting too. An edit a rule refuses (two keys on one frame) changes nothing and leaves its reason
+ * in `message`.
  */
 export class DopeSheetSession extends Notifier {
   readonly view = new DopeSheetView();
@@ -81,7 +90,7 @@ export class DopeSheetSession extends Notifier {
   private scene: Scene | null = null;
   private unsubscribeScene: (() => void) | null = null;
   /** The rows, built again when the objects shown, their names or which of their channels have keys change. */
-  private tree: { summary: DopeSheetRow; objectSelection: readonly number[]; keyed: Map<number, number> } | null = null;
+  private tree: { summary: DopeSheetRow; objectSelection: readonly number[]; keyed: Map<number, string> } | null = null;
   /** The rows expanded rows show, in order: what is drawn from the top. */
   private shown: DopeSheetRow[] | null = null;
   /** Counts changes of keys and of the rows: merged columns older than it are checked again. */
@@ -161,7 +170,7 @@ export class DopeSheetSession extends Notifier {
   /** A row's diamonds and what lies between them, kept until its keys change. */
   columns(row: DopeSheetRow): KeyColumns {
     if (row.kind === 'channel') {
-      const channel = row.object!.channels[row.index!]!;
+      const channel = row.object!.channels[row.slot!.index]!;
       const cached = this.channelColumnCache.get(row.key);
       if (cached && cached.channel === channel) return cached.columns;
       const columns = KeyColumns.ofChannel(channel);
@@ -296,11 +305,15 @@ export class DopeSheetSession extends Notifier {
   copy(): void {
     const selected = this.selectedKeys();
     if (selected.length === 0) return;
-    this.clipboard = selected.map((s) => ({
-      objectId: s.objectId,
-      channel: channelIndex(s.channel),
-      keys: this.channelOf(s).keys.filter((k) => s.keyIds.has(k.id)),
-    }));
+    const scene = this.session.scene;
+    this.clipboard = selected.map((s) => {
+      const object = scene.requireObject(s.objectId);
+      return {
+        objectId: s.objectId,
+        channel: object.slots[channelIndex(object.type, s.channel)]!.type,
+        keys: this.channelOf(s).keys.filter((k) => s.keyIds.has(k.id)),
+      };
+    });
     this.changed();
   }
 
@@ -324,7 +337,7 @@ export class DopeSheetSession extends Notifier {
     for (const target of this.session.selectedObjects()) {
       const entries = sources.size === 1 ? this.clipboard : this.clipboard.filter((e) => e.objectId === target.id);
       for (const entry of entries) {
-        // A camera or locator has no rotation or scale to paste onto.
+        // An object of another kind may lack the channel (a locator has no rotation, a camera no colour).
         if (keyingProblem(target.type, entry.channel) !== null) continue;
         commands.push(
           new ChannelCommand('Paste keys', target.id, entry.channel, (c, scene) => {
@@ -506,7 +519,8 @@ export class DopeSheetSession extends Notifier {
   }
 
   private channelOf(selection: KeySelection): Channel {
-    return this.session.scene.requireObject(selection.objectId).channels[channelIndex(selection.channel)]!;
+    const object = this.session.scene.requireObject(selection.objectId);
+    return object.channels[channelIndex(object.type, selection.channel)]!;
   }
 
   /** Runs commands as one undo step; a refused edit changes nothing and sets `message`. */
@@ -552,47 +566,61 @@ export class DopeSheetSession extends Notifier {
     const scene = this.session.scene;
     const objectSelection = this.session.selection.all;
     const selected = new Set(objectSelection);
-    const keyed = new Map<number, number>();
+    const keyed = new Map<number, string>();
     const objects: DopeSheetRow[] = [];
     for (const object of scene.objects) {
-      const mask = keyedChannels(object);
-      keyed.set(object.id, mask);
-      if (mask === 0 || (this.onlySelected && !selected.has(object.id))) continue;
-      const groups: DopeSheetRow[] = [];
-      GROUPS.forEach((group, g) => {
-        const channels: DopeSheetRow[] = [];
-        for (let axis = 0; axis < 3; axis++) {
-          const index = g * 3 + axis;
-          if ((mask & (1 << index)) === 0) continue;
-          const label = `${object.name} ${group} ${'XYZ'[axis]}`;
-          channels.push({ kind: 'channel', key: `${object.id}:${index}`, label, depth: 3, object, index, children: [] });
-        }
-        if (channels.length > 0) {
-          groups.push({ kind: 'group', key: `${object.id}:${group}`, label: `${object.name} ${group}`, depth: 2, object, index: g, children: channels });
-        }
-      });
-      objects.push({ kind: 'object', key: String(object.id), label: object.name, depth: 1, object, index: null, children: groups });
+      const signature = keyedChannels(object);
+      keyed.set(object.id, signature);
+      if (!signature.includes('1') || (this.onlySelected && !selected.has(object.id))) continue;
+      objects.push({ kind: 'object', key: String(object.id), label: object.name, depth: 1, object, property: null, slot: null, children: propertyRows(object) });
     }
-    const summary: DopeSheetRow = { kind: 'summary', key: 'summary', label: 'Summary', depth: 0, object: null, index: null, children: objects };
+    const summary: DopeSheetRow = { kind: 'summary', key: 'summary', label: 'Summary', depth: 0, object: null, property: null, slot: null, children: objects };
     this.tree = { summary, objectSelection, keyed };
     this.shown = null;
     this.contentVersion++;
   }
 }
 
-/** Which of an object's channels have keys, one bit per channel. */
-function keyedChannels(object: SceneObject): number {
-  let mask = 0;
-  object.channels.forEach((c, i) => {
-    if (c.keyCount > 0) mask |= 1 << i;
+/**
+ * An object's rows below it: of each property with keys, a group of its keyed components, or the channel itself for
+ * a property of one component. Only channels with keys show, so the rotation its mode does not use shows only when
+ * it has keys.
+ */
+function propertyRows(object: SceneObject): DopeSheetRow[] {
+  const rows: DopeSheetRow[] = [];
+  const bySlot = (slot: ChannelSlot, depth: number): DopeSheetRow => ({
+    kind: 'channel',
+    key: `${object.id}:${slot.type}`,
+    label: `${object.name} ${slot.label}`,
+    depth,
+    object,
+    property: slot.property,
+    slot,
+    children: [],
   });
-  return mask;
+  for (const name of kind(object.type).properties) {
+    const property = PROPERTIES[name];
+    const slots = propertyChannels(object, property).filter((c) => object.channels[c]!.keyCount > 0).map((c) => object.slots[c]!);
+    if (slots.length === 0) continue;
+    if (property.components.length === 1) rows.push(bySlot(slots[0]!, 2));
+    else {
+      const label = `${object.name} ${property.label}`;
+      rows.push({ kind: 'group', key: `${object.id}:${property.name}`, label, depth: 2, object, property, slot: null, children: slots.map((s) => bySlot(s, 3)) });
+    }
+  }
+  return rows;
+}
+
+/** Which of an object's channels have keys: '1' for a channel with keys, '0' for one without, in channel order. */
+function keyedChannels(object: SceneObject): string {
+  return object.channels.map((c) => (c.keyCount > 0 ? '1' : '0')).join('');
 }
 
 /** Calls `visit` for each channel a row stands for. */
 function forEachChannel(row: DopeSheetRow, visit: (object: SceneObject, index: number, channel: Channel) => void): void {
   if (row.kind === 'channel') {
-    visit(row.object!, row.index!, row.object!.channels[row.index!]!);
+    const index = row.slot!.index;
+    visit(row.object!, index, row.object!.channels[index]!);
     return;
   }
   for (const child of row.children) forEachChannel(child, visit);

@@ -7,12 +7,16 @@ import { deleteKeys } from '../core/keyEdits.js';
 import { SetObjectPropertiesCommand } from '../core/commands/ObjectCommands.js';
 import { nameProblem } from '../core/limits.js';
 import type { Scene } from '../core/Scene.js';
+import { PROPERTIES } from '../core/properties.js';
+import { convertRotation, rotationProperty } from '../core/rotationModes.js';
 import type { SceneObject } from '../core/SceneObject.js';
+import type { RotationMode } from '../core/types.js';
 import { EditDrag } from './EditDrag.js';
 import type { Keymap } from './keymap.js';
 import { type ChannelEdit, type KeyingPlan, type PropertyEdit, keyCommand, planEdit } from './keying.js';
 import { MotionPaths } from './MotionPaths.js';
 import { Selection } from './Selection.js';
+import { propertyChannels } from './shownProperties.js';
 
 export type Tool = 'select' | 'translate' | 'rotate' | 'scale' | 'pivot';
 
@@ -51,8 +55,11 @@ export class EditorSession {
   /** The paths of the selected objects' pivots, for the viewport to draw. */
   readonly motionPaths = new MotionPaths(this);
   private state: EditorState = { tool: 'translate', autoKey: false, playing: false, loop: true, fileName: null, viewRange: { start: 0, end: 48 }, keymap: 'maya' };
-  /** Values shown instead of the curve until the frame changes (Blender's behaviour without auto-key). */
-  private readonly overrides = new Map<number, number>();
+  /**
+   * Values shown instead of the curve until the frame changes (Blender's behaviour without auto-key), by object id
+   * and then channel index.
+   */
+  private readonly overrides = new Map<number, Map<number, number>>();
   private readonly listeners = new Set<() => void>();
   private readonly frameListeners = new Set<(frame: number) => void>();
   private unsubscribeScene: (() => void) | null = null;
@@ -228,25 +235,45 @@ export class EditorSession {
     return null;
   }
 
-  /** The value a channel shows at the current frame: an unkeyed change, or the curve, or the static value. */
-  channelValue(id: number, channel: number): number {
-    return this.overrides.get(overrideKey(id, channel)) ?? this.evaluator.evaluateChannel(id, channel, this.frame);
+  /**
+   * Turns an object by another rotation mode (an Euler order or the quaternion) as one undo step, keeping its pose at
+   * the current frame: the rotation it shows now is said in the new mode's channels, as an edit of them under the
+   * keying policy (static values change; animated ones show the values until the frame changes, or are keyed with
+   * auto-key on).
+   */
+  setRotationMode(id: number, mode: RotationMode): void {
+    const object = this.scene.requireObject(id);
+    if (object.rotationMode === mode) return;
+    const from = propertyChannels(object, PROPERTIES[rotationProperty(object.rotationMode)]);
+    const to = propertyChannels(object, PROPERTIES[rotationProperty(mode)]);
+    const shown = from.map((c) => this.channelValue(id, c));
+    const reference = to.map((c) => this.channelValue(id, c));
+    // A kind that does not turn has no rotation to carry over.
+    const values = from.length === 0 || to.length === 0 ? [] : convertRotation(object.rotationMode, shown, mode, reference);
+    const edits = values.map((value, i) => ({ id, channel: to[i]!, value }));
+    const { command, unkeyed } = this.planEdit(edits, 'Set rotation mode', [{ id, properties: { rotationMode: mode } }]);
+    if (command) this.history.execute(command);
+    this.showUnkeyed(unkeyed);
   }
 
-  /** Writes the overrides into the evaluated values of a frame (object order of the evaluator). */
+  /** The value a channel shows at the current frame: an unkeyed change, or the curve, or the static value. */
+  channelValue(id: number, channel: number): number {
+    return this.overrides.get(id)?.get(channel) ?? this.evaluator.evaluateChannel(id, channel, this.frame);
+  }
+
+  /** Writes the overrides into the evaluated values of a frame (the evaluator's layout, objectOffsets). */
   applyOverrides(values: Float64Array): void {
-    if (this.overrides.size === 0) return;
-    const ids = this.evaluator.objectIds;
-    for (const [key, value] of this.overrides) {
-      const index = ids.indexOf(Math.floor(key / 16));
-      if (index >= 0) values[index * 9 + (key % 16)] = value;
+    for (const [id, channels] of this.overrides) {
+      if (this.scene.object(id) === undefined) continue;
+      const offset = this.evaluator.offsetOf(id);
+      for (const [channel, value] of channels) values[offset + channel] = value;
     }
   }
 
   channelState(id: number, channel: number): ChannelState {
     const keys = this.scene.requireObject(id).channels[channel]!;
     if (keys.keyCount === 0) return 'static';
-    if (this.overrides.has(overrideKey(id, channel))) return 'changed';
+    if (this.overrides.get(id)?.has(channel)) return 'changed';
     return keyIndexAtFrame(keys, this.frame) >= 0 ? 'keyed' : 'animated';
   }
 
@@ -269,7 +296,7 @@ export class EditorSession {
   keyChannels(id: number, channels: readonly number[]): void {
     const commands = channels.map((c) => keyCommand(id, c, this.frame, this.channelValue(id, c)));
     this.history.execute(new CompositeCommand('Insert keys', commands));
-    for (const c of channels) this.overrides.delete(overrideKey(id, c));
+    for (const c of channels) this.deleteOverride(id, c);
     this.changed();
   }
 
@@ -294,12 +321,21 @@ export class EditorSession {
 
   /** @internal Shows unkeyed values on animated channels, replacing those `previous` showed. */
   showUnkeyed(edits: readonly ChannelEdit[], previous: readonly ChannelEdit[] = []): void {
-    for (const e of previous) this.overrides.delete(overrideKey(e.id, e.channel));
-    for (const e of edits) this.overrides.set(overrideKey(e.id, e.channel), e.value);
+    for (const e of previous) this.deleteOverride(e.id, e.channel);
+    for (const e of edits) {
+      const channels = this.overrides.get(e.id) ?? new Map<number, number>();
+      channels.set(e.channel, e.value);
+      this.overrides.set(e.id, channels);
+    }
     if (edits.length > 0 || previous.length > 0) {
       for (const listener of this.frameListeners) listener(this.frame);
       this.changed();
     }
+  }
+
+  private deleteOverride(id: number, channel: number): void {
+    const channels = this.overrides.get(id);
+    if (channels?.delete(channel) && channels.size === 0) this.overrides.delete(id);
   }
 
   private clampViewRange(): void {
@@ -308,8 +344,4 @@ export class EditorSession {
     const end = Math.min(frameEnd, Math.max(this.viewRange.end, start));
     this.state = { ...this.state, viewRange: { start, end: end > start ? end : frameEnd } };
   }
-}
-
-function overrideKey(id: number, channel: number): number {
-  return id * 16 + channel;
 }

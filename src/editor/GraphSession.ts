@@ -24,7 +24,7 @@ import {
 } from '../core/keyEdits.js';
 import type { Scene } from '../core/Scene.js';
 import { type ControlPoints, segmentValueRange } from '../core/Segment.js';
-import { type SceneObject, isRotation } from '../core/SceneObject.js';
+import type { SceneObject } from '../core/SceneObject.js';
 import type { Cycles, Extrapolation, HandleType, Interpolation } from '../core/types.js';
 import type { EditorSession } from './EditorSession.js';
 import { GraphView } from './GraphView.js';
@@ -36,7 +36,7 @@ import { type MovingParts, movingKeys } from './MovingParts.js';
  */
 export interface CurveRef {
   readonly object: SceneObject;
-  /** Index in CHANNEL_TYPES. */
+  /** Index in the object's channels (its kind's layout, kindChannels). */
   readonly channel: number;
   /** "objectId:channel", the name of the channel in the channel list. */
   readonly name: string;
@@ -86,6 +86,11 @@ const KEY_PREFERENCE = 3;
 const MIN_GAP = 0.01;
 
 export const channelName = (objectId: number, channel: number) => `${objectId}:${channel}`;
+
+/** Whether a curve is of Euler angles, which the Euler filter works on (a quaternion's components are not angles). */
+export function isEulerCurve(curve: CurveRef): boolean {
+  return curve.object.slots[curve.channel]!.property.name === 'rotation';
+}
 
 /**
  * The state and the edits of the interpolation editor, without DOM: which curves show, which are locked, the view,
@@ -439,7 +444,7 @@ export class GraphSession extends Notifier {
 
   /** Unwraps 360° jumps in the rotation curves with selected keys, or in every rotation curve shown. */
   eulerFilter(): void {
-    const curves = this.targetCurves().filter((curve) => isRotation(curve.channel));
+    const curves = this.targetCurves().filter(isEulerCurve);
     this.run('Euler filter', curves.map((curve) => this.channelCommand('Euler filter', curve, (c) => eulerFilter(c))));
   }
 

@@ -1,3 +1,6 @@
+import { kind, propertyOffset } from '../core/kinds.js';
+import { transformPoint } from '../core/matrix.js';
+import { worldMatrices } from '../core/worldPose.js';
 import type { EditorSession } from './EditorSession.js';
 
 /** The path of one object's pivot through the world, frame by frame. */
@@ -20,10 +23,10 @@ export const MAX_PATH_FRAMES = 100_000;
 
 /**
  * Motion paths: where the pivots of the selected objects (and of objects whose path is pinned) go over a range of
- * frames, so that spacing and arcs can be judged in the viewport. The pivot is where the object's rotation and scale
- * act about, so its world position is translation plus pivot whatever the object's rotation and scale. Paths are
- * computed when asked for and kept until the document, the selection or (for a window around it) the current frame
- * changes, so a view may ask every frame; a drag of a key changes the document, and the path follows it live.
+ * frames, as the world pose (worldPose.ts) places them, so that spacing and arcs can be judged in the viewport.
+ * Paths are computed when asked for and kept until the document, the selection or (for a window around it) the
+ * current frame changes, so a view may ask every frame; a drag of a key changes the document, and the path follows
+ * it live.
  */
 export class MotionPaths {
   private shownState = false;
@@ -88,20 +91,41 @@ export class MotionPaths {
     return paths;
   }
 
-  /** The path of one object over the current range, straight from the Evaluator. */
+  /**
+   * The path of one object over the current range: its channels (and its target's, which aim it) from the
+   * Evaluator, placed by the world pose, frame by frame.
+   */
   compute(id: number): MotionPath {
     const { scene, evaluator } = this.session;
     const object = scene.requireObject(id);
     const [start, end] = this.frames();
+    const target = kind(object.type).aims && object.target !== null ? scene.object(object.target) : undefined;
+    // The world pose of the object alone (with its target, the object last): no other object moves its pivot.
+    const objects = target ? [target, object] : [object];
+    const offsets = new Int32Array(objects.length + 1);
+    objects.forEach((o, k) => (offsets[k + 1] = offsets[k]! + o.channels.length));
+    const values = new Float64Array(offsets[objects.length]!);
+    // Channels without keys hold their static values at every frame: only the animated ones are evaluated per frame.
+    const animated: { id: number; channel: number; at: number }[] = [];
+    objects.forEach((o, k) => {
+      o.channels.forEach((channel, c) => {
+        values[offsets[k]! + c] = o.staticValue(c);
+        if (channel.keyCount > 0) animated.push({ id: o.id, channel: c, at: offsets[k]! + c });
+      });
+    });
+    const matrices = new Float64Array(objects.length * 16);
+    const at = new Float64Array(3);
     const points = new Float64Array((end - start + 1) * 3);
     const { x, y, z } = object.pivot;
+    const last = (objects.length - 1) * 16;
     for (let f = start, i = 0; f <= end; f++, i += 3) {
-      points[i] = evaluator.evaluateChannel(id, 0, f) + x;
-      points[i + 1] = evaluator.evaluateChannel(id, 1, f) + y;
-      points[i + 2] = evaluator.evaluateChannel(id, 2, f) + z;
+      for (const a of animated) values[a.at] = evaluator.evaluateChannel(a.id, a.channel, f);
+      worldMatrices(objects, values, offsets, matrices);
+      points.set(transformPoint(matrices, last, x, y, z, at), i);
     }
     const keyFrames = new Set<number>();
-    for (const channel of object.channels.slice(0, 3)) {
+    const translation = propertyOffset(object.type, 'translation')!;
+    for (const channel of object.channels.slice(translation, translation + 3)) {
       for (let k = 0; k < channel.keyCount; k++) {
         const f = channel.frame(k);
         if (f >= start && f <= end) keyFrames.add(f);

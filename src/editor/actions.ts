@@ -1,12 +1,17 @@
 import { CompositeCommand } from '../core/commands/Command.js';
 import { CreateObjectCommand, DeleteObjectsCommand, DuplicateObjectCommand, SetObjectPropertiesCommand } from '../core/commands/ObjectCommands.js';
-import { isRotation } from '../core/SceneObject.js';
-import { EASINGS, type Easing, type Extrapolation, type HandleType, type Interpolation, type ObjectType, type Vec3 } from '../core/types.js';
+import { CREATABLE_TYPES, OBJECT_TYPES, type ObjectType, kind } from '../core/kinds.js';
+import { PROPERTIES, type PropertyName } from '../core/properties.js';
+import { sceneCameras } from '../core/RenderSettings.js';
+import { rotationProperty } from '../core/rotationModes.js';
+import type { SceneObject } from '../core/SceneObject.js';
+import { EASINGS, type Easing, type Extrapolation, type HandleType, type Interpolation, type Vec3 } from '../core/types.js';
 import type { DopeSheetSession, KeyTransform } from './DopeSheetSession.js';
-import type { GraphSession } from './GraphSession.js';
+import { type GraphSession, isEulerCurve } from './GraphSession.js';
 import type { EditorSession, Tool } from './EditorSession.js';
 import type { Keymap } from './keymap.js';
 import type { Playback } from './Playback.js';
+import { propertyChannels } from './shownProperties.js';
 import type { TransformKind } from './TransformInput.js';
 
 export type ViewName = 'perspective' | 'front' | 'side' | 'top';
@@ -164,22 +169,28 @@ const EXTRAPOLATION_ACTIONS = (['CONSTANT', 'LINEAR'] as const).map((e: Extrapol
   }),
 );
 
-function create(type: ObjectType): Action {
+/** The kind a new object of an aiming kind (a camera) looks at: it is created along with it. */
+const TARGET_TYPE = OBJECT_TYPES.find((t) => kind(t).canBeTarget)!;
+
+/** The Create menu's entry of a kind; a line parts its kinds by role (shapes, camera, locator, lights). */
+function create(type: ObjectType, index: number): Action {
+  const { label, aims, role } = kind(type);
   return {
     id: `create-${type.toLowerCase()}`,
-    label: type === 'Camera' ? 'Camera (with locator)' : type,
+    label: aims ? `${label} (with ${kind(TARGET_TYPE).label.toLowerCase()})` : label,
     menu: 'Create',
+    separator: index > 0 && kind(CREATABLE_TYPES[index - 1]!).role !== role,
     run: ({ session, viewport }) => {
       const at = viewport?.focus;
       const translation = at ? { x: round(at.x), y: type === 'Plane' ? 0 : round(at.y), z: round(at.z) } : undefined;
-      if (type === 'Camera') {
-        const locator = new CreateObjectCommand(session.scene, 'Locator', { translation });
-        const camera = new CreateObjectCommand(session.scene, 'Camera', {
-          target: locator.objectId,
+      if (aims) {
+        const target = new CreateObjectCommand(session.scene, TARGET_TYPE, { translation });
+        const aimer = new CreateObjectCommand(session.scene, type, {
+          target: target.objectId,
           translation: translation && { x: translation.x, y: translation.y + 2, z: translation.z + 8 },
         });
-        session.execute(new CompositeCommand('Create camera', [locator, camera]));
-        session.select([camera.objectId]);
+        session.execute(new CompositeCommand(`Create ${label.toLowerCase()}`, [target, aimer]));
+        session.select([aimer.objectId]);
         return;
       }
       const command = new CreateObjectCommand(session.scene, type, { translation });
@@ -208,22 +219,34 @@ function round(x: number): number {
   return Math.round(x * 1000) / 1000;
 }
 
-/** Keys channels of the selected objects at the current frame (Blender's I menu); rotation and scale where they have them. */
-function insertKey(id: string, label: string, channels: readonly number[], extra: Partial<Action> = {}): Action {
+/**
+ * Keys properties of the selected objects at the current frame (Blender's I menu): of each object, those of the
+ * properties `properties` names for it that its kind has. Enabled while a selected object has one of them.
+ */
+function insertKey(id: string, label: string, properties: (object: SceneObject) => readonly PropertyName[], extra: Partial<Action> = {}): Action {
+  const channels = (o: SceneObject) => properties(o).flatMap((name) => propertyChannels(o, PROPERTIES[name]));
   return {
     id,
     label: `Insert Key: ${label}`,
     menu: 'Edit',
     run: ({ session }) => {
       for (const o of session.selectedObjects()) {
-        const own = o.usesRotationAndScale ? channels : channels.filter((c) => c < 3);
+        const own = channels(o);
         if (own.length > 0) session.keyChannels(o.id, own);
       }
     },
-    enabled: hasSelection,
+    enabled: ({ session }) => session.selectedObjects().some((o) => channels(o).length > 0),
     ...extra,
   };
 }
+
+/** Rotation keys the channels of the object's rotation mode: its Euler angles or its quaternion. */
+const ROTATION = (o: SceneObject): PropertyName[] => [rotationProperty(o.rotationMode)];
+const LOC_ROT_SCALE = (o: SceneObject): PropertyName[] => ['translation', rotationProperty(o.rotationMode), 'scale'];
+
+/** The properties beyond the transform that the I menu keys, as Blender keys the property under the pointer. */
+const PROPERTY_KEYING: readonly PropertyName[] = ['color', 'lens', 'intensity'];
+const PROPERTY_KEY_ACTIONS = PROPERTY_KEYING.map((name) => insertKey(`insert-key-${name}`, PROPERTIES[name].label, () => [name]));
 
 /** A move, rotation or scale of the selected objects that follows the pointer: Blender's G, R and S. */
 function transform(kind: TransformKind, label: string, key: string): Action {
@@ -252,17 +275,15 @@ function keyFrames(app: AppContext): number[] {
   return [...frames].sort((a, b) => a - b);
 }
 
-const CREATABLE = ['Cube', 'Sphere', 'Teapot', 'Plane', 'Camera', 'Locator'] as const;
-
-/** Blender's I menu. */
-const INSERT_KEY_MENU = ['insert-key-location', 'insert-key-rotation', 'insert-key-scale', 'key-selected'];
+/** Blender's I menu, with the properties beyond the transform after it; it lists those the selection has. */
+const INSERT_KEY_MENU = ['insert-key-location', 'insert-key-rotation', 'insert-key-scale', 'key-selected', ...PROPERTY_KEY_ACTIONS.map((a) => a.id)];
 
 /** The menus the right button opens, by what is under the pointer; their entries are actions of the list. */
 export const CONTEXT_MENUS = {
   /** On an object, in the viewport or the outliner (it is selected first). */
   object: ['insert-key-menu', 'delete', 'duplicate', 'rename', 'hide-selected', 'unhide-all', 'frame-selected'],
   /** On empty space in the viewport: what the Create menu adds, as Blender's Shift+A. */
-  empty: CREATABLE.map((type) => `create-${type.toLowerCase()}`),
+  empty: CREATABLE_TYPES.map((type) => `create-${type.toLowerCase()}`),
   /** On keys in the graph editor. */
   keys: ['keys-interpolation', 'keys-handle', 'keys-delete', 'keys-copy', 'keys-paste'],
 } satisfies Record<string, readonly string[]>;
@@ -373,20 +394,21 @@ export const ACTIONS: Action[] = [
     label: 'Insert Keyframe…',
     menu: 'Edit',
     keymaps: { blender: ['I'] },
-    run: (app) => app.showPopup('Insert Keyframe', INSERT_KEY_MENU),
+    run: (app) => app.showPopup('Insert Keyframe', INSERT_KEY_MENU.filter((id) => ACTIONS.find((a) => a.id === id)!.enabled!(app))),
     enabled: hasSelection,
   },
-  insertKey('insert-key-location', 'Location', [0, 1, 2]),
-  insertKey('insert-key-rotation', 'Rotation', [3, 4, 5]),
-  insertKey('insert-key-scale', 'Scale', [6, 7, 8]),
-  insertKey('key-selected', 'LocRotScale', [0, 1, 2, 3, 4, 5, 6, 7, 8], { shortcuts: ['K'] }),
+  insertKey('insert-key-location', 'Location', () => ['translation']),
+  insertKey('insert-key-rotation', 'Rotation', ROTATION),
+  insertKey('insert-key-scale', 'Scale', () => ['scale']),
+  insertKey('key-selected', 'LocRotScale', LOC_ROT_SCALE, { shortcuts: ['K'] }),
+  ...PROPERTY_KEY_ACTIONS,
   {
     id: 'delete-keys-at-frame',
     label: 'Delete Keys at Current Frame',
     menu: 'Edit',
     keymaps: { blender: ['Alt+I'] },
     run: ({ session }) => {
-      for (const o of session.selectedObjects()) session.unkeyChannels(o.id, [0, 1, 2, 3, 4, 5, 6, 7, 8]);
+      for (const o of session.selectedObjects()) session.unkeyChannels(o.id, o.slots.map((slot) => slot.index));
     },
     enabled: hasSelection,
   },
@@ -401,7 +423,7 @@ export const ACTIONS: Action[] = [
   },
   { id: 'preferences', separator: true, label: 'Preferences…', menu: 'Edit', run: (app) => app.showPreferences() },
 
-  ...CREATABLE.map(create),
+  ...CREATABLE_TYPES.map((type, i) => create(type, i)),
   {
     id: 'add-menu',
     separator: true,
@@ -481,14 +503,14 @@ export const ACTIONS: Action[] = [
       if (viewport.lookThrough !== null) {
         viewport.setLookThrough(null);
       } else {
-        const selected = session.selectedObjects().find((o) => o.type === 'Camera');
-        const camera = selected ?? session.scene.objects.find((o) => o.type === 'Camera');
+        const cameras = sceneCameras(session.scene);
+        const camera = session.selectedObjects().find((o) => cameras.includes(o)) ?? cameras[0];
         if (camera) viewport.setLookThrough(camera.id);
       }
       session.changed();
     },
     checked: ({ viewport }) => viewport?.lookThrough != null,
-    enabled: ({ session }) => session.scene.objects.some((o) => o.type === 'Camera'),
+    enabled: ({ session }) => sceneCameras(session.scene).length > 0,
   },
   {
     id: 'maximise',
@@ -523,7 +545,7 @@ export const ACTIONS: Action[] = [
   keys('flatten', 'Flatten Tangents', (g) => g.flatten(), { separator: true }),
   keys('snap', 'Snap Keys to Frames', (g) => g.snapSelected(), { shortcuts: ['Shift+S'] }),
   keys('euler-filter', 'Euler Filter', (g) => g.eulerFilter(), {
-    enabled: (app) => app.graphEditorOpen && app.graph.curves().some((c) => isRotation(c.channel)),
+    enabled: (app) => app.graphEditorOpen && app.graph.curves().some(isEulerCurve),
   }),
   keys('extrapolation', 'Extrapolation…', (_, app) => app.showPopup('Extrapolation', EXTRAPOLATION_ACTIONS.map((a) => a.id)), {
     shortcuts: ['Shift+E'],

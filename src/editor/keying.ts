@@ -3,8 +3,7 @@ import { type Command, CompositeCommand } from '../core/commands/Command.js';
 import { SetObjectPropertiesCommand } from '../core/commands/ObjectCommands.js';
 import { insertKey } from '../core/keyEdits.js';
 import type { Scene } from '../core/Scene.js';
-import type { ObjectProperties } from '../core/SceneObject.js';
-import type { Vec3 } from '../core/types.js';
+import { type ObjectProperties, channelSlot } from '../core/SceneObject.js';
 
 /**
  * The keying policy: what an animator's edit of a channel value amounts to (Blender keeps this apart from its
@@ -15,7 +14,7 @@ import type { Vec3 } from '../core/types.js';
 /** A new value for one channel of one object, as a field or a manipulator asks for it. */
 export interface ChannelEdit {
   readonly id: number;
-  /** Index in CHANNEL_TYPES. */
+  /** Index in the object's channels (its kind's layout, kindChannels). */
   readonly channel: number;
   readonly value: number;
 }
@@ -33,9 +32,6 @@ export interface KeyingPlan {
   readonly unkeyed: readonly ChannelEdit[];
 }
 
-const VECTORS = ['translation', 'rotation', 'scale'] as const;
-const AXES = ['x', 'y', 'z'] as const;
-
 export function planEdit(
   scene: Scene,
   frame: number,
@@ -49,15 +45,16 @@ export function planEdit(
   const statics = new Map<number, Partial<ObjectProperties>>(properties.map((p) => [p.id, { ...p.properties }]));
   for (const e of edits) {
     const object = scene.requireObject(e.id);
+    const { property, component } = channelSlot(object.type, e.channel);
     const animated = object.channels[e.channel]!.keyCount > 0;
     if (autoKey) commands.push(keyCommand(e.id, e.channel, frame, e.value));
     else if (animated) unkeyed.push(e);
     else {
+      // The component changes within its property's static value, after the edits of this plan before it.
       const changed = statics.get(e.id) ?? {};
-      const vector = VECTORS[Math.floor(e.channel / 3)]!;
-      const base: Vec3 = changed[vector] ?? object[vector];
-      changed[vector] = { ...base, [AXES[e.channel % 3]!]: e.value };
-      statics.set(e.id, changed);
+      const values = [...property.read({ ...object.properties(), ...changed })];
+      values[component] = e.value;
+      statics.set(e.id, { ...changed, ...property.write(values) });
     }
   }
   for (const [id, changed] of statics) commands.push(new SetObjectPropertiesCommand(id, changed, label));

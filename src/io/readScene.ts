@@ -8,7 +8,6 @@ import { DEFAULT_TIME, Scene, SceneError, type SceneTime, checkTime } from '../c
 import {
   type ObjectProperties,
   SceneObject,
-  channelIndex,
   colorProblem,
   keyingProblem,
   propertiesProblem,
@@ -22,7 +21,7 @@ import {
   HANDLE_TYPES,
   INTERPOLATIONS,
   OBJECT_TYPES,
-  ROTATION_ORDERS,
+  ROTATION_MODES,
   type ChannelType,
   type Color,
   type Cycles,
@@ -35,8 +34,10 @@ import {
   type Vec3,
 } from '../core/types.js';
 import { decodeScene } from './decodeScene.js';
-import { DEFAULT_MAX_BYTES, DEFAULT_MAX_KEYS, DEFAULT_MAX_OBJECTS, FILE_VERSION, VECTOR_ELEMENTS } from './fileFormat.js';
-import { migrationSteps } from './migrations.js';
+import { DEFAULT_MAX_BYTES, DEFAULT_MAX_KEYS, DEFAULT_MAX_OBJECTS, FILE_VERSION, SEED_ELEMENTS, VECTOR_ELEMENTS } from './fileFormat.js';
+import { findChannel, kind, kindChannels } from '../core/kinds.js';
+import { CHANNEL_PROPERTY, PROPERTIES, type PropertyName } from '../core/properties.js';
+import { dropsForeignChannel, migrationSteps, versionDefaults } from './migrations.js';
 import { SceneFileError } from './SceneFileError.js';
 
 export interface ReadOptions {
@@ -121,8 +122,9 @@ const GRAMMAR: [string, string[], string[]][] = [
   ['Render', ['Width', 'Height', 'Camera', 'Antialias', 'Shadows', 'Helpers'], ['Background']],
   ['Background', ['r', 'g', 'b'], []],
   ['ObjectIndex', [], ['Object*']],
-  ['Object', ['Type', 'Id', 'Name', 'Visible', 'RotationOrder', 'Target'], ['Color', ...VECTOR_ELEMENTS, 'KeyframeIndex']],
+  ['Object', ['Type', 'Id', 'Name', 'Visible', 'RotationMode', 'Target'], ['Color', ...VECTOR_ELEMENTS, 'Value*', 'KeyframeIndex']],
   ['Color', ['r', 'g', 'b'], []],
+  ['Value', ['Channel', 'Value'], []],
   ...VECTOR_ELEMENTS.map((name): [string, string[], string[]] => [name, [], ['Vector3D!']]),
   ['Vector3D', ['x', 'y', 'z'], []],
   ['KeyframeIndex', [], ['Channel*']],
@@ -162,6 +164,8 @@ interface ObjectDraft {
   id: number;
   type: ObjectType;
   properties: Partial<ObjectProperties>;
+  /** The static values given by <Value> elements, by property, with the defaults for the components not given. */
+  values: Map<PropertyName, number[]> | null;
   target: number | null;
   channels: (Channel | null)[];
 }
@@ -204,6 +208,7 @@ class SceneFileReader {
   private readonly stack: OpenElement[] = [{ rule: DOCUMENT, line: 1, seen: 0 }];
   private depth = 0;
   /** A file without Version is the seed's, version 1. */
+  private version = 1;
   private migrations = migrationSteps(1);
   private time: SceneTime = DEFAULT_TIME;
   private render: RenderSettings = DEFAULT_RENDER;
@@ -215,6 +220,8 @@ class SceneFileReader {
   private channel: ChannelDraft | null = null;
   private keyframe: KeyframeDraft | null = null;
   private lastClosed = '';
+  /** The channels of the object being read that a <Value> gave. */
+  private readonly seenComponents = new Set<string>();
   private maxId = 0;
   /** Attributes of the tag being opened, as saxes reported them. */
   private attributeCount = 0;
@@ -308,6 +315,9 @@ class SceneFileReader {
       case 'Color':
         this.object!.properties.color = this.readColor(attributes);
         break;
+      case 'Value':
+        this.readValue(attributes);
+        break;
       case 'Time':
         this.readTime(attributes);
         break;
@@ -354,8 +364,7 @@ class SceneFileReader {
         this.closeChannel();
         break;
       case 'Object':
-        this.objects.push(this.object!);
-        this.object = null;
+        this.closeObject();
         break;
       default:
         break;
@@ -378,6 +387,7 @@ class SceneFileReader {
     if (version > FILE_VERSION) {
       this.fail(`the file is of version ${version}, newer than this program reads (up to ${FILE_VERSION}): update it`);
     }
+    this.version = version;
     this.migrations = migrationSteps(version);
   }
 
@@ -417,17 +427,48 @@ class SceneFileReader {
     if (this.objects.length >= this.maxObjects) this.fail(`the scene has more objects than the limit of ${this.maxObjects}`);
     const type = this.choice(a, 'Type', OBJECT_TYPES);
     const id = this.id(a);
-    const properties: Partial<ObjectProperties> = {};
+    const properties: Partial<ObjectProperties> = versionDefaults(this.version, type);
     if (a.Name !== undefined) {
       const problem = nameProblem(a.Name);
       if (problem !== null) this.fail(problem);
       properties.name = a.Name;
     }
     if (a.Visible !== undefined) properties.visible = this.boolean(a, 'Visible');
-    if (a.RotationOrder !== undefined) properties.rotationOrder = this.choice(a, 'RotationOrder', ROTATION_ORDERS);
+    if (a.RotationMode !== undefined) properties.rotationMode = this.choice(a, 'RotationMode', ROTATION_MODES);
     // The target is checked once all objects are read: a camera may come before its locator.
     const target = a.Target === undefined ? null : this.integer(a, 'Target');
-    this.object = { line: this.parser.line, id, type, properties, target, channels: CHANNEL_TYPES.map(() => null) };
+    this.object = { line: this.parser.line, id, type, properties, values: null, target, channels: kindChannels(type).map(() => null) };
+  }
+
+  /** One static value of a property without an element of the seed's: `<Value Channel="LENS" Value="35"/>`. */
+  private readValue(a: Record<string, string>): void {
+    const object = this.object!;
+    const channel = this.choice(a, 'Channel', CHANNEL_TYPES);
+    if (findChannel(object.type, channel) === undefined) this.fail(`a ${object.type} has no ${channel} channel`);
+    const { property, component } = CHANNEL_PROPERTY.get(channel)!;
+    const element = SEED_ELEMENTS[property.name];
+    if (element !== undefined) this.fail(`the static value of ${channel} belongs in <${element}>`);
+    object.values ??= new Map();
+    let values = object.values.get(property.name);
+    if (values === undefined) {
+      // The components not given keep the object's values without this element.
+      values = property.read(new SceneObject(object.id, object.type, object.properties)).slice();
+      object.values.set(property.name, values);
+    } else if (this.seenComponents.has(channel)) {
+      this.fail(`a second value of ${channel}`);
+    }
+    this.seenComponents.add(channel);
+    values[component] = this.number(a, 'Value');
+    const problem = propertiesProblem(PROPERTIES[property.name].write(values));
+    if (problem !== null) this.fail(problem);
+  }
+
+  private closeObject(): void {
+    const object = this.object!;
+    for (const [name, values] of object.values ?? []) Object.assign(object.properties, PROPERTIES[name].write(values));
+    this.seenComponents.clear();
+    this.objects.push(object);
+    this.object = null;
   }
 
   private readVector(a: Record<string, string>): void {
@@ -449,8 +490,9 @@ class SceneFileReader {
 
   private openChannel(a: Record<string, string>): void {
     const type = this.choice(a, 'Type', CHANNEL_TYPES);
-    const index = channelIndex(type);
-    if (this.object!.channels[index] !== null) this.fail(`a second ${type} channel`);
+    // A channel the kind lacks is checked when it closes: an older file's empty one is left out.
+    const index = findChannel(this.object!.type, type) ?? -1;
+    if (index >= 0 && this.object!.channels[index] !== null) this.fail(`a second ${type} channel`);
     const extrapolation = a.Extrapolation === undefined ? DEFAULT_EXTRAPOLATION : this.choice(a, 'Extrapolation', EXTRAPOLATIONS);
     this.channel = { line: this.parser.line, index, type, extrapolation, cycles: null, keys: [], keyLines: [] };
   }
@@ -468,7 +510,14 @@ class SceneFileReader {
   private closeChannel(): void {
     const draft = this.channel!;
     const object = this.object!;
-    const problem = draft.keys.length > 0 ? keyingProblem(object.type, draft.index) : null;
+    if (draft.index < 0) {
+      if (dropsForeignChannel(this.version, draft.keys.length)) {
+        this.channel = null;
+        return;
+      }
+      this.fail(keyingProblem(object.type, draft.type) ?? `a ${object.type} has no ${draft.type} channel`, draft.line, 'Channel');
+    }
+    const problem = draft.keys.length > 0 ? keyingProblem(object.type, draft.type) : null;
     if (problem !== null) this.fail(problem, draft.line, 'Channel');
     try {
       object.channels[draft.index] = createChannel(draft.type, draft.keys, draft.extrapolation, draft.cycles);
@@ -552,7 +601,8 @@ class SceneFileReader {
     }
     // The camera is checked once all objects are read: it may come after <Render>.
     const camera = this.render.camera;
-    if (camera !== null && byId.get(camera)?.type !== 'Camera') {
+    const renderCamera = camera === null ? undefined : byId.get(camera);
+    if (camera !== null && (renderCamera === undefined || kind(renderCamera.type).role !== 'camera')) {
       this.fail(`the render camera ${camera} is not a camera of the scene`, this.renderLine, 'Render');
     }
     const scene = new Scene();

@@ -1,11 +1,13 @@
-import { type Channel, KEY_STRIDE, KeyField, easingAt, handleAt, interpolationAt } from '../core/Channel.js';
+import { type Channel, DEFAULT_EXTRAPOLATION, KEY_STRIDE, KeyField, easingAt, handleAt, interpolationAt } from '../core/Channel.js';
+import { kind, kindDefault } from '../core/kinds.js';
+import { PROPERTIES, channelName } from '../core/properties.js';
 import { DEFAULT_AMPLITUDE, DEFAULT_BACK, DEFAULT_PERIOD } from '../core/easing.js';
 import { DEFAULT_EASING } from '../core/Keyframe.js';
 import type { Scene } from '../core/Scene.js';
 import type { SceneObject } from '../core/SceneObject.js';
 import type { Vec3 } from '../core/types.js';
 import { ByteWriter } from './ByteWriter.js';
-import { FILE_VERSION } from './fileFormat.js';
+import { FILE_VERSION, SEED_ELEMENTS } from './fileFormat.js';
 import { formatNumber as n } from './formatNumber.js';
 
 /**
@@ -55,7 +57,10 @@ export function* sceneChunks(scene: Scene): Generator<string, void, undefined> {
     '    <ObjectIndex>\n';
   for (const object of scene.objects) {
     yield objectHead(object);
-    for (const channel of object.channels) yield* channelChunks(channel);
+    for (const channel of object.channels) {
+      // A channel without keys, cycles or an extrapolation of its own says nothing: the reader makes it again.
+      if (channel.keyCount > 0 || channel.cycles !== null || channel.extrapolation !== DEFAULT_EXTRAPOLATION) yield* channelChunks(channel);
+    }
     yield '        </KeyframeIndex>\n      </Object>\n';
   }
   yield '    </ObjectIndex>\n  </Scene>\n</AnimationPlaygroundFile>\n';
@@ -64,7 +69,8 @@ export function* sceneChunks(scene: Scene): Generator<string, void, undefined> {
 /** The render settings; a camera that names no camera any more (it was deleted) is left out, meaning the first. */
 function renderElement(scene: Scene): string {
   const { width, height, camera: id, background, antialias, shadows, helpers } = scene.render;
-  const camera = id !== null && scene.object(id)?.type === 'Camera' ? ` Camera="${id}"` : '';
+  const named = id === null ? undefined : scene.object(id);
+  const camera = named !== undefined && kind(named.type).role === 'camera' ? ` Camera="${id}"` : '';
   return (
     `    <Render Width="${width}" Height="${height}"${camera} Antialias="${antialias ? 1 : 0}" Shadows="${shadows ? 1 : 0}" Helpers="${helpers ? 1 : 0}">` +
     `<Background r="${n(background.r)}" g="${n(background.g)}" b="${n(background.b)}"/></Render>\n`
@@ -75,14 +81,29 @@ function objectHead(o: SceneObject): string {
   const target = o.target === null ? '' : ` Target="${o.target}"`;
   return (
     `      <Object Type="${o.type}" Id="${o.id}" Name="${escapeAttribute(o.name)}" Visible="${o.visible ? 1 : 0}" ` +
-    `RotationOrder="${o.rotationOrder}"${target}>\n` +
+    `RotationMode="${o.rotationMode}"${target}>\n` +
     `        <Color r="${n(o.color.r)}" g="${n(o.color.g)}" b="${n(o.color.b)}"/>\n` +
     vector('CurrentTransformation', o.translation) +
     vector('CurrentRotation', o.rotation) +
     vector('CurrentScale', o.scale) +
     vector('Pivot', o.pivot) +
+    values(o) +
     '        <KeyframeIndex>\n'
   );
+}
+
+/** The static values of the kind's properties without an element of the seed's, where they differ from the kind's defaults. */
+function values(o: SceneObject): string {
+  let s = '';
+  for (const name of kind(o.type).properties) {
+    if (SEED_ELEMENTS[name] !== undefined) continue;
+    const property = PROPERTIES[name];
+    const own = property.read(o);
+    const defaults = kindDefault(o.type, name);
+    if (own.every((v, i) => Object.is(v, defaults[i]))) continue;
+    own.forEach((v, i) => (s += `        <Value Channel="${channelName(property, i)}" Value="${n(v)}"/>\n`));
+  }
+  return s;
 }
 
 function vector(element: string, v: Vec3): string {

@@ -1,12 +1,12 @@
 import { renderCamera } from '../core/RenderSettings.js';
-import { Group, PerspectiveCamera } from 'three';
+import { Group } from 'three';
 import { Evaluator } from '../core/Evaluator.js';
 import type { Scene } from '../core/Scene.js';
+import type { LensCamera } from './LensCamera.js';
 import { ObjectNode, poseNodes } from './ObjectNode.js';
-import { CAMERA_LENS } from './shapes.js';
 
 export interface PlayerOptions {
-  /** Draw camera bodies and locators, as the editor does (default false: a picture of the scene leaves them out). */
+  /** Draw camera bodies, locators and light bulbs, as the editor does (default false: a picture of the scene leaves them out). */
   showHelpers?: boolean;
 }
 
@@ -22,24 +22,26 @@ export interface Player {
   node(objectId: number): ObjectNode | undefined;
   /**
    * A three.js camera that looks through a scene camera (when no id is given, the render settings' camera, else
-   * the first), or undefined.
+   * the first), or undefined. Its lens and clipping follow the frame; set its aspect and update its projection as
+   * for any three.js camera, and the field of view follows the lens for that aspect.
    */
-  camera(objectId?: number): PerspectiveCamera | undefined;
+  camera(objectId?: number): LensCamera | undefined;
   /** Stops following the scene and frees the geometry and materials. */
   dispose(): void;
 }
 
 /**
- * Builds the player of a scene: one node per object, the same shapes, materials and pivots as the editor's
- * viewport. It follows the scene, so commands applied to it show at the next setFrame.
+ * Builds the player of a scene: one node per object, the same shapes, lights, materials and pivots as the editor's
+ * viewport. It follows the scene, so commands applied to it show at the next setFrame. A scene with lights of its
+ * own is lit by them: a page dims its stage with lightStage (stage.ts).
  */
 export function createPlayer(scene: Scene, options: PlayerOptions = {}): Player {
   const root = new Group();
   root.name = 'Animation Playground scene';
   const nodes = new Map<number, ObjectNode>();
-  const cameras = new Map<number, PerspectiveCamera>();
   const evaluator = new Evaluator(scene);
   let values = new Float64Array(0);
+  let matrices = new Float64Array(0);
   let frame = scene.frameCurrent;
 
   const sync = () => {
@@ -49,7 +51,6 @@ export function createPlayer(scene: Scene, options: PlayerOptions = {}): Player 
       root.remove(node.root);
       node.dispose();
       nodes.delete(id);
-      cameras.delete(id);
     }
     for (const object of scene.objects) {
       let node = nodes.get(object.id);
@@ -58,13 +59,6 @@ export function createPlayer(scene: Scene, options: PlayerOptions = {}): Player 
         node.showHelper(options.showHelpers ?? false);
         nodes.set(object.id, node);
         root.add(node.root);
-        if (object.type === 'Camera') {
-          const camera = new PerspectiveCamera(CAMERA_LENS.fov, 1, CAMERA_LENS.near, CAMERA_LENS.far);
-          camera.name = `${object.name} camera`;
-          // On the node's root, not its body: the camera sits at the pivot, where the editor looks through it.
-          node.root.add(camera);
-          cameras.set(object.id, camera);
-        }
       }
       node.setProperties(object);
     }
@@ -83,18 +77,17 @@ export function createPlayer(scene: Scene, options: PlayerOptions = {}): Player 
     setFrame(f: number) {
       frame = f;
       if (values.length !== evaluator.outputLength) values = new Float64Array(evaluator.outputLength);
+      if (matrices.length !== scene.objects.length * 16) matrices = new Float64Array(scene.objects.length * 16);
       evaluator.evaluate(f, values);
-      poseNodes(scene.objects, (id) => nodes.get(id), values);
-      root.updateMatrixWorld(true);
+      poseNodes(scene.objects, values, evaluator.objectOffsets, matrices, (id) => nodes.get(id));
     },
     node: (id) => nodes.get(id),
-    camera: (id = renderCamera(scene) ?? undefined) => (id === undefined ? undefined : cameras.get(id)),
+    camera: (id = renderCamera(scene) ?? undefined) => (id === undefined ? undefined : (nodes.get(id)?.parts.camera ?? undefined)),
     dispose() {
       unsubscribe();
       evaluator.dispose();
       for (const node of nodes.values()) node.dispose();
       nodes.clear();
-      cameras.clear();
     },
   };
   sync();

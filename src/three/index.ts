@@ -4,6 +4,8 @@
  */
 export { createPlayer, type Player, type PlayerOptions } from './Player.js';
 export { ObjectNode } from './ObjectNode.js';
-export { createLights, fitShadows, enableShadows, backgroundColor, BACKGROUND } from './stage.js';
+export { LensCamera } from './LensCamera.js';
+export type { KindParts } from './kindViews.js';
+export { createLights, lightStage, hasSceneLights, fitShadows, enableShadows, backgroundColor, BACKGROUND } from './stage.js';
 export { CAMERA_LENS } from './shapes.js';
 export { exportGltf, GltfExportError, MAX_SUBFRAMES, type GltfExport, type GltfExportOptions } from './gltf/exportGltf.js';

@@ -1,4 +1,4 @@
-import { type EulerOrder, Euler, Matrix4, Quaternion, Vector3 } from 'three';
+import { type EulerOrder, Euler, type Quaternion } from 'three';
 import { ROTATION_ORDERS, type RotationOrder } from '../core/types.js';
 
 /**
@@ -18,12 +18,5 @@ export function eulerQuaternion(x: number, y: number, z: number, order: Rotation
   return out.setFromEuler(EULER.set(x * DEGREES, y * DEGREES, z * DEGREES, threeOrder(order)));
 }
 
-/** The rotation that points a camera's −Z axis from `eye` at `at`, Y up, as three.js cameras look. */
-export function aimQuaternion(eye: Vector3, at: Vector3, out: Quaternion): Quaternion {
-  return out.setFromRotationMatrix(AIM.lookAt(eye, at, UP));
-}
-
-const UP = new Vector3(0, 1, 0);
 /** Scratch, reused on every call. */
-const AIM = new Matrix4();
 const EULER = new Euler();

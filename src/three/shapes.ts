@@ -2,47 +2,43 @@ import {
   BoxGeometry,
   BufferGeometry,
   ConeGeometry,
-  EdgesGeometry,
   Float32BufferAttribute,
-  Group,
-  LineBasicMaterial,
-  LineSegments,
-  Mesh,
-  MeshStandardMaterial,
-  type Object3D,
   PlaneGeometry,
   SphereGeometry,
 } from 'three';
 import { TeapotGeometry } from 'three/examples/jsm/geometries/TeapotGeometry.js';
+import type { KINDS } from '../core/kinds.js';
 import type { ObjectType } from '../core/types.js';
 
-/** The object types drawn as a surface; a Camera and a Locator are drawn as helpers only. */
-export type MeshType = Extract<ObjectType, 'Cube' | 'Sphere' | 'Teapot' | 'Plane'>;
-
-export function isMeshType(type: ObjectType): type is MeshType {
-  return type !== 'Camera' && type !== 'Locator';
-}
+/** The kinds drawn as a surface (role 'shape'); cameras, locators and lights are drawn as helpers only. */
+export type MeshType = { [T in ObjectType]: (typeof KINDS)[T]['role'] extends 'shape' ? T : never }[ObjectType];
 
 /** The surface of every mesh object: a slightly rough plastic. glTF export writes the same factors. */
 export const SURFACE = { roughness: 0.55, metalness: 0.05 } as const;
 
-/** The lens of a scene camera: a vertical field of view in degrees and the clipping planes. */
+/**
+ * The view a page looks through when its scene has no camera: 40° tall, as the editor's own viewport camera, and
+ * the clipping planes of a scene camera's default lens.
+ */
 export const CAMERA_LENS = { fov: 40, near: 0.05, far: 2000 } as const;
 
-/** The lines of a camera's body and frustum: light, to be seen on the editor's dark background. */
-const CAMERA_LINES = new LineBasicMaterial({ color: 0xd8dce2 });
-
 /** How far in front of a camera its drawn frustum ends, and the width over height it shows. */
-const FRUSTUM = { depth: 1.4, aspect: 16 / 9 } as const;
+export const FRUSTUM = { depth: 1.4, aspect: 16 / 9 } as const;
+
+/** Line segments as a geometry, from pairs of points. */
+function segments(points: readonly number[]): BufferGeometry {
+  return new BufferGeometry().setAttribute('position', new Float32BufferAttribute(points, 3));
+}
 
 /**
- * The outline of a camera's view, as Blender draws it: a pyramid from the eye (the origin, looking down -Z) to the
- * picture's rectangle at FRUSTUM.depth, and a triangle on the rectangle's top edge that says which way is up.
+ * The outline of a camera's view, as Blender draws it: a pyramid from the eye (the origin, looking down −Z) to the
+ * picture's rectangle at z = −1, and a triangle on the rectangle's top edge that says which way is up. The rectangle
+ * is 2 wide and 2 / FRUSTUM.aspect tall: scaled by the lens (x and y) and FRUSTUM.depth (z), it shows the view.
  */
-function frustumGeometry(): BufferGeometry {
-  const z = -FRUSTUM.depth;
-  const h = FRUSTUM.depth * Math.tan(((CAMERA_LENS.fov / 2) * Math.PI) / 180);
-  const w = h * FRUSTUM.aspect;
+export function frustumGeometry(): BufferGeometry {
+  const z = -1;
+  const w = 1;
+  const h = 1 / FRUSTUM.aspect;
   const corners = [
     [-w, -h],
     [w, -h],
@@ -62,7 +58,61 @@ function frustumGeometry(): BufferGeometry {
     [0, h * 1.1 + w * 0.4, z],
   ] as const;
   up.forEach((p, i) => line(p, up[(i + 1) % 3]!));
-  return new BufferGeometry().setAttribute('position', new Float32BufferAttribute(points, 3));
+  return segments(points);
+}
+
+/** A camera's body behind the eye, and its lens pointing down −Z, the way a three.js camera looks. */
+export function cameraBodyGeometry(): { body: BufferGeometry; lens: BufferGeometry } {
+  return {
+    body: new BoxGeometry(0.45, 0.35, 0.6).translate(0, 0, 0.35),
+    lens: new ConeGeometry(0.16, 0.2, 16, 1, true).rotateX(Math.PI / 2).translate(0, 0, -0.05),
+  };
+}
+
+/** A locator's three crossed lines, one unit long. */
+export function locatorGeometry(): BufferGeometry {
+  const s = 0.5;
+  return segments([-s, 0, 0, s, 0, 0, 0, -s, 0, 0, s, 0, 0, 0, -s, 0, 0, s]);
+}
+
+/** The bulb every light is drawn with, where the light is. */
+export function bulbGeometry(): BufferGeometry {
+  return new SphereGeometry(0.12, 16, 8);
+}
+
+/** A point light's rays: short lines out from the bulb along the six axes. */
+export function raysGeometry(): BufferGeometry {
+  const points: number[] = [];
+  for (const [x, y, z] of [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]] as const) {
+    points.push(0.2 * x, 0.2 * y, 0.2 * z, 0.4 * x, 0.4 * y, 0.4 * z);
+  }
+  return segments(points);
+}
+
+/**
+ * A spot light's cone down −Z: four lines from the bulb to a circle of radius 1 at z = −1. Scaled by the tangent
+ * of the half angle in x and y, it shows the spot's size.
+ */
+export function coneGeometry(): BufferGeometry {
+  const points: number[] = [];
+  for (let k = 0; k < 4; k++) {
+    const a = (k * Math.PI) / 2;
+    points.push(0, 0, 0, Math.cos(a), Math.sin(a), -1);
+  }
+  const n = 32;
+  for (let k = 0; k < n; k++) {
+    const a = (k / n) * 2 * Math.PI;
+    const b = ((k + 1) / n) * 2 * Math.PI;
+    points.push(Math.cos(a), Math.sin(a), -1, Math.cos(b), Math.sin(b), -1);
+  }
+  return segments(points);
+}
+
+/** A sun's arrow: the direction it shines in, down −Z from the bulb. */
+export function arrowGeometry(): BufferGeometry {
+  const tip = -1.2;
+  const head = 0.12;
+  return segments([0, 0, -0.2, 0, 0, tip, 0, 0, tip, head, 0, tip + 2 * head, 0, 0, tip, -head, 0, tip + 2 * head, 0, 0, tip, 0, head, tip + 2 * head, 0, 0, tip, 0, -head, tip + 2 * head]);
 }
 
 /** The geometry of a mesh object, one unit across, centred on its origin; a plane lies flat, facing up (+Y). */
@@ -79,36 +129,4 @@ export function shapeGeometry(type: MeshType): BufferGeometry {
     case 'Plane':
       return new PlaneGeometry(1, 1).rotateX(-Math.PI / 2);
   }
-}
-
-/** What an object looks like: a mesh, or for a camera and a locator a helper shape that renders leave out. */
-export interface Shape {
-  object: Object3D;
-  material: MeshStandardMaterial | LineBasicMaterial;
-  /** Drawn in the editor to show where the object is, not part of the picture. */
-  helper: boolean;
-}
-
-export function buildShape(type: ObjectType): Shape {
-  if (type === 'Locator') {
-    const material = new LineBasicMaterial();
-    const s = 0.5;
-    const geometry = new BufferGeometry();
-    geometry.setAttribute('position', new Float32BufferAttribute([-s, 0, 0, s, 0, 0, 0, -s, 0, 0, s, 0, 0, 0, -s, 0, 0, s], 3));
-    return { object: new LineSegments(geometry, material), material, helper: true };
-  }
-  const material = new MeshStandardMaterial(SURFACE);
-  if (type === 'Camera') {
-    // A body behind the eye and a lens pointing down -Z, the way a three.js camera looks, with the outline of what
-    // it sees, as Blender and Maya draw a camera.
-    const group = new Group();
-    const body = new Mesh(new BoxGeometry(0.45, 0.35, 0.6).translate(0, 0, 0.35), material);
-    const lens = new Mesh(new ConeGeometry(0.16, 0.2, 16, 1, true).rotateX(Math.PI / 2).translate(0, 0, -0.05), material);
-    group.add(body, lens, new LineSegments(new EdgesGeometry(body.geometry), CAMERA_LINES), new LineSegments(frustumGeometry(), CAMERA_LINES));
-    return { object: group, material, helper: true };
-  }
-  const mesh = new Mesh(shapeGeometry(type), material);
-  mesh.castShadow = type !== 'Plane';
-  mesh.receiveShadow = true;
-  return { object: mesh, material, helper: false };
 }

@@ -48,12 +48,16 @@ export interface PlaygroundHandle {
   keyFrames(id: number, channel: ChannelType): number[];
   /** The tangents of a channel's key on a frame (derived ones too, which files leave out), or null without a key there. */
   keyTangents(id: number, channel: ChannelType, frame: number): { in: { x: number; y: number }; out: { x: number; y: number } } | null;
-  /** The labels of the dope sheet's rows from the top ("Summary", "Ball", "Ball Translate", "Ball Translate Y"). */
+  /**
+   * The labels of the dope sheet's rows from the top ("Summary", "Ball", "Ball Translate", "Ball Translate Y",
+   * "Camera Focal Length").
+   */
   dopeSheetRows(): string[];
   /** Where a row's diamond on a frame is drawn, in page pixels; null when the dope sheet or the row is not shown. */
   dopeSheetPoint(row: string, frame: number): { x: number; y: number } | null;
   /** As redrawGraph, for the dope sheet. */
   redrawDopeSheet(): number;
+  /** Every channel name; an object has those of its kind (kindChannels). */
   channels: readonly ChannelType[];
   /**
    * Renders frames into a video written into `run.target`, a WritableStream of `{ type: 'write', data, position }`
@@ -73,7 +77,7 @@ export function installAutomation(app: UiContext, autosave: Autosave): Playgroun
     selectedIds: () => [...session.selection.all],
     select: (ids) => session.select(ids),
     evaluate: (id, channel, frame) => session.evaluator.evaluateChannel(id, channel, frame),
-    shownValue: (id, channel) => session.channelValue(id, channelIndex(channel)),
+    shownValue: (id, channel) => session.channelValue(id, channelIndex(session.scene.requireObject(id).type, channel)),
     screenPosition: (id) => app.viewport?.screenPosition(id) ?? null,
     handlePosition: (axis) => app.viewport?.handleScreenPosition(axis) ?? null,
     isModified: () => session.history.isModified,

@@ -1,10 +1,9 @@
-import { Box3, type Camera, Group, Matrix4, type Object3D, Quaternion, Raycaster, type Scene as ThreeScene, Vector3 } from 'three';
+import { Box3, type Camera, Group, type Object3D, type Quaternion, Raycaster, type Scene as ThreeScene, Vector3 } from 'three';
 import { TransformControls } from 'three/examples/jsm/controls/TransformControls.js';
 import type { EditDrag } from '../editor/EditDrag.js';
 import type { EditorSession, Tool } from '../editor/EditorSession.js';
-import type { ChannelEdit } from '../editor/keying.js';
 import type { ObjectView } from './ObjectView.js';
-import { type StartState, moveEdits, pivotWorld, rotateEdits, scaleEdits, startStates } from './poseEdits.js';
+import { type StartState, canTransform, moveEdits, pivotEdits, rotateEdits, scaleEdits, startStates } from './poseEdits.js';
 
 /**
  * Translate, rotate, scale and pivot handles for the selection (three.js TransformControls on a proxy at the
@@ -81,16 +80,16 @@ export class Manipulator {
     const objects = this.session.selectedObjects().filter((o) => o.visible);
     const tool: Tool = this.session.tool;
     const active = objects.at(-1);
-    const usable = active && tool !== 'select' && (tool === 'translate' || tool === 'pivot' || active.usesRotationAndScale);
+    const usable = active && tool !== 'select' && canTransform(active, tool === 'translate' ? 'move' : tool);
     if (!usable) {
       this.controls.detach();
       return;
     }
     const view = this.views.get(active.id);
     if (!view) return;
-    view.root.updateMatrixWorld(true);
-    this.proxy.position.copy(pivotWorld(view));
-    this.proxy.quaternion.copy(view.root.getWorldQuaternion(new Quaternion()));
+    // Where the world pose put it: the handles sit at its pivot, turned as it is.
+    view.pivotWorld(this.proxy.position);
+    view.worldQuaternion(this.proxy.quaternion);
     this.proxy.scale.set(1, 1, 1);
     this.proxy.updateMatrixWorld();
     this.controls.setMode(tool === 'pivot' || tool === 'translate' ? 'translate' : tool);
@@ -149,20 +148,12 @@ export class Manipulator {
       start.edit.update(moveEdits(start.states, this.proxy.position.clone().sub(start.position)));
     } else if (tool === 'rotate') {
       const turn = this.proxy.quaternion.clone().multiply(start.quaternion.clone().invert());
-      start.edit.update(rotateEdits(this.session, start.states, start.position, turn));
+      start.edit.update(rotateEdits(start.states, start.position, turn));
     } else if (tool === 'scale') {
       start.edit.update(scaleEdits(start.states, start.position, this.proxy.scale));
     } else if (tool === 'pivot') {
-      const delta = this.proxy.position.clone().sub(start.position);
-      const s = start.states.at(-1)!;
-      // The pivot lives in the object's frame: undo its rotation and scale, and keep the object where it is.
-      const view = this.views.get(s.id)!;
-      const linear = new Matrix4().extractRotation(view.root.matrixWorld).multiply(new Matrix4().makeScale(s.scale.x, s.scale.y, s.scale.z));
-      const local = delta.clone().applyMatrix4(linear.clone().invert());
-      const pivot = { x: s.pivot.x + local.x, y: s.pivot.y + local.y, z: s.pivot.z + local.z };
-      const translation = s.translation.clone().sub(local).add(delta);
-      const edits: ChannelEdit[] = [0, 1, 2].map((c) => ({ id: s.id, channel: c, value: translation.getComponent(c) }));
-      start.edit.update(edits, [{ id: s.id, properties: { pivot } }]);
+      const { edits, properties } = pivotEdits(start.states.at(-1)!, this.proxy.position.clone().sub(start.position));
+      start.edit.update(edits, properties);
     }
   }
 

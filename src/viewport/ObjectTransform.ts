@@ -88,7 +88,7 @@ export class ObjectTransform {
       const about = axis ?? towardViewer;
       // Anticlockwise on screen is a positive turn about an axis pointing at the viewer; one pointing away turns back.
       const angle = typed !== null ? (typed * Math.PI) / 180 : this.pointerAngle() * Math.sign(about.dot(towardViewer) || 1);
-      return rotateEdits(this.session, this.states, this.centre, new Quaternion().setFromAxisAngle(about, angle));
+      return rotateEdits(this.states, this.centre, new Quaternion().setFromAxisAngle(about, angle));
     }
     const amount = typed ?? this.pointerFactor();
     const factor = axis ? new Vector3(1, 1, 1).add(axis.clone().multiplyScalar(amount - 1)) : new Vector3(amount, amount, amount);

@@ -1,4 +1,4 @@
-import { Box3, Box3Helper, Color, LineSegments, Mesh, MeshStandardMaterial, type Object3D } from 'three';
+import { Box3, Box3Helper, Color, type LineSegments, type Mesh, type Object3D } from 'three';
 import type { SceneObject } from '../core/SceneObject.js';
 import type { ObjectType } from '../core/types.js';
 import { ObjectNode } from '../three/ObjectNode.js';
@@ -14,29 +14,29 @@ export class ObjectView extends ObjectNode {
 
   constructor(id: number, type: ObjectType) {
     super(id, type);
-    this.shape.object.traverse((o) => {
+    // A light is picked by its helper (bulb, cone, arrow), as a camera by its body and a locator by its cross.
+    this.body.traverse((o) => {
       o.userData.objectId = id;
       if ((o as Mesh).isMesh || (o as LineSegments).isLineSegments) this.pickables.push(o);
     });
-    this.outline = selectionOutline(this.shape.object);
+    this.outline = selectionOutline(this.body);
     this.outline.visible = false;
     this.body.add(this.outline);
     // A plane on the ground lies where the grid and the axes are drawn: pushed back in depth by a hair, it lets
     // their lines show on it whole, instead of fighting them for the same depth (dashed lines on the floor).
-    if (type === 'Plane') Object.assign(this.shape.material, { polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1 });
+    if (type === 'Plane' && this.parts.surface) Object.assign(this.parts.surface, { polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1 });
   }
 
   updateProperties(object: SceneObject, selected: boolean): void {
     this.setProperties(object);
-    const material = this.shape.material;
-    if (material instanceof MeshStandardMaterial) material.emissive.copy(selected ? SELECTED : BLACK).multiplyScalar(0.25);
+    this.parts.surface?.emissive.copy(selected ? SELECTED : BLACK).multiplyScalar(0.25);
     this.outline.visible = selected;
   }
 }
 
 /**
  * A box around the object's surfaces in the selection colour (computed once: the shape never changes); a camera's
- * frustum lines are left out, its body is what the box marks.
+ * frustum lines and a light's rays are left out, the body or the bulb is what the box marks.
  */
 function selectionOutline(object: Object3D): Box3Helper {
   const box = new Box3();

@@ -7,7 +7,7 @@ import {
   Line,
   LineBasicMaterial,
   Mesh,
-  PerspectiveCamera,
+  type PerspectiveCamera,
   Raycaster,
   Scene as ThreeScene,
   Box3,
@@ -15,6 +15,7 @@ import {
   Vector3,
   WebGLRenderer,
 } from 'three';
+import { kind } from '../core/kinds.js';
 import type { Scene } from '../core/Scene.js';
 import type { Vec3 } from '../core/types.js';
 import type { EditorSession } from '../editor/EditorSession.js';
@@ -25,12 +26,17 @@ import { Manipulator } from './Manipulator.js';
 import { MotionPathView } from './MotionPathView.js';
 import { ObjectTransform } from './ObjectTransform.js';
 import { ObjectView } from './ObjectView.js';
+import { canTransform } from './poseEdits.js';
+import { LensCamera } from '../three/LensCamera.js';
 import { poseNodes } from '../three/ObjectNode.js';
-import { CAMERA_LENS } from '../three/shapes.js';
-import { BACKGROUND, backgroundColor, createLights, enableShadows, fitShadows } from '../three/stage.js';
+import { BACKGROUND, backgroundColor, createLights, enableShadows, fitShadows, hasSceneLights, lightStage } from '../three/stage.js';
 
 /** Pixels a press may wander and still be a click (a pick, or the right button's menu). */
 const CLICK_SLOP = 4;
+
+/** Scratch for the target lines, drawn every frame. */
+const EYE = new Vector3();
+const AT = new Vector3();
 
 /** Milliseconds of the last frame's work, for the benchmark and the curious. */
 export interface FrameTiming {
@@ -57,7 +63,8 @@ export class Viewport implements ViewControls {
    * empty space (null), at client pixels. The editor opens its context menu there.
    */
   onContextMenu: ((objectId: number | null, clientX: number, clientY: number) => void) | null = null;
-  private readonly sceneCamera = new PerspectiveCamera(CAMERA_LENS.fov, 1, CAMERA_LENS.near, CAMERA_LENS.far);
+  /** The view through the scene camera looked through, at the viewport's aspect. */
+  private readonly sceneCamera = new LensCamera();
   private readonly motionPaths = new MotionPathView();
   private readonly lights = createLights();
   /** The render settings' background, behind stills only. */
@@ -66,6 +73,7 @@ export class Viewport implements ViewControls {
   private axes!: AxesHelper;
   private readonly targetLines = new Map<number, Line>();
   private values = new Float64Array(0);
+  private matrices = new Float64Array(0);
   private boundScene: Scene | null = null;
   private renderQueued = false;
   private readonly unsubscribe: (() => void)[] = [];
@@ -151,19 +159,18 @@ export class Viewport implements ViewControls {
 
   /**
    * Starts a move, rotation or scale of the selected visible objects that follows the pointer from a client
-   * position (Blender's G, R, S); null when none can be transformed so (cameras and locators neither turn nor scale)
-   * or another drag is in progress (of a manipulator, of keys).
+   * position (Blender's G, R, S); null when none can be transformed so (a locator neither turns nor scales, a camera
+   * aimed at a target does not turn) or another drag is in progress (of a manipulator, of keys).
    */
-  beginTransform(kind: TransformKind, clientX: number, clientY: number): ObjectTransform | null {
+  beginTransform(how: TransformKind, clientX: number, clientY: number): ObjectTransform | null {
     if (this.session.history.dragging) return null;
     const ids = this.session
       .selectedObjects()
-      .filter((o) => o.visible && this.views.has(o.id) && (kind === 'move' || o.usesRotationAndScale))
+      .filter((o) => o.visible && this.views.has(o.id) && canTransform(o, how))
       .map((o) => o.id);
     if (ids.length === 0) return null;
-    return new ObjectTransform(kind, this.session, this.views, ids, this.activeCamera, this.renderer.domElement, clientX, clientY);
+    return new ObjectTransform(how, this.session, this.views, ids, this.activeCamera, this.renderer.domElement, clientX, clientY);
   }
-
 
   private viewChanged(): void {
     for (const listener of this.viewListeners) listener();
@@ -227,10 +234,15 @@ export class Viewport implements ViewControls {
     const settings = this.session.scene.render;
     const { width, height } = renderer.domElement;
     this.applyFrame(frame);
-    const camera = cameraId === null ? this.navigator.perspective.clone() : this.sceneCamera.clone();
+    let camera: PerspectiveCamera = this.navigator.perspective.clone();
+    if (cameraId !== null) {
+      const through = this.sceneCamera.clone();
+      this.placeSceneCamera(cameraId, through);
+      camera = through;
+    }
+    // A lens camera's field of view follows its lens at the picture's aspect.
     camera.aspect = width / height;
     camera.updateProjectionMatrix();
-    if (cameraId !== null) this.placeSceneCamera(cameraId, camera);
     const helper = this.manipulator.controls.getHelper();
     helper.visible = false;
     const selected = this.session.selection.all;
@@ -252,14 +264,16 @@ export class Viewport implements ViewControls {
     this.requestRender();
   }
 
-  /** Evaluates every channel at `frame` and writes the values into the three.js objects. */
+  /** Evaluates every channel at `frame` and poses the three.js objects from the world pose of those values. */
   applyFrame(frame: number): void {
     const evaluator = this.session.evaluator;
+    const objects = this.session.scene.objects;
     if (this.values.length !== evaluator.outputLength) this.values = new Float64Array(evaluator.outputLength);
+    if (this.matrices.length !== objects.length * 16) this.matrices = new Float64Array(objects.length * 16);
     const values = this.values;
     evaluator.evaluate(frame, values);
     if (frame === this.session.frame) this.session.applyOverrides(values);
-    poseNodes(this.session.scene.objects, (id) => this.views.get(id), values);
+    poseNodes(objects, values, evaluator.objectOffsets, this.matrices, (id) => this.views.get(id));
     this.drawTargetLines();
   }
 
@@ -283,7 +297,7 @@ export class Viewport implements ViewControls {
         this.scene3d.add(view.root);
       }
       view.updateProperties(object, this.session.selection.has(object.id));
-      if (object.type === 'Camera') this.ensureTargetLine(object.id);
+      if (kind(object.type).aims) this.ensureTargetLine(object.id);
     }
     for (const [id, line] of this.targetLines) {
       if (!present.has(id)) {
@@ -293,6 +307,7 @@ export class Viewport implements ViewControls {
       }
     }
     this.showShadows(scene.render.shadows);
+    lightStage(this.lights, hasSceneLights(scene));
     // At once, not at the next frame: a click right after a selection change must meet the right handles.
     this.manipulator.sync();
     this.requestRender();
@@ -323,18 +338,18 @@ export class Viewport implements ViewControls {
     this.scene3d.add(line);
   }
 
-  /** Draws the line from every camera to its target. */
+  /** Draws the line from every camera to its target: pivot to pivot, where the world pose aims it. */
   private drawTargetLines(): void {
     for (const object of this.session.scene.objects) {
-      if (object.type !== 'Camera') continue;
+      if (!kind(object.type).aims) continue;
       const view = this.views.get(object.id);
       const target = object.target === null ? undefined : this.views.get(object.target);
       const line = this.targetLines.get(object.id);
       if (!view || !line) continue;
       line.visible = !!target && object.visible;
       if (!target) continue;
-      const eye = view.root.position;
-      const at = target.root.position;
+      const eye = view.pivotWorld(EYE);
+      const at = target.pivotWorld(AT);
       line.geometry.attributes.position!.setXYZ(0, eye.x, eye.y, eye.z);
       line.geometry.attributes.position!.setXYZ(1, at.x, at.y, at.z);
       line.geometry.attributes.position!.needsUpdate = true;
@@ -342,11 +357,15 @@ export class Viewport implements ViewControls {
     if (this.lookThrough !== null) this.placeSceneCamera(this.lookThrough, this.sceneCamera);
   }
 
-  private placeSceneCamera(id: number, camera: PerspectiveCamera): void {
-    const view = this.views.get(id);
-    if (!view) return;
-    camera.position.copy(view.root.position);
-    camera.quaternion.copy(view.root.quaternion);
+  /** Puts `camera` where a scene camera's view is, with its lens and clipping, keeping `camera`'s own aspect. */
+  private placeSceneCamera(id: number, camera: LensCamera): void {
+    const through = this.views.get(id)?.parts.camera;
+    if (!through) return;
+    through.matrixWorld.decompose(camera.position, camera.quaternion, camera.scale);
+    camera.lens = through.lens;
+    camera.near = through.near;
+    camera.far = through.far;
+    camera.updateProjectionMatrix();
     camera.updateMatrixWorld();
   }
 
@@ -409,7 +428,7 @@ export class Viewport implements ViewControls {
   /** Where an object's pivot is drawn, in client pixels (for scripts, tests and tooltips). */
   screenPosition(id: number): { x: number; y: number } | null {
     const view = this.views.get(id);
-    return view ? this.project(view.root.getWorldPosition(new Vector3())) : null;
+    return view ? this.project(view.pivotWorld()) : null;
   }
 
   /** Where to grab a manipulator handle ('X', 'Y', 'Z', 'XY', …), in client pixels; null when none is shown. */
@@ -440,8 +459,8 @@ export class Viewport implements ViewControls {
   }
 
   /**
-   * Shows or hides what only the editor draws: the grid, the axes, motion paths, camera bodies, locators and the
-   * lines from cameras to their targets. Renders leave them out.
+   * Shows or hides what only the editor draws: the grid, the axes, motion paths, camera bodies, locators, light
+   * bulbs and the lines from cameras to their targets. Renders leave them out.
    */
   private showHelpers(shown: boolean): void {
     this.grid.visible = shown;

@@ -1,62 +1,112 @@
-import { Euler, Quaternion, Vector3 } from 'three';
-import type { Vec3 } from '../core/types.js';
+import { Euler, Matrix4, Quaternion, Vector3 } from 'three';
+import { hasProperty, kind, propertyOffset } from '../core/kinds.js';
+import type { PropertyName } from '../core/properties.js';
+import type { SceneObject } from '../core/SceneObject.js';
+import { type Vec3, isEuler } from '../core/types.js';
 import type { EditorSession } from '../editor/EditorSession.js';
-import type { ChannelEdit } from '../editor/keying.js';
-import { DEGREES, threeOrder } from '../three/rotation.js';
+import type { ChannelEdit, PropertyEdit } from '../editor/keying.js';
+import type { TransformKind } from '../editor/TransformInput.js';
+import { DEGREES, eulerQuaternion, threeOrder } from '../three/rotation.js';
 import type { ObjectView } from './ObjectView.js';
 
-/** An object as a transform found it: the values it showed and where its pivot was. */
+/**
+ * An object as a transform found it: the values it showed and where the world pose put it. Edits are made in the
+ * world (a move along a world axis, a turn about one) and written back as the object's own values.
+ */
 export interface StartState {
-  id: number;
-  translation: Vector3;
-  /** Degrees. */
-  rotation: Vector3;
-  scale: Vector3;
-  pivot: Vec3;
+  readonly object: SceneObject;
+  readonly translation: Vector3;
+  /** Its Euler angles in degrees as shown, which a turn keeps nearest to. */
+  readonly angles: Vector3;
+  /** Its own rotation: of its Euler angles, or of its quaternion channels normalised. */
+  readonly rotation: Quaternion;
+  readonly scale: Vector3;
+  readonly pivot: Vec3;
   /** World position of the pivot point. */
-  pivotWorld: Vector3;
-  quaternion: Quaternion;
+  readonly pivotWorld: Vector3;
+  /** The linear part of its world matrix (rotation and scale), which takes offsets in its frame to the world. */
+  readonly linear: Matrix4;
 }
 
-/** The objects' shown values and pivots, before a manipulator drag or a modal transform changes them. */
+/**
+ * Whether an object can be transformed so: everything moves; a kind turns when it has rotation channels and no
+ * target to aim at (which would replace its rotation), and scales when it has scale channels.
+ */
+export function canTransform(object: SceneObject, how: TransformKind | 'pivot'): boolean {
+  if (how === 'move') return true;
+  // A camera, light or locator stands at its pivot: moving the pivot would move it.
+  if (how === 'pivot') return kind(object.type).pivot;
+  if (how === 'scale') return hasProperty(object.type, 'scale');
+  return hasProperty(object.type, 'rotation') && !(kind(object.type).aims && object.target !== null);
+}
+
+/** The objects' shown values and world poses, before a manipulator drag or a modal transform changes them. */
 export function startStates(session: EditorSession, views: Map<number, ObjectView>, ids: readonly number[]): StartState[] {
   return ids.map((id) => {
-    const value = (c: number) => session.channelValue(id, c);
+    const object = session.scene.requireObject(id);
     const view = views.get(id)!;
+    const vector = (property: PropertyName, fallback: number) => {
+      const at = propertyOffset(object.type, property);
+      if (at === undefined) return new Vector3(fallback, fallback, fallback);
+      return new Vector3(session.channelValue(id, at), session.channelValue(id, at + 1), session.channelValue(id, at + 2));
+    };
+    const angles = vector('rotation', 0);
     return {
-      id,
-      translation: new Vector3(value(0), value(1), value(2)),
-      rotation: new Vector3(value(3), value(4), value(5)),
-      scale: new Vector3(value(6), value(7), value(8)),
-      pivot: session.scene.requireObject(id).pivot,
-      pivotWorld: pivotWorld(view),
-      quaternion: view.root.getWorldQuaternion(new Quaternion()),
+      object,
+      translation: vector('translation', 0),
+      angles,
+      rotation: ownRotation(session, object, angles),
+      scale: vector('scale', 1),
+      pivot: object.pivot,
+      pivotWorld: view.pivotWorld(),
+      linear: new Matrix4().copy(view.root.matrixWorld).setPosition(0, 0, 0),
     };
   });
 }
 
-export function pivotWorld(view: ObjectView): Vector3 {
-  return view.root.getWorldPosition(new Vector3());
+/** The rotation an object's channels give it, as the world pose reads them (worldPose.ts). */
+function ownRotation(session: EditorSession, object: SceneObject, angles: Vector3): Quaternion {
+  const mode = object.rotationMode;
+  if (isEuler(mode)) return eulerQuaternion(angles.x, angles.y, angles.z, mode, new Quaternion());
+  const at = propertyOffset(object.type, 'quaternion');
+  if (at === undefined) return new Quaternion();
+  const [w, x, y, z] = [0, 1, 2, 3].map((k) => session.channelValue(object.id, at + k)) as [number, number, number, number];
+  const q = new Quaternion(x, y, z, w);
+  return q.lengthSq() > 0 ? q.normalize() : q.identity();
 }
 
-/** Every object moved by `delta` (world units). */
+/**
+ * Every object moved by `delta` (world units). The translation is the world pose's outermost step, T(t), so a
+ * world offset is an offset of the translation as it is.
+ */
 export function moveEdits(states: readonly StartState[], delta: Vector3): ChannelEdit[] {
   const edits: ChannelEdit[] = [];
-  for (const s of states) push(edits, s.id, 0, s.translation.clone().add(delta));
+  for (const s of states) push(edits, s, 'translation', s.translation.clone().add(delta));
   return edits;
 }
 
-/** Every object turned by `turn` (world); several turn about `centre`, so their pivots move around it. */
-export function rotateEdits(session: EditorSession, states: readonly StartState[], centre: Vector3, turn: Quaternion): ChannelEdit[] {
+/**
+ * Every object turned by `turn` (world), written to its Euler angles or, in QUATERNION mode, its quaternion
+ * channels; several turn about `centre`, so their pivots move around it.
+ */
+export function rotateEdits(states: readonly StartState[], centre: Vector3, turn: Quaternion): ChannelEdit[] {
   const edits: ChannelEdit[] = [];
   for (const s of states) {
-    const object = session.scene.requireObject(s.id);
-    const q = turn.clone().multiply(s.quaternion);
-    const euler = new Euler().setFromQuaternion(q, threeOrder(object.rotationOrder));
-    const degrees = new Vector3(euler.x, euler.y, euler.z).divideScalar(DEGREES);
-    push(edits, s.id, 3, nearestAngles(degrees, s.rotation));
-    const moved = s.pivotWorld.clone().sub(centre).applyQuaternion(turn).add(centre);
-    if (states.length > 1) push(edits, s.id, 0, s.translation.clone().add(moved.sub(s.pivotWorld)));
+    // The rotation acts first in the world pose, after nothing but the translation: a world turn is applied to it.
+    const q = turn.clone().multiply(s.rotation);
+    const mode = s.object.rotationMode;
+    if (isEuler(mode)) {
+      const euler = new Euler().setFromQuaternion(q, threeOrder(mode));
+      push(edits, s, 'rotation', nearestAngles(new Vector3(euler.x, euler.y, euler.z).divideScalar(DEGREES), s.angles));
+    } else {
+      // q and −q are one rotation: the one nearer the start keeps keys between them from turning the long way.
+      if (q.dot(s.rotation) < 0) q.set(-q.x, -q.y, -q.z, -q.w);
+      pushQuaternion(edits, s, q);
+    }
+    if (states.length > 1) {
+      const moved = s.pivotWorld.clone().sub(centre).applyQuaternion(turn).add(centre);
+      push(edits, s, 'translation', s.translation.clone().add(moved.sub(s.pivotWorld)));
+    }
   }
   return edits;
 }
@@ -65,17 +115,40 @@ export function rotateEdits(session: EditorSession, states: readonly StartState[
 export function scaleEdits(states: readonly StartState[], centre: Vector3, factor: Vector3): ChannelEdit[] {
   const edits: ChannelEdit[] = [];
   for (const s of states) {
-    push(edits, s.id, 6, s.scale.clone().multiply(factor));
+    push(edits, s, 'scale', s.scale.clone().multiply(factor));
     if (states.length > 1) {
       const moved = s.pivotWorld.clone().sub(centre).multiply(factor).add(centre);
-      push(edits, s.id, 0, s.translation.clone().add(moved.sub(s.pivotWorld)));
+      push(edits, s, 'translation', s.translation.clone().add(moved.sub(s.pivotWorld)));
     }
   }
   return edits;
 }
 
-function push(edits: ChannelEdit[], id: number, first: number, v: Vector3): void {
-  edits.push({ id, channel: first, value: v.x }, { id, channel: first + 1, value: v.y }, { id, channel: first + 2, value: v.z });
+/**
+ * The pivot moved by `delta` (world units), the object staying where it is: the pivot lives in the object's frame,
+ * so the offset is taken back through its rotation and scale, and the translation makes up for the move.
+ */
+export function pivotEdits(s: StartState, delta: Vector3): { edits: ChannelEdit[]; properties: PropertyEdit[] } {
+  const local = delta.clone().applyMatrix4(s.linear.clone().invert());
+  const pivot = { x: s.pivot.x + local.x, y: s.pivot.y + local.y, z: s.pivot.z + local.z };
+  const edits: ChannelEdit[] = [];
+  push(edits, s, 'translation', s.translation.clone().sub(local).add(delta));
+  return { edits, properties: [{ id: s.object.id, properties: { pivot } }] };
+}
+
+function push(edits: ChannelEdit[], s: StartState, property: PropertyName, v: Vector3): void {
+  const at = propertyOffset(s.object.type, property);
+  if (at === undefined) return;
+  const id = s.object.id;
+  edits.push({ id, channel: at, value: v.x }, { id, channel: at + 1, value: v.y }, { id, channel: at + 2, value: v.z });
+}
+
+function pushQuaternion(edits: ChannelEdit[], s: StartState, q: Quaternion): void {
+  const at = propertyOffset(s.object.type, 'quaternion');
+  if (at === undefined) return;
+  const id = s.object.id;
+  // Blender's order: W first.
+  edits.push({ id, channel: at, value: q.w }, { id, channel: at + 1, value: q.x }, { id, channel: at + 2, value: q.y }, { id, channel: at + 3, value: q.z });
 }
 
 /** Each angle shifted by whole turns to lie nearest the angle it started from, so a rotation never jumps 360°. */

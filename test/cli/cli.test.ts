@@ -4,6 +4,9 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { Evaluator } from '../../src/core/Evaluator.js';
+import { kindChannels } from '../../src/core/kinds.js';
+import { worldMatrices } from '../../src/core/worldPose.js';
+import { FILE_VERSION } from '../../src/io/fileFormat.js';
 import { readScene } from '../../src/io/readScene.js';
 
 /** Runs the built command, as `npx animation-playground` does (`npm test` builds it first). */
@@ -14,6 +17,7 @@ function run(...args: string[]) {
 }
 
 const BALL = 'examples/bouncing-ball.apg.xml';
+const STAGE = 'examples/stage-lights.apg.xml';
 const dir = mkdtempSync(join(tmpdir(), 'apg-cli-'));
 
 describe('animation-playground command', () => {
@@ -69,7 +73,7 @@ describe('animation-playground command', () => {
     expect(heights[2 * 60]).toBeCloseTo(heights[2 * 36]!, 12);
   });
 
-  it('eval: JSON of all nine channels at negative and fractional frames', () => {
+  it("eval: JSON of all the object's channels at negative and fractional frames", () => {
     const r = run('eval', BALL, '--frames=-20:70:0.125', '--object', '2');
     expect(r.code).toBe(0);
     const json = JSON.parse(r.stdout);
@@ -77,12 +81,37 @@ describe('animation-playground command', () => {
     expect(json.frames.at(-1)).toBe(70);
     expect(json.frames.length).toBe(721);
     expect(Object.keys(json.objects)).toEqual(['2']);
-    expect(Object.keys(json.objects['2']).length).toBe(9);
+    expect(Object.keys(json.objects['2'])).toEqual(kindChannels('Sphere').map((s) => s.type));
+    expect(json.objects['2'].WORLD).toBeUndefined();
     // The same numbers as the library gives.
     const evaluator = new Evaluator(readScene(readFileSync(BALL, 'utf8')));
     json.frames.forEach((f: number, i: number) =>
       expect(json.objects['2'].TRANSLATE_Y[i]).toBe(evaluator.evaluateChannel(2, 'TRANSLATE_Y', f)),
     );
+  });
+
+  it("eval --world: each object's world matrix per frame, from the one world pose", () => {
+    const r = run('eval', STAGE, '--frames=0:72:4.5', '--world');
+    expect(r.code).toBe(0);
+    const json = JSON.parse(r.stdout);
+    const scene = readScene(readFileSync(STAGE, 'utf8'));
+    const evaluator = new Evaluator(scene);
+    const values = new Float64Array(evaluator.outputLength);
+    const matrices = new Float64Array(scene.objects.length * 16);
+    expect(Object.keys(json.objects).length).toBe(scene.objects.length);
+    json.frames.forEach((f: number, i: number) => {
+      evaluator.evaluate(f, values);
+      worldMatrices(scene.objects, values, evaluator.objectOffsets, matrices);
+      scene.objects.forEach((o, n) => {
+        // JSON has no −0.
+        expect(json.objects[o.id].WORLD[i]).toEqual(Array.from(matrices.subarray(n * 16, n * 16 + 16), (v) => v + 0));
+      });
+    });
+    // The ball turns half a turn about Y in quaternions: at the end its X axis points along −X.
+    const ball = scene.objects.find((o) => o.name === 'Ball')!;
+    const last = json.objects[ball.id].WORLD.at(-1);
+    expect(last[0]).toBeCloseTo(-1, 12);
+    expect(last.slice(12, 15)).toEqual([0, 1, 0]);
   });
 
   it('eval: a bad --frames or --object is a usage error', () => {
@@ -101,7 +130,7 @@ describe('animation-playground command', () => {
     const out = join(dir, 'converted.apg.xml');
     expect(run('convert', seed, out).code).toBe(0);
     const text = readFileSync(out, 'utf8');
-    expect(text).toContain('<AnimationPlaygroundFile Version="4">');
+    expect(text).toContain(`<AnimationPlaygroundFile Version="${FILE_VERSION}">`);
     expect(text).toContain('Handle="AUTO_CLAMPED"');
     expect(run('validate', out).code).toBe(0);
   });

@@ -29,8 +29,10 @@ function expectSameAnimation(before: Scene, after: Scene, map: (frame: number) =
     was.evaluate(f, a);
     now.evaluate(map(f), b);
     for (const id of ids) {
-      const i = was.objectIds.indexOf(id);
-      for (let c = 0; c < 9; c++) expect(Math.abs(b[i * 9 + c]! - a[i * 9 + c]!)).toBeLessThan(1e-9);
+      const from = was.offsetOf(id);
+      const to = now.offsetOf(id);
+      const count = before.requireObject(id).channels.length;
+      for (let c = 0; c < count; c++) expect(Math.abs(b[to + c]! - a[from + c]!)).toBeLessThan(1e-9);
     }
   }
 }

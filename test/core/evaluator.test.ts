@@ -10,7 +10,8 @@ import * as edits from '../../src/core/keyEdits.js';
 import { Scene } from '../../src/core/Scene.js';
 import { SceneObject } from '../../src/core/SceneObject.js';
 import { solveBezierX } from '../../src/core/Segment.js';
-import { CHANNEL_COUNT } from '../../src/core/types.js';
+import { findChannel, kindChannels, kindDefault } from '../../src/core/kinds.js';
+import type { ChannelType } from '../../src/core/types.js';
 import { randomScene } from '../support/randomScene.js';
 
 function sceneWithCurve(keys: [number, number][], options: { interpolation?: 'BEZIER' | 'LINEAR' | 'CONSTANT'; extrapolation?: 'CONSTANT' | 'LINEAR' } = {}) {
@@ -26,15 +27,37 @@ function sceneWithCurve(keys: [number, number][], options: { interpolation?: 'BE
 }
 
 describe('Evaluator', () => {
-  it('writes objects × 9 channels, unkeyed channels holding their static value', () => {
+  it("writes each object's kind's channels, unkeyed channels holding their static value", () => {
     const { evaluator } = sceneWithCurve([[0, 0], [10, 10]]);
     const out = new Float64Array(evaluator.outputLength);
     evaluator.evaluate(5, out);
-    expect(out.length).toBe(CHANNEL_COUNT);
-    expect(out[0]).toBe(7);
-    expect(out[2]).toBe(9);
-    expect(out[6]).toBe(1);
-    expect(out[1]).toBeCloseTo(5, 12);
+    expect(out.length).toBe(kindChannels('Cube').length);
+    const at = (name: ChannelType) => out[findChannel('Cube', name)!];
+    expect(at('TRANSLATE_X')).toBe(7);
+    expect(at('TRANSLATE_Z')).toBe(9);
+    expect(at('SCALE_X')).toBe(1);
+    expect(at('QUATERNION_W')).toBe(1);
+    expect(at('COLOR_G')).toBe(kindDefault('Cube', 'color')[1]);
+    expect(at('TRANSLATE_Y')).toBeCloseTo(5, 12);
+  });
+
+  it('lays objects of different kinds end to end, at the offsets it reports', () => {
+    const scene = new Scene();
+    const kinds = ['Locator', 'Cube', 'Camera', 'PointLight', 'SpotLight'] as const;
+    kinds.forEach((type, i) => scene.insertObject(new SceneObject(i + 1, type, { translation: { x: i, y: 0, z: 0 }, intensity: 7 })));
+    const evaluator = new Evaluator(scene);
+    const out = new Float64Array(evaluator.outputLength);
+    evaluator.evaluate(0, out);
+    let offset = 0;
+    kinds.forEach((type, i) => {
+      expect(evaluator.objectOffsets[i]).toBe(offset);
+      expect(evaluator.offsetOf(i + 1)).toBe(offset);
+      expect(out[offset]).toBe(i);
+      const intensity = findChannel(type, 'INTENSITY');
+      if (intensity !== undefined) expect(out[offset + intensity]).toBe(7);
+      offset += kindChannels(type).length;
+    });
+    expect(evaluator.outputLength).toBe(offset);
   });
 
   it('two AUTO_CLAMPED keys ease in and out: flat at both keys, symmetric about the middle', () => {
@@ -82,7 +105,7 @@ describe('Evaluator', () => {
           scrub.evaluate(frame, b);
           expect(Array.from(a)).toEqual(Array.from(b));
           scene.objects.forEach((o, i) =>
-            expect(playback.evaluateChannel(o.id, 'TRANSLATE_Y', frame)).toBe(a[i * CHANNEL_COUNT + 1]),
+            expect(playback.evaluateChannel(o.id, 'TRANSLATE_Y', frame)).toBe(a[playback.objectOffsets[i]! + 1]),
           );
         }
       }),
@@ -126,10 +149,12 @@ describe('Evaluator', () => {
     history.execute(new ChannelCommand('Key', id, 4, (c, s) => edits.insertKey(c, s.allocateId(), 0, 30)));
     expect(scene.object(id)!.channel('ROTATE_Y').keyCount).toBe(1);
     expect(evaluator.evaluateChannel(id, 'ROTATE_Y', 0)).toBe(30);
-    // A script may pass anything: a misspelt name, an index past the nine.
-    for (const bad of [9, -1, 1.5, 'TRANSLATE_W' as never]) {
-      expect(() => evaluator.evaluateChannel(id, bad, 0)).toThrow(/no channel/);
-      expect(() => new ChannelCommand('Key', id, bad, (c) => c)).toThrow(/no channel/);
+    // A script may pass anything: a misspelt name, an index past the kind's channels, a channel of another kind.
+    const count = kindChannels('Cube').length;
+    for (const bad of [count, -1, 1.5, 'TRANSLATE_W' as never, 'LENS' as const]) {
+      expect(() => evaluator.evaluateChannel(id, bad, 0)).toThrow(/a Cube has no channel/);
+      expect(() => history.execute(new ChannelCommand('Key', id, bad, (c) => c))).toThrow(/a Cube has no channel/);
+      expect(history.undoLabel).toBe('Key');
     }
   });
 });

@@ -13,18 +13,20 @@ import { History } from '../../src/core/History.js';
 import { createKeyframe } from '../../src/core/Keyframe.js';
 import * as edits from '../../src/core/keyEdits.js';
 import { Scene } from '../../src/core/Scene.js';
-import { SceneObject } from '../../src/core/SceneObject.js';
-import { CHANNEL_TYPES } from '../../src/core/types.js';
+import { SceneObject, placeChannels } from '../../src/core/SceneObject.js';
+import { kind, kindChannels } from '../../src/core/kinds.js';
+import { SEED_CHANNEL_TYPES } from '../../src/core/properties.js';
+import { OBJECT_TYPES } from '../../src/core/types.js';
 
 /** A scene of `objects` cubes, each channel keyed at frames 0, 10, 20, … */
 function keyedScene(objects: number, keys: number): Scene {
   const scene = new Scene();
   for (let o = 0; o < objects; o++) {
     const id = scene.allocateId();
-    const channels = CHANNEL_TYPES.map((type, c) =>
+    const channels = SEED_CHANNEL_TYPES.map((type, c) =>
       createChannel(type, Array.from({ length: keys }, (_, k) => createKeyframe(scene.allocateId(), k * 10, Math.sin(o + c + k) * 5)), 'CONSTANT'),
     );
-    scene.insertObject(new SceneObject(id, 'Cube', { name: `Cube ${o}` }, channels));
+    scene.insertObject(new SceneObject(id, 'Cube', { name: `Cube ${o}` }, placeChannels('Cube', channels)));
   }
   return scene;
 }
@@ -47,20 +49,25 @@ function values(evaluator: Evaluator): number[] {
 const edit = fc.record({
   kind: fc.constantFrom('insert', 'delete', 'move', 'static', 'create', 'remove', 'duplicate', 'undo', 'redo', 'ease', 'cycle'),
   object: fc.nat(),
-  channel: fc.integer({ min: 0, max: 8 }),
+  // An index into the object's channels (modulo their count), and for a new object into the kinds.
+  channel: fc.nat({ max: 100 }),
   frame: fc.double({ min: -20, max: 120, noNaN: true }),
   value: fc.double({ min: -50, max: 50, noNaN: true }),
 });
 
 function apply(history: History, scene: Scene, e: EditSpec): void {
   const objects = scene.objects;
-  if (e.kind === 'create') return history.execute(new CreateObjectCommand(scene, 'Sphere', { translation: { x: e.value, y: 0, z: 0 } }));
+  if (e.kind === 'create') {
+    const kinds = OBJECT_TYPES.filter((t) => !kind(t).aims);
+    return history.execute(new CreateObjectCommand(scene, kinds[e.channel % kinds.length]!, { translation: { x: e.value, y: 0, z: 0 } }));
+  }
   if (e.kind === 'undo') return void (history.canUndo && history.undo());
   if (e.kind === 'redo') return void (history.canRedo && history.redo());
   if (objects.length === 0) return;
   const object = objects[e.object % objects.length]!;
-  const type = CHANNEL_TYPES[e.channel]!;
-  const keys = object.channels[e.channel]!.keys;
+  const slot = object.slots[e.channel % object.slots.length]!;
+  const type = slot.type;
+  const keys = object.channels[slot.index]!.keys;
   switch (e.kind) {
     case 'insert':
       return history.execute(new ChannelCommand('Insert', object.id, type, (c, s) => edits.insertKey(c, s.allocateId(), e.frame, e.value)));
@@ -89,9 +96,9 @@ function apply(history: History, scene: Scene, e: EditSpec): void {
         ),
       );
     case 'static':
-      return history.execute(new SetObjectPropertiesCommand(object.id, { scale: { x: e.value, y: 2, z: 3 } }));
+      return history.execute(new SetObjectPropertiesCommand(object.id, { translation: { x: e.value, y: 2, z: 3 } }));
     case 'remove':
-      if (object.type !== 'Locator') history.execute(new DeleteObjectsCommand([object.id]));
+      if (!kind(object.type).canBeTarget) history.execute(new DeleteObjectsCommand([object.id]));
       return;
     case 'duplicate':
       return history.execute(new DuplicateObjectCommand(scene, object.id));
@@ -117,7 +124,8 @@ describe('incremental evaluation', () => {
     );
   });
 
-  it('an edit compiles what it changed: one channel for a key, nine for an object, none for a removal', () => {
+  it("an edit compiles what it changed: one channel for a key, an object's channels for an object, none for a removal", () => {
+    const cube = kindChannels('Cube').length;
     const scene = keyedScene(1000, 10);
     const history = new History(scene);
     const evaluator = new Evaluator(scene);
@@ -128,7 +136,7 @@ describe('incremental evaluation', () => {
       evaluator.evaluate(5, new Float64Array(evaluator.outputLength));
       return evaluator.channelsCompiled - before;
     };
-    expect(evaluator.channelsCompiled).toBe(9000);
+    expect(evaluator.channelsCompiled).toBe(1000 * cube);
     const target = scene.objects[500]!;
     history.execute(new ChannelCommand('Insert', target.id, 'ROTATE_Y', (c, s) => edits.insertKey(c, s.allocateId(), 15, 1)));
     expect(compiled()).toBe(1);
@@ -136,12 +144,12 @@ describe('incremental evaluation', () => {
     history.execute(new ChannelCommand('Delete', target.id, 'ROTATE_Y', (c) => edits.deleteKeys(c, new Set([keyId]))));
     expect(compiled()).toBe(1);
     history.execute(new CreateObjectCommand(scene, 'Cube'));
-    expect(compiled()).toBe(9);
+    expect(compiled()).toBe(cube);
     history.execute(new DeleteObjectsCommand([scene.objects[10]!.id]));
     expect(compiled()).toBe(0);
     // Undoing the delete puts the same object back: it is compiled again, not the scene.
     history.undo();
-    expect(compiled()).toBe(9);
+    expect(compiled()).toBe(cube);
     expect(values(evaluator)).toEqual(freshValues(scene));
   });
 });

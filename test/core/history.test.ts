@@ -12,7 +12,7 @@ import { SetTimeCommand } from '../../src/core/commands/SetTimeCommand.js';
 import { History } from '../../src/core/History.js';
 import * as edits from '../../src/core/keyEdits.js';
 import type { Scene } from '../../src/core/Scene.js';
-import { CHANNEL_TYPES, HANDLE_TYPES, INTERPOLATIONS, OBJECT_TYPES } from '../../src/core/types.js';
+import { HANDLE_TYPES, INTERPOLATIONS, OBJECT_TYPES } from '../../src/core/types.js';
 import { writeScene } from '../../src/io/writeScene.js';
 import { randomScene } from '../support/randomScene.js';
 
@@ -72,7 +72,7 @@ function commandFor(scene: Scene, s: Step): Command | 'undo' | 'redo' | null {
     default:
       break;
   }
-  const channel = CHANNEL_TYPES[s.channel % (object.usesRotationAndScale ? 9 : 3)]!;
+  const channel = object.slots[s.channel % object.slots.length]!.type;
   const keys = object.channel(channel).keys;
   if (s.kind === 'insertKey') {
     return new ChannelCommand('Insert key', object.id, channel, (c, sc) => edits.insertKey(c, sc.allocateId(), s.frame, s.value));

@@ -5,7 +5,8 @@ import { createChannel } from '../../src/core/Channel.js';
 import { createKeyframe } from '../../src/core/Keyframe.js';
 import { Scene } from '../../src/core/Scene.js';
 import { SceneObject } from '../../src/core/SceneObject.js';
-import { CHANNEL_TYPES, type ChannelType, type Interpolation } from '../../src/core/types.js';
+import { kindChannels } from '../../src/core/kinds.js';
+import type { ChannelType, Interpolation } from '../../src/core/types.js';
 import { readScene } from '../../src/io/readScene.js';
 import { writeScene } from '../../src/io/writeScene.js';
 import { DopeSheetSession, type DopeSheetRow } from '../../src/editor/DopeSheetSession.js';
@@ -36,7 +37,7 @@ const columnFrames = (d: DopeSheetSession, label: string) => d.columns(row(d, la
 function cubeSheet(channels: Partial<Record<ChannelType, [number, number, Interpolation?][]>>): DopeSheetSession {
   const s = new Scene();
   const id = s.allocateId();
-  const built = CHANNEL_TYPES.map((type) =>
+  const built = kindChannels('Cube').map(({ type }) =>
     createChannel(
       type,
       (channels[type] ?? []).map(([frame, value, interpolation]) => createKeyframe(s.allocateId(), frame, value, { interpolation: interpolation ?? 'BEZIER' })),
@@ -173,9 +174,10 @@ describe('dope sheet selection', () => {
     d.select(hit.ids, 'replace');
     expect(d.graph.selectedKeys().map((s) => [s.curve.name, [...s.ids]])).toEqual([['2:1', [7]]]);
     d.graph.select([20], 'add');
-    expect(d.selectedKeys().map((s) => [s.channel, [...s.keyIds]])).toEqual([
-      [1, [7]],
-      [6, [20]],
+    const ball = scene(d).requireObject(BALL);
+    expect(d.selectedKeys().map((s) => [ball.slots[s.channel as number]!.type, [...s.keyIds]])).toEqual([
+      ['TRANSLATE_Y', [7]],
+      ['SCALE_X', [20]],
     ]);
     expect(d.selected(row(d, 'Summary')).selected(BALL_FRAMES.indexOf(9))).toBe(1);
   });

@@ -11,6 +11,7 @@ import {
   shortcutsOf,
 } from '../../src/editor/index.js';
 import { MAX_NAME_LENGTH } from '../../src/core/limits.js';
+import type { ChannelType } from '../../src/core/types.js';
 import { headlessApp } from '../support/headlessApp.js';
 
 const BALL = 2;
@@ -108,7 +109,8 @@ describe('keymaps', () => {
     press(app, 'x');
     press(app, 'Shift+A');
     expect(popups.map((p) => p.ids)).toEqual([
-      ['insert-key-location', 'insert-key-rotation', 'insert-key-scale', 'key-selected'],
+      // The ball is a sphere: it has a colour, no focal length or intensity.
+      ['insert-key-location', 'insert-key-rotation', 'insert-key-scale', 'key-selected', 'insert-key-color'],
       ['delete'],
       CONTEXT_MENUS.empty,
     ]);
@@ -135,12 +137,13 @@ describe('keymaps', () => {
     session.setFrame(7);
     session.select([BALL]);
     ACTIONS.find((a) => a.id === 'insert-key-location')!.run(app);
-    const keyed = (c: number) => ball().channels[c]!.keys.some((k) => k.frame === 7);
-    expect([0, 1, 2, 3, 4, 5, 6, 7, 8].map(keyed)).toEqual([true, true, true, false, false, false, false, false, false]);
+    const keyed = (c: ChannelType) => ball().channel(c).keys.some((k) => k.frame === 7);
+    const keyedNames = () => ball().slots.map((s) => s.type).filter(keyed);
+    expect(keyedNames()).toEqual(['TRANSLATE_X', 'TRANSLATE_Y', 'TRANSLATE_Z']);
     ACTIONS.find((a) => a.id === 'insert-key-scale')!.run(app);
-    expect(keyed(6) && keyed(8) && !keyed(3)).toBe(true);
+    expect(keyed('SCALE_X') && keyed('SCALE_Z') && !keyed('ROTATE_X')).toBe(true);
     press(app, 'Alt+i');
-    expect([0, 1, 2, 3, 4, 5, 6, 7, 8].some(keyed)).toBe(false);
+    expect(keyedNames()).toEqual([]);
   });
 
   it('every context menu entry is an action of the list', () => {

@@ -31,15 +31,15 @@ const step = fc.oneof(
   fc.record({ kind: fc.constant('move' as const), object: pick, field: fc.constantFrom('translation', 'rotation', 'scale', 'pivot' as const), value: vec }),
   fc.record({ kind: fc.constant('duplicate' as const), object: pick }),
   fc.record({ kind: fc.constant('delete' as const), object: pick }),
-  fc.record({ kind: fc.constant('insertKey' as const), object: pick, channel: fc.nat(8), frame, value: extreme }),
-  fc.record({ kind: fc.constant('setTangent' as const), object: pick, channel: fc.nat(8), key: pick, side: fc.constantFrom('in' as const, 'out' as const), x: extreme, y: extreme }),
-  fc.record({ kind: fc.constant('setHandle' as const), object: pick, channel: fc.nat(8), key: pick, handle: fc.constantFrom(...HANDLE_TYPES) }),
-  fc.record({ kind: fc.constant('setInterpolation' as const), object: pick, channel: fc.nat(8), key: pick, interpolation: fc.constantFrom(...INTERPOLATIONS) }),
-  fc.record({ kind: fc.constant('setEasing' as const), object: pick, channel: fc.nat(8), key: pick, easing: fc.constantFrom(...EASINGS), back: extreme, amplitude: extreme, period: extreme }),
-  fc.record({ kind: fc.constant('moveKey' as const), object: pick, channel: fc.nat(8), key: pick, frames: extreme, value: extreme }),
-  fc.record({ kind: fc.constant('setKeyFields' as const), object: pick, channel: fc.nat(8), key: pick, frame, value: extreme }),
-  fc.record({ kind: fc.constant('setExtrapolation' as const), object: pick, channel: fc.nat(8), linear: fc.boolean() }),
-  fc.record({ kind: fc.constant('setCycles' as const), object: pick, channel: fc.nat(8), mode: fc.constantFrom(...CYCLE_MODES), count: fc.nat(3) }),
+  fc.record({ kind: fc.constant('insertKey' as const), object: pick, channel: fc.nat(30), frame, value: extreme }),
+  fc.record({ kind: fc.constant('setTangent' as const), object: pick, channel: fc.nat(30), key: pick, side: fc.constantFrom('in' as const, 'out' as const), x: extreme, y: extreme }),
+  fc.record({ kind: fc.constant('setHandle' as const), object: pick, channel: fc.nat(30), key: pick, handle: fc.constantFrom(...HANDLE_TYPES) }),
+  fc.record({ kind: fc.constant('setInterpolation' as const), object: pick, channel: fc.nat(30), key: pick, interpolation: fc.constantFrom(...INTERPOLATIONS) }),
+  fc.record({ kind: fc.constant('setEasing' as const), object: pick, channel: fc.nat(30), key: pick, easing: fc.constantFrom(...EASINGS), back: extreme, amplitude: extreme, period: extreme }),
+  fc.record({ kind: fc.constant('moveKey' as const), object: pick, channel: fc.nat(30), key: pick, frames: extreme, value: extreme }),
+  fc.record({ kind: fc.constant('setKeyFields' as const), object: pick, channel: fc.nat(30), key: pick, frame, value: extreme }),
+  fc.record({ kind: fc.constant('setExtrapolation' as const), object: pick, channel: fc.nat(30), linear: fc.boolean() }),
+  fc.record({ kind: fc.constant('setCycles' as const), object: pick, channel: fc.nat(30), mode: fc.constantFrom(...CYCLE_MODES), count: fc.nat(3) }),
   fc.record({ kind: fc.constant('setTime' as const), start: frame, end: frame, fps: extreme }),
   fc.record({ kind: fc.constant('scaleTime' as const), factor: extreme, about: frame }),
   fc.record({ kind: fc.constant('setFrame' as const), frame }),
@@ -59,7 +59,7 @@ function command(scene: Scene, s: Step): Command | null {
   if (s.kind === 'move') return new SetObjectPropertiesCommand(object.id, { [s.field]: s.value });
   if (s.kind === 'duplicate') return new DuplicateObjectCommand(scene, object.id);
   if (s.kind === 'delete') return new DeleteObjectsCommand([object.id]);
-  const channel = object.usesRotationAndScale ? s.channel : s.channel % 3;
+  const channel = s.channel % object.slots.length;
   const edit = (f: ConstructorParameters<typeof ChannelCommand>[3]) => new ChannelCommand('Edit', object.id, channel, f);
   if (s.kind === 'insertKey') return edit((c, sc) => edits.insertKey(c, sc.allocateId(), s.frame, s.value));
   if (s.kind === 'setExtrapolation') return edit((c) => edits.setExtrapolation(c, s.linear ? 'LINEAR' : 'CONSTANT'));

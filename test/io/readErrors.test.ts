@@ -2,6 +2,7 @@ import { readFileSync } from 'node:fs';
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { readScene } from '../../src/io/readScene.js';
+import { FILE_VERSION } from '../../src/io/fileFormat.js';
 import { SceneFileError } from '../../src/io/SceneFileError.js';
 import { writeScene } from '../../src/io/writeScene.js';
 import { SEED_FILE } from '../support/fuzzCorpus.js';
@@ -56,7 +57,13 @@ describe('a broken file gives an error that says what and where', () => {
     ['a colour out of range', broken('<Color r="1"', '<Color r="2"'), /between 0 and 1/, 'Color'],
     ['text content', broken('<ObjectIndex>', '<ObjectIndex>hello'), /unexpected text "hello"/, 'ObjectIndex'],
     ['an end before the start', broken('FrameEnd="48"', 'FrameEnd="-5"'), /end frame -5 lies before the start 0/, 'Time'],
-    ['a keyed rotation of a camera', broken(/(<Object Type="Camera"[\s\S]*?)<Channel Type="ROTATE_X" Extrapolation="CONSTANT"\/>/, '$1<Channel Type="ROTATE_X"><Keyframe Id="9000" Frame="1" Value="2"/></Channel>'), /a Camera has no ROTATE_X channel/, 'Channel'],
+    ['a keyed scale of a camera', broken(/(<Object Type="Camera"[\s\S]*?<KeyframeIndex>)/, '$1<Channel Type="SCALE_X"><Keyframe Id="9000" Frame="1" Value="2"/></Channel>'), /a Camera has no SCALE_X channel/, 'Channel'],
+    ['an empty channel the kind lacks', broken(/(<Object Type="Locator"[\s\S]*?<KeyframeIndex>)/, '$1<Channel Type="LENS"/>'), /a Locator has no LENS channel/, 'Channel'],
+    ['an unknown channel', broken(/(<Object Type="Sphere"[\s\S]*?<KeyframeIndex>)/, '$1<Channel Type="TRANSLATE_W"/>'), /unknown Type "TRANSLATE_W"/, 'Channel'],
+    ['an unknown static value', broken(/(<Object Type="Sphere"[\s\S]*?)<KeyframeIndex>/, '$1<Value Channel="FOCUS" Value="1"/><KeyframeIndex>'), /unknown Channel "FOCUS"/, 'Value'],
+    ['a static value the kind lacks', broken(/(<Object Type="Sphere"[\s\S]*?)<KeyframeIndex>/, '$1<Value Channel="LENS" Value="35"/><KeyframeIndex>'), /a Sphere has no LENS channel/, 'Value'],
+    ['a static value beyond its bounds', broken(/(<Object Type="Camera"[\s\S]*?)<KeyframeIndex>/, '$1<Value Channel="CLIP_START" Value="0"/><KeyframeIndex>'), /clip start lies between 0.000001 and .*, not 0/, 'Value'],
+    ['a second static value of a channel', broken(/(<Object Type="Camera"[\s\S]*?)<KeyframeIndex>/, '$1<Value Channel="LENS" Value="35"/><KeyframeIndex>'), /a second value of LENS/, 'Value'],
   ];
 
   for (const [what, text, message, element] of cases) {
@@ -159,17 +166,17 @@ describe('versions', () => {
     expect(locked!.inTangent.y / locked!.inTangent.x).toBeCloseTo(locked!.outTangent.y / locked!.outTangent.x, 12);
     // Written in the current version, and read back the same.
     const text = writeScene(scene);
-    expect(text).toContain('Version="4"');
+    expect(text).toContain(`Version="${FILE_VERSION}"`);
     expect(writeScene(readScene(text))).toBe(text);
   });
 
   it('refuses a newer version with a clear message', () => {
-    const error = readError(BALL.replace('Version="4"', 'Version="5"'));
-    expect(error.message).toMatch(/version 5, newer than this program reads \(up to 4\)/);
+    const error = readError(BALL.replace(`Version="${FILE_VERSION}"`, `Version="${FILE_VERSION + 1}"`));
+    expect(error.message).toMatch(`version ${FILE_VERSION + 1}, newer than this program reads (up to ${FILE_VERSION})`);
     expect(error.line).toBe(2);
   });
 
   it('refuses a version that is no whole number', () => {
-    expect(readError(BALL.replace('Version="4"', 'Version="2.5"')).message).toMatch(/Version must be a whole number/);
+    expect(readError(BALL.replace(`Version="${FILE_VERSION}"`, 'Version="2.5"')).message).toMatch(/Version must be a whole number/);
   });
 });

@@ -33,7 +33,7 @@ describe('render settings in the scene file', () => {
   });
 
   it('a version 3 file, which has none, renders with the defaults through its first camera', () => {
-    const old = BALL.replace('Version="4"', 'Version="3"').replace(RENDER_LINE, '');
+    const old = readFileSync('test/io/fixtures/bouncing-ball.v4.apg.xml', 'utf8').replace('Version="4"', 'Version="3"').replace(RENDER_LINE, '');
     const scene = readScene(old);
     expect(scene.render).toEqual(DEFAULT_RENDER);
     expect(renderCamera(scene)).toBe(40);

@@ -4,8 +4,10 @@ import { ChannelError, createChannel } from '../../src/core/Channel.js';
 import { createKeyframe } from '../../src/core/Keyframe.js';
 import { MAX_FRAME, MAX_NAME_LENGTH, MAX_VALUE, MIN_SPAN } from '../../src/core/limits.js';
 import { Scene } from '../../src/core/Scene.js';
-import { SceneObject } from '../../src/core/SceneObject.js';
-import { CHANNEL_TYPES, CYCLE_MODES, EASINGS, EXTRAPOLATIONS, HANDLE_TYPES, INTERPOLATIONS, OBJECT_TYPES, ROTATION_ORDERS } from '../../src/core/types.js';
+import { type ObjectProperties, SceneObject } from '../../src/core/SceneObject.js';
+import { kind, kindChannels } from '../../src/core/kinds.js';
+import { PROPERTIES, PROPERTY_NAMES, SEED_CHANNEL_TYPES } from '../../src/core/properties.js';
+import { CYCLE_MODES, EASINGS, EXTRAPOLATIONS, HANDLE_TYPES, INTERPOLATIONS, OBJECT_TYPES, ROTATION_MODES } from '../../src/core/types.js';
 import {
   DEFAULT_MAX_BYTES,
   DEFAULT_MAX_KEYS,
@@ -23,7 +25,8 @@ const bytesOf = (scene: Scene) => writeSceneBytes(scene).length;
 function channelScene(keys: Parameters<typeof createChannel>[1], cycles: Parameters<typeof createChannel>[3] = null): Scene {
   const scene = new Scene();
   const cube = new SceneObject(1, 'Cube');
-  cube.channels[0] = createChannel('TRANSLATE_X', keys, 'CONSTANT', cycles);
+  // LINEAR, so that the channel is written without keys too: the difference is the keys'.
+  cube.channels[0] = createChannel('TRANSLATE_X', keys, 'LINEAR', cycles);
   scene.insertObject(cube);
   return scene;
 }
@@ -82,8 +85,9 @@ describe('the writer writes what the reader reads, compactly and in small chunks
     const keyBytes = two - one + 'ALIGNED'.length - 'FREE'.length;
     expect(keyBytes).toBeLessThanOrEqual(WORST_KEY_BYTES);
 
-    // The worst object: a camera with a target, the longest name of characters that escape to six bytes, the
-    // longest numbers, and every channel with cycles.
+    // The worst object: of the kind that writes most, with a target where it may have one, the longest name of
+    // characters that escape to six bytes, the longest numbers within each property's bounds, and every channel
+    // with cycles.
     const cycles = { before: 'REPEAT_OFFSET', after: 'REPEAT_OFFSET', beforeCount: Number.MAX_SAFE_INTEGER, afterCount: Number.MAX_SAFE_INTEGER } as const;
     const v = { x: LONGEST, y: LONGEST, z: LONGEST };
     const scene = new Scene();
@@ -93,14 +97,24 @@ describe('the writer writes what the reader reads, compactly and in small chunks
     const around = bytesOf(scene);
     scene.insertObject(new SceneObject(Number.MAX_SAFE_INTEGER - 1, 'Locator'));
     const empty = bytesOf(scene);
-    const camera = new SceneObject(
-      Number.MAX_SAFE_INTEGER,
-      'Camera',
-      { name: '"'.repeat(MAX_NAME_LENGTH), color: { r: -LONGEST, g: -LONGEST, b: -LONGEST }, target: Number.MAX_SAFE_INTEGER - 1, translation: v, rotation: v, scale: v, pivot: v },
-      CHANNEL_TYPES.map((type) => createChannel(type, [], 'CONSTANT', cycles)),
-    );
-    scene.insertObject(camera);
-    const objectBytes = bytesOf(scene) - empty;
+    let objectBytes = 0;
+    for (const type of OBJECT_TYPES) {
+      let longest: Partial<ObjectProperties> = {};
+      for (const name of PROPERTY_NAMES) {
+        const property = PROPERTIES[name];
+        const value = [LONGEST, -LONGEST, property.max - 1 / 3].find((x) => x >= property.min && x <= property.max)!;
+        longest = { ...longest, ...property.write(property.components.map(() => value)) };
+      }
+      const object = new SceneObject(
+        Number.MAX_SAFE_INTEGER,
+        type,
+        { ...longest, name: '"'.repeat(MAX_NAME_LENGTH), color: { r: -LONGEST, g: -LONGEST, b: -LONGEST }, target: kind(type).aims ? Number.MAX_SAFE_INTEGER - 1 : null, pivot: v, rotationMode: 'QUATERNION' },
+        kindChannels(type).map((slot) => createChannel(slot.type, [], 'CONSTANT', cycles)),
+      );
+      scene.insertObject(object);
+      objectBytes = Math.max(objectBytes, bytesOf(scene) - empty);
+      scene.removeObject(object.id);
+    }
     expect(objectBytes).toBeLessThanOrEqual(WORST_OBJECT_BYTES);
     expect(around + DEFAULT_MAX_KEYS * WORST_KEY_BYTES + DEFAULT_MAX_OBJECTS * WORST_OBJECT_BYTES).toBeLessThanOrEqual(DEFAULT_MAX_BYTES);
   });
@@ -124,11 +138,11 @@ describe('the writer writes what the reader reads, compactly and in small chunks
       fc.property(
         key,
         name,
-        fc.constantFrom(...OBJECT_TYPES.filter((t) => t !== 'Camera')),
-        fc.constantFrom(...ROTATION_ORDERS),
+        fc.constantFrom(...OBJECT_TYPES.filter((t) => !kind(t).aims)),
+        fc.constantFrom(...ROTATION_MODES),
         fc.constantFrom(...EXTRAPOLATIONS),
         fc.constantFrom(...CYCLE_MODES),
-        (k, objectName, type, rotationOrder, extrapolation, mode) => {
+        (k, objectName, type, rotationMode, extrapolation, mode) => {
           const made = createKeyframe(k.id, k.frame, k.value, {
             ...k,
             inTangent: { x: -Math.abs(k.t[0]), y: k.t[1] },
@@ -144,7 +158,7 @@ describe('the writer writes what the reader reads, compactly and in small chunks
           }
           expect(bytesOf(withKey) - bytesOf(channelScene([]))).toBeLessThanOrEqual(WORST_KEY_BYTES);
           const v = { x: k.value, y: k.back, z: k.t[0] };
-          const object = new SceneObject(Number.MAX_SAFE_INTEGER, type, { name: objectName, rotationOrder, translation: v, rotation: v, scale: v, pivot: v }, CHANNEL_TYPES.map((t) => createChannel(t, [], extrapolation, { before: mode, after: mode, beforeCount: 3, afterCount: 0 })));
+          const object = new SceneObject(Number.MAX_SAFE_INTEGER, type, { name: objectName, rotationMode, translation: v, rotation: v, scale: v, pivot: v }, kindChannels(type).map((slot) => createChannel(slot.type, [], extrapolation, { before: mode, after: mode, beforeCount: 3, afterCount: 0 })));
           const scene = new Scene();
           const empty = bytesOf(scene);
           scene.insertObject(object);
@@ -157,7 +171,7 @@ describe('the writer writes what the reader reads, compactly and in small chunks
 
   it('the large-file scene (every handle type in turn, values of three decimals): what a key takes as written', () => {
     const scene = largeScene(20, 100);
-    const perKey = bytesOf(scene) / (20 * 9 * 100);
+    const perKey = bytesOf(scene) / (20 * SEED_CHANNEL_TYPES.length * 100);
     // Every handle type in turn, so two of five keys carry their tangents.
     expect(perKey).toBeLessThan(150);
     expect(writeScene(readScene(writeScene(scene)))).toBe(writeScene(scene));

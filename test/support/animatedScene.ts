@@ -3,7 +3,9 @@ import { createChannel } from '../../src/core/Channel.js';
 import { createKeyframe } from '../../src/core/Keyframe.js';
 import { Scene } from '../../src/core/Scene.js';
 import { SceneObject } from '../../src/core/SceneObject.js';
-import { CHANNEL_TYPES, HANDLE_TYPES, INTERPOLATIONS, type Interpolation, ROTATION_ORDERS, type ObjectType } from '../../src/core/types.js';
+import { kindChannels } from '../../src/core/kinds.js';
+import { SEED_CHANNEL_TYPES } from '../../src/core/properties.js';
+import { HANDLE_TYPES, INTERPOLATIONS, type Interpolation, ROTATION_ORDERS, type ObjectType } from '../../src/core/types.js';
 
 /**
  * Random scenes as animators make them, for checks that compare motion (exports, players): every object type,
@@ -33,7 +35,7 @@ const channelSpec = (interpolations: readonly Interpolation[]) => fc.record({
 const small = (min: number, max: number) => fc.double({ min, max, noNaN: true });
 const objectSpec = (interpolations: readonly Interpolation[]) => fc.record({
   type: fc.constantFrom<ObjectType>('Cube', 'Sphere', 'Teapot', 'Plane', 'Locator'),
-  rotationOrder: fc.constantFrom(...ROTATION_ORDERS),
+  rotationMode: fc.constantFrom(...ROTATION_ORDERS),
   pivot: fc.oneof(fc.constant({ x: 0, y: 0, z: 0 }), fc.record({ x: small(-1, 1), y: small(-1, 1), z: small(-1, 1) })),
   translation: fc.record({ x: small(-3, 3), y: small(-3, 3), z: small(-3, 3) }),
   rotation: fc.record({ x: small(-180, 180), y: small(-180, 180), z: small(-180, 180) }),
@@ -59,10 +61,12 @@ export const animatedScene = (interpolations: readonly Interpolation[] = INTERPO
       const object = new SceneObject(scene.allocateId(), o.type, { ...o, name: n % 2 ? o.type : `${o.type}.001` });
       for (const c of o.channels) {
         // Rotations of ±90° at most per key and scales that stay positive: a picture, not a blur.
-        const index = o.type === 'Locator' ? c.channel % 3 : c.channel;
-        const type = CHANNEL_TYPES[index]!;
-        const size = index < 3 ? 1 : index < 6 ? 20 : 0.15;
-        const base = index < 6 ? 0 : 1;
+        const slots = kindChannels(o.type);
+        const type = SEED_CHANNEL_TYPES[c.channel % Math.min(slots.length, SEED_CHANNEL_TYPES.length)]!;
+        const index = slots.findIndex((s) => s.type === type);
+        const property = slots[index]!.property.name;
+        const size = property === 'translation' ? 1 : property === 'rotation' ? 20 : 0.15;
+        const base = property === 'scale' ? 1 : 0;
         const frames: number[] = [];
         c.keys.reduce((f, k) => (frames.push(f), f + k.gap), c.firstFrame);
         const keys = c.keys.map((k, i) => {

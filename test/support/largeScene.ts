@@ -1,8 +1,9 @@
 import { createChannel } from '../../src/core/Channel.js';
 import { createKeyframe } from '../../src/core/Keyframe.js';
 import { Scene } from '../../src/core/Scene.js';
-import { SceneObject } from '../../src/core/SceneObject.js';
-import { CHANNEL_TYPES, HANDLE_TYPES } from '../../src/core/types.js';
+import { SEED_CHANNEL_TYPES } from '../../src/core/properties.js';
+import { SceneObject, placeChannels } from '../../src/core/SceneObject.js';
+import { HANDLE_TYPES } from '../../src/core/types.js';
 import { mulberry32 } from './mutate.js';
 
 const round = (x: number) => Math.round(x * 1000) / 1000;
@@ -18,7 +19,7 @@ export function largeScene(objects: number, keysPerChannel: number): Scene {
   const scene = new Scene();
   for (let o = 0; o < objects; o++) {
     const id = scene.allocateId();
-    const channels = CHANNEL_TYPES.map((type) =>
+    const channels = SEED_CHANNEL_TYPES.map((type) =>
       createChannel(
         type,
         Array.from({ length: keysPerChannel }, (_, k) =>
@@ -31,7 +32,7 @@ export function largeScene(objects: number, keysPerChannel: number): Scene {
         'CONSTANT',
       ),
     );
-    scene.insertObject(new SceneObject(id, 'Sphere', { name: `Ball ${o}` }, channels));
+    scene.insertObject(new SceneObject(id, 'Sphere', { name: `Ball ${o}` }, placeChannels('Sphere', channels)));
   }
   return scene;
 }

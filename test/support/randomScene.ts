@@ -5,14 +5,15 @@ import { Scene } from '../../src/core/Scene.js';
 import { SceneObject } from '../../src/core/SceneObject.js';
 import { DEFAULT_AMPLITUDE, DEFAULT_BACK, DEFAULT_PERIOD } from '../../src/core/easing.js';
 import { MAX_VALUE, MIN_SPAN } from '../../src/core/limits.js';
+import { kind, kindChannels } from '../../src/core/kinds.js';
 import {
-  CHANNEL_TYPES,
   CYCLE_MODES,
   EASINGS,
   EXTRAPOLATIONS,
   HANDLE_TYPES,
   INTERPOLATIONS,
-  ROTATION_ORDERS,
+  ROTATION_MODES,
+  OBJECT_TYPES,
   type ObjectType,
 } from '../../src/core/types.js';
 
@@ -42,20 +43,23 @@ const keySpec = fc.record({
 });
 
 const objectSpec = fc.record({
-  type: fc.constantFrom<ObjectType>('Cube', 'Sphere', 'Teapot', 'Plane', 'Locator'),
+  // Cameras are added apart, to aim at the locators.
+  type: fc.constantFrom<ObjectType>(...OBJECT_TYPES.filter((t) => !kind(t).aims)),
   // Control characters other than tab and newlines cannot be written in XML, and the model refuses them in names.
   // eslint-disable-next-line no-control-regex
   name: fc.string({ unit: 'grapheme', maxLength: 12 }).map((s) => s.replace(/[\u0000-\u0008\u000b\u000c\u000e-\u001f\ufffe\uffff]/g, '')),
   color: fc.record({ r: unit, g: unit, b: unit }),
   visible: fc.boolean(),
-  rotationOrder: fc.constantFrom(...ROTATION_ORDERS),
+  rotationMode: fc.constantFrom(...ROTATION_MODES),
+  intensity: fc.double({ min: 0, max: 1000, noNaN: true }),
   pivot: vec3,
   translation: vec3,
   rotation: vec3,
   scale: vec3,
   channels: fc.array(
     fc.record({
-      channel: fc.integer({ min: 0, max: 8 }),
+      // An index into the kind's channels, modulo their count.
+      channel: fc.nat({ max: 1000 }),
       extrapolation: fc.constantFrom(...EXTRAPOLATIONS),
       cycles: fc.option(
         fc.record({
@@ -88,7 +92,9 @@ export const randomScene = fc
       const id = scene.allocateId();
       const object = new SceneObject(id, o.type, o);
       for (const c of o.channels) {
-        const type = CHANNEL_TYPES[o.type === 'Locator' ? c.channel % 3 : c.channel]!;
+        const slots = kindChannels(o.type);
+        const slot = slots[c.channel % slots.length]!;
+        const type = slot.type;
         const keys = c.keys.map((k) =>
           createKeyframe(scene.allocateId(), k.frame, k.value, {
             handle: k.handle,
@@ -104,14 +110,14 @@ export const randomScene = fc
         // Keys closer together than MIN_SPAN cannot repeat: such a channel gets no cycles.
         const frames = keys.map((k) => k.frame);
         const cycles = keys.length > 1 && Math.max(...frames) - Math.min(...frames) < MIN_SPAN ? null : c.cycles;
-        object.channels[CHANNEL_TYPES.indexOf(type)] = createChannel(type, keys, c.extrapolation, cycles);
+        object.channels[slot.index] = createChannel(type, keys, c.extrapolation, cycles);
       }
       scene.insertObject(object);
-      if (o.type === 'Locator') locators.push(id);
+      if (kind(o.type).canBeTarget) locators.push(id);
     }
     for (let i = 0; i < spec.cameras; i++) {
       const target = locators[i % Math.max(1, locators.length)] ?? null;
-      scene.insertObject(new SceneObject(scene.allocateId(), 'Camera', { target }));
+      scene.insertObject(new SceneObject(scene.allocateId(), 'Camera', { target, lens: 18 + 20 * i }));
     }
     return scene;
   });

@@ -1,16 +1,18 @@
 import { readFileSync } from 'node:fs';
 import fc from 'fast-check';
 import validator from 'gltf-validator';
-import { AnimationMixer, LoopOnce, type Matrix4, type Object3D } from 'three';
+import { AnimationMixer, LoopOnce, Matrix4 } from 'three';
 import { type GLTF, GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { describe, expect, it } from 'vitest';
 import { createChannel } from '../../src/core/Channel.js';
+import { Evaluator } from '../../src/core/Evaluator.js';
+import { propertyOffset } from '../../src/core/kinds.js';
 import { createKeyframe } from '../../src/core/Keyframe.js';
 import { Scene } from '../../src/core/Scene.js';
 import { SceneObject } from '../../src/core/SceneObject.js';
 import { INTERPOLATIONS, type Interpolation } from '../../src/core/types.js';
+import { worldMatrices } from '../../src/core/worldPose.js';
 import { readScene } from '../../src/io/readScene.js';
-import { createPlayer } from '../../src/three/Player.js';
 import { exportGltf, type GltfExportOptions } from '../../src/three/gltf/exportGltf.js';
 import { uniqueNames } from '../../src/core/uniqueNames.js';
 import { animatedScene } from '../support/animatedScene.js';
@@ -29,7 +31,8 @@ function load(bytes: Uint8Array): Promise<GLTF> {
 
 /**
  * Plays an exported scene with three.js (GLTFLoader and AnimationMixer, as a web page would) beside the editor's
- * own player, and gives the largest difference of any object's and any mesh's world matrix at each frame asked.
+ * world pose, and gives the largest difference of any object's node and any mesh's, camera's or light's world matrix
+ * at each frame asked, relative to the scene's extent. An object's node is W·T(p); what it shows is placed by W.
  */
 async function compare(scene: Scene, frames: readonly number[], options: GltfExportOptions = {}) {
   const { bytes, tracks } = exportGltf(scene, options);
@@ -41,28 +44,51 @@ async function compare(scene: Scene, frames: readonly number[], options: GltfExp
     action.clampWhenFinished = true;
     action.play();
   }
-  const player = createPlayer(scene);
+  const pose = editorPose(scene);
   const start = options.start ?? scene.time.frameStart;
   const exported = scene.objects.filter((o) => options.includeHidden || o.visible);
   let extent = 1;
   const differences: number[] = [];
+  const expected = new Matrix4();
   for (const frame of frames) {
     mixer.setTime((frame - start) / scene.time.framesPerSecond);
     gltf.scene.updateMatrixWorld(true);
-    player.setFrame(frame);
     let worst = 0;
     exported.forEach((object, i) => {
       const node = gltf.scene.children[i]!;
-      const editor = player.node(object.id)!;
-      extent = Math.max(extent, editor.root.position.length());
-      worst = Math.max(worst, difference(node.matrixWorld, editor.root.matrixWorld));
-      const mesh: Object3D | undefined = (node as { isMesh?: boolean }).isMesh ? node : node.children.find((c) => (c as { isMesh?: boolean }).isMesh);
-      if (mesh) worst = Math.max(worst, difference(mesh.matrixWorld, editor.body.matrixWorld));
+      const world = pose.world(frame, object);
+      extent = Math.max(extent, Math.hypot(world.elements[12]!, world.elements[13]!, world.elements[14]!));
+      const { x, y, z } = object.localPivot;
+      expected.copy(world).multiply(new Matrix4().makeTranslation(x, y, z));
+      worst = Math.max(worst, difference(node.matrixWorld, expected));
+      const content = x === 0 && y === 0 && z === 0 ? node : node.children[0];
+      if (content) worst = Math.max(worst, difference(content.matrixWorld, world));
     });
     differences.push(worst);
   }
-  player.dispose();
+  pose.dispose();
   return { worst: Math.max(0, ...differences) / extent, tracks, gltf, bytes };
+}
+
+/** The editor's world matrix of an object at a frame: the Evaluator's values through the world pose. */
+function editorPose(scene: Scene) {
+  const evaluator = new Evaluator(scene);
+  const objects = evaluator.objectIds.map((id) => scene.requireObject(id));
+  const values = new Float64Array(evaluator.outputLength);
+  const matrices = new Float64Array(objects.length * 16);
+  const index = new Map(objects.map((o, i) => [o.id, i]));
+  let posed = NaN;
+  return {
+    world(frame: number, object: SceneObject): Matrix4 {
+      if (frame !== posed) {
+        evaluator.evaluate(frame, values);
+        worldMatrices(objects, values, evaluator.objectOffsets, matrices);
+        posed = frame;
+      }
+      return new Matrix4().fromArray(matrices, index.get(object.id)! * 16);
+    },
+    dispose: () => evaluator.dispose(),
+  };
 }
 
 function difference(a: Matrix4, b: Matrix4): number {
@@ -147,7 +173,8 @@ describe('glTF export', () => {
     add([channel('TRANSLATE_X', 'BEZIER')]);
     add([channel('TRANSLATE_X', 'BOUNCE')]);
     // A held value on one axis and a straight line on another cannot share a sampler.
-    add([null, null, null, null, null, null, channel('SCALE_X', 'CONSTANT'), channel('SCALE_Y', 'LINEAR')]);
+    const scale: (ReturnType<typeof channel> | null)[] = new Array<null>(propertyOffset('Cube', 'scale')!).fill(null);
+    add([...scale, channel('SCALE_X', 'CONSTANT'), channel('SCALE_Y', 'LINEAR')]);
     expect(exportGltf(scene).tracks).toEqual({ STEP: 1, LINEAR: 1, CUBICSPLINE: 0, sampled: 3 });
   });
 

@@ -10,8 +10,8 @@ import type { Command } from './Command.js';
  * the old and new channels are kept, and undo and redo swap them.
  */
 export class ChannelCommand implements Command {
-  /** The index of the channel, which the command may be given by name or index. */
-  readonly channel: number;
+  /** The channel as the command was given it, by name or index; resolved against the object's kind. */
+  readonly channel: ChannelRef;
   private before: Channel | null = null;
   private after: Channel | null = null;
 
@@ -21,11 +21,12 @@ export class ChannelCommand implements Command {
     channel: ChannelRef,
     private readonly edit: (channel: Channel, scene: Scene) => Channel,
   ) {
-    this.channel = channelIndex(channel);
+    this.channel = channel;
   }
 
   apply(scene: Scene): void {
-    const current = scene.requireObject(this.objectId).channels[this.channel]!;
+    const object = scene.requireObject(this.objectId);
+    const current = object.channels[channelIndex(object.type, this.channel)]!;
     const next = this.after ?? this.edit(current, scene);
     scene.setChannel(this.objectId, next);
     this.before = current;

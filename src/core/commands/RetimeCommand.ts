@@ -90,7 +90,7 @@ export class RetimeCommand implements Command {
     }
     const chosen = new Map<string, { objectId: number; channel: number; keys: Set<number> }>();
     for (const selection of this.scope.keys) {
-      const channel = channelIndex(selection.channel);
+      const channel = channelIndex(scene.requireObject(selection.objectId).type, selection.channel);
       const id = `${selection.objectId}:${channel}`;
       const target = chosen.get(id) ?? { objectId: selection.objectId, channel, keys: new Set<number>() };
       for (const key of selection.keyIds) target.keys.add(key);

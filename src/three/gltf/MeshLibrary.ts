@@ -1,42 +1,53 @@
 import type { BufferGeometry } from 'three';
-import type { SceneObject } from '../../core/SceneObject.js';
+import { srgbFromLinear } from '../../core/colour.js';
+import { type ObjectType, kind } from '../../core/kinds.js';
 import { type MeshType, SURFACE, shapeGeometry } from '../shapes.js';
 import { ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER, type GltfBuilder } from './GltfBuilder.js';
 
-/** One glTF mesh per shape and colour, sharing each shape's geometry, and one material per colour. */
+/** Whether objects of a kind are drawn as a surface, and so written as a mesh. */
+export function isShape(type: ObjectType): type is MeshType {
+  return kind(type).role === 'shape';
+}
+
+/**
+ * One glTF mesh per shape and colour, sharing each shape's geometry, and one material per colour; an object whose
+ * colour is animated gets a mesh and material of its own, so that animating it changes no other object.
+ */
 export class MeshLibrary {
   readonly meshes: object[] = [];
   readonly materials: object[] = [];
   private readonly geometry = new Map<MeshType, { POSITION: number; NORMAL: number; indices: number }>();
-  private readonly byShapeAndColour = new Map<string, number>();
+  private readonly byShapeAndColour = new Map<string, { mesh: number; material: number }>();
   private readonly byColour = new Map<string, number>();
 
   constructor(private readonly builder: GltfBuilder) {}
 
-  mesh(type: MeshType, object: SceneObject): number {
-    const { r, g, b } = object.color;
-    const colour = `${r},${g},${b}`;
+  /**
+   * A mesh of the shape with a material of the colour (linear RGBA): shared, or the object's own, named `own` (then
+   * its colour may be animated).
+   */
+  mesh(type: MeshType, baseColorFactor: readonly number[], own?: string): { mesh: number; material: number } {
+    const colour = baseColorFactor.join(',');
     const key = `${type}:${colour}`;
-    let mesh = this.byShapeAndColour.get(key);
-    if (mesh === undefined) {
-      const { indices, ...attributes } = this.geometryOf(type);
-      this.meshes.push({ name: type, primitives: [{ attributes, indices, material: this.material(colour, [r, g, b]) }] });
-      mesh = this.meshes.length - 1;
-      this.byShapeAndColour.set(key, mesh);
-    }
-    return mesh;
+    const shared = own === undefined ? this.byShapeAndColour.get(key) : undefined;
+    if (shared) return shared;
+    const material = this.material(colour, baseColorFactor, own);
+    const { indices, ...attributes } = this.geometryOf(type);
+    this.meshes.push({ name: type, primitives: [{ attributes, indices, material }] });
+    const made = { mesh: this.meshes.length - 1, material };
+    if (own === undefined) this.byShapeAndColour.set(key, made);
+    return made;
   }
 
-  private material(key: string, rgb: number[]): number {
-    let material = this.byColour.get(key);
-    if (material === undefined) {
-      this.materials.push({
-        name: `Colour ${key}`,
-        pbrMetallicRoughness: { baseColorFactor: [...rgb, 1], metallicFactor: SURFACE.metalness, roughnessFactor: SURFACE.roughness },
-      });
-      material = this.materials.length - 1;
-      this.byColour.set(key, material);
-    }
+  private material(key: string, baseColorFactor: readonly number[], own: string | undefined): number {
+    const shared = own === undefined ? this.byColour.get(key) : undefined;
+    if (shared !== undefined) return shared;
+    this.materials.push({
+      name: own ?? `Colour ${srgbHex(baseColorFactor)}`,
+      pbrMetallicRoughness: { baseColorFactor: [...baseColorFactor], metallicFactor: SURFACE.metalness, roughnessFactor: SURFACE.roughness },
+    });
+    const material = this.materials.length - 1;
+    if (own === undefined) this.byColour.set(key, material);
     return material;
   }
 
@@ -55,6 +66,11 @@ export class MeshLibrary {
     }
     return accessors;
   }
+}
+
+/** A linear colour as the sRGB hex code a colour picker shows ("#cccccc"). */
+function srgbHex(linear: readonly number[]): string {
+  return `#${linear.slice(0, 3).map((c) => Math.round(srgbFromLinear(c) * 255).toString(16).padStart(2, '0')).join('')}`;
 }
 
 /** Positions, unit normals and indices of a three.js geometry, as glTF stores them. */

@@ -26,6 +26,10 @@ export interface KeyTrack {
   values: Float32Array;
 }
 
+/** The components of the vectors a track writes (translation, scale), and the numbers of a CUBICSPLINE key of one. */
+const WIDTH = 3;
+const SPLINE_KEY = 3 * WIDTH;
+
 /** How far a Bezier's time handles may sit from 1/3 and 2/3 of its duration, relative to it, and still be exact. */
 const TIME_LINEAR_TOLERANCE = 1e-9;
 
@@ -47,15 +51,15 @@ export function exactTrack(
   const intervals = frames.length - 1;
   const kinds: PieceKind[] = [];
   // Slopes in value per frame at the start and the end of each interval, channel by channel.
-  const slopes = new Float64Array(intervals * 6);
+  const slopes = new Float64Array(intervals * 2 * WIDTH);
   const piece: Piece = { kind: 'flat', startSlope: 0, endSlope: 0 };
   for (let i = 0; i < intervals; i++) {
-    for (let c = 0; c < 3; c++) {
+    for (let c = 0; c < WIDTH; c++) {
       describe(channels[c]!, frames[i]!, frames[i + 1]!, piece);
       if (piece.kind === 'other') return null;
       kinds.push(piece.kind);
-      slopes[i * 6 + c] = piece.startSlope;
-      slopes[i * 6 + 3 + c] = piece.endSlope;
+      slopes[i * 2 * WIDTH + c] = piece.startSlope;
+      slopes[i * 2 * WIDTH + WIDTH + c] = piece.endSlope;
     }
   }
   if (kinds.every((k) => k === 'flat')) return 'static';
@@ -64,17 +68,17 @@ export function exactTrack(
 
   const n = frames.length;
   if (interpolation !== 'CUBICSPLINE') {
-    const values = new Float32Array(n * 3);
-    for (let i = 0; i < n; i++) for (let c = 0; c < 3; c++) values[i * 3 + c] = value(c, frames[i]!);
+    const values = new Float32Array(n * WIDTH);
+    for (let i = 0; i < n; i++) for (let c = 0; c < WIDTH; c++) values[i * WIDTH + c] = value(c, frames[i]!);
     return { interpolation, frames, values };
   }
-  const values = new Float32Array(n * 9);
+  const values = new Float32Array(n * SPLINE_KEY);
   for (let i = 0; i < n; i++) {
-    for (let c = 0; c < 3; c++) {
+    for (let c = 0; c < WIDTH; c++) {
       // The first in-tangent and the last out-tangent lie outside the track: glTF ignores them.
-      values[i * 9 + c] = i > 0 ? slopes[(i - 1) * 6 + 3 + c]! * framesPerSecond : 0;
-      values[i * 9 + 3 + c] = value(c, frames[i]!);
-      values[i * 9 + 6 + c] = i < n - 1 ? slopes[i * 6 + c]! * framesPerSecond : 0;
+      values[i * SPLINE_KEY + c] = i > 0 ? slopes[(i - 1) * 2 * WIDTH + WIDTH + c]! * framesPerSecond : 0;
+      values[i * SPLINE_KEY + WIDTH + c] = value(c, frames[i]!);
+      values[i * SPLINE_KEY + 2 * WIDTH + c] = i < n - 1 ? slopes[i * 2 * WIDTH + c]! * framesPerSecond : 0;
     }
   }
   return { interpolation, frames, values };

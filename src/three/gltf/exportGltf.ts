@@ -1,14 +1,17 @@
-import { Quaternion, Vector3 } from 'three';
 import { Evaluator } from '../../core/Evaluator.js';
+import { hasProperty, kind, propertyOffset } from '../../core/kinds.js';
 import type { Scene } from '../../core/Scene.js';
-import { CAMERA_LENS, isMeshType } from '../shapes.js';
-import { DEGREES, aimQuaternion, eulerQuaternion } from '../rotation.js';
+import type { SceneObject } from '../../core/SceneObject.js';
+import { uniqueNames } from '../../core/uniqueNames.js';
+import { worldMatrices } from '../../core/worldPose.js';
+import { encodeGlb, encodeGltfJson } from './container.js';
 import { type KeyTrack, exactTrack } from './exactTrack.js';
 import { GltfBuilder } from './GltfBuilder.js';
-import { MeshLibrary } from './MeshLibrary.js';
-import { type Path, type SampleRequest, gltfTime, sampleTracks } from './sampledTracks.js';
-import { encodeGlb, encodeGltfJson } from './container.js';
-import { uniqueNames } from '../../core/uniqueNames.js';
+import { BASE_COLOR, type GltfProperty, LIGHT_TYPES, MATERIAL_PROPERTIES, cameraProperties, lightProperties, writeAt } from './gltfProperties.js';
+import { MeshLibrary, isShape } from './MeshLibrary.js';
+import { nodeRotation, nodeScale, nodeTranslation } from './nodePose.js';
+import { type NodePath, type SampleRequest, type TrackTarget, gltfTime, sampleTracks } from './sampledTracks.js';
+import { isAnimated, nodeTrack, pointerTrack, propertyChannels, propertyValues, rotationChannels, scaleSigns } from './trackRequests.js';
 
 export interface GltfExportOptions {
   /** The first and last frame of the animation (default: the scene's range). glTF time 0 is `start`. */
@@ -41,13 +44,17 @@ export const MAX_SUBFRAMES = 15;
 /**
  * Writes a scene as glTF 2.0: one node per object (named after it, made unique as Blender does), meshes with the
  * viewport's geometry and a metallic-roughness material of the object's colour, cameras as perspective cameras,
- * locators as empty nodes, and one animation.
+ * lights as KHR_lights_punctual lights, locators as empty nodes, and one animation.
  *
- * An object's node carries T(t + p)·R·S; a mesh with a pivot sits in a child node at T(−p), so the world matrix is
- * the editor's T(t)·T(p)·R·S·T(−p). Translation and scale are written from the keys where a sampler does that
- * exactly (STEP for held values, LINEAR for straight lines, CUBICSPLINE for Beziers whose time runs evenly);
- * otherwise they are sampled at every frame (and subframe) as CUBICSPLINE with the curve's own slopes, and so are
- * rotations, as quaternions (glTF has no Euler angles; see sampledTracks).
+ * Nodes are posed by the world pose (worldPose.ts): an object's node carries W·T(p), and its mesh, camera or light
+ * sits in it, or in a child node at T(−p) when it has a pivot p, so that what it shows is placed by its world matrix
+ * W. A node's rotation and scale are W's, split (nodePose.ts). Translation and scale are written from the keys where
+ * a sampler does that exactly (STEP for held values, LINEAR for straight lines, CUBICSPLINE for Beziers whose time
+ * runs evenly): the node's translation is the object's plus its pivot whatever its rotation, and its scale the
+ * object's. Otherwise they are sampled at every frame (and subframe) as CUBICSPLINE with the curve's own slopes, and
+ * so are rotations, as quaternions (glTF has no Euler angles, and it interpolates quaternions as a whole where
+ * Blender's quaternion mode has a curve per component; see sampledTracks). Animated colours, light intensities, spot cones and focal lengths are
+ * sampled the same way into KHR_animation_pointer channels.
  */
 export function exportGltf(scene: Scene, options: GltfExportOptions = {}): GltfExport {
   const { frameStart, frameEnd, framesPerSecond: fps } = scene.time;
@@ -66,26 +73,38 @@ export function exportGltf(scene: Scene, options: GltfExportOptions = {}): GltfE
   const objects = scene.objects.filter((o) => options.includeHidden || o.visible);
   const evaluator = new Evaluator(scene);
   try {
+    // The pose at the first frame: the nodes' and the document's values where nothing animates them.
+    const posed = evaluator.objectIds.map((id) => scene.requireObject(id));
+    const offsets = evaluator.objectOffsets;
+    const first = new Float64Array(evaluator.outputLength);
+    evaluator.evaluate(start, first);
+    const world = worldMatrices(posed, first, offsets, new Float64Array(posed.length * 16));
+    const posedIndex = new Map(posed.map((o, i) => [o.id, i]));
+
     const builder = new GltfBuilder();
     const names = uniqueNames(objects.map((o) => o.name));
     const nodes: GltfNode[] = [];
     const sceneNodes: number[] = [];
     const samplers: { input: number; output: number; interpolation: string }[] = [];
-    const channels: { sampler: number; target: { node: number; path: Path } }[] = [];
+    const channels: { sampler: number; target: GltfTarget }[] = [];
     const tracks = { STEP: 0, LINEAR: 0, CUBICSPLINE: 0, sampled: 0 };
     const toSample: SampleRequest[] = [];
     const meshes = new MeshLibrary(builder);
-    const cameras: object[] = [];
+    const cameras: Record<string, unknown>[] = [];
+    const lights: Record<string, unknown>[] = [];
     // Tracks on the same times share one accessor of them: keyed tracks by their frames, sampled ones by their array.
     const keyedInputs = new Map<string, number>();
     const sampledInputs = new Map<Float32Array, number>();
 
-    const addChannel = (node: number, path: Path, input: number, output: number, interpolation: string) => {
+    const addChannel = (target: TrackTarget, input: number, output: number, interpolation: string) => {
       samplers.push({ input, output, interpolation });
-      channels.push({ sampler: samplers.length - 1, target: { node, path } });
+      const gltfTarget: GltfTarget = 'node' in target
+        ? { node: target.node, path: target.path }
+        : { path: 'pointer', extensions: { KHR_animation_pointer: { pointer: target.pointer } } };
+      channels.push({ sampler: samplers.length - 1, target: gltfTarget });
     };
     /** Adds a track written from the keys; false when its times are too close for 32-bit floats (then it is sampled). */
-    const addKeyTrack = (node: number, path: Path, track: KeyTrack): boolean => {
+    const addKeyTrack = (node: number, path: NodePath, track: KeyTrack): boolean => {
       const key = track.frames.join(',');
       let input = keyedInputs.get(key);
       if (input === undefined) {
@@ -94,9 +113,29 @@ export function exportGltf(scene: Scene, options: GltfExportOptions = {}): GltfE
         input = builder.addAnimationData(times, 'SCALAR', true);
         keyedInputs.set(key, input);
       }
-      addChannel(node, path, input, builder.addAnimationData(track.values, 'VEC3'), track.interpolation);
+      addChannel({ node, path }, input, builder.addAnimationData(track.values, 'VEC3'), track.interpolation);
       tracks[track.interpolation]++;
       return true;
+    };
+    /** Translation or scale from the keys where a sampler writes them exactly, else sampled; nothing when static. */
+    const addVectorTrack = (object: SceneObject, node: number, path: 'translation' | 'scale') => {
+      const base = propertyOffset(object.type, path)!;
+      const add = path === 'translation' ? [object.pivot.x, object.pivot.y, object.pivot.z] : [0, 0, 0];
+      const value = (c: number, frame: number) => evaluator.evaluateChannel(object.id, base + c, frame) + add[c]!;
+      const track = exactTrack(propertyChannels(object, path), value, start, end, fps);
+      if (track === null || (track !== 'static' && !addKeyTrack(node, path, track))) toSample.push(nodeTrack(scene, object, node, path));
+    };
+    /** Writes a material's, camera's or light's properties at the first frame, and samples those that are animated. */
+    const addProperties = (object: SceneObject, json: Record<string, unknown>, pointer: string, properties: readonly GltfProperty[]) => {
+      const value = propertyValues(object, offsets[posedIndex.get(object.id)!]!)(first);
+      const out = new Float64Array(4);
+      for (const property of properties) {
+        property.compute(value, out);
+        writeAt(json, property.path, property.width === 1 ? out[0]! : Array.from(out.subarray(0, property.width)));
+        if (isAnimated(property.properties.flatMap((p) => propertyChannels(object, p)))) {
+          toSample.push(pointerTrack(object, `${pointer}${property.path}`, property));
+        }
+      }
     };
 
     objects.forEach((object, i) => {
@@ -104,58 +143,47 @@ export function exportGltf(scene: Scene, options: GltfExportOptions = {}): GltfE
       const index = nodes.push(node) - 1;
       sceneNodes.push(index);
       if (!object.visible) node.extras = { visible: false };
-      const p = object.pivot;
-      const pivot = [p.x, p.y, p.z];
-      const value = (base: number, offsets: readonly number[]) => (c: number, frame: number) =>
-        evaluator.evaluateChannel(object.id, base + c, frame) + offsets[c]!;
+      const at = posedIndex.get(object.id)!;
+      const signs = scaleSigns(object)(first, offsets[at]!, new Float64Array(3));
+      node.translation = pose(nodeTranslation, world, at, object.localPivot, 3);
+      addVectorTrack(object, index, 'translation');
+      if (hasProperty(object.type, 'scale')) {
+        node.scale = pose(nodeScale, world, at, signs, 3);
+        addVectorTrack(object, index, 'scale');
+      }
+      node.rotation = pose(nodeRotation, world, at, signs, 4);
+      if (isAnimated(rotationChannels(scene, object))) toSample.push(nodeTrack(scene, object, index, 'rotation'));
 
-      const translate = value(0, pivot);
-      node.translation = [0, 1, 2].map((c) => translate(c, start));
-      const translation = exactTrack(object.channels.slice(0, 3), translate, start, end, fps);
-      if (translation === null || (translation !== 'static' && !addKeyTrack(index, 'translation', translation))) {
-        toSample.push({ node: index, path: 'translation', object });
+      // What the object shows, and what its node's child is named after when it has a pivot ("Ball.mesh").
+      const content: Omit<GltfNode, 'name'> = {};
+      let shows = '';
+      const lightType = LIGHT_TYPES[object.type];
+      if (isShape(object.type)) {
+        const ownColour = isAnimated(propertyChannels(object, 'color'));
+        const factor = new Float64Array(4);
+        BASE_COLOR.compute(propertyValues(object, offsets[at]!)(first), factor);
+        const { mesh, material } = meshes.mesh(object.type, Array.from(factor), ownColour ? names[i] : undefined);
+        if (ownColour) addProperties(object, meshes.materials[material] as Record<string, unknown>, `/materials/${material}`, MATERIAL_PROPERTIES);
+        content.mesh = mesh;
+        shows = 'mesh';
+      } else if (kind(object.type).role === 'camera') {
+        const camera: Record<string, unknown> = { name: names[i], type: 'perspective', perspective: { aspectRatio } };
+        cameras.push(camera);
+        addProperties(object, camera, `/cameras/${cameras.length - 1}`, cameraProperties(aspectRatio));
+        content.camera = cameras.length - 1;
+        shows = 'camera';
+      } else if (lightType) {
+        const light: Record<string, unknown> = { name: names[i], type: lightType };
+        lights.push(light);
+        addProperties(object, light, `/extensions/KHR_lights_punctual/lights/${lights.length - 1}`, lightProperties(lightType));
+        content.extensions = { KHR_lights_punctual: { light: lights.length - 1 } };
+        shows = 'light';
       }
 
-      if (object.usesRotationAndScale) {
-        const grow = value(6, [0, 0, 0]);
-        node.scale = [0, 1, 2].map((c) => grow(c, start));
-        const scale = exactTrack(object.channels.slice(6, 9), grow, start, end, fps);
-        if (scale === null || (scale !== 'static' && !addKeyTrack(index, 'scale', scale))) {
-          toSample.push({ node: index, path: 'scale', object });
-        }
-        const turn = value(3, [0, 0, 0]);
-        const q = eulerQuaternion(turn(0, start), turn(1, start), turn(2, start), object.rotationOrder, new Quaternion());
-        node.rotation = q.toArray() as number[];
-        if (object.channels.slice(3, 6).some((c) => c.keyCount > 0)) {
-          toSample.push({ node: index, path: 'rotation', object });
-        }
-      } else if (object.type === 'Camera') {
-        const target = object.target === null ? undefined : scene.object(object.target);
-        if (target) {
-          const tp = target.pivot;
-          const at = [tp.x, tp.y, tp.z].map((offset, c) => evaluator.evaluateChannel(target.id, c, start) + offset);
-          const eye = new Vector3(...node.translation);
-          const aim = new Vector3(...at);
-          node.rotation = aimQuaternion(eye, aim, new Quaternion()).toArray() as number[];
-          if ([object, target].some((o) => o.channels.slice(0, 3).some((c) => c.keyCount > 0))) {
-            toSample.push({ node: index, path: 'rotation', object });
-          }
-        }
-        cameras.push({
-          name: names[i],
-          type: 'perspective',
-          perspective: { yfov: CAMERA_LENS.fov * DEGREES, aspectRatio, znear: CAMERA_LENS.near, zfar: CAMERA_LENS.far },
-        });
-        node.camera = cameras.length - 1;
-      }
-
-      if (isMeshType(object.type)) {
-        const mesh = meshes.mesh(object.type, object);
-        if (p.x === 0 && p.y === 0 && p.z === 0) {
-          node.mesh = mesh;
-        } else {
-          node.children = [nodes.push({ name: `${names[i]}.mesh`, translation: [-p.x, -p.y, -p.z], mesh }) - 1];
-        }
+      const p = object.localPivot;
+      if (shows !== '') {
+        if (p.x === 0 && p.y === 0 && p.z === 0) Object.assign(node, content);
+        else node.children = [nodes.push({ name: `${names[i]}.${shows}`, translation: [-p.x, -p.y, -p.z], ...content }) - 1];
       }
       dropIdentity(node);
     });
@@ -168,7 +196,7 @@ export function exportGltf(scene: Scene, options: GltfExportOptions = {}): GltfE
           input = builder.addAnimationData(track.times, 'SCALAR', true);
           sampledInputs.set(track.times, input);
         }
-        addChannel(track.node, track.path, input, builder.addAnimationData(track.values, track.path === 'rotation' ? 'VEC4' : 'VEC3'), track.interpolation);
+        addChannel(track.request.target, input, builder.addAnimationData(track.values, ACCESSOR_TYPES[track.request.width]!), track.interpolation);
       }
       tracks.sampled = sampled.length;
     }
@@ -178,6 +206,13 @@ export function exportGltf(scene: Scene, options: GltfExportOptions = {}): GltfE
       scene: 0,
       scenes: [sceneNodes.length > 0 ? { name: options.name ?? 'Scene', nodes: sceneNodes } : { name: options.name ?? 'Scene' }],
     };
+    const extensionsUsed: string[] = [];
+    if (lights.length > 0) {
+      extensionsUsed.push('KHR_lights_punctual');
+      json.extensions = { KHR_lights_punctual: { lights } };
+    }
+    if (channels.some((c) => c.target.path === 'pointer')) extensionsUsed.push('KHR_animation_pointer');
+    if (extensionsUsed.length > 0) json.extensionsUsed = extensionsUsed;
     if (nodes.length > 0) json.nodes = nodes;
     if (meshes.meshes.length > 0) Object.assign(json, { meshes: meshes.meshes, materials: meshes.materials });
     if (cameras.length > 0) json.cameras = cameras;
@@ -193,6 +228,27 @@ export function exportGltf(scene: Scene, options: GltfExportOptions = {}): GltfE
   }
 }
 
+/** The accessor type of a track's values by their width. */
+const ACCESSOR_TYPES: Record<number, 'SCALAR' | 'VEC3' | 'VEC4'> = { 1: 'SCALAR', 3: 'VEC3', 4: 'VEC4' };
+
+/**
+ * One part of a node's transform at the first frame, from the world matrices, to 15 digits: the split leaves noise
+ * in the last bit (a scale of 1 comes out as 0.9999999999999999), which the file need not carry.
+ */
+function pose<S>(
+  split: (matrices: Float64Array, m: number, by: S, out: number[], o: number) => void,
+  world: Float64Array,
+  index: number,
+  by: S,
+  width: number,
+): number[] {
+  const out = new Array<number>(width).fill(0);
+  split(world, index * 16, by, out, 0);
+  return out.map((x) => Number(x.toPrecision(15)));
+}
+
+type GltfTarget = { node: number; path: NodePath } | { path: 'pointer'; extensions: { KHR_animation_pointer: { pointer: string } } };
+
 interface GltfNode {
   name: string;
   translation?: number[];
@@ -201,6 +257,7 @@ interface GltfNode {
   mesh?: number;
   camera?: number;
   children?: number[];
+  extensions?: object;
   extras?: object;
 }
 
@@ -211,6 +268,8 @@ interface GltfJson {
   nodes?: GltfNode[];
   cameras?: object[];
   animations?: object[];
+  extensionsUsed?: string[];
+  extensions?: object;
   buffers?: { byteLength: number; uri?: string }[];
 }
 

@@ -1,26 +1,45 @@
-import { Quaternion, Vector3 } from 'three';
 import { type Channel, KEY_STRIDE, KeyField, easingAt, interpolationAt } from '../../core/Channel.js';
 import { easeCorners, easeVerticals } from '../../core/easing.js';
 import type { Evaluator } from '../../core/Evaluator.js';
+import { kind } from '../../core/kinds.js';
 import type { Scene } from '../../core/Scene.js';
 import type { SceneObject } from '../../core/SceneObject.js';
 import { type Easing, type EasingInterpolation, isEased } from '../../core/types.js';
-import { aimQuaternion, eulerQuaternion } from '../rotation.js';
+import { worldMatrices } from '../../core/worldPose.js';
 
-export type Path = 'translation' | 'rotation' | 'scale';
+export type NodePath = 'translation' | 'rotation' | 'scale';
 
-/** A property of an object's node that no sampler writes exactly from the keys. */
+/** Where a track's values go: a property of a node, or a JSON pointer into the document (KHR_animation_pointer). */
+export type TrackTarget = { readonly node: number; readonly path: NodePath } | { readonly pointer: string };
+
+/** Where a pass keeps an object's values (Evaluator order) and its world matrix. */
+export interface PassLayout {
+  valueOffset(object: SceneObject): number;
+  matrixOffset(object: SceneObject): number;
+}
+
+/** A track's value in one evaluation: from the channels' values and the world matrices, `width` numbers into `out`. */
+export type TrackReader = (values: Float64Array, matrices: Float64Array, out: Float64Array) => void;
+
+/** A track that no sampler writes exactly from the keys. */
 export interface SampleRequest {
-  node: number;
-  path: Path;
-  object: SceneObject;
+  readonly target: TrackTarget;
+  /** Numbers per value: 4 for a quaternion or a base colour, 3 for a vector or a light's colour, 1 for a number. */
+  readonly width: number;
+  /** The objects whose values it reads (an aimed camera's rotation reads its target's too). */
+  readonly objects: readonly SceneObject[];
+  /** Their channels whose keys shape it: where they jump, turn sharply or stand vertical, it takes samples. */
+  readonly channels: readonly Channel[];
+  /** How it reads its value in a pass laid out as `layout`. */
+  reader(layout: PassLayout): TrackReader;
 }
 
 /** The samples of one track: glTF times (seconds from the first frame) and values. */
-export interface SampledTrack extends SampleRequest {
+export interface SampledTrack {
+  readonly request: SampleRequest;
   /** Tracks without a jump share one array of times: one accessor in the file. */
   times: Float32Array;
-  /** Per sample an in-tangent, the value and an out-tangent (per second): xyz, or a quaternion's xyzw. */
+  /** Per sample an in-tangent, the value and an out-tangent (per second), `width` numbers each. */
   interpolation: 'CUBICSPLINE';
   values: Float32Array;
 }
@@ -51,19 +70,18 @@ export function sampleFrames({ start, end, subframes }: SampleRange): number[] {
 /**
  * Samples every requested track at every frame (and subframe) as cubic Hermite samples whose tangents are the
  * curve's own slopes on either side (from evaluations a ten-thousandth of a frame before and after), so that between
- * two frames the glTF follows the curve instead of cutting its corners. Rotations are quaternions (three.js and
- * Blender normalise what they interpolate), each in the hemisphere of the one before so that playback turns the
- * short way. Where a channel may jump at a key (the end of a CONSTANT segment, or of an eased one, whose equations
- * stop just short of their end value), the track gets one more sample a 32-bit step before the key, holding the
- * value from before it; where it turns sharply (BOUNCE's landings) or stands vertical (CIRC) it gets a sample there.
+ * two frames the glTF follows the curve instead of cutting its corners. Each evaluation goes through the world pose
+ * (worldMatrices), so a node's samples are the editor's matrices. Rotations are quaternions (three.js and Blender
+ * normalise what they interpolate), each in the hemisphere of the one before so that playback turns the short way.
+ * Where a channel may jump at a key (the end of a CONSTANT segment, or of an eased one, whose equations stop just
+ * short of their end value), the track gets one more sample a 32-bit step before the key, holding the value from
+ * before it; where it turns sharply (BOUNCE's landings) or stands vertical (CIRC) it gets a sample there.
  */
 export function sampleTracks(scene: Scene, evaluator: Evaluator, requests: readonly SampleRequest[], range: SampleRange): SampledTrack[] {
   const baseFrames = sampleFrames(range);
   const base = grid(baseFrames, { jumps: [], corners: [], verticals: [] }, range);
-  const indexById = new Map(evaluator.objectIds.map((id, i) => [id, i]));
   const sources = requests.map((request) => {
-    const objects = involvedObjects(scene, request);
-    const channels = trackChannels(objects, request.path);
+    const { channels } = request;
     const jumps = jumpFrames(channels, range);
     const corners = easedFrames(channels, easeCorners, range);
     const verticals = easedFrames(channels, easeVerticals, range);
@@ -71,29 +89,41 @@ export function sampleTracks(scene: Scene, evaluator: Evaluator, requests: reado
     // closing in on it, each four times nearer, keep every interval's error below 1e-4 of the segment's change.
     corners.push(...easedFrames(channels, approachesToVertical, range));
     const own = jumps.length > 0 || corners.length > 0 || verticals.length > 0;
-    return {
-      request,
-      objects: objects.map((o) => indexById.get(o.id)!),
-      grid: own ? grid(baseFrames, { jumps, corners, verticals }, range) : base,
-    };
+    return { request, grid: own ? grid(baseFrames, { jumps, corners, verticals }, range) : base };
   });
 
   const tracks: SampledTrack[] = [];
-  const plain = sources.filter((s) => s.grid === base);
+  const plain = sources.filter((s) => s.grid === base).map((s) => s.request);
   // Tracks on the regular grid: the whole scene is evaluated once per sample and each track takes its part.
-  if (plain.length > 0) tracks.push(...samplePass(scene, plain.map((s) => s.request), base, indexById, (frame, out) => evaluator.evaluate(frame, out), evaluator.outputLength));
+  if (plain.length > 0) {
+    tracks.push(...samplePass(scene, evaluator, plain, base, (frame, out) => evaluator.evaluate(frame, out), range.framesPerSecond));
+  }
   // Tracks with jumps have grids of their own: only their objects' channels are evaluated, at their times.
   for (const source of sources) {
     if (source.grid === base) continue;
+    const objects = passObjects(scene, [source.request]);
     const fill = (frame: number, out: Float64Array) => {
-      for (const o of source.objects) {
-        const id = evaluator.objectIds[o]!;
-        for (let c = 0; c < 9; c++) out[o * 9 + c] = evaluator.evaluateChannel(id, c, frame);
+      for (const object of objects) {
+        const offset = evaluator.offsetOf(object.id);
+        for (let c = 0; c < object.channels.length; c++) out[offset + c] = evaluator.evaluateChannel(object.id, c, frame);
       }
     };
-    tracks.push(...samplePass(scene, [source.request], source.grid, indexById, fill, evaluator.outputLength));
+    tracks.push(...samplePass(scene, evaluator, [source.request], source.grid, fill, range.framesPerSecond));
   }
   return tracks;
+}
+
+/** The objects a pass poses: those its tracks read, and the targets they aim at (the pose of an aimer needs them). */
+function passObjects(scene: Scene, requests: readonly SampleRequest[]): SceneObject[] {
+  const objects = new Map<number, SceneObject>();
+  for (const request of requests) {
+    for (const object of request.objects) {
+      objects.set(object.id, object);
+      const target = kind(object.type).aims && object.target !== null ? scene.object(object.target) : undefined;
+      if (target) objects.set(target.id, target);
+    }
+  }
+  return [...objects.values()];
 }
 
 /** The sample times of a track: the frames it is sampled at, their glTF times, and what happens at each. */
@@ -151,66 +181,63 @@ const SLOPE_STEP = 1e-4;
 
 function samplePass(
   scene: Scene,
+  evaluator: Evaluator,
   requests: readonly SampleRequest[],
   { frames, times, marks }: Grid,
-  indexById: ReadonlyMap<number, number>,
   fill: (frame: number, out: Float64Array) => void,
-  length: number,
+  framesPerSecond: number,
 ): SampledTrack[] {
   const n = frames.length;
-  const tracks: SampledTrack[] = requests.map((r) => ({ ...r, times, interpolation: 'CUBICSPLINE', values: new Float32Array(n * 3 * width(r.path)) }));
-  // Translations and scales read three values straight from the evaluation; rotations go through a quaternion.
-  const vectors = tracks
-    .filter((t) => t.path !== 'rotation')
-    .map((t) => {
-      const p = t.object.pivot;
-      const first = indexById.get(t.object.id)! * 9 + (t.path === 'scale' ? 6 : 0);
-      return { out: t.values, first, offsets: t.path === 'translation' ? [p.x, p.y, p.z] : [0, 0, 0] };
-    });
-  const rotations = tracks.filter((t) => t.path === 'rotation').map((t) => ({ out: t.values, read: quaternionReader(scene, t.object, indexById) }));
-  const now = new Float64Array(length);
-  const before = new Float64Array(length);
-  const after = new Float64Array(length);
-  const q0 = new Float64Array(4);
-  const qb = new Float64Array(4);
-  const qa = new Float64Array(4);
-  const perSecond = scene.time.framesPerSecond / SLOPE_STEP;
+  const objects = passObjects(scene, requests);
+  const offsets = Int32Array.from(objects, (o) => evaluator.offsetOf(o.id));
+  const matrixIndex = new Map(objects.map((o, i) => [o.id, i * 16]));
+  const layout: PassLayout = { valueOffset: (o) => evaluator.offsetOf(o.id), matrixOffset: (o) => matrixIndex.get(o.id)! };
+  const tracks = requests.map((request) => ({
+    track: { request, times, interpolation: 'CUBICSPLINE', values: new Float32Array(n * 3 * request.width) } satisfies SampledTrack,
+    read: request.reader(layout),
+    width: request.width,
+    rotation: 'path' in request.target && request.target.path === 'rotation',
+  }));
+  const length = evaluator.outputLength;
+  const [now, before, after] = [0, 1, 2].map(() => new Float64Array(length));
+  const [worldNow, worldBefore, worldAfter] = [0, 1, 2].map(() => new Float64Array(objects.length * 16));
+  const [v0, vb, va] = [0, 1, 2].map(() => new Float64Array(4));
+  const pose = (frame: number, values: Float64Array, world: Float64Array) => {
+    fill(frame, values);
+    worldMatrices(objects, values, offsets, world);
+  };
+  const perSecond = framesPerSecond / SLOPE_STEP;
   for (let j = 0; j < n; j++) {
     const frame = frames[j]!;
-    fill(frame, now);
-    fill(frame - SLOPE_STEP, before);
-    fill(frame + SLOPE_STEP, after);
+    pose(frame, now!, worldNow!);
+    pose(frame - SLOPE_STEP, before!, worldBefore!);
+    pose(frame + SLOPE_STEP, after!, worldAfter!);
     // At a jump the value is the next piece's already, so the slope coming in is meaningless there (and kept 0).
     const into = j > 0 && (marks[j]! & JUMP) === 0 ? perSecond : 0;
     const onward = j < n - 1 && (marks[j]! & BEFORE_JUMP) === 0 ? perSecond : 0;
-    for (const { out, first, offsets } of vectors) {
-      const k = j * 9;
-      for (let c = 0; c < 3; c++) {
-        const i = first + c;
-        out[k + c] = (now[i]! - before[i]!) * into;
-        out[k + 3 + c] = now[i]! + offsets[c]!;
-        out[k + 6 + c] = (after[i]! - now[i]!) * onward;
+    for (const { track, read, width, rotation } of tracks) {
+      const out = track.values;
+      const k = j * 3 * width;
+      read(now!, worldNow!, v0!);
+      read(before!, worldBefore!, vb!);
+      read(after!, worldAfter!, va!);
+      if (rotation) {
+        // Each quaternion in the hemisphere of the sample before, so that playback turns the short way; the points a
+        // slope is taken from in the hemisphere of their sample.
+        if (j > 0) alignQuaternion(v0!, out, k - 2 * width);
+        alignQuaternion(vb!, v0!, 0);
+        alignQuaternion(va!, v0!, 0);
       }
-    }
-    for (const { out, read } of rotations) {
-      const k = j * 12;
-      read(now, q0);
-      read(before, qb);
-      read(after, qa);
-      // Each quaternion in the hemisphere of the sample before, so that playback turns the short way; the points a
-      // slope is taken from in the hemisphere of their sample.
-      if (j > 0) alignQuaternion(q0, out, k - 8);
-      alignQuaternion(qb, q0, 0);
-      alignQuaternion(qa, q0, 0);
-      for (let c = 0; c < 4; c++) {
-        out[k + c] = (q0[c]! - qb[c]!) * into;
-        out[k + 4 + c] = q0[c]!;
-        out[k + 8 + c] = (qa[c]! - q0[c]!) * onward;
+      for (let c = 0; c < width; c++) {
+        out[k + c] = (v0![c]! - vb![c]!) * into;
+        out[k + width + c] = v0![c]!;
+        out[k + 2 * width + c] = (va![c]! - v0![c]!) * onward;
       }
     }
   }
-  for (const track of tracks) limitTangents(track, marks);
-  return tracks;
+  const result = tracks.map((t) => t.track);
+  for (const track of result) limitTangents(track, marks);
+  return result;
 }
 
 /**
@@ -219,8 +246,8 @@ function samplePass(
  * cubic over a whole interval can follow without overshooting, and within the bound a stretch that only rises
  * between two samples also only rises in between.
  */
-function limitTangents({ times, values, path }: SampledTrack, marks: Uint8Array): void {
-  const w = width(path);
+function limitTangents({ times, values, request }: SampledTrack, marks: Uint8Array): void {
+  const w = request.width;
   const cap = (index: number, slope: number) => {
     if (values[index]! * slope > 0 && Math.abs(values[index]!) > 3 * Math.abs(slope)) values[index] = 3 * slope;
   };
@@ -235,61 +262,10 @@ function limitTangents({ times, values, path }: SampledTrack, marks: Uint8Array)
   }
 }
 
-function width(path: Path): number {
-  return path === 'rotation' ? 4 : 3;
-}
-
-/**
- * The rotation of an object in one evaluation of the scene (nine values an object), as a quaternion: its Euler angles
- * in its order, or for a camera its aim at its target.
- */
-function quaternionReader(scene: Scene, object: SceneObject, indexById: ReadonlyMap<number, number>): (values: Float64Array, out: Float64Array) => void {
-  const v = indexById.get(object.id)! * 9;
-  const q = new Quaternion();
-  const write = (out: Float64Array) => {
-    out[0] = q.x;
-    out[1] = q.y;
-    out[2] = q.z;
-    out[3] = q.w;
-  };
-  if (object.type !== 'Camera') {
-    return (values, out) => {
-      eulerQuaternion(values[v + 3]!, values[v + 4]!, values[v + 5]!, object.rotationOrder, q);
-      write(out);
-    };
-  }
-  const p = object.pivot;
-  const target = scene.requireObject(object.target!);
-  const t = indexById.get(target.id)! * 9;
-  const eye = new Vector3();
-  const at = new Vector3();
-  return (values, out) => {
-    eye.set(values[v]! + p.x, values[v + 1]! + p.y, values[v + 2]! + p.z);
-    at.set(values[t]! + target.pivot.x, values[t + 1]! + target.pivot.y, values[t + 2]! + target.pivot.z);
-    aimQuaternion(eye, at, q);
-    write(out);
-  };
-}
-
 /** Negates quaternion `q` when it lies in the other hemisphere from the one at `reference[offset]`. */
 function alignQuaternion(q: Float64Array, reference: ArrayLike<number>, offset: number): void {
   const dot = q[0]! * reference[offset]! + q[1]! * reference[offset + 1]! + q[2]! * reference[offset + 2]! + q[3]! * reference[offset + 3]!;
   if (dot < 0) for (let c = 0; c < 4; c++) q[c] = -q[c]!;
-}
-
-/** The objects whose channels a track reads: the object, and for an aimed camera its target too. */
-function involvedObjects(scene: Scene, request: SampleRequest): SceneObject[] {
-  const { object, path } = request;
-  if (path === 'rotation' && object.type === 'Camera') return [object, scene.requireObject(object.target!)];
-  return [object];
-}
-
-/** The channels a track reads: of its object, or for an aimed camera the translations of it and its target. */
-function trackChannels(objects: readonly SceneObject[], path: Path): Channel[] {
-  const [object] = objects;
-  if (path === 'scale') return object!.channels.slice(6, 9);
-  if (path === 'rotation' && object!.type !== 'Camera') return object!.channels.slice(3, 6);
-  return objects.flatMap((o) => o.channels.slice(0, 3));
 }
 
 /** The frames inside (start, end] where a channel may jump: keys that end a CONSTANT segment or an eased one. */

@@ -16,7 +16,7 @@ const MIN_SCALE_PIXELS = 10;
 export type KeyTransforms = RefObject<((kind: KeyTransform) => void) | null>;
 
 /**
- * The dope sheet: a row per object (expandable to Translate, Rotate, Scale and the channels) under a summary, a
+ * The dope sheet: a row per object (expandable to its keyed properties and their channels) under a summary, a
  * diamond per key, drawn on a canvas. State and edits live in DopeSheetSession; this component turns pointer input
  * into its calls and draws, at most once per animation frame however many changes arrive.
  */

@@ -1,18 +1,17 @@
 import { memo } from 'react';
-import { AXIS_COLOURS } from '../graph/drawGraph.js';
+import { channelColour } from '../graph/drawGraph.js';
 import { type GraphSession, channelName } from '../../editor/GraphSession.js';
-
-const GROUPS = ['Translate', 'Rotate', 'Scale'] as const;
+import { propertyChannels, shownProperties } from '../../editor/shownProperties.js';
 
 /** What the channel list shows; it draws again only when this changes, not on every drag update of the keys. */
 export function channelListSignature(graph: GraphSession): string {
-  const objects = graph.objects().map((o) => `${o.id}:${o.name}:${o.channels.map((c) => (c.keyCount > 0 ? 1 : 0)).join('')}`);
+  const objects = graph.objects().map((o) => `${o.id}:${o.name}:${o.rotationMode}:${o.channels.map((c) => (c.keyCount > 0 ? 1 : 0)).join('')}`);
   return `${graph.version}|${objects.join(',')}`;
 }
 
 /**
- * The graph editor's tool toggles and channel list: the selected objects' nine channels grouped by Translate,
- * Rotate and Scale, each with its visibility and lock toggle. A click on a channel shows it alone, Shift+click shows
+ * The graph editor's tool toggles and channel list: the selected objects' channels grouped by property (those of
+ * the rotation mode in use, shownProperties), each with its visibility and lock toggle. A click on a channel shows it alone, Shift+click shows
  * or hides it; the last one clicked is the active channel.
  */
 export const GraphChannelList = memo(
@@ -36,65 +35,64 @@ export const GraphChannelList = memo(
           {objects.map((o) => (
             <div key={o.id} role="group" aria-label={o.name}>
               <div className="graph-object">{o.name}</div>
-              {GROUPS.map((group, g) =>
-                g > 0 && !o.usesRotationAndScale
-                  ? null
-                  : [0, 1, 2].map((axis) => {
-                      const channel = g * 3 + axis;
-                      const name = channelName(o.id, channel);
-                      const label = `${o.name} ${group} ${'XYZ'[axis]}`;
-                      const shownNow = !graph.hidden.has(name);
-                      const locked = graph.locked.has(name);
-                      const keyed = o.channels[channel]!.keyCount > 0;
-                      const showOnly = (e: React.MouseEvent | React.KeyboardEvent) => graph.toggleShown(name, !e.shiftKey);
-                      return (
-                        <div
-                          key={name}
-                          role="treeitem"
-                          aria-selected={shownNow}
-                          aria-label={label}
-                          tabIndex={0}
-                          className={`graph-channel${graph.active === name ? ' active' : ''}${keyed ? '' : ' unkeyed'}`}
-                          title="Click: show only this channel; Shift+click: show or hide it"
-                          onClick={showOnly}
-                          onKeyDown={(e) => {
-                            if (e.target !== e.currentTarget || (e.key !== 'Enter' && e.key !== ' ')) return;
-                            e.preventDefault();
-                            showOnly(e);
-                          }}
-                        >
-                          <button
-                            type="button"
-                            className={`eye${shownNow ? '' : ' off'}`}
-                            aria-label={`Show ${label}`}
-                            aria-pressed={shownNow}
-                            title="Show or hide the curve"
-                            onClick={(e) => {
-                              e.stopPropagation();
-                              graph.toggleShown(name, false);
-                            }}
-                          >
-                            ◉
-                          </button>
-                          <button
-                            type="button"
-                            className={`lock${locked ? ' on' : ''}`}
-                            aria-label={`Lock ${label}`}
-                            aria-pressed={locked}
-                            title="Lock: the curve shows but its keys cannot be edited"
-                            onClick={(e) => {
-                              e.stopPropagation();
-                              graph.toggleLocked(name);
-                            }}
-                          >
-                            <LockIcon locked={locked} />
-                          </button>
-                          <span className={`name${shownNow ? '' : ' off'}`}>
-                            {axis === 0 ? group : ''} <span style={{ color: AXIS_COLOURS[axis] }}>{'XYZ'[axis]}</span>
-                          </span>
-                        </div>
-                      );
-                    }),
+              {shownProperties(o).map((property) =>
+                propertyChannels(o, property).map((channel) => {
+                  const slot = o.slots[channel]!;
+                  const name = channelName(o.id, channel);
+                  const label = `${o.name} ${slot.label}`;
+                  const shownNow = !graph.hidden.has(name);
+                  const locked = graph.locked.has(name);
+                  const keyed = o.channels[channel]!.keyCount > 0;
+                  const showOnly = (e: React.MouseEvent | React.KeyboardEvent) => graph.toggleShown(name, !e.shiftKey);
+                  return (
+                    <div
+                      key={name}
+                      role="treeitem"
+                      aria-selected={shownNow}
+                      aria-label={label}
+                      tabIndex={0}
+                      className={`graph-channel${graph.active === name ? ' active' : ''}${keyed ? '' : ' unkeyed'}`}
+                      title="Click: show only this channel; Shift+click: show or hide it"
+                      onClick={showOnly}
+                      onKeyDown={(e) => {
+                        if (e.target !== e.currentTarget || (e.key !== 'Enter' && e.key !== ' ')) return;
+                        e.preventDefault();
+                        showOnly(e);
+                      }}
+                    >
+                      <button
+                        type="button"
+                        className={`eye${shownNow ? '' : ' off'}`}
+                        aria-label={`Show ${label}`}
+                        aria-pressed={shownNow}
+                        title="Show or hide the curve"
+                        onClick={(e) => {
+                          e.stopPropagation();
+                          graph.toggleShown(name, false);
+                        }}
+                      >
+                        ◉
+                      </button>
+                      <button
+                        type="button"
+                        className={`lock${locked ? ' on' : ''}`}
+                        aria-label={`Lock ${label}`}
+                        aria-pressed={locked}
+                        title="Lock: the curve shows but its keys cannot be edited"
+                        onClick={(e) => {
+                          e.stopPropagation();
+                          graph.toggleLocked(name);
+                        }}
+                      >
+                        <LockIcon locked={locked} />
+                      </button>
+                      <span className={`name${shownNow ? '' : ' off'}`}>
+                        {slot.component === 0 ? property.label : ''}{' '}
+                        <span style={{ color: channelColour(slot) }}>{property.components[slot.component]}</span>
+                      </span>
+                    </div>
+                  );
+                }),
               )}
             </div>
           ))}

@@ -1,23 +1,21 @@
-import { useRef, useState } from 'react';
+import { Fragment, useRef, useState } from 'react';
 import { SetObjectPropertiesCommand } from '../../core/commands/ObjectCommands.js';
+import { kind } from '../../core/kinds.js';
+import { type PropertyDefinition, clampToProperty } from '../../core/properties.js';
 import type { ObjectProperties, SceneObject } from '../../core/SceneObject.js';
-import { ROTATION_ORDERS, type RotationOrder, type Vec3 } from '../../core/types.js';
+import { ROTATION_MODES, type RotationMode, type Vec3 } from '../../core/types.js';
 import { type AppContext, CONTEXT_MENUS } from '../../editor/actions.js';
 import type { EditDrag } from '../../editor/EditDrag.js';
 import type { EditorSession } from '../../editor/EditorSession.js';
+import { propertyChannels, shownProperties } from '../../editor/shownProperties.js';
 import { NumberField, fieldText } from './NumberField.js';
 import { useFrameShown, useSession } from './useSession.js';
 import { fromHex, toHex } from '../hexColor.js';
 
-const VECTORS = [
-  { name: 'Translate', first: 0, step: 0.1 },
-  { name: 'Rotate', first: 3, step: 1 },
-  { name: 'Scale', first: 6, step: 0.05 },
-] as const;
 const AXES = ['X', 'Y', 'Z'] as const;
 
 /**
- * The outliner and the properties of the active object, with a key button per channel and per vector. `renaming` is
+ * The outliner and the properties of the active object, with a key button per channel and per property. `renaming` is
  * the object whose name is typed in its row (F2 or a double-click); `onRename` starts that, or ends it with null.
  */
 export function ObjectPanel({ app, renaming, onRename }: { app: AppContext; renaming: number | null; onRename: (id: number | null) => void }) {
@@ -52,7 +50,7 @@ function Outliner({ app, renaming, onRename }: { app: AppContext; renaming: numb
               app.showPopup(o.name, CONTEXT_MENUS.object, { x: e.clientX, y: e.clientY });
             }}
           >
-            <span className="type">{o.type}</span>{' '}
+            <span className="type">{kind(o.type).label}</span>{' '}
             {renaming === o.id ? <RenameField session={session} object={o} onDone={() => onRename(null)} /> : o.name}
           </li>
         ))}
@@ -93,6 +91,11 @@ function RenameField({ session, object, onDone }: { session: EditorSession; obje
   );
 }
 
+/**
+ * The active object's properties: its name, visibility and target, then a field per channel of each property its
+ * kind has (kinds.ts), labelled, stepped and bounded as the registry says (properties.ts). Of the two rotation
+ * properties the panel shows the one the rotation mode uses (and the other while it has keys).
+ */
 function Properties({ session, object }: { session: EditorSession; object: SceneObject }) {
   const set = (properties: Partial<ObjectProperties>, label: string) => {
     try {
@@ -101,12 +104,15 @@ function Properties({ session, object }: { session: EditorSession; object: Scene
       window.alert(String((error as Error).message));
     }
   };
-  const { r, g, b } = object.color;
-  const locators = session.scene.objects.filter((o) => o.type === 'Locator');
+  const { label, aims } = kind(object.type);
+  const targets = session.scene.objects.filter((o) => kind(o.type).canBeTarget);
+  const properties = shownProperties(object);
+  // The mode goes with the first rotation property shown, which it decides between.
+  const firstRotation = properties.find((p) => p.name === 'rotation' || p.name === 'quaternion');
   return (
     <section aria-label="Properties">
       <h2>
-        {object.type} <span className="id">#{object.id}</span>
+        {label} <span className="id">#{object.id}</span>
       </h2>
       <label className="row">
         <span>Name</span>
@@ -122,19 +128,10 @@ function Properties({ session, object }: { session: EditorSession; object: Scene
         />
       </label>
       <label className="row">
-        <span>Colour</span>
-        <input
-          type="color"
-          aria-label="Colour"
-          value={toHex({ r, g, b })}
-          onChange={(e) => set({ color: fromHex(e.target.value) }, 'Set colour')}
-        />
-      </label>
-      <label className="row">
         <span>Visible</span>
         <input type="checkbox" aria-label="Visible" checked={object.visible} onChange={(e) => set({ visible: e.target.checked }, 'Set visibility')} />
       </label>
-      {object.type === 'Camera' && (
+      {aims && (
         <label className="row">
           <span>Target</span>
           <select
@@ -143,7 +140,7 @@ function Properties({ session, object }: { session: EditorSession; object: Scene
             onChange={(e) => set({ target: e.target.value === '' ? null : Number(e.target.value) }, 'Set target')}
           >
             <option value="">none</option>
-            {locators.map((l) => (
+            {targets.map((l) => (
               <option key={l.id} value={l.id}>
                 {l.name}
               </option>
@@ -151,52 +148,75 @@ function Properties({ session, object }: { session: EditorSession; object: Scene
           </select>
         </label>
       )}
-      {VECTORS.map((v) =>
-        v.first === 0 || object.usesRotationAndScale ? <VectorRow key={v.name} session={session} object={object} {...v} /> : null,
-      )}
-      {object.usesRotationAndScale && (
-        <>
-          <label className="row">
-            <span>Rotation order</span>
-            <select
-              aria-label="Rotation order"
-              value={object.rotationOrder}
-              onChange={(e) => set({ rotationOrder: e.target.value as RotationOrder }, 'Set rotation order')}
-            >
-              {ROTATION_ORDERS.map((o) => (
-                <option key={o}>{o}</option>
-              ))}
-            </select>
-          </label>
-          <PivotRow object={object} set={(pivot) => set({ pivot }, 'Set pivot')} />
-        </>
+      {properties.map((property) => (
+        <Fragment key={property.name}>
+          {property === firstRotation && <RotationModeRow session={session} object={object} />}
+          {property.name === 'color' ? (
+            <ColourRow session={session} object={object} property={property} />
+          ) : (
+            <PropertyRows session={session} object={object} property={property} />
+          )}
+        </Fragment>
+      ))}
+      {/* Only a shape turns about a pivot of its own; the other kinds stand at theirs (kinds.ts). */}
+      {kind(object.type).pivot && (
+        <PivotRow object={object} set={(pivot) => set({ pivot }, 'Set pivot')} />
       )}
     </section>
   );
 }
 
-/** A vector's three channels, with a key button for all three. */
-function VectorRow({ session, object, name, first, step }: { session: EditorSession; object: SceneObject; name: string; first: number; step: number }) {
-  const channels = [first, first + 1, first + 2];
-  // Follows playback: renders again when the frame has keys on all three channels or stops having them.
+/** The rotation mode: an Euler order or the quaternion; a change keeps the pose at the current frame (one undo step). */
+function RotationModeRow({ session, object }: { session: EditorSession; object: SceneObject }) {
+  return (
+    <label className="row">
+      <span>Rotation mode</span>
+      <select
+        aria-label="Rotation mode"
+        value={object.rotationMode}
+        onChange={(e) => session.setRotationMode(object.id, e.target.value as RotationMode)}
+      >
+        {ROTATION_MODES.map((mode) => (
+          <option key={mode} value={mode}>
+            {mode === 'QUATERNION' ? 'Quaternion (WXYZ)' : `${mode} Euler`}
+          </option>
+        ))}
+      </select>
+    </label>
+  );
+}
+
+/** As the panel names a property: its label, and its unit where it has one. */
+function heading(property: PropertyDefinition): string {
+  return property.unit === '' ? property.label : `${property.label} (${property.unit})`;
+}
+
+/** A property's channels, with a key button for all of them when it has several. */
+function PropertyRows({ session, object, property }: { session: EditorSession; object: SceneObject; property: PropertyDefinition }) {
+  const channels = propertyChannels(object, property);
+  const name = property.label;
+  const several = channels.length > 1;
+  // Follows playback: renders again when the frame has keys on all channels or stops having them.
   const allKeyed = useFrameShown(session, () => channels.every((c) => session.channelState(object.id, c) === 'keyed'));
   return (
     <div className="vector" role="group" aria-label={name}>
       <div className="vector-head">
-        <span>{name}</span>
-        <button
-          type="button"
-          className={`key-button ${allKeyed ? 'on' : ''}`}
-          aria-label={allKeyed ? `Remove ${name} keys` : `Key ${name}`}
-          aria-pressed={allKeyed}
-          title={allKeyed ? `Remove the ${name} keys at this frame` : `Key ${name} X, Y and Z at this frame`}
-          onClick={() => (allKeyed ? session.unkeyChannels(object.id, channels) : session.keyChannels(object.id, channels))}
-        >
-          ◆
-        </button>
+        <span>{heading(property)}</span>
+        {several && (
+          <button
+            type="button"
+            className={`key-button ${allKeyed ? 'on' : ''}`}
+            aria-label={allKeyed ? `Remove ${name} keys` : `Key ${name}`}
+            aria-pressed={allKeyed}
+            title={allKeyed ? `Remove the ${name} keys at this frame` : `Key ${property.components.join(', ')} of ${name} at this frame`}
+            onClick={() => (allKeyed ? session.unkeyChannels(object.id, channels) : session.keyChannels(object.id, channels))}
+          >
+            ◆
+          </button>
+        )}
       </div>
-      {channels.map((c, i) => (
-        <ChannelRow key={c} session={session} object={object} channel={c} axis={AXES[i]!} label={`${name} ${AXES[i]}`} step={step} />
+      {channels.map((c) => (
+        <ChannelRow key={c} session={session} object={object} channel={c} property={property} />
       ))}
     </div>
   );
@@ -204,14 +224,19 @@ function VectorRow({ session, object, name, first, step }: { session: EditorSess
 
 /**
  * One channel's field and key button. It follows playback, and renders again only in the frames where its text or
- * its state (animated, on a key, changed) changes: a field whose text stays writes nothing to the page.
+ * its state (animated, on a key, changed) changes: a field whose text stays writes nothing to the page. A value
+ * beyond the property's bounds is taken as the bound.
  */
-function ChannelRow(props: { session: EditorSession; object: SceneObject; channel: number; axis: string; label: string; step: number }) {
-  const { session, object, channel: c, axis, label, step } = props;
+function ChannelRow(props: { session: EditorSession; object: SceneObject; channel: number; property: PropertyDefinition }) {
+  const { session, object, channel: c, property } = props;
+  const slot = object.slots[c]!;
+  const { label } = slot;
+  const axis = property.components[slot.component]!;
   const drag = useRef<EditDrag | null>(null);
   useFrameShown(session, () => `${fieldText(session.channelValue(object.id, c))} ${session.channelState(object.id, c)}`);
   const state = session.channelState(object.id, c);
   const keyed = state === 'keyed';
+  const edit = (value: number) => [{ id: object.id, channel: c, value: clampToProperty(property, value) }];
   return (
     <div className={`channel axis-${axis.toLowerCase()}`}>
       <span className="axis">{axis}</span>
@@ -219,15 +244,15 @@ function ChannelRow(props: { session: EditorSession; object: SceneObject; channe
         label={label}
         value={session.channelValue(object.id, c)}
         state={state}
-        step={step}
-        onCommit={(value) => session.edit([{ id: object.id, channel: c, value }], `Set ${label}`)}
+        step={property.step}
+        onCommit={(value) => session.edit(edit(value), `Set ${label}`)}
         onScrub={(value, phase) => {
           if (phase === 'start') {
-            const edit = session.beginEdit(`Set ${label}`);
+            const begun = session.beginEdit(`Set ${label}`);
             // An undo in the middle of the scrub cancels it: the rest of the scrub changes nothing.
-            edit.onCancel(() => (drag.current = null));
-            drag.current = edit;
-          } else if (phase === 'move') drag.current?.update([{ id: object.id, channel: c, value }]);
+            begun.onCancel(() => (drag.current = null));
+            drag.current = begun;
+          } else if (phase === 'move') drag.current?.update(edit(value));
           else {
             drag.current?.commit();
             drag.current = null;
@@ -240,6 +265,53 @@ function ChannelRow(props: { session: EditorSession; object: SceneObject; channe
         aria-label={keyed ? `Remove key ${label}` : `Key ${label}`}
         aria-pressed={keyed}
         onClick={() => (keyed ? session.unkeyChannels(object.id, [c]) : session.keyChannels(object.id, [c]))}
+      >
+        ◆
+      </button>
+    </div>
+  );
+}
+
+/**
+ * The colour as a colour picker showing it at the current frame, with a key button for its three channels. A
+ * change is an edit of the three as the keying policy has it (keys with auto-key on).
+ */
+function ColourRow({ session, object, property }: { session: EditorSession; object: SceneObject; property: PropertyDefinition }) {
+  const channels = propertyChannels(object, property);
+  const states = () => channels.map((c) => session.channelState(object.id, c));
+  // Follows playback: renders again when the colour shown or the channels' states change.
+  useFrameShown(session, () => `${channels.map((c) => session.channelValue(object.id, c)).join()} ${states().join()}`);
+  const [r, g, b] = channels.map((c) => clampToProperty(property, session.channelValue(object.id, c)));
+  const all = states();
+  const allKeyed = all.every((s) => s === 'keyed');
+  // One mark for the three, as a field's: changed before keyed (all three), keyed before animated.
+  const state = all.includes('changed') ? 'changed' : allKeyed ? 'keyed' : all.some((s) => s !== 'static') ? 'animated' : 'static';
+  const name = property.label;
+  return (
+    <div className="channel colour">
+      <span className="axis" />
+      <span className={`colour-field state-${state}`} data-state={state}>
+        <input
+          type="color"
+          aria-label={name}
+          value={toHex({ r: r!, g: g!, b: b! })}
+          onChange={(e) => {
+            const colour = fromHex(e.target.value);
+            const values = [colour.r, colour.g, colour.b];
+            session.edit(
+              channels.map((channel, i) => ({ id: object.id, channel, value: values[i]! })),
+              `Set ${name}`,
+            );
+          }}
+        />
+      </span>
+      <button
+        type="button"
+        className={`key-button small ${allKeyed ? 'on' : ''}`}
+        aria-label={allKeyed ? `Remove ${name} keys` : `Key ${name}`}
+        aria-pressed={allKeyed}
+        title={allKeyed ? `Remove the ${name} keys at this frame` : `Key ${name} at this frame`}
+        onClick={() => (allKeyed ? session.unkeyChannels(object.id, channels) : session.keyChannels(object.id, channels))}
       >
         ◆
       </button>

@@ -1,5 +1,5 @@
 import { useState } from 'react';
-import { MAX_RENDER_SIZE, MIN_RENDER_SIZE, type RenderSettings, renderSettingsProblem } from '../../core/RenderSettings.js';
+import { MAX_RENDER_SIZE, MIN_RENDER_SIZE, type RenderSettings, renderSettingsProblem, sceneCameras } from '../../core/RenderSettings.js';
 import { SetRenderCommand } from '../../core/commands/SetRenderCommand.js';
 import { fromHex, toHex } from '../hexColor.js';
 import type { UiContext } from '../UiContext.js';
@@ -11,7 +11,7 @@ import { Dialog } from './Dialog.js';
  */
 export function RenderSettingsDialog({ app, onClose }: { app: UiContext; onClose: () => void }) {
   const { session } = app;
-  const cameras = session.scene.objects.filter((o) => o.type === 'Camera');
+  const cameras = sceneCameras(session.scene);
   const [settings, setSettings] = useState<RenderSettings>(session.scene.render);
   const [error, setError] = useState<string | null>(null);
   const change = (part: Partial<RenderSettings>) => setSettings((s) => ({ ...s, ...part }));

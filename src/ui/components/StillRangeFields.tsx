@@ -1,6 +1,6 @@
 import type { EditorSession } from '../../editor/EditorSession.js';
 import { MIN_FRAME_SIZE, type StillRange } from '../stills.js';
-import { renderCamera } from '../../core/RenderSettings.js';
+import { renderCamera, sceneCameras } from '../../core/RenderSettings.js';
 
 /** What the export dialogs ask first, as their fields hold it: frames, size, and a camera's id or 'view'. */
 export interface StillRangeSettings {
@@ -33,7 +33,7 @@ export function StillRangeFields({
   value: StillRangeSettings;
   onChange: (value: StillRangeSettings) => void;
 }) {
-  const cameras = session.scene.objects.filter((o) => o.type === 'Camera');
+  const cameras = sceneCameras(session.scene);
   const number = (label: string, key: 'start' | 'end' | 'width' | 'height', min = -100000) => (
     <label className="row">
       <span>{label}</span>

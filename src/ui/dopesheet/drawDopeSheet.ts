@@ -1,9 +1,8 @@
-import type { Box } from '../graph/drawGraph.js';
-import { type DopeSheetRow, type DopeSheetSession, GROUPS, type RowKind } from '../../editor/DopeSheetSession.js';
+import { type Box, channelColour } from '../graph/drawGraph.js';
+import type { DopeSheetRow, DopeSheetSession, RowKind } from '../../editor/DopeSheetSession.js';
 import { tickStep } from '../../editor/GraphView.js';
 import type { KeyColumns, SelectedColumns } from '../../editor/KeyColumns.js';
 import { crispCanvas } from '../components/crispCanvas.js';
-import { AXIS_COLOURS } from '../graph/drawGraph.js';
 
 /** Half a diamond's diagonal, in CSS pixels: 11 pixels tall in a row of 20, as Blender proportions them. */
 export const DIAMOND = 5.5;
@@ -209,7 +208,7 @@ function nameX(row: DopeSheetRow): number {
   return 6 + row.depth * INDENT;
 }
 
-/** The names at the left: a triangle for a row that expands, the axis colour for a channel. */
+/** The names at the left: a triangle for a row that expands, its curve's colour for a channel. */
 function drawChannelList(g: CanvasRenderingContext2D, dopeSheet: DopeSheetSession, rows: readonly DopeSheetRow[], first: number, last: number, height: number): void {
   const v = dopeSheet.view;
   const { listWidth: width, headerHeight: top, rowHeight } = v;
@@ -234,8 +233,8 @@ function drawChannelList(g: CanvasRenderingContext2D, dopeSheet: DopeSheetSessio
     }
     g.font = row.kind === 'summary' || row.kind === 'object' ? BOLD : FONT;
     if (row.kind === 'channel') {
-      // The axis colour of the graph editor's curves, as a mark before the name.
-      g.fillStyle = AXIS_COLOURS[row.index! % 3]!;
+      // The colour of the graph editor's curve, as a mark before the name.
+      g.fillStyle = channelColour(row.slot!);
       g.fillRect(x + 2, y - 5, 3, 10);
     }
     g.fillStyle = COLOURS.text;
@@ -256,9 +255,9 @@ function rowText(row: DopeSheetRow): string {
     case 'object':
       return row.object!.name;
     case 'group':
-      return GROUPS[row.index!]!;
+      return row.property!.label;
     case 'channel':
-      return `${GROUPS[Math.floor(row.index! / 3)]} ${'XYZ'[row.index! % 3]}`;
+      return row.slot!.label;
   }
 }
 

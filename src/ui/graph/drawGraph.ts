@@ -1,5 +1,6 @@
 import { endSlope } from '../../core/Evaluator.js';
 import { easedSegmentValue } from '../../core/easing.js';
+import type { ChannelSlot } from '../../core/kinds.js';
 import { isEased } from '../../core/types.js';
 import { type ControlPoints, bezierControlPoints } from '../../core/Segment.js';
 import { crispCanvas } from '../components/crispCanvas.js';
@@ -7,7 +8,15 @@ import { type CurveRef, type GraphSession, screenValue } from '../../editor/Grap
 import { tickStep } from '../../editor/GraphView.js';
 import { extrapolationChanges, keyMoves, segmentChanges } from '../../editor/MovingParts.js';
 
-export const AXIS_COLOURS = ['#e5534b', '#57ab5a', '#539bf5'];
+/** Curve colours by component, as Blender's: X and R red, Y and G green, Z and B blue. */
+const COMPONENT_COLOURS: Readonly<Record<string, string>> = { X: '#e5534b', R: '#e5534b', Y: '#57ab5a', G: '#57ab5a', Z: '#539bf5', B: '#539bf5' };
+/** A quaternion's W and the properties of one component (Focal Length, Intensity). */
+const OTHER_COLOUR = '#c69026';
+
+/** The colour of a channel's curve, and of its mark in the lists. */
+export function channelColour(slot: ChannelSlot): string {
+  return COMPONENT_COLOURS[slot.property.components[slot.component]!] ?? OTHER_COLOUR;
+}
 const KEY_SIZE = 7;
 const HALF_KEY = 3;
 const HANDLE_RADIUS = 4;
@@ -70,7 +79,7 @@ export function drawGraph(canvas: HTMLCanvasElement, graph: GraphSession, curves
     const channel = curve.object.channels[curve.channel]!;
     const locked = curve.locked;
     const y = (value: number) => v.y(screenValue(curve, value));
-    g.strokeStyle = AXIS_COLOURS[curve.channel % 3]!;
+    g.strokeStyle = channelColour(curve.object.slots[curve.channel]!);
     if (locked) g.globalAlpha = 0.45;
     // One CSS pixel: software rasterisers draw such hairlines many times faster than wider lines.
     g.lineWidth = 1;

@@ -1,0 +1,153 @@
+"""Reference values for the world pose tests, computed by Blender itself.
+
+Generates random objects: every rotation mode (the six Euler orders and QUATERNION), static and animated
+location, rotation and scale (Bezier with every handle type, LINEAR, CONSTANT; both extrapolations), and a camera
+whose focal length is animated. Records each object's matrix_world and the camera's view angle at whole and half
+frames.
+
+Run:  blender -b --factory-startup --python scripts/blender-world-reference.py -- OUT.json [COUNT] [SEED]
+
+Rotation keys are in degrees here, as the editor keeps them, and go to Blender in radians; all inputs are
+float32-exact, since Blender stores keys in float32. The test feeds the same inputs to our core.
+"""
+import json
+import math
+import random
+import struct
+import sys
+
+import bpy
+
+MODES = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX', 'QUATERNION']
+HANDLES = ['FREE', 'ALIGNED', 'VECTOR', 'AUTO', 'AUTO_CLAMPED']
+INTERPOLATIONS = ['BEZIER', 'BEZIER', 'BEZIER', 'LINEAR', 'CONSTANT']
+FRAMES = [f / 2 for f in range(-4, 61)]
+# Our channel names by Blender data path and index.
+CHANNELS = {
+    'location': ['TRANSLATE_X', 'TRANSLATE_Y', 'TRANSLATE_Z'],
+    'rotation_euler': ['ROTATE_X', 'ROTATE_Y', 'ROTATE_Z'],
+    'rotation_quaternion': ['QUATERNION_W', 'QUATERNION_X', 'QUATERNION_Y', 'QUATERNION_Z'],
+    'scale': ['SCALE_X', 'SCALE_Y', 'SCALE_Z'],
+}
+
+
+def f32(x):
+    return struct.unpack('f', struct.pack('f', x))[0]
+
+
+def random_keys(rng, size, base, handles=HANDLES):
+    keys = []
+    frame = float(rng.randint(-5, 10))
+    # Two keys at least: Blender keeps a lone key's stored handles (it recomputes handles from two keys on).
+    for _ in range(rng.choice([2, 2, 3, 4, 5])):
+        value = f32(base + rng.uniform(-size, size))
+        handle = rng.choice(handles)
+        keys.append({
+            'frame': frame,
+            'value': value,
+            'handle': handle,
+            'interpolation': rng.choice(INTERPOLATIONS),
+            'easing': 'AUTO', 'back': 1.70158, 'amplitude': 0.8, 'period': 4.1,
+            'inTangent': [f32(-rng.uniform(0.5, 8)), f32(rng.uniform(-size, size) / 4)],
+            'outTangent': [f32(rng.uniform(0.5, 8)), f32(rng.uniform(-size, size) / 4)],
+        })
+        frame += float(rng.randint(3, 20))
+    return keys
+
+
+def fcurve(action, path, index, keys, extrapolation, factor):
+    """An F-curve with auto-handle smoothing None; values (and tangents' y) times `factor` (degrees to radians)."""
+    fc = action.fcurves.new(path, index=index)
+    fc.auto_smoothing = 'NONE'
+    fc.extrapolation = extrapolation
+    fc.keyframe_points.add(len(keys))
+    for kp, key in zip(fc.keyframe_points, keys):
+        kp.handle_left_type = key['handle']
+        kp.handle_right_type = key['handle']
+        v = key['value'] * factor
+        kp.co = (key['frame'], v)
+        kp.handle_left = (key['frame'] + key['inTangent'][0], v + key['inTangent'][1] * factor)
+        kp.handle_right = (key['frame'] + key['outTangent'][0], v + key['outTangent'][1] * factor)
+        kp.interpolation = key['interpolation']
+        kp.select_control_point = False
+        kp.select_left_handle = False
+        kp.select_right_handle = False
+    fc.update()
+
+
+def column_major(m):
+    return [m[r][c] for c in range(4) for r in range(4)]
+
+
+def main():
+    argv = sys.argv[sys.argv.index('--') + 1:] if '--' in sys.argv else []
+    out = argv[0]
+    count = int(argv[1]) if len(argv) > 1 else 24
+    rng = random.Random(int(argv[2]) if len(argv) > 2 else 2006)
+    scene = bpy.context.scene
+    for o in list(bpy.data.objects):
+        bpy.data.objects.remove(o)
+
+    objects = []
+    for n in range(count):
+        mode = MODES[n % len(MODES)]
+        obj = bpy.data.objects.new('o%d' % n, None)
+        scene.collection.objects.link(obj)
+        obj.rotation_mode = mode
+        static = {
+            'location': [f32(rng.uniform(-5, 5)) for _ in range(3)],
+            'rotation_euler': [f32(rng.uniform(-180, 180)) for _ in range(3)],
+            'rotation_quaternion': [f32(rng.uniform(-1, 1)) for _ in range(4)],
+            'scale': [f32(rng.uniform(0.2, 3)) * rng.choice([1, 1, 1, -1]) for _ in range(3)],
+        }
+        obj.location = static['location']
+        obj.rotation_euler = [math.radians(a) for a in static['rotation_euler']]
+        obj.rotation_quaternion = static['rotation_quaternion']
+        obj.scale = static['scale']
+        action = bpy.data.actions.new('a%d' % n)
+        obj.animation_data_create().action = action
+        channels = []
+        used = ['location', 'scale', 'rotation_quaternion' if mode == 'QUATERNION' else 'rotation_euler']
+        for path in used:
+            for index, name in enumerate(CHANNELS[path]):
+                if rng.random() < 0.4:
+                    continue
+                size, base = {'location': (6, 0), 'rotation_euler': (200, 0), 'rotation_quaternion': (1, 0), 'scale': (1.5, 1)}[path]
+                # Blender aligns an ALIGNED handle by lengths in radians, the editor in degrees, as its curves are:
+                # the two differ there by design, so Euler curves here have the other handle types.
+                keys = random_keys(rng, size, base, [h for h in HANDLES if h != 'ALIGNED'] if path == 'rotation_euler' else HANDLES)
+                extrapolation = rng.choice(['CONSTANT', 'CONSTANT', 'LINEAR'])
+                fcurve(action, path, index, keys, extrapolation, math.pi / 180 if path == 'rotation_euler' else 1)
+                channels.append({'channel': name, 'keys': keys, 'extrapolation': extrapolation})
+        objects.append({'obj': obj, 'record': {'mode': mode, 'static': static, 'channels': channels, 'matrices': []}})
+
+    data = bpy.data.cameras.new('lens')
+    data.sensor_width = 36
+    data.sensor_fit = 'AUTO'
+    camera = bpy.data.objects.new('camera', data)
+    scene.collection.objects.link(camera)
+    lens_keys = [
+        {'frame': 0.0, 'value': 18.0, 'handle': 'AUTO_CLAMPED', 'interpolation': 'BEZIER', 'easing': 'AUTO', 'back': 1.70158,
+         'amplitude': 0.8, 'period': 4.1, 'inTangent': [-1.0, 0.0], 'outTangent': [1.0, 0.0]},
+        {'frame': 24.0, 'value': 85.0, 'handle': 'AUTO_CLAMPED', 'interpolation': 'BEZIER', 'easing': 'AUTO', 'back': 1.70158,
+         'amplitude': 0.8, 'period': 4.1, 'inTangent': [-1.0, 0.0], 'outTangent': [1.0, 0.0]},
+        {'frame': 40.0, 'value': 35.0, 'handle': 'AUTO', 'interpolation': 'LINEAR', 'easing': 'AUTO', 'back': 1.70158,
+         'amplitude': 0.8, 'period': 4.1, 'inTangent': [-1.0, 0.0], 'outTangent': [1.0, 0.0]},
+    ]
+    lens_action = bpy.data.actions.new('lens')
+    data.animation_data_create().action = lens_action
+    fcurve(lens_action, 'lens', 0, lens_keys, 'CONSTANT', 1)
+    angles = []
+
+    for frame in FRAMES:
+        whole = math.floor(frame)
+        scene.frame_set(whole, subframe=frame - whole)
+        for o in objects:
+            o['record']['matrices'].append(column_major(o['obj'].matrix_world))
+        angles.append([data.lens, data.angle])
+
+    with open(out, 'w') as f:
+        json.dump({'frames': FRAMES, 'objects': [o['record'] for o in objects], 'lens': {'keys': lens_keys, 'values': angles}}, f)
+
+
+main()

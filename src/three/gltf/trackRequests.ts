@@ -1,0 +1,102 @@
+import type { Channel } from '../../core/Channel.js';
+import { kind, propertyOffset } from '../../core/kinds.js';
+import { PROPERTIES, type PropertyName, clampToProperty } from '../../core/properties.js';
+import type { Scene } from '../../core/Scene.js';
+import type { SceneObject } from '../../core/SceneObject.js';
+import { isEuler } from '../../core/types.js';
+import type { GltfProperty } from './gltfProperties.js';
+import { nodeRotation, nodeScale, nodeTranslation } from './nodePose.js';
+import type { NodePath, SampleRequest } from './sampledTracks.js';
+
+/** The object an object looks at, when its kind aims and the target is in the scene (worldPose.ts aims at it then). */
+export function aimTarget(scene: Scene, object: SceneObject): SceneObject | undefined {
+  return kind(object.type).aims && object.target !== null ? scene.object(object.target) : undefined;
+}
+
+/** The channels of a property of an object, or none when its kind lacks it. */
+export function propertyChannels(object: SceneObject, property: PropertyName): Channel[] {
+  const at = propertyOffset(object.type, property);
+  return at === undefined ? [] : object.channels.slice(at, at + PROPERTIES[property].components.length);
+}
+
+/**
+ * The channels an object's rotation follows: an aimed object's and its target's translations, or the channels of
+ * its rotation mode (Euler angles or the quaternion).
+ */
+export function rotationChannels(scene: Scene, object: SceneObject): Channel[] {
+  const target = aimTarget(scene, object);
+  if (target) return [...propertyChannels(object, 'translation'), ...propertyChannels(target, 'translation')];
+  return propertyChannels(object, isEuler(object.rotationMode) ? 'rotation' : 'quaternion');
+}
+
+export function isAnimated(channels: readonly Channel[]): boolean {
+  return channels.some((c) => c.keyCount > 0);
+}
+
+/**
+ * The signs of an object's scale in one evaluation, for splitting its world matrix (nodePose.ts): its own scale's,
+ * or all positive for a kind without scale.
+ */
+export function scaleSigns(object: SceneObject): (values: Float64Array, offset: number, out: Float64Array) => Float64Array {
+  const at = propertyOffset(object.type, 'scale');
+  if (at === undefined) return (_values, _offset, out) => out.fill(1);
+  return (values, offset, out) => {
+    for (let c = 0; c < 3; c++) out[c] = values[offset + at + c]! < 0 ? -1 : 1;
+    return out;
+  };
+}
+
+/** A node's translation, rotation or scale, sampled from the world pose. */
+export function nodeTrack(scene: Scene, object: SceneObject, node: number, path: NodePath): SampleRequest {
+  const target = aimTarget(scene, object);
+  const channels = path === 'rotation' ? rotationChannels(scene, object) : propertyChannels(object, path);
+  return {
+    target: { node, path },
+    width: path === 'rotation' ? 4 : 3,
+    objects: path === 'rotation' && target ? [object, target] : [object],
+    channels,
+    reader: (layout) => {
+      const m = layout.matrixOffset(object);
+      if (path === 'translation') return (_values, matrices, out) => nodeTranslation(matrices, m, object.localPivot, out, 0);
+      const offset = layout.valueOffset(object);
+      const signsOf = scaleSigns(object);
+      const signs = new Float64Array(3);
+      const split = path === 'rotation' ? nodeRotation : nodeScale;
+      return (values, matrices, out) => split(matrices, m, signsOf(values, offset, signs), out, 0);
+    },
+  };
+}
+
+/**
+ * A property of a glTF material, camera or light that follows an object's channels, sampled and written through
+ * KHR_animation_pointer at `pointer`.
+ */
+export function pointerTrack(object: SceneObject, pointer: string, property: GltfProperty): SampleRequest {
+  return {
+    target: { pointer },
+    width: property.width,
+    objects: [object],
+    channels: property.properties.flatMap((p) => propertyChannels(object, p)),
+    reader: (layout) => {
+      const value = propertyValues(object, layout.valueOffset(object));
+      return (values, _matrices, out) => property.compute(value(values), out);
+    },
+  };
+}
+
+/**
+ * How a property's value is read from one evaluation, clamped to its bounds as the views clamp a Bezier's overshoot.
+ * `offset` is where the object's channels start in the evaluation.
+ */
+export function propertyValues(object: SceneObject, offset: number): (values: Float64Array) => (property: PropertyName, component?: number) => number {
+  let current: Float64Array = new Float64Array(0);
+  const value = (property: PropertyName, component = 0) => {
+    const at = propertyOffset(object.type, property);
+    if (at === undefined) throw new RangeError(`a ${object.type} has no ${property}`);
+    return clampToProperty(PROPERTIES[property], current[offset + at + component]!);
+  };
+  return (values) => {
+    current = values;
+    return value;
+  };
+}

@@ -1,0 +1,247 @@
+import {
+  type Color,
+  DirectionalLight,
+  EdgesGeometry,
+  Group,
+  LineBasicMaterial,
+  LineSegments,
+  Mesh,
+  MeshBasicMaterial,
+  MeshStandardMaterial,
+  type Object3D,
+  PointLight,
+  SpotLight,
+  SRGBColorSpace,
+} from 'three';
+import { SENSOR_SIZE } from '../core/lens.js';
+import { type ObjectType, kind, propertyOffset } from '../core/kinds.js';
+import { PROPERTIES, type PropertyName, clampToProperty } from '../core/properties.js';
+import { LensCamera } from './LensCamera.js';
+import {
+  FRUSTUM,
+  type MeshType,
+  SURFACE,
+  arrowGeometry,
+  bulbGeometry,
+  cameraBodyGeometry,
+  coneGeometry,
+  frustumGeometry,
+  locatorGeometry,
+  raysGeometry,
+  shapeGeometry,
+} from './shapes.js';
+import { castSoftShadows } from './stage.js';
+
+/**
+ * How each kind of object is shown in three.js, one record per kind (a kind without one does not compile): what it
+ * builds, and how a frame's values show on it. The transform is not here: the node is placed by the world pose
+ * (src/core/worldPose.ts); these are the kind's other properties (colour, lens, light).
+ */
+export interface KindView {
+  /** Builds the three.js objects of one object of the kind. */
+  build(): KindParts;
+}
+
+/** One object's three.js objects, as its kind builds them. */
+export interface KindParts {
+  /** Everything the object shows, in its own frame (its matrix is the world pose's). */
+  readonly object: Object3D;
+  /** What only the editor draws (a camera's body, a locator's cross, a light's bulb), pictures leave out; null for a shape. */
+  readonly helper: Object3D | null;
+  /** The lit surface that shows the object's colour and the selection's glow: a shape's, a camera body's. */
+  readonly surface: MeshStandardMaterial | null;
+  /** The view through a camera, at its eye. */
+  readonly camera: LensCamera | null;
+  readonly light: PointLight | SpotLight | DirectionalLight | null;
+  /** Shows a frame's values of the properties other than the transform; the object's channels start at `offset`. */
+  apply(values: Float64Array, offset: number): void;
+}
+
+/** The largest half angle a spot's cone is drawn with: a spot of 180° would reach sideways without end. */
+const MAX_DRAWN_HALF_ANGLE = (85 * Math.PI) / 180;
+/** How long a spot's drawn cone is. */
+const CONE_LENGTH = 1.5;
+const DEGREES = Math.PI / 180;
+
+export const KIND_VIEWS: Readonly<Record<ObjectType, KindView>> = {
+  Cube: shape('Cube'),
+  Sphere: shape('Sphere'),
+  Teapot: shape('Teapot'),
+  // A plane is the floor things stand on: it takes shadows and casts none.
+  Plane: shape('Plane', false),
+  Camera: {
+    build() {
+      const type = 'Camera';
+      const surface = new MeshStandardMaterial(SURFACE);
+      fixedColor(type, surface.color);
+      // Light lines, to be seen on the editor's dark background.
+      const lines = new LineBasicMaterial({ color: 0xd8dce2 });
+      // A body behind the eye and a lens pointing down −Z, with the outline of what it sees, as Blender and Maya
+      // draw a camera.
+      const { body, lens } = cameraBodyGeometry();
+      const frustum = new LineSegments(frustumGeometry(), lines);
+      const helper = new Group();
+      helper.add(new Mesh(body, surface), new Mesh(lens, surface), new LineSegments(new EdgesGeometry(body), lines), frustum);
+      const camera = new LensCamera();
+      const object = new Group();
+      object.add(helper, camera);
+      const focalLength = scalar(type, 'lens');
+      const clipStart = scalar(type, 'clipStart');
+      const clipEnd = scalar(type, 'clipEnd');
+      return {
+        object, helper, surface, camera, light: null,
+        apply(values, offset) {
+          camera.lens = focalLength(values, offset);
+          camera.near = clipStart(values, offset);
+          // Clipping planes that cross leave nothing to see and a projection of infinities: keep far beyond near.
+          camera.far = Math.max(clipEnd(values, offset), camera.near * (1 + 1e-6));
+          camera.updateProjectionMatrix();
+          // The sensor spans the picture's wide side (lens.ts); FRUSTUM.aspect is wide.
+          const reach = (FRUSTUM.depth * SENSOR_SIZE) / 2 / camera.lens;
+          frustum.scale.set(reach, reach, FRUSTUM.depth);
+        },
+      };
+    },
+  },
+  Locator: {
+    build() {
+      const material = new LineBasicMaterial();
+      fixedColor('Locator', material.color);
+      const object = new LineSegments(locatorGeometry(), material);
+      return { object, helper: object, surface: null, camera: null, light: null, apply() {} };
+    },
+  },
+  PointLight: {
+    build() {
+      const type = 'PointLight';
+      const light = new PointLight();
+      castSoftShadows(light, 512);
+      const { object, helper, tint } = lightParts(light, new LineSegments(raysGeometry()));
+      const color = colorOf(type);
+      const intensity = scalar(type, 'intensity');
+      return {
+        object, helper, surface: null, camera: null, light,
+        apply(values, offset) {
+          color(values, offset, light.color);
+          tint(light.color);
+          light.intensity = intensity(values, offset);
+        },
+      };
+    },
+  },
+  SpotLight: {
+    build() {
+      const type = 'SpotLight';
+      const light = new SpotLight();
+      castSoftShadows(light, 1024);
+      const cone = new LineSegments(coneGeometry());
+      const { object, helper, tint } = lightParts(light, cone);
+      const color = colorOf(type);
+      const intensity = scalar(type, 'intensity');
+      const size = scalar(type, 'spotSize');
+      const blend = scalar(type, 'spotBlend');
+      return {
+        object, helper, surface: null, camera: null, light,
+        apply(values, offset) {
+          color(values, offset, light.color);
+          tint(light.color);
+          light.intensity = intensity(values, offset);
+          // three.js's angle is from the axis to the cone's edge, half of Blender's spot size.
+          light.angle = (size(values, offset) / 2) * DEGREES;
+          light.penumbra = blend(values, offset);
+          const spread = CONE_LENGTH * Math.tan(Math.min(light.angle, MAX_DRAWN_HALF_ANGLE));
+          cone.scale.set(spread, spread, CONE_LENGTH);
+        },
+      };
+    },
+  },
+  SunLight: {
+    build() {
+      const type = 'SunLight';
+      const light = new DirectionalLight();
+      castSoftShadows(light, 2048);
+      const { object, helper, tint } = lightParts(light, new LineSegments(arrowGeometry()));
+      const color = colorOf(type);
+      const intensity = scalar(type, 'intensity');
+      return {
+        object, helper, surface: null, camera: null, light,
+        apply(values, offset) {
+          color(values, offset, light.color);
+          tint(light.color);
+          light.intensity = intensity(values, offset);
+        },
+      };
+    },
+  },
+};
+
+/** The record of a shape: a mesh of the kind's geometry in a lit plastic of the object's colour, taking shadows. */
+function shape(type: MeshType, castsShadow = true): KindView {
+  return {
+    build() {
+      const surface = new MeshStandardMaterial(SURFACE);
+      const object = new Mesh(shapeGeometry(type), surface);
+      object.castShadow = castsShadow;
+      object.receiveShadow = true;
+      const color = colorOf(type);
+      return { object, helper: null, surface, camera: null, light: null, apply: (values, offset) => color(values, offset, surface.color) };
+    },
+  };
+}
+
+/**
+ * A light with its helper: a bulb where it shines from and `lines` that show how, both in the light's colour
+ * (`tint`). A spot or a sun shines at its target, one unit down the object's −Z, so the object's rotation turns it.
+ */
+function lightParts(light: PointLight | SpotLight | DirectionalLight, lines: LineSegments) {
+  const bulb = new MeshBasicMaterial();
+  const stroke = new LineBasicMaterial();
+  lines.material = stroke;
+  const helper = new Group();
+  helper.add(new Mesh(bulbGeometry(), bulb), lines);
+  const object = new Group();
+  object.add(light, helper);
+  if (!(light instanceof PointLight)) {
+    // three.js puts a spot and a sun one unit up: here the object's matrix places them.
+    light.position.set(0, 0, 0);
+    light.target.position.set(0, 0, -1);
+    object.add(light.target);
+  }
+  const tint = (color: Color) => {
+    bulb.color.copy(color);
+    stroke.color.copy(color);
+  };
+  return { object, helper, tint };
+}
+
+/**
+ * Reads one object's colour from a frame's values (sRGB, as files store it) into a three.js colour (linear, as
+ * three.js lights in). The conversion is skipped while the values stay those of the frame before: most colours
+ * never change, and every object's is read at every frame.
+ */
+function colorOf(type: ObjectType): (values: Float64Array, offset: number, into: Color) => void {
+  const at = propertyOffset(type, 'color');
+  if (at === undefined) throw new Error(`a ${type} has no colour`);
+  const c = PROPERTIES.color;
+  let r = NaN, g = NaN, b = NaN;
+  return (values, offset, into) => {
+    const vr = values[offset + at]!, vg = values[offset + at + 1]!, vb = values[offset + at + 2]!;
+    if (vr === r && vg === g && vb === b) return;
+    r = vr; g = vg; b = vb;
+    into.setRGB(clampToProperty(c, r), clampToProperty(c, g), clampToProperty(c, b), SRGBColorSpace);
+  };
+}
+
+/** The colour of a kind that has no colour channels: its record's. */
+function fixedColor(type: ObjectType, into: Color): void {
+  const { r, g, b } = kind(type).color;
+  into.setRGB(r, g, b, SRGBColorSpace);
+}
+
+/** Reads a one-component property of a kind from a frame's values, within its bounds. */
+function scalar(type: ObjectType, name: PropertyName): (values: Float64Array, offset: number) => number {
+  const at = propertyOffset(type, name);
+  if (at === undefined) throw new Error(`a ${type} has no ${name}`);
+  const property = PROPERTIES[name];
+  return (values, offset) => clampToProperty(property, values[offset + at]!);
+}
