@@ -529,7 +529,7 @@ describe('the viewport’s objects', () => {
     // A hidden locator on the X axis, 1.2 from the origin, to find the axis on screen.
     const xml = (await pg(page, (p) => p.getSceneXML())).replace(
       '</ObjectIndex>',
-      '<Object Type="Locator" Id="900" Name="On the axis" Visible="0" RotationOrder="XYZ"><Color r="1" g="1" b="0"/><CurrentTransformation><Vector3D x="1.2" y="0" z="0"/></CurrentTransformation><CurrentRotation><Vector3D x="0" y="0" z="0"/></CurrentRotation><CurrentScale><Vector3D x="1" y="1" z="1"/></CurrentScale><Pivot><Vector3D x="0" y="0" z="0"/></Pivot><KeyframeIndex/></Object></ObjectIndex>',
+      '<Object Type="Locator" Id="900" Name="On the axis" Visible="0" RotationMode="XYZ"><Color r="1" g="1" b="0"/><CurrentTransformation><Vector3D x="1.2" y="0" z="0"/></CurrentTransformation><CurrentRotation><Vector3D x="0" y="0" z="0"/></CurrentRotation><CurrentScale><Vector3D x="1" y="1" z="1"/></CurrentScale><Pivot><Vector3D x="0" y="0" z="0"/></Pivot><KeyframeIndex/></Object></ObjectIndex>',
     );
     expect(await pg(page, (p, text) => p.loadSceneXML(text), xml)).toBe(true);
     await settle(page);

@@ -295,9 +295,10 @@ describe('graph editor editing', () => {
     const page = await app.open();
     const xml = await pg(page, (p) => p.getSceneXML());
     const [head, ball] = xml.split('Name="Ball"') as [string, string];
+    // The ball has no ROTATE_Z keys, so the file has no such channel: it is added first in the ball's channels.
     const jump = ball.replace(
-      '<Channel Type="ROTATE_Z" Extrapolation="CONSTANT"/>',
-      '<Channel Type="ROTATE_Z" Extrapolation="CONSTANT">' +
+      '<KeyframeIndex>',
+      '<KeyframeIndex><Channel Type="ROTATE_Z" Extrapolation="CONSTANT">' +
         [[900, 0, 170], [901, 10, -180], [902, 20, -170]]
           .map(([id, f, v]) => `<Keyframe Id="${id}" Frame="${f}" Value="${v}" Handle="AUTO_CLAMPED" Interpolation="BEZIER"><InTangent x="0" y="0"/><OutTangent x="0" y="0"/></Keyframe>`)
           .join('') +

@@ -221,7 +221,8 @@ describe('Blender habits, with real input', () => {
     await pg(page, (p) => p.setFrame(5));
     await page.keyboard.press('i');
     const menu = page.getByRole('menu', { name: 'Insert Keyframe' });
-    expect(await labels(menu)).toEqual(['Location', 'Rotation', 'Scale', 'LocRotScale']);
+    // What a sphere can key: its transform, and its colour.
+    expect(await labels(menu)).toEqual(['Location', 'Rotation', 'Scale', 'LocRotScale', 'Colour']);
     await menu.getByRole('menuitem', { name: 'Location' }).click();
     const keyed = (channel: string) => pg(page, (p, c) => p.keyFrames(2, c as 'TRANSLATE_X').includes(5), channel);
     expect([await keyed('TRANSLATE_X'), await keyed('TRANSLATE_Y'), await keyed('TRANSLATE_Z')]).toEqual([true, true, true]);
@@ -265,7 +266,7 @@ describe('Blender habits, with real input', () => {
     const menu = page.getByRole('menu', { name: 'Add' });
     const box = (await menu.boundingBox())!;
     expect([Math.round(box.x), Math.round(box.y)]).toEqual([at.x, at.y]);
-    expect(await labels(menu)).toEqual(['Cube', 'Sphere', 'Teapot', 'Plane', 'Camera (with locator)', 'Locator']);
+    expect(await labels(menu)).toEqual(['Cube', 'Sphere', 'Teapot', 'Plane', 'Camera (with locator)', 'Locator', 'Point Light', 'Spot Light', 'Sun Light']);
     await menu.getByRole('menuitem', { name: 'Sphere' }).click();
     expect(await count(page, 'Sphere')).toBe(spheres + 1);
   });
