@@ -40,7 +40,19 @@ import { castSoftShadows } from './stage.js';
 export interface KindView {
   /** Builds the three.js objects of one object of the kind. */
   build(): KindParts;
+  /** What its glTF node holds (src/three/gltf/exportGltf.ts writes it). */
+  readonly gltf: KindGltf;
 }
+
+/**
+ * What a kind's glTF node holds: a mesh of its shape, a perspective camera, a KHR_lights_punctual light (which
+ * measures intensity as we do: candela, and lux for the sun), or nothing (an empty node, as for a locator).
+ */
+export type KindGltf =
+  | { readonly content: 'mesh'; readonly shape: MeshType }
+  | { readonly content: 'camera' }
+  | { readonly content: 'light'; readonly light: 'point' | 'spot' | 'directional' }
+  | { readonly content: 'none' };
 
 /** One object's three.js objects, as its kind builds them. */
 export interface KindParts {
@@ -70,6 +82,7 @@ export const KIND_VIEWS: Readonly<Record<ObjectType, KindView>> = {
   // A plane is the floor things stand on: it takes shadows and casts none.
   Plane: shape('Plane', false),
   Camera: {
+    gltf: { content: 'camera' },
     build() {
       const type = 'Camera';
       const surface = new MeshStandardMaterial(SURFACE);
@@ -104,6 +117,7 @@ export const KIND_VIEWS: Readonly<Record<ObjectType, KindView>> = {
     },
   },
   Locator: {
+    gltf: { content: 'none' },
     build() {
       const material = new LineBasicMaterial();
       fixedColor('Locator', material.color);
@@ -112,6 +126,7 @@ export const KIND_VIEWS: Readonly<Record<ObjectType, KindView>> = {
     },
   },
   PointLight: {
+    gltf: { content: 'light', light: 'point' },
     build() {
       const type = 'PointLight';
       const light = new PointLight();
@@ -130,6 +145,7 @@ export const KIND_VIEWS: Readonly<Record<ObjectType, KindView>> = {
     },
   },
   SpotLight: {
+    gltf: { content: 'light', light: 'spot' },
     build() {
       const type = 'SpotLight';
       const light = new SpotLight();
@@ -156,6 +172,7 @@ export const KIND_VIEWS: Readonly<Record<ObjectType, KindView>> = {
     },
   },
   SunLight: {
+    gltf: { content: 'light', light: 'directional' },
     build() {
       const type = 'SunLight';
       const light = new DirectionalLight();
@@ -178,6 +195,7 @@ export const KIND_VIEWS: Readonly<Record<ObjectType, KindView>> = {
 /** The record of a shape: a mesh of the kind's geometry in a lit plastic of the object's colour, taking shadows. */
 function shape(type: MeshType, castsShadow = true): KindView {
   return {
+    gltf: { content: 'mesh', shape: type },
     build() {
       const surface = new MeshStandardMaterial(SURFACE);
       const object = new Mesh(shapeGeometry(type), surface);

@@ -1,13 +1,7 @@
 import type { BufferGeometry } from 'three';
 import { srgbFromLinear } from '../../core/colour.js';
-import { type ObjectType, kind } from '../../core/kinds.js';
 import { type MeshType, SURFACE, shapeGeometry } from '../shapes.js';
 import { ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER, type GltfBuilder } from './GltfBuilder.js';
-
-/** Whether objects of a kind are drawn as a surface, and so written as a mesh. */
-export function isShape(type: ObjectType): type is MeshType {
-  return kind(type).role === 'shape';
-}
 
 /**
  * One glTF mesh per shape and colour, sharing each shape's geometry, and one material per colour; an object whose

@@ -1,5 +1,5 @@
 import { Evaluator } from '../../core/Evaluator.js';
-import { hasProperty, kind, propertyOffset } from '../../core/kinds.js';
+import { hasProperty, propertyOffset } from '../../core/kinds.js';
 import type { Scene } from '../../core/Scene.js';
 import type { SceneObject } from '../../core/SceneObject.js';
 import { uniqueNames } from '../../core/uniqueNames.js';
@@ -7,8 +7,9 @@ import { worldMatrices } from '../../core/worldPose.js';
 import { encodeGlb, encodeGltfJson } from './container.js';
 import { type KeyTrack, exactTrack } from './exactTrack.js';
 import { GltfBuilder } from './GltfBuilder.js';
-import { BASE_COLOR, type GltfProperty, LIGHT_TYPES, MATERIAL_PROPERTIES, cameraProperties, lightProperties, writeAt } from './gltfProperties.js';
-import { MeshLibrary, isShape } from './MeshLibrary.js';
+import { KIND_VIEWS } from '../kindViews.js';
+import { BASE_COLOR, type GltfProperty, MATERIAL_PROPERTIES, cameraProperties, lightProperties, writeAt } from './gltfProperties.js';
+import { MeshLibrary } from './MeshLibrary.js';
 import { nodeRotation, nodeScale, nodeTranslation } from './nodePose.js';
 import { type NodePath, type SampleRequest, type TrackTarget, gltfTime, sampleTracks } from './sampledTracks.js';
 import { isAnimated, nodeTrack, pointerTrack, propertyChannels, propertyValues, rotationChannels, scaleSigns } from './trackRequests.js';
@@ -154,30 +155,28 @@ export function exportGltf(scene: Scene, options: GltfExportOptions = {}): GltfE
       node.rotation = pose(nodeRotation, world, at, signs, 4);
       if (isAnimated(rotationChannels(scene, object))) toSample.push(nodeTrack(scene, object, index, 'rotation'));
 
-      // What the object shows, and what its node's child is named after when it has a pivot ("Ball.mesh").
+      // What the object shows (its kind's record says), and what its node's child is named after when it has a
+      // pivot ("Ball.mesh").
       const content: Omit<GltfNode, 'name'> = {};
-      let shows = '';
-      const lightType = LIGHT_TYPES[object.type];
-      if (isShape(object.type)) {
+      const gltf = KIND_VIEWS[object.type].gltf;
+      const shows = gltf.content === 'none' ? '' : gltf.content;
+      if (gltf.content === 'mesh') {
         const ownColour = isAnimated(propertyChannels(object, 'color'));
         const factor = new Float64Array(4);
         BASE_COLOR.compute(propertyValues(object, offsets[at]!)(first), factor);
-        const { mesh, material } = meshes.mesh(object.type, Array.from(factor), ownColour ? names[i] : undefined);
+        const { mesh, material } = meshes.mesh(gltf.shape, Array.from(factor), ownColour ? names[i] : undefined);
         if (ownColour) addProperties(object, meshes.materials[material] as Record<string, unknown>, `/materials/${material}`, MATERIAL_PROPERTIES);
         content.mesh = mesh;
-        shows = 'mesh';
-      } else if (kind(object.type).role === 'camera') {
+      } else if (gltf.content === 'camera') {
         const camera: Record<string, unknown> = { name: names[i], type: 'perspective', perspective: { aspectRatio } };
         cameras.push(camera);
         addProperties(object, camera, `/cameras/${cameras.length - 1}`, cameraProperties(aspectRatio));
         content.camera = cameras.length - 1;
-        shows = 'camera';
-      } else if (lightType) {
-        const light: Record<string, unknown> = { name: names[i], type: lightType };
+      } else if (gltf.content === 'light') {
+        const light: Record<string, unknown> = { name: names[i], type: gltf.light };
         lights.push(light);
-        addProperties(object, light, `/extensions/KHR_lights_punctual/lights/${lights.length - 1}`, lightProperties(lightType));
+        addProperties(object, light, `/extensions/KHR_lights_punctual/lights/${lights.length - 1}`, lightProperties(gltf.light));
         content.extensions = { KHR_lights_punctual: { light: lights.length - 1 } };
-        shows = 'light';
       }
 
       const p = object.localPivot;

@@ -1,5 +1,4 @@
 import { linearFromSrgb } from '../../core/colour.js';
-import type { ObjectType } from '../../core/kinds.js';
 import { verticalFov } from '../../core/lens.js';
 import type { PropertyName } from '../../core/properties.js';
 import { DEGREES } from '../rotation.js';
@@ -54,13 +53,6 @@ export function cameraProperties(aspectRatio: number): readonly GltfProperty[] {
     scalar('/perspective/zfar', ['clipEnd'], (value) => value('clipEnd')),
   ];
 }
-
-/** The lights of KHR_lights_punctual by kind; it measures intensity as we do (candela, and lux for the sun). */
-export const LIGHT_TYPES: Partial<Record<ObjectType, 'point' | 'spot' | 'directional'>> = {
-  PointLight: 'point',
-  SpotLight: 'spot',
-  SunLight: 'directional',
-};
 
 /** glTF asks for an inner cone narrower than the outer one: a spot without blend keeps this share of a fade. */
 const LEAST_BLEND = 1e-4;

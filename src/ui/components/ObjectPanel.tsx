@@ -288,33 +288,38 @@ function ColourRow({ session, object, property }: { session: EditorSession; obje
   const state = all.includes('changed') ? 'changed' : allKeyed ? 'keyed' : all.some((s) => s !== 'static') ? 'animated' : 'static';
   const name = property.label;
   return (
-    <div className="channel colour">
-      <span className="axis" />
-      <span className={`colour-field state-${state}`} data-state={state}>
-        <input
-          type="color"
-          aria-label={name}
-          value={toHex({ r: r!, g: g!, b: b! })}
-          onChange={(e) => {
-            const colour = fromHex(e.target.value);
-            const values = [colour.r, colour.g, colour.b];
-            session.edit(
-              channels.map((channel, i) => ({ id: object.id, channel, value: values[i]! })),
-              `Set ${name}`,
-            );
-          }}
-        />
-      </span>
-      <button
-        type="button"
-        className={`key-button small ${allKeyed ? 'on' : ''}`}
-        aria-label={allKeyed ? `Remove ${name} keys` : `Key ${name}`}
-        aria-pressed={allKeyed}
-        title={allKeyed ? `Remove the ${name} keys at this frame` : `Key ${name} at this frame`}
-        onClick={() => (allKeyed ? session.unkeyChannels(object.id, channels) : session.keyChannels(object.id, channels))}
-      >
-        ◆
-      </button>
+    <div className="vector" role="group" aria-label={name}>
+      <div className="vector-head">
+        <span>{heading(property)}</span>
+      </div>
+      <div className="channel colour">
+        <span className="axis" />
+        <span className={`colour-field state-${state}`} data-state={state}>
+          <input
+            type="color"
+            aria-label={name}
+            value={toHex({ r: r!, g: g!, b: b! })}
+            onChange={(e) => {
+              const colour = fromHex(e.target.value);
+              const values = [colour.r, colour.g, colour.b];
+              session.edit(
+                channels.map((channel, i) => ({ id: object.id, channel, value: values[i]! })),
+                `Set ${name}`,
+              );
+            }}
+          />
+        </span>
+        <button
+          type="button"
+          className={`key-button small ${allKeyed ? 'on' : ''}`}
+          aria-label={allKeyed ? `Remove ${name} keys` : `Key ${name}`}
+          aria-pressed={allKeyed}
+          title={allKeyed ? `Remove the ${name} keys at this frame` : `Key ${name} at this frame`}
+          onClick={() => (allKeyed ? session.unkeyChannels(object.id, channels) : session.keyChannels(object.id, channels))}
+        >
+          ◆
+        </button>
+      </div>
     </div>
   );
 }
