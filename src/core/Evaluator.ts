@@ -4,7 +4,7 @@ import type { Scene, SceneChange } from './Scene.js';
 import type { SceneObject } from './SceneObject.js';
 import { SEGMENT_STRIDE, SegmentKind, compileSegment, evaluateEased, evaluateSegment } from './Segment.js';
 import { channelIndex } from './SceneObject.js';
-import type { ChannelRef } from './types.js';
+import { CYCLE_MODES, type ChannelRef } from './types.js';
 
 /**
  * Evaluates every channel of every object at a frame, as Blender evaluates its F-curves. Each channel is compiled
@@ -41,6 +41,14 @@ export class Evaluator {
   private staticValues = new Float64Array(0);
   private leftSlope = new Float64Array(0);
   private rightSlope = new Float64Array(0);
+  /**
+   * A channel's cycles, read from tables rather than from its Channel (a pointer chase per channel and frame):
+   * the modes before and after as indices in CYCLE_MODES (NONE without cycles), and the counts.
+   */
+  private cycleBefore = new Uint8Array(0);
+  private cycleAfter = new Uint8Array(0);
+  private cycleBeforeCount = new Float64Array(0);
+  private cycleAfterCount = new Float64Array(0);
   /** 1 where the channel has eased segments or cycles (and keys): those take specialValue. */
   private special = new Uint8Array(0);
   /** What `cycle` found: the frame to evaluate and the value to add. */
@@ -102,7 +110,8 @@ export class Evaluator {
   /** Bytes of the compiled arrays, for memory reports. */
   get byteLength(): number {
     this.sync();
-    const perChannel = this.keyStart.byteLength * 3 + this.staticValues.byteLength * 3 + this.cursor.byteLength + this.animated.byteLength;
+    const cycles = this.cycleBefore.byteLength * 2 + this.cycleBeforeCount.byteLength * 2;
+    const perChannel = this.keyStart.byteLength * 3 + this.staticValues.byteLength * 3 + this.cursor.byteLength + this.animated.byteLength + cycles;
     return perChannel + this.offsets.byteLength + this.frames.byteLength + this.segments.byteLength + this.kinds.byteLength;
   }
 
@@ -196,32 +205,31 @@ export class Evaluator {
   private cycle(c: number, frame: number): void {
     this.cycledFrame = frame;
     this.cycleOffset = 0;
-    const cycles = this.compiledChannels[c]!.cycles;
     const start = this.keyStart[c]!;
     const last = start + this.keyCount[c]! - 1;
     const first = this.frames[start]!;
     const end = this.frames[last]!;
     const side = frame < first ? -1 : frame > end ? 1 : 0;
-    if (cycles === null || side === 0) return;
-    const mode = side < 0 ? cycles.before : cycles.after;
+    if (side === 0) return;
+    const mode = side < 0 ? this.cycleBefore[c]! : this.cycleAfter[c]!;
     const span = end - first;
-    if (mode === 'NONE' || span === 0) return;
+    if (mode === CYCLE.NONE || span === 0) return;
     const from = side < 0 ? first : end;
     const cycle = (side * (frame - from)) / span;
-    const count = side < 0 ? cycles.beforeCount : cycles.afterCount;
+    const count = side < 0 ? this.cycleBeforeCount[c]! : this.cycleAfterCount[c]!;
     if (count !== 0 && cycle > count) return;
     // The remainder keeps the sign of frame - from, as C's fmod does.
     const within = (frame - from) % span;
     let offset = 0;
-    if (mode === 'REPEAT_OFFSET') {
+    if (mode === CYCLE.REPEAT_OFFSET) {
       const rise = this.segments[last * SEGMENT_STRIDE + 1]! - this.segments[start * SEGMENT_STRIDE + 1]!;
       offset = (side < 0 ? Math.floor((frame - from) / span) : Math.ceil((frame - from) / span)) * rise;
     }
     let t: number;
     if (within === 0) {
       t = side > 0 ? end : first;
-      if (mode === 'MIRROR' && Math.trunc(cycle) % 2 === 1) t = side > 0 ? first : end;
-    } else if (mode === 'MIRROR' && Math.trunc(cycle + 1) % 2 === 1) {
+      if (mode === CYCLE.MIRROR && Math.trunc(cycle) % 2 === 1) t = side > 0 ? first : end;
+    } else if (mode === CYCLE.MIRROR && Math.trunc(cycle + 1) % 2 === 1) {
       t = (side < 0 ? first : end) - within;
     } else {
       t = first + within;
@@ -356,7 +364,10 @@ export class Evaluator {
   }
 
   private channelTables(): (Int32Array | Float64Array | Uint8Array)[] {
-    return [this.keyStart, this.keyCount, this.keyCapacity, this.staticValues, this.leftSlope, this.rightSlope, this.cursor, this.special];
+    return [
+      this.keyStart, this.keyCount, this.keyCapacity, this.staticValues, this.leftSlope, this.rightSlope, this.cursor, this.special,
+      this.cycleBefore, this.cycleAfter, this.cycleBeforeCount, this.cycleAfterCount,
+    ];
   }
 
   /** New, empty per-channel tables for `channels` channels. */
@@ -369,6 +380,10 @@ export class Evaluator {
     this.rightSlope = new Float64Array(channels);
     this.special = new Uint8Array(channels);
     this.cursor = new Int32Array(channels);
+    this.cycleBefore = new Uint8Array(channels);
+    this.cycleAfter = new Uint8Array(channels);
+    this.cycleBeforeCount = new Float64Array(channels);
+    this.cycleAfterCount = new Float64Array(channels);
   }
 
   /** Makes room for `channels` channels in the tables, keeping their contents; grows geometrically. */
@@ -388,6 +403,10 @@ export class Evaluator {
     this.rightSlope = grow(this.rightSlope, (n) => new Float64Array(n));
     this.special = grow(this.special, (n) => new Uint8Array(n));
     this.cursor = grow(this.cursor, (n) => new Int32Array(n));
+    this.cycleBefore = grow(this.cycleBefore, (n) => new Uint8Array(n));
+    this.cycleAfter = grow(this.cycleAfter, (n) => new Uint8Array(n));
+    this.cycleBeforeCount = grow(this.cycleBeforeCount, (n) => new Float64Array(n));
+    this.cycleAfterCount = grow(this.cycleAfterCount, (n) => new Float64Array(n));
   }
 
   private compileObject(index: number, object: SceneObject): void {
@@ -443,6 +462,11 @@ export class Evaluator {
     this.leftSlope[c] = n > 0 ? endSlope(channel, 'start') : 0;
     this.rightSlope[c] = n > 0 ? endSlope(channel, 'end') : 0;
     this.special[c] = n > 0 && (channel.cycles !== null || eased) ? 1 : 0;
+    const cycles = channel.cycles;
+    this.cycleBefore[c] = cycles === null ? CYCLE.NONE : CYCLE_INDEX.get(cycles.before)!;
+    this.cycleAfter[c] = cycles === null ? CYCLE.NONE : CYCLE_INDEX.get(cycles.after)!;
+    this.cycleBeforeCount[c] = cycles?.beforeCount ?? 0;
+    this.cycleAfterCount[c] = cycles?.afterCount ?? 0;
   }
 
   /** Hands out `count` key slots at the end of the arrays, growing them geometrically when they are full. */
@@ -492,6 +516,10 @@ export function endSlope(channel: Channel, end: 'start' | 'end'): number {
   }
   return Math.abs(dx) < MIN_SPAN ? 0 : dy / dx;
 }
+
+/** Cycle modes by their index in CYCLE_MODES, as the cycle tables hold them. */
+const CYCLE_INDEX = new Map(CYCLE_MODES.map((mode, i) => [mode, i]));
+const CYCLE = { NONE: CYCLE_INDEX.get('NONE')!, REPEAT_OFFSET: CYCLE_INDEX.get('REPEAT_OFFSET')!, MIRROR: CYCLE_INDEX.get('MIRROR')! } as const;
 
 /** The index of the object whose channels (from `offsets`, `count` objects) hold channel `c`. */
 function objectAt(offsets: Int32Array, count: number, c: number): number {
