@@ -12,11 +12,15 @@ float32-exact, since Blender stores keys in float32. The test feeds the same inp
 """
 import json
 import math
+import os
 import random
 import struct
 import sys
 
 import bpy
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from blender_fcurve import blender_fcurve  # noqa: E402
 
 MODES = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX', 'QUATERNION']
 HANDLES = ['FREE', 'ALIGNED', 'VECTOR', 'AUTO', 'AUTO_CLAMPED']
@@ -56,23 +60,10 @@ def random_keys(rng, size, base, handles=HANDLES):
 
 
 def fcurve(action, path, index, keys, extrapolation, factor):
-    """An F-curve with auto-handle smoothing None; values (and tangents' y) times `factor` (degrees to radians)."""
-    fc = action.fcurves.new(path, index=index)
-    fc.auto_smoothing = 'NONE'
-    fc.extrapolation = extrapolation
-    fc.keyframe_points.add(len(keys))
-    for kp, key in zip(fc.keyframe_points, keys):
-        kp.handle_left_type = key['handle']
-        kp.handle_right_type = key['handle']
-        v = key['value'] * factor
-        kp.co = (key['frame'], v)
-        kp.handle_left = (key['frame'] + key['inTangent'][0], v + key['inTangent'][1] * factor)
-        kp.handle_right = (key['frame'] + key['outTangent'][0], v + key['outTangent'][1] * factor)
-        kp.interpolation = key['interpolation']
-        kp.select_control_point = False
-        kp.select_left_handle = False
-        kp.select_right_handle = False
-    fc.update()
+    """The F-curve of a channel, its values (and its tangents' y) times `factor` (degrees to radians)."""
+    scaled = [dict(k, value=k['value'] * factor, inTangent=[k['inTangent'][0], k['inTangent'][1] * factor],
+                   outTangent=[k['outTangent'][0], k['outTangent'][1] * factor]) for k in keys]
+    blender_fcurve(action, index, scaled, extrapolation, data_path=path)
 
 
 def column_major(m):

@@ -1,12 +1,13 @@
 """Building a Blender F-curve from the keys of a reference channel: shared by the reference scripts."""
 
 
-def blender_fcurve(action, index, keys, extrapolation, configure_key=None, configure_curve=None):
+def blender_fcurve(action, index, keys, extrapolation, configure_key=None, configure_curve=None, data_path=None):
     """An F-curve with auto-handle smoothing "None" and the given keys, updated (handles recomputed) at the end.
 
     configure_key(kp, key) and configure_curve(fc) set what a script adds (easing, modifiers) before the update.
+    The curve drives a custom property of its own, or with data_path the component `index` of that property.
     """
-    fc = action.fcurves.new('["channel%d"]' % index, index=0)
+    fc = action.fcurves.new('["channel%d"]' % index, index=0) if data_path is None else action.fcurves.new(data_path, index=index)
     fc.auto_smoothing = 'NONE'
     fc.extrapolation = extrapolation
     fc.keyframe_points.add(len(keys))

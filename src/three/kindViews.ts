@@ -1,4 +1,5 @@
 import {
+  type BufferGeometry,
   type Color,
   DirectionalLight,
   EdgesGeometry,
@@ -125,72 +126,55 @@ export const KIND_VIEWS: Readonly<Record<ObjectType, KindView>> = {
       return { object, helper: object, surface: null, camera: null, light: null, apply() {} };
     },
   },
-  PointLight: {
-    gltf: { content: 'light', light: 'point' },
-    build() {
-      const type = 'PointLight';
-      const light = new PointLight();
-      castSoftShadows(light, 512);
-      const { object, helper, tint } = lightParts(light, new LineSegments(raysGeometry()));
-      const color = colorOf(type);
-      const intensity = scalar(type, 'intensity');
-      return {
-        object, helper, surface: null, camera: null, light,
-        apply(values, offset) {
-          color(values, offset, light.color);
-          tint(light.color);
-          light.intensity = intensity(values, offset);
-        },
-      };
-    },
-  },
-  SpotLight: {
-    gltf: { content: 'light', light: 'spot' },
-    build() {
-      const type = 'SpotLight';
-      const light = new SpotLight();
-      castSoftShadows(light, 1024);
-      const cone = new LineSegments(coneGeometry());
-      const { object, helper, tint } = lightParts(light, cone);
-      const color = colorOf(type);
-      const intensity = scalar(type, 'intensity');
-      const size = scalar(type, 'spotSize');
-      const blend = scalar(type, 'spotBlend');
-      return {
-        object, helper, surface: null, camera: null, light,
-        apply(values, offset) {
-          color(values, offset, light.color);
-          tint(light.color);
-          light.intensity = intensity(values, offset);
-          // three.js's angle is from the axis to the cone's edge, half of Blender's spot size.
-          light.angle = (size(values, offset) / 2) * DEGREES;
-          light.penumbra = blend(values, offset);
-          const spread = CONE_LENGTH * Math.tan(Math.min(light.angle, MAX_DRAWN_HALF_ANGLE));
-          cone.scale.set(spread, spread, CONE_LENGTH);
-        },
-      };
-    },
-  },
-  SunLight: {
-    gltf: { content: 'light', light: 'directional' },
-    build() {
-      const type = 'SunLight';
-      const light = new DirectionalLight();
-      castSoftShadows(light, 2048);
-      const { object, helper, tint } = lightParts(light, new LineSegments(arrowGeometry()));
-      const color = colorOf(type);
-      const intensity = scalar(type, 'intensity');
-      return {
-        object, helper, surface: null, camera: null, light,
-        apply(values, offset) {
-          color(values, offset, light.color);
-          tint(light.color);
-          light.intensity = intensity(values, offset);
-        },
-      };
-    },
-  },
+  PointLight: lightView('PointLight', 'point', () => new PointLight(), 512, raysGeometry),
+  SpotLight: lightView('SpotLight', 'spot', () => new SpotLight(), 1024, coneGeometry, (type, light, cone) => {
+    const size = scalar(type, 'spotSize');
+    const blend = scalar(type, 'spotBlend');
+    return (values, offset) => {
+      // three.js's angle is from the axis to the cone's edge, half of Blender's spot size.
+      light.angle = (size(values, offset) / 2) * DEGREES;
+      light.penumbra = blend(values, offset);
+      const spread = CONE_LENGTH * Math.tan(Math.min(light.angle, MAX_DRAWN_HALF_ANGLE));
+      cone.scale.set(spread, spread, CONE_LENGTH);
+    };
+  }),
+  SunLight: lightView('SunLight', 'directional', () => new DirectionalLight(), 2048, arrowGeometry),
 };
+
+/**
+ * The record of a light: a three.js light casting soft shadows, its helper drawn with `lines`, its colour and
+ * intensity from each frame, and what `own` shows of the kind's other properties (a spot's cone).
+ */
+function lightView<L extends PointLight | SpotLight | DirectionalLight>(
+  type: ObjectType,
+  gltf: 'point' | 'spot' | 'directional',
+  make: () => L,
+  shadowMapSize: number,
+  geometry: () => BufferGeometry,
+  own?: (type: ObjectType, light: L, lines: LineSegments) => (values: Float64Array, offset: number) => void,
+): KindView {
+  return {
+    gltf: { content: 'light', light: gltf },
+    build() {
+      const light = make();
+      castSoftShadows(light, shadowMapSize);
+      const lines = new LineSegments(geometry());
+      const { object, helper, tint } = lightParts(light, lines);
+      const color = colorOf(type);
+      const intensity = scalar(type, 'intensity');
+      const apply = own?.(type, light, lines);
+      return {
+        object, helper, surface: null, camera: null, light,
+        apply(values, offset) {
+          color(values, offset, light.color);
+          tint(light.color);
+          light.intensity = intensity(values, offset);
+          apply?.(values, offset);
+        },
+      };
+    },
+  };
+}
 
 /** The record of a shape: a mesh of the kind's geometry in a lit plastic of the object's colour, taking shadows. */
 function shape(type: MeshType, castsShadow = true): KindView {

@@ -4,7 +4,7 @@ import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { type Picture, decodePicture } from '../support/pictures.js';
 import { runCli } from '../support/runCli.js';
-import { pg, settle, startApp } from './app.js';
+import { pg, pixelAt, settle, startApp } from './app.js';
 
 /**
  * The stage-lights example, as the renderer and the viewport draw it: a ball whose colour goes from orange (frame 0)
@@ -84,28 +84,22 @@ describe('an animated colour, light and lens', () => {
       await pg(page, (p, f) => p.setFrame(f), frame);
       await settle(page);
       const at = (await pg(page, (p, id) => p.screenPosition(id), ball))!;
-      return page.evaluate(([x, y]) => {
-        const canvas = document.querySelector('.viewport-host canvas') as HTMLCanvasElement;
-        const rect = canvas.getBoundingClientRect();
-        const scale = canvas.width / rect.width;
-        const copy = document.createElement('canvas');
-        copy.width = canvas.width;
-        copy.height = canvas.height;
-        const g = copy.getContext('2d')!;
-        g.drawImage(canvas, 0, 0);
-        // The ball's pixel at its centre, and the mean brightness of the view's lower half (the stage).
-        const [r, gr, b] = g.getImageData(Math.round((x - rect.left) * scale), Math.round((y - rect.top) * scale), 1, 1).data;
-        const lower = g.getImageData(0, copy.height >> 1, copy.width, copy.height - (copy.height >> 1)).data;
-        let sum = 0;
-        for (let i = 0; i < lower.length; i += 4) sum += lower[i]! + lower[i + 1]! + lower[i + 2]!;
-        return { ball: [r!, gr!, b!], stage: sum / (lower.length / 4) };
-      }, [at.x, at.y] as const);
+      // The ball's pixel at its centre, and the mean brightness of points over the view's lower half (the stage).
+      const box = (await page.locator('.viewport-host canvas').boundingBox())!;
+      let stage = 0;
+      for (let i = 0; i < 12; i++) {
+        for (let j = 0; j < 4; j++) {
+          const [r, g, b] = await pixelAt(page, box.x + (box.width * (i + 0.5)) / 12, box.y + box.height * (0.55 + 0.1 * j));
+          stage += (r + g + b) / 48;
+        }
+      }
+      return { ball: await pixelAt(page, at.x, at.y), stage };
     };
     const start = await look(0);
     const middle = await look(36);
     // The ball's centre lies on its shaded side (the spot is above it): its hue, not its brightness, tells.
-    const [r0, g0, b0] = start.ball as [number, number, number];
-    const [r1, g1, b1] = middle.ball as [number, number, number];
+    const [r0, g0, b0] = start.ball;
+    const [r1, g1, b1] = middle.ball;
     expect(r0 > 1.5 * g0 && r0 > 2 * b0, `orange at frame 0: ${start.ball}`).toBe(true);
     expect(b1 > 1.5 * r1 && b1 > g1, `blue at frame 36: ${middle.ball}`).toBe(true);
     expect(middle.stage).toBeGreaterThan(1.5 * start.stage);
