@@ -32,6 +32,8 @@ export interface KindDefinition {
    * pivot: a camera's eye, a light and a locator's point are there, and turn about themselves.
    */
   readonly pivot: boolean;
+  /** Whether it is a floor: made on the ground, and drawn just behind the grid lines that lie on it. */
+  readonly floor?: boolean;
 }
 
 const SHAPE = ['translation', 'rotation', 'quaternion', 'scale', 'color'] as const;
@@ -44,7 +46,7 @@ export const KINDS = {
   Cube: { label: 'Cube', role: 'shape', properties: SHAPE, color: GREY, creatable: true, canBeTarget: false, aims: false, pivot: true },
   Sphere: { label: 'Sphere', role: 'shape', properties: SHAPE, color: GREY, creatable: true, canBeTarget: false, aims: false, pivot: true },
   Teapot: { label: 'Teapot', role: 'shape', properties: SHAPE, color: GREY, creatable: true, canBeTarget: false, aims: false, pivot: true },
-  Plane: { label: 'Plane', role: 'shape', properties: SHAPE, color: DARK_GREY, creatable: true, canBeTarget: false, aims: false, pivot: true },
+  Plane: { label: 'Plane', role: 'shape', properties: SHAPE, color: DARK_GREY, creatable: true, canBeTarget: false, aims: false, pivot: true, floor: true },
   // Light: a camera is drawn on the editor's dark background. Without a target it turns by its rotation.
   Camera: {
     label: 'Camera', role: 'camera', properties: ['translation', 'rotation', 'quaternion', 'lens', 'clipStart', 'clipEnd'],

@@ -182,7 +182,7 @@ function create(type: ObjectType, index: number): Action {
     separator: index > 0 && kind(CREATABLE_TYPES[index - 1]!).role !== role,
     run: ({ session, viewport }) => {
       const at = viewport?.focus;
-      const translation = at ? { x: round(at.x), y: type === 'Plane' ? 0 : round(at.y), z: round(at.z) } : undefined;
+      const translation = at ? { x: round(at.x), y: kind(type).floor ? 0 : round(at.y), z: round(at.z) } : undefined;
       if (aims) {
         const target = new CreateObjectCommand(session.scene, TARGET_TYPE, { translation });
         const aimer = new CreateObjectCommand(session.scene, type, {

@@ -80,8 +80,7 @@ export const KIND_VIEWS: Readonly<Record<ObjectType, KindView>> = {
   Cube: shape('Cube'),
   Sphere: shape('Sphere'),
   Teapot: shape('Teapot'),
-  // A plane is the floor things stand on: it takes shadows and casts none.
-  Plane: shape('Plane', false),
+  Plane: shape('Plane'),
   Camera: {
     gltf: { content: 'camera' },
     build() {
@@ -176,8 +175,12 @@ function lightView<L extends PointLight | SpotLight | DirectionalLight>(
   };
 }
 
-/** The record of a shape: a mesh of the kind's geometry in a lit plastic of the object's colour, taking shadows. */
-function shape(type: MeshType, castsShadow = true): KindView {
+/**
+ * The record of a shape: a mesh of the kind's geometry in a lit plastic of the object's colour, taking shadows and
+ * casting them, but for a floor, which things stand on.
+ */
+function shape(type: MeshType): KindView {
+  const castsShadow = !kind(type).floor;
   return {
     gltf: { content: 'mesh', shape: type },
     build() {

@@ -1,6 +1,6 @@
 import { Box3, Box3Helper, Color, type LineSegments, type Mesh, type Object3D } from 'three';
 import type { SceneObject } from '../core/SceneObject.js';
-import type { ObjectType } from '../core/types.js';
+import { type ObjectType, kind } from '../core/kinds.js';
 import { ObjectNode } from '../three/ObjectNode.js';
 
 const SELECTED = new Color(1, 0.55, 0.1);
@@ -24,7 +24,7 @@ export class ObjectView extends ObjectNode {
     this.body.add(this.outline);
     // A plane on the ground lies where the grid and the axes are drawn: pushed back in depth by a hair, it lets
     // their lines show on it whole, instead of fighting them for the same depth (dashed lines on the floor).
-    if (type === 'Plane' && this.parts.surface) Object.assign(this.parts.surface, { polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1 });
+    if (kind(type).floor && this.parts.surface) Object.assign(this.parts.surface, { polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1 });
   }
 
   updateProperties(object: SceneObject, selected: boolean): void {

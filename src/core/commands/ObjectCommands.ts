@@ -1,6 +1,7 @@
 import type { Scene } from '../Scene.js';
 import { type ObjectProperties, SceneObject, propertiesProblem } from '../SceneObject.js';
 import { withKeys } from '../Channel.js';
+import { kind } from '../kinds.js';
 import type { ObjectType } from '../types.js';
 import { uniqueName } from '../uniqueNames.js';
 import type { Command } from './Command.js';
@@ -48,10 +49,10 @@ export class DeleteObjectsCommand implements Command {
       .filter((o) => o.target !== null && doomed.has(o.target) && !doomed.has(o.id))
       .map((o) => ({ id: o.id, target: o.target! }));
     for (const { id } of this.retargeted) scene.setObjectProperties(id, { target: null });
-    // Cameras first, so no removed locator is still a removed camera's target.
+    // Aiming objects (cameras) first, so no removed target is still a removed camera's target.
     const ids = [...doomed];
-    const isCamera = (id: number) => scene.object(id)!.type === 'Camera';
-    const order = [...ids.filter(isCamera), ...ids.filter((id) => !isCamera(id))];
+    const aims = (id: number) => kind(scene.object(id)!.type).aims;
+    const order = [...ids.filter(aims), ...ids.filter((id) => !aims(id))];
     this.removed = order.map((id) => ({ object: scene.object(id)!, index: scene.removeObject(id) }));
   }
 
