@@ -2,7 +2,7 @@ import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { type Picture, decodePicture } from '../support/pictures.js';
+import { type Picture, decodePicture, psnr } from '../support/pictures.js';
 import { runCli } from '../support/runCli.js';
 import { pg, pixelAt, settle, startApp } from './app.js';
 
@@ -104,5 +104,16 @@ describe('an animated colour, light and lens', () => {
     expect(b1 > 1.5 * r1 && b1 > g1, `blue at frame 36: ${middle.ball}`).toBe(true);
     expect(middle.stage).toBeGreaterThan(1.5 * start.stage);
     expect(app.errors).toEqual([]);
+  });
+
+  it('leave a file from before them looking as it did', async () => {
+    // Frame 12 of the bouncing ball as version 4 saved it, rendered by the editor of that version (checked in):
+    // its camera's fixed view, its colours lit as they were, the stage's lights.
+    const r = await runCli(['render', 'test/io/fixtures/bouncing-ball.v4.apg.xml', '--frames', '12', '--size', '320x180', '--output', `${dir}/v4_##.png`]);
+    expect(r.code, r.stderr).toBe(0);
+    const now = decodePicture(join(dir, 'v4_12.png'));
+    const before = decodePicture('test/reference/bouncing-ball-v4-frame-12.png');
+    // The same picture (the same pixels on this machine); 40 dB leaves room for another GPU's rounding.
+    expect(psnr(now, before)).toBeGreaterThan(40);
   });
 });
