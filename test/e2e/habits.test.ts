@@ -124,7 +124,10 @@ describe('the help overlay', () => {
     for (const keymap of ['maya', 'blender'] as Keymap[]) {
       const page = await app.open();
       if (keymap === 'blender') await chooseKeymap(page, 'Blender');
-      await page.keyboard.press('?');
+      // From its menu entry, which does not depend on where the keyboard's focus is on a page just opened (a
+      // key's way there is editing.test.ts's "? shows every shortcut").
+      await page.getByRole('menubar').getByRole('menuitem', { name: 'Help', exact: true }).click();
+      await page.getByRole('menuitem', { name: 'Keyboard Shortcuts' }).click();
       const dialog = page.getByRole('dialog', { name: /^Keyboard shortcuts/ });
       await dialog.waitFor();
       const expected = ACTIONS.filter((a) => shortcutsOf(a, keymap).length > 0).map((a) => `${a.label} = ${shortcutsOf(a, keymap).join(' ')}`);
