@@ -119,6 +119,12 @@ export function propertyOffset(type: ObjectType, property: PropertyName): number
   return FIRST.get(type)!.get(property);
 }
 
+/** The indices of `property`'s channels in a kind's channels, in component order; none when the kind lacks it. */
+export function propertyIndices(type: ObjectType, property: PropertyName): number[] {
+  const first = propertyOffset(type, property);
+  return first === undefined ? [] : PROPERTIES[property].components.map((_, component) => first + component);
+}
+
 export function hasProperty(type: ObjectType, property: PropertyName): boolean {
   return FIRST.get(type)!.has(property);
 }

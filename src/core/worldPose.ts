@@ -25,13 +25,16 @@ export function worldMatrices(objects: readonly SceneObject[], values: Float64Ar
     else localMatrix(object, values, offsets[i]!, null, out, i * 16);
   }
   if (!aims) return out;
-  // Targets are never aimers, so theirs are all known now.
-  const index = new Map<number, number>();
-  for (let i = 0; i < objects.length; i++) index.set(objects[i]!.id, i);
+  // Targets are never aimers, so theirs are all known now. Only the targets are looked up (the pose runs every
+  // frame of playback: no map of every object per frame).
+  TARGETS.clear();
+  for (const object of objects) if (kind(object.type).aims && object.target !== null) TARGETS.set(object.target, -1);
+  for (let i = 0; i < objects.length; i++) if (TARGETS.has(objects[i]!.id)) TARGETS.set(objects[i]!.id, i);
   for (let i = 0; i < objects.length; i++) {
     const object = objects[i]!;
     if (!kind(object.type).aims || object.target === null) continue;
-    const t = index.get(object.target);
+    const found = TARGETS.get(object.target)!;
+    const t = found < 0 ? undefined : found;
     const target = t === undefined ? undefined : objects[t];
     if (target === undefined) {
       localMatrix(object, values, offsets[i]!, null, out, i * 16);
@@ -80,3 +83,5 @@ const R = new Float64Array(3);
 const S = new Float64Array(3);
 const AT = new Float64Array(3);
 const ROTATION = new Float64Array(9);
+/** The aimers' targets, by id: their index among the objects (−1 while not found). */
+const TARGETS = new Map<number, number>();

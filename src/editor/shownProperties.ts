@@ -1,4 +1,4 @@
-import { kind, propertyOffset } from '../core/kinds.js';
+import { kind, propertyIndices } from '../core/kinds.js';
 import { type PropertyDefinition, type PropertyName, PROPERTIES } from '../core/properties.js';
 import { rotationProperty } from '../core/rotationModes.js';
 import type { SceneObject } from '../core/SceneObject.js';
@@ -17,8 +17,7 @@ export function shownProperties(object: SceneObject): PropertyDefinition[] {
 
 /** The indices of an object's channels of `property`; none when its kind lacks it. */
 export function propertyChannels(object: SceneObject, property: PropertyDefinition): number[] {
-  const first = propertyOffset(object.type, property.name);
-  return first === undefined ? [] : property.components.map((_, component) => first + component);
+  return propertyIndices(object.type, property.name);
 }
 
 function isRotation(name: PropertyName): boolean {

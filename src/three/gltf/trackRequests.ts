@@ -1,5 +1,5 @@
 import type { Channel } from '../../core/Channel.js';
-import { kind, propertyOffset } from '../../core/kinds.js';
+import { kind, propertyIndices, propertyOffset } from '../../core/kinds.js';
 import { PROPERTIES, type PropertyName, clampToProperty } from '../../core/properties.js';
 import type { Scene } from '../../core/Scene.js';
 import type { SceneObject } from '../../core/SceneObject.js';
@@ -15,8 +15,7 @@ export function aimTarget(scene: Scene, object: SceneObject): SceneObject | unde
 
 /** The channels of a property of an object, or none when its kind lacks it. */
 export function propertyChannels(object: SceneObject, property: PropertyName): Channel[] {
-  const at = propertyOffset(object.type, property);
-  return at === undefined ? [] : object.channels.slice(at, at + PROPERTIES[property].components.length);
+  return propertyIndices(object.type, property).map((c) => object.channels[c]!);
 }
 
 /**
