@@ -14,17 +14,14 @@ import json
 import math
 import os
 import random
-import struct
 import sys
 
 import bpy
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from blender_fcurve import blender_fcurve  # noqa: E402
+from blender_fcurve import HANDLES, column_major, f32, fcurve, random_keys  # noqa: E402
 
 MODES = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX', 'QUATERNION']
-HANDLES = ['FREE', 'ALIGNED', 'VECTOR', 'AUTO', 'AUTO_CLAMPED']
-INTERPOLATIONS = ['BEZIER', 'BEZIER', 'BEZIER', 'LINEAR', 'CONSTANT']
 FRAMES = [f / 2 for f in range(-4, 61)]
 # Our channel names by Blender data path and index.
 CHANNELS = {
@@ -33,41 +30,6 @@ CHANNELS = {
     'rotation_quaternion': ['QUATERNION_W', 'QUATERNION_X', 'QUATERNION_Y', 'QUATERNION_Z'],
     'scale': ['SCALE_X', 'SCALE_Y', 'SCALE_Z'],
 }
-
-
-def f32(x):
-    return struct.unpack('f', struct.pack('f', x))[0]
-
-
-def random_keys(rng, size, base, handles=HANDLES):
-    keys = []
-    frame = float(rng.randint(-5, 10))
-    # Two keys at least: Blender keeps a lone key's stored handles (it recomputes handles from two keys on).
-    for _ in range(rng.choice([2, 2, 3, 4, 5])):
-        value = f32(base + rng.uniform(-size, size))
-        handle = rng.choice(handles)
-        keys.append({
-            'frame': frame,
-            'value': value,
-            'handle': handle,
-            'interpolation': rng.choice(INTERPOLATIONS),
-            'easing': 'AUTO', 'back': 1.70158, 'amplitude': 0.8, 'period': 4.1,
-            'inTangent': [f32(-rng.uniform(0.5, 8)), f32(rng.uniform(-size, size) / 4)],
-            'outTangent': [f32(rng.uniform(0.5, 8)), f32(rng.uniform(-size, size) / 4)],
-        })
-        frame += float(rng.randint(3, 20))
-    return keys
-
-
-def fcurve(action, path, index, keys, extrapolation, factor):
-    """The F-curve of a channel, its values (and its tangents' y) times `factor` (degrees to radians)."""
-    scaled = [dict(k, value=k['value'] * factor, inTangent=[k['inTangent'][0], k['inTangent'][1] * factor],
-                   outTangent=[k['outTangent'][0], k['outTangent'][1] * factor]) for k in keys]
-    blender_fcurve(action, index, scaled, extrapolation, data_path=path)
-
-
-def column_major(m):
-    return [m[r][c] for c in range(4) for r in range(4)]
 
 
 def main():

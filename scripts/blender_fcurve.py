@@ -1,4 +1,8 @@
-"""Building a Blender F-curve from the keys of a reference channel: shared by the reference scripts."""
+"""Building a Blender F-curve from the keys of a reference channel, and random keys: shared by the reference scripts."""
+import struct
+
+HANDLES = ['FREE', 'ALIGNED', 'VECTOR', 'AUTO', 'AUTO_CLAMPED']
+INTERPOLATIONS = ['BEZIER', 'BEZIER', 'BEZIER', 'LINEAR', 'CONSTANT']
 
 
 def blender_fcurve(action, index, keys, extrapolation, configure_key=None, configure_curve=None, data_path=None):
@@ -53,3 +57,38 @@ def blender_channel(action, index, channel):
 def blender_handles(fc):
     """Each key's handles as Blender computed them: [left x, left y, right x, right y]."""
     return [[kp.handle_left[0], kp.handle_left[1], kp.handle_right[0], kp.handle_right[1]] for kp in fc.keyframe_points]
+
+
+def f32(x):
+    return struct.unpack('f', struct.pack('f', x))[0]
+
+
+def random_keys(rng, size, base, handles=HANDLES):
+    keys = []
+    frame = float(rng.randint(-5, 10))
+    # Two keys at least: Blender keeps a lone key's stored handles (it recomputes handles from two keys on).
+    for _ in range(rng.choice([2, 2, 3, 4, 5])):
+        value = f32(base + rng.uniform(-size, size))
+        handle = rng.choice(handles)
+        keys.append({
+            'frame': frame,
+            'value': value,
+            'handle': handle,
+            'interpolation': rng.choice(INTERPOLATIONS),
+            'easing': 'AUTO', 'back': 1.70158, 'amplitude': 0.8, 'period': 4.1,
+            'inTangent': [f32(-rng.uniform(0.5, 8)), f32(rng.uniform(-size, size) / 4)],
+            'outTangent': [f32(rng.uniform(0.5, 8)), f32(rng.uniform(-size, size) / 4)],
+        })
+        frame += float(rng.randint(3, 20))
+    return keys
+
+
+def fcurve(action, path, index, keys, extrapolation, factor):
+    """The F-curve of a channel, its values (and its tangents' y) times `factor` (degrees to radians)."""
+    scaled = [dict(k, value=k['value'] * factor, inTangent=[k['inTangent'][0], k['inTangent'][1] * factor],
+                   outTangent=[k['outTangent'][0], k['outTangent'][1] * factor]) for k in keys]
+    blender_fcurve(action, index, scaled, extrapolation, data_path=path)
+
+
+def column_major(m):
+    return [m[r][c] for c in range(4) for r in range(4)]

@@ -12,7 +12,7 @@ export { ChannelCommand } from './core/commands/ChannelCommand.js';
 export {
   CreateObjectCommand,
   DeleteObjectsCommand,
-  DuplicateObjectCommand,
+  DuplicateObjectsCommand,
   SetObjectPropertiesCommand,
 } from './core/commands/ObjectCommands.js';
 export { SetTimeCommand } from './core/commands/SetTimeCommand.js';

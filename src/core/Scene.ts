@@ -1,4 +1,5 @@
 import type { Channel } from './Channel.js';
+import { relationProblem } from './hierarchy.js';
 import { frameProblem } from './limits.js';
 import { DEFAULT_RENDER, type RenderSettings, renderSettingsProblem } from './RenderSettings.js';
 import { type ObjectProperties, SceneObject, channelIndex, keyingProblem, propertiesProblem, targetProblem } from './SceneObject.js';
@@ -95,6 +96,7 @@ export class Scene {
     if (misplaced) throw new SceneError(`object ${object.id}'s channel ${misplaced.index} must be ${misplaced.type}, not ${object.channels[misplaced.index]!.type}`);
     this.checkProperties(object.properties());
     this.checkTarget(object, object.target);
+    this.checkRelations(object, object.parent, object.target);
     this.objectList.splice(index, 0, object);
     this.byId.set(object.id, object);
     this.reserveId(object.id);
@@ -102,11 +104,16 @@ export class Scene {
     this.emit({ kind: 'objects' });
   }
 
-  /** Removes an object and returns its index. Cameras that look at it must have been retargeted first. */
+  /**
+   * Removes an object and returns its index. Cameras that look at it must have been retargeted first, and its
+   * children given another parent.
+   */
   removeObject(id: number): number {
     const object = this.requireObject(id);
     const watcher = this.objectList.find((o) => o.target === id);
     if (watcher) throw new SceneError(`object ${id} is the target of camera ${watcher.id}`);
+    const child = this.objectList.find((o) => o.parent === id);
+    if (child) throw new SceneError(`${object.name} is the parent of ${child.name}`);
     const index = this.objectList.indexOf(object);
     this.objectList.splice(index, 1);
     this.byId.delete(id);
@@ -118,6 +125,9 @@ export class Scene {
     const object = this.requireObject(id);
     this.checkProperties(properties);
     if (properties.target !== undefined) this.checkTarget(object, properties.target);
+    if (properties.parent !== undefined || properties.target !== undefined) {
+      this.checkRelations(object, properties.parent === undefined ? object.parent : properties.parent, properties.target === undefined ? object.target : properties.target);
+    }
     Object.assign(object, properties);
     this.emit({ kind: 'object', id });
   }
@@ -165,6 +175,11 @@ export class Scene {
 
   private checkTarget(object: SceneObject, target: number | null): void {
     const problem = target === null ? null : targetProblem(object, target, this.byId.get(target));
+    if (problem !== null) throw new SceneError(problem);
+  }
+
+  private checkRelations(object: SceneObject, parent: number | null, target: number | null): void {
+    const problem = relationProblem((id) => this.byId.get(id), object, parent, target);
     if (problem !== null) throw new SceneError(problem);
   }
 

@@ -2,7 +2,7 @@ import { type Channel, DEFAULT_EXTRAPOLATION, createChannel } from './Channel.js
 import { type ChannelSlot, type ObjectType, findChannel, kind, kindChannels, kindDefault } from './kinds.js';
 import { nameProblem, valueProblem } from './limits.js';
 import { PROPERTIES, PROPERTY_NAMES } from './properties.js';
-import type { ChannelRef, ChannelType, Color, Quaternion, RotationMode, Vec3 } from './types.js';
+import type { ChannelRef, ChannelType, Color, Matrix4, Quaternion, RotationMode, Vec3 } from './types.js';
 
 /** The properties of an object that are set as a whole, without keys (the Scene replaces them through commands). */
 export interface ObjectProperties {
@@ -27,6 +27,13 @@ export interface ObjectProperties {
   spotBlend: number;
   /** A Camera looks at this Locator; null for other types or a camera without target. */
   target: number | null;
+  /** The object whose world the object's transform is in (worldPose.ts), or null at the top of the scene. */
+  parent: number | null;
+  /**
+   * Blender's matrix_parent_inverse: what stands between the parent's world and the object's own transform, 16
+   * numbers column-major; null for the identity. Parenting that keeps the object where it is sets it.
+   */
+  parentInverse: Matrix4 | null;
 }
 
 /**
@@ -50,6 +57,8 @@ export class SceneObject implements ObjectProperties {
   spotSize: number;
   spotBlend: number;
   target: number | null;
+  parent: number | null;
+  parentInverse: Matrix4 | null;
   /** The channels of the object's kind, in its layout (kindChannels). */
   readonly channels: Channel[];
 
@@ -77,6 +86,8 @@ export class SceneObject implements ObjectProperties {
     this.spotSize = properties.spotSize ?? defaults.spotSize;
     this.spotBlend = properties.spotBlend ?? defaults.spotBlend;
     this.target = properties.target ?? null;
+    this.parent = properties.parent ?? null;
+    this.parentInverse = properties.parentInverse ?? null;
     this.channels = kindChannels(type).map((slot, i) => channels[i] ?? createChannel(slot.type, [], DEFAULT_EXTRAPOLATION));
   }
 
@@ -102,18 +113,22 @@ export class SceneObject implements ObjectProperties {
 
   properties(): ObjectProperties {
     const { name, color, visible, rotationMode, pivot, translation, rotation, quaternion, scale } = this;
-    const { lens, clipStart, clipEnd, intensity, spotSize, spotBlend, target } = this;
-    return { name, color, visible, rotationMode, pivot, translation, rotation, quaternion, scale, lens, clipStart, clipEnd, intensity, spotSize, spotBlend, target };
+    const { lens, clipStart, clipEnd, intensity, spotSize, spotBlend, target, parent, parentInverse } = this;
+    return {
+      name, color, visible, rotationMode, pivot, translation, rotation, quaternion, scale,
+      lens, clipStart, clipEnd, intensity, spotSize, spotBlend, target, parent, parentInverse,
+    };
   }
 }
 
 const ZERO: Vec3 = Object.freeze({ x: 0, y: 0, z: 0 });
 
 /** The static values of a new object of a kind, from the kind's and the properties' defaults. */
-function defaultProperties(type: ObjectType): Omit<ObjectProperties, 'name' | 'visible' | 'rotationMode' | 'pivot' | 'target'> {
+type SetAsAWhole = 'name' | 'visible' | 'rotationMode' | 'pivot' | 'target' | 'parent' | 'parentInverse';
+function defaultProperties(type: ObjectType): Omit<ObjectProperties, SetAsAWhole> {
   let values: Partial<ObjectProperties> = {};
   for (const name of PROPERTY_NAMES) values = { ...values, ...PROPERTIES[name].write(kindDefault(type, name)) };
-  return values as Omit<ObjectProperties, 'name' | 'visible' | 'rotationMode' | 'pivot' | 'target'>;
+  return values as Omit<ObjectProperties, SetAsAWhole>;
 }
 
 /**
@@ -173,6 +188,15 @@ export function targetProblem(
 export function propertiesProblem(p: Partial<ObjectProperties>): string | null {
   const problem = p.name === undefined ? null : nameProblem(p.name);
   if (problem !== null) return problem;
+  if (p.parentInverse != null) {
+    const m = p.parentInverse;
+    if (m.length !== 16) return `a parent inverse holds 16 numbers, not ${m.length}`;
+    for (let i = 0; i < 16; i++) {
+      const problem = valueProblem(`the parent inverse's number ${i + 1}`, m[i]!);
+      if (problem !== null) return problem;
+    }
+    if (m[3] !== 0 || m[7] !== 0 || m[11] !== 0 || m[15] !== 1) return 'a parent inverse ends its columns in 0, 0, 0 and 1 (an affine matrix)';
+  }
   if (p.pivot !== undefined) {
     const v = p.pivot;
     const pivotProblem = valueProblem('the pivot x', v.x) ?? valueProblem('the pivot y', v.y) ?? valueProblem('the pivot z', v.z);

@@ -110,3 +110,45 @@ export function transformPoint(m: Float64Array, o: number, x: number, y: number,
   out[2] = m[o + 2]! * x + m[o + 6]! * y + m[o + 10]! * z + m[o + 14]!;
   return out;
 }
+
+/** a·b of affine 4×4 matrices (column-major, bottom rows 0 0 0 1) at offsets `ao`, `bo`, into `out` at `o`; out may be a or b. */
+export function multiplyAffine(a: ArrayLike<number>, ao: number, b: ArrayLike<number>, bo: number, out: Float64Array, o: number): Float64Array {
+  const a0 = a[ao]!, a1 = a[ao + 1]!, a2 = a[ao + 2]!;
+  const a4 = a[ao + 4]!, a5 = a[ao + 5]!, a6 = a[ao + 6]!;
+  const a8 = a[ao + 8]!, a9 = a[ao + 9]!, a10 = a[ao + 10]!;
+  const a12 = a[ao + 12]!, a13 = a[ao + 13]!, a14 = a[ao + 14]!;
+  for (let col = 0; col < 4; col++) {
+    const x = b[bo + col * 4]!, y = b[bo + col * 4 + 1]!, z = b[bo + col * 4 + 2]!;
+    const w = col === 3 ? 1 : 0;
+    out[o + col * 4] = a0 * x + a4 * y + a8 * z + a12 * w;
+    out[o + col * 4 + 1] = a1 * x + a5 * y + a9 * z + a13 * w;
+    out[o + col * 4 + 2] = a2 * x + a6 * y + a10 * z + a14 * w;
+    out[o + col * 4 + 3] = w;
+  }
+  return out;
+}
+
+/** The inverse of the affine matrix at `mo` of `m`, into `out` at `o`; null when it has none (an axis scaled to nothing). */
+export function invertAffine(m: ArrayLike<number>, mo: number, out: Float64Array, o = 0): Float64Array | null {
+  const a = m[mo]!, b = m[mo + 1]!, c = m[mo + 2]!;
+  const d = m[mo + 4]!, e = m[mo + 5]!, f = m[mo + 6]!;
+  const g = m[mo + 8]!, h = m[mo + 9]!, i = m[mo + 10]!;
+  const tx = m[mo + 12]!, ty = m[mo + 13]!, tz = m[mo + 14]!;
+  // The inverse of the 3×3 part is its adjugate over its determinant.
+  const A = e * i - f * h, B = c * h - b * i, C = b * f - c * e;
+  const determinant = a * A + d * B + g * C;
+  const size = Math.max(Math.abs(a), Math.abs(b), Math.abs(c), Math.abs(d), Math.abs(e), Math.abs(f), Math.abs(g), Math.abs(h), Math.abs(i));
+  if (!(Math.abs(determinant) > 1e-14 * size * size * size)) return null;
+  const r = 1 / determinant;
+  const i0 = A * r, i1 = B * r, i2 = C * r;
+  const i4 = (f * g - d * i) * r, i5 = (a * i - c * g) * r, i6 = (c * d - a * f) * r;
+  const i8 = (d * h - e * g) * r, i9 = (b * g - a * h) * r, i10 = (a * e - b * d) * r;
+  out[o] = i0; out[o + 1] = i1; out[o + 2] = i2; out[o + 3] = 0;
+  out[o + 4] = i4; out[o + 5] = i5; out[o + 6] = i6; out[o + 7] = 0;
+  out[o + 8] = i8; out[o + 9] = i9; out[o + 10] = i10; out[o + 11] = 0;
+  out[o + 12] = -(i0 * tx + i4 * ty + i8 * tz);
+  out[o + 13] = -(i1 * tx + i5 * ty + i9 * tz);
+  out[o + 14] = -(i2 * tx + i6 * ty + i10 * tz);
+  out[o + 15] = 1;
+  return out;
+}

@@ -32,7 +32,7 @@ const AXIS = { X: 0, Y: 1, Z: 2 } as const;
  * The Euler angles of order `order` of the rotation matrix `m` (3×3, column-major), near `reference`. With axes
  * i, j, k applied in that order, m = Rk·Rj·Ri; the signs follow the order's parity (Shoemake's method).
  */
-function eulerFromMatrix(m: Float64Array, order: RotationOrder, reference: readonly number[]): number[] {
+export function eulerFromMatrix(m: Float64Array, order: RotationOrder, reference: readonly number[]): number[] {
   const [i, j, k] = [...order].map((axis) => AXIS[axis as keyof typeof AXIS]) as [number, number, number];
   const at = (row: number, col: number) => m[col * 3 + row]!;
   const parity = (j - i + 3) % 3 === 1 ? 1 : -1;
@@ -68,7 +68,7 @@ function nearestTurn(angle: number, reference: number): number {
 }
 
 /** The unit quaternion (w, x, y, z) of the rotation matrix `m`, of the same sign as `reference` (Shepperd's method). */
-function quaternionFromMatrix(m: Float64Array, reference: readonly number[]): number[] {
+export function quaternionFromMatrix(m: Float64Array, reference: readonly number[]): number[] {
   const m00 = m[0]!, m10 = m[1]!, m20 = m[2]!, m01 = m[3]!, m11 = m[4]!, m21 = m[5]!, m02 = m[6]!, m12 = m[7]!, m22 = m[8]!;
   const trace = m00 + m11 + m22;
   let q: number[];

@@ -59,6 +59,9 @@ export function isEuler(mode: RotationMode): mode is RotationOrder {
   return mode !== 'QUATERNION';
 }
 
+/** A 4×4 affine matrix as 16 numbers, column-major (three.js's Matrix4.elements order). */
+export type Matrix4 = readonly number[];
+
 export interface Vec3 {
   readonly x: number;
   readonly y: number;

@@ -1,61 +1,182 @@
 import { kind, propertyOffset } from './kinds.js';
-import { aimRotation, composeMatrix, eulerRotation, quaternionRotation, transformPoint } from './matrix.js';
+import { aimRotation, composeMatrix, eulerRotation, invertAffine, multiplyAffine, quaternionRotation, transformPoint } from './matrix.js';
 import type { PropertyName } from './properties.js';
 import type { SceneObject } from './SceneObject.js';
 import { isEuler } from './types.js';
 
 /**
  * The one world pose: from the Evaluator's values of a frame to each object's world matrix, the matrix that places
- * its mesh, light or camera: world = T(t)·T(p)·R·S·T(−p), with t the translation, p the pivot, R the rotation (its
- * Euler order, or the normalised quaternion) and S the scale. A kind that stands at its pivot rather than turning
- * about it (a camera, a light, a locator: kinds.ts) has T(t)·T(p)·R·S, so its eye, light or point is at the pivot.
- * Then the constraint step: an object that looks at a target (a camera at its locator) has R replaced by the
- * rotation that points its −Z axis from its pivot at the target's pivot, +Y up. The player, the viewport, motion paths, the glTF sampler, the manipulators and `eval
+ * its mesh, light or camera. An object's own matrix (its local matrix) is L = T(t)·T(p)·R·S·T(−p), with t the
+ * translation, p the pivot, R the rotation (its Euler order, or the normalised quaternion) and S the scale. A kind
+ * that stands at its pivot rather than turning about it (a camera, a light, a locator: kinds.ts) has T(t)·T(p)·R·S,
+ * so its eye, light or point is at the pivot. An object with a parent is in its parent's world, as Blender parents
+ * objects: world = parent's world · parent inverse · L, so that a child follows its parent's whole transform, pivot
+ * included; parents are posed before their children.
+ * Then the constraint step: an object that looks at a target (a camera at its locator) keeps where its world matrix
+ * puts it and the lengths of its axes, and has its rotation replaced by the one that points its −Z axis from there
+ * at the target's pivot, +Y up. The player, the viewport, motion paths, the glTF sampler, the manipulators and `eval
  * --world` all read this, so that every view of the scene agrees.
  *
  * Matrices are 16 numbers each, column-major (three.js's Matrix4.elements order), object i's at 16 · i, objects in
- * the order the values were written (Evaluator.objectIds).
+ * the order the values were written (Evaluator.objectIds). Every object's parent and target must be among the
+ * objects (withDependencies finds them); `locals`, when given, receives each object's L, or the matrix the
+ * constraint gave it in its parent's frame.
  */
-export function worldMatrices(objects: readonly SceneObject[], values: Float64Array, offsets: Int32Array, out: Float64Array): Float64Array {
+export function worldMatrices(
+  objects: readonly SceneObject[],
+  values: Float64Array,
+  offsets: Int32Array,
+  out: Float64Array,
+  locals?: Float64Array,
+): Float64Array {
   if (out.length < objects.length * 16) throw new RangeError(`the matrices need ${objects.length * 16} numbers, not ${out.length}`);
-  let aims = false;
-  for (let i = 0; i < objects.length; i++) {
+  const plan = posePlan(objects);
+  const { order, parents, targets } = plan;
+  for (let n = 0; n < order.length; n++) {
+    const i = order[n]!;
     const object = objects[i]!;
-    if (kind(object.type).aims && object.target !== null) aims = true;
-    else localMatrix(object, values, offsets[i]!, null, out, i * 16);
-  }
-  if (!aims) return out;
-  // Targets are never aimers, so theirs are all known now. Only the targets are looked up (the pose runs every
-  // frame of playback: no map of every object per frame).
-  TARGETS.clear();
-  for (const object of objects) if (kind(object.type).aims && object.target !== null) TARGETS.set(object.target, -1);
-  for (let i = 0; i < objects.length; i++) if (TARGETS.has(objects[i]!.id)) TARGETS.set(objects[i]!.id, i);
-  for (let i = 0; i < objects.length; i++) {
-    const object = objects[i]!;
-    if (!kind(object.type).aims || object.target === null) continue;
-    const found = TARGETS.get(object.target)!;
-    const t = found < 0 ? undefined : found;
-    const target = t === undefined ? undefined : objects[t];
-    if (target === undefined) {
-      localMatrix(object, values, offsets[i]!, null, out, i * 16);
-      continue;
+    const o = i * 16;
+    localMatrix(object, values, offsets[i]!, out, o);
+    if (locals !== undefined) copy(out, o, locals, o);
+    const parent = parents[i]!;
+    if (parent >= 0) {
+      const inverse = object.parentInverse;
+      if (inverse === null) multiplyAffine(out, parent * 16, out, o, out, o);
+      else multiplyAffine(out, parent * 16, multiplyAffine(inverse, 0, out, o, SPACE, 0), 0, out, o);
     }
-    const pivot = target.localPivot;
-    const at = transformPoint(out, t! * 16, pivot.x, pivot.y, pivot.z, AT);
-    localMatrix(object, values, offsets[i]!, at, out, i * 16);
+    const target = targets[i]!;
+    if (target >= 0) {
+      aim(out, o, objects[i]!.localPivot, objects[target]!.localPivot, target * 16);
+      if (locals !== undefined) localOfAimed(out, o, parent, object, locals);
+    }
   }
   return out;
 }
 
-/** The matrix of one object alone, into `out` at `o`; aimed at the point `at` when it is given. */
-function localMatrix(object: SceneObject, values: Float64Array, offset: number, at: Float64Array | null, out: Float64Array, o: number): void {
+/**
+ * The objects with all they are posed from: their parents, their parents' parents, the targets they aim at and
+ * theirs, found by `lookup`; the objects given first, in their order.
+ */
+export function withDependencies(objects: readonly SceneObject[], lookup: (id: number) => SceneObject | undefined): SceneObject[] {
+  const all = new Map<number, SceneObject>();
+  const visit = (object: SceneObject) => {
+    if (all.has(object.id)) return;
+    all.set(object.id, object);
+    const parent = object.parent === null ? undefined : lookup(object.parent);
+    if (parent) visit(parent);
+    const target = aimsAt(object) ? lookup(object.target!) : undefined;
+    if (target) visit(target);
+  };
+  for (const object of objects) all.set(object.id, object);
+  for (const object of objects) {
+    all.delete(object.id);
+    visit(object);
+  }
+  const given = new Set(objects.map((o) => o.id));
+  return [...objects, ...[...all.values()].filter((o) => !given.has(o.id))];
+}
+
+/** Whether an object's rotation is replaced by aiming at its target. */
+function aimsAt(object: SceneObject): boolean {
+  return kind(object.type).aims && object.target !== null;
+}
+
+/**
+ * The order objects are posed in (parents and targets first), each one's parent and target as indices (−1 for
+ * none). It holds what it was built from, to tell when the objects changed.
+ */
+interface PosePlan {
+  readonly objects: SceneObject[];
+  readonly parentIds: (number | null)[];
+  readonly targetIds: (number | null)[];
+  readonly order: Int32Array;
+  readonly parents: Int32Array;
+  readonly targets: Int32Array;
+}
+
+/**
+ * The plan for these objects, from the cache while they and their parents and targets are as they were: the pose
+ * runs every frame of playback, and checking costs a comparison per object where a new plan needs a map of them.
+ */
+function posePlan(objects: readonly SceneObject[]): PosePlan {
+  const cached = PLANS.get(objects);
+  if (cached !== undefined && unchanged(cached, objects)) return cached;
+  const plan = buildPlan(objects);
+  PLANS.set(objects, plan);
+  return plan;
+}
+
+/** Plans by the array they were built for (the scene's list, the Evaluator's, a sampler's), held no longer than it. */
+const PLANS = new WeakMap<readonly SceneObject[], PosePlan>();
+
+function unchanged(plan: PosePlan, objects: readonly SceneObject[]): boolean {
+  if (plan.objects.length !== objects.length) return false;
+  for (let i = 0; i < objects.length; i++) {
+    const object = objects[i]!;
+    if (plan.objects[i] !== object || plan.parentIds[i] !== object.parent || plan.targetIds[i] !== (aimsAt(object) ? object.target : null)) return false;
+  }
+  return true;
+}
+
+function buildPlan(objects: readonly SceneObject[]): PosePlan {
+  const index = new Map<number, number>();
+  objects.forEach((o, i) => index.set(o.id, i));
+  const n = objects.length;
+  const parents = new Int32Array(n).fill(-1);
+  const targets = new Int32Array(n).fill(-1);
+  for (let i = 0; i < n; i++) {
+    const object = objects[i]!;
+    if (object.parent !== null) {
+      const p = index.get(object.parent);
+      if (p === undefined) throw new RangeError(`${object.name}'s parent ${object.parent} is not among the objects posed`);
+      parents[i] = p;
+    }
+    // A target not among them (a camera posed without its locator) leaves the camera turned by its rotation.
+    if (aimsAt(object)) targets[i] = index.get(object.target!) ?? -1;
+  }
+  // Depth first, so that an object comes after its parent and its target; the scene refuses loops, this stops them.
+  const order = new Int32Array(n);
+  const state = new Uint8Array(n);
+  let placed = 0;
+  const stack: number[] = [];
+  for (let start = 0; start < n; start++) {
+    if (state[start] !== 0) continue;
+    stack.push(start);
+    while (stack.length > 0) {
+      const i = stack[stack.length - 1]!;
+      if (state[i] === 0) {
+        state[i] = 1;
+        for (const dependency of [parents[i]!, targets[i]!]) {
+          if (dependency < 0) continue;
+          if (state[dependency] === 1) throw new RangeError(`${objects[i]!.name} depends on itself through its parents and targets`);
+          if (state[dependency] === 0) stack.push(dependency);
+        }
+      } else {
+        stack.pop();
+        if (state[i] === 1) {
+          state[i] = 2;
+          order[placed++] = i;
+        }
+      }
+    }
+  }
+  return {
+    objects: [...objects],
+    parentIds: objects.map((o) => o.parent),
+    targetIds: objects.map((o) => (aimsAt(o) ? o.target : null)),
+    order,
+    parents,
+    targets,
+  };
+}
+
+/** The matrix of one object alone, L, into `out` at `o`. */
+function localMatrix(object: SceneObject, values: Float64Array, offset: number, out: Float64Array, o: number): void {
   const p = object.pivot;
   const t = read3(object, values, offset, 'translation', 0);
   const tx = t[0]! + p.x, ty = t[1]! + p.y, tz = t[2]! + p.z;
   let rotation: Float64Array;
-  if (at !== null) {
-    rotation = aimRotation(tx, ty, tz, at[0]!, at[1]!, at[2]!, ROTATION);
-  } else if (isEuler(object.rotationMode)) {
+  if (isEuler(object.rotationMode)) {
     const r = read3(object, values, offset, 'rotation', 0);
     rotation = eulerRotation(r[0]!, r[1]!, r[2]!, object.rotationMode, ROTATION);
   } else {
@@ -66,6 +187,36 @@ function localMatrix(object: SceneObject, values: Float64Array, offset: number, 
   const s = read3(object, values, offset, 'scale', 1);
   const turn = object.localPivot;
   composeMatrix(out, o, tx, ty, tz, rotation, s[0]!, s[1]!, s[2]!, turn.x, turn.y, turn.z);
+}
+
+/**
+ * Turns the world matrix at `o` of `m` to look at the target's pivot (its world matrix at `t`): the object's pivot
+ * stays where it is, its axes keep their lengths, and −Z points at the target, +Y up.
+ */
+function aim(m: Float64Array, o: number, pivot: { x: number; y: number; z: number }, targetPivot: { x: number; y: number; z: number }, t: number): void {
+  const eye = transformPoint(m, o, pivot.x, pivot.y, pivot.z, EYE);
+  const at = transformPoint(m, t, targetPivot.x, targetPivot.y, targetPivot.z, AT);
+  const rotation = aimRotation(eye[0]!, eye[1]!, eye[2]!, at[0]!, at[1]!, at[2]!, ROTATION);
+  const sx = Math.hypot(m[o]!, m[o + 1]!, m[o + 2]!);
+  const sy = Math.hypot(m[o + 4]!, m[o + 5]!, m[o + 6]!);
+  const sz = Math.hypot(m[o + 8]!, m[o + 9]!, m[o + 10]!);
+  composeMatrix(m, o, eye[0]!, eye[1]!, eye[2]!, rotation, sx, sy, sz, pivot.x, pivot.y, pivot.z);
+}
+
+/** The aimed world matrix at `o` said in the object's parent's frame (parent world · parent inverse), into `locals`. */
+function localOfAimed(world: Float64Array, o: number, parent: number, object: SceneObject, locals: Float64Array): void {
+  if (parent < 0) {
+    copy(world, o, locals, o);
+    return;
+  }
+  const frame = object.parentInverse === null ? copy(world, parent * 16, SPACE, 0) : multiplyAffine(world, parent * 16, object.parentInverse, 0, SPACE, 0);
+  // A parent scaled to nothing has no frame to say it in: the local matrix stays the unconstrained one.
+  if (invertAffine(frame, 0, INVERSE) !== null) multiplyAffine(INVERSE, 0, world, o, locals, o);
+}
+
+function copy(from: Float64Array, f: number, to: Float64Array, t: number): Float64Array {
+  for (let k = 0; k < 16; k++) to[t + k] = from[f + k]!;
+  return to;
 }
 
 /** A three-component property's values of a frame, or `fallback` in each for a kind without it. */
@@ -81,7 +232,8 @@ function read3(object: SceneObject, values: Float64Array, offset: number, proper
 const T = new Float64Array(3);
 const R = new Float64Array(3);
 const S = new Float64Array(3);
+const EYE = new Float64Array(3);
 const AT = new Float64Array(3);
 const ROTATION = new Float64Array(9);
-/** The aimers' targets, by id: their index among the objects (−1 while not found). */
-const TARGETS = new Map<number, number>();
+const SPACE = new Float64Array(16);
+const INVERSE = new Float64Array(16);

@@ -6,10 +6,13 @@ import { History } from '../core/History.js';
 import { deleteKeys } from '../core/keyEdits.js';
 import { SetObjectPropertiesCommand } from '../core/commands/ObjectCommands.js';
 import { nameProblem } from '../core/limits.js';
-import type { Scene } from '../core/Scene.js';
+import { type ClearParentMode, type ParentMode, clearParentCommand, parentCommand } from '../core/commands/ParentCommands.js';
+import { transformValues } from '../core/localTransform.js';
+import { type Scene, SceneError } from '../core/Scene.js';
+import { type ScenePose, scenePose } from '../core/scenePose.js';
 import { PROPERTIES } from '../core/properties.js';
 import { convertRotation, rotationProperty } from '../core/rotationModes.js';
-import type { SceneObject } from '../core/SceneObject.js';
+import type { ObjectProperties, SceneObject } from '../core/SceneObject.js';
 import type { RotationMode } from '../core/types.js';
 import { EditDrag } from './EditDrag.js';
 import type { Keymap } from './keymap.js';
@@ -252,6 +255,47 @@ export class EditorSession {
     const values = from.length === 0 || to.length === 0 ? [] : convertRotation(object.rotationMode, shown, mode, reference);
     const edits = values.map((value, i) => ({ id, channel: to[i]!, value }));
     const { command, unkeyed } = this.planEdit(edits, 'Set rotation mode', [{ id, properties: { rotationMode: mode } }]);
+    if (command) this.history.execute(command);
+    this.showUnkeyed(unkeyed);
+  }
+
+  /** The scene's pose at the current frame as it is shown, with the changes not keyed yet. */
+  pose(): ScenePose {
+    return scenePose(this.scene, this.evaluator, this.frame, (values) => this.applyOverrides(values));
+  }
+
+  /**
+   * Parents objects to `parentId` as one undo step (Ctrl+P, a drop on a row of the outliner, the Parent field), or
+   * refuses with the reason (a loop) and changes nothing.
+   */
+  parent(ids: readonly number[], parentId: number, mode: ParentMode): void {
+    this.execute(parentCommand(this.scene, this.pose(), ids, parentId, mode));
+  }
+
+  /**
+   * Clears the parents of objects as one undo step (Alt+P). Clear and Keep Transformation sets the objects'
+   * translation, rotation and scale to where they were, as an edit under the keying policy: keys with auto-key on, a
+   * change shown until the frame changes on animated channels, as Blender's does.
+   */
+  clearParent(ids: readonly number[], mode: ClearParentMode): void {
+    if (mode !== 'keep-transform') {
+      this.execute(clearParentCommand(this.scene, this.pose(), ids, mode));
+      return;
+    }
+    const pose = this.pose();
+    const objects = ids.map((id) => this.scene.requireObject(id)).filter((o) => o.parent !== null);
+    if (objects.length === 0) throw new SceneError('none of the selected objects has a parent');
+    const edits: ChannelEdit[] = [];
+    for (const object of objects) {
+      const values = transformValues(object, pose.world(object.id), 0);
+      for (const property of Object.values(PROPERTIES)) {
+        if (values[property.name] === undefined) continue;
+        const shown = property.read(values as ObjectProperties);
+        propertyChannels(object, property).forEach((channel, i) => edits.push({ id: object.id, channel, value: shown[i]! }));
+      }
+    }
+    const properties = objects.map((o) => ({ id: o.id, properties: { parent: null, parentInverse: null } }));
+    const { command, unkeyed } = this.planEdit(edits, 'Clear Parent and Keep Transformation', properties);
     if (command) this.history.execute(command);
     this.showUnkeyed(unkeyed);
   }

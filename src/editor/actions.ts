@@ -1,5 +1,8 @@
 import { CompositeCommand } from '../core/commands/Command.js';
-import { CreateObjectCommand, DeleteObjectsCommand, DuplicateObjectCommand, SetObjectPropertiesCommand } from '../core/commands/ObjectCommands.js';
+import { CreateObjectCommand, DeleteObjectsCommand, DuplicateObjectsCommand, SetObjectPropertiesCommand } from '../core/commands/ObjectCommands.js';
+import { type ClearParentMode, type ParentMode } from '../core/commands/ParentCommands.js';
+import { descendants } from '../core/hierarchy.js';
+import { SceneError } from '../core/Scene.js';
 import { CREATABLE_TYPES, OBJECT_TYPES, type ObjectType, kind } from '../core/kinds.js';
 import { PROPERTIES, type PropertyName } from '../core/properties.js';
 import { sceneCameras } from '../core/RenderSettings.js';
@@ -68,6 +71,8 @@ export interface AppContext {
   transformKeys(kind: KeyTransform): void;
   /** A menu of some actions at the pointer (or at `at`, client pixels), as Blender's T and V menus are. */
   showPopup(title: string, actionIds: readonly string[], at?: { x: number; y: number }): void;
+  /** Says why something the user asked for was refused (a loop of parents), in a dialog. */
+  showError(title: string, message: string): void;
   /** Asks for a number, with `initial` filled in; null when the question is dismissed. */
   askNumber(title: string, question: string, initial: number): Promise<number | null>;
   /** Starts a move, rotation or scale of the selected objects that follows the pointer (Blender's G, R, S). */
@@ -260,6 +265,62 @@ function transform(kind: TransformKind, label: string, key: string): Action {
   };
 }
 
+/** Runs a hierarchy edit; a refusal (a loop, a parent scaled to nothing) is said in a dialog and changes nothing. */
+function relate(app: AppContext, title: string, edit: () => void): void {
+  try {
+    edit();
+  } catch (error) {
+    if (!(error instanceof SceneError)) throw error;
+    app.showError(title, `${error.message[0]!.toUpperCase()}${error.message.slice(1)}.`);
+  }
+}
+
+const canParent = (app: AppContext) => app.session.selection.all.length >= 2;
+const hasParented = (app: AppContext) => app.session.selectedObjects().some((o) => o.parent !== null);
+
+/** Ctrl+P's entries: the selected objects become children of the active one, as Blender's Set Parent To. */
+function parentTo(mode: ParentMode, label: string, extra: Partial<Action> = {}): Action {
+  return {
+    id: `parent-${mode}`,
+    label: `Parent: ${label}`,
+    menu: 'Edit',
+    run: (app) => {
+      const { session } = app;
+      relate(app, 'Not parented', () => session.parent(session.selection.all, session.selection.active!, mode));
+    },
+    enabled: canParent,
+    ...extra,
+  };
+}
+
+/** Alt+P's entries. */
+function clearParent(mode: ClearParentMode, label: string, extra: Partial<Action> = {}): Action {
+  return {
+    id: `clear-parent${mode === 'clear' ? '' : `-${mode}`}`,
+    label,
+    menu: 'Edit',
+    run: (app) => relate(app, 'Parent not cleared', () => app.session.clearParent(app.session.selection.all, mode)),
+    enabled: hasParented,
+    ...extra,
+  };
+}
+
+/** Selects objects related to the selected ones (Blender's Select Grouped), the active one staying active. */
+function selectRelated(id: string, label: string, related: (app: AppContext) => number[]): Action {
+  return {
+    id,
+    label,
+    menu: 'Edit',
+    run: (app) => {
+      const found = related(app);
+      const { session } = app;
+      const active = session.selection.active;
+      session.select([...session.selection.all.filter((i) => i !== active), ...found.filter((i) => i !== active), ...(active === null ? [] : [active])]);
+    },
+    enabled: hasSelection,
+  };
+}
+
 /** Shows or hides objects as one undo step. */
 function setVisible(session: EditorSession, ids: readonly number[], visible: boolean): void {
   const commands = ids.map((id) => new SetObjectPropertiesCommand(id, { visible }, visible ? 'Unhide' : 'Hide'));
@@ -318,7 +379,7 @@ export const ACTIONS: Action[] = [
     menu: 'Edit',
     shortcuts: ['Delete', 'Backspace'],
     keymaps: { blender: [] },
-    run: ({ session }) => session.execute(new DeleteObjectsCommand(session.selection.all)),
+    run: ({ session }) => session.execute(new DeleteObjectsCommand(session.selection.all, session.pose())),
     enabled: hasSelection,
   },
   {
@@ -335,9 +396,9 @@ export const ACTIONS: Action[] = [
     menu: 'Edit',
     shortcuts: ['Shift+D', 'Ctrl+D'],
     run: ({ session }) => {
-      const commands = session.selection.all.map((id) => new DuplicateObjectCommand(session.scene, id));
-      session.execute(new CompositeCommand('Duplicate', commands));
-      session.select(commands.map((c) => c.objectId));
+      const command = new DuplicateObjectsCommand(session.scene, session.selection.all);
+      session.execute(command);
+      session.select(command.objectIds);
     },
     enabled: hasSelection,
   },
@@ -421,6 +482,43 @@ export const ACTIONS: Action[] = [
     run: ({ session }) => session.setAutoKey(!session.autoKey),
     checked: ({ session }) => session.autoKey,
   },
+  {
+    id: 'parent-menu',
+    separator: true,
+    label: 'Parent…',
+    menu: 'Edit',
+    shortcuts: ['Ctrl+P'],
+    run: (app) => app.showPopup('Set Parent To', ['parent-keep-transform', 'parent-without-inverse']),
+    enabled: canParent,
+  },
+  parentTo('keep-transform', 'Object (Keep Transform)', { keymaps: { maya: ['P'] } }),
+  parentTo('without-inverse', 'Object (Without Inverse)'),
+  {
+    id: 'clear-parent-menu',
+    label: 'Clear Parent…',
+    menu: 'Edit',
+    shortcuts: ['Alt+P'],
+    run: (app) => app.showPopup('Clear Parent', ['clear-parent', 'clear-parent-keep-transform', 'clear-parent-clear-inverse']),
+    enabled: hasParented,
+  },
+  clearParent('clear', 'Clear Parent'),
+  clearParent('keep-transform', 'Clear and Keep Transformation', { keymaps: { maya: ['Shift+P'] } }),
+  clearParent('clear-inverse', 'Clear Parent Inverse'),
+  {
+    id: 'select-grouped',
+    label: 'Select Grouped…',
+    menu: 'Edit',
+    keymaps: { blender: ['Shift+G'] },
+    run: (app) => app.showPopup('Select Grouped', ['select-children', 'select-immediate-children', 'select-parent']),
+    enabled: hasSelection,
+  },
+  selectRelated('select-children', 'Select Children', ({ session }) => descendants(session.scene.objects, session.selection.all)),
+  selectRelated('select-immediate-children', 'Select Immediate Children', ({ session }) =>
+    session.scene.objects.filter((o) => o.parent !== null && session.selection.has(o.parent)).map((o) => o.id),
+  ),
+  selectRelated('select-parent', 'Select Parent', ({ session }) =>
+    session.selectedObjects().flatMap((o) => (o.parent === null ? [] : [o.parent])),
+  ),
   { id: 'preferences', separator: true, label: 'Preferences…', menu: 'Edit', run: (app) => app.showPreferences() },
 
   ...CREATABLE_TYPES.map((type, i) => create(type, i)),

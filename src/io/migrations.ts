@@ -35,6 +35,8 @@ const STEPS: Record<number, Step> = {
     const { RotationOrder, ...rest } = attributes;
     return { ...rest, RotationMode: RotationOrder };
   },
+  // Version 6 added parents; a version 5 file's objects have none.
+  5: (_element, attributes) => attributes,
 };
 
 /**

@@ -122,7 +122,8 @@ const GRAMMAR: [string, string[], string[]][] = [
   ['Render', ['Width', 'Height', 'Camera', 'Antialias', 'Shadows', 'Helpers'], ['Background']],
   ['Background', ['r', 'g', 'b'], []],
   ['ObjectIndex', [], ['Object*']],
-  ['Object', ['Type', 'Id', 'Name', 'Visible', 'RotationMode', 'Target'], ['Color', ...VECTOR_ELEMENTS, 'Value*', 'KeyframeIndex']],
+  ['Object', ['Type', 'Id', 'Name', 'Visible', 'RotationMode', 'Target', 'Parent'], ['Color', ...VECTOR_ELEMENTS, 'ParentInverse', 'Value*', 'KeyframeIndex']],
+  ['ParentInverse', ['m'], []],
   ['Color', ['r', 'g', 'b'], []],
   ['Value', ['Channel', 'Value'], []],
   ...VECTOR_ELEMENTS.map((name): [string, string[], string[]] => [name, [], ['Vector3D!']]),
@@ -167,6 +168,7 @@ interface ObjectDraft {
   /** The static values given by <Value> elements, by property, with the defaults for the components not given. */
   values: Map<PropertyName, number[]> | null;
   target: number | null;
+  parent: number | null;
   channels: (Channel | null)[];
 }
 
@@ -318,6 +320,9 @@ class SceneFileReader {
       case 'Value':
         this.readValue(attributes);
         break;
+      case 'ParentInverse':
+        this.readParentInverse(attributes);
+        break;
       case 'Time':
         this.readTime(attributes);
         break;
@@ -437,7 +442,25 @@ class SceneFileReader {
     if (a.RotationMode !== undefined) properties.rotationMode = this.choice(a, 'RotationMode', ROTATION_MODES);
     // The target is checked once all objects are read: a camera may come before its locator.
     const target = a.Target === undefined ? null : this.integer(a, 'Target');
-    this.object = { line: this.parser.line, id, type, properties, values: null, target, channels: kindChannels(type).map(() => null) };
+    // So is the parent: a child may come before it.
+    const parent = a.Parent === undefined ? null : this.integer(a, 'Parent');
+    this.object = { line: this.parser.line, id, type, properties, values: null, target, parent, channels: kindChannels(type).map(() => null) };
+  }
+
+  /** `<ParentInverse m="…"/>`: 16 numbers, column-major, an affine matrix. */
+  private readParentInverse(a: Record<string, string>): void {
+    const text = a.m;
+    if (text === undefined) this.fail('attribute m is missing');
+    const parts = text.trim().split(/\s+/);
+    if (parts.length !== 16) this.fail(`m holds ${parts.length} numbers, not the 16 of a matrix`);
+    const m = parts.map((part, i) => {
+      const value = parseDecimal(part);
+      if (Number.isNaN(value)) this.fail(`number ${i + 1} of m, "${part.slice(0, 40)}", is not a finite number`);
+      return value;
+    });
+    const problem = propertiesProblem({ parentInverse: m });
+    if (problem !== null) this.fail(problem);
+    this.object!.properties.parentInverse = m;
   }
 
   /** One static value of a property without an element of the seed's: `<Value Channel="LENS" Value="35"/>`. */
@@ -612,6 +635,16 @@ class SceneFileReader {
       scene.setFrameCurrent(this.frameCurrent);
       for (const o of this.objects) scene.insertObject(new SceneObject(o.id, o.type, o.properties, o.channels));
       for (const o of this.objects) if (o.target !== null) scene.setObjectProperties(o.id, { target: o.target });
+      for (const o of this.objects) {
+        if (o.parent === null) continue;
+        try {
+          scene.setObjectProperties(o.id, { parent: o.parent });
+        } catch (error) {
+          // A parent that is not there, or a loop of parents, named at the object that closes it.
+          if (error instanceof SceneError) this.fail(error.message, o.line, 'Object');
+          throw error;
+        }
+      }
       scene.reserveId(this.maxId);
     } catch (error) {
       // Every rule is checked above with its line; this only catches a rule the reader missed.

@@ -79,14 +79,16 @@ function renderElement(scene: Scene): string {
 
 function objectHead(o: SceneObject): string {
   const target = o.target === null ? '' : ` Target="${o.target}"`;
+  const parent = o.parent === null ? '' : ` Parent="${o.parent}"`;
   return (
     `      <Object Type="${o.type}" Id="${o.id}" Name="${escapeAttribute(o.name)}" Visible="${o.visible ? 1 : 0}" ` +
-    `RotationMode="${o.rotationMode}"${target}>\n` +
+    `RotationMode="${o.rotationMode}"${target}${parent}>\n` +
     `        <Color r="${n(o.color.r)}" g="${n(o.color.g)}" b="${n(o.color.b)}"/>\n` +
     vector('CurrentTransformation', o.translation) +
     vector('CurrentRotation', o.rotation) +
     vector('CurrentScale', o.scale) +
     vector('Pivot', o.pivot) +
+    (o.parentInverse === null ? '' : `        <ParentInverse m="${o.parentInverse.map(n).join(' ')}"/>\n`) +
     values(o) +
     '        <KeyframeIndex>\n'
   );

@@ -5,7 +5,7 @@ import { ChannelCommand } from '../../src/core/commands/ChannelCommand.js';
 import {
   CreateObjectCommand,
   DeleteObjectsCommand,
-  DuplicateObjectCommand,
+  DuplicateObjectsCommand,
   SetObjectPropertiesCommand,
 } from '../../src/core/commands/ObjectCommands.js';
 import { Evaluator } from '../../src/core/Evaluator.js';
@@ -101,7 +101,7 @@ function apply(history: History, scene: Scene, e: EditSpec): void {
       if (!kind(object.type).canBeTarget) history.execute(new DeleteObjectsCommand([object.id]));
       return;
     case 'duplicate':
-      return history.execute(new DuplicateObjectCommand(scene, object.id));
+      return history.execute(new DuplicateObjectsCommand(scene, [object.id]));
   }
 }
 type EditSpec = { kind: string; object: number; channel: number; frame: number; value: number };

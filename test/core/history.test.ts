@@ -5,7 +5,7 @@ import { type Command, CompositeCommand } from '../../src/core/commands/Command.
 import {
   CreateObjectCommand,
   DeleteObjectsCommand,
-  DuplicateObjectCommand,
+  DuplicateObjectsCommand,
   SetObjectPropertiesCommand,
 } from '../../src/core/commands/ObjectCommands.js';
 import { SetTimeCommand } from '../../src/core/commands/SetTimeCommand.js';
@@ -62,7 +62,7 @@ function commandFor(scene: Scene, s: Step): Command | 'undo' | 'redo' | null {
     case 'delete':
       return new DeleteObjectsCommand(objects.slice(s.object % objects.length, (s.object % objects.length) + s.count).map((o) => o.id));
     case 'duplicate':
-      return new DuplicateObjectCommand(scene, object.id);
+      return new DuplicateObjectsCommand(scene, [object.id]);
     case 'setProperty': {
       const v = { x: s.value, y: -s.value, z: s.value / 2 };
       const value =
@@ -353,11 +353,11 @@ describe('object commands', () => {
     const cube = new CreateObjectCommand(scene, 'Cube', { name: 'Box' });
     history.execute(cube);
     history.execute(new ChannelCommand('Key', cube.objectId, 'TRANSLATE_X', (c, s) => edits.insertKey(c, s.allocateId(), 1, 2)));
-    const dup = new DuplicateObjectCommand(scene, cube.objectId);
+    const dup = new DuplicateObjectsCommand(scene, [cube.objectId]);
     history.execute(dup);
-    const copy = scene.object(dup.objectId)!;
+    const copy = scene.object(dup.objectIds[0]!)!;
     expect(copy.name).toBe('Box.001');
-    expect(scene.indexOf(dup.objectId)).toBe(scene.indexOf(cube.objectId) + 1);
+    expect(scene.indexOf(dup.objectIds[0]!)).toBe(scene.indexOf(cube.objectId) + 1);
     const ids = scene.objects.flatMap((o) => [o.id, ...o.channels.flatMap((c) => c.keys.map((k) => k.id))]);
     expect(new Set(ids).size).toBe(ids.length);
   });

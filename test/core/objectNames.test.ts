@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { CompositeCommand } from '../../src/core/commands/Command.js';
-import { CreateObjectCommand, DeleteObjectsCommand, DuplicateObjectCommand } from '../../src/core/commands/ObjectCommands.js';
+import { CreateObjectCommand, DeleteObjectsCommand, DuplicateObjectsCommand } from '../../src/core/commands/ObjectCommands.js';
 import { History } from '../../src/core/History.js';
 import { Scene } from '../../src/core/Scene.js';
 import type { ObjectType } from '../../src/core/types.js';
@@ -27,7 +27,7 @@ describe('names of new objects', () => {
     history.execute(new DeleteObjectsCommand([scene.objects[1]!.id]));
     create('Cube');
     expect(names()).toEqual(['Cube', 'Cube.002', 'Locator', 'Camera', 'Ball', 'Cube.001']);
-    history.execute(new DuplicateObjectCommand(scene, cube));
+    history.execute(new DuplicateObjectsCommand(scene, [cube]));
     expect(names()).toEqual(['Cube', 'Cube.003', 'Cube.002', 'Locator', 'Camera', 'Ball', 'Cube.001']);
   });
 });

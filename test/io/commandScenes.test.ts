@@ -2,7 +2,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { ChannelCommand } from '../../src/core/commands/ChannelCommand.js';
 import type { Command } from '../../src/core/commands/Command.js';
-import { CreateObjectCommand, DeleteObjectsCommand, DuplicateObjectCommand, SetObjectPropertiesCommand } from '../../src/core/commands/ObjectCommands.js';
+import { CreateObjectCommand, DeleteObjectsCommand, DuplicateObjectsCommand, SetObjectPropertiesCommand } from '../../src/core/commands/ObjectCommands.js';
 import { ALL_OBJECTS, ScaleKeysInTimeCommand } from '../../src/core/commands/RetimeCommand.js';
 import { SetTimeCommand } from '../../src/core/commands/SetTimeCommand.js';
 import { History } from '../../src/core/History.js';
@@ -57,7 +57,7 @@ function command(scene: Scene, s: Step): Command | null {
   const object = objects[s.object % objects.length]!;
   if (s.kind === 'rename') return new SetObjectPropertiesCommand(object.id, { name: s.name });
   if (s.kind === 'move') return new SetObjectPropertiesCommand(object.id, { [s.field]: s.value });
-  if (s.kind === 'duplicate') return new DuplicateObjectCommand(scene, object.id);
+  if (s.kind === 'duplicate') return new DuplicateObjectsCommand(scene, [object.id]);
   if (s.kind === 'delete') return new DeleteObjectsCommand([object.id]);
   const channel = s.channel % object.slots.length;
   const edit = (f: ConstructorParameters<typeof ChannelCommand>[3]) => new ChannelCommand('Edit', object.id, channel, f);

@@ -1,7 +1,7 @@
 import fc from 'fast-check';
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { CreateObjectCommand, DuplicateObjectCommand, SetObjectPropertiesCommand } from '../../src/core/commands/ObjectCommands.js';
+import { CreateObjectCommand, DuplicateObjectsCommand, SetObjectPropertiesCommand } from '../../src/core/commands/ObjectCommands.js';
 import { History } from '../../src/core/History.js';
 import { MAX_NAME_LENGTH } from '../../src/core/limits.js';
 import { Scene } from '../../src/core/Scene.js';
@@ -93,10 +93,10 @@ describe('names a file cannot hold are refused where they enter; all others roun
     const name = `${'x'.repeat(MAX_NAME_LENGTH - 5)}😀😀y`;
     const create = new CreateObjectCommand(scene, 'Cube', { name });
     history.execute(create);
-    const copy = new DuplicateObjectCommand(scene, create.objectId);
+    const copy = new DuplicateObjectsCommand(scene, [create.objectId]);
     history.execute(copy);
-    const copied = scene.requireObject(copy.objectId).name;
+    const copied = scene.requireObject(copy.objectIds[0]!).name;
     expect(copied).toBe(`${'x'.repeat(MAX_NAME_LENGTH - 5)}.001`);
-    expect(readScene(writeScene(scene)).requireObject(copy.objectId).name).toBe(copied);
+    expect(readScene(writeScene(scene)).requireObject(copy.objectIds[0]!).name).toBe(copied);
   });
 });

@@ -85,9 +85,9 @@ describe('the writer writes what the reader reads, compactly and in small chunks
     const keyBytes = two - one + 'ALIGNED'.length - 'FREE'.length;
     expect(keyBytes).toBeLessThanOrEqual(WORST_KEY_BYTES);
 
-    // The worst object: of the kind that writes most, with a target where it may have one, the longest name of
-    // characters that escape to six bytes, the longest numbers within each property's bounds, and every channel
-    // with cycles.
+    // The worst object: of the kind that writes most, with a target where it may have one and a parent with a parent
+    // inverse of the longest numbers, the longest name of characters that escape to six bytes, the longest numbers
+    // within each property's bounds, and every channel with cycles.
     const cycles = { before: 'REPEAT_OFFSET', after: 'REPEAT_OFFSET', beforeCount: Number.MAX_SAFE_INTEGER, afterCount: Number.MAX_SAFE_INTEGER } as const;
     const v = { x: LONGEST, y: LONGEST, z: LONGEST };
     const scene = new Scene();
@@ -108,7 +108,8 @@ describe('the writer writes what the reader reads, compactly and in small chunks
       const object = new SceneObject(
         Number.MAX_SAFE_INTEGER,
         type,
-        { ...longest, name: '"'.repeat(MAX_NAME_LENGTH), color: { r: -LONGEST, g: -LONGEST, b: -LONGEST }, target: kind(type).aims ? Number.MAX_SAFE_INTEGER - 1 : null, pivot: v, rotationMode: 'QUATERNION' },
+        { ...longest, name: '"'.repeat(MAX_NAME_LENGTH), color: { r: -LONGEST, g: -LONGEST, b: -LONGEST }, target: kind(type).aims ? Number.MAX_SAFE_INTEGER - 1 : null, pivot: v, rotationMode: 'QUATERNION',
+          parent: Number.MAX_SAFE_INTEGER - 1, parentInverse: Array.from({ length: 16 }, (_, i) => (i % 4 === 3 ? (i === 15 ? 1 : 0) : LONGEST)) },
         kindChannels(type).map((slot) => createChannel(slot.type, [], 'CONSTANT', cycles)),
       );
       scene.insertObject(object);

@@ -28,6 +28,7 @@ export function headlessApp(parts: Partial<AppContext> = {}): AppContext {
     showRenderSettings: () => {},
     showExportVideo: () => {},
     showPopup: () => {},
+    showError: () => {},
     askNumber: async () => null,
     transformObjects: () => {},
     renameActive: () => {},

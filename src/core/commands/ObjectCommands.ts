@@ -1,10 +1,16 @@
+import { withKeys } from '../Channel.js';
+import { Evaluator } from '../Evaluator.js';
+import { depth, descendants, topmost } from '../hierarchy.js';
+import { kind } from '../kinds.js';
+import { transformValues } from '../localTransform.js';
+import { multiplyAffine } from '../matrix.js';
 import type { Scene } from '../Scene.js';
 import { type ObjectProperties, SceneObject, propertiesProblem } from '../SceneObject.js';
-import { withKeys } from '../Channel.js';
-import { kind } from '../kinds.js';
+import { type ScenePose, scenePose } from '../scenePose.js';
 import type { ObjectType } from '../types.js';
 import { uniqueName } from '../uniqueNames.js';
 import type { Command } from './Command.js';
+import { matrix } from './ParentCommands.js';
 
 /** Creates one object at the end of the list. Its id is taken when the command is made, so callers can select it. */
 export class CreateObjectCommand implements Command {
@@ -31,28 +37,42 @@ export class CreateObjectCommand implements Command {
 
 /**
  * Deletes objects. A camera that looked at a deleted locator keeps its place and loses its target, as a Blender
- * constraint loses its target; undo gives it back.
+ * constraint loses its target. A child of a deleted object keeps its place at the current frame and its animation:
+ * it goes to the nearest parent above that stays, with a parent inverse that carries what stood between them, or,
+ * with none left, to the top of the scene with its transform set to where it was. Undo gives everything back.
+ * `pose` is the scene's pose at the current frame as shown (the editor's); without it the scene's current frame is
+ * evaluated.
  */
 export class DeleteObjectsCommand implements Command {
   readonly label: string;
   private removed: { object: SceneObject; index: number }[] = [];
   private retargeted: { id: number; target: number }[] = [];
+  /** Decided at the first apply, so a redo repeats it: each orphan's new parent and properties, and the old ones. */
+  private adopted: { id: number; after: Partial<ObjectProperties>; before: Partial<ObjectProperties> }[] | null = null;
 
-  constructor(private readonly ids: readonly number[]) {
+  constructor(
+    private readonly ids: readonly number[],
+    private readonly pose?: ScenePose,
+  ) {
     this.label = ids.length === 1 ? 'Delete object' : `Delete ${ids.length} objects`;
   }
 
   apply(scene: Scene): void {
     const doomed = new Set(this.ids);
     for (const id of doomed) scene.requireObject(id);
+    this.adopted ??= adoptions(scene, doomed, this.pose);
     this.retargeted = scene.objects
       .filter((o) => o.target !== null && doomed.has(o.target) && !doomed.has(o.id))
       .map((o) => ({ id: o.id, target: o.target! }));
     for (const { id } of this.retargeted) scene.setObjectProperties(id, { target: null });
-    // Aiming objects (cameras) first, so no removed target is still a removed camera's target.
-    const ids = [...doomed];
-    const aims = (id: number) => kind(scene.object(id)!.type).aims;
-    const order = [...ids.filter(aims), ...ids.filter((id) => !aims(id))];
+    for (const { id, after } of this.adopted) scene.setObjectProperties(id, after);
+    // Aiming objects (cameras) first, so no removed target is still a removed camera's target; children before
+    // their parents, so none is removed while it has children.
+    const lookup = (id: number) => scene.object(id);
+    const order = [...doomed].sort((a, b) => {
+      const aims = Number(kind(scene.object(b)!.type).aims) - Number(kind(scene.object(a)!.type).aims);
+      return aims !== 0 ? aims : depth(lookup, scene.object(b)!) - depth(lookup, scene.object(a)!);
+    });
     this.removed = order.map((id) => ({ object: scene.object(id)!, index: scene.removeObject(id) }));
   }
 
@@ -61,33 +81,115 @@ export class DeleteObjectsCommand implements Command {
       const { object, index } = this.removed[i]!;
       scene.insertObject(object, index);
     }
+    for (const { id, before } of this.adopted ?? []) scene.setObjectProperties(id, before);
     for (const { id, target } of this.retargeted) scene.setObjectProperties(id, { target });
   }
 }
 
-/** Copies an object with its keys, with new ids, right after the original; the copy is named as Blender names it. */
-export class DuplicateObjectCommand implements Command {
-  readonly label = 'Duplicate object';
-  readonly objectId: number;
-  private readonly copy: SceneObject;
+/** The new parents and properties of the children of deleted objects that stay (DeleteObjectsCommand). */
+function adoptions(scene: Scene, doomed: ReadonlySet<number>, given: ScenePose | undefined): { id: number; after: Partial<ObjectProperties>; before: Partial<ObjectProperties> }[] {
+  const orphans = scene.objects.filter((o) => o.parent !== null && doomed.has(o.parent) && !doomed.has(o.id));
+  if (orphans.length === 0) return [];
+  let pose = given;
+  if (pose === undefined) {
+    const evaluator = new Evaluator(scene);
+    pose = scenePose(scene, evaluator, scene.frameCurrent);
+    evaluator.dispose();
+  }
+  return orphans.map((orphan) => {
+    const before = { parent: orphan.parent, parentInverse: orphan.parentInverse, translation: orphan.translation, rotation: orphan.rotation, quaternion: orphan.quaternion, scale: orphan.scale };
+    // What stood between the orphan's own transform and the parent that stays: each deleted parent's inverse and
+    // own matrix, the orphan's inverse innermost.
+    let frame = orphan.parentInverse === null ? identity() : Float64Array.from(orphan.parentInverse);
+    let parent = scene.requireObject(orphan.parent!);
+    for (;;) {
+      frame = multiplyAffine(pose.local(parent.id), 0, frame, 0, new Float64Array(16), 0);
+      if (parent.parentInverse !== null) frame = multiplyAffine(parent.parentInverse, 0, frame, 0, new Float64Array(16), 0);
+      if (parent.parent === null || !doomed.has(parent.parent)) break;
+      parent = scene.requireObject(parent.parent);
+    }
+    if (parent.parent !== null) return { id: orphan.id, before, after: { parent: parent.parent, parentInverse: matrix(frame) } };
+    // At the top of the scene there is no inverse to carry it: the orphan's transform takes its place.
+    return { id: orphan.id, before, after: { parent: null, parentInverse: null, ...transformValues(orphan, pose.world(orphan.id), 0) } };
+  });
+}
 
-  constructor(
-    scene: Scene,
-    private readonly sourceId: number,
-  ) {
-    const source = scene.requireObject(sourceId);
-    this.objectId = scene.allocateId();
-    const channels = source.channels.map((channel) => withKeys(channel, channel.keys.map((key) => ({ ...key, id: scene.allocateId() }))));
-    const name = uniqueName(source.name, new Set(scene.objects.map((o) => o.name)));
-    this.copy = new SceneObject(this.objectId, source.type, { ...source.properties(), name }, channels);
+function identity(): Float64Array {
+  return Float64Array.of(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1);
+}
+
+/**
+ * Copies objects with their keys and everything below them in the hierarchy, with new ids, as Blender duplicates a
+ * selected hierarchy: a copied child's parent is the copy of its parent, and a copied camera looks at the copy of its
+ * target when both are copied. Each group of copies goes right after the last object it copies; copies are named as
+ * Blender names them ("Cube.001").
+ */
+export class DuplicateObjectsCommand implements Command {
+  readonly label: string;
+  /** The copies of the objects given, in their order (what is selected afterwards). */
+  readonly objectIds: readonly number[];
+  private readonly copies: { copy: SceneObject; after: number }[] = [];
+  /** Each copy's parent and target, kept while it is inserted without them. */
+  private readonly relations = new Map<number, { parent: number | null; target: number | null }>();
+
+  constructor(scene: Scene, ids: readonly number[]) {
+    const lookup = (id: number) => scene.object(id);
+    const roots = topmost(lookup, ids);
+    const newIds = new Map<number, number>();
+    const taken = new Set(scene.objects.map((o) => o.name));
+    const groups = roots.map((root) => {
+      const members = new Set([root, ...descendants(scene.objects, [root])]);
+      return scene.objects.filter((o) => members.has(o.id));
+    });
+    for (const group of groups) for (const source of group) newIds.set(source.id, scene.allocateId());
+    for (const group of groups) {
+      let after = group.at(-1)!.id;
+      for (const source of group) {
+        const channels = source.channels.map((channel) => withKeys(channel, channel.keys.map((key) => ({ ...key, id: scene.allocateId() }))));
+        const name = uniqueName(source.name, taken);
+        taken.add(name);
+        const parent = source.parent === null ? null : (newIds.get(source.parent) ?? source.parent);
+        const target = source.target === null ? null : (newIds.get(source.target) ?? source.target);
+        const copy = new SceneObject(newIds.get(source.id)!, source.type, { ...source.properties(), name, parent, target }, channels);
+        this.copies.push({ copy, after });
+        after = copy.id;
+      }
+    }
+    this.objectIds = ids.map((id) => newIds.get(id)).filter((id): id is number => id !== undefined);
+    this.label = this.copies.length === 1 ? 'Duplicate object' : `Duplicate ${this.copies.length} objects`;
   }
 
   apply(scene: Scene): void {
-    scene.insertObject(this.copy, scene.indexOf(this.sourceId) + 1);
+    // Inserted without relations, then related: a copied child may come before its copied parent in the list, a
+    // camera before its target.
+    const inserted: SceneObject[] = [];
+    try {
+      for (const { copy, after } of this.copies) {
+        const related = { parent: copy.parent, target: copy.target };
+        Object.assign(copy, { parent: null, target: null });
+        scene.insertObject(copy, scene.indexOf(after) + 1);
+        inserted.push(copy);
+        this.relations.set(copy.id, related);
+      }
+      for (const { copy } of this.copies) scene.setObjectProperties(copy.id, this.relations.get(copy.id)!);
+    } catch (error) {
+      this.remove(scene, inserted);
+      throw error;
+    }
   }
 
   revert(scene: Scene): void {
-    scene.removeObject(this.objectId);
+    this.remove(scene, this.copies.map((c) => c.copy));
+  }
+
+  /** Takes the copies out, their relations first (none may be removed while it is a parent or a target). */
+  private remove(scene: Scene, copies: readonly SceneObject[]): void {
+    for (const copy of copies) if (copy.parent !== null || copy.target !== null) scene.setObjectProperties(copy.id, { parent: null, target: null });
+    for (const copy of [...copies].reverse()) {
+      scene.removeObject(copy.id);
+      // Out of the scene, the copy keeps its relations for a redo.
+      Object.assign(copy, this.relations.get(copy.id));
+    }
   }
 }
 

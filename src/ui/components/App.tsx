@@ -88,6 +88,7 @@ export function App({ session }: { session: EditorSession }) {
       dopeSheet: new DopeSheetSession(graph),
       transformKeys: (kind: KeyTransform) => transforms.current?.(kind),
       showPopup: (title, actionIds, at = pointer.current) => setPopup({ title, actionIds, x: at.x, y: at.y }),
+      showError: (title, message) => setError({ title, message }),
       askNumber: (title, text, initial) => new Promise((answer) => setQuestion({ title, question: text, initial, answer })),
       transformObjects: (kind) => {
         const transform = viewportRef.current?.beginTransform(kind, pointer.current.x, pointer.current.y);
@@ -163,14 +164,18 @@ export function App({ session }: { session: EditorSession }) {
   useEffect(() => {
     const onKey = (e: KeyboardEvent) => {
       const target = e.target as HTMLElement;
+      // The editor has nothing to print: Ctrl+P is Set Parent To wherever the focus is, never the print dialog.
+      if ((e.ctrlKey || e.metaKey) && e.code === 'KeyP') e.preventDefault();
       if (target.closest('input, select, textarea, dialog, [role="menu"]')) return;
       // A docked editor's shortcuts win where the pointer is over it (whatever was open or closed since), or the focus.
       const under = document.elementFromPoint(pointer.current.x, pointer.current.y);
       const within = (selector: string) => under?.closest(selector) != null || target.closest(selector) !== null;
       const scope = app.graphEditorOpen && within('.graph-editor') ? 'graph' : app.dopeSheetOpen && within('.dope-sheet') ? 'dopesheet' : undefined;
       const action = actionForKey(e, scope, session.keymap);
-      if (!action || action.enabled?.(app) === false) return;
+      if (!action) return;
+      // A shortcut of the editor's does not fall through to the browser (Ctrl+S to saving the page) while it is disabled.
       e.preventDefault();
+      if (action.enabled?.(app) === false) return;
       // A drag has the keys while it lasts, as Blender's modal tools do: only undo and redo, which cancel it, act.
       if (session.history.dragging && action.id !== 'undo' && action.id !== 'redo') return;
       action.run(app);
