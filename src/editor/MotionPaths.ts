@@ -1,6 +1,6 @@
-import { kind, propertyOffset } from '../core/kinds.js';
+import { propertyOffset } from '../core/kinds.js';
 import { transformPoint } from '../core/matrix.js';
-import { worldMatrices } from '../core/worldPose.js';
+import { withDependencies, worldMatrices } from '../core/worldPose.js';
 import type { EditorSession } from './EditorSession.js';
 
 /** The path of one object's pivot through the world, frame by frame. */
@@ -92,16 +92,15 @@ export class MotionPaths {
   }
 
   /**
-   * The path of one object over the current range: its channels (and its target's, which aim it) from the
-   * Evaluator, placed by the world pose, frame by frame.
+   * The path of one object over the current range: its channels (and those of its parents and target, which move
+   * and aim it) from the Evaluator, placed by the world pose, frame by frame.
    */
   compute(id: number): MotionPath {
     const { scene, evaluator } = this.session;
     const object = scene.requireObject(id);
     const [start, end] = this.frames();
-    const target = kind(object.type).aims && object.target !== null ? scene.object(object.target) : undefined;
-    // The world pose of the object alone (with its target, the object last): no other object moves its pivot.
-    const objects = target ? [target, object] : [object];
+    // The world pose of the object and what it is posed from (the object first): no other object moves its pivot.
+    const objects = withDependencies([object], (id) => scene.object(id));
     const offsets = new Int32Array(objects.length + 1);
     objects.forEach((o, k) => (offsets[k + 1] = offsets[k]! + o.channels.length));
     const values = new Float64Array(offsets[objects.length]!);
@@ -117,11 +116,10 @@ export class MotionPaths {
     const at = new Float64Array(3);
     const points = new Float64Array((end - start + 1) * 3);
     const { x, y, z } = object.pivot;
-    const last = (objects.length - 1) * 16;
     for (let f = start, i = 0; f <= end; f++, i += 3) {
       for (const a of animated) values[a.at] = evaluator.evaluateChannel(a.id, a.channel, f);
       worldMatrices(objects, values, offsets, matrices);
-      points.set(transformPoint(matrices, last, x, y, z, at), i);
+      points.set(transformPoint(matrices, 0, x, y, z, at), i);
     }
     const keyFrames = new Set<number>();
     const translation = propertyOffset(object.type, 'translation')!;

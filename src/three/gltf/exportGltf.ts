@@ -2,7 +2,8 @@ import { Evaluator } from '../../core/Evaluator.js';
 import { hasProperty, propertyOffset } from '../../core/kinds.js';
 import type { Scene } from '../../core/Scene.js';
 import type { SceneObject } from '../../core/SceneObject.js';
-import { uniqueNames } from '../../core/uniqueNames.js';
+import { multiplyAffine } from '../../core/matrix.js';
+import { uniqueName, uniqueNames } from '../../core/uniqueNames.js';
 import { worldMatrices } from '../../core/worldPose.js';
 import { encodeGlb, encodeGltfJson } from './container.js';
 import { type KeyTrack, exactTrack } from './exactTrack.js';
@@ -10,7 +11,7 @@ import { GltfBuilder } from './GltfBuilder.js';
 import { KIND_VIEWS } from '../kindViews.js';
 import { BASE_COLOR, type GltfProperty, MATERIAL_PROPERTIES, cameraProperties, lightProperties, writeAt } from './gltfProperties.js';
 import { MeshLibrary } from './MeshLibrary.js';
-import { nodeRotation, nodeScale, nodeTranslation } from './nodePose.js';
+import { type NodeTransform, affineNodes, nodeRotation, nodeScale, nodeTranslation } from './nodePose.js';
 import { type NodePath, type SampleRequest, type TrackTarget, gltfTime, sampleTracks } from './sampledTracks.js';
 import { isAnimated, nodeTrack, pointerTrack, propertyChannels, propertyValues, rotationChannels, scaleSigns } from './trackRequests.js';
 
@@ -47,9 +48,12 @@ export const MAX_SUBFRAMES = 15;
  * viewport's geometry and a metallic-roughness material of the object's colour, cameras as perspective cameras,
  * lights as KHR_lights_punctual lights, locators as empty nodes, and one animation.
  *
- * Nodes are posed by the world pose (worldPose.ts): an object's node carries W·T(p), and its mesh, camera or light
- * sits in it, or in a child node at T(−p) when it has a pivot p, so that what it shows is placed by its world matrix
- * W. A node's rotation and scale are W's, split (nodePose.ts). Translation and scale are written from the keys where
+ * Nodes are posed by the world pose (worldPose.ts): an object's node carries its own matrix L·T(p) in its parent's
+ * frame, and its mesh, camera or light sits in it, or in a child node at T(−p) when it has a pivot p, so that what
+ * it shows is placed by its world matrix W. A node's rotation and scale are L's, split (nodePose.ts). A child's node
+ * hangs from its parent's, through nodes for the parent's T(−p) and the child's parent inverse (two nodes where that
+ * shears, one where not), so that the product of the nodes is W exactly; hidden parents of what is exported are
+ * exported as nodes without content. Translation and scale are written from the keys where
  * a sampler does that exactly (STEP for held values, LINEAR for straight lines, CUBICSPLINE for Beziers whose time
  * runs evenly): the node's translation is the object's plus its pivot whatever its rotation, and its scale the
  * object's. Otherwise they are sampled at every frame (and subframe) as CUBICSPLINE with the curve's own slopes, and
@@ -71,19 +75,34 @@ export function exportGltf(scene: Scene, options: GltfExportOptions = {}): GltfE
   }
   if (!(aspectRatio > 0) || !Number.isFinite(aspectRatio)) throw new GltfExportError(`the aspect ratio must be above 0, not ${aspectRatio}`);
 
-  const objects = scene.objects.filter((o) => options.includeHidden || o.visible);
+  // What is shown, and the parents above it, which carry it even when hidden themselves.
+  const shown = scene.objects.filter((o) => options.includeHidden || o.visible);
+  const exported = new Set<number>();
+  for (const o of shown) for (let at: SceneObject | undefined = o; at !== undefined; at = at.parent === null ? undefined : scene.object(at.parent)) exported.add(at.id);
+  const objects = scene.objects.filter((o) => exported.has(o.id));
+  const showsContent = new Set(shown.map((o) => o.id));
   const evaluator = new Evaluator(scene);
   try {
-    // The pose at the first frame: the nodes' and the document's values where nothing animates them.
+    // The pose at the first frame: the nodes' and the document's values where nothing animates them. A node holds
+    // its object's own matrix in its parent's frame (the local matrices of the world pose).
     const posed = evaluator.objectIds.map((id) => scene.requireObject(id));
     const offsets = evaluator.objectOffsets;
     const first = new Float64Array(evaluator.outputLength);
     evaluator.evaluate(start, first);
-    const world = worldMatrices(posed, first, offsets, new Float64Array(posed.length * 16));
+    const local = new Float64Array(posed.length * 16);
+    worldMatrices(posed, first, offsets, new Float64Array(posed.length * 16), local);
     const posedIndex = new Map(posed.map((o, i) => [o.id, i]));
 
     const builder = new GltfBuilder();
     const names = uniqueNames(objects.map((o) => o.name));
+    // The nodes an object brings besides its own ("Ball.mesh", "Wheel.inverse") are named apart from every object's.
+    const taken = new Set(names);
+    const extraName = (name: string) => {
+      const unique = uniqueName(name, taken);
+      taken.add(unique);
+      return unique;
+    };
+    const nodeOf = new Map<number, number>();
     const nodes: GltfNode[] = [];
     const sceneNodes: number[] = [];
     const samplers: { input: number; output: number; interpolation: string }[] = [];
@@ -142,18 +161,22 @@ export function exportGltf(scene: Scene, options: GltfExportOptions = {}): GltfE
     objects.forEach((object, i) => {
       const node: GltfNode = { name: names[i]! };
       const index = nodes.push(node) - 1;
-      sceneNodes.push(index);
+      nodeOf.set(object.id, index);
       if (!object.visible) node.extras = { visible: false };
       const at = posedIndex.get(object.id)!;
       const signs = scaleSigns(object)(first, offsets[at]!, new Float64Array(3));
-      node.translation = pose(nodeTranslation, world, at, object.localPivot, 3);
+      node.translation = pose(nodeTranslation, local, at, object.localPivot, 3);
       addVectorTrack(object, index, 'translation');
       if (hasProperty(object.type, 'scale')) {
-        node.scale = pose(nodeScale, world, at, signs, 3);
+        node.scale = pose(nodeScale, local, at, signs, 3);
         addVectorTrack(object, index, 'scale');
       }
-      node.rotation = pose(nodeRotation, world, at, signs, 4);
+      node.rotation = pose(nodeRotation, local, at, signs, 4);
       if (isAnimated(rotationChannels(scene, object))) toSample.push(nodeTrack(scene, object, index, 'rotation'));
+      if (!showsContent.has(object.id)) {
+        dropIdentity(node);
+        return;
+      }
 
       // What the object shows (its kind's record says), and what its node's child is named after when it has a
       // pivot ("Ball.mesh").
@@ -182,9 +205,34 @@ export function exportGltf(scene: Scene, options: GltfExportOptions = {}): GltfE
       const p = object.localPivot;
       if (shows !== '') {
         if (p.x === 0 && p.y === 0 && p.z === 0) Object.assign(node, content);
-        else node.children = [nodes.push({ name: `${names[i]}.${shows}`, translation: [-p.x, -p.y, -p.z], ...content }) - 1];
+        else addChild(node, nodes.push({ name: extraName(`${names[i]}.${shows}`), translation: [-p.x, -p.y, -p.z], ...content }) - 1);
       }
       dropIdentity(node);
+    });
+
+    // The hierarchy: a child's node hangs from its parent's, through nodes for what stands between them, the
+    // parent's pivot undone and the child's parent inverse (affineNodes: shear takes two).
+    objects.forEach((object, i) => {
+      const index = nodeOf.get(object.id)!;
+      if (object.parent === null) {
+        sceneNodes.push(index);
+        return;
+      }
+      const p = scene.requireObject(object.parent).localPivot;
+      const between = new Float64Array(16);
+      between.set([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, -p.x, -p.y, -p.z, 1]);
+      if (object.parentInverse !== null) multiplyAffine(between, 0, object.parentInverse, 0, between, 0);
+      let hangsFrom = nodeOf.get(object.parent)!;
+      if (!between.every((v, k) => v === (k % 5 === 0 ? 1 : 0))) {
+        for (const transform of affineNodes(between)) {
+          const bridge: GltfNode = { name: extraName(`${names[i]}.inverse`), ...roundTransform(transform) };
+          dropIdentity(bridge);
+          const b = nodes.push(bridge) - 1;
+          addChild(nodes[hangsFrom]!, b);
+          hangsFrom = b;
+        }
+      }
+      addChild(nodes[hangsFrom]!, index);
     });
 
     if (toSample.length > 0) {
@@ -270,6 +318,16 @@ interface GltfJson {
   extensionsUsed?: string[];
   extensions?: object;
   buffers?: { byteLength: number; uri?: string }[];
+}
+
+function addChild(node: GltfNode, child: number): void {
+  (node.children ??= []).push(child);
+}
+
+/** A transform to 15 digits, as the nodes' are written (see `pose`). */
+function roundTransform(t: NodeTransform): Pick<GltfNode, 'translation' | 'rotation' | 'scale'> {
+  const round = (v: number[]) => v.map((x) => Number(x.toPrecision(15)));
+  return { translation: round(t.translation), rotation: round(t.rotation), scale: round(t.scale) };
 }
 
 /** glTF leaves out a transform that changes nothing; so do we, so that files stay small and readable. */

@@ -5,20 +5,23 @@ import { kind } from '../../core/kinds.js';
 import type { Scene } from '../../core/Scene.js';
 import type { SceneObject } from '../../core/SceneObject.js';
 import { type Easing, type EasingInterpolation, isEased } from '../../core/types.js';
-import { worldMatrices } from '../../core/worldPose.js';
+import { withDependencies, worldMatrices } from '../../core/worldPose.js';
 
 export type NodePath = 'translation' | 'rotation' | 'scale';
 
 /** Where a track's values go: a property of a node, or a JSON pointer into the document (KHR_animation_pointer). */
 export type TrackTarget = { readonly node: number; readonly path: NodePath } | { readonly pointer: string };
 
-/** Where a pass keeps an object's values (Evaluator order) and its world matrix. */
+/** Where a pass keeps an object's values (Evaluator order) and its node's matrix. */
 export interface PassLayout {
   valueOffset(object: SceneObject): number;
   matrixOffset(object: SceneObject): number;
 }
 
-/** A track's value in one evaluation: from the channels' values and the world matrices, `width` numbers into `out`. */
+/**
+ * A track's value in one evaluation: from the channels' values and the matrices of the nodes (each object's in its
+ * parent's frame), `width` numbers into `out`.
+ */
 export type TrackReader = (values: Float64Array, matrices: Float64Array, out: Float64Array) => void;
 
 /** A track that no sampler writes exactly from the keys. */
@@ -113,17 +116,11 @@ export function sampleTracks(scene: Scene, evaluator: Evaluator, requests: reado
   return tracks;
 }
 
-/** The objects a pass poses: those its tracks read, and the targets they aim at (the pose of an aimer needs them). */
+/** The objects a pass poses: those its tracks read, and what they are posed from (their parents and targets). */
 function passObjects(scene: Scene, requests: readonly SampleRequest[]): SceneObject[] {
   const objects = new Map<number, SceneObject>();
-  for (const request of requests) {
-    for (const object of request.objects) {
-      objects.set(object.id, object);
-      const target = kind(object.type).aims && object.target !== null ? scene.object(object.target) : undefined;
-      if (target) objects.set(target.id, target);
-    }
-  }
-  return [...objects.values()];
+  for (const request of requests) for (const object of request.objects) objects.set(object.id, object);
+  return withDependencies([...objects.values()], (id) => scene.object(id));
 }
 
 /** The sample times of a track: the frames it is sampled at, their glTF times, and what happens at each. */
@@ -200,27 +197,29 @@ function samplePass(
   }));
   const length = evaluator.outputLength;
   const [now, before, after] = [0, 1, 2].map(() => new Float64Array(length));
-  const [worldNow, worldBefore, worldAfter] = [0, 1, 2].map(() => new Float64Array(objects.length * 16));
+  // The readers take each node's matrix in its parent's frame: the local matrices of the world pose.
+  const world = new Float64Array(objects.length * 16);
+  const [localNow, localBefore, localAfter] = [0, 1, 2].map(() => new Float64Array(objects.length * 16));
   const [v0, vb, va] = [0, 1, 2].map(() => new Float64Array(4));
-  const pose = (frame: number, values: Float64Array, world: Float64Array) => {
+  const pose = (frame: number, values: Float64Array, local: Float64Array) => {
     fill(frame, values);
-    worldMatrices(objects, values, offsets, world);
+    worldMatrices(objects, values, offsets, world, local);
   };
   const perSecond = framesPerSecond / SLOPE_STEP;
   for (let j = 0; j < n; j++) {
     const frame = frames[j]!;
-    pose(frame, now!, worldNow!);
-    pose(frame - SLOPE_STEP, before!, worldBefore!);
-    pose(frame + SLOPE_STEP, after!, worldAfter!);
+    pose(frame, now!, localNow!);
+    pose(frame - SLOPE_STEP, before!, localBefore!);
+    pose(frame + SLOPE_STEP, after!, localAfter!);
     // At a jump the value is the next piece's already, so the slope coming in is meaningless there (and kept 0).
     const into = j > 0 && (marks[j]! & JUMP) === 0 ? perSecond : 0;
     const onward = j < n - 1 && (marks[j]! & BEFORE_JUMP) === 0 ? perSecond : 0;
     for (const { track, read, width, rotation } of tracks) {
       const out = track.values;
       const k = j * 3 * width;
-      read(now!, worldNow!, v0!);
-      read(before!, worldBefore!, vb!);
-      read(after!, worldAfter!, va!);
+      read(now!, localNow!, v0!);
+      read(before!, localBefore!, vb!);
+      read(after!, localAfter!, va!);
       if (rotation) {
         // Each quaternion in the hemisphere of the sample before, so that playback turns the short way; the points a
         // slope is taken from in the hemisphere of their sample.

@@ -4,6 +4,7 @@ import { PROPERTIES, type PropertyName, clampToProperty } from '../../core/prope
 import type { Scene } from '../../core/Scene.js';
 import type { SceneObject } from '../../core/SceneObject.js';
 import { isEuler } from '../../core/types.js';
+import { withDependencies } from '../../core/worldPose.js';
 import type { GltfProperty } from './gltfProperties.js';
 import { nodeRotation, nodeScale, nodeTranslation } from './nodePose.js';
 import type { NodePath, SampleRequest } from './sampledTracks.js';
@@ -19,14 +20,19 @@ export function propertyChannels(object: SceneObject, property: PropertyName): C
 }
 
 /**
- * The channels an object's rotation follows: an aimed object's and its target's translations, or the channels of
- * its rotation mode (Euler angles or the quaternion).
+ * The channels an object's rotation follows: for an aimed object, the transforms of it, its target and every parent
+ * above either (where they are decides the aim); else the channels of its rotation mode (Euler angles or the
+ * quaternion).
  */
 export function rotationChannels(scene: Scene, object: SceneObject): Channel[] {
   const target = aimTarget(scene, object);
-  if (target) return [...propertyChannels(object, 'translation'), ...propertyChannels(target, 'translation')];
-  return propertyChannels(object, isEuler(object.rotationMode) ? 'rotation' : 'quaternion');
+  if (!target) return propertyChannels(object, isEuler(object.rotationMode) ? 'rotation' : 'quaternion');
+  const posedFrom = withDependencies([object, target], (id) => scene.object(id));
+  return posedFrom.flatMap((o) => TRANSFORM.flatMap((p) => propertyChannels(o, p)));
 }
+
+/** The properties of an object's own transform. */
+const TRANSFORM: readonly PropertyName[] = ['translation', 'rotation', 'quaternion', 'scale'];
 
 export function isAnimated(channels: readonly Channel[]): boolean {
   return channels.some((c) => c.keyCount > 0);
@@ -45,14 +51,14 @@ export function scaleSigns(object: SceneObject): (values: Float64Array, offset: 
   };
 }
 
-/** A node's translation, rotation or scale, sampled from the world pose. */
+/** A node's translation, rotation or scale, sampled from the world pose's matrix of it in its parent's frame. */
 export function nodeTrack(scene: Scene, object: SceneObject, node: number, path: NodePath): SampleRequest {
   const target = aimTarget(scene, object);
   const channels = path === 'rotation' ? rotationChannels(scene, object) : propertyChannels(object, path);
   return {
     target: { node, path },
     width: path === 'rotation' ? 4 : 3,
-    objects: path === 'rotation' && target ? [object, target] : [object],
+    objects: [object, ...(path === 'rotation' && target ? [target] : [])],
     channels,
     reader: (layout) => {
       const m = layout.matrixOffset(object);
