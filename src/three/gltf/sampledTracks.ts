@@ -1,7 +1,6 @@
 import { type Channel, KEY_STRIDE, KeyField, easingAt, interpolationAt } from '../../core/Channel.js';
 import { easeCorners, easeVerticals } from '../../core/easing.js';
 import type { Evaluator } from '../../core/Evaluator.js';
-import { kind } from '../../core/kinds.js';
 import type { Scene } from '../../core/Scene.js';
 import type { SceneObject } from '../../core/SceneObject.js';
 import { type Easing, type EasingInterpolation, isEased } from '../../core/types.js';
