@@ -6,7 +6,10 @@ import { writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { ChannelCommand } from '../src/core/commands/ChannelCommand.js';
 import { CreateObjectCommand } from '../src/core/commands/ObjectCommands.js';
+import { parentCommand } from '../src/core/commands/ParentCommands.js';
 import { SetRenderCommand } from '../src/core/commands/SetRenderCommand.js';
+import { Evaluator } from '../src/core/Evaluator.js';
+import { scenePose } from '../src/core/scenePose.js';
 import { SetTimeCommand } from '../src/core/commands/SetTimeCommand.js';
 import { History } from '../src/core/History.js';
 import { createKeyframe } from '../src/core/Keyframe.js';
@@ -39,6 +42,13 @@ class SceneBuilder {
     const command = new CreateObjectCommand(this.scene, type, properties);
     this.history.execute(command);
     return command.objectId;
+  }
+
+  /** Parents `child` to `parent` keeping where it stands now, as Ctrl+P → Object (Keep Transform). */
+  parent(child: number, parent: number): void {
+    const evaluator = new Evaluator(this.scene);
+    this.history.execute(parentCommand(this.scene, scenePose(this.scene, evaluator, this.scene.frameCurrent), [child], parent, 'keep-transform'));
+    evaluator.dispose();
   }
 
   keys(objectId: number, channel: ChannelType, specs: KeySpec[], extrapolation: Extrapolation = 'CONSTANT'): void {
@@ -157,10 +167,43 @@ export function stageLights(): Scene {
   return b.scene;
 }
 
+/**
+ * A desk lamp of three joints that looks about and nods, its bulb a spot light: a hierarchy. Each arm turns about its
+ * lower end (its pivot) and carries what is above it; each part was parented keeping where it stood (Ctrl+P → Keep
+ * Transform), so the parent inverse undoes the arms' thin scales and the parts above are not stretched with them.
+ */
+export function deskLamp(): Scene {
+  const b = new SceneBuilder();
+  b.history.execute(new SetTimeCommand({ frameStart: 0, frameEnd: 96, framesPerSecond: 24 }));
+  b.create('Plane', { name: 'Desk', scale: { x: 10, y: 1, z: 10 }, color: lit(0.35, 0.22, 0.12) });
+  const metal = lit(0.75, 0.75, 0.78);
+  const base = b.create('Cube', { name: 'Base', color: metal, translation: { x: 0, y: 0.08, z: 0 }, scale: { x: 1.2, y: 0.16, z: 1.2 } });
+  // ZXY: the tilt about Z first, then the swivel about the upright.
+  const lower = b.create('Cube', { name: 'Lower arm', color: metal, rotationMode: 'ZXY', pivot: { x: 0, y: -0.5, z: 0 }, translation: { x: 0, y: 0.66, z: 0 }, scale: { x: 0.12, y: 1.6, z: 0.12 } });
+  const upper = b.create('Cube', { name: 'Upper arm', color: metal, pivot: { x: 0, y: -0.5, z: 0 }, translation: { x: 0, y: 2.26, z: 0 }, scale: { x: 0.1, y: 1.4, z: 0.1 } });
+  const head = b.create('Sphere', { name: 'Shade', color: lit(0.8, 0.12, 0.1), translation: { x: 0, y: 3.16, z: 0 }, scale: { x: 0.5, y: 0.35, z: 0.5 } });
+  const bulb = b.create('SpotLight', { name: 'Bulb', translation: { x: 0, y: 3.0, z: 0 }, rotation: { x: -90, y: 0, z: 0 }, spotSize: 60, intensity: 60, color: { r: 1, g: 0.9, b: 0.7 } });
+  b.parent(lower, base);
+  b.parent(upper, lower);
+  b.parent(head, upper);
+  b.parent(bulb, head);
+  // The whole lamp swivels on its base; the joints nod and look.
+  b.keys(lower, 'ROTATE_Y', [{ frame: 0, value: 0 }, { frame: 48, value: 120 }, { frame: 96, value: 0 }]);
+  b.keys(lower, 'ROTATE_Z', [{ frame: 0, value: 15 }, { frame: 48, value: -25 }, { frame: 96, value: 15 }]);
+  b.keys(upper, 'ROTATE_Z', [{ frame: 0, value: -70 }, { frame: 24, value: -30 }, { frame: 48, value: 40 }, { frame: 72, value: -10 }, { frame: 96, value: -70 }]);
+  b.keys(head, 'ROTATE_Z', [{ frame: 0, value: 40 }, { frame: 48, value: -30 }, { frame: 96, value: 40 }]);
+  b.create('PointLight', { name: 'Room', translation: { x: -4, y: 5, z: 5 }, intensity: 40 });
+  const locator = b.create('Locator', { name: 'Look here', translation: { x: 0, y: 1.5, z: 0 } });
+  const camera = b.create('Camera', { name: 'Camera', translation: { x: 4, y: 3.2, z: 6.5 }, target: locator, lens: 35 });
+  b.history.execute(new SetRenderCommand({ camera }));
+  return b.scene;
+}
+
 export const EXAMPLES: Record<string, () => Scene> = {
   'bouncing-ball.apg.xml': bouncingBall,
   'teapot-turntable.apg.xml': teapotTurntable,
   'stage-lights.apg.xml': stageLights,
+  'desk-lamp.apg.xml': deskLamp,
 };
 
 if (process.argv[1] === fileURLToPath(import.meta.url)) {

@@ -23,6 +23,8 @@ import { propertyChannels } from './shownProperties.js';
 
 export type Tool = 'select' | 'translate' | 'rotate' | 'scale' | 'pivot';
 
+export type Orientation = 'global' | 'local';
+
 export interface FrameRange {
   readonly start: number;
   readonly end: number;
@@ -32,6 +34,8 @@ export interface FrameRange {
 interface EditorState {
   readonly tool: Tool;
   readonly autoKey: boolean;
+  /** The axes the manipulator moves and turns along: the world's, or the active object's own (Blender's Global and Local). */
+  readonly orientation: Orientation;
   readonly playing: boolean;
   readonly loop: boolean;
   readonly fileName: string | null;
@@ -57,7 +61,7 @@ export class EditorSession {
   readonly selection = new Selection();
   /** The paths of the selected objects' pivots, for the viewport to draw. */
   readonly motionPaths = new MotionPaths(this);
-  private state: EditorState = { tool: 'translate', autoKey: false, playing: false, loop: true, fileName: null, viewRange: { start: 0, end: 48 }, keymap: 'maya' };
+  private state: EditorState = { tool: 'translate', autoKey: false, orientation: 'global', playing: false, loop: true, fileName: null, viewRange: { start: 0, end: 48 }, keymap: 'maya' };
   /**
    * Values shown instead of the curve until the frame changes (Blender's behaviour without auto-key), by object id
    * and then channel index.
@@ -182,6 +186,14 @@ export class EditorSession {
 
   setTool(tool: Tool): void {
     this.setState({ tool });
+  }
+
+  get orientation(): Orientation {
+    return this.state.orientation;
+  }
+
+  setOrientation(orientation: Orientation): void {
+    this.setState({ orientation });
   }
 
   setAutoKey(autoKey: boolean): void {

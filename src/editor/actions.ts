@@ -266,7 +266,7 @@ function transform(kind: TransformKind, label: string, key: string): Action {
 }
 
 /** Runs a hierarchy edit; a refusal (a loop, a parent scaled to nothing) is said in a dialog and changes nothing. */
-function relate(app: AppContext, title: string, edit: () => void): void {
+export function relate(app: AppContext, title: string, edit: () => void): void {
   try {
     edit();
   } catch (error) {
@@ -449,6 +449,14 @@ export const ACTIONS: Action[] = [
   tool('rotate', 'Rotate', 'E', 'Rotate'),
   tool('scale', 'Scale', 'R', 'Scale'),
   tool('pivot', 'Move Pivot', 'D', 'Pivot'),
+  {
+    id: 'orientation-local',
+    label: 'Local Axes (Transform Orientation)',
+    menu: 'Edit',
+    toolbar: 'Local',
+    run: ({ session }) => session.setOrientation(session.orientation === 'local' ? 'global' : 'local'),
+    checked: ({ session }) => session.orientation === 'local',
+  },
   {
     id: 'insert-key-menu',
     separator: true,

@@ -93,7 +93,10 @@ export class Manipulator {
     this.proxy.scale.set(1, 1, 1);
     this.proxy.updateMatrixWorld();
     this.controls.setMode(tool === 'pivot' || tool === 'translate' ? 'translate' : tool);
-    this.controls.setSpace(tool === 'translate' || objects.length > 1 ? 'world' : 'local');
+    // Scale handles stretch the object's own axes; moves and turns follow the orientation (the world's axes for
+    // several objects, which have no one set of axes).
+    const local = tool === 'scale' || (this.session.orientation === 'local' && objects.length === 1);
+    this.controls.setSpace(local ? 'local' : 'world');
     if (this.controls.object !== this.proxy) this.controls.attach(this.proxy);
   }
 

@@ -39,7 +39,7 @@ export class ObjectTransform {
   ) {
     this.states = startStates(session, views, ids);
     // The active object's pivot is the centre, as for the manipulator.
-    this.centre = this.states.at(-1)!.pivotWorld.clone();
+    this.centre = views.get(ids.at(-1)!)!.pivotWorld();
     this.start = new Vector2(clientX, clientY);
     this.pointer = this.start.clone();
     this.edit = session.beginEdit({ move: 'Move', rotate: 'Rotate', scale: 'Scale' }[kind]);

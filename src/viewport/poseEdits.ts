@@ -1,4 +1,5 @@
-import { Euler, Matrix4, Quaternion, Vector3 } from 'three';
+import { Euler, Matrix3, Matrix4, Quaternion, Vector3 } from 'three';
+import { topmost } from '../core/hierarchy.js';
 import { hasProperty, kind, propertyOffset } from '../core/kinds.js';
 import type { PropertyName } from '../core/properties.js';
 import type { SceneObject } from '../core/SceneObject.js';
@@ -11,7 +12,8 @@ import type { ObjectView } from './ObjectView.js';
 
 /**
  * An object as a transform found it: the values it showed and where the world pose put it. Edits are made in the
- * world (a move along a world axis, a turn about one) and written back as the object's own values.
+ * world (a move along a world axis, a turn about one) and written back as the object's own values, which are in
+ * the frame its parent gives it (its parent's world times its parent inverse; the world at the top of the scene).
  */
 export interface StartState {
   readonly object: SceneObject;
@@ -26,6 +28,10 @@ export interface StartState {
   readonly pivotWorld: Vector3;
   /** The linear part of its world matrix (rotation and scale), which takes offsets in its frame to the world. */
   readonly linear: Matrix4;
+  /** The linear part of its parent's frame inverted: takes a world offset to an offset of its translation. */
+  readonly toFrame: Matrix3;
+  /** How its parent's frame is turned in the world (its rotation, shear and scale apart). */
+  readonly frameRotation: Quaternion;
 }
 
 /**
@@ -40,9 +46,12 @@ export function canTransform(object: SceneObject, how: TransformKind | 'pivot'):
   return hasProperty(object.type, 'rotation') && !(kind(object.type).aims && object.target !== null);
 }
 
-/** The objects' shown values and world poses, before a manipulator drag or a modal transform changes them. */
+/**
+ * The objects' shown values and world poses, before a manipulator drag or a modal transform changes them. Of
+ * objects whose parent (or a parent above) is among them, none: they follow it, as in Blender.
+ */
 export function startStates(session: EditorSession, views: Map<number, ObjectView>, ids: readonly number[]): StartState[] {
-  return ids.map((id) => {
+  return topmost((id) => session.scene.object(id), ids).map((id) => {
     const object = session.scene.requireObject(id);
     const view = views.get(id)!;
     const vector = (property: PropertyName, fallback: number) => {
@@ -51,6 +60,9 @@ export function startStates(session: EditorSession, views: Map<number, ObjectVie
       return new Vector3(session.channelValue(id, at), session.channelValue(id, at + 1), session.channelValue(id, at + 2));
     };
     const angles = vector('rotation', 0);
+    const frame = frameMatrix(object, views);
+    const frameRotation = new Quaternion();
+    frame.decompose(new Vector3(), frameRotation, new Vector3());
     return {
       object,
       translation: vector('translation', 0),
@@ -60,8 +72,25 @@ export function startStates(session: EditorSession, views: Map<number, ObjectVie
       pivot: object.pivot,
       pivotWorld: view.pivotWorld(),
       linear: new Matrix4().copy(view.root.matrixWorld).setPosition(0, 0, 0),
+      toFrame: new Matrix3().setFromMatrix4(frame).invert(),
+      frameRotation,
     };
   });
+}
+
+/** The world matrix of the frame an object's own transform is in: its parent's world times its parent inverse. */
+function frameMatrix(object: SceneObject, views: Map<number, ObjectView>): Matrix4 {
+  const frame = new Matrix4();
+  const parent = object.parent === null ? undefined : views.get(object.parent);
+  if (!parent) return frame;
+  frame.copy(parent.root.matrixWorld);
+  if (object.parentInverse !== null) frame.multiply(new Matrix4().fromArray(object.parentInverse));
+  return frame;
+}
+
+/** A world offset as an offset of the object's translation. */
+function inFrame(s: StartState, worldOffset: Vector3): Vector3 {
+  return worldOffset.clone().applyMatrix3(s.toFrame);
 }
 
 /** The rotation an object's channels give it, as the world pose reads them (worldPose.ts). */
@@ -76,12 +105,12 @@ function ownRotation(session: EditorSession, object: SceneObject, angles: Vector
 }
 
 /**
- * Every object moved by `delta` (world units). The translation is the world pose's outermost step, T(t), so a
- * world offset is an offset of the translation as it is.
+ * Every object moved by `delta` (world units). The translation is the outermost step of an object's own transform,
+ * T(t), so a world offset is an offset of the translation taken through its parent's frame.
  */
 export function moveEdits(states: readonly StartState[], delta: Vector3): ChannelEdit[] {
   const edits: ChannelEdit[] = [];
-  for (const s of states) push(edits, s, 'translation', s.translation.clone().add(delta));
+  for (const s of states) push(edits, s, 'translation', s.translation.clone().add(inFrame(s, delta)));
   return edits;
 }
 
@@ -92,8 +121,10 @@ export function moveEdits(states: readonly StartState[], delta: Vector3): Channe
 export function rotateEdits(states: readonly StartState[], centre: Vector3, turn: Quaternion): ChannelEdit[] {
   const edits: ChannelEdit[] = [];
   for (const s of states) {
-    // The rotation acts first in the world pose, after nothing but the translation: a world turn is applied to it.
-    const q = turn.clone().multiply(s.rotation);
+    // The rotation acts first in the object's own transform, after nothing but the translation: a world turn is
+    // applied to it as its parent's frame sees the turn.
+    const inParent = s.frameRotation.clone().invert().multiply(turn).multiply(s.frameRotation);
+    const q = inParent.multiply(s.rotation);
     const mode = s.object.rotationMode;
     if (isEuler(mode)) {
       const euler = new Euler().setFromQuaternion(q, threeOrder(mode));
@@ -105,7 +136,7 @@ export function rotateEdits(states: readonly StartState[], centre: Vector3, turn
     }
     if (states.length > 1) {
       const moved = s.pivotWorld.clone().sub(centre).applyQuaternion(turn).add(centre);
-      push(edits, s, 'translation', s.translation.clone().add(moved.sub(s.pivotWorld)));
+      push(edits, s, 'translation', s.translation.clone().add(inFrame(s, moved.sub(s.pivotWorld))));
     }
   }
   return edits;
@@ -118,7 +149,7 @@ export function scaleEdits(states: readonly StartState[], centre: Vector3, facto
     push(edits, s, 'scale', s.scale.clone().multiply(factor));
     if (states.length > 1) {
       const moved = s.pivotWorld.clone().sub(centre).multiply(factor).add(centre);
-      push(edits, s, 'translation', s.translation.clone().add(moved.sub(s.pivotWorld)));
+      push(edits, s, 'translation', s.translation.clone().add(inFrame(s, moved.sub(s.pivotWorld))));
     }
   }
   return edits;
@@ -132,7 +163,7 @@ export function pivotEdits(s: StartState, delta: Vector3): { edits: ChannelEdit[
   const local = delta.clone().applyMatrix4(s.linear.clone().invert());
   const pivot = { x: s.pivot.x + local.x, y: s.pivot.y + local.y, z: s.pivot.z + local.z };
   const edits: ChannelEdit[] = [];
-  push(edits, s, 'translation', s.translation.clone().sub(local).add(delta));
+  push(edits, s, 'translation', s.translation.clone().sub(local).add(inFrame(s, delta)));
   return { edits, properties: [{ id: s.object.id, properties: { pivot } }] };
 }
 

@@ -62,13 +62,13 @@ describe('picking and selection', () => {
 
   it('the outliner selects too, and shows the selection', async () => {
     const page = await app.open();
-    const list = page.getByRole('listbox', { name: 'Objects' });
-    await list.getByRole('option', { name: /Camera target/ }).click();
+    const list = page.getByRole('tree', { name: 'Objects' });
+    await list.getByRole('treeitem', { name: /Camera target/ }).click();
     const [locator] = await ids(page, 'Locator');
     expect(await pg(page, (p) => p.selectedIds())).toEqual([locator]);
-    await list.getByRole('option', { name: /Ball/ }).click({ modifiers: ['Shift'] });
+    await list.getByRole('treeitem', { name: /Ball/ }).click({ modifiers: ['Shift'] });
     expect(await pg(page, (p) => p.selectedIds())).toEqual([locator, BALL]);
-    expect(await list.getByRole('option', { name: /Ball/ }).getAttribute('aria-selected')).toBe('true');
+    expect(await list.getByRole('treeitem', { name: /Ball/ }).getAttribute('aria-selected')).toBe('true');
   });
 });
 
@@ -299,7 +299,7 @@ describe('files', () => {
     }, text);
     await page.waitForFunction(() => document.title.startsWith('dropped.apg.xml'));
     expect(await pg(page, (p) => p.getSceneXML())).toContain('Name="Dropped ball"');
-    await expect.poll(() => page.getByRole('option', { name: /Dropped ball/ }).count()).toBe(1);
+    await expect.poll(() => page.getByRole('treeitem', { name: /Dropped ball/ }).count()).toBe(1);
   });
 
   it('a broken file shows what and where, and the open scene stays as it was', async () => {

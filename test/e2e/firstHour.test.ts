@@ -473,7 +473,7 @@ describe('the viewport’s objects', () => {
     await create(page, 'Cube');
     await create(page, 'Camera (with locator)');
     await create(page, 'Cube');
-    const names = await page.getByRole('listbox', { name: 'Objects' }).getByRole('option').allTextContents();
+    const names = await page.getByRole('tree', { name: 'Objects' }).getByRole('treeitem').allTextContents();
     expect(names).toEqual(['Cube Cube', 'Cube Cube.001', 'Locator Locator', 'Camera Camera', 'Cube Cube.002']);
     expect(app.errors).toEqual([]);
   });

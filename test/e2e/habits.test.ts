@@ -367,7 +367,7 @@ describe('context menus', () => {
 
   it('on an outliner row: selects it and offers its actions', async () => {
     const page = await app.open();
-    await page.getByRole('listbox', { name: 'Objects' }).getByRole('option', { name: /Floor/ }).click({ button: 'right' });
+    await page.getByRole('tree', { name: 'Objects' }).getByRole('treeitem', { name: /Floor/ }).click({ button: 'right' });
     expect(await pg(page, (p) => p.selectedIds())).toEqual([FLOOR]);
     await page.getByRole('menu', { name: 'Floor' }).getByRole('menuitem', { name: 'Hide Selected' }).click();
     expect(await visible(page, FLOOR)).toBe(false);
@@ -400,7 +400,7 @@ describe('context menus', () => {
 describe('renaming', () => {
   it('a double-click on an outliner row renames inline: Enter commits as one undo step', async () => {
     const page = await app.open();
-    await page.getByRole('option', { name: /Ball/ }).dblclick();
+    await page.getByRole('treeitem', { name: /Ball/ }).dblclick();
     const field = page.getByRole('textbox', { name: 'Rename Ball' });
     await field.fill('Bouncer');
     await field.press('Enter');

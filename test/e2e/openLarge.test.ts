@@ -76,7 +76,7 @@ describe('opening a large file', () => {
     const page = await app.open();
     await open(page, large);
     await page.waitForFunction(() => document.title.startsWith('large.apg.xml'), undefined, { timeout: 300_000 });
-    expect(await page.getByRole('listbox', { name: 'Objects' }).getByRole('option').count()).toBe(1000);
+    expect(await page.getByRole('tree', { name: 'Objects' }).getByRole('treeitem').count()).toBe(1000);
     expect(await pg(page, (p) => p.evaluate(1, 'TRANSLATE_X', 0))).toBe(largeScene(1, 1).objects[0]!.channels[0]!.keys[0]!.value);
     await expect.poll(() => page.locator('.opening').count()).toBe(0);
     expect(app.errors).toEqual([]);

@@ -56,7 +56,7 @@ describe('names from files are text', () => {
     expect(await pg(page, (p, t) => p.loadSceneXML(t), xml)).toBe(true);
     await pg(page, (p) => p.select([2]));
     await settle(page);
-    const option = page.getByRole('listbox', { name: 'Objects' }).getByRole('option').nth(1);
+    const option = page.getByRole('tree', { name: 'Objects' }).getByRole('treeitem').nth(1);
     expect(await option.textContent()).toContain(hostile);
     expect(await page.getByRole('textbox', { name: 'Name' }).inputValue()).toBe(hostile);
     expect(await page.locator('.panel img, .panel script').count()).toBe(0);

@@ -30,7 +30,7 @@ const ACTION_LIST: [string, Action][] = [
     await page.getByRole('menuitem', { name: pick(r, TYPES), exact: true }).click();
   }],
   ['select in the outliner', async (page, r) => {
-    const options = page.getByRole('listbox', { name: 'Objects' }).getByRole('option');
+    const options = page.getByRole('tree', { name: 'Objects' }).getByRole('treeitem');
     const count = await options.count();
     if (count > 0) await options.nth(Math.floor(r() * count)).click({ modifiers: r() < 0.3 ? ['Shift'] : [] });
   }],

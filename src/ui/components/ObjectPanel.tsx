@@ -1,10 +1,11 @@
 import { Fragment, useRef, useState } from 'react';
 import { SetObjectPropertiesCommand } from '../../core/commands/ObjectCommands.js';
+import { childrenByParent, descendants } from '../../core/hierarchy.js';
 import { kind } from '../../core/kinds.js';
 import { type PropertyDefinition, clampToProperty } from '../../core/properties.js';
 import type { ObjectProperties, SceneObject } from '../../core/SceneObject.js';
 import { ROTATION_MODES, type RotationMode, type Vec3 } from '../../core/types.js';
-import { type AppContext, CONTEXT_MENUS } from '../../editor/actions.js';
+import { type AppContext, CONTEXT_MENUS, relate } from '../../editor/actions.js';
 import type { EditDrag } from '../../editor/EditDrag.js';
 import type { EditorSession } from '../../editor/EditorSession.js';
 import { propertyChannels, shownProperties } from '../../editor/shownProperties.js';
@@ -25,23 +26,66 @@ export function ObjectPanel({ app, renaming, onRename }: { app: AppContext; rena
   return (
     <aside className="panel" aria-label="Object panel">
       <Outliner app={app} renaming={renaming} onRename={onRename} />
-      {active ? <Properties session={session} object={active} /> : <p className="hint">Select an object to edit it.</p>}
+      {active ? <Properties app={app} object={active} /> : <p className="hint">Select an object to edit it.</p>}
     </aside>
   );
 }
 
+/**
+ * The objects as a tree: each under its parent, indented, with a button to collapse or expand what is below it. A row
+ * dragged onto another is parented to it keeping where it is (Ctrl+P → Keep Transform), with the other selected
+ * rows when it is one of them; dropped onto the list's empty space, it leaves its parent keeping where it is.
+ */
 function Outliner({ app, renaming, onRename }: { app: AppContext; renaming: number | null; onRename: (id: number | null) => void }) {
   const { session } = app;
+  const [collapsed, setCollapsed] = useState<ReadonlySet<number>>(new Set());
+  const dragged = useRef<number[] | null>(null);
+  const rows = treeRows(session.scene.objects, collapsed);
+  const toggle = (id: number) => {
+    const next = new Set(collapsed);
+    if (!next.delete(id)) next.add(id);
+    setCollapsed(next);
+  };
   return (
     <section>
       <h2>Objects</h2>
-      <ul className="outliner" role="listbox" aria-label="Objects" aria-multiselectable="true">
-        {session.scene.objects.map((o) => (
+      <ul
+        className="outliner"
+        role="tree"
+        aria-label="Objects"
+        aria-multiselectable="true"
+        onDragOver={(e) => e.preventDefault()}
+        onDrop={(e) => {
+          // On the list, not on a row: to the top of the scene.
+          e.preventDefault();
+          const ids = dragged.current?.filter((id) => session.scene.object(id)?.parent != null) ?? [];
+          dragged.current = null;
+          if (ids.length > 0) relate(app, 'Parent not cleared', () => session.clearParent(ids, 'keep-transform'));
+        }}
+      >
+        {rows.map(({ object: o, depth, children }) => (
           <li
             key={o.id}
-            role="option"
+            role="treeitem"
+            aria-level={depth + 1}
+            aria-expanded={children > 0 ? !collapsed.has(o.id) : undefined}
             aria-selected={session.selection.has(o.id)}
             className={`${session.selection.has(o.id) ? 'selected' : ''} ${o.visible ? '' : 'hidden-object'}`}
+            style={{ paddingLeft: `${6 + depth * 14}px` }}
+            draggable={renaming !== o.id}
+            onDragStart={(e) => {
+              dragged.current = session.selection.has(o.id) ? [...session.selection.all] : [o.id];
+              e.dataTransfer.effectAllowed = 'move';
+              e.dataTransfer.setData('text/plain', o.name);
+            }}
+            onDragOver={(e) => e.preventDefault()}
+            onDrop={(e) => {
+              e.preventDefault();
+              e.stopPropagation();
+              const ids = dragged.current?.filter((id) => id !== o.id) ?? [];
+              dragged.current = null;
+              if (ids.length > 0) relate(app, 'Not parented', () => session.parent(ids, o.id, 'keep-transform'));
+            }}
             onClick={(e) => session.select([o.id], e.shiftKey ? 'toggle' : 'replace')}
             onDoubleClick={() => onRename(o.id)}
             onContextMenu={(e) => {
@@ -50,6 +94,21 @@ function Outliner({ app, renaming, onRename }: { app: AppContext; renaming: numb
               app.showPopup(o.name, CONTEXT_MENUS.object, { x: e.clientX, y: e.clientY });
             }}
           >
+            {children > 0 ? (
+              <button
+                type="button"
+                className="disclosure"
+                aria-label={`${collapsed.has(o.id) ? 'Expand' : 'Collapse'} ${o.name}`}
+                onClick={(e) => {
+                  e.stopPropagation();
+                  toggle(o.id);
+                }}
+              >
+                {collapsed.has(o.id) ? '▸' : '▾'}
+              </button>
+            ) : (
+              <span className="disclosure" />
+            )}
             <span className="type">{kind(o.type).label}</span>{' '}
             {renaming === o.id ? <RenameField session={session} object={o} onDone={() => onRename(null)} /> : o.name}
           </li>
@@ -57,6 +116,19 @@ function Outliner({ app, renaming, onRename }: { app: AppContext; renaming: numb
       </ul>
     </section>
   );
+}
+
+/** The rows of the tree, depth first, children in the scene's order; nothing below a collapsed row. */
+function treeRows(objects: readonly SceneObject[], collapsed: ReadonlySet<number>): { object: SceneObject; depth: number; children: number }[] {
+  const children = childrenByParent(objects);
+  const rows: { object: SceneObject; depth: number; children: number }[] = [];
+  const visit = (object: SceneObject, depth: number) => {
+    const below = children.get(object.id) ?? [];
+    rows.push({ object, depth, children: below.length });
+    if (!collapsed.has(object.id)) for (const child of below) visit(child, depth + 1);
+  };
+  for (const object of objects) if (object.parent === null) visit(object, 0);
+  return rows;
 }
 
 /**
@@ -96,7 +168,8 @@ function RenameField({ session, object, onDone }: { session: EditorSession; obje
  * kind has (kinds.ts), labelled, stepped and bounded as the registry says (properties.ts). Of the two rotation
  * properties the panel shows the one the rotation mode uses (and the other while it has keys).
  */
-function Properties({ session, object }: { session: EditorSession; object: SceneObject }) {
+function Properties({ app, object }: { app: AppContext; object: SceneObject }) {
+  const { session } = app;
   const set = (properties: Partial<ObjectProperties>, label: string) => {
     try {
       session.execute(new SetObjectPropertiesCommand(object.id, properties, label));
@@ -131,6 +204,7 @@ function Properties({ session, object }: { session: EditorSession; object: Scene
         <span>Visible</span>
         <input type="checkbox" aria-label="Visible" checked={object.visible} onChange={(e) => set({ visible: e.target.checked }, 'Set visibility')} />
       </label>
+      <ParentRow app={app} object={object} />
       {aims && (
         <label className="row">
           <span>Target</span>
@@ -163,6 +237,36 @@ function Properties({ session, object }: { session: EditorSession; object: Scene
         <PivotRow object={object} set={(pivot) => set({ pivot }, 'Set pivot')} />
       )}
     </section>
+  );
+}
+
+/**
+ * The object's parent: any object but itself and those below it. A change keeps the object where it is (Keep
+ * Transform, or Clear and Keep Transformation for none), one undo step.
+ */
+function ParentRow({ app, object }: { app: AppContext; object: SceneObject }) {
+  const { session } = app;
+  const below = new Set(descendants(session.scene.objects, [object.id]));
+  const candidates = session.scene.objects.filter((o) => o.id !== object.id && !below.has(o.id));
+  return (
+    <label className="row">
+      <span>Parent</span>
+      <select
+        aria-label="Parent"
+        value={object.parent ?? ''}
+        onChange={(e) => {
+          const value = e.target.value;
+          relate(app, 'Not parented', () => (value === '' ? session.clearParent([object.id], 'keep-transform') : session.parent([object.id], Number(value), 'keep-transform')));
+        }}
+      >
+        <option value="">none</option>
+        {candidates.map((o) => (
+          <option key={o.id} value={o.id}>
+            {o.name}
+          </option>
+        ))}
+      </select>
+    </label>
   );
 }
 
