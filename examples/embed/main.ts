@@ -3,7 +3,7 @@
  * at the frame the clock says. It is shown as the scene's render settings say: through their camera, on their
  * background, with their antialiasing and shadows, as the editor renders it.
  *
- * Query parameters: `scene` (a URL; the bouncing ball by default), `frame` (show that frame and stop), `width` and
+ * Query parameters: `scene` (a URL; the desk lamp, a rig of three joints, by default), `frame` (show that frame and stop), `width` and
  * `height` (a fixed picture size instead of the window's).
  */
 import { PerspectiveCamera, Scene, WebGLRenderer } from 'three';
@@ -11,7 +11,7 @@ import { readScene } from 'animation-playground';
 import { CAMERA_LENS, backgroundColor, createLights, createPlayer, enableShadows, fitShadows, hasSceneLights, lightStage } from 'animation-playground/three';
 
 const query = new URLSearchParams(location.search);
-const url = query.get('scene') ?? new URL('../bouncing-ball.apg.xml', import.meta.url).href;
+const url = query.get('scene') ?? new URL('../desk-lamp.apg.xml', import.meta.url).href;
 const scene = readScene(await (await fetch(url)).text());
 
 const player = createPlayer(scene);

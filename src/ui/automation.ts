@@ -24,6 +24,8 @@ export interface PlaygroundHandle {
   evaluate(id: number, channel: ChannelType, frame: number): number;
   /** The value a channel shows now, with unkeyed changes. */
   shownValue(id: number, channel: ChannelType): number;
+  /** An object's world matrix as shown now (16 numbers, column-major): the world pose, with unkeyed changes. */
+  worldMatrix(id: number): number[];
   /** Where an object's pivot is on screen, in page pixels. */
   screenPosition(id: number): { x: number; y: number } | null;
   /** Where to grab a handle of the manipulator ('X', 'Y', 'Z'), in page pixels; null when none is shown. */
@@ -78,6 +80,7 @@ export function installAutomation(app: UiContext, autosave: Autosave): Playgroun
     select: (ids) => session.select(ids),
     evaluate: (id, channel, frame) => session.evaluator.evaluateChannel(id, channel, frame),
     shownValue: (id, channel) => session.channelValue(id, channelIndex(session.scene.requireObject(id).type, channel)),
+    worldMatrix: (id) => Array.from(session.pose().world(id)),
     screenPosition: (id) => app.viewport?.screenPosition(id) ?? null,
     handlePosition: (axis) => app.viewport?.handleScreenPosition(axis) ?? null,
     isModified: () => session.history.isModified,

@@ -6,6 +6,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { pg, startApp } from './app.js';
 
 const BALL = readFileSync('examples/bouncing-ball.apg.xml', 'utf8');
+const LAMP = readFileSync('examples/desk-lamp.apg.xml', 'utf8');
 let app: Awaited<ReturnType<typeof startApp>>;
 
 beforeAll(async () => {
@@ -38,31 +39,49 @@ async function differingShare(page: Page, a: Uint8Array, b: Uint8Array, threshol
   );
 }
 
+/** A frame as the editor's Export Frames writes it, 320 × 200 through the scene's camera named `camera`. */
+async function editorFrame(text: string, file: string, frame: number, camera: string): Promise<Uint8Array> {
+  const page = await app.open();
+  await pg(page, (p, [xml, name]) => p.loadSceneXML(xml, name), [text, file] as const);
+  await page.getByRole('menuitem', { name: 'Render' }).click();
+  await page.getByRole('menuitem', { name: 'Export Frames…' }).click();
+  const dialog = page.getByRole('dialog', { name: 'Export frames' });
+  for (const [field, value] of [['First frame', String(frame)], ['Last frame', String(frame)], ['Width', '320'], ['Height', '200']]) {
+    await dialog.getByRole('spinbutton', { name: field }).fill(value!);
+  }
+  await dialog.getByRole('combobox', { name: 'Camera' }).selectOption({ label: camera });
+  const [download] = await Promise.all([page.waitForEvent('download'), dialog.getByRole('button', { name: 'Export .zip' }).click()]);
+  const zip = unzipSync(new Uint8Array(readFileSync(await download.path())));
+  return Object.values(zip)[0]!;
+}
+
+/** The embed example's picture of a frame of the scene `text` (none: the page's own scene, the desk lamp). */
+async function playerFrame(player: Page, frame: number, text?: string): Promise<Uint8Array> {
+  // The page fetches the scene from the URL it is given; this one the test answers.
+  if (text) await player.route('**/given-scene.apg.xml', (route) => route.fulfill({ body: text, contentType: 'application/xml' }));
+  const query = `${text ? 'scene=/given-scene.apg.xml&' : ''}frame=${frame}&width=320&height=200`;
+  await player.goto(`${app.url}examples/embed/?${query}`);
+  await player.waitForSelector('body[data-ready="true"]');
+  return player.locator('canvas').screenshot();
+}
+
 describe('a scene leaves the editor', () => {
   it("the three.js player page shows the editor's frame export of the same frame and camera", async () => {
-    const page = await app.open();
-    await pg(page, (p, text) => p.loadSceneXML(text, 'bouncing-ball.apg.xml'), BALL);
-    await page.getByRole('menuitem', { name: 'Render' }).click();
-    await page.getByRole('menuitem', { name: 'Export Frames…' }).click();
-    const dialog = page.getByRole('dialog', { name: 'Export frames' });
-    for (const [field, value] of [['First frame', '14'], ['Last frame', '14'], ['Width', '320'], ['Height', '200']]) {
-      await dialog.getByRole('spinbutton', { name: field }).fill(value!);
-    }
-    await dialog.getByRole('combobox', { name: 'Camera' }).selectOption({ label: 'Camera' });
-    const [download] = await Promise.all([page.waitForEvent('download'), dialog.getByRole('button', { name: 'Export .zip' }).click()]);
-    const zip = unzipSync(new Uint8Array(readFileSync(await download.path())));
-    const editorFrame = Object.values(zip)[0]!;
-
+    const exported = await editorFrame(BALL, 'bouncing-ball.apg.xml', 14, 'Camera');
     const player = await app.open();
-    await player.goto(`${app.url}examples/embed/?frame=14&width=320&height=200`);
-    await player.waitForSelector('body[data-ready="true"]');
-    const playerFrame = await player.locator('canvas').screenshot();
     // Antialiasing may differ along edges: at most 1 % of the pixels by more than 8/255.
-    expect(await differingShare(player, editorFrame, playerFrame, 8)).toBeLessThanOrEqual(0.01);
+    expect(await differingShare(player, exported, await playerFrame(player, 14, BALL), 8)).toBeLessThanOrEqual(0.01);
     // And the picture is not empty: another frame differs from it (the ball has moved).
-    await player.goto(`${app.url}examples/embed/?frame=2&width=320&height=200`);
-    await player.waitForSelector('body[data-ready="true"]');
-    expect(await differingShare(player, editorFrame, await player.locator('canvas').screenshot(), 8)).toBeGreaterThan(0.001);
+    expect(await differingShare(player, exported, await playerFrame(player, 2, BALL), 8)).toBeGreaterThan(0.001);
+    expect(app.errors).toEqual([]);
+  });
+
+  it('the player shows a hierarchy as the editor does: the desk lamp, the embed page’s own scene, its joints turned', async () => {
+    const exported = await editorFrame(LAMP, 'desk-lamp.apg.xml', 30, 'Camera');
+    const player = await app.open();
+    expect(await differingShare(player, exported, await playerFrame(player, 30), 8)).toBeLessThanOrEqual(0.01);
+    // The joints move the parts above them: another frame differs.
+    expect(await differingShare(player, exported, await playerFrame(player, 60), 8)).toBeGreaterThan(0.001);
     expect(app.errors).toEqual([]);
   });
 

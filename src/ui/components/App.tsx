@@ -164,8 +164,6 @@ export function App({ session }: { session: EditorSession }) {
   useEffect(() => {
     const onKey = (e: KeyboardEvent) => {
       const target = e.target as HTMLElement;
-      // The editor has nothing to print: Ctrl+P is Set Parent To wherever the focus is, never the print dialog.
-      if ((e.ctrlKey || e.metaKey) && e.code === 'KeyP') e.preventDefault();
       if (target.closest('input, select, textarea, dialog, [role="menu"]')) return;
       // A docked editor's shortcuts win where the pointer is over it (whatever was open or closed since), or the focus.
       const under = document.elementFromPoint(pointer.current.x, pointer.current.y);
@@ -180,16 +178,23 @@ export function App({ session }: { session: EditorSession }) {
       if (session.history.dragging && action.id !== 'undo' && action.id !== 'redo') return;
       action.run(app);
     };
+    // The editor has nothing to print: Ctrl+P is Set Parent To, never the browser's print dialog, wherever the focus
+    // is (fields stop their keys from reaching the window: this listens before them).
+    const noPrint = (e: KeyboardEvent) => {
+      if ((e.ctrlKey || e.metaKey) && e.code === 'KeyP') e.preventDefault();
+    };
     const beforeUnload = (e: BeforeUnloadEvent) => {
       if (session.history.isModified) e.preventDefault();
     };
     const onPointer = (e: PointerEvent) => {
       pointer.current = { x: e.clientX, y: e.clientY };
     };
+    window.addEventListener('keydown', noPrint, true);
     window.addEventListener('keydown', onKey);
     window.addEventListener('pointermove', onPointer);
     window.addEventListener('beforeunload', beforeUnload);
     return () => {
+      window.removeEventListener('keydown', noPrint, true);
       window.removeEventListener('keydown', onKey);
       window.removeEventListener('pointermove', onPointer);
       window.removeEventListener('beforeunload', beforeUnload);
