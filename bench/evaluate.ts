@@ -3,12 +3,14 @@
  * (playback) and at 240 random frames (scrubbing). The reference, measured in the same process: the same key times
  * and values in three.js's AnimationMixer with InterpolateSmooth tracks. Then the same scene with every segment
  * eased (each easing type and mode in turn) and every channel cyclic (REPEAT before, REPEAT_OFFSET after), played
- * over three spans of its keys, beside the plain one: channel evaluations per second.
+ * over three spans of its keys, beside the plain one: channel evaluations per second. Last, the world pose of the
+ * scene arranged as 1,000 chains of 10 beside the flat scene's.
  *
  * Run: npm run bench:evaluate  (or node --import tsx bench/evaluate.ts [objects])
  */
 import { AnimationClip, AnimationMixer, InterpolateSmooth, NumberKeyframeTrack, Object3D } from 'three';
 import { Evaluator } from '../src/core/Evaluator.js';
+import { worldMatrices } from '../src/core/worldPose.js';
 import { createChannel } from '../src/core/Channel.js';
 import { Scene } from '../src/core/Scene.js';
 import { SceneObject } from '../src/core/SceneObject.js';
@@ -162,5 +164,44 @@ console.log(
 Colour on every shape and ${OBJECTS / 10} cameras with animated lenses (${coloured.channels} animated channels of ${colouredEvaluator.outputLength}): ` +
     `${format(colouredMs)} ms/frame, ${rateOf(coloured.channels, colouredMs)} evals/s; ` +
     `the plain scene beside it ${format(plainPlayback)} ms/frame, ${rateOf(CHANNELS, plainPlayback)} evals/s`,
+);
+
+/**
+ * The scene as 1,000 chains of 10 (each object the child of the one before it, with a parent inverse, every tenth at
+ * the top): evaluation and the world pose of every object per frame, beside the flat scene's evaluation and world
+ * pose, in the same run.
+ */
+function chainedScene(): Scene {
+  const chained = buildScene(values);
+  const inverse = [0.9, 0.1, 0, 0, -0.1, 0.9, 0, 0, 0, 0, 1.1, 0, 0.5, -0.25, 0.125, 1];
+  chained.objects.forEach((object, i) => {
+    if (i % 10 !== 0) chained.setObjectProperties(object.id, { parent: chained.objects[i - 1]!.id, parentInverse: inverse });
+  });
+  return chained;
+}
+const posing = (target: Scene) => {
+  const evaluation = new Evaluator(target);
+  const output = new Float64Array(evaluation.outputLength);
+  const matrices = new Float64Array(target.objects.length * 16);
+  return (f: number) => {
+    evaluation.evaluate(f, output);
+    worldMatrices(target.objects, output, evaluation.objectOffsets, matrices);
+    checksum += matrices[16 * (OBJECTS - 1) + 12]!;
+  };
+};
+const flatPose = posing(scene);
+const chainedPose = posing(chainedScene());
+// Interleaved, so that neither gets a quieter machine than the other.
+const flatTimes: number[] = [];
+const chainedTimes: number[] = [];
+for (let r = 0; r < ROUNDS; r++) {
+  flatTimes.push(measure(successive, flatPose));
+  chainedTimes.push(measure(successive, chainedPose));
+}
+const flatMs = median(flatTimes);
+const chainedMs = median(chainedTimes);
+console.log(
+  `\nWorld pose, evaluation included: flat ${format(flatMs)} ms/frame; as 1,000 chains of 10 with parent inverses ` +
+    `${format(chainedMs)} ms/frame, ${(chainedMs / flatMs).toFixed(2)}× the flat scene's (at most 1.5×)`,
 );
 if (!Number.isFinite(checksum)) throw new Error('evaluation produced a non-finite value');
