@@ -8,6 +8,7 @@ import { Scene, SceneError } from '../../src/core/Scene.js';
 import { SceneObject, placeChannels } from '../../src/core/SceneObject.js';
 import { ROTATION_MODES } from '../../src/core/types.js';
 import { worldMatrices } from '../../src/core/worldPose.js';
+import { ACTIONS } from '../../src/editor/actions.js';
 import { EditorSession } from '../../src/editor/EditorSession.js';
 import { readScene } from '../../src/io/readScene.js';
 import { writeScene } from '../../src/io/writeScene.js';
@@ -267,5 +268,57 @@ describe('the hierarchy', () => {
     expect(m[12]).toBeCloseTo(0, 12);
     expect(m[13]).toBeCloseTo(4, 12);
     expect(scene.removeObject.bind(scene, 1)).toThrow('Parent is the parent of Child');
+  });
+});
+
+describe('what follows a pose follows the world', () => {
+  /** A cart that drives along X over frames 0–10, a flag on it (1 up), and a camera that watches the flag. */
+  const cart = () => {
+    const scene = new Scene();
+    const drive = createChannel('TRANSLATE_X', [createKeyframe(10, 0, 0, { interpolation: 'LINEAR' }), createKeyframe(11, 10, 5, { interpolation: 'LINEAR' })], 'CONSTANT');
+    scene.insertObject(new SceneObject(1, 'Cube', { name: 'Cart' }, placeChannels('Cube', [drive])));
+    scene.insertObject(new SceneObject(2, 'Locator', { name: 'Flag', translation: { x: 0, y: 1, z: 0 }, parent: 1 }));
+    scene.insertObject(new SceneObject(3, 'Camera', { name: 'Watcher', translation: { x: 0, y: 1, z: 10 }, target: 2 }));
+    return scene;
+  };
+
+  it("a child's motion path is its world path, its parent's motion in it", () => {
+    const session = new EditorSession(cart());
+    session.motionPaths.setShown(true);
+    session.motionPaths.setRange({ kind: 'scene' });
+    session.select([2]);
+    const path = session.motionPaths.paths()[0]!;
+    // Frame 10 lies 10 frames into the path: the flag is over the cart, 5 along X.
+    const at = (frame: number) => Array.from(path.points.subarray((frame - path.start) * 3, (frame - path.start) * 3 + 3));
+    expect(at(0)).toEqual([0, 1, 0]);
+    expect(at(10)).toEqual([5, 1, 0]);
+  });
+
+  it("a camera aims at its target's world position, the target's parent's motion in it", () => {
+    const scene = cart();
+    const evaluator = new Evaluator(scene);
+    const values = new Float64Array(evaluator.outputLength);
+    evaluator.evaluate(10, values);
+    const m = worldMatrices(scene.objects, values, evaluator.objectOffsets, new Float64Array(48));
+    // −Z of the camera (its third column negated) points from (0, 1, 10) at (5, 1, 0).
+    const look = [-m[40]!, -m[41]!, -m[42]!];
+    const toward = [5, 0, -10].map((v) => v / Math.hypot(5, 0, 10));
+    look.forEach((v, i) => expect(v).toBeCloseTo(toward[i]!, 12));
+  });
+
+  it('Select Grouped selects the children, the immediate ones or the parent, the active object staying active', () => {
+    const session = new EditorSession(cart());
+    session.scene.insertObject(new SceneObject(4, 'Cube', { name: 'Pennant', parent: 2 }));
+    const run = (id: string) => ACTIONS.find((a) => a.id === id)!.run({ session } as never);
+    session.select([1]);
+    run('select-immediate-children');
+    expect(session.selection.all).toEqual([2, 1]);
+    session.select([1]);
+    run('select-children');
+    expect(new Set(session.selection.all)).toEqual(new Set([1, 2, 4]));
+    expect(session.selection.active).toBe(1);
+    session.select([4]);
+    run('select-parent');
+    expect(session.selection.all).toEqual([2, 4]);
   });
 });
