@@ -13,14 +13,13 @@ Run:  blender -b --factory-startup --python scripts/blender-hierarchy-reference.
 import json
 import math
 import os
-import random
 import sys
 
 import bpy
 from mathutils import Matrix
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from blender_fcurve import HANDLES, column_major, f32, fcurve, random_keys  # noqa: E402
+from blender_fcurve import HANDLES, column_major, f32, fcurve, random_keys, reference_arguments  # noqa: E402
 
 MODES = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX', 'QUATERNION']
 FRAMES = [f / 2 for f in range(-2, 81)]
@@ -42,13 +41,8 @@ def random_affine(rng):
 
 
 def main():
-    argv = sys.argv[sys.argv.index('--') + 1:] if '--' in sys.argv else []
-    out = argv[0]
-    count = int(argv[1]) if len(argv) > 1 else 40
-    rng = random.Random(int(argv[2]) if len(argv) > 2 else 2006)
+    out, count, rng = reference_arguments(40)
     scene = bpy.context.scene
-    for o in list(bpy.data.objects):
-        bpy.data.objects.remove(o)
 
     objects = []
     for n in range(count):

@@ -92,3 +92,18 @@ def fcurve(action, path, index, keys, extrapolation, factor):
 
 def column_major(m):
     return [m[r][c] for c in range(4) for r in range(4)]
+
+
+def reference_arguments(default_count):
+    """The script's arguments after `--`: the output path, how many objects (default_count), the random seed (2006);
+    the factory scene emptied of its objects."""
+    import random
+    import sys
+
+    import bpy
+    argv = sys.argv[sys.argv.index('--') + 1:] if '--' in sys.argv else []
+    count = int(argv[1]) if len(argv) > 1 else default_count
+    rng = random.Random(int(argv[2]) if len(argv) > 2 else 2006)
+    for o in list(bpy.data.objects):
+        bpy.data.objects.remove(o)
+    return argv[0], count, rng

@@ -1,8 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { Evaluator } from '../../src/core/Evaluator.js';
-import { worldMatrices } from '../../src/core/worldPose.js';
 import { readScene } from '../../src/io/readScene.js';
 import { writeScene } from '../../src/io/writeScene.js';
+import { worstMatrixDifference } from '../support/blender.js';
 import { hierarchyReference, hierarchyScene } from '../support/hierarchyReference.js';
 
 /**
@@ -30,23 +30,7 @@ describe('hierarchies match Blender 3.4', () => {
   });
 
   it('gives matrix_world within 1e-5 relative, from the file', () => {
-    const evaluator = new Evaluator(scene);
-    const values = new Float64Array(evaluator.outputLength);
-    const matrices = new Float64Array(scene.objects.length * 16);
-    let worst = 0;
-    data.frames.forEach((frame, f) => {
-      evaluator.evaluate(frame, values);
-      worldMatrices(scene.objects, values, evaluator.objectOffsets, matrices);
-      data.objects.forEach((o, i) => {
-        const expected = o.matrices[f]!;
-        const scale = Math.max(1, ...expected.map(Math.abs));
-        for (let k = 0; k < 16; k++) {
-          const error = Math.abs(matrices[i * 16 + k]! - expected[k]!) / scale;
-          worst = Math.max(worst, error);
-          if (error > 1e-5) throw new Error(`object o${i} at frame ${frame}, element ${k}: ${matrices[i * 16 + k]} against Blender's ${expected[k]}`);
-        }
-      });
-    });
+    const worst = worstMatrixDifference(scene, new Evaluator(scene), data.frames, data.objects.map((o) => o.matrices), (i) => `object o${i}`);
     expect(worst).toBeLessThan(1e-5);
   });
 });

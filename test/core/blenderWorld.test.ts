@@ -6,8 +6,7 @@ import { lensAngle } from '../../src/core/lens.js';
 import { Scene } from '../../src/core/Scene.js';
 import { SceneObject, placeChannels } from '../../src/core/SceneObject.js';
 import type { ChannelType, Extrapolation, RotationMode } from '../../src/core/types.js';
-import { worldMatrices } from '../../src/core/worldPose.js';
-import { type ReferenceKey, blenderReference, referenceKeyframe } from '../support/blender.js';
+import { type ReferenceKey, blenderReference, referenceKeyframe, worstMatrixDifference } from '../support/blender.js';
 
 /**
  * The one world pose against Blender's matrix_world, and a camera's view angle against Blender's `angle`, for the
@@ -65,22 +64,7 @@ describe('the world pose matches Blender 3.4', () => {
   });
 
   it('gives matrix_world within 1e-5 relative', () => {
-    const values = new Float64Array(evaluator.outputLength);
-    const matrices = new Float64Array(scene.objects.length * 16);
-    let worst = 0;
-    data.frames.forEach((frame, f) => {
-      evaluator.evaluate(frame, values);
-      worldMatrices(scene.objects, values, evaluator.objectOffsets, matrices);
-      data.objects.forEach((o, i) => {
-        const expected = o.matrices[f]!;
-        const scale = Math.max(1, ...expected.map(Math.abs));
-        for (let k = 0; k < 16; k++) {
-          const error = Math.abs(matrices[i * 16 + k]! - expected[k]!) / scale;
-          worst = Math.max(worst, error);
-          if (error > 1e-5) throw new Error(`object ${i} (${o.mode}) at frame ${frame}, element ${k}: ${matrices[i * 16 + k]} against Blender's ${expected[k]}`);
-        }
-      });
-    });
+    const worst = worstMatrixDifference(scene, evaluator, data.frames, data.objects.map((o) => o.matrices), (i) => `object ${i} (${data.objects[i]!.mode})`);
     expect(worst).toBeLessThan(1e-5);
   });
 

@@ -97,3 +97,13 @@ export async function graphPoint(page: Page, frame: number, value: number): Prom
   const [f0, f1, v0, v1] = (await canvas.getAttribute('data-view'))!.split(',').map(Number) as [number, number, number, number];
   return { x: box.x + ((frame - f0) / (f1 - f0)) * box.width, y: box.y + box.height - ((value - v0) / (v1 - v0)) * box.height };
 }
+
+/** Edit → Preferences…, the keymap chosen by its radio button, the dialog closed. */
+export async function chooseKeymap(page: Page, keymap: 'Maya' | 'Blender'): Promise<void> {
+  await page.getByRole('menuitem', { name: 'Edit' }).click();
+  await page.getByRole('menuitem', { name: 'Preferences…' }).click();
+  const dialog = page.getByRole('dialog', { name: 'Preferences' });
+  await dialog.getByRole('radio', { name: new RegExp(`^${keymap}`) }).check();
+  await dialog.getByRole('button', { name: 'Close' }).click();
+  await dialog.waitFor({ state: 'detached' });
+}

@@ -3,7 +3,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { ACTIONS, MENUS, inMenu, shortcutsOf, type AppContext } from '../../src/editor/actions.js';
 import type { Keymap } from '../../src/editor/keymap.js';
 import { ariaKeys } from '../../src/ui/components/ariaKeys.js';
-import { drag, pg, settle, startApp } from './app.js';
+import { chooseKeymap, drag, pg, settle, startApp } from './app.js';
 
 let app: Awaited<ReturnType<typeof startApp>>;
 beforeAll(async () => {
@@ -18,16 +18,6 @@ const FLOOR = 1;
 const BALL = 2;
 
 type Point = { x: number; y: number };
-
-/** Edit → Preferences…, the keymap chosen by its radio button, the dialog closed. */
-async function chooseKeymap(page: Page, keymap: 'Maya' | 'Blender'): Promise<void> {
-  await page.getByRole('menuitem', { name: 'Edit' }).click();
-  await page.getByRole('menuitem', { name: 'Preferences…' }).click();
-  const dialog = page.getByRole('dialog', { name: 'Preferences' });
-  await dialog.getByRole('radio', { name: new RegExp(`^${keymap}`) }).check();
-  await dialog.getByRole('button', { name: 'Close' }).click();
-  await dialog.waitFor({ state: 'detached' });
-}
 
 /** The editor in the Blender keymap, the pointer resting in the middle of the viewport. */
 async function blender(): Promise<Page> {

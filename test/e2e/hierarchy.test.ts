@@ -1,6 +1,6 @@
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { drag, pg, settle, startApp } from './app.js';
+import { chooseKeymap, drag, pg, settle, startApp } from './app.js';
 
 /**
  * Parenting with real input: Ctrl+P and Alt+P in both keymaps (the browser's print dialog never opening), Maya's P
@@ -35,15 +35,6 @@ const parentOf = async (page: Page, id: number) => {
 const largest = (a: number[], b: number[]) => Math.max(...a.map((x, i) => Math.abs(x - b[i]!)));
 const tree = (page: Page) => page.getByRole('tree', { name: 'Objects' });
 const row = (page: Page, name: string) => tree(page).getByRole('treeitem', { name: new RegExp(`${name}$`) });
-
-async function chooseKeymap(page: Page, keymap: 'Maya' | 'Blender'): Promise<void> {
-  await page.getByRole('menuitem', { name: 'Edit' }).click();
-  await page.getByRole('menuitem', { name: 'Preferences…' }).click();
-  const dialog = page.getByRole('dialog', { name: 'Preferences' });
-  await dialog.getByRole('radio', { name: new RegExp(`^${keymap}`) }).check();
-  await dialog.getByRole('button', { name: 'Close' }).click();
-  await dialog.waitFor({ state: 'detached' });
-}
 
 /** The scene opened, the wheel then the car selected in the outliner (the car active: the parent), keys counted. */
 async function open(keymap: 'Maya' | 'Blender'): Promise<Page> {

@@ -1,5 +1,8 @@
 import { type Keyframe, createKeyframe } from '../../src/core/Keyframe.js';
+import type { Evaluator } from '../../src/core/Evaluator.js';
+import type { Scene } from '../../src/core/Scene.js';
 import type { Easing, HandleType, Interpolation } from '../../src/core/types.js';
+import { worldMatrices } from '../../src/core/worldPose.js';
 import { execFileSync } from 'node:child_process';
 import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -80,4 +83,35 @@ export function referenceKeyframe(id: number, k: ReferenceKey): Keyframe {
     inTangent: { x: k.inTangent[0], y: k.inTangent[1] },
     outTangent: { x: k.outTangent[0], y: k.outTangent[1] },
   });
+}
+
+/**
+ * The largest difference of the world pose from Blender's matrix_world over the reference's frames, relative to the
+ * larger of 1 and each matrix's largest entry: object i of the scene against `expected[i][f]` at frame `frames[f]`.
+ * Throws, naming the object, frame and element, at the first difference above 1e-5.
+ */
+export function worstMatrixDifference(
+  scene: Scene,
+  evaluator: Evaluator,
+  frames: readonly number[],
+  expected: readonly (readonly number[][])[],
+  name: (i: number) => string,
+): number {
+  const values = new Float64Array(evaluator.outputLength);
+  const matrices = new Float64Array(scene.objects.length * 16);
+  let worst = 0;
+  frames.forEach((frame, f) => {
+    evaluator.evaluate(frame, values);
+    worldMatrices(scene.objects, values, evaluator.objectOffsets, matrices);
+    expected.forEach((perFrame, i) => {
+      const theirs = perFrame[f]!;
+      const scale = Math.max(1, ...theirs.map(Math.abs));
+      for (let k = 0; k < 16; k++) {
+        const error = Math.abs(matrices[i * 16 + k]! - theirs[k]!) / scale;
+        worst = Math.max(worst, error);
+        if (error > 1e-5) throw new Error(`${name(i)} at frame ${frame}, element ${k}: ${matrices[i * 16 + k]} against Blender's ${theirs[k]}`);
+      }
+    });
+  });
+  return worst;
 }
