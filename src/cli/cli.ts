@@ -14,7 +14,7 @@ import { SceneFileError } from '../io/SceneFileError.js';
 import { writeScene } from '../io/writeScene.js';
 import { objectId, parseWholeNumber } from './arguments.js';
 import { exportGltfFile } from './exportGltfFile.js';
-import { readFileLimited } from './files.js';
+import { isStandardOutput, readFileLimited } from './files.js';
 import { planRender, renderScene } from './render.js';
 import { RenderProgress } from './RenderProgress.js';
 import { InputError } from './InputError.js';
@@ -132,7 +132,8 @@ export async function main(argv: string[], out: Output = writeStdout, errors: Ou
     }
     case 'convert':
       await saveSceneFile(load(input), output);
-      out(`${input} → ${output}\n`);
+      // The file itself may be what standard output carries.
+      if (!isStandardOutput(output)) out(`${input} → ${output}\n`);
       return 0;
     case 'retime': {
       const { scale, about, fps, object } = values;
@@ -141,7 +142,7 @@ export async function main(argv: string[], out: Output = writeStdout, errors: Ou
       const scene = load(input);
       const done = fps !== undefined ? convertSceneFrameRate(scene, fps) : scaleSceneKeys(scene, scale!, about, object);
       await saveSceneFile(scene, output);
-      out(`${input} → ${output}: ${done}\n`);
+      if (!isStandardOutput(output)) out(`${input} → ${output}: ${done}\n`);
       return 0;
     }
     case 'export': {

@@ -1,4 +1,6 @@
+import { createHash, randomBytes } from 'node:crypto';
 import {
+  type Stats,
   closeSync,
   constants,
   fchmodSync,
@@ -8,13 +10,15 @@ import {
   readSync,
   readdirSync,
   readlinkSync,
+  realpathSync,
   renameSync,
   rmSync,
+  statSync,
   writeSync,
 } from 'node:fs';
 import { type FileHandle, open } from 'node:fs/promises';
 import { constants as os } from 'node:os';
-import { basename, dirname, join, resolve } from 'node:path';
+import { basename, dirname, isAbsolute, join, resolve, sep } from 'node:path';
 import { InputError } from './InputError.js';
 
 /**
@@ -75,30 +79,78 @@ export function readFileLimited(path: string, maxBytes: number): Uint8Array {
   }
 }
 
-/** Where replacing `path` writes: the file a symbolic link points to (the link stays a link), and its mode if it exists. */
-function replacedFile(path: string): { target: string; mode: number | null } {
-  let target = resolve(path);
-  // Follow links one at a time, so that a dangling link is followed to where its file is to be.
+/**
+ * Where replacing `path` writes. A regular file (through any symbolic links) is replaced where the kernel resolves
+ * it, not where its text would lead (`sub/../scene.xml` with `sub` a link is in the folder `sub` points to), and
+ * keeps its mode; a link stays a link. A dangling link is followed to where its file is to be. A pipe or a
+ * character device (a FIFO, /dev/stdout, /dev/null) is written into, never replaced by a file; anything else that
+ * is not a regular file is refused.
+ */
+function replacedFile(path: string): { target: string; mode: number | null; inPlace: boolean } {
+  if (STDOUT.has(path)) return { target: path, mode: null, inPlace: true };
+  let existing: Stats | null = null;
+  try {
+    existing = statSync(path);
+  } catch (error) {
+    if ((error as NodeJS.ErrnoException).code !== 'ENOENT') throw new InputError(`${path}: cannot be written: ${systemReason(error)}`);
+  }
+  if (existing !== null) {
+    if (existing.isFIFO() || existing.isCharacterDevice()) return { target: path, mode: null, inPlace: true };
+    if (!existing.isFile()) throw new InputError(`${path}: cannot be written: it is ${kindOf(existing)}, not a regular file`);
+    return { target: realpathSync.native(path), mode: existing.mode & 0o7777, inPlace: false };
+  }
+  // Nothing there yet: the folder as the kernel resolves it, then the links of the last part one at a time, each
+  // relative to the folder it is in, as the kernel reads them.
+  let target = isAbsolute(path) ? path : `${process.cwd()}${sep}${path}`;
   for (let hops = 0; hops < 40; hops++) {
+    let folder: string;
+    try {
+      folder = realpathSync.native(dirname(target));
+    } catch (error) {
+      throw new InputError(`${path}: cannot be written: ${systemReason(error)}`);
+    }
+    target = join(folder, basename(target));
     let link;
     try {
       link = lstatSync(target);
     } catch {
-      return { target, mode: null };
+      return { target, mode: null, inPlace: false };
     }
-    if (!link.isSymbolicLink()) return { target, mode: link.mode & 0o7777 };
-    target = resolve(dirname(target), readlinkSync(target));
+    if (!link.isSymbolicLink()) return { target, mode: link.mode & 0o7777, inPlace: false };
+    const to = readlinkSync(target);
+    target = isAbsolute(to) ? to : `${folder}${sep}${to}`;
   }
   throw new InputError(`${path}: cannot be written: too many levels of symbolic links`);
 }
 
-/** The file written beside `target` until it is complete: short, whatever the target's name, so it never is too long. */
-function partialName(target: string, pid: number | string = process.pid): string {
-  return join(dirname(target), `.${basename(target).slice(0, 64)}.${pid}.partial`);
+/** The names of this process's standard output: written to as it is (a pipe, a socket, a terminal or a file). */
+const STDOUT = new Set(['-', '/dev/stdout', '/dev/fd/1', '/proc/self/fd/1']);
+
+/** Whether an output path names standard output ("-", /dev/stdout): written synchronously, through descriptor 1. */
+export function isStandardOutput(path: string): boolean {
+  return STDOUT.has(path);
 }
 
+function kindOf(stats: Stats): string {
+  return stats.isDirectory() ? 'a directory' : stats.isSocket() ? 'a socket' : stats.isBlockDevice() ? 'a block device' : 'no file';
+}
+
+/**
+ * The file written beside `target` until it is complete. Its name holds the target's (cut, with a hash of the whole
+ * so that two long names never share one), the process id and a random part: two processes of one id (each PID 1 of
+ * its container, on a farm's shared folder) never meet.
+ */
+export function partialName(target: string, pid: number | string = `${process.pid}-${RUN}`): string {
+  const name = basename(target);
+  const shown = name.length <= 64 ? name : `${name.slice(0, 40)}~${createHash('sha256').update(name).digest('hex').slice(0, 16)}`;
+  return join(dirname(target), `.${shown}.${pid}.partial`);
+}
+
+/** This run's random part of its partial files' names. */
+const RUN = randomBytes(4).toString('hex');
+
 /** A partial file's name with its process id taken out, as it is for whatever process wrote it. */
-const anyPid = (name: string) => name.replace(/\.\d+\.partial$/, '.*.partial');
+const anyPid = (name: string) => name.replace(/\.\d+(?:-[0-9a-f]+)?\.partial$/, '.*.partial');
 
 /**
  * Removes the partial files that writes of `paths` left behind when they were killed without warning (SIGKILL, a lost
@@ -134,7 +186,10 @@ const partialMode = (mode: number | null) => (mode === null ? 0o666 : 0o600);
  * it writes, Ctrl+C (SIGINT) and SIGTERM remove the partial file and exit, with 130 and 143 as a shell reports them.
  */
 export async function replaceFile(path: string, write: (file: FileHandle) => Promise<void>): Promise<void> {
-  const { target, mode } = replacedFile(path);
+  const { target, mode, inPlace } = replacedFile(path);
+  if (inPlace) return writeInPlace(path, target, write);
+  // What a run killed without warning left of this file is stale: no run of this one is writing it.
+  removeLeftPartials([target]);
   const partial = partialName(target);
   const interrupted = (signal: NodeJS.Signals) => {
     rmSync(partial, { force: true });
@@ -161,9 +216,38 @@ export async function replaceFile(path: string, write: (file: FileHandle) => Pro
   }
 }
 
+/** Writes into a pipe or a device (a FIFO, /dev/stdout): there is no file to replace, and nothing to leave half. */
+async function writeInPlace(path: string, target: string, write: (file: FileHandle) => Promise<void>): Promise<void> {
+  let file: FileHandle | null = null;
+  try {
+    file = await open(target, 'w');
+    await write(file);
+  } catch (error) {
+    if (error instanceof InputError) throw error;
+    throw new InputError(`${path}: cannot be written: ${systemReason(error)}`);
+  } finally {
+    await file?.close().catch(() => {});
+  }
+}
+
 /** replaceFile for library callers that write synchronously (no signal is handled while it runs). */
 export function replaceFileSync(path: string, write: (fd: number) => void): void {
-  const { target, mode } = replacedFile(path);
+  const { target, mode, inPlace } = replacedFile(path);
+  if (inPlace) {
+    // Standard output is written through the descriptor the process has (a socket cannot be opened by its name).
+    const stdout = STDOUT.has(target);
+    let fd: number | null = null;
+    try {
+      fd = stdout ? 1 : openSync(target, 'w');
+      write(fd);
+    } catch (error) {
+      throw new InputError(`${path}: cannot be written: ${systemReason(error)}`);
+    } finally {
+      if (fd !== null && !stdout) closeSync(fd);
+    }
+    return;
+  }
+  removeLeftPartials([target]);
   const partial = partialName(target);
   let fd: number | null = null;
   try {

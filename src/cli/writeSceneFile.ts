@@ -1,6 +1,6 @@
 import type { Scene } from '../core/Scene.js';
 import { sceneChunks } from '../io/writeScene.js';
-import { replaceFile, replaceFileSync, writeAllSync } from './files.js';
+import { isStandardOutput, replaceFile, replaceFileSync, writeAllSync } from './files.js';
 
 /** What a save writes at a time; it holds any chunk of sceneChunks (MAX_CHUNK_CHARACTERS, at most 3 bytes each). */
 const BUFFER_BYTES = 1 << 20;
@@ -44,6 +44,7 @@ export function writeSceneFile(scene: Scene, path: string): number {
  * the save and remove the partial file (see replaceFile).
  */
 export async function saveSceneFile(scene: Scene, path: string): Promise<number> {
+  if (isStandardOutput(path)) return writeSceneFile(scene, path);
   let total = 0;
   await replaceFile(path, async (file) => {
     for (const block of sceneBlocks(scene)) {
