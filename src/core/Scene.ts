@@ -77,11 +77,14 @@ export class Scene {
   }
 
   allocateId(): number {
+    // Past 2^53 − 1, ids would collide (2^53 + 1 is 2^53 in a double) and files would not read back.
+    if (this.nextFreeId > Number.MAX_SAFE_INTEGER) throw new SceneError('the scene has used every id there is');
     return this.nextFreeId++;
   }
 
   /** Makes sure ids up to `id` are never handed out again (after loading, or when a command restores an id). */
   reserveId(id: number): void {
+    if (!Number.isSafeInteger(id) || id < 0) throw new SceneError(`id ${id} is not a whole number from 1 to ${Number.MAX_SAFE_INTEGER}`);
     if (id >= this.nextFreeId) this.nextFreeId = id + 1;
   }
 

@@ -26,6 +26,7 @@ export const MIN_SPAN = (2 * MAX_FRAME) / MAX_VALUE;
 /** The longest name of an object, in UTF-16 units (Blender's names hold 63 bytes). */
 export const MAX_NAME_LENGTH = 256;
 
+
 /** Why a frame cannot be a key's or the scene's, or null when it can. */
 export function frameProblem(what: string, frame: number): string | null {
   if (!Number.isFinite(frame)) return `${what} ${frame} is not a finite number`;

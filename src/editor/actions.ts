@@ -265,8 +265,8 @@ function transform(kind: TransformKind, label: string, key: string): Action {
   };
 }
 
-/** Runs a hierarchy edit; a refusal (a loop, a parent scaled to nothing) is said in a dialog and changes nothing. */
-export function relate(app: AppContext, title: string, edit: () => void): void {
+/** Runs an edit; a refusal (a loop of parents, no ids left) is said in a dialog and changes nothing. */
+export function tryEdit(app: AppContext, title: string, edit: () => void): void {
   try {
     edit();
   } catch (error) {
@@ -286,7 +286,7 @@ function parentTo(mode: ParentMode, label: string, extra: Partial<Action> = {}):
     menu: 'Edit',
     run: (app) => {
       const { session } = app;
-      relate(app, 'Not parented', () => session.parent(session.selection.all, session.selection.active!, mode));
+      tryEdit(app, 'Not parented', () => session.parent(session.selection.all, session.selection.active!, mode));
     },
     enabled: canParent,
     ...extra,
@@ -299,7 +299,7 @@ function clearParent(mode: ClearParentMode, label: string, extra: Partial<Action
     id: `clear-parent${mode === 'clear' ? '' : `-${mode}`}`,
     label,
     menu: 'Edit',
-    run: (app) => relate(app, 'Parent not cleared', () => app.session.clearParent(app.session.selection.all, mode)),
+    run: (app) => tryEdit(app, 'Parent not cleared', () => app.session.clearParent(app.session.selection.all, mode)),
     enabled: hasParented,
     ...extra,
   };
@@ -395,11 +395,13 @@ export const ACTIONS: Action[] = [
     label: 'Duplicate',
     menu: 'Edit',
     shortcuts: ['Shift+D', 'Ctrl+D'],
-    run: ({ session }) => {
-      const command = new DuplicateObjectsCommand(session.scene, session.selection.all);
-      session.execute(command);
-      session.select(command.objectIds);
-    },
+    run: (app) =>
+      tryEdit(app, 'Not duplicated', () => {
+        const { session } = app;
+        const command = new DuplicateObjectsCommand(session.scene, session.selection.all);
+        session.execute(command);
+        session.select(command.objectIds);
+      }),
     enabled: hasSelection,
   },
   {

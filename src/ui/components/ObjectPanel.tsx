@@ -5,7 +5,7 @@ import { kind } from '../../core/kinds.js';
 import { type PropertyDefinition, clampToProperty } from '../../core/properties.js';
 import type { ObjectProperties, SceneObject } from '../../core/SceneObject.js';
 import { ROTATION_MODES, type RotationMode, type Vec3 } from '../../core/types.js';
-import { type AppContext, CONTEXT_MENUS, relate } from '../../editor/actions.js';
+import { type AppContext, CONTEXT_MENUS, tryEdit } from '../../editor/actions.js';
 import type { EditDrag } from '../../editor/EditDrag.js';
 import type { EditorSession } from '../../editor/EditorSession.js';
 import { propertyChannels, shownProperties } from '../../editor/shownProperties.js';
@@ -60,7 +60,7 @@ function Outliner({ app, renaming, onRename }: { app: AppContext; renaming: numb
           e.preventDefault();
           const ids = dragged.current?.filter((id) => session.scene.object(id)?.parent != null) ?? [];
           dragged.current = null;
-          if (ids.length > 0) relate(app, 'Parent not cleared', () => session.clearParent(ids, 'keep-transform'));
+          if (ids.length > 0) tryEdit(app, 'Parent not cleared', () => session.clearParent(ids, 'keep-transform'));
         }}
       >
         {rows.map(({ object: o, depth, children }) => (
@@ -84,7 +84,7 @@ function Outliner({ app, renaming, onRename }: { app: AppContext; renaming: numb
               e.stopPropagation();
               const ids = dragged.current?.filter((id) => id !== o.id) ?? [];
               dragged.current = null;
-              if (ids.length > 0) relate(app, 'Not parented', () => session.parent(ids, o.id, 'keep-transform'));
+              if (ids.length > 0) tryEdit(app, 'Not parented', () => session.parent(ids, o.id, 'keep-transform'));
             }}
             onClick={(e) => session.select([o.id], e.shiftKey ? 'toggle' : 'replace')}
             onDoubleClick={() => onRename(o.id)}
@@ -256,7 +256,7 @@ function ParentRow({ app, object }: { app: AppContext; object: SceneObject }) {
         value={object.parent ?? ''}
         onChange={(e) => {
           const value = e.target.value;
-          relate(app, 'Not parented', () => (value === '' ? session.clearParent([object.id], 'keep-transform') : session.parent([object.id], Number(value), 'keep-transform')));
+          tryEdit(app, 'Not parented', () => (value === '' ? session.clearParent([object.id], 'keep-transform') : session.parent([object.id], Number(value), 'keep-transform')));
         }}
       >
         <option value="">none</option>
