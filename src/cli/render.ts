@@ -1,5 +1,5 @@
 import { existsSync, mkdirSync } from 'node:fs';
-import { basename, dirname, extname, join } from 'node:path';
+import { basename, dirname, extname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import type { Browser, Page } from 'playwright-core';
 import { type RenderSettings, sceneCameras } from '../core/RenderSettings.js';
@@ -60,7 +60,8 @@ export function planRender(scene: Scene, input: string, options: RenderOptions, 
   if (!/\.png$/i.test(pattern)) throw new InputError(`--output must name .png files, not "${pattern}"`);
   const files = new Map<string, number>();
   for (const frame of all) {
-    const file = outputPath(pattern, frame);
+    // Compared as paths, not as text: o/0001/../x.png and o/0002/../x.png are one file.
+    const file = resolve(outputPath(pattern, frame));
     const other = files.get(file);
     if (other !== undefined && other !== frame) throw new InputError(`--output "${pattern}" names frames ${other} and ${frame} both ${file}`);
     files.set(file, frame);

@@ -74,6 +74,8 @@ describe('render on a farm', () => {
     [['--size', '640-480'], /--size wants WIDTHxHEIGHT/],
     [['--size', '8x8'], /render width must be a whole number of pixels from 16/],
     [['--output', 'out/ball.png'], /has no place for the frame number/],
+    // The number in a folder that '..' leaves: every frame would be one file.
+    [['--output', 'o/####/../x.png'], /--output "o\/####\/..\/x.png" names frames 0 and 1 both .*o\/x.png/],
     [['--video', 'out/ball.avi'], /--video writes \.mp4 \(H\.264\) or \.webm \(VP9\), not "ball\.avi"/],
     [['--video', 'out/ball.mp4', '--chunk-size', '4'], /--video takes no --chunk-size: a video is one file/],
     [['--video', 'out/ball.mp4', '--frames', '1-10x2'], /--video renders frames that follow one another \(such as 1-5\), not "1-10x2"/],
