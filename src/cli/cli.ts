@@ -8,13 +8,14 @@ import { kindChannels } from '../core/kinds.js';
 import { isEased } from '../core/types.js';
 import { worldMatrices } from '../core/worldPose.js';
 import { frameProblem } from '../core/limits.js';
+import { printable } from '../core/printable.js';
 import { DEFAULT_MAX_BYTES } from '../io/fileFormat.js';
 import { readSceneBytes } from '../io/readScene.js';
 import { SceneFileError } from '../io/SceneFileError.js';
 import { writeScene } from '../io/writeScene.js';
 import { objectId, parseWholeNumber } from './arguments.js';
 import { exportGltfFile } from './exportGltfFile.js';
-import { isStandardOutput, readFileLimited } from './files.js';
+import { isStandardOutput, isSystemError, readFileLimited, systemReason } from './files.js';
 import { planRender, renderScene } from './render.js';
 import { RenderProgress } from './RenderProgress.js';
 import { InputError } from './InputError.js';
@@ -67,6 +68,15 @@ const FILES: Record<string, { readonly names: string; readonly min: number; read
  * Runs the command; resolves to its exit code. Throws UsageError for a mistake in how it is called and InputError
  * (or the scene's ChannelError and SceneError) for input it cannot use; `errors` hears the files validate refuses.
  */
+/**
+ * A failure as the command says it: InputError, ChannelError and SceneError say what and where, anything else as the
+ * system says it; on one line of at most 500 characters, with nothing a terminal would obey (printable).
+ */
+export function failureLine(error: unknown): string {
+  const message = isSystemError(error) ? systemReason(error) : error instanceof Error ? error.message : String(error);
+  return printable(message);
+}
+
 export async function main(argv: string[], out: Output = writeStdout, errors: Output = (t) => process.stderr.write(t)): Promise<number> {
   const { values, positionals } = parseArgs({
     args: argv,
@@ -231,7 +241,7 @@ function info(scene: Scene): string {
   const lines = [summary(scene)];
   for (const o of scene.objects) {
     const target = o.target === null ? '' : `, looks at ${o.target}`;
-    lines.push(`${o.id} ${o.type} "${o.name}"${o.visible ? '' : ' (hidden)'}${target}`);
+    lines.push(`${o.id} ${o.type} "${printable(o.name, 300)}"${o.visible ? '' : ' (hidden)'}${target}`);
     for (const c of o.channels) {
       if (c.keyCount === 0) continue;
       lines.push(`  ${c.type.padEnd(12)} ${c.keyCount} keys, frames ${c.frame(0)}..${c.frame(c.keyCount - 1)}${easingInfo(c)}${cyclesInfo(c)}`);

@@ -1,6 +1,5 @@
 #!/usr/bin/env node
-import { main, UsageError, USAGE } from './cli.js';
-import { isSystemError, systemReason } from './files.js';
+import { failureLine, main, UsageError, USAGE } from './cli.js';
 
 /**
  * Runs the command. Every failure is one line on stderr and exit 1 (2 for a mistake in how the command is called):
@@ -13,15 +12,13 @@ async function run(): Promise<void> {
     process.exitCode = await main(process.argv.slice(2));
   } catch (error) {
     if (error instanceof UsageError || (error as { code?: string }).code?.startsWith('ERR_PARSE_ARGS')) {
-      process.stderr.write(`${(error as Error).message}\n${USAGE}\n`);
+      process.stderr.write(`${failureLine(error)}\n${USAGE}\n`);
       process.exitCode = 2;
     } else if ((error as NodeJS.ErrnoException).code === 'EPIPE') {
       // As a program that SIGPIPE ends (Node ignores the signal).
       process.exitCode = 141;
     } else {
-      // InputError, ChannelError and SceneError say what and where; anything else is said as the system says it.
-      const message = isSystemError(error) ? systemReason(error) : error instanceof Error ? error.message : String(error);
-      process.stderr.write(`${message.split('\n')[0]}\n`);
+      process.stderr.write(`${failureLine(error)}\n`);
       process.exitCode = 1;
     }
   }

@@ -263,7 +263,7 @@ class SceneFileReader {
     const parent = this.stack[this.depth]!;
     const child = parent.rule.children.get(name);
     if (child === undefined) {
-      if (!RULES.has(name)) this.fail(`unknown element <${name}>`, this.parser.line, name);
+      if (!RULES.has(name)) this.fail(`unknown element <${shortName(name)}>`, this.parser.line, shortName(name));
       const where = parent.rule.name ? `<${parent.rule.name}>` : 'the document';
       this.fail(`<${name}> is not allowed inside ${where}`, this.parser.line, name);
     }
@@ -349,7 +349,7 @@ class SceneFileReader {
     for (const name of rule.attributes) if (attributes[name] !== undefined) known++;
     if (known === count) return;
     for (const name in attributes) {
-      if (!rule.attributes.includes(name)) this.fail(`unknown attribute ${name}`);
+      if (!rule.attributes.includes(name)) this.fail(`unknown attribute ${shortName(name)}`);
     }
   }
 
@@ -653,6 +653,11 @@ class SceneFileReader {
     }
     return scene;
   }
+}
+
+/** A name of the file's as a message shows it: its first 40 characters, as values are shown. */
+function shortName(name: string): string {
+  return name.length <= 40 ? name : `${name.slice(0, 40)}…`;
 }
 
 /**

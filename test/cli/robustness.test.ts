@@ -65,7 +65,7 @@ describe('the command line on hostile input and output (finding 8)', () => {
     expectOneLine(run(['info', join(dir, 'missing.apg.xml')]), /missing\.apg\.xml: cannot be read: no such file or directory \(ENOENT\)\n$/);
     expectOneLine(run(['info', join(BALL, 'inside')]), /inside: cannot be read: not a directory \(ENOTDIR\)\n$/);
     expectOneLine(run(['convert', BALL, join(dir, 'no-folder', 'out.apg.xml')]), /out\.apg\.xml: cannot be written: no such file or directory \(ENOENT\)\n$/);
-    expectOneLine(run(['convert', BALL, join(dir, 'a-directory')]), /a-directory: cannot be written: .*\((EISDIR|EEXIST|ENOTEMPTY)\)\n$/);
+    expectOneLine(run(['convert', BALL, join(dir, 'a-directory')]), /a-directory: cannot be written: it is a directory, not a regular file\n$/);
     const long = join(dir, `${'n'.repeat(300)}.apg.xml`);
     expectOneLine(run(['convert', BALL, long]), /cannot be written: name too long \(ENAMETOOLONG\)\n$/);
     // A name just within the system's 255 bytes is written, though its partial file would be longer than that.

@@ -81,14 +81,15 @@ describe('inserting a key on a curve', () => {
         const scale = Math.max(1, ...specs.map((s) => Math.abs(s.value)), ...specs.flatMap((s) => s.t.map(Math.abs)));
         // Between the first and the last key. (Beyond them a LINEAR end key follows the chord to its neighbour, as in
         // Blender, and a new neighbour changes that chord.)
-        // Both curves are evaluated to about 1e-9 frames, which on a steep part is the slope times that in value.
+        // Both curves are evaluated to about 1e-9 frames, which on a steep part is the slope times that in value; each
+        // of the two may be off by that, so they differ by up to twice it.
         for (let i = 0; i <= 50; i++) {
           const f = (i / 50) * (keys.length - 1) * 10;
           const value = before.evaluateChannel(1, 'TRANSLATE_X', f);
           // The steeper one-sided slope: at a key, or where a segment turns sharply, the central one is too flat.
           const at = (g: number) => before.evaluateChannel(1, 'TRANSLATE_X', g);
           const slope = Math.max(Math.abs(at(f + 1e-4) - value), Math.abs(value - at(f - 1e-4))) / 1e-4;
-          expect(Math.abs(after.evaluateChannel(1, 'TRANSLATE_X', f) - value)).toBeLessThan(1e-9 * scale * (1 + slope));
+          expect(Math.abs(after.evaluateChannel(1, 'TRANSLATE_X', f) - value)).toBeLessThan(2e-9 * scale * (1 + slope));
         }
       }),
       { numRuns: 500 },
