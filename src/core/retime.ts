@@ -1,6 +1,6 @@
 import { type Channel, ChannelError, withKeys } from './Channel.js';
 import type { Keyframe } from './Keyframe.js';
-import { MAX_FRAME } from './limits.js';
+import { MAX_FRAME, frameProblem } from './limits.js';
 
 /**
  * Retiming: edits that move keys in time only, keeping their values, so that an animation plays later, faster or
@@ -30,13 +30,42 @@ export function moveKeysInTime(channel: Channel, ids: RetimedKeys, offset: numbe
 export function scaleKeysInTime(channel: Channel, ids: RetimedKeys, factor: number, about: number): Channel {
   checkTimeScale(factor);
   checkFrames('the frame to scale about', about);
+  // About a frame beyond Blender's range, frame − about leaves the key's own digits behind.
+  const problem = frameProblem('the frame to scale about', about);
+  if (problem !== null) throw new ChannelError(problem);
+  // A scale of 1 moves nothing, exactly.
+  if (factor === 1) return channel;
   return retimeKeys(channel, ids, (key) => ({
     ...key,
-    frame: about + (key.frame - about) * factor,
+    frame: scaledFrame(key.frame, about, factor),
     inTangent: { x: key.inTangent.x * factor, y: key.inTangent.y },
     outTangent: { x: key.outTangent.x * factor, y: key.outTangent.y },
     period: key.period * factor,
   }));
+}
+
+/**
+ * about + (frame − about) · factor, rounded once rather than three times: the difference and the product are taken
+ * with their rounding errors (Knuth's two-sum, Dekker's two-product), which are added back at the end.
+ */
+export function scaledFrame(frame: number, about: number, factor: number): number {
+  // frame − about = d + e exactly.
+  const d = frame - about;
+  const z = d - frame;
+  const e = frame - (d - z) + (-about - z);
+  // d · factor = p + q exactly.
+  const p = d * factor;
+  const [dh, dl] = split(d);
+  const [fh, fl] = split(factor);
+  const q = dh * fh - p + dh * fl + dl * fh + dl * fl;
+  return about + p + (q + e * factor);
+}
+
+/** A double as two halves of 26 bits whose products are exact (Veltkamp's split). */
+function split(x: number): [number, number] {
+  const c = 134217729 * x; // 2^27 + 1
+  const high = c - (c - x);
+  return [high, x - high];
 }
 
 /** Refuses a time scale that is not a positive finite number (0 would put all keys on one frame). */

@@ -14,7 +14,7 @@ import { Evaluator } from '../../src/core/Evaluator.js';
 import { SOLVE_TOLERANCE } from '../../src/core/Segment.js';
 import { History } from '../../src/core/History.js';
 import { type Keyframe, createKeyframe } from '../../src/core/Keyframe.js';
-import { MAX_FRAME, insertTime, moveKeysInTime, scaleKeysInTime } from '../../src/core/retime.js';
+import { MAX_FRAME, insertTime, moveKeysInTime, scaleKeysInTime, scaledFrame } from '../../src/core/retime.js';
 import { Scene, SceneError } from '../../src/core/Scene.js';
 import { SceneObject } from '../../src/core/SceneObject.js';
 import {
@@ -508,5 +508,47 @@ describe('scaling in time matches Blender 3.4 (keys and handles scaled, fcurve.u
       });
     });
     expect(compared).toBeGreaterThan(15_000);
+  });
+});
+
+describe('scaling about a frame is exact (issue 27, finding 15)', () => {
+  /** A double of at least 2^-148 (or 0) as an exact fraction: its numerator over 2^200. */
+  const exact = (x: number): bigint => {
+    const view = new DataView(new ArrayBuffer(8));
+    view.setFloat64(0, x);
+    const bits = view.getBigUint64(0);
+    const exponent = Number((bits >> 52n) & 0x7ffn);
+    const mantissa = (bits & ((1n << 52n) - 1n)) | (exponent === 0 ? 0n : 1n << 52n);
+    const shift = BigInt(Math.max(exponent, 1) - 1075 + 200);
+    return (x < 0 ? -1n : 1n) * (mantissa << shift);
+  };
+  const SCALE = 1n << 200n;
+  const ulp = (x: number) => {
+    const view = new DataView(new ArrayBuffer(8));
+    view.setFloat64(0, Math.abs(x));
+    view.setBigUint64(0, view.getBigUint64(0) + 1n);
+    return view.getFloat64(0) - Math.abs(x);
+  };
+
+  it('gives about + (frame − about) · factor within an ulp of its exact value, where three roundings gave thousands', () => {
+    // Frames in 1/1024ths, as a mouse places them: far from the smallest doubles, where every sum rounds anyway.
+    const frame = fc.integer({ min: -MAX_FRAME * 1024, max: MAX_FRAME * 1024 }).map((k) => k / 1024);
+    fc.assert(
+      fc.property(frame, frame, fc.double({ min: 0.5, max: 2, noNaN: true }), (f, about, factor) => {
+        // The exact result times 2^400, then rounded once to a double.
+        const value = exact(about) * SCALE + (exact(f) - exact(about)) * exact(factor);
+        const expected = Number(value / SCALE) / 2 ** 200;
+        const ours = scaledFrame(f, about, factor);
+        expect(Math.abs(ours - expected)).toBeLessThanOrEqual(ulp(expected));
+      }),
+      { numRuns: 2000 },
+    );
+  });
+
+  it('moves nothing at a scale of 1, about any frame, and refuses to scale about one beyond Blender’s range', () => {
+    const channel = createChannel('TRANSLATE_X', [createKeyframe(1, 10.3, 0), createKeyframe(2, 37, 1), createKeyframe(3, 1000, 2)], 'CONSTANT');
+    expect(scaleKeysInTime(channel, 'all', 1, 1_048_574).keys.map((k) => k.frame)).toEqual([10.3, 37, 1000]);
+    expect(scaleKeysInTime(channel, 'all', 1.0000001, 1_048_574).keys[0]!.frame).toBeCloseTo(10.3 + (10.3 - 1_048_574) * 1e-7, 9);
+    expect(() => scaleKeysInTime(channel, 'all', 1, 1e17)).toThrow(/the frame to scale about 100000000000000000 lies beyond Blender's frame range/);
   });
 });
