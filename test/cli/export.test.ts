@@ -57,7 +57,10 @@ describe('animation-playground export', () => {
 
   it('refuses an empty range, a bad range, a bad extension and an unwritable output in one line, leaving no file', () => {
     const cases: [string[], RegExp][] = [
-      [['--frames', '10:5'], /^the frame range 10:5 is empty: END must be at least START\n$/],
+      [['--frames', '10:5'], /^the frame range 10:5 is empty: END must be after START\n$/],
+      // One frame would make samplers of one sample, which the validator refuses; eleven million, more than is written.
+      [['--frames=5:5'], /^the frame range 5:5 holds one frame: END must be after START\n$/],
+      [['--frames=0:11500000'], /^frames 0:11500000 with 0 subframes take 11500002 samples a track, more than the 1000000 a file holds here\n$/],
       [['--frames', 'ten'], /^--frames wants START:END, not "ten"\n$/],
       [['--subframes', '99'], /^subframes must be a whole number from 0 to 15, not 99\n$/],
     ];
@@ -69,6 +72,12 @@ describe('animation-playground export', () => {
     expect(run('export', BALL, join(dir, 'scene.obj')).stderr).toBe('export writes .glb or .gltf, not "scene.obj"\n');
     const r = run('export', BALL, join(dir, 'missing-folder', 'x.glb'));
     expect([r.code, r.stderr]).toEqual([1, `${join(dir, 'missing-folder', 'x.glb')}: cannot be written: no such file or directory (ENOENT)\n`]);
+    // A rate that validate takes, whose samples no 32-bit time tells apart.
+    const fast = join(dir, 'fast.apg.xml');
+    writeFileSync(fast, readFileSync(BALL, 'utf8').replace(/FramesPerSecond="[^"]*"/, 'FramesPerSecond="1e300"'));
+    expect(run('validate', fast).code).toBe(0);
+    const refused = run('export', fast, join(dir, 'refused.glb'));
+    expect([refused.code, refused.stderr]).toEqual([1, 'at 1e+300 frames a second, the samples of frames 0:48 are closer in time than a glTF file\'s 32-bit times tell apart\n']);
     const bad = join(dir, 'bad.apg.xml');
     writeFileSync(bad, readFileSync(BALL, 'utf8').replace('Value="4"', 'Value="NaN"'));
     expect(run('export', bad, join(dir, 'refused.glb')).code).toBe(1);

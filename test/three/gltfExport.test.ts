@@ -207,7 +207,7 @@ describe('glTF export', () => {
 
   it('refuses an empty range and subframes out of bounds, saying which', () => {
     const scene = new Scene();
-    expect(() => exportGltf(scene, { start: 10, end: 5 })).toThrow('the frame range 10:5 is empty: END must be at least START');
+    expect(() => exportGltf(scene, { start: 10, end: 5 })).toThrow('the frame range 10:5 is empty: END must be after START');
     expect(() => exportGltf(scene, { subframes: 1.5 })).toThrow('subframes must be a whole number from 0 to 15, not 1.5');
   });
 });

@@ -43,6 +43,9 @@ export class GltfExportError extends Error {}
 /** At most this many samples between two frames: more only multiplies the file. */
 export const MAX_SUBFRAMES = 15;
 
+/** At most this many samples a track (11.5 hours at 24 frames a second): beyond, buffers outgrow what is written. */
+export const MAX_SAMPLES = 1_000_000;
+
 /**
  * Writes a scene as glTF 2.0: one node per object (named after it, made unique as Blender does), meshes with the
  * viewport's geometry and a metallic-roughness material of the object's colour, cameras as perspective cameras,
@@ -67,11 +70,21 @@ export function exportGltf(scene: Scene, options: GltfExportOptions = {}): GltfE
   const end = options.end ?? frameEnd;
   const subframes = options.subframes ?? 0;
   const aspectRatio = options.aspectRatio ?? 16 / 9;
-  if (!Number.isFinite(start) || !Number.isFinite(end) || end < start) {
-    throw new GltfExportError(`the frame range ${start}:${end} is empty: END must be at least START`);
+  if (!Number.isFinite(start) || !Number.isFinite(end) || end <= start) {
+    // One frame makes samplers of one sample, which glTF's cubic splines cannot be.
+    throw new GltfExportError(`the frame range ${start}:${end} ${end === start ? 'holds one frame' : 'is empty'}: END must be after START`);
   }
   if (!Number.isInteger(subframes) || subframes < 0 || subframes > MAX_SUBFRAMES) {
     throw new GltfExportError(`subframes must be a whole number from 0 to ${MAX_SUBFRAMES}, not ${subframes}`);
+  }
+  const samples = Math.floor((end - start) * (subframes + 1)) + 2;
+  if (samples > MAX_SAMPLES) {
+    throw new GltfExportError(`frames ${start}:${end} with ${subframes} subframes take ${samples} samples a track, more than the ${MAX_SAMPLES} a file holds here`);
+  }
+  // Times are 32-bit floats: the last two samples must be told apart there.
+  const last = (end - start) / fps;
+  if (!(Math.fround(last) > Math.fround(last - 1 / ((subframes + 1) * fps)))) {
+    throw new GltfExportError(`at ${fps} frames a second, the samples of frames ${start}:${end} are closer in time than a glTF file's 32-bit times tell apart`);
   }
   if (!(aspectRatio > 0) || !Number.isFinite(aspectRatio)) throw new GltfExportError(`the aspect ratio must be above 0, not ${aspectRatio}`);
 
