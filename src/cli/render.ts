@@ -1,8 +1,9 @@
 import { existsSync, mkdirSync } from 'node:fs';
+import { constants } from 'node:os';
 import { basename, dirname, extname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import type { Browser, Page } from 'playwright-core';
-import { type RenderSettings, sceneCameras } from '../core/RenderSettings.js';
+import { MAX_VIDEO_FPS, type RenderSettings, sceneCameras } from '../core/RenderSettings.js';
 import type { Scene } from '../core/Scene.js';
 import { serveFolder } from './appServer.js';
 import { parseWholeNumber } from './arguments.js';
@@ -55,7 +56,11 @@ const VIDEO_CODECS: Record<string, 'avc' | 'vp9'> = { '.mp4': 'avc', '.webm': 'v
 export function planRender(scene: Scene, input: string, options: RenderOptions, environment = process.env): RenderPlan {
   const all = options.frames === undefined ? range(scene.time.frameStart, scene.time.frameEnd) : parseFrameSpec(options.frames);
   const overrides = renderOverrides(scene, options);
-  if (options.video !== undefined) return { jobs: [], skipped: 0, overrides, share: `${all.length} frames`, video: videoPlan(options, all) };
+  if (options.video !== undefined) {
+    const fps = scene.time.framesPerSecond;
+    if (fps > MAX_VIDEO_FPS) throw new InputError(`--video plays at most ${MAX_VIDEO_FPS} frames a second, not the scene's ${fps}: convert it with retime --fps`);
+    return { jobs: [], skipped: 0, overrides, share: `${all.length} frames`, video: videoPlan(options, all) };
+  }
   const pattern = options.output ?? `${basename(input).replace(/(\.apg)?\.xml$/i, '')}_####.png`;
   if (!/\.png$/i.test(pattern)) throw new InputError(`--output must name .png files, not "${pattern}"`);
   const files = new Map<string, number>();
@@ -159,6 +164,19 @@ export async function renderScene(sceneText: string, plan: RenderPlan, progress:
   removeLeftPartials(files);
   const server = await serveFolder(folder);
   let browser: Browser | null = null;
+  // A farm stops a task with SIGTERM, sent to Chromium too, whose page then fails: the task is stopped, not failed,
+  // and says so as a shell does (143, or 130 for Ctrl+C), its partial files gone. The handlers stay to the end of
+  // the process, for a signal that comes after the page's failure.
+  const stop = (signal: NodeJS.Signals) => {
+    void (browser?.close() ?? Promise.resolve())
+      .catch(() => {})
+      .finally(() => {
+        removeLeftPartials(files);
+        process.exit(128 + constants.signals[signal]);
+      });
+  };
+  process.once('SIGTERM', stop);
+  process.once('SIGINT', stop);
   try {
     browser = await launchChromium();
     const page = await browser.newPage();

@@ -27,6 +27,9 @@ export interface RenderSettings {
 export const MIN_RENDER_SIZE = 16;
 export const MAX_RENDER_SIZE = 16_384;
 
+/** The fastest a video plays: encoders and containers count time in steps that a faster rate would fall between. */
+export const MAX_VIDEO_FPS = 1000;
+
 /** The editor's own background (#2a2d33), so that a render looks as the viewport does. */
 export const DEFAULT_BACKGROUND: Color = { r: 42 / 255, g: 45 / 255, b: 51 / 255 };
 

@@ -1,3 +1,4 @@
+import { MAX_VIDEO_FPS } from '../core/RenderSettings.js';
 import {
   BufferTarget,
   CanvasSource,
@@ -76,7 +77,7 @@ export function videoExportProblem(options: VideoExportOptions): string | null {
   if (problem) return problem;
   const { width, height, fps, codec, quality } = options;
   if (!(codec in VIDEO_FORMATS)) return `The codec must be one of ${Object.keys(VIDEO_FORMATS).join(', ')}.`;
-  if (!(Number.isFinite(fps) && fps > 0)) return `The frame rate must be a number above 0, not ${fps}.`;
+  if (!(Number.isFinite(fps) && fps > 0 && fps <= MAX_VIDEO_FPS)) return `The frame rate of a video must be above 0 and at most ${MAX_VIDEO_FPS} frames a second, not ${fps}.`;
   if (typeof quality === 'number' ? !(Number.isInteger(quality) && quality > 0) : !QUALITY_LEVELS.includes(quality)) {
     return `The quality must be one of ${QUALITY_LEVELS.join(', ')} or a bitrate in bits per second.`;
   }

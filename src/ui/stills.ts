@@ -45,6 +45,11 @@ export interface StillRenderer {
 
 /** Opens a still renderer of `width` × `height`; refuses a size the browser cannot draw. */
 export function openStillRenderer(viewport: Viewport, width: number, height: number): StillRenderer {
+  // Asked of a small context first: a picture larger than the browser draws loses its own, which then says nothing.
+  const side = largestSide();
+  if (side !== null && (width > side || height > side)) {
+    throw new Error(`This browser draws pictures of at most ${side} pixels a side here, not ${width} × ${height}.`);
+  }
   const renderer = viewport.createStillRenderer(width, height);
   const dispose = () => {
     renderer.dispose();
@@ -53,17 +58,25 @@ export function openStillRenderer(viewport: Viewport, width: number, height: num
   // The browser draws no larger than its limits and says nothing: a smaller picture than asked is refused.
   const gl = renderer.getContext();
   if (gl.drawingBufferWidth !== width || gl.drawingBufferHeight !== height) {
-    const [maxWidth, maxHeight] = gl.getParameter(gl.MAX_VIEWPORT_DIMS) as Int32Array;
+    const drawn = `${gl.drawingBufferWidth} × ${gl.drawingBufferHeight}`;
     dispose();
-    throw new Error(
-      `This browser draws pictures of at most ${Math.min(maxWidth!, gl.drawingBufferWidth)} × ${Math.min(maxHeight!, gl.drawingBufferHeight)} pixels here, not ${width} × ${height}.`,
-    );
+    throw new Error(`This browser drew ${drawn} pixels here when asked for ${width} × ${height}: it has not the memory for more.`);
   }
   return {
     canvas: renderer.domElement,
     render: (frame, cameraId) => viewport.renderStill(renderer, frame, cameraId),
     dispose,
   };
+}
+
+/** The longest side of a picture this browser draws (its largest renderbuffer and viewport), or null without WebGL 2. */
+function largestSide(): number | null {
+  const gl = document.createElement('canvas').getContext('webgl2');
+  if (!gl) return null;
+  const [maxWidth, maxHeight] = gl.getParameter(gl.MAX_VIEWPORT_DIMS) as Int32Array;
+  const side = Math.min(gl.getParameter(gl.MAX_RENDERBUFFER_SIZE) as number, gl.getParameter(gl.MAX_TEXTURE_SIZE) as number, maxWidth!, maxHeight!);
+  gl.getExtension('WEBGL_lose_context')?.loseContext();
+  return side;
 }
 
 /** The canvas's picture as a PNG file. */

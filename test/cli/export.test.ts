@@ -78,6 +78,9 @@ describe('animation-playground export', () => {
     expect(run('validate', fast).code).toBe(0);
     const refused = run('export', fast, join(dir, 'refused.glb'));
     expect([refused.code, refused.stderr]).toEqual([1, 'at 1e+300 frames a second, the samples of frames 0:48 are closer in time than a glTF file\'s 32-bit times tell apart\n']);
+    // Nor is it a video's rate (issue 27, finding 16): said before a browser starts.
+    const video = run('render', fast, '--video', join(dir, 'refused.webm'));
+    expect([video.code, video.stderr]).toEqual([1, "--video plays at most 1000 frames a second, not the scene's 1e+300: convert it with retime --fps\n"]);
     const bad = join(dir, 'bad.apg.xml');
     writeFileSync(bad, readFileSync(BALL, 'utf8').replace('Value="4"', 'Value="NaN"'));
     expect(run('export', bad, join(dir, 'refused.glb')).code).toBe(1);

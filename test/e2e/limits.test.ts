@@ -16,7 +16,7 @@ describe('inputs beyond what the editor can do', () => {
       ['Last frame', '300000000', /The last frame must be a whole number within ±1048574/],
       ['Last frame', '20000', /20001 frames; one export takes at most 10000/],
       ['Width', '', /Width must be a whole number of pixels, at least 16/],
-      ['Width', '40000', /draws pictures of at most \d+ × \d+ pixels here, not 40000 × 720/],
+      ['Width', '40000', /draws pictures of at most [1-9]\d* pixels a side here, not 40000 × 720/],
     ];
     for (const [field, value, message] of cases) {
       await page.getByRole('menuitem', { name: 'Render' }).click();
@@ -26,6 +26,26 @@ describe('inputs beyond what the editor can do', () => {
       await dialog.getByRole('button', { name: 'Export .zip' }).click();
       await expect.poll(() => dialog.getByRole('alert').textContent()).toMatch(message);
       await dialog.getByRole('button', { name: 'Close' }).click();
+    }
+    expect(app.errors).toEqual([]);
+  });
+
+  it('a picture wider than the browser draws is refused with the limit it has, not 0 × 0 (issue 27, finding 16)', async () => {
+    const page = await app.open();
+    const side = await page.evaluate(() => {
+      const gl = document.createElement('canvas').getContext('webgl2')!;
+      return Math.min(gl.getParameter(gl.MAX_RENDERBUFFER_SIZE) as number, gl.getParameter(gl.MAX_TEXTURE_SIZE) as number);
+    });
+    await page.getByRole('menuitem', { name: 'Render' }).click();
+    await page.getByRole('menuitem', { name: 'Export Frames…' }).click();
+    const dialog = page.getByRole('dialog', { name: 'Export frames' });
+    // One pixel more than the browser draws a side, on a picture otherwise small.
+    await dialog.getByRole('spinbutton', { name: 'Width' }).fill(String(Math.min(side + 1, 16_384)));
+    await dialog.getByRole('spinbutton', { name: 'Height' }).fill('16');
+    await dialog.getByRole('spinbutton', { name: 'Last frame' }).fill('0');
+    await dialog.getByRole('button', { name: 'Export .zip' }).click();
+    if (side < 16_384) {
+      await expect.poll(() => dialog.getByRole('alert').textContent()).toBe(`This browser draws pictures of at most ${side} pixels a side here, not ${side + 1} × 16.`);
     }
     expect(app.errors).toEqual([]);
   });

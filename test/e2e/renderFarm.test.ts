@@ -66,6 +66,19 @@ describe('render on a farm', () => {
     expect(again.stderr).toContain('0 to render, 12 already there');
   }, 240_000);
 
+  it('a task stopped with SIGTERM, sent to it and its browser as a farm sends it, exits 143 and leaves no partial file', async () => {
+    const out = join(root, 'stopped');
+    let child: ChildProcess | undefined;
+    const run = runCli(render(out), {}, (c) => (child = c), true);
+    while (!existsSync(out) || readdirSync(out).filter((n) => n.endsWith('.png')).length < 2) {
+      await new Promise((resolve) => setTimeout(resolve, 50));
+    }
+    process.kill(-child!.pid!, 'SIGTERM');
+    const stopped = await run;
+    expect([stopped.code, stopped.signal], stopped.stderr).toEqual([143, null]);
+    expect(readdirSync(out).filter((n) => n.includes('.partial'))).toEqual([]);
+  }, 120_000);
+
   it.each([
     [['--frames', '1-10x0'], /frame spec "1-10x0".*step may not be 0/],
     [['--frames', '1-'], /frame spec "1-"/],

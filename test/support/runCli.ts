@@ -10,10 +10,13 @@ export interface CliResult {
   stderr: string;
 }
 
-/** Runs the command without blocking the test (several may run at once); `started` hears the process. */
-export function runCli(args: string[], env: Record<string, string> = {}, started?: (child: ChildProcess) => void): Promise<CliResult> {
+/**
+ * Runs the command without blocking the test (several may run at once); `started` hears the process. With `group`,
+ * it leads a process group of its own, which a test signals as a farm signals a task (the browser it starts too).
+ */
+export function runCli(args: string[], env: Record<string, string> = {}, started?: (child: ChildProcess) => void, group = false): Promise<CliResult> {
   return new Promise((resolve, reject) => {
-    const child = spawn(process.execPath, [BIN, ...args], { env: { ...process.env, ...env } });
+    const child = spawn(process.execPath, [BIN, ...args], { env: { ...process.env, ...env }, detached: group });
     let stdout = '';
     let stderr = '';
     child.stdout.on('data', (d: Buffer) => (stdout += d));
