@@ -18,6 +18,9 @@ import { InputError } from './InputError.js';
  * whole range once, and needs no bound of its own; `1-999999999` is refused before a frame is made.
  */
 
+/** The most frames the parts of a spec may go through, repeats included: the whole range sixteen times over. */
+const MAX_COUNTED = 16 * (2 * MAX_FRAME + 1);
+
 /** One part: the start, then the end, the step's kind and the step, as far as they are given. */
 const PART = /^(-?\d+)(?:-(-?\d+)(?:([xy:])(-?\d+))?)?$/;
 
@@ -28,8 +31,13 @@ export function parseFrameSpec(spec: string): number[] {
   }
   const frames: number[] = [];
   const seen = new Uint8Array(2 * MAX_FRAME + 1);
+  // A part written again names no new frame: it is read once. And the frames all parts go through, repeats
+  // included, are bounded, so that a short spec cannot take minutes before anything starts.
+  const parts = new Set<string>();
+  let counted = 0;
   for (const part of spec.replace(/\s+/g, '').split(',')) {
-    if (part === '') continue;
+    if (part === '' || parts.has(part)) continue;
+    parts.add(part);
     const quoted = JSON.stringify(part);
     const match = PART.exec(part);
     if (!match) {
@@ -47,6 +55,7 @@ export function parseFrameSpec(spec: string): number[] {
     if (step === 0) refuse(`${quoted}: the step may not be 0`);
     if (step < 0 && end > start) refuse(`${quoted}: a negative step needs a descending range (10-1x-2)`);
     for (const frame of partFrames(start, end, kind, Math.abs(step))) {
+      if (++counted > MAX_COUNTED) refuse(`its parts go through more than ${MAX_COUNTED} frames, repeats included: name each frame fewer times`);
       if (seen[frame + MAX_FRAME]) continue;
       seen[frame + MAX_FRAME] = 1;
       frames.push(frame);

@@ -136,6 +136,26 @@ function cameraNamed(scene: Scene, text: string): number {
   throw new InputError(`--camera "${text}" is no camera of the scene (${names ? `its cameras: ${names}` : 'it has none'})`);
 }
 
+/**
+ * Makes a folder and the folders above it that are missing, one at a time from the first that is there: Node's
+ * recursive mkdir never returns on some file systems (procfs: /proc/self/x/y), and a step that fails says why.
+ */
+function makeFolders(dir: string): void {
+  const missing: string[] = [];
+  for (let at = resolve(dir); ; at = dirname(at)) {
+    if (existsSync(at)) break;
+    missing.unshift(at);
+    if (dirname(at) === at) break;
+  }
+  for (const folder of missing) {
+    try {
+      mkdirSync(folder);
+    } catch (error) {
+      throw new InputError(`${dir}: cannot be made: ${systemReason(error)}`);
+    }
+  }
+}
+
 /** The built app, beside this command in the package (dist/app next to dist/cli). */
 function appFolder(): string {
   const folder = fileURLToPath(new URL('../app/', import.meta.url));
@@ -153,13 +173,7 @@ export async function renderScene(sceneText: string, plan: RenderPlan, progress:
   if (files.length === 0) return;
   const folder = appFolder();
   // As Blender does, the folders of the pattern are made; before Chromium starts, so that a bad one fails at once.
-  for (const dir of new Set(files.map((file) => dirname(file)))) {
-    try {
-      mkdirSync(dir, { recursive: true });
-    } catch (error) {
-      throw new InputError(`${dir}: cannot be made: ${systemReason(error)}`);
-    }
-  }
+  for (const dir of new Set(files.map((file) => dirname(file)))) makeFolders(dir);
   // What a killed run of these frames left half-written goes, once, before anything is rendered.
   removeLeftPartials(files);
   const server = await serveFolder(folder);

@@ -318,3 +318,16 @@ describe('outputPath', () => {
     }
   });
 });
+
+describe('a short spec does little work (issue 27, finding 14)', () => {
+  it('reads a part written again once: the whole range 250 times is the range', () => {
+    const spec = Array.from({ length: 250 }, () => `-${MAX_FRAME}-${MAX_FRAME}`).join(',');
+    expect(spec.length).toBeGreaterThan(3400);
+    expect(parseFrameSpec(spec)).toHaveLength(2 * MAX_FRAME + 1);
+  });
+
+  it('refuses parts that go through the range more than sixteen times, repeats included', () => {
+    const spec = Array.from({ length: 20 }, (_, i) => `-${MAX_FRAME - i}-${MAX_FRAME}`).join(',');
+    expect(() => parseFrameSpec(spec)).toThrow(/its parts go through more than 33554384 frames, repeats included: name each frame fewer times/);
+  });
+});

@@ -66,6 +66,13 @@ describe('render on a farm', () => {
     expect(again.stderr).toContain('0 to render, 12 already there');
   }, 240_000);
 
+  it("a pattern's folder that cannot be made is said before a browser starts, even on procfs", async () => {
+    // Node's recursive mkdir never returns there; the folders are made one at a time, the first refusal said.
+    const r = await runCli(['render', BALL, '--output', '/proc/self/x/y_####.png'], { CHROMIUM_PATH: '/nonexistent/chromium' });
+    expect(r.code).toBe(1);
+    expect(r.stderr.trim().split('\n').at(-1)).toMatch(/^\/proc\/self\/x: cannot be made: /);
+  }, 60_000);
+
   it('a task stopped with SIGTERM, sent to it and its browser as a farm sends it, exits 143 and leaves no partial file', async () => {
     const out = join(root, 'stopped');
     let child: ChildProcess | undefined;
