@@ -3,6 +3,11 @@ import { transformPoint } from '../core/matrix.js';
 import { withDependencies, worldMatrices } from '../core/worldPose.js';
 import type { EditorSession } from './EditorSession.js';
 
+/** Whether two lists of what paths are computed from hold the same things. */
+function sameSources(a: readonly unknown[], b: readonly unknown[]): boolean {
+  return a.length === b.length && a.every((x, i) => x === b[i]);
+}
+
 /** The path of one object's pivot through the world, frame by frame. */
 export interface MotionPath {
   readonly objectId: number;
@@ -22,17 +27,26 @@ export type MotionPathRange = { readonly kind: 'around'; readonly before: number
 export const MAX_PATH_FRAMES = 100_000;
 
 /**
+ * The most points all paths shown hold together (24 MB of numbers): with many objects selected over a long range,
+ * each path covers fewer frames around the current one, so that no selection costs minutes and gigabytes.
+ */
+export const MAX_TOTAL_POINTS = 1_000_000;
+
+/**
  * Motion paths: where the pivots of the selected objects (and of objects whose path is pinned) go over a range of
  * frames, as the world pose (worldPose.ts) places them, so that spacing and arcs can be judged in the viewport.
- * Paths are computed when asked for and kept until the document, the selection or (for a window around it) the
- * current frame changes, so a view may ask every frame; a drag of a key changes the document, and the path follows
- * it live.
+ * Paths are computed when asked for, each kept until what it is computed from changes (its frames, the object's
+ * curves and values, and those of its parents and target), so a view may ask every frame and an edit of one object
+ * computes its path alone; a drag of a key changes the document, and the path follows it live. All paths together
+ * hold at most MAX_TOTAL_POINTS points.
  */
 export class MotionPaths {
   private shownState = false;
   private rangeState: MotionPathRange = { kind: 'around', before: 24, after: 24 };
   private readonly pinnedIds = new Set<number>();
   private cache: { version: number; frame: number; paths: readonly MotionPath[] } | null = null;
+  /** Each object's path with what it was computed from: only a path whose sources changed is computed again. */
+  private readonly byObject = new Map<number, { path: MotionPath; sources: unknown[] }>();
   /** Paths computed since construction: what an update costs, for tests and benchmarks. */
   computed = 0;
 
@@ -81,24 +95,46 @@ export class MotionPaths {
     const frame = this.rangeState.kind === 'around' ? session.frame : 0;
     if (this.cache && this.cache.version === session.version && this.cache.frame === frame) return this.cache.paths;
     const scene = session.scene;
-    const ids = new Set([...(this.shownState ? session.selection.all : []), ...this.pinnedIds]);
+    const ids = [...new Set([...(this.shownState ? session.selection.all : []), ...this.pinnedIds])].filter((id) => scene.object(id) !== undefined);
+    const frames = this.frames(ids.length);
     const paths: MotionPath[] = [];
     for (const id of ids) {
-      const object = scene.object(id);
-      if (object) paths.push(this.compute(id));
+      const sources = this.sources(id, frames);
+      const kept = this.byObject.get(id);
+      if (kept && sameSources(kept.sources, sources)) {
+        paths.push(kept.path);
+        continue;
+      }
+      const path = this.compute(id, frames);
+      this.byObject.set(id, { path, sources });
+      paths.push(path);
     }
+    for (const id of this.byObject.keys()) if (!ids.includes(id)) this.byObject.delete(id);
     this.cache = { version: session.version, frame, paths };
     return paths;
+  }
+
+  /**
+   * What a path is computed from: its frames, and of the object and all it is posed from, the object, its channels
+   * and its properties. Channels and property values are replaced, never changed, when edited: the same ones are
+   * the same curves and values.
+   */
+  private sources(id: number, [start, end]: [number, number]): unknown[] {
+    const { scene, evaluator } = this.session;
+    const out: unknown[] = [scene, evaluator, start, end];
+    for (const o of withDependencies([scene.requireObject(id)], (i) => scene.object(i))) {
+      out.push(o, o.rotationMode, o.pivot, o.translation, o.rotation, o.quaternion, o.scale, o.parent, o.parentInverse, o.target, ...o.channels);
+    }
+    return out;
   }
 
   /**
    * The path of one object over the current range: its channels (and those of its parents and target, which move
    * and aim it) from the Evaluator, placed by the world pose, frame by frame.
    */
-  compute(id: number): MotionPath {
+  compute(id: number, [start, end]: [number, number] = this.frames(1)): MotionPath {
     const { scene, evaluator } = this.session;
     const object = scene.requireObject(id);
-    const [start, end] = this.frames();
     // The world pose of the object and what it is posed from (the object first): no other object moves its pivot.
     const objects = withDependencies([object], (id) => scene.object(id));
     const offsets = new Int32Array(objects.length + 1);
@@ -133,16 +169,27 @@ export class MotionPaths {
     return { objectId: id, start, end, points, keyFrames: [...keyFrames].sort((a, b) => a - b) };
   }
 
-  /** The whole frames the paths cover now. */
-  private frames(): [number, number] {
+  /**
+   * The whole frames each of `count` paths covers now: the range asked for, or, when `count` paths of it would hold
+   * more than MAX_TOTAL_POINTS, as many frames around the current one as their share.
+   */
+  private frames(count: number): [number, number] {
     const range = this.rangeState;
+    let start: number, end: number;
     if (range.kind === 'scene') {
       const { frameStart, frameEnd } = this.session.scene.time;
-      const start = Math.ceil(frameStart);
-      return [start, Math.max(start, Math.min(Math.floor(frameEnd), start + MAX_PATH_FRAMES - 1))];
+      start = Math.ceil(frameStart);
+      end = Math.max(start, Math.min(Math.floor(frameEnd), start + MAX_PATH_FRAMES - 1));
+    } else {
+      const frame = Math.round(this.session.frame);
+      [start, end] = [frame - Math.round(range.before), frame + Math.round(range.after)];
     }
-    const frame = Math.round(this.session.frame);
-    return [frame - Math.round(range.before), frame + Math.round(range.after)];
+    const share = Math.max(1, Math.floor(MAX_TOTAL_POINTS / Math.max(1, count)));
+    if (end - start + 1 <= share) return [start, end];
+    // The share's frames about the current frame, kept within the range.
+    const frame = Math.min(end, Math.max(start, Math.round(this.session.frame)));
+    const from = Math.min(Math.max(start, frame - Math.floor((share - 1) / 2)), end - share + 1);
+    return [from, from + share - 1];
   }
 
   private invalidate(): void {

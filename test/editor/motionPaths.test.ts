@@ -3,7 +3,12 @@ import { Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
 import { ChannelCommand } from '../../src/core/commands/ChannelCommand.js';
 import { insertKey, moveKeys } from '../../src/core/keyEdits.js';
+import { createChannel } from '../../src/core/Channel.js';
+import { createKeyframe } from '../../src/core/Keyframe.js';
+import { Scene } from '../../src/core/Scene.js';
+import { SceneObject, placeChannels } from '../../src/core/SceneObject.js';
 import { EditorSession } from '../../src/editor/EditorSession.js';
+import { MAX_TOTAL_POINTS } from '../../src/editor/MotionPaths.js';
 import { createPlayer } from '../../src/three/Player.js';
 import { animatedScene } from '../support/animatedScene.js';
 
@@ -80,5 +85,42 @@ describe('motion paths', () => {
     expect([path.start, path.end]).toEqual([scene!.time.frameStart, scene!.time.frameEnd]);
     expect(path.points).toHaveLength((scene!.time.frameEnd - scene!.time.frameStart + 1) * 3);
     expect(() => session.motionPaths.setRange({ kind: 'around', before: 1e9, after: 0 })).toThrow(/0 to 100000 frames/);
+  });
+});
+
+describe('motion paths of many objects (issue 27, finding 12)', () => {
+  /** 2,000 cubes, each with a key or two, over a scene range of 10,000 frames. */
+  const crowd = () => {
+    const scene = new Scene();
+    scene.setTime({ frameStart: 0, frameEnd: 9999, framesPerSecond: 24 });
+    for (let i = 1; i <= 2000; i++) {
+      const x = createChannel('TRANSLATE_X', [createKeyframe(10_000 + 2 * i, 0, 0), createKeyframe(10_001 + 2 * i, 9999, i)], 'CONSTANT');
+      scene.insertObject(new SceneObject(i, 'Cube', { name: `c${i}` }, placeChannels('Cube', [x])));
+    }
+    return scene;
+  };
+
+  it('hold at most a million points together, about the current frame, and an edit of one object computes its path alone', () => {
+    const session = new EditorSession(crowd());
+    session.motionPaths.setShown(true);
+    session.motionPaths.setRange({ kind: 'scene' });
+    session.setFrame(5000);
+    session.select(session.scene.objects.map((o) => o.id));
+    const paths = session.motionPaths.paths();
+    expect(paths).toHaveLength(2000);
+    const points = paths.reduce((sum, p) => sum + p.points.length / 3, 0);
+    expect(points).toBeLessThanOrEqual(MAX_TOTAL_POINTS);
+    expect(points).toBeGreaterThan(MAX_TOTAL_POINTS / 2);
+    // Each one the same frames, about the current one.
+    expect(new Set(paths.map((p) => `${p.start}:${p.end}`)).size).toBe(1);
+    expect(paths[0]!.start).toBeLessThanOrEqual(5000);
+    expect(paths[0]!.end).toBeGreaterThanOrEqual(5000);
+    expect(session.motionPaths.computed).toBe(2000);
+
+    session.history.execute(new ChannelCommand('Key', 7, 'TRANSLATE_Y', (c, s) => insertKey(c, s.allocateId(), 5000, 3)));
+    const after = session.motionPaths.paths();
+    expect(session.motionPaths.computed).toBe(2001);
+    expect(after[6]).not.toBe(paths[6]);
+    expect(after[5]).toBe(paths[5]);
   });
 });
