@@ -199,10 +199,22 @@ function storageProblem(error: unknown): string {
 
 /**
  * Adds an autosave, then trims: each tab keeps its newest AUTOSAVE_RING, all tabs together AUTOSAVE_LIMIT (the oldest
- * go first, never a tab's newest), and the autosaves of tabs this one took over go.
+ * go first, never a tab's newest), and the autosaves of tabs this one took over go. When the storage is full, the
+ * tab's own oldest autosaves make room, one at a time, never another tab's (which may be work to recover).
  */
 async function store(entry: AutosaveEntry, adopted: readonly string[]): Promise<void> {
-  await transact(STORES.autosave, 'readwrite', (s) => s.add(entry));
+  for (;;) {
+    try {
+      await transact(STORES.autosave, 'readwrite', (s) => s.add(entry));
+      break;
+    } catch (error) {
+      if ((error as { name?: string } | null)?.name !== 'QuotaExceededError') throw error;
+      const own = (await autosaves()).filter((e) => e.tab === entry.tab);
+      const oldest = own.at(-1);
+      if (oldest === undefined) throw error;
+      await transact(STORES.autosave, 'readwrite', (s) => s.delete(oldest.id!));
+    }
+  }
   const all = (await transact(STORES.autosave, 'readonly', (s) => s.getAll())) as AutosaveEntry[];
   const newestFirst = all.sort((a, b) => b.time - a.time || (b.id ?? 0) - (a.id ?? 0));
   const kept = new Map<string, number>();

@@ -146,6 +146,48 @@ describe('autosave and recovery', () => {
     run.process.kill('SIGKILL');
   });
 
+  it("restoring one crashed tab's work keeps the other's, offered again until declined (issue 27, finding 1)", async () => {
+    const profile = mkdtempSync(join(tmpdir(), 'apg-profile-'));
+    let run = await startChromium(profile, 9348);
+    const a = await openEditor(run.browser);
+    await pg(a, (p) => p.select([2]));
+    await setField(a, 'Translate Z', 4.5);
+    await pg(a, (p) => p.autosaveNow());
+    const b = await openEditor(run.browser);
+    await pg(b, (p) => p.select([2]));
+    await setField(b, 'Translate Z', -7.25);
+    await pg(b, (p) => p.autosaveNow());
+    const other = await pg(b, (p) => p.getSceneXML());
+    run.process.kill('SIGKILL');
+    await new Promise((r) => run.process.once('exit', r));
+
+    run = await startChromium(profile, 9349);
+    const page = await openEditor(run.browser);
+    const dialog = page.getByRole('dialog', { name: 'Restore unsaved work?' });
+    await expect.poll(() => dialog.isVisible(), { timeout: 10_000 }).toBe(true);
+    expect(await dialog.textContent()).toContain('the others are offered again');
+    // A's work (newest first: B's, then A's), then an edit, which autosaves and trims.
+    await dialog.getByRole('button', { name: /^Restore / }).nth(1).click();
+    await pg(page, (p) => p.select([2]));
+    await setField(page, 'Translate X', 1);
+    await pg(page, (p) => p.autosaveNow());
+    const texts = await page.evaluate(
+      () =>
+        new Promise<string[]>((resolve, reject) => {
+          const open = indexedDB.open('animation-playground');
+          open.onsuccess = () => {
+            const request = open.result.transaction('autosave').objectStore('autosave').getAll();
+            request.onsuccess = () => resolve((request.result as { text: string }[]).map((e) => e.text));
+            request.onerror = () => reject(request.error);
+          };
+          open.onerror = () => reject(open.error);
+        }),
+    );
+    expect(texts).toContain(other);
+    await run.browser.close();
+    run.process.kill('SIGKILL');
+  });
+
   it('a tab opened beside a live one does not offer its work, nor does a clean autosave hide it after a crash', async () => {
     const profile = mkdtempSync(join(tmpdir(), 'apg-profile-'));
     let run = await startChromium(profile, 9346);

@@ -32,6 +32,31 @@ describe('when the browser keeps no autosave', () => {
     expect(await pg(page, (p) => p.shownValue(2, 'TRANSLATE_Z'))).toBe(2);
   });
 
+  it("storage filled by the tab's own autosaves: its oldest make room, and every edit is kept (issue 27, finding 6)", async () => {
+    // A quota of three autosaves, kept by counting what is added and deleted.
+    const page = await app.open({
+      initScript: `
+        const add = IDBObjectStore.prototype.add;
+        const remove = IDBObjectStore.prototype.delete;
+        window.stored = 0;
+        IDBObjectStore.prototype.add = function (...args) {
+          if (window.stored >= 3) throw new DOMException('full', 'QuotaExceededError');
+          const request = add.apply(this, args);
+          request.addEventListener('success', () => window.stored++);
+          return request;
+        };
+        IDBObjectStore.prototype.delete = function (...args) {
+          const request = remove.apply(this, args);
+          request.addEventListener('success', () => window.stored--);
+          return request;
+        };`,
+    });
+    for (let i = 1; i <= 8; i++) await edit(page, i);
+    expect(await pg(page, (p) => p.newestAutosave())).toContain('<CurrentTransformation><Vector3D x="-6" y="4" z="8"/>');
+    expect(await page.getByRole('alert').count()).toBe(0);
+    expect(app.errors).toEqual([]);
+  });
+
   it('storage over its quota: says so, and says when autosave works again', async () => {
     const page = await app.open({
       initScript: `

@@ -250,8 +250,8 @@ export function App({ session }: { session: EditorSession }) {
             setRecovery(null);
           }}
           onRestore={(entry) => {
-            // The restored work lives on in this tab; the other offers were declined.
-            autosave?.adopt(recovery.offers.map((e) => e.tab ?? ''));
+            // The restored work lives on in this tab; the other offers stay theirs, offered again until declined.
+            autosave?.adopt([entry.tab ?? '']);
             setRecovery(null);
             if (app.files.openText(entry.text, entry.fileName)) session.history.markUnsaved();
           }}

@@ -22,7 +22,7 @@ export function RecoveryDialog({
     <Dialog title="Restore unsaved work?" onClose={onDecline}>
       <p>
         {several
-          ? `${found.offers.length} editor tabs were closed with changes that were not saved to a file.`
+          ? `${found.offers.length} editor tabs were closed with changes that were not saved to a file. Restore one here; the others are offered again when the editor next opens, until you start without restoring.`
           : 'The editor was closed with changes that were not saved to a file.'}
       </p>
       <ul className="autosaves">
