@@ -28,6 +28,14 @@ const STRANGE_TEXT = [
   '&#1;', '&#xD800;', '&#xFFFE;', '\uD800', '\uDC00', '\u0085', '😀',
 ];
 
+/** Attributes whose values are names the format knows: version 4 and later's among them. */
+const NAMED = / (RotationMode|Easing|Interpolation|Before|After|Handle|Type|Extrapolation|Channel)="[^"]*"/g;
+const NAMES = [
+  'XYZ', 'ZYX', 'QUATERNION', 'quaternion', 'EASE_IN', 'EASE_IN_OUT', 'AUTO', 'BOUNCE', 'ELASTIC', 'BACK', 'CONSTANT', 'LINEAR', 'BEZIER',
+  'REPEAT', 'REPEAT_OFFSET', 'MIRROR', 'NONE', 'ALIGNED', 'VECTOR', 'AUTO_CLAMPED', 'Cube', 'Camera', 'SpotLight', 'Locator', 'LENS',
+  'QUATERNION_W', 'COLOR_R', 'INTENSITY', 'SPOT_SIZE', 'TRANSLATE_X', '', 'Nothing',
+];
+
 export const MUTATIONS: Record<string, (text: string, r: Random) => string> = {
   flipBytes(text, r) {
     const chars = text.split('');
@@ -86,6 +94,32 @@ export const MUTATIONS: Record<string, (text: string, r: Random) => string> = {
     const at = text.indexOf('<ObjectIndex>');
     const inner = `<${tag}>`.repeat(depth) + `</${tag}>`.repeat(r() < 0.5 ? depth : Math.floor(depth / 2));
     return at < 0 ? inner + text : text.slice(0, at + 13) + inner + text.slice(at + 13);
+  },
+  /** A value of the names the format knows (rotation modes, easings, cycles, handles, kinds) swapped for another, or for none. */
+  swapName(text, r) {
+    const matches = [...text.matchAll(NAMED)];
+    if (matches.length === 0) return text;
+    const m = pick(r, matches);
+    return `${text.slice(0, m.index)} ${m[1]}="${pick(r, NAMES)}"${text.slice(m.index! + m[0].length)}`;
+  },
+  /** An object given a parent: another object, itself, one that is not there, or one that closes a loop. */
+  addParent(text, r) {
+    const objects = [...text.matchAll(/<Object ([^>]*?)Id="(\d+)"/g)];
+    if (objects.length === 0) return text;
+    const m = pick(r, objects);
+    const parent = r() < 0.8 ? pick(r, objects)[2] : pick(r, ['0', '999999', '9007199254740991', 'x']);
+    const at = m.index! + m[0].length;
+    return `${text.slice(0, at)} Parent="${parent}"${text.slice(at)}`;
+  },
+  /** A parent inverse of strange numbers, or of too few or too many, after an object's pivot. */
+  addParentInverse(text, r) {
+    const pivots = [...text.matchAll(/<\/Pivot>/g)];
+    if (pivots.length === 0) return text;
+    const m = pick(r, pivots);
+    const count = pick(r, [16, 16, 16, 15, 17, 0]);
+    const numbers = Array.from({ length: count }, (_, i) => (r() < 0.2 ? pick(r, STRANGE_NUMBERS) : i % 5 === 0 ? '1' : i % 4 === 3 ? '0' : String(r() * 4 - 2)));
+    const at = m.index! + m[0].length;
+    return `${text.slice(0, at)}<ParentInverse m="${numbers.join(' ')}"/>${text.slice(at)}`;
   },
   manyObjects(text, r) {
     const match = /<Object [\s\S]*?<\/Object>\n/.exec(text);
