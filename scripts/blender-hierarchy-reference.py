@@ -19,17 +19,11 @@ import bpy
 from mathutils import Matrix
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from blender_fcurve import HANDLES, column_major, f32, fcurve, random_keys, reference_arguments  # noqa: E402
+from blender_fcurve import column_major, f32, random_transform_channels, reference_arguments  # noqa: E402
 
 MODES = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX', 'QUATERNION']
 FRAMES = [f / 2 for f in range(-2, 81)]
 MAX_DEPTH = 6
-CHANNELS = {
-    'location': ['TRANSLATE_X', 'TRANSLATE_Y', 'TRANSLATE_Z'],
-    'rotation_euler': ['ROTATE_X', 'ROTATE_Y', 'ROTATE_Z'],
-    'rotation_quaternion': ['QUATERNION_W', 'QUATERNION_X', 'QUATERNION_Y', 'QUATERNION_Z'],
-    'scale': ['SCALE_X', 'SCALE_Y', 'SCALE_Z'],
-}
 
 
 def random_affine(rng):
@@ -66,18 +60,9 @@ def main():
         obj.scale = static['scale']
         action = bpy.data.actions.new('a%d' % n)
         obj.animation_data_create().action = action
-        channels = []
         used = ['location'] + (['scale', 'rotation_quaternion' if mode == 'QUATERNION' else 'rotation_euler'] if kind == 'Cube' else [])
-        for path in used:
-            for index, name in enumerate(CHANNELS[path]):
-                if rng.random() < 0.6:
-                    continue
-                size, base = {'location': (4, 0), 'rotation_euler': (200, 0), 'rotation_quaternion': (1, 0), 'scale': (1, 1)}[path]
-                # Blender aligns an ALIGNED handle by lengths in radians, the editor in degrees: other types for Euler curves.
-                keys = random_keys(rng, size, base, [h for h in HANDLES if h != 'ALIGNED'] if path == 'rotation_euler' else HANDLES)
-                extrapolation = rng.choice(['CONSTANT', 'CONSTANT', 'LINEAR'])
-                fcurve(action, path, index, keys, extrapolation, math.pi / 180 if path == 'rotation_euler' else 1)
-                channels.append({'channel': name, 'keys': keys, 'extrapolation': extrapolation})
+        sizes = {'location': (4, 0), 'rotation_euler': (200, 0), 'rotation_quaternion': (1, 0), 'scale': (1, 1)}
+        channels = random_transform_channels(rng, action, used, 0.6, sizes)
         # What its children hang from: the object's own matrix, pivot included.
         frame_of = obj
         if any(pivot):

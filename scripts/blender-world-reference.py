@@ -18,17 +18,10 @@ import sys
 import bpy
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from blender_fcurve import HANDLES, column_major, f32, fcurve, random_keys, reference_arguments  # noqa: E402
+from blender_fcurve import column_major, f32, fcurve, random_transform_channels, reference_arguments  # noqa: E402
 
 MODES = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX', 'QUATERNION']
 FRAMES = [f / 2 for f in range(-4, 61)]
-# Our channel names by Blender data path and index.
-CHANNELS = {
-    'location': ['TRANSLATE_X', 'TRANSLATE_Y', 'TRANSLATE_Z'],
-    'rotation_euler': ['ROTATE_X', 'ROTATE_Y', 'ROTATE_Z'],
-    'rotation_quaternion': ['QUATERNION_W', 'QUATERNION_X', 'QUATERNION_Y', 'QUATERNION_Z'],
-    'scale': ['SCALE_X', 'SCALE_Y', 'SCALE_Z'],
-}
 
 
 def main():
@@ -53,19 +46,9 @@ def main():
         obj.scale = static['scale']
         action = bpy.data.actions.new('a%d' % n)
         obj.animation_data_create().action = action
-        channels = []
         used = ['location', 'scale', 'rotation_quaternion' if mode == 'QUATERNION' else 'rotation_euler']
-        for path in used:
-            for index, name in enumerate(CHANNELS[path]):
-                if rng.random() < 0.4:
-                    continue
-                size, base = {'location': (6, 0), 'rotation_euler': (200, 0), 'rotation_quaternion': (1, 0), 'scale': (1.5, 1)}[path]
-                # Blender aligns an ALIGNED handle by lengths in radians, the editor in degrees, as its curves are:
-                # the two differ there by design, so Euler curves here have the other handle types.
-                keys = random_keys(rng, size, base, [h for h in HANDLES if h != 'ALIGNED'] if path == 'rotation_euler' else HANDLES)
-                extrapolation = rng.choice(['CONSTANT', 'CONSTANT', 'LINEAR'])
-                fcurve(action, path, index, keys, extrapolation, math.pi / 180 if path == 'rotation_euler' else 1)
-                channels.append({'channel': name, 'keys': keys, 'extrapolation': extrapolation})
+        sizes = {'location': (6, 0), 'rotation_euler': (200, 0), 'rotation_quaternion': (1, 0), 'scale': (1.5, 1)}
+        channels = random_transform_channels(rng, action, used, 0.4, sizes)
         objects.append({'obj': obj, 'record': {'mode': mode, 'static': static, 'channels': channels, 'matrices': []}})
 
     data = bpy.data.cameras.new('lens')

@@ -107,3 +107,30 @@ def reference_arguments(default_count):
     for o in list(bpy.data.objects):
         bpy.data.objects.remove(o)
     return argv[0], count, rng
+
+
+# Our channel names by Blender data path and index.
+TRANSFORM_CHANNELS = {
+    'location': ['TRANSLATE_X', 'TRANSLATE_Y', 'TRANSLATE_Z'],
+    'rotation_euler': ['ROTATE_X', 'ROTATE_Y', 'ROTATE_Z'],
+    'rotation_quaternion': ['QUATERNION_W', 'QUATERNION_X', 'QUATERNION_Y', 'QUATERNION_Z'],
+    'scale': ['SCALE_X', 'SCALE_Y', 'SCALE_Z'],
+}
+
+
+def random_transform_channels(rng, action, paths, skip, sizes):
+    """Random F-curves of an object's transform: of each channel of `paths` (skipped with probability `skip`), keys
+    of the size and base `sizes` gives its path. Blender aligns an ALIGNED handle by lengths in radians, the editor in
+    degrees, as its curves are: the two differ there by design, so Euler curves have the other handle types."""
+    import math
+    channels = []
+    for path in paths:
+        for index, name in enumerate(TRANSFORM_CHANNELS[path]):
+            if rng.random() < skip:
+                continue
+            size, base = sizes[path]
+            keys = random_keys(rng, size, base, [h for h in HANDLES if h != 'ALIGNED'] if path == 'rotation_euler' else HANDLES)
+            extrapolation = rng.choice(['CONSTANT', 'CONSTANT', 'LINEAR'])
+            fcurve(action, path, index, keys, extrapolation, math.pi / 180 if path == 'rotation_euler' else 1)
+            channels.append({'channel': name, 'keys': keys, 'extrapolation': extrapolation})
+    return channels
