@@ -97,6 +97,9 @@ describe('what an output path is, the kernel says (issue 27, findings 2, 5, 7 an
     return done.then(() => {
       expect(lstatSync(fifo).isFIFO()).toBe(true);
       expect(readFileSync(join(root, 'copy'), 'utf8')).toBe(ball);
+      // A character device is written into, and stays one (as root, /dev/null would otherwise become a file).
+      expect(run('convert', BALL, '/dev/null').status).toBe(0);
+      expect(statSync('/dev/null').isCharacterDevice()).toBe(true);
       const out = run('convert', BALL, '/dev/stdout');
       expect(out.status, out.stderr).toBe(0);
       expect(out.stdout).toBe(ball);
