@@ -111,6 +111,13 @@ export function transformPoint(m: Float64Array, o: number, x: number, y: number,
   return out;
 }
 
+/** The 4×4 identity, into `out` (a new matrix by default). */
+export function identityMatrix(out = new Float64Array(16)): Float64Array {
+  out.fill(0);
+  out[0] = out[5] = out[10] = out[15] = 1;
+  return out;
+}
+
 /** a·b of affine 4×4 matrices (column-major, bottom rows 0 0 0 1) at offsets `ao`, `bo`, into `out` at `o`; out may be a or b. */
 export function multiplyAffine(a: ArrayLike<number>, ao: number, b: ArrayLike<number>, bo: number, out: Float64Array, o: number): Float64Array {
   const a0 = a[ao]!, a1 = a[ao + 1]!, a2 = a[ao + 2]!;

@@ -1,5 +1,7 @@
 import type { Evaluator } from './Evaluator.js';
+import { identityMatrix, multiplyAffine } from './matrix.js';
 import type { Scene } from './Scene.js';
+import type { SceneObject } from './SceneObject.js';
 import { worldMatrices } from './worldPose.js';
 
 /**
@@ -25,6 +27,21 @@ export class ScenePose {
   /** The object's matrix in its parent's frame: its own transform, or what a constraint made of it. */
   local(id: number): Float64Array {
     return this.matrix(this.locals, id);
+  }
+
+  /**
+   * The frame an object's own transform is in, in the world: its parent's world times its parent inverse, or the
+   * identity at the top of the scene. A new matrix.
+   */
+  frame(object: SceneObject): Float64Array {
+    const out = new Float64Array(16);
+    if (object.parent === null) return identityMatrix(out);
+    const parentWorld = this.world(object.parent);
+    if (object.parentInverse === null) {
+      out.set(parentWorld);
+      return out;
+    }
+    return multiplyAffine(parentWorld, 0, object.parentInverse, 0, out, 0);
   }
 
   private matrix(matrices: Float64Array, id: number): Float64Array {

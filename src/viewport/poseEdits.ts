@@ -51,6 +51,7 @@ export function canTransform(object: SceneObject, how: TransformKind | 'pivot'):
  * objects whose parent (or a parent above) is among them, none: they follow it, as in Blender.
  */
 export function startStates(session: EditorSession, views: Map<number, ObjectView>, ids: readonly number[]): StartState[] {
+  const pose = session.pose();
   return topmost((id) => session.scene.object(id), ids).map((id) => {
     const object = session.scene.requireObject(id);
     const view = views.get(id)!;
@@ -60,7 +61,7 @@ export function startStates(session: EditorSession, views: Map<number, ObjectVie
       return new Vector3(session.channelValue(id, at), session.channelValue(id, at + 1), session.channelValue(id, at + 2));
     };
     const angles = vector('rotation', 0);
-    const frame = frameMatrix(object, views);
+    const frame = new Matrix4().fromArray(pose.frame(object));
     const frameRotation = new Quaternion();
     frame.decompose(new Vector3(), frameRotation, new Vector3());
     return {
@@ -76,16 +77,6 @@ export function startStates(session: EditorSession, views: Map<number, ObjectVie
       frameRotation,
     };
   });
-}
-
-/** The world matrix of the frame an object's own transform is in: its parent's world times its parent inverse. */
-function frameMatrix(object: SceneObject, views: Map<number, ObjectView>): Matrix4 {
-  const frame = new Matrix4();
-  const parent = object.parent === null ? undefined : views.get(object.parent);
-  if (!parent) return frame;
-  frame.copy(parent.root.matrixWorld);
-  if (object.parentInverse !== null) frame.multiply(new Matrix4().fromArray(object.parentInverse));
-  return frame;
 }
 
 /** A world offset as an offset of the object's translation. */

@@ -6,8 +6,8 @@ import { writeScene } from '../../src/io/writeScene.js';
 
 /**
  * Parents in the scene file: a `Parent="ID"` attribute on <Object> and, when it is not the identity,
- * `<ParentInverse m="…"/>` with 16 numbers column-major. Older files read as flat scenes; a parent that is not there,
- * a loop of parents or a matrix that is none is refused with its line.
+ * `<ParentInverse m="…"/>` with 16 numbers column-major (older files: migrations.test.ts). A parent that is not
+ * there, a loop of parents or a matrix that is none is refused with its line.
  */
 const LAMP = readFileSync('examples/desk-lamp.apg.xml', 'utf8');
 
@@ -48,11 +48,6 @@ describe('parents in the file', () => {
   it('a child may come before its parent in the file', () => {
     const scene = readScene(file(6, object(2, 'Child', ' Parent="1"') + object(1, 'Parent')));
     expect(scene.requireObject(2).parent).toBe(1);
-  });
-
-  it('a file of version 5 reads as a flat scene', () => {
-    const scene = readScene(file(5, object(1, 'A') + object(2, 'B')));
-    expect(scene.objects.every((o) => o.parent === null && o.parentInverse === null)).toBe(true);
   });
 
   it('refuses a parent that is not there, a loop, and a parent inverse that is no affine matrix, at their lines', () => {

@@ -9,7 +9,8 @@ import { FILE_VERSION } from '../../src/io/fileFormat.js';
 
 /** The bouncing ball as version 4 wrote it: every object with the seed's nine channels, RotationOrder, no lens. */
 const V4 = readFileSync('test/io/fixtures/bouncing-ball.v4.apg.xml', 'utf8');
-const V5 = readFileSync('examples/bouncing-ball.apg.xml', 'utf8');
+/** The same scene as this version writes it (the example). */
+const CURRENT = readFileSync('examples/bouncing-ball.apg.xml', 'utf8');
 
 describe('version 4 → 5', () => {
   it('reads RotationOrder as the rotation mode', () => {
@@ -24,7 +25,7 @@ describe('version 4 → 5', () => {
     expect(camera.lens).toBe(LEGACY_LENS);
     expect(verticalFov(camera.lens, 16 / 9)).toBeCloseTo(40, 12);
     // A version 5 camera without a lens has Blender's 50 mm.
-    const v5 = V5.replace(/<Value Channel="LENS" Value="28"\/>\n/, '');
+    const v5 = CURRENT.replace(/<Value Channel="LENS" Value="28"\/>\n/, '');
     expect(readScene(v5).objects.find((o) => o.type === 'Camera')!.lens).toBe(50);
   });
 
@@ -34,7 +35,7 @@ describe('version 4 → 5', () => {
     const ball = scene.objects.find((o) => o.type === 'Sphere')!;
     expect(ball.color).toEqual({ r: srgbFromLinear(0.5), g: 0, b: 1 });
     expect(linearFromSrgb(ball.color.r)).toBeCloseTo(0.5, 15);
-    expect(scene.render.background).toEqual(readScene(V5).render.background);
+    expect(scene.render.background).toEqual(readScene(CURRENT).render.background);
   });
 
   it('leaves out the empty channels a kind does not have, and still refuses keys on them', () => {
@@ -50,7 +51,7 @@ describe('version 4 → 5', () => {
 
   it('evaluates every channel as version 5 of the same scene does, but the lens, which the example sets to 28 mm', () => {
     const old = readScene(V4);
-    const now = readScene(V5);
+    const now = readScene(CURRENT);
     const a = new Evaluator(old);
     const b = new Evaluator(now);
     for (let f = -5; f <= 53; f += 0.5) {
@@ -67,6 +68,15 @@ describe('version 4 → 5', () => {
     const text = writeScene(readScene(V4));
     expect(text).toContain(`Version="${FILE_VERSION}"`);
     expect(writeScene(readScene(text))).toBe(text);
+  });
+});
+
+describe('version 5 → 6', () => {
+  it('a version 5 file, from before parents, reads as a flat scene of the same curves', () => {
+    const v5 = CURRENT.replace(`Version="${FILE_VERSION}"`, 'Version="5"');
+    const scene = readScene(v5);
+    expect(scene.objects.every((o) => o.parent === null && o.parentInverse === null)).toBe(true);
+    expect(writeScene(scene)).toBe(CURRENT);
   });
 });
 

@@ -3,7 +3,7 @@ import { Evaluator } from '../Evaluator.js';
 import { depth, descendants, topmost } from '../hierarchy.js';
 import { kind } from '../kinds.js';
 import { transformValues } from '../localTransform.js';
-import { multiplyAffine } from '../matrix.js';
+import { identityMatrix, multiplyAffine } from '../matrix.js';
 import type { Scene } from '../Scene.js';
 import { type ObjectProperties, SceneObject, propertiesProblem } from '../SceneObject.js';
 import { type ScenePose, scenePose } from '../scenePose.js';
@@ -100,7 +100,7 @@ function adoptions(scene: Scene, doomed: ReadonlySet<number>, given: ScenePose |
     const before = { parent: orphan.parent, parentInverse: orphan.parentInverse, translation: orphan.translation, rotation: orphan.rotation, quaternion: orphan.quaternion, scale: orphan.scale };
     // What stood between the orphan's own transform and the parent that stays: each deleted parent's inverse and
     // own matrix, the orphan's inverse innermost.
-    let frame = orphan.parentInverse === null ? identity() : Float64Array.from(orphan.parentInverse);
+    let frame = orphan.parentInverse === null ? identityMatrix() : Float64Array.from(orphan.parentInverse);
     let parent = scene.requireObject(orphan.parent!);
     for (;;) {
       frame = multiplyAffine(pose.local(parent.id), 0, frame, 0, new Float64Array(16), 0);
@@ -112,10 +112,6 @@ function adoptions(scene: Scene, doomed: ReadonlySet<number>, given: ScenePose |
     // At the top of the scene there is no inverse to carry it: the orphan's transform takes its place.
     return { id: orphan.id, before, after: { parent: null, parentInverse: null, ...transformValues(orphan, pose.world(orphan.id), 0) } };
   });
-}
-
-function identity(): Float64Array {
-  return Float64Array.of(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1);
 }
 
 /**

@@ -44,7 +44,7 @@ export function parentCommand(scene: Scene, pose: ScenePose, ids: readonly numbe
       properties.parentInverse = null;
       properties.translation = { x: 0, y: 0, z: 0 };
     } else {
-      properties.parentInverse = matrix(multiplyAffine(inverseOfParent, 0, frameOf(scene, pose, child.id), 0, new Float64Array(16), 0));
+      properties.parentInverse = matrix(multiplyAffine(inverseOfParent, 0, pose.frame(child), 0, new Float64Array(16), 0));
     }
     return new SetObjectPropertiesCommand(child.id, properties, 'Parent');
   });
@@ -69,28 +69,6 @@ export function clearParentCommand(scene: Scene, pose: ScenePose, ids: readonly 
     return new SetObjectPropertiesCommand(object.id, properties, label);
   });
   return new CompositeCommand(label, commands);
-}
-
-/**
- * The frame an object's own transform is in, in the world: its parent's world times its parent inverse, or the
- * identity at the top of the scene.
- */
-export function frameOf(scene: Scene, pose: ScenePose, id: number): Float64Array {
-  const object = scene.requireObject(id);
-  const out = new Float64Array(16);
-  if (object.parent === null) return identity(out);
-  const parentWorld = pose.world(object.parent);
-  if (object.parentInverse === null) {
-    out.set(parentWorld);
-    return out;
-  }
-  return multiplyAffine(parentWorld, 0, object.parentInverse, 0, out, 0);
-}
-
-function identity(out: Float64Array): Float64Array {
-  out.fill(0);
-  out[0] = out[5] = out[10] = out[15] = 1;
-  return out;
 }
 
 /**
