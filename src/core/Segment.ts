@@ -1,5 +1,5 @@
 import { KEY_STRIDE, KeyField, easingAt, interpolationAt } from './Channel.js';
-import { type Ease, easeFunction, easedSegmentValue } from './easing.js';
+import { type Ease, easeFunction } from './easing.js';
 import type { Keyframe } from './Keyframe.js';
 import { EASINGS, EASING_INTERPOLATIONS, isEased } from './types.js';
 
@@ -61,15 +61,7 @@ export function compileSegment(keys: Float64Array, i: number, out: Float64Array,
     return SegmentKind.Eased;
   }
 
-  const [x1, y1, x2, y2] = correctedControlPoints(
-    duration,
-    y3,
-    keys[a + KeyField.outX]!,
-    keys[a + KeyField.outY]!,
-    keys[b + KeyField.inX]!,
-    keys[b + KeyField.inY]!,
-    CONTROL_POINTS,
-  );
+  const [x1, y1, x2, y2] = segmentControlPoints(keys, i, CONTROL_POINTS);
   if (y1 === 0 && y2 === 0 && y3 === 0) return SegmentKind.Constant;
 
   out[offset + 2] = 3 * x1;
@@ -92,6 +84,21 @@ export function bezierControlPoints(start: Keyframe, end: Keyframe, out: Control
   const { outTangent: o } = start;
   const { inTangent: n } = end;
   return correctedControlPoints(end.frame - start.frame, end.value - start.value, o.x, o.y, n.x, n.y, out);
+}
+
+/** bezierControlPoints of the segment from key `i` to key `i + 1` of a channel's packed keys. */
+export function segmentControlPoints(keys: Float64Array, i: number, out: ControlPoints = [0, 0, 0, 0]): ControlPoints {
+  const a = i * KEY_STRIDE;
+  const b = a + KEY_STRIDE;
+  return correctedControlPoints(
+    keys[b + KeyField.frame]! - keys[a + KeyField.frame]!,
+    keys[b + KeyField.value]! - keys[a + KeyField.value]!,
+    keys[a + KeyField.outX]!,
+    keys[a + KeyField.outY]!,
+    keys[b + KeyField.inX]!,
+    keys[b + KeyField.inY]!,
+    out,
+  );
 }
 
 /** bezierControlPoints from numbers: a segment `duration` frames long rising by `rise`, and the two tangents. */
@@ -185,42 +192,61 @@ export function evaluateEased(seg: Float64Array, offset: number, dt: number): nu
  */
 const EASED_RANGE_SAMPLING = { perFrame: 8, min: 64, max: 4096 } as const;
 
+/** The lowest and highest of some values. */
+export type ValueRange = [min: number, max: number];
+
+const RANGE_SEGMENT = new Float64Array(SEGMENT_STRIDE);
+
 /**
- * The lowest and highest values the curve takes from `start` to the next key `end`, overshoot included: exact for
- * a Bezier (its ends and the turning points of y(u)), sampled for an easing. For framing a view of the curve.
+ * The lowest and highest values the curve takes from key `i` to key `i + 1` of a channel's packed keys, overshoot
+ * included, written into `out`: exact for a Bezier (its ends and the turning points of y(u)), sampled for an
+ * easing. A CONSTANT segment's range holds both keys' values, as the jump to the second is drawn. For framing a
+ * view of the curve, and for drawing keys closer than a pixel as the strokes they make.
  */
-export function segmentValueRange(start: Keyframe, end: Keyframe, out: ControlPoints = [0, 0, 0, 0]): { min: number; max: number } {
-  let min = Math.min(start.value, end.value);
-  let max = Math.max(start.value, end.value);
-  if (start.interpolation === 'BEZIER') {
-    const [, y1, , y2] = bezierControlPoints(start, end, out);
-    const y3 = end.value - start.value;
-    // y(u) - y0 = ((c3·u + c2)·u + c1)·u; its turning points solve 3·c3·u² + 2·c2·u + c1 = 0.
-    const [c1, c2, c3] = [3 * y1, 3 * (y2 - 2 * y1), y3 + 3 * (y1 - y2)];
-    const [a, b, c] = [3 * c3, 2 * c2, c1];
-    const roots = Math.abs(a) < 1e-12 ? (b === 0 ? [] : [-c / b]) : quadraticRoots(a, b, c);
-    for (const u of roots) {
-      if (!(u > 0 && u < 1)) continue;
-      const y = start.value + ((c3 * u + c2) * u + c1) * u;
-      min = Math.min(min, y);
-      max = Math.max(max, y);
+export function segmentValueRange(keys: Float64Array, i: number, out: ValueRange = [0, 0]): ValueRange {
+  const start = keys[i * KEY_STRIDE + KeyField.value]!;
+  const end = keys[(i + 1) * KEY_STRIDE + KeyField.value]!;
+  let min = Math.min(start, end);
+  let max = Math.max(start, end);
+  const kind = compileSegment(keys, i, RANGE_SEGMENT, 0);
+  if (kind === SegmentKind.Bezier) {
+    // y(u) - y0 = ((c3·u + c2)·u + c1)·u; its turning points solve 3·c3·u² + 2·c2·u + c1 = 0. Written out, without
+    // arrays: the graph editor ranges every segment of a curve of a million keys when it changes.
+    const c1 = RANGE_SEGMENT[5]!;
+    const c2 = RANGE_SEGMENT[6]!;
+    const c3 = RANGE_SEGMENT[7]!;
+    const a = 3 * c3;
+    const b = 2 * c2;
+    let u1 = NaN;
+    let u2 = NaN;
+    if (Math.abs(a) < 1e-12) {
+      if (b !== 0) u1 = -c1 / b;
+    } else {
+      const discriminant = b * b - 4 * a * c1;
+      if (discriminant >= 0) {
+        const root = Math.sqrt(discriminant);
+        u1 = (-b - root) / (2 * a);
+        u2 = (-b + root) / (2 * a);
+      }
     }
-  } else if (isEased(start.interpolation)) {
-    const duration = end.frame - start.frame;
+    for (const u of [u1, u2]) {
+      if (!(u > 0 && u < 1)) continue;
+      const y = start + ((c3 * u + c2) * u + c1) * u;
+      if (y < min) min = y;
+      if (y > max) max = y;
+    }
+  } else if (kind === SegmentKind.Eased) {
+    const duration = RANGE_SEGMENT[0]!;
     const { perFrame, min: fewest, max: most } = EASED_RANGE_SAMPLING;
     const samples = Math.min(most, Math.max(fewest, Math.ceil(duration * perFrame)));
-    for (let i = 1; i < samples; i++) {
-      const y = easedSegmentValue(start, end, start.frame + (duration * i) / samples);
+    for (let s = 1; s < samples; s++) {
+      const y = evaluateEased(RANGE_SEGMENT, 0, (duration * s) / samples);
       min = Math.min(min, y);
       max = Math.max(max, y);
     }
   }
-  return { min, max };
+  out[0] = min;
+  out[1] = max;
+  return out;
 }
 
-function quadraticRoots(a: number, b: number, c: number): number[] {
-  const discriminant = b * b - 4 * a * c;
-  if (discriminant < 0) return [];
-  const root = Math.sqrt(discriminant);
-  return [(-b - root) / (2 * a), (-b + root) / (2 * a)];
-}

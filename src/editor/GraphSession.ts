@@ -1,5 +1,5 @@
 import { Notifier } from './Notifier.js';
-import { ChannelError, DEFAULT_CYCLES, type Channel, keyIndexAtFrame } from '../core/Channel.js';
+import { ChannelError, DEFAULT_CYCLES, type Channel, KEY_STRIDE, KeyField, interpolationAt, keyIndexAtFrame } from '../core/Channel.js';
 import { ChannelCommand } from '../core/commands/ChannelCommand.js';
 import { type Command, CompositeCommand } from '../core/commands/Command.js';
 import { eulerFilter } from '../core/eulerFilter.js';
@@ -23,10 +23,11 @@ import {
   snapKeys,
 } from '../core/keyEdits.js';
 import type { Scene } from '../core/Scene.js';
-import { type ControlPoints, segmentValueRange } from '../core/Segment.js';
+import type { ValueRange } from '../core/Segment.js';
 import type { SceneObject } from '../core/SceneObject.js';
 import type { Cycles, Extrapolation, HandleType, Interpolation } from '../core/types.js';
 import type { EditorSession } from './EditorSession.js';
+import { segmentRanges } from './curveDrawing.js';
 import { GraphView } from './GraphView.js';
 import { type MovingParts, movingKeys } from './MovingParts.js';
 
@@ -304,7 +305,7 @@ export class GraphSession extends Notifier {
 
   frameAll(): void {
     const curves = this.curves();
-    this.fit(curves.map((curve) => ({ curve, keys: channelOf(curve).keys })));
+    this.fit(curves.map((curve) => ({ curve, ids: null })));
     this.framedAll = true;
     this.keysFramed = keyCount(curves);
   }
@@ -337,7 +338,7 @@ export class GraphSession extends Notifier {
    * Shows the keys, the curve between them (a Bezier's or an easing's overshoot too) and the handles drawn (those of
    * selected keys, at the length drawn). A loop, not Math.min(...): a spread of 100,000 keys overflows.
    */
-  private fit(groups: readonly CurveKeys[]): void {
+  private fit(groups: readonly { readonly curve: CurveRef; readonly ids: ReadonlySet<number> | null }[]): void {
     let [f0, f1, v0, v1] = [Infinity, -Infinity, Infinity, -Infinity];
     const include = (curve: CurveRef, frame: number, value: number) => {
       f0 = Math.min(f0, frame);
@@ -347,24 +348,28 @@ export class GraphSession extends Notifier {
       v1 = Math.max(v1, y);
     };
     const third = this.thirds ? 1 / 3 : 1;
-    const controlPoints: ControlPoints = [0, 0, 0, 0];
-    for (const { curve, keys } of groups) {
-      const framed = new Set(keys.map((k) => k.id));
-      const all = channelOf(curve).keys;
-      all.forEach((k, i) => {
-        if (!framed.has(k.id)) return;
-        include(curve, k.frame, k.value);
-        if (this.selection.has(k.id)) {
-          include(curve, k.frame + k.inTangent.x * third, k.value + k.inTangent.y * third);
-          include(curve, k.frame + k.outTangent.x * third, k.value + k.outTangent.y * third);
+    const range: ValueRange = [0, 0];
+    for (const { curve, ids } of groups) {
+      // Read from the packed keys and the curve's drawing index: a curve may have a million keys.
+      const channel = channelOf(curve);
+      const data = channel.data;
+      const segments = segmentRanges(channel);
+      const framed = (i: number) => i < channel.keyCount && (ids === null || ids.has(channel.keyId(i)));
+      for (let i = 0; i < channel.keyCount; i++) {
+        if (!framed(i)) continue;
+        const at = i * KEY_STRIDE;
+        const [frame, value] = [data[at + KeyField.frame]!, data[at + KeyField.value]!];
+        include(curve, frame, value);
+        if (this.selection.has(data[at + KeyField.id]!)) {
+          include(curve, frame + data[at + KeyField.inX]! * third, value + data[at + KeyField.inY]! * third);
+          include(curve, frame + data[at + KeyField.outX]! * third, value + data[at + KeyField.outY]! * third);
         }
-        const next = all[i + 1];
-        if (next && framed.has(next.id)) {
-          const { min, max } = segmentValueRange(k, next, controlPoints);
-          include(curve, k.frame, min);
-          include(curve, k.frame, max);
+        if (framed(i + 1)) {
+          const [min, max] = segments.range(i, i + 1, range);
+          include(curve, frame, min);
+          include(curve, frame, max);
         }
-      });
+      }
     }
     if (f0 > f1) return;
     this.view.fit(f0, f1, v0, v1);
@@ -653,20 +658,31 @@ export function screenValue(curve: CurveRef, value: number): number {
  * length), as Blender's normalisation does.
  */
 function normalisation(channel: Channel): { scale: number; offset: number } {
+  const known = normalisations.get(channel);
+  if (known) return known;
   let min = Infinity;
   let max = -Infinity;
   const include = (v: number) => {
     min = Math.min(min, v);
     max = Math.max(max, v);
   };
-  channel.keys.forEach((k, i) => {
-    include(k.value);
-    if (i > 0 && channel.keys[i - 1]!.interpolation === 'BEZIER') include(k.value + k.inTangent.y);
-    if (i < channel.keys.length - 1 && k.interpolation === 'BEZIER') include(k.value + k.outTangent.y);
-  });
+  // From the packed keys, once per channel (channels are immutable): drawn at every redraw, curves may be long.
+  const data = channel.data;
+  const n = channel.keyCount;
+  for (let i = 0; i < n; i++) {
+    const at = i * KEY_STRIDE;
+    const value = data[at + KeyField.value]!;
+    include(value);
+    if (i > 0 && interpolationAt(data, i - 1) === 'BEZIER') include(value + data[at + KeyField.inY]!);
+    if (i < n - 1 && interpolationAt(data, i) === 'BEZIER') include(value + data[at + KeyField.outY]!);
+  }
   const range = max - min;
-  return range > 1e-9 ? { scale: 2 / range, offset: (min + max) / 2 } : { scale: 1, offset: min };
+  const map = range > 1e-9 ? { scale: 2 / range, offset: (min + max) / 2 } : { scale: 1, offset: min };
+  normalisations.set(channel, map);
+  return map;
 }
+
+const normalisations = new WeakMap<Channel, { scale: number; offset: number }>();
 
 /**
  * Limits a frame offset to the open interval (min, max), keeping a small gap. With snapping (`snapFrom` is the

@@ -136,10 +136,16 @@ export class KeyColumns {
 export class SelectedColumns {
   static readonly NONE = new SelectedColumns([], []);
 
+  /** Selected keys on the columns before each column (one more entry than columns): any selected in a run at once. */
+  private readonly before: Float64Array;
+
   private constructor(
     private readonly selectedKeys: readonly number[],
     private readonly selectedSpans: readonly number[],
-  ) {}
+  ) {
+    this.before = new Float64Array(selectedKeys.length + 1);
+    for (let i = 0; i < selectedKeys.length; i++) this.before[i + 1] = this.before[i]! + selectedKeys[i]!;
+  }
 
   static count(columns: KeyColumns, channels: readonly Channel[], selection: ReadonlySet<number>): SelectedColumns {
     if (selection.size === 0 || columns.length === 0) return SelectedColumns.NONE;
@@ -164,6 +170,12 @@ export class SelectedColumns {
   /** How many keys on column i are selected. */
   selected(i: number): number {
     return this.selectedKeys[i] ?? 0;
+  }
+
+  /** Whether a key is selected on one of the columns from..to - 1. */
+  anySelectedIn(from: number, to: number): boolean {
+    const last = this.selectedKeys.length;
+    return this.before[Math.min(to, last)]! > this.before[Math.min(from, last)]!;
   }
 
   /** Whether every segment across the gap after column i has both keys selected. */

@@ -29,8 +29,7 @@ describe('the values a segment passes through', () => {
         object.channels[0] = channel;
         scene.insertObject(object);
         const evaluator = new Evaluator(scene);
-        const [a, b] = channel.keys as [typeof start, typeof end];
-        const { min, max } = segmentValueRange(a, b);
+        const [min, max] = segmentValueRange(channel.data, 0);
         const tolerance = 1e-9 * (1 + Math.abs(min) + Math.abs(max));
         let [lowest, highest] = [Infinity, -Infinity];
         for (let i = 0; i <= 400; i++) {

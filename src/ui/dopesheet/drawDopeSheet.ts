@@ -2,6 +2,7 @@ import { type Box, channelColour } from '../graph/drawGraph.js';
 import type { DopeSheetRow, DopeSheetSession, RowKind } from '../../editor/DopeSheetSession.js';
 import { tickStep } from '../../editor/GraphView.js';
 import type { KeyColumns, SelectedColumns } from '../../editor/KeyColumns.js';
+import { alignedRuns } from '../../editor/RangeIndex.js';
 import { crispCanvas } from '../components/crispCanvas.js';
 
 /** Half a diamond's diagonal, in CSS pixels: 11 pixels tall in a row of 20, as Blender proportions them. */
@@ -113,7 +114,7 @@ export function drawDopeSheet(canvas: HTMLCanvasElement, dopeSheet: DopeSheetSes
   const firstFrame = v.frameAt(left - DIAMOND);
   for (let r = first; r < last; r++) {
     const row = rows[r]!;
-    collectMarks(marks, dopeSheet.columns(row), dopeSheet.selected(row), firstFrame, v.x.bind(v), Math.round(v.rowTop(r) + rowHeight / 2), width);
+    collectMarks(marks, dopeSheet.columns(row), dopeSheet.selected(row), firstFrame, v.x.bind(v), v.frameAt.bind(v), Math.round(v.rowTop(r) + rowHeight / 2), width);
   }
   fillBars(g, marks.holds, HOLD_HEIGHT, COLOURS.hold);
   fillBars(g, marks.selectedHolds, HOLD_HEIGHT, COLOURS.selectedHold);
@@ -142,29 +143,60 @@ function clipTo(g: CanvasRenderingContext2D, x: number, y: number, width: number
   g.clip();
 }
 
-/** The diamonds of one row on screen at height `y`, and the bars and lines between them that reach the screen. */
+/**
+ * The diamonds of one row on screen at height `y`, and the bars and lines between them that reach the screen. Keys
+ * closer than a pixel make one diamond, and diamonds on neighbouring pixels one long one, so a row of a million
+ * keys draws no more than its pixels show.
+ */
 function collectMarks(
   marks: Marks,
   columns: KeyColumns,
   selected: SelectedColumns,
   firstFrame: number,
   x: (frame: number) => number,
+  frameAt: (x: number) => number,
   y: number,
   width: number,
 ): void {
-  // From the column before the first on screen: a bar from it may reach onto the screen.
-  for (let i = Math.max(0, columns.firstFrom(firstFrame) - 1); i < columns.length; i++) {
-    const cx = Math.round(x(columns.frame(i)));
-    if (cx > width + DIAMOND) break;
-    const hold = columns.holdsAfter(i);
-    if (hold || columns.nonBezierAfter(i)) {
-      const all = selected.allSelectedAfter(columns, i);
+  const at = (i: number) => x(columns.frame(i));
+  // Columns within a pixel of the first of them make one diamond, at its pixel.
+  let open: { x: number; from: number; to: number } | null = null;
+  const close = () => {
+    if (!open) return;
+    const cx = Math.round(open.x);
+    // A bar or line can only follow the last column of the diamond.
+    const last = open.to - 1;
+    const hold = columns.holdsAfter(last);
+    if (hold || columns.nonBezierAfter(last)) {
+      const all = selected.allSelectedAfter(columns, last);
       const list = hold ? (all ? marks.selectedHolds : marks.holds) : all ? marks.selectedLines : marks.lines;
-      const to = Math.round(x(columns.frame(i + 1)));
+      const to = Math.round(at(last + 1));
       if (to - cx > 2 * (DIAMOND + BAR_GAP)) list.push(cx + DIAMOND + BAR_GAP, to - DIAMOND - BAR_GAP, y);
     }
-    (selected.selected(i) > 0 ? marks.selectedKeys : marks.keys).push(cx, y);
-  }
+    const list = selected.anySelectedIn(open.from, open.to) ? marks.selectedKeys : marks.keys;
+    // A diamond on the pixel next to the last one of its colour lengthens it.
+    const end = list.length - 2;
+    if (end >= 0 && list[end + 1] === y && list[end]! >= cx - 1) list[end] = cx;
+    else list.push(cx, cx, y);
+    open = null;
+  };
+  // From the column before the first on screen (a bar from it may reach onto the screen) to the first beyond it.
+  const from = Math.max(0, columns.firstFrom(firstFrame) - 1);
+  const to = Math.min(columns.length, columns.firstFrom(frameAt(width + DIAMOND)) + 1);
+  alignedRuns(
+    from,
+    to,
+    columns.length,
+    (start, stop) => at(stop - 1) - at(start) < 1,
+    (start, stop) => {
+      if (open && at(stop - 1) < open.x + 1) open.to = stop;
+      else {
+        close();
+        open = { x: at(start), from: start, to: stop };
+      }
+    },
+  );
+  close();
 }
 
 /** Bars from x0 to x1 centred on y, given as (x0, x1, y) triples, in one path. */
@@ -176,18 +208,23 @@ function fillBars(g: CanvasRenderingContext2D, bars: readonly number[], height: 
   g.fill();
 }
 
-/** Diamonds of half-diagonal `size` at the given centres, DIAMONDS_PER_PATH to a path. */
-function fillDiamonds(g: CanvasRenderingContext2D, centres: readonly number[], size: number, colour: string): void {
-  if (centres.length === 0) return;
+/**
+ * Diamonds of half-diagonal `size`, given as (x0, x1, y): centred on y, from a diamond's left corner at x0 - size to
+ * its right corner at x1 + size, flat on top between x0 and x1 (the diamonds of neighbouring pixels merged),
+ * DIAMONDS_PER_PATH to a path.
+ */
+function fillDiamonds(g: CanvasRenderingContext2D, diamonds: readonly number[], size: number, colour: string): void {
+  if (diamonds.length === 0) return;
   g.fillStyle = colour;
   g.beginPath();
-  for (let i = 0, n = 0; i < centres.length; i += 2) {
-    const x = centres[i]!;
-    const y = centres[i + 1]!;
-    g.moveTo(x, y - size);
-    g.lineTo(x + size, y);
-    g.lineTo(x, y + size);
-    g.lineTo(x - size, y);
+  for (let i = 0, n = 0; i < diamonds.length; i += 3) {
+    const [x0, x1, y] = [diamonds[i]!, diamonds[i + 1]!, diamonds[i + 2]!];
+    g.moveTo(x0, y - size);
+    if (x1 > x0) g.lineTo(x1, y - size);
+    g.lineTo(x1 + size, y);
+    g.lineTo(x1, y + size);
+    if (x1 > x0) g.lineTo(x0, y + size);
+    g.lineTo(x0 - size, y);
     g.closePath();
     if (++n === DIAMONDS_PER_PATH) {
       g.fill();

@@ -1,8 +1,8 @@
+import { KEY_STRIDE, KeyField } from '../../core/Channel.js';
 import { endSlope } from '../../core/Evaluator.js';
-import { easedSegmentValue } from '../../core/easing.js';
 import type { ChannelSlot } from '../../core/kinds.js';
-import { isEased } from '../../core/types.js';
-import { type ControlPoints, bezierControlPoints } from '../../core/Segment.js';
+import type { ValueRange } from '../../core/Segment.js';
+import { type CurveMapping, forEachKeyColumn, selectedKeyRanges, traceCurve } from '../../editor/curveDrawing.js';
 import { crispCanvas } from '../components/crispCanvas.js';
 import { type CurveRef, type GraphSession, screenValue } from '../../editor/GraphSession.js';
 import { tickStep } from '../../editor/GraphView.js';
@@ -23,8 +23,9 @@ const HANDLE_RADIUS = 4;
 /** Measured in headless Chromium's software rasteriser: 256 squares a path fill about 10% faster than 64 or 512. */
 const SQUARES_PER_PATH = 256;
 const LEFT_MARGIN = 44;
-const controlPoints: ControlPoints = [0, 0, 0, 0];
-/** Pixels between samples of a curve drawn point by point. */
+/** Marks at most this many pixels apart are filled as one band (see fillSquares). */
+const BAND_STEP = 2;
+/** Pixels between samples of a cyclic curve's repetitions, drawn point by point from the Evaluator. */
 const EASED_STEP = 2;
 
 export interface Box {
@@ -65,12 +66,13 @@ export function drawGraph(canvas: HTMLCanvasElement, graph: GraphSession, curves
   }
 
   const selection = graph.selection;
-  // Key squares' corners on whole pixels (no antialiasing to do), drawn after all curves.
+  // Key marks' corners on whole pixels (no antialiasing to do), drawn after all curves: (x, y, height) each.
   const keys: number[] = [];
   const selectedKeys: number[] = [];
   const handles: number[] = [];
   const handleLines = new Path2D();
   const third = graph.thirds ? 1 / 3 : 1;
+  const range: ValueRange = [0, 0];
   for (const curve of curves) {
     const flags = layer === 'all' ? undefined : graph.moving?.get(curve.name);
     if (layer === 'moving' && !flags) continue;
@@ -78,55 +80,25 @@ export function drawGraph(canvas: HTMLCanvasElement, graph: GraphSession, curves
     const wanted = (moving: boolean) => !flags || moving === (layer === 'moving');
     const channel = curve.object.channels[curve.channel]!;
     const locked = curve.locked;
-    const y = (value: number) => v.y(screenValue(curve, value));
+    const map: CurveMapping = { x: (frame) => v.x(frame), frameAt: (x) => v.frameAt(x), y: (value) => v.y(screenValue(curve, value)), width };
+    const y = map.y;
     g.strokeStyle = channelColour(curve.object.slots[curve.channel]!);
     if (locked) g.globalAlpha = 0.45;
     // One CSS pixel: software rasterisers draw such hairlines many times faster than wider lines.
     g.lineWidth = 1;
     g.beginPath();
-    const list = channel.keys;
-    const first = list[0]!;
-    const last = list[list.length - 1]!;
-    // Whether the path's pen is at the start of the next segment, so that it can go on without a moveTo.
-    let joined = false;
+    const data = channel.data;
+    const n = channel.keyCount;
+    const value = (i: number) => data[i * KEY_STRIDE + KeyField.value]!;
     const cycled = channel.cycles !== null;
     if (!cycled && wanted(!!flags && extrapolationChanges(flags, 'start'))) {
-      g.moveTo(0, y(first.value - endSlope(channel, 'start') * (first.frame - v.frameAt(0))));
-      g.lineTo(v.x(first.frame), y(first.value));
-      joined = true;
+      g.moveTo(0, y(value(0) - endSlope(channel, 'start') * (channel.frame(0) - v.frameAt(0))));
+      g.lineTo(v.x(channel.frame(0)), y(value(0)));
     }
-    for (let i = 0; i < list.length - 1; i++) {
-      if (!wanted(!!flags && segmentChanges(flags, i))) {
-        joined = false;
-        continue;
-      }
-      const a = list[i]!;
-      const b = list[i + 1]!;
-      if (!joined) g.moveTo(v.x(a.frame), y(a.value));
-      joined = true;
-      if (a.interpolation === 'CONSTANT') {
-        g.lineTo(v.x(b.frame), y(a.value));
-        g.lineTo(v.x(b.frame), y(b.value));
-      } else if (a.interpolation === 'LINEAR') {
-        g.lineTo(v.x(b.frame), y(b.value));
-      } else if (isEased(a.interpolation)) {
-        // An easing equation: sampled every other pixel, which draws it exactly at the screen's resolution.
-        const x0 = v.x(a.frame);
-        const x1 = v.x(b.frame);
-        // Only across the visible width: a segment may reach far past the view when zoomed in.
-        const left = Math.max(x0, -EASED_STEP);
-        const right = Math.min(x1, v.width + EASED_STEP);
-        if (left > x0) g.lineTo(left, y(easedSegmentValue(a, b, v.frameAt(left))));
-        for (let x = left + EASED_STEP; x < right; x += EASED_STEP) g.lineTo(x, y(easedSegmentValue(a, b, v.frameAt(x))));
-        g.lineTo(x1, y(b.value));
-      } else {
-        const [x1, y1, x2, y2] = bezierControlPoints(a, b, controlPoints);
-        g.bezierCurveTo(v.x(a.frame + x1), y(a.value + y1), v.x(a.frame + x2), y(a.value + y2), v.x(b.frame), y(b.value));
-      }
-    }
+    traceCurve(g, channel, map, flags && ((i) => wanted(segmentChanges(flags, i))));
     if (!cycled && wanted(!!flags && extrapolationChanges(flags, 'end'))) {
-      if (!joined) g.moveTo(v.x(last.frame), y(last.value));
-      g.lineTo(width, y(last.value + endSlope(channel, 'end') * (v.frameAt(width) - last.frame)));
+      g.moveTo(v.x(channel.frame(n - 1)), y(value(n - 1)));
+      g.lineTo(width, y(value(n - 1) + endSlope(channel, 'end') * (v.frameAt(width) - channel.frame(n - 1))));
     }
     g.stroke();
     // A cyclic curve's repetitions beyond its keys, lighter: the keys of the first cycle are the ones edited.
@@ -136,25 +108,46 @@ export function drawGraph(canvas: HTMLCanvasElement, graph: GraphSession, curves
       continue;
     }
 
-    for (let i = 0; i < list.length; i++) {
-      if (!wanted(!!flags && keyMoves(flags, i))) continue;
-      const key = list[i]!;
-      const kx = v.x(key.frame);
-      const ky = y(key.value);
-      if (!selection.has(key.id)) {
-        keys.push(Math.round(kx) - HALF_KEY, Math.round(ky) - HALF_KEY);
-        continue;
-      }
-      selectedKeys.push(Math.round(kx) - HALF_KEY, Math.round(ky) - HALF_KEY);
-      const ix = v.x(key.frame + key.inTangent.x * third);
-      const iy = y(key.value + key.inTangent.y * third);
-      const ox = v.x(key.frame + key.outTangent.x * third);
-      const oy = y(key.value + key.outTangent.y * third);
-      handleLines.moveTo(ix, iy);
-      handleLines.lineTo(kx, ky);
-      handleLines.lineTo(ox, oy);
-      handles.push(ix, iy, ox, oy);
-    }
+    // One mark per pixel column: a key's square, or where keys are closer than a pixel, the squares of all of them
+    // at once, from the lowest to the highest; the selected ones over them.
+    const selected = selectedKeyRanges(channel, selection, graph.selectionVersion);
+    const mark = (list: number[], column: number, low: number, high: number) => {
+      const a = Math.round(y(low));
+      const b = low === high ? a : Math.round(y(high));
+      list.push(column - HALF_KEY, Math.min(a, b) - HALF_KEY, Math.abs(a - b) + KEY_SIZE);
+    };
+    forEachKeyColumn(
+      channel,
+      map,
+      HANDLE_RADIUS + KEY_SIZE,
+      (column, from, to, low, high) => {
+        if (to - from > 1) {
+          mark(keys, column, low, high);
+          const [lowest, highest] = selected?.range(from, to, range) ?? [Infinity, -Infinity];
+          if (lowest <= highest) mark(selectedKeys, column, lowest, highest);
+          return;
+        }
+        const at = from * KEY_STRIDE;
+        const [frame, keyValue] = [data[at + KeyField.frame]!, data[at + KeyField.value]!];
+        if (!selection.has(data[at + KeyField.id]!)) {
+          mark(keys, column, keyValue, keyValue);
+          return;
+        }
+        mark(selectedKeys, column, keyValue, keyValue);
+        // Its handles, when it has a pixel column of its own.
+        const kx = v.x(frame);
+        const ky = y(keyValue);
+        const ix = v.x(frame + data[at + KeyField.inX]! * third);
+        const iy = y(keyValue + data[at + KeyField.inY]! * third);
+        const ox = v.x(frame + data[at + KeyField.outX]! * third);
+        const oy = y(keyValue + data[at + KeyField.outY]! * third);
+        handleLines.moveTo(ix, iy);
+        handleLines.lineTo(kx, ky);
+        handleLines.lineTo(ox, oy);
+        handles.push(ix, iy, ox, oy);
+      },
+      flags && ((i) => wanted(keyMoves(flags, i))),
+    );
   }
   g.strokeStyle = '#c9cdd2';
   g.lineWidth = 1;
@@ -193,19 +186,38 @@ function fillDots(g: CanvasRenderingContext2D, centres: readonly number[], colou
 }
 
 /**
- * Key squares at the given corners, filled SQUARES_PER_PATH to a path: fewer calls than a fillRect each, and paths
- * small enough that a software rasteriser fills them fast (a path of thousands of shapes fills slower).
+ * Key marks KEY_SIZE wide, given as (x, y, height) of their top left corners, left to right per curve. A mark on its
+ * own is a square (or a taller mark where keys closer than a pixel were gathered); marks on neighbouring pixels, as
+ * dense keys make them, are filled as one band through their tops and bottoms instead of squares overlapping seven
+ * times over, which a software rasteriser fills several times faster. SQUARES_PER_PATH marks to a path: fewer
+ * calls than a fill each, and paths small enough to fill fast (a path of thousands of shapes fills slower).
  */
-function fillSquares(g: CanvasRenderingContext2D, corners: readonly number[], colour: string): void {
+function fillSquares(g: CanvasRenderingContext2D, marks: readonly number[], colour: string): void {
   g.fillStyle = colour;
   g.beginPath();
-  for (let i = 0, n = 0; i < corners.length; i += 2) {
-    g.rect(corners[i]!, corners[i + 1]!, KEY_SIZE, KEY_SIZE);
-    if (++n === SQUARES_PER_PATH) {
+  let n = 0;
+  for (let i = 0; i < marks.length; ) {
+    // The marks i..j - 1 stand on neighbouring pixels.
+    let j = i + 3;
+    while (j < marks.length && marks[j]! - marks[j - 3]! >= 0 && marks[j]! - marks[j - 3]! <= BAND_STEP) j += 3;
+    if (j === i + 3) {
+      g.rect(marks[i]!, marks[i + 1]!, KEY_SIZE, marks[i + 2]!);
+    } else {
+      g.moveTo(marks[i]!, marks[i + 1]!);
+      for (let k = i; k < j; k += 3) g.lineTo(marks[k]! + HALF_KEY + 0.5, marks[k + 1]!);
+      g.lineTo(marks[j - 3]! + KEY_SIZE, marks[j - 2]!);
+      g.lineTo(marks[j - 3]! + KEY_SIZE, marks[j - 2]! + marks[j - 1]!);
+      for (let k = j - 3; k >= i; k -= 3) g.lineTo(marks[k]! + HALF_KEY + 0.5, marks[k + 1]! + marks[k + 2]!);
+      g.lineTo(marks[i]!, marks[i + 1]! + marks[i + 2]!);
+      g.closePath();
+    }
+    n += (j - i) / 3;
+    if (n >= SQUARES_PER_PATH) {
       g.fill();
       g.beginPath();
       n = 0;
     }
+    i = j;
   }
   g.fill();
 }
