@@ -64,3 +64,50 @@ export function receiveScene(data: TransferredScene): Scene {
   for (const o of data.objects) if (o.properties.target !== null) scene.setObjectProperties(o.id, { target: o.properties.target });
   return scene;
 }
+
+/**
+ * The scene as an outline (everything but its keys, each channel's keys empty) and its channels' keys apart, in
+ * the order the outline lists its channels: for a sender that copies the keys a part at a time, so that no task of
+ * its thread copies them all (see SceneAssembly for the receiver). The key arrays are the channels' own: read only.
+ */
+export function outlinedScene(scene: Scene): { outline: TransferredScene; keys: readonly Float64Array[] } {
+  const { scene: data } = transferableScene(scene);
+  const keys: Float64Array[] = [];
+  const objects = data.objects.map((o) => ({
+    ...o,
+    channels: o.channels.map((c) => {
+      keys.push(c.keys);
+      return { ...c, keys: NO_KEYS };
+    }),
+  }));
+  return { outline: { ...data, objects }, keys };
+}
+
+const NO_KEYS = new Float64Array(0);
+
+/** A scene put together from its outline and its keys as they arrive in parts (see outlinedScene). */
+export class SceneAssembly {
+  private readonly keys: Float64Array[];
+
+  /** `lengths`: the numbers in each channel's keys, in the outline's order of channels. */
+  constructor(
+    private readonly outline: TransferredScene,
+    lengths: readonly number[],
+  ) {
+    this.keys = lengths.map((n) => new Float64Array(n));
+  }
+
+  /** Puts `part` into channel `channel`'s keys from number `offset` on. */
+  add(channel: number, offset: number, part: Float64Array): void {
+    const keys = this.keys[channel];
+    if (!keys || offset < 0 || offset + part.length > keys.length) throw new Error(`keys for channel ${channel} from ${offset} do not fit its ${keys?.length ?? 0} numbers`);
+    keys.set(part, offset);
+  }
+
+  /** The scene, once every part has arrived. */
+  scene(): Scene {
+    let next = 0;
+    const objects = this.outline.objects.map((o) => ({ ...o, channels: o.channels.map((c) => ({ ...c, keys: this.keys[next++]! })) }));
+    return receiveScene({ ...this.outline, objects });
+  }
+}

@@ -121,28 +121,45 @@ export class FileService {
    * file cannot be read or the reading is cancelled.
    */
   async openFile(file: File, handle?: FileSystemFileHandle): Promise<boolean> {
+    const scene = await this.readInBackground(file, file.name);
+    if (!scene) return false;
+    this.session.open(scene, file.name);
+    this.handle = handle ?? null;
+    await rememberFile(file.name, handle);
+    return true;
+  }
+
+  /**
+   * Opens the scene file of an autosave, named as the file it came from (null for a scene never saved), read in a
+   * worker as a file is; it is not a file on disk, so it is not remembered among the recent files.
+   */
+  async openAutosaved(file: Blob, name: string | null): Promise<boolean> {
+    const scene = await this.readInBackground(file, name ?? 'The restored scene');
+    if (!scene) return false;
+    this.session.open(scene, name);
+    this.handle = null;
+    return true;
+  }
+
+  /** A scene file read in a worker with progress, or null when it could not be read (said) or was cancelled. */
+  private async readInBackground(file: Blob, name: string): Promise<Scene | null> {
     this.cancelOpen();
     const reading = readSceneFile(file, (progress) => {
-      if (this.reading === reading) this.setOpening({ name: file.name, ...progress });
+      if (this.reading === reading) this.setOpening({ name, ...progress });
     });
     this.reading = reading;
-    this.setOpening({ name: file.name, phase: 'loading', fraction: 0 });
-    let scene: Scene;
+    this.setOpening({ name, phase: 'loading', fraction: 0 });
     try {
-      scene = await reading.scene;
+      return await reading.scene;
     } catch (error) {
-      if (!(error instanceof ReadCancelled)) this.report(`${file.name} could not be opened`, (error as Error).message);
-      return false;
+      if (!(error instanceof ReadCancelled)) this.report(`${name} could not be opened`, (error as Error).message);
+      return null;
     } finally {
       if (this.reading === reading) {
         this.reading = null;
         this.setOpening(null);
       }
     }
-    this.session.open(scene, file.name);
-    this.handle = handle ?? null;
-    await rememberFile(file.name, handle);
-    return true;
   }
 
   /** Stops opening a file; the open scene stays as it was. */

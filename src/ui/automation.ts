@@ -2,7 +2,7 @@ import { channelIndex } from '../core/SceneObject.js';
 import { CHANNEL_TYPES, type ChannelType } from '../core/types.js';
 import { writeScene } from '../io/writeScene.js';
 import type { UiContext } from './UiContext.js';
-import { type Autosave, autosaves } from './autosave.js';
+import { type Autosave, autosaveText, autosaves } from './autosave.js';
 import { drawDopeSheet } from './dopesheet/drawDopeSheet.js';
 import { drawGraph } from './graph/drawGraph.js';
 import type { VideoExportRun, VideoTarget } from './exportVideo.js';
@@ -87,7 +87,10 @@ export function installAutomation(app: UiContext, autosave: Autosave): Playgroun
     isPlaying: () => session.playing,
     frameTiming: () => ({ ...(app.viewport?.timing ?? { update: 0, render: 0 }) }),
     autosaveNow: () => autosave.saveNow(),
-    newestAutosave: async () => (await autosaves())[0]?.text ?? null,
+    newestAutosave: async () => {
+      const newest = (await autosaves())[0];
+      return newest ? autosaveText(newest) : null;
+    },
     selectedKeys: () => [...app.graph.selection],
     selectKeys: (ids) => app.graph.select(ids, 'replace'),
     undo: () => session.history.undo(),

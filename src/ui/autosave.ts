@@ -1,6 +1,6 @@
 import type { History } from '../core/History.js';
 import type { EditorSession } from '../editor/EditorSession.js';
-import { sceneText } from './backgroundFiles.js';
+import { sceneFile } from './backgroundFiles.js';
 import { STORES, transact } from './storage.js';
 
 /** One autosave: the scene file at a moment, and whether it held changes not saved to a file. */
@@ -10,7 +10,13 @@ export interface AutosaveEntry {
   tab?: string;
   time: number;
   fileName: string | null;
-  text: string;
+  /**
+   * The scene file. A Blob, which IndexedDB keeps apart and hands back as a reference: storing or listing autosaves
+   * of a scene of 100 MB then copies nothing through the page.
+   */
+  file?: Blob;
+  /** The scene file's text, as autosaves kept it before they kept a Blob. */
+  text?: string;
   /** True when the scene had changes that were not saved to a file: the work a crash would lose. */
   unsaved: boolean;
 }
@@ -157,14 +163,15 @@ export class Autosave {
     const last = this.last;
     if (last && (Object.keys(state) as (keyof typeof state)[]).every((k) => state[k] === last[k])) return this.writing;
     this.last = state;
-    // Started now, so a small scene's text is made at once: on pagehide, there is no later. A scene too large to
-    // write fails here, and is reported below like any storage failure.
-    const text = sceneText(scene);
-    text.catch(() => {});
+    // Started now, so a small scene's file is made at once: on pagehide, there is no later. A large one is written
+    // in the worker, the page copying its keys there a part at a time. A scene too large to write fails here, and
+    // is reported below like any storage failure.
+    const file = sceneFile(scene);
+    file.catch(() => {});
     const adopted = this.adopted;
     this.writing = this.writing
       .then(async () => {
-        await store({ tab: this.tab, time: Date.now(), fileName, text: await text, unsaved: state.unsaved }, adopted);
+        await store({ tab: this.tab, time: Date.now(), fileName, file: await file, unsaved: state.unsaved }, adopted);
         this.adopted = this.adopted.filter((t) => !adopted.includes(t));
         this.setStatus({ working: true });
       })
@@ -264,6 +271,11 @@ export async function autosaves(): Promise<AutosaveEntry[]> {
   } catch {
     return [];
   }
+}
+
+/** The scene file an autosave holds, as text. */
+export async function autosaveText(entry: AutosaveEntry): Promise<string> {
+  return entry.file ? entry.file.text() : (entry.text ?? '');
 }
 
 /** "12 seconds ago", "3 minutes ago", "2 hours ago", "4 days ago". */

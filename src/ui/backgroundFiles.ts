@@ -1,6 +1,6 @@
 import type { Scene } from '../core/Scene.js';
-import { receiveScene, transferableScene } from '../io/sceneTransfer.js';
-import { writeScene, writeSceneChunks } from '../io/writeScene.js';
+import { outlinedScene, receiveScene } from '../io/sceneTransfer.js';
+import { writeSceneChunks } from '../io/writeScene.js';
 import type { SceneWorkerReply, SceneWorkerRequest } from './sceneWorker.js';
 
 /**
@@ -72,6 +72,13 @@ export function readSceneFile(file: Blob, onProgress: (progress: ReadProgress) =
 
 /** Scenes with more keys than this are written in the worker; smaller ones faster on the page itself. */
 const BACKGROUND_WRITE_KEYS = 100_000;
+/**
+ * Numbers of keys copied into one message to the writer worker (2 MB), and copied on the page between two of its
+ * tasks (8 MB, a few milliseconds): a scene of a million keys holds 88 MB of them, whose copy in one message would
+ * hold the page still for a tenth of a second and more.
+ */
+export const WRITE_PART_NUMBERS = 262_144;
+export const WRITE_TASK_NUMBERS = 4 * WRITE_PART_NUMBERS;
 
 let writer: Worker | null = null;
 /** Writes queue in the one writer worker, each waiting for the one before. */
@@ -85,32 +92,85 @@ export function sceneFile(scene: Scene): Promise<Blob> {
     return Promise.resolve(new Blob(chunks, { type: 'application/xml' }));
   }
   // The scene as it is now: channels and properties are immutable values, so later edits do not reach the file.
-  const { scene: data } = transferableScene(scene);
+  const parts = outlinedScene(scene);
   const result = writing.then(
     () =>
       new Promise<Blob>((resolve, reject) => {
         writer ??= startWorker();
         const worker = writer;
+        let failed = false;
         worker.onmessage = (event: MessageEvent<SceneWorkerReply>) => {
           const reply = event.data;
           if (reply.kind === 'written') resolve(reply.file);
-          else if (reply.kind === 'error') reject(new Error(reply.message));
+          else if (reply.kind === 'error') {
+            failed = true;
+            reject(new Error(reply.message));
+          }
         };
         worker.onerror = (event) => {
+          failed = true;
           writer = null;
           worker.terminate();
           reject(new Error(event.message || 'the scene could not be written'));
         };
-        worker.postMessage({ kind: 'write', scene: data } satisfies SceneWorkerRequest);
+        sendScene(worker, parts, () => failed).catch(reject);
       }),
   );
   writing = result.catch(() => {});
   return result;
 }
 
-/** The scene's file text: on the page for small scenes, in the worker for large ones. */
-export async function sceneText(scene: Scene): Promise<string> {
-  return keyCount(scene) <= BACKGROUND_WRITE_KEYS ? writeScene(scene) : (await sceneFile(scene)).text();
+/**
+ * Sends a scene to the writer worker: its outline, then its keys copied WRITE_PART_NUMBERS to a message (moved, not
+ * copied again), the page drawing a frame after every WRITE_TASK_NUMBERS, then the word to write it.
+ */
+async function sendScene(worker: Worker, { outline, keys }: ReturnType<typeof outlinedScene>, stopped: () => boolean): Promise<void> {
+  worker.postMessage({ kind: 'write-outline', outline, lengths: keys.map((k) => k.length) } satisfies SceneWorkerRequest);
+  let part = new Float64Array(WRITE_PART_NUMBERS);
+  let filled = 0;
+  let runs: number[] = [];
+  let sinceYield = 0;
+  const send = async () => {
+    if (filled === 0) return;
+    const message = { kind: 'write-keys', runs, keys: part.subarray(0, filled) } satisfies SceneWorkerRequest;
+    worker.postMessage(message, [part.buffer]);
+    sinceYield += filled;
+    part = new Float64Array(WRITE_PART_NUMBERS);
+    filled = 0;
+    runs = [];
+    if (sinceYield >= WRITE_TASK_NUMBERS) {
+      sinceYield = 0;
+      await afterNextFrame();
+    }
+  };
+  for (let channel = 0; channel < keys.length; channel++) {
+    const data = keys[channel]!;
+    for (let at = 0; at < data.length; ) {
+      if (stopped()) return;
+      const count = Math.min(data.length - at, WRITE_PART_NUMBERS - filled);
+      part.set(data.subarray(at, at + count), filled);
+      runs.push(channel, at, count);
+      filled += count;
+      at += count;
+      if (filled === WRITE_PART_NUMBERS) await send();
+    }
+  }
+  await send();
+  worker.postMessage({ kind: 'write' } satisfies SceneWorkerRequest);
+}
+
+/**
+ * Resolves once the page has drawn its next frame (or after two frames' time, when it draws none: a hidden page).
+ * Yielding to other tasks alone is not enough: tasks queued one after another can hold back the page's rendering.
+ */
+function afterNextFrame(): Promise<void> {
+  return new Promise((resolve) => {
+    const fallback = setTimeout(resolve, 32);
+    requestAnimationFrame(() => {
+      clearTimeout(fallback);
+      setTimeout(resolve, 0);
+    });
+  });
 }
 
 function keyCount(scene: Scene): number {

@@ -1,14 +1,20 @@
 import { DEFAULT_MAX_BYTES } from '../io/fileFormat.js';
 import { readSceneBytes } from '../io/readScene.js';
 import { SceneFileError } from '../io/SceneFileError.js';
-import { type TransferredScene, receiveScene, transferableScene } from '../io/sceneTransfer.js';
+import { SceneAssembly, type TransferredScene, transferableScene } from '../io/sceneTransfer.js';
 import { writeSceneChunks } from '../io/writeScene.js';
 
 /**
  * The editor's worker for large files: it reads a file into a scene, reporting how far it has come, and writes
- * scenes into files, so that neither blocks the page. Scenes cross between the threads as sceneTransfer's data.
+ * scenes into files, so that neither blocks the page. Scenes cross between the threads as sceneTransfer's data; a
+ * scene to write comes as its outline, then its keys in parts, then the word to write it.
  */
-export type SceneWorkerRequest = { readonly kind: 'read'; readonly file: Blob } | { readonly kind: 'write'; readonly scene: TransferredScene };
+export type SceneWorkerRequest =
+  | { readonly kind: 'read'; readonly file: Blob }
+  | { readonly kind: 'write-outline'; readonly outline: TransferredScene; readonly lengths: readonly number[] }
+  /** Keys of channels: (channel, offset, count) triples saying where each run of `keys` goes. */
+  | { readonly kind: 'write-keys'; readonly runs: readonly number[]; readonly keys: Float64Array }
+  | { readonly kind: 'write' };
 
 export type SceneWorkerReply =
   | { readonly kind: 'progress'; readonly phase: 'loading' | 'reading'; readonly done: number; readonly total: number }
@@ -23,14 +29,42 @@ interface WorkerScope {
 }
 const scope = self as unknown as WorkerScope;
 
+/** The scene being received for writing. */
+let assembly: SceneAssembly | null = null;
+
 scope.onmessage = (event) => {
   const request = event.data;
-  const work = request.kind === 'read' ? read(request.file) : write(request.scene);
+  const work = handle(request);
   work.catch((error: unknown) => {
+    assembly = null;
     const message = error instanceof SceneFileError || error instanceof Error ? error.message : String(error);
     scope.postMessage({ kind: 'error', message });
   });
 };
+
+async function handle(request: SceneWorkerRequest): Promise<void> {
+  switch (request.kind) {
+    case 'read':
+      return read(request.file);
+    case 'write-outline':
+      assembly = new SceneAssembly(request.outline, request.lengths);
+      return;
+    case 'write-keys': {
+      if (!assembly) throw new Error('keys came without a scene to write');
+      const { runs, keys } = request;
+      for (let i = 0, at = 0; i < runs.length; at += runs[i + 2]!, i += 3) assembly.add(runs[i]!, runs[i + 1]!, keys.subarray(at, at + runs[i + 2]!));
+      return;
+    }
+    case 'write': {
+      if (!assembly) throw new Error('no scene to write');
+      const scene = assembly.scene();
+      assembly = null;
+      const chunks: string[] = [];
+      writeSceneChunks(scene, (chunk) => chunks.push(chunk));
+      scope.postMessage({ kind: 'written', file: new Blob(chunks, { type: 'application/xml' }) });
+    }
+  }
+}
 
 async function read(file: Blob): Promise<void> {
   if (file.size > DEFAULT_MAX_BYTES) {
@@ -53,10 +87,4 @@ async function read(file: Blob): Promise<void> {
   // This worker keeps nothing of the scene: its key buffers move to the editor instead of being copied.
   const { scene: data, buffers } = transferableScene(scene);
   scope.postMessage({ kind: 'scene', scene: data }, buffers);
-}
-
-async function write(data: TransferredScene): Promise<void> {
-  const chunks: string[] = [];
-  writeSceneChunks(receiveScene(data), (chunk) => chunks.push(chunk));
-  scope.postMessage({ kind: 'written', file: new Blob(chunks, { type: 'application/xml' }) });
 }

@@ -59,6 +59,16 @@ async function openEditor(browser: Browser): Promise<Page> {
   return page;
 }
 
+/**
+ * Restores the offer behind the dialog's `index`th Restore button and waits until its scene is open: it is read in
+ * a worker, and restored work is unsaved work.
+ */
+async function restore(page: Page, index: number): Promise<void> {
+  const dialog = page.getByRole('dialog', { name: 'Restore unsaved work?' });
+  await dialog.getByRole('button', { name: /^Restore / }).nth(index).click();
+  await expect.poll(() => pg(page, (p) => p.isModified()), { timeout: 30_000 }).toBe(true);
+}
+
 async function setField(page: Page, name: string, value: number): Promise<void> {
   const field = page.getByRole('spinbutton', { name, exact: true });
   await field.fill(String(value));
@@ -89,11 +99,10 @@ describe('autosave and recovery', () => {
     const dialog = page.getByRole('dialog', { name: 'Restore unsaved work?' });
     await expect.poll(() => dialog.isVisible(), { timeout: 10_000 }).toBe(true);
     expect(await dialog.textContent()).toMatch(/autosaved \d+ (second|minute)s? ago/);
-    await dialog.getByRole('button', { name: /^Restore / }).first().click();
+    // Restored work is unsaved work.
+    await restore(page, 0);
     const restored = await pg(page, (p) => p.getSceneXML());
     expect([settled, final]).toContain(restored);
-    // Restored work is unsaved work.
-    expect(await pg(page, (p) => p.isModified())).toBe(true);
     await run.browser.close();
     run.process.kill('SIGKILL');
   });
@@ -140,7 +149,7 @@ describe('autosave and recovery', () => {
     await expect.poll(() => dialog.isVisible(), { timeout: 10_000 }).toBe(true);
     expect(await dialog.textContent()).toContain('2 editor tabs were closed');
     // Newest first: B's work, then A's.
-    await dialog.getByRole('button', { name: /^Restore / }).nth(1).click();
+    await restore(page, 1);
     expect(await pg(page, (p) => p.getSceneXML())).toBe(work);
     await run.browser.close();
     run.process.kill('SIGKILL');
@@ -167,7 +176,7 @@ describe('autosave and recovery', () => {
     await expect.poll(() => dialog.isVisible(), { timeout: 10_000 }).toBe(true);
     expect(await dialog.textContent()).toContain('the others are offered again');
     // A's work (newest first: B's, then A's), then an edit, which autosaves and trims.
-    await dialog.getByRole('button', { name: /^Restore / }).nth(1).click();
+    await restore(page, 1);
     await pg(page, (p) => p.select([2]));
     await setField(page, 'Translate X', 1);
     await pg(page, (p) => p.autosaveNow());
@@ -177,7 +186,8 @@ describe('autosave and recovery', () => {
           const open = indexedDB.open('animation-playground');
           open.onsuccess = () => {
             const request = open.result.transaction('autosave').objectStore('autosave').getAll();
-            request.onsuccess = () => resolve((request.result as { text: string }[]).map((e) => e.text));
+            // Each autosave's scene file is kept as a Blob.
+            request.onsuccess = () => void Promise.all((request.result as { file: Blob }[]).map((e) => e.file.text())).then(resolve, reject);
             request.onerror = () => reject(request.error);
           };
           open.onerror = () => reject(open.error);
@@ -214,7 +224,7 @@ describe('autosave and recovery', () => {
     const page = await openEditor(run.browser);
     const dialog = page.getByRole('dialog', { name: 'Restore unsaved work?' });
     await expect.poll(() => dialog.isVisible(), { timeout: 10_000 }).toBe(true);
-    await dialog.getByRole('button', { name: /^Restore / }).first().click();
+    await restore(page, 0);
     expect(await pg(page, (p) => p.getSceneXML())).toBe(work);
     await run.browser.close();
     run.process.kill('SIGKILL');

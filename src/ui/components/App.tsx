@@ -253,7 +253,11 @@ export function App({ session }: { session: EditorSession }) {
             // The restored work lives on in this tab; the other offers stay theirs, offered again until declined.
             autosave?.adopt([entry.tab ?? '']);
             setRecovery(null);
-            if (app.files.openText(entry.text, entry.fileName)) session.history.markUnsaved();
+            const restore = async () => {
+              const opened = entry.file ? await app.files.openAutosaved(entry.file, entry.fileName) : app.files.openText(entry.text ?? '', entry.fileName);
+              if (opened) session.history.markUnsaved();
+            };
+            void restore();
           }}
         />
       )}
