@@ -17,6 +17,7 @@ import { writeSceneFile } from '../../src/cli/writeSceneFile.js';
 import { launchBrowser, serveApp } from '../../test/e2e/browser.js';
 import { largeScene } from '../../test/support/largeScene.js';
 import { format, median } from '../stats.js';
+import { openOnPage } from './openOnPage.js';
 
 const ROUNDS = 5;
 const folder = mkdtempSync(join(tmpdir(), 'apg-bench-autosave-'));
@@ -26,7 +27,7 @@ const keys = scene.objects.reduce((n, o) => n + o.channels.reduce((m, c) => m + 
 writeSceneFile(scene, path);
 const megabytes = statSync(path).size / 1e6;
 
-type Handle = { loadSceneXML(t: string, name?: string): boolean; autosaveNow(): Promise<void> };
+type Handle = { autosaveNow(): Promise<void> };
 
 const PAGE_SIZE = 4096;
 
@@ -103,19 +104,7 @@ try {
   const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
   await page.goto(server.url);
   await page.waitForFunction(() => 'playground' in window);
-  // Through a file input: a text of 100 MB does not pass as an argument of page.evaluate.
-  await page.evaluate(() => {
-    const input = document.createElement('input');
-    input.type = 'file';
-    input.id = 'bench-file';
-    document.body.append(input);
-  });
-  await page.setInputFiles('#bench-file', path);
-  const opened = await page.evaluate(async () => {
-    const xml = await (document.getElementById('bench-file') as HTMLInputElement).files![0]!.text();
-    return (window as never as { playground: Handle }).playground.loadSceneXML(xml, 'large.apg.xml');
-  });
-  if (!opened) throw new Error('the scene did not open');
+  await openOnPage(page, path, 'large.apg.xml');
   // The first autosave of the opened scene out of the way.
   await page.evaluate(() => (window as never as { playground: Handle }).playground.autosaveNow());
   for (let round = 0; round < ROUNDS; round++) {

@@ -19,6 +19,7 @@ import { writeSceneFile } from '../../src/cli/writeSceneFile.js';
 import { keyValueRanges, segmentRanges } from '../../src/editor/curveDrawing.js';
 import { launchBrowser, serveApp } from '../../test/e2e/browser.js';
 import { median, random } from '../stats.js';
+import { openOnPage } from './openOnPage.js';
 
 const SAMPLES = 20;
 const WARM_UP = 3;
@@ -34,7 +35,7 @@ function denseScene(count: number): Scene {
   return scene;
 }
 
-type Handle = { loadSceneXML(t: string): boolean; select(ids: number[]): void; redrawGraph(): number; redrawDopeSheet(): number };
+type Handle = { select(ids: number[]): void; redrawGraph(): number; redrawDopeSheet(): number };
 
 /** Redraw times of one editor (graph or dope sheet), the warm-up dropped. */
 async function redraws(page: Page, editor: 'redrawGraph' | 'redrawDopeSheet'): Promise<number[]> {
@@ -79,20 +80,8 @@ try {
     const page = await browser.newPage({ viewport: { width: 1700, height: 1200 } });
     await page.goto(server.url);
     await page.waitForFunction(() => 'playground' in window);
-    // Through a file input: a text of 100 MB does not pass as an argument of page.evaluate.
     writeSceneFile(scene, path);
-    await page.evaluate(() => {
-      const input = document.createElement('input');
-      input.type = 'file';
-      input.id = 'bench-file';
-      document.body.append(input);
-    });
-    await page.setInputFiles('#bench-file', path);
-    const opened = await page.evaluate(async () => {
-      const xml = await (document.getElementById('bench-file') as HTMLInputElement).files![0]!.text();
-      return (window as never as { playground: Handle }).playground.loadSceneXML(xml);
-    });
-    if (!opened) throw new Error(`the scene of ${count} keys did not open`);
+    await openOnPage(page, path, 'dense.apg.xml');
     await page.evaluate((id) => (window as never as { playground: Handle }).playground.select([id]), scene.objects[0]!.id);
     await page.keyboard.press('g');
     await page.waitForSelector('canvas.graph-canvas');

@@ -13,6 +13,7 @@ import { writeSceneFile } from '../../src/cli/writeSceneFile.js';
 import { launchBrowser, serveApp } from '../../test/e2e/browser.js';
 import { largeScene } from '../../test/support/largeScene.js';
 import { format, median } from '../stats.js';
+import { openOnPage } from './openOnPage.js';
 
 const ROUNDS = 3;
 const folder = mkdtempSync(join(tmpdir(), 'apg-bench-open-'));
@@ -87,22 +88,9 @@ try {
     worker.open.push(opened);
 
     // On the page's thread: the whole parse is one task, so the frame gap is its length.
-    await page.evaluate(() => {
-      const input = document.createElement('input');
-      input.type = 'file';
-      input.id = 'bench-file';
-      document.body.append(input);
-    });
-    await page.setInputFiles('#bench-file', path);
-    const main = await page.evaluate(async () => {
-      const xml = await (document.getElementById('bench-file') as HTMLInputElement).files![0]!.text();
-      const t0 = performance.now();
-      const ok = (window as unknown as { playground: { loadSceneXML(t: string, n: string): boolean } }).playground.loadSceneXML(xml, 'inline.apg.xml');
-      return { ms: performance.now() - t0, ok };
-    });
-    if (!main.ok) throw new Error('the file did not open on the page');
-    inline.gap.push(main.ms);
-    inline.open.push(main.ms);
+    const ms = await openOnPage(page, path, 'inline.apg.xml');
+    inline.gap.push(ms);
+    inline.open.push(ms);
     await context.close();
   }
 } finally {
