@@ -28,8 +28,6 @@ export async function exportGltfFile(scene: Scene, input: string, output: string
       end,
       subframes,
       includeHidden: options.includeHidden,
-      // The cameras' field of view is the one the scene's renders have: `render` draws pictures of this shape.
-      aspectRatio: scene.render.width / scene.render.height,
       name: basename(input).replace(/(\.apg)?\.xml$/i, ''),
       format: extension === '.gltf' ? 'gltf' : 'glb',
     });

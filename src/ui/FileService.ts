@@ -49,8 +49,6 @@ export class FileService {
   private reading: Reading | null = null;
   private openingState: Opening | null = null;
   private readonly openingListeners = new Set<() => void>();
-  /** Width over height of the view, which exported cameras take (the viewport sets it when it mounts). */
-  aspectRatio: () => number = () => 16 / 9;
 
   constructor(
     private readonly session: EditorSession,
@@ -221,7 +219,7 @@ export class FileService {
     }
     let file: Blob;
     try {
-      const { bytes } = exportGltf(this.session.scene, { name: name.slice(0, -4), aspectRatio: this.aspectRatio() });
+      const { bytes } = exportGltf(this.session.scene, { name: name.slice(0, -4) });
       file = new Blob([bytes as Uint8Array<ArrayBuffer>], { type: 'model/gltf-binary' });
     } catch (error) {
       this.report('Export failed', error instanceof Error ? error.message : String(error));

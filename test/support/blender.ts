@@ -17,14 +17,15 @@ function blenderPath(): string | null {
 }
 
 /**
- * Blender's answers for a reference script in scripts/: computed by Blender right here when it is installed,
- * otherwise read from the file that script wrote into test/reference, which is checked in.
+ * Blender's answers for a reference script in scripts/ (given `args` after its output file): computed by Blender
+ * right here when it is installed, otherwise read from the file that script wrote into test/reference, which is
+ * checked in.
  */
-export function blenderReference<T>(script: string, checkedIn: string): { source: string; data: T } {
+export function blenderReference<T>(script: string, checkedIn: string, args: readonly string[] = []): { source: string; data: T } {
   const blender = blenderPath();
   if (blender) {
     const out = join(mkdtempSync(join(tmpdir(), 'blender-ref-')), 'reference.json');
-    execFileSync(blender, ['-b', '--factory-startup', '--python', script, '--', out], { stdio: 'pipe', timeout: 120_000 });
+    execFileSync(blender, ['-b', '--factory-startup', '--python', script, '--', out, ...args], { stdio: 'pipe', timeout: 120_000 });
     return { source: `Blender at ${blender}`, data: JSON.parse(readFileSync(out, 'utf8')) as T };
   }
   console.warn(`Blender is not installed: comparing with the checked-in reference values of ${checkedIn} instead`);

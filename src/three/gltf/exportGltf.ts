@@ -3,7 +3,7 @@ import { hasProperty, propertyOffset } from '../../core/kinds.js';
 import type { Scene } from '../../core/Scene.js';
 import type { SceneObject } from '../../core/SceneObject.js';
 import { multiplyAffine } from '../../core/matrix.js';
-import { uniqueName, uniqueNames } from '../../core/uniqueNames.js';
+import { BLENDER_NAME_BYTES, uniqueName, uniqueNames } from '../../core/uniqueNames.js';
 import { worldMatrices } from '../../core/worldPose.js';
 import { encodeGlb, encodeGltfJson } from './container.js';
 import { type KeyTrack, exactTrack } from './exactTrack.js';
@@ -19,13 +19,16 @@ export interface GltfExportOptions {
   /** The first and last frame of the animation (default: the scene's range). glTF time 0 is `start`. */
   start?: number;
   end?: number;
-  /** Export hidden objects too (marked `extras.visible: false`); by default they are left out. */
+  /**
+   * Export hidden objects too, hidden through KHR_node_visibility (and marked `extras.visible: false`); by default
+   * they are left out.
+   */
   includeHidden?: boolean;
   /** Sampled tracks take this many more samples between two frames (default 0: one per frame). */
   subframes?: number;
   /** The animation's name, usually the scene file's (default "Animation"). */
   name?: string;
-  /** Width over height of the cameras' pictures (default 16/9). */
+  /** Width over height of the cameras' pictures (default: the scene's render settings', as its renders have). */
   aspectRatio?: number;
   /** 'glb' (binary, default) or 'gltf' (JSON with the buffer embedded). */
   format?: 'glb' | 'gltf';
@@ -69,7 +72,7 @@ export function exportGltf(scene: Scene, options: GltfExportOptions = {}): GltfE
   const start = options.start ?? frameStart;
   const end = options.end ?? frameEnd;
   const subframes = options.subframes ?? 0;
-  const aspectRatio = options.aspectRatio ?? 16 / 9;
+  const aspectRatio = options.aspectRatio ?? scene.render.width / scene.render.height;
   if (!Number.isFinite(start) || !Number.isFinite(end) || end <= start) {
     // One frame makes samplers of one sample, which glTF's cubic splines cannot be.
     throw new GltfExportError(`the frame range ${start}:${end} ${end === start ? 'holds one frame' : 'is empty'}: END must be after START`);
@@ -107,11 +110,15 @@ export function exportGltf(scene: Scene, options: GltfExportOptions = {}): GltfE
     const posedIndex = new Map(posed.map((o, i) => [o.id, i]));
 
     const builder = new GltfBuilder();
-    const names = uniqueNames(objects.map((o) => o.name));
+    // Unique within the 63 bytes of a name Blender keeps: longer names that differ only past them stay apart there.
+    const names = uniqueNames(
+      objects.map((o) => o.name),
+      BLENDER_NAME_BYTES,
+    );
     // The nodes an object brings besides its own ("Ball.mesh", "Wheel.inverse") are named apart from every object's.
     const taken = new Set(names);
     const extraName = (name: string) => {
-      const unique = uniqueName(name, taken);
+      const unique = uniqueName(name, taken, BLENDER_NAME_BYTES);
       taken.add(unique);
       return unique;
     };
@@ -171,6 +178,8 @@ export function exportGltf(scene: Scene, options: GltfExportOptions = {}): GltfE
       }
     };
 
+    const hasChildren = new Set(objects.flatMap((o) => (o.parent === null ? [] : [o.parent])));
+    let hiddenContent = false;
     objects.forEach((object, i) => {
       const node: GltfNode = { name: names[i]! };
       const index = nodes.push(node) - 1;
@@ -215,10 +224,19 @@ export function exportGltf(scene: Scene, options: GltfExportOptions = {}): GltfE
         content.extensions = { KHR_lights_punctual: { light: lights.length - 1 } };
       }
 
+      // A hidden object's content is hidden through KHR_node_visibility, which hides a node's descendants too: a
+      // hidden object with children shows them, so its content then goes on a node of its own, as a pivot's does.
       const p = object.localPivot;
+      const hidden = !object.visible;
       if (shows !== '') {
-        if (p.x === 0 && p.y === 0 && p.z === 0) Object.assign(node, content);
-        else addChild(node, nodes.push({ name: extraName(`${names[i]}.${shows}`), translation: [-p.x, -p.y, -p.z], ...content }) - 1);
+        const apart = p.x !== 0 || p.y !== 0 || p.z !== 0 || (hidden && hasChildren.has(object.id));
+        const holder: Omit<GltfNode, 'name'> = apart ? { translation: [-p.x, -p.y, -p.z], ...content } : content;
+        if (hidden) {
+          holder.extensions = { ...holder.extensions, KHR_node_visibility: { visible: false } };
+          hiddenContent = true;
+        }
+        if (apart) addChild(node, nodes.push({ name: extraName(`${names[i]}.${shows}`), ...holder }) - 1);
+        else Object.assign(node, holder);
       }
       dropIdentity(node);
     });
@@ -272,6 +290,7 @@ export function exportGltf(scene: Scene, options: GltfExportOptions = {}): GltfE
       json.extensions = { KHR_lights_punctual: { lights } };
     }
     if (channels.some((c) => c.target.path === 'pointer')) extensionsUsed.push('KHR_animation_pointer');
+    if (hiddenContent) extensionsUsed.push('KHR_node_visibility');
     if (extensionsUsed.length > 0) json.extensionsUsed = extensionsUsed;
     if (nodes.length > 0) json.nodes = nodes;
     if (meshes.meshes.length > 0) Object.assign(json, { meshes: meshes.meshes, materials: meshes.materials });

@@ -129,7 +129,6 @@ export function App({ session }: { session: EditorSession }) {
 
   useEffect(() => {
     const v = new Viewport(viewportHost.current!, session);
-    app.files.aspectRatio = () => v.aspect;
     // The right button on an object selects it (keeping a selection it belongs to) and offers what to do with it.
     v.onContextMenu = (id, x, y) => {
       if (id === null) {
