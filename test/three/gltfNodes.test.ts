@@ -53,6 +53,36 @@ describe('the nodes of an exported file, as other programs read them', () => {
     expect(imported).toEqual([...names].sort());
   });
 
+  it('jump at their keys in Blender too: a CONSTANT key shows its value on its own frame, whatever the range and rate', () => {
+    // Translation X jumps at frames 24 and 97; Y eases along, so the translation is sampled, not a STEP track.
+    for (const [start, fps] of [
+      [-10, 24],
+      [1, 30],
+    ] as const) {
+      const scene = new Scene();
+      scene.setTime({ frameStart: start, frameEnd: 120, framesPerSecond: fps });
+      addObject(scene, 'Cube', { name: 'Jumper' }, {
+        TRANSLATE_X: [
+          [0, 0, 'CONSTANT'],
+          [24, 5, 'CONSTANT'],
+          [97, 2, 'CONSTANT'],
+        ],
+        TRANSLATE_Y: [
+          [0, 0],
+          [48, 3],
+        ],
+      });
+      const file = join(mkdtempSync(join(tmpdir(), 'apg-jump-')), 'jump.glb');
+      writeFileSync(file, exportGltf(scene).bytes);
+      // Blender's frame f is the file's time f / fps: the editor's frame start + f.
+      const frames = 120 - start;
+      const { data } = blenderReference<[number, number, number][]>('scripts/blender-gltf-frames.py', `test/reference/blender-gltf-jumps-${start}-${fps}.json`, [file, 'Jumper', String(fps), '0', String(frames)]);
+      const x = data.map(([value]) => value);
+      const expected = x.map((_, f) => (f + start < 24 ? 0 : f + start < 97 ? 5 : 2));
+      for (let f = 0; f <= frames; f++) expect(Math.abs(x[f]! - expected[f]!), `frame ${f + start} at ${fps} fps`).toBeLessThan(1e-5);
+    }
+  });
+
   it("give cameras the aspect of the scene's render settings", () => {
     const scene = new Scene();
     scene.setTime({ frameStart: 0, frameEnd: 10, framesPerSecond: 24 });

@@ -76,7 +76,7 @@ export function sampleFrames({ start, end, subframes }: SampleRange): number[] {
  * (worldMatrices), so a node's samples are the editor's matrices. Rotations are quaternions (three.js and Blender
  * normalise what they interpolate), each in the hemisphere of the one before so that playback turns the short way.
  * Where a channel may jump at a key (the end of a CONSTANT segment, or of an eased one, whose equations stop just
- * short of their end value), the track gets one more sample a 32-bit step before the key, holding the value from
+ * short of their end value), the track gets one more sample JUMP_LEAD before the key, holding the value from
  * before it; where it turns sharply (BOUNCE's landings) or stands vertical (CIRC) it gets a sample there.
  */
 export function sampleTracks(scene: Scene, evaluator: Evaluator, requests: readonly SampleRequest[], range: SampleRange): SampledTrack[] {
@@ -132,7 +132,12 @@ interface Grid {
 
 /** A sample that starts a new value: its in-tangent is meaningless. */
 const JUMP = 1;
-/** The sample a 32-bit step before a jump: its out-tangent is meaningless. */
+/**
+ * Frames between a jump and the sample before it that holds the value from before: Blender's importer takes keys
+ * closer than about 1e-4 frames for one (a sample a 32-bit step before the jump made frame 24 show the old value).
+ */
+export const JUMP_LEAD = 1e-3;
+/** The sample JUMP_LEAD before a jump: its out-tangent is meaningless. */
 const BEFORE_JUMP = 2;
 /** A sample where the curve stands vertical: its tangents are bounded by the neighbouring chords. */
 const VERTICAL = 4;
@@ -156,7 +161,7 @@ function grid(baseFrames: readonly number[], { jumps, corners, verticals }: Feat
     const time = gltfTime(frame, start, fps);
     const vertical = verticalSet.has(frame) ? VERTICAL : 0;
     if (jumpSet.has(frame)) {
-      const before = previousFloat32(time);
+      const before = gltfTime(frame - JUMP_LEAD, start, fps);
       if (times.length === 0 || before > times[times.length - 1]!) {
         frames.push(start + before * fps);
         times.push(before);
