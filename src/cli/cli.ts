@@ -30,8 +30,10 @@ export const USAGE = `usage: animation-playground COMMAND ...
                                 --world adds each object's world matrix per frame (WORLD: 16 numbers each,
                                 column-major, the matrix that places its shape, pivot included)
   convert IN OUT                rewrite a scene file in the current version
-  export IN OUT.glb|OUT.gltf [--frames START:END] [--subframes N] [--include-hidden]
-                                glTF 2.0 with the animation (default: the scene's range, one sample a frame)
+  export IN OUT.glb|OUT.gltf [--frames START:END] [--subframes N] [--include-hidden] [--exact-keys]
+                                glTF 2.0 with the animation (default: the scene's range, one sample a frame;
+                                --exact-keys: Beziers as CUBICSPLINE keys, the smallest file, for engines that
+                                honour its tangents, which Blender's importer drops)
   retime IN OUT --scale K [--about FRAME] [--object ID ...]
                                 scale keys in time by K about FRAME (default 0; --about=-10 when negative),
                                 of all objects or those given
@@ -92,6 +94,7 @@ export async function main(argv: string[], out: Output = writeStdout, errors: Ou
       fps: { type: 'string' },
       subframes: { type: 'string' },
       'include-hidden': { type: 'boolean' },
+      'exact-keys': { type: 'boolean' },
       output: { type: 'string', short: 'o' },
       size: { type: 'string' },
       camera: { type: 'string' },
@@ -156,7 +159,7 @@ export async function main(argv: string[], out: Output = writeStdout, errors: Ou
       return 0;
     }
     case 'export': {
-      const options = { frames: values.frames, subframes: values.subframes, includeHidden: values['include-hidden'] ?? false };
+      const options = { frames: values.frames, subframes: values.subframes, includeHidden: values['include-hidden'] ?? false, exactKeys: values['exact-keys'] ?? false };
       out(`${await exportGltfFile(load(input), input, output, options)}\n`);
       return 0;
     }

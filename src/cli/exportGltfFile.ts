@@ -9,6 +9,7 @@ export interface ExportOptions {
   frames?: string;
   subframes?: string;
   includeHidden: boolean;
+  exactKeys: boolean;
 }
 
 /**
@@ -28,6 +29,7 @@ export async function exportGltfFile(scene: Scene, input: string, output: string
       end,
       subframes,
       includeHidden: options.includeHidden,
+      exactKeys: options.exactKeys,
       name: basename(input).replace(/(\.apg)?\.xml$/i, ''),
       format: extension === '.gltf' ? 'gltf' : 'glb',
     });

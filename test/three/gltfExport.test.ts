@@ -113,8 +113,8 @@ describe('glTF export', () => {
   it('random scenes are valid glTF and play in three.js as in the editor within 1e-5 at every frame', async () => {
     const seen = { STEP: 0, LINEAR: 0, CUBICSPLINE: 0, sampled: 0 };
     await fc.assert(
-      fc.asyncProperty(animatedScene(), fc.boolean(), async (scene, includeHidden) => {
-        const { worst, tracks, bytes } = await compare(scene, range(scene, 1), { includeHidden, name: 'random' });
+      fc.asyncProperty(animatedScene(), fc.boolean(), fc.boolean(), async (scene, includeHidden, exactKeys) => {
+        const { worst, tracks, bytes } = await compare(scene, range(scene, 1), { includeHidden, exactKeys, name: 'random' });
         expect(await validate(bytes)).toEqual({ errors: 0, warnings: 0, problems: [] });
         expect(worst).toBeLessThan(1e-5);
         for (const k of Object.keys(seen) as (keyof typeof seen)[]) seen[k] += tracks[k];
@@ -145,7 +145,7 @@ describe('glTF export', () => {
     );
   });
 
-  it('a CUBICSPLINE track matches the editor at every half frame within 1e-6', async () => {
+  it('with exact keys, a CUBICSPLINE track matches the editor at every half frame within 1e-6', async () => {
     // Bezier keys whose time handles sit at thirds, with a pivot and a negative start: written from the keys.
     const scene = new Scene();
     scene.setTime({ frameStart: -10, frameEnd: 30, framesPerSecond: 24 });
@@ -157,9 +157,12 @@ describe('glTF export', () => {
       });
     const channel = createChannel('TRANSLATE_Y', [key(-4, 0, 6, 10, 0.2), key(6, 3, 10, 14, -0.4), key(20, -1, 14, 6, 0.1)], 'LINEAR');
     scene.insertObject(new SceneObject(scene.allocateId(), 'Sphere', { pivot: { x: 0.5, y: -0.25, z: 0 } }, [null, channel]));
-    const { worst, tracks } = await compare(scene, range(scene, 0.5));
+    const { worst, tracks } = await compare(scene, range(scene, 0.5), { exactKeys: true });
     expect(tracks).toEqual({ STEP: 0, LINEAR: 0, CUBICSPLINE: 1, sampled: 0 });
     expect(worst).toBeLessThan(1e-6);
+    // By default the same curve is sampled at every frame, for importers that drop the tangents (gltfNodes.test.ts
+    // plays it in Blender).
+    expect(exportGltf(scene).tracks).toEqual({ STEP: 0, LINEAR: 0, CUBICSPLINE: 0, sampled: 1 });
   });
 
   it('each kind of curve takes the sampler that writes it exactly, and the rest are sampled', () => {

@@ -6,7 +6,11 @@ import { AppendSceneAsync } from '@babylonjs/core/Loading/sceneLoader.js';
 import { Scene as BabylonScene } from '@babylonjs/core/scene.js';
 import '@babylonjs/loaders/glTF/index.js';
 import { describe, expect, it } from 'vitest';
+import { createChannel } from '../../src/core/Channel.js';
+import { Evaluator } from '../../src/core/Evaluator.js';
+import { createKeyframe } from '../../src/core/Keyframe.js';
 import { Scene } from '../../src/core/Scene.js';
+import { SceneObject } from '../../src/core/SceneObject.js';
 import { DEFAULT_RENDER } from '../../src/core/RenderSettings.js';
 import { BLENDER_NAME_BYTES } from '../../src/core/uniqueNames.js';
 import { exportGltf } from '../../src/three/gltf/exportGltf.js';
@@ -81,6 +85,27 @@ describe('the nodes of an exported file, as other programs read them', () => {
       const expected = x.map((_, f) => (f + start < 24 ? 0 : f + start < 97 ? 5 : 2));
       for (let f = 0; f <= frames; f++) expect(Math.abs(x[f]! - expected[f]!), `frame ${f + start} at ${fps} fps`).toBeLessThan(1e-5);
     }
+  });
+
+  it('show a Bezier curve in Blender as in the editor at every whole frame, its tangents being dropped there', () => {
+    // Bezier keys whose time handles sit at thirds: a CUBICSPLINE track at the keys would be exact in engines that
+    // honour its tangents, and off by up to 1.6 at whole frames in Blender, which sets its own handles.
+    const scene = new Scene();
+    scene.setTime({ frameStart: -10, frameEnd: 30, framesPerSecond: 24 });
+    const key = (frame: number, value: number, before: number, after: number, slope: number) =>
+      createKeyframe(scene.allocateId(), frame, value, {
+        handle: 'FREE',
+        inTangent: { x: -before / 3, y: (-before / 3) * slope * 8 },
+        outTangent: { x: after / 3, y: (after / 3) * slope * 4 },
+      });
+    const channel = createChannel('TRANSLATE_Y', [key(-4, 0, 6, 10, 0.2), key(6, 3, 10, 14, -0.4), key(20, -1, 14, 6, 0.1)], 'LINEAR');
+    const cube = new SceneObject(scene.allocateId(), 'Cube', { name: 'Curve' }, [null, channel]);
+    scene.insertObject(cube);
+    const file = join(mkdtempSync(join(tmpdir(), 'apg-curve-')), 'curve.glb');
+    writeFileSync(file, exportGltf(scene).bytes);
+    const { data } = blenderReference<[number, number, number][]>('scripts/blender-gltf-frames.py', 'test/reference/blender-gltf-bezier.json', [file, 'Curve', '24', '0', '40']);
+    const evaluator = new Evaluator(scene);
+    data.forEach(([, y], f) => expect(Math.abs(y - evaluator.evaluateChannel(cube.id, 'TRANSLATE_Y', f - 10)), `frame ${f - 10}`).toBeLessThan(1e-5 * 10));
   });
 
   it("give cameras the aspect of the scene's render settings", () => {

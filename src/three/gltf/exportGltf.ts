@@ -24,6 +24,13 @@ export interface GltfExportOptions {
    * they are left out.
    */
   includeHidden?: boolean;
+  /**
+   * Write Beziers whose time runs evenly as CUBICSPLINE keys, exact in engines that honour the tangents, and the
+   * smallest file (default false: such tracks are sampled at every frame, as Blender's importer, which drops
+   * CUBICSPLINE tangents, then shows every frame as the editor does). Held values and straight lines are written
+   * from their keys either way: every importer plays STEP and LINEAR exactly.
+   */
+  exactKeys?: boolean;
   /** Sampled tracks take this many more samples between two frames (default 0: one per frame). */
   subframes?: number;
   /** The animation's name, usually the scene file's (default "Animation"). */
@@ -162,7 +169,8 @@ export function exportGltf(scene: Scene, options: GltfExportOptions = {}): GltfE
       const base = propertyOffset(object.type, path)!;
       const add = path === 'translation' ? [object.pivot.x, object.pivot.y, object.pivot.z] : [0, 0, 0];
       const value = (c: number, frame: number) => evaluator.evaluateChannel(object.id, base + c, frame) + add[c]!;
-      const track = exactTrack(propertyChannels(object, path), value, start, end, fps);
+      const exact = exactTrack(propertyChannels(object, path), value, start, end, fps);
+      const track = exact !== 'static' && exact?.interpolation === 'CUBICSPLINE' && !options.exactKeys ? null : exact;
       if (track === null || (track !== 'static' && !addKeyTrack(node, path, track))) toSample.push(nodeTrack(scene, object, node, path));
     };
     /** Writes a material's, camera's or light's properties at the first frame, and samples those that are animated. */
