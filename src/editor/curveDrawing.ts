@@ -210,7 +210,8 @@ function traceSegment(pen: Pen, channel: Channel, map: CurveMapping, i: number, 
 }
 
 /**
- * The keys in view (their centres within `margin` pixels of the canvas), gathered by pixel: `visit(column, from, to,
+ * The keys in view (their centres within `margin` pixels of the canvas, and the nearest key beyond on either
+ * side), gathered by pixel: `visit(column, from, to,
  * min, max)` for the keys from..to - 1, left to right, with the lowest and highest of their values. A key on its own
  * has the column its centre rounds to; keys within a pixel of the first of them are gathered into its column.
  * `wanted` leaves out the keys it refuses and never gathers them with others.
@@ -224,8 +225,9 @@ export function forEachKeyColumn(
 ): void {
   const n = channel.keyCount;
   const x = (i: number) => map.x(channel.frame(i));
-  const first = firstAtOrRight(channel, map, -margin, 0, n);
-  const end = firstAtOrRight(channel, map, map.width + margin, first, n);
+  // One key more on each side: a selected key just out of view still shows the handles that reach into it.
+  const first = Math.max(0, firstAtOrRight(channel, map, -margin, 0, n) - 1);
+  const end = Math.min(n, firstAtOrRight(channel, map, map.width + margin, first, n) + 1);
   let open: { x: number; from: number; to: number; min: number; max: number } | null = null;
   const close = () => {
     if (open) visit(Math.round(open.x), open.from, open.to, open.min, open.max);

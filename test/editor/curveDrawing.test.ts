@@ -178,8 +178,13 @@ describe('drawing a curve with the work its pixels show', () => {
             expect(Math.abs(map.x(channel.frame(i)) - column)).toBeLessThanOrEqual(1.5);
           }
         });
-        const inView = channel.keys.flatMap((k, i) => (map.x(k.frame) >= -5 && map.x(k.frame) < 125 ? [i] : []));
-        expect(seen).toEqual(inView);
+        // The keys in view, and the nearest beyond it on either side, whose handles may reach into it.
+        const atOrRight = (x: number) => {
+          const i = channel.keys.findIndex((k) => map.x(k.frame) >= x);
+          return i < 0 ? channel.keyCount : i;
+        };
+        const [from, to] = [Math.max(0, atOrRight(-5) - 1), Math.min(channel.keyCount, atOrRight(125) + 1)];
+        expect(seen).toEqual(Array.from({ length: to - from }, (_, k) => from + k));
       }),
       { numRuns: 150 },
     );
