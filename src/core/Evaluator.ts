@@ -2,7 +2,7 @@ import { type Channel, KEY_STRIDE, KeyField, interpolationAt } from './Channel.j
 import { MIN_SPAN } from './limits.js';
 import type { Scene, SceneChange } from './Scene.js';
 import type { SceneObject } from './SceneObject.js';
-import { SEGMENT_STRIDE, SegmentKind, compileSegment, evaluateEased, evaluateSegment } from './Segment.js';
+import { SEGMENT_STRIDE, SegmentKind, compileSegment, easedSlope, evaluateEased, evaluateSegment, evaluateSegmentWithSlope } from './Segment.js';
 import { channelIndex } from './SceneObject.js';
 import { CYCLE_MODES, type ChannelRef } from './types.js';
 
@@ -54,6 +54,10 @@ export class Evaluator {
   /** What `cycle` found: the frame to evaluate and the value to add. */
   private cycledFrame = 0;
   private cycleOffset = 0;
+  /** +1, or −1 where a MIRROR cycle runs the keys backwards: what a slope there is multiplied by. */
+  private cycleDirection = 1;
+  /** The slope the last value asked with one has (value per frame). */
+  private readonly slope = new Float64Array(1);
   private cursor = new Int32Array(0);
 
   // Per key, in regions: a channel's keys are keyStart[c] .. keyStart[c] + keyCount[c] - 1.
@@ -136,6 +140,36 @@ export class Evaluator {
     }
   }
 
+  /**
+   * Writes the values at `frame` of the channels at `channels[0..count)` (indices into the output, as objectOffsets
+   * and offsetOf give them) into `values`, and when `slopes` is given their slopes (value per frame) too, in one
+   * search of each channel's segment: for samplers, which need a curve's slope beside its value. At a key, or a
+   * cycle's boundary, the slope is that of either side; ask a little before or after it for one side's. Channels
+   * without keys get their static value and a slope of 0.
+   */
+  evaluateChannels(channels: ArrayLike<number>, count: number, frame: number, values: Float64Array, slopes: Float64Array | null = null): void {
+    this.sync();
+    const withSlopes = slopes !== null;
+    for (let a = 0; a < count; a++) {
+      const c = channels[a]!;
+      if (this.keyCount[c] === 0) {
+        values[c] = this.staticValues[c]!;
+        if (withSlopes) slopes[c] = 0;
+        continue;
+      }
+      values[c] = this.special[c] === 1 ? this.specialValue(c, frame, withSlopes) : this.channelValue(c, frame, withSlopes);
+      if (withSlopes) slopes[c] = this.slope[0]!;
+    }
+  }
+
+  /** The indices in the output of the channels with keys: what evaluateChannels takes for the whole scene. */
+  animatedChannels(): Int32Array {
+    this.sync();
+    const count = this.offsets[this.ids.length]!;
+    if (this.animatedStale) this.collectAnimated(count);
+    return this.animated.slice(0, this.animatedCount);
+  }
+
   /** Lists the channels with keys. */
   private collectAnimated(count: number): void {
     if (this.animated.length < count) this.animated = new Int32Array(Math.max(count, this.animated.length * 2));
@@ -158,16 +192,22 @@ export class Evaluator {
    * The value of a channel without eased segments or cycles at `frame`: its keys' segments, or beyond them its
    * extrapolation.
    */
-  private channelValue(c: number, frame: number): number {
+  private channelValue(c: number, frame: number, withSlope = false): number {
     const n = this.keyCount[c]!;
     if (n === 0) return this.staticValues[c]!;
     const frames = this.frames;
     const start = this.keyStart[c]!;
     const firstFrame = frames[start]!;
-    if (frame <= firstFrame) return this.segments[start * SEGMENT_STRIDE + 1]! - this.leftSlope[c]! * (firstFrame - frame);
+    if (frame <= firstFrame) {
+      if (withSlope) this.slope[0] = this.leftSlope[c]!;
+      return this.segments[start * SEGMENT_STRIDE + 1]! - this.leftSlope[c]! * (firstFrame - frame);
+    }
     const last = start + n - 1;
     const lastFrame = frames[last]!;
-    if (frame >= lastFrame) return this.segments[last * SEGMENT_STRIDE + 1]! + this.rightSlope[c]! * (frame - lastFrame);
+    if (frame >= lastFrame) {
+      if (withSlope) this.slope[0] = this.rightSlope[c]!;
+      return this.segments[last * SEGMENT_STRIDE + 1]! + this.rightSlope[c]! * (frame - lastFrame);
+    }
 
     let i = start + this.cursor[c]!;
     if (!(frames[i]! <= frame && frame < frames[i + 1]!)) {
@@ -178,22 +218,36 @@ export class Evaluator {
       }
       this.cursor[c] = i - start;
     }
-    return evaluateSegment(this.segments, i * SEGMENT_STRIDE, this.kinds[i] as SegmentKind, frame - frames[i]!);
+    const kind = this.kinds[i] as SegmentKind;
+    if (withSlope) return evaluateSegmentWithSlope(this.segments, i * SEGMENT_STRIDE, kind, frame - frames[i]!, this.slope);
+    return evaluateSegment(this.segments, i * SEGMENT_STRIDE, kind, frame - frames[i]!);
   }
 
-  /** The value of a channel with eased segments or cycles at `frame`. */
-  private specialValue(c: number, frame: number): number {
+  /** The value of a channel with eased segments or cycles at `frame` (and its slope into `slope[0]` when asked). */
+  private specialValue(c: number, frame: number, withSlope = false): number {
     const start = this.keyStart[c]!;
     const last = start + this.keyCount[c]! - 1;
     this.cycle(c, frame);
     const t = this.cycledFrame;
     const offset = this.cycleOffset;
-    if (!(t > this.frames[start]! && t < this.frames[last]!)) return this.channelValue(c, t) + offset;
+    const direction = this.cycleDirection;
+    if (!(t > this.frames[start]! && t < this.frames[last]!)) {
+      const value = this.channelValue(c, t, withSlope) + offset;
+      this.slope[0] = this.slope[0]! * direction;
+      return value;
+    }
     const i = lastKeyAtOrBefore(this.frames, start, last, t);
     const kind = this.kinds[i] as SegmentKind;
     const at = i * SEGMENT_STRIDE;
     const dt = t - this.frames[i]!;
-    return (kind === SegmentKind.Eased ? evaluateEased(this.segments, at, dt) : evaluateSegment(this.segments, at, kind, dt)) + offset;
+    if (kind !== SegmentKind.Eased) {
+      if (!withSlope) return evaluateSegment(this.segments, at, kind, dt) + offset;
+      const value = evaluateSegmentWithSlope(this.segments, at, kind, dt, this.slope) + offset;
+      this.slope[0] = this.slope[0]! * direction;
+      return value;
+    }
+    if (withSlope) this.slope[0] = easedSlope(this.segments, at, dt) * direction;
+    return evaluateEased(this.segments, at, dt) + offset;
   }
 
   /**
@@ -205,6 +259,7 @@ export class Evaluator {
   private cycle(c: number, frame: number): void {
     this.cycledFrame = frame;
     this.cycleOffset = 0;
+    this.cycleDirection = 1;
     const start = this.keyStart[c]!;
     const last = start + this.keyCount[c]! - 1;
     const first = this.frames[start]!;
@@ -231,6 +286,7 @@ export class Evaluator {
       if (mode === CYCLE.MIRROR && Math.trunc(cycle) % 2 === 1) t = side > 0 ? first : end;
     } else if (mode === CYCLE.MIRROR && Math.trunc(cycle + 1) % 2 === 1) {
       t = (side < 0 ? first : end) - within;
+      this.cycleDirection = -1;
     } else {
       t = first + within;
     }

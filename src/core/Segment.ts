@@ -148,6 +148,48 @@ export function evaluateSegment(seg: Float64Array, offset: number, kind: Segment
 }
 
 /**
+ * The value of a compiled constant, linear or Bezier segment at `dt` frames after its start key, as evaluateSegment
+ * gives it, with its slope (value per frame) in `slope[0]`, from one solve of the Bezier's time: y'(u) / x'(u).
+ * Where x'(u) vanishes (a handle of no length in time, at its end) the slope is that of the chord over a millionth
+ * of the segment into it, which stays finite where the curve stands vertical.
+ */
+export function evaluateSegmentWithSlope(seg: Float64Array, offset: number, kind: SegmentKind, dt: number, slope: Float64Array): number {
+  const y0 = seg[offset + 1]!;
+  const duration = seg[offset]!;
+  if (kind === SegmentKind.Constant) {
+    slope[0] = 0;
+    return y0;
+  }
+  if (kind === SegmentKind.Linear) {
+    slope[0] = seg[offset + 5]! / duration;
+    return y0 + seg[offset + 5]! * (dt / duration);
+  }
+  const c1 = seg[offset + 2]!, c2 = seg[offset + 3]!, c3 = seg[offset + 4]!;
+  const u = solveBezierX(c1, c2, c3, dt, duration);
+  const d1 = seg[offset + 5]!, d2 = seg[offset + 6]!, d3 = seg[offset + 7]!;
+  const dx = (3 * c3 * u + 2 * c2) * u + c1;
+  if (Math.abs(dx) > 1e-9 * duration) {
+    slope[0] = ((3 * d3 * u + 2 * d2) * u + d1) / dx;
+  } else {
+    const step = 1e-6 * duration;
+    const from = dt + step > duration ? dt - step : dt;
+    slope[0] = (evaluateSegment(seg, offset, kind, from + step) - evaluateSegment(seg, offset, kind, from)) / step;
+  }
+  return y0 + ((d3 * u + d2) * u + d1) * u;
+}
+
+/**
+ * The slope of a compiled eased segment at `dt` frames after its start key: the chord over a millionth of the
+ * segment about it, inside the segment (Blender's equations have no derivatives of their own).
+ */
+export function easedSlope(seg: Float64Array, offset: number, dt: number): number {
+  const duration = seg[offset]!;
+  const step = 1e-6 * duration;
+  const from = Math.min(Math.max(dt - step / 2, 0), duration - step);
+  return (evaluateEased(seg, offset, from + step) - evaluateEased(seg, offset, from)) / step;
+}
+
+/**
  * Solves x(u) = dt for u in [0, 1], where x(u) = ((c3·u + c2)·u + c1)·u. With both handles inside the segment
  * (guaranteed by the correction above) x is monotonic on [0, 1], so the root is unique: Newton's method from the
  * linear guess, kept inside a shrinking bracket and falling back to bisection whenever a step would leave it.
