@@ -30,8 +30,9 @@ export const USAGE = `usage: animation-playground COMMAND ...
                                 --world adds each object's world matrix per frame (WORLD: 16 numbers each,
                                 column-major, the matrix that places its shape, pivot included)
   convert IN OUT                rewrite a scene file in the current version
-  export IN OUT.glb|OUT.gltf [--frames START:END] [--subframes N] [--include-hidden] [--exact-keys]
-                                glTF 2.0 with the animation (default: the scene's range, one sample a frame;
+  export IN OUT.glb|OUT.gltf [--frames START:END] [--tolerance T] [--include-hidden] [--exact-keys]
+                                glTF 2.0 with the animation (default: the scene's range; sampled curves stay
+                                within --tolerance of the editor's between frames too, default 1e-4;
                                 --exact-keys: Beziers as CUBICSPLINE keys, the smallest file, for engines that
                                 honour its tangents, which Blender's importer drops)
   retime IN OUT --scale K [--about FRAME] [--object ID ...]
@@ -92,7 +93,7 @@ export async function main(argv: string[], out: Output = writeStdout, errors: Ou
       scale: { type: 'string' },
       about: { type: 'string' },
       fps: { type: 'string' },
-      subframes: { type: 'string' },
+      tolerance: { type: 'string' },
       'include-hidden': { type: 'boolean' },
       'exact-keys': { type: 'boolean' },
       output: { type: 'string', short: 'o' },
@@ -159,7 +160,7 @@ export async function main(argv: string[], out: Output = writeStdout, errors: Ou
       return 0;
     }
     case 'export': {
-      const options = { frames: values.frames, subframes: values.subframes, includeHidden: values['include-hidden'] ?? false, exactKeys: values['exact-keys'] ?? false };
+      const options = { frames: values.frames, tolerance: values.tolerance, includeHidden: values['include-hidden'] ?? false, exactKeys: values['exact-keys'] ?? false };
       out(`${await exportGltfFile(load(input), input, output, options)}\n`);
       return 0;
     }

@@ -7,7 +7,7 @@ import { InputError } from './InputError.js';
 
 export interface ExportOptions {
   frames?: string;
-  subframes?: string;
+  tolerance?: string;
   includeHidden: boolean;
   exactKeys: boolean;
 }
@@ -21,13 +21,13 @@ export async function exportGltfFile(scene: Scene, input: string, output: string
   const extension = extname(output).toLowerCase();
   if (extension !== '.glb' && extension !== '.gltf') throw new InputError(`export writes .glb or .gltf, not "${basename(output)}"`);
   const { start, end } = parseRange(options.frames, scene);
-  const subframes = options.subframes === undefined ? 0 : parseNumber('--subframes', options.subframes);
+  const tolerance = options.tolerance === undefined ? undefined : parseNumber('--tolerance', options.tolerance);
   let result;
   try {
     result = exportGltf(scene, {
       start,
       end,
-      subframes,
+      tolerance,
       includeHidden: options.includeHidden,
       exactKeys: options.exactKeys,
       name: basename(input).replace(/(\.apg)?\.xml$/i, ''),
@@ -42,7 +42,9 @@ export async function exportGltfFile(scene: Scene, input: string, output: string
     for (let offset = 0; offset < bytes.length; ) offset += (await file.write(bytes, offset)).bytesWritten;
   });
   const { STEP, LINEAR, CUBICSPLINE, sampled } = result.tracks;
-  return `${input} → ${output}: frames ${start}..${end}, ${result.bytes.length} bytes; tracks from keys: ${STEP} STEP, ${LINEAR} LINEAR, ${CUBICSPLINE} CUBICSPLINE; sampled: ${sampled}`;
+  const { samples, refined, unmet } = result.sampling;
+  const bound = unmet > 0 ? `, ${unmet} intervals where a curve stands vertical beyond it` : '';
+  return `${input} → ${output}: frames ${start}..${end}, ${result.bytes.length} bytes; tracks from keys: ${STEP} STEP, ${LINEAR} LINEAR, ${CUBICSPLINE} CUBICSPLINE; sampled: ${sampled} (${samples} samples, ${refined} intervals split to the tolerance${bound})`;
 }
 
 /** "START:END" (negative frames too: --frames=-10:20); the scene's range when not given. */

@@ -8,4 +8,4 @@ export { LensCamera } from './LensCamera.js';
 export type { KindParts } from './kindViews.js';
 export { createLights, lightStage, hasSceneLights, fitShadows, enableShadows, backgroundColor, BACKGROUND } from './stage.js';
 export { CAMERA_LENS } from './shapes.js';
-export { exportGltf, GltfExportError, MAX_SUBFRAMES, type GltfExport, type GltfExportOptions } from './gltf/exportGltf.js';
+export { exportGltf, GltfExportError, DEFAULT_TOLERANCE, type GltfExport, type GltfExportOptions } from './gltf/exportGltf.js';

@@ -31,7 +31,7 @@ describe('animation-playground export', () => {
       const out = join(dir, name);
       const r = run('export', BALL, out);
       expect(r.code, r.stderr).toBe(0);
-      expect(r.stdout).toMatch(/frames 0\.\.48, \d+ bytes; tracks from keys: \d+ STEP, \d+ LINEAR, \d+ CUBICSPLINE; sampled: \d+\n$/);
+      expect(r.stdout).toMatch(/frames 0\.\.48, \d+ bytes; tracks from keys: \d+ STEP, \d+ LINEAR, \d+ CUBICSPLINE; sampled: \d+ \(\d+ samples, \d+ intervals split to the tolerance\)\n$/);
       const report = await validator.validateBytes(new Uint8Array(readFileSync(out)));
       expect([report.issues.numErrors, report.issues.numWarnings]).toEqual([0, 0]);
       const json = gltfJson(out);
@@ -60,9 +60,10 @@ describe('animation-playground export', () => {
       [['--frames', '10:5'], /^the frame range 10:5 is empty: END must be after START\n$/],
       // One frame would make samplers of one sample, which the validator refuses; eleven million, more than is written.
       [['--frames=5:5'], /^the frame range 5:5 holds one frame: END must be after START\n$/],
-      [['--frames=0:11500000'], /^frames 0:11500000 with 0 subframes take 11500002 samples a track, more than the 1000000 a file holds here\n$/],
+      [['--frames=0:11500000'], /^frames 0:11500000 take 11500002 samples a track, more than the 1000000 a file holds here\n$/],
       [['--frames', 'ten'], /^--frames wants START:END, not "ten"\n$/],
-      [['--subframes', '99'], /^subframes must be a whole number from 0 to 15, not 99\n$/],
+      [['--tolerance', '2'], /^the tolerance must be from 0.000001 to 1, not 2\n$/],
+      [['--tolerance', 'fine'], /^--tolerance wants a number, not "fine"\n$/],
     ];
     for (const [options, message] of cases) {
       const r = run('export', BALL, join(dir, 'refused.glb'), ...options);
@@ -77,7 +78,7 @@ describe('animation-playground export', () => {
     writeFileSync(fast, readFileSync(BALL, 'utf8').replace(/FramesPerSecond="[^"]*"/, 'FramesPerSecond="1e300"'));
     expect(run('validate', fast).code).toBe(0);
     const refused = run('export', fast, join(dir, 'refused.glb'));
-    expect([refused.code, refused.stderr]).toEqual([1, 'at 1e+300 frames a second, the samples of frames 0:48 are closer in time than a glTF file\'s 32-bit times tell apart\n']);
+    expect([refused.code, refused.stderr]).toEqual([1, 'at 1e+300 frames a second, the frames of 0:48 are closer in time than a glTF file\'s 32-bit times tell apart\n']);
     // Nor is it a video's rate (issue 27, finding 16): said before a browser starts.
     const video = run('render', fast, '--video', join(dir, 'refused.webm'));
     expect([video.code, video.stderr]).toEqual([1, "--video plays at most 1000 frames a second, not the scene's 1e+300: convert it with retime --fps\n"]);

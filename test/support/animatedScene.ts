@@ -5,7 +5,7 @@ import { Scene } from '../../src/core/Scene.js';
 import { SceneObject } from '../../src/core/SceneObject.js';
 import { kindChannels } from '../../src/core/kinds.js';
 import { SEED_CHANNEL_TYPES } from '../../src/core/properties.js';
-import { HANDLE_TYPES, INTERPOLATIONS, type Interpolation, ROTATION_ORDERS, type ObjectType } from '../../src/core/types.js';
+import { CYCLE_MODES, HANDLE_TYPES, INTERPOLATIONS, type Interpolation, ROTATION_ORDERS, type ObjectType } from '../../src/core/types.js';
 
 /**
  * Random scenes as animators make them, for checks that compare motion (exports, players): every object type,
@@ -90,6 +90,54 @@ export const animatedScene = (interpolations: readonly Interpolation[] = INTERPO
       // The first camera dollies along X, so that its aim changes even when its target stands still.
       const dolly = i === 0 ? [createChannel('TRANSLATE_X', [0, 20].map((f, k) => createKeyframe(scene.allocateId(), f, 10 - 4 * k)), 'CONSTANT')] : [];
       scene.insertObject(new SceneObject(scene.allocateId(), 'Camera', { target, translation: { x: 10 + i, y: 3, z: 12 } }, dolly));
+    }
+    return scene;
+  });
+
+/**
+ * What takes a sampler to its limits, added to a scene's curves: cycles of every mode (REPEAT's jumps at the
+ * boundaries, REPEAT_OFFSET's steps where counted cycles end), a Bezier handle standing nearly vertical, and an
+ * object spinning faster than half a turn a frame (a wheel's linear extrapolation).
+ */
+const extremeSpec = fc.record({
+  object: fc.nat(),
+  kind: fc.constantFrom('cycles', 'cycles', 'steep', 'spin' as const),
+  cycles: fc.record({
+    before: fc.constantFrom(...CYCLE_MODES),
+    after: fc.constantFrom(...CYCLE_MODES),
+    beforeCount: fc.integer({ min: 0, max: 2 }),
+    afterCount: fc.integer({ min: 0, max: 2 }),
+  }),
+  // Degrees a frame of the spin, about the object's first rotation axis.
+  speed: fc.double({ min: 190, max: 400, noNaN: true }).chain((s) => fc.constantFrom(s, -s)),
+  steepness: fc.double({ min: 20, max: 200, noNaN: true }),
+});
+
+/** animatedScene with extremes (extremeSpec) added to its curves. */
+export const extremeScene = (interpolations: readonly Interpolation[] = INTERPOLATIONS) => fc
+  .tuple(animatedScene(interpolations), fc.array(extremeSpec, { minLength: 1, maxLength: 4 }))
+  .map(([scene, extremes]) => {
+    const objects = scene.objects.filter((o) => o.type !== 'Camera');
+    for (const extreme of extremes) {
+      const object = scene.requireObject(objects[extreme.object % objects.length]!.id);
+      const keyed = object.channels.map((c, i) => [c, i] as const).filter(([c]) => c.keyCount > 1);
+      if (extreme.kind === 'spin') {
+        const slots = kindChannels(object.type);
+        const index = slots.findIndex((s) => s.property.name === 'rotation');
+        if (index < 0) continue;
+        const keys = [0, 1].map((f) => createKeyframe(scene.allocateId(), f, f * extreme.speed, { interpolation: 'LINEAR' }));
+        scene.setChannel(object.id, createChannel(slots[index]!.type, keys, 'LINEAR'));
+        continue;
+      }
+      if (keyed.length === 0) continue;
+      const [channel] = keyed[extreme.object % keyed.length]!;
+      const keys = channel.keys.map((k, i) =>
+        extreme.kind === 'steep' && i === 0
+          ? { ...k, handle: 'FREE' as const, interpolation: 'BEZIER' as const, outTangent: { x: 0.02, y: 0.02 * extreme.steepness } }
+          : k,
+      );
+      const cycles = extreme.kind === 'cycles' ? extreme.cycles : channel.cycles;
+      scene.setChannel(object.id, createChannel(channel.type, keys, channel.extrapolation, cycles));
     }
     return scene;
   });

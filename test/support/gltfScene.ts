@@ -7,6 +7,7 @@ import { type ChannelType, PROPERTIES, type PropertyName, clampToProperty } from
 import { Scene } from '../../src/core/Scene.js';
 import { type ObjectProperties, SceneObject } from '../../src/core/SceneObject.js';
 import type { Interpolation } from '../../src/core/types.js';
+import { nodeRotation, nodeScale, nodeTranslation } from '../../src/three/gltf/nodePose.js';
 import { worldMatrices } from '../../src/core/worldPose.js';
 
 type Keys = readonly (readonly [frame: number, value: number, interpolation?: Interpolation])[];
@@ -74,13 +75,25 @@ export function editorFrames(scene: Scene) {
   const objects = evaluator.objectIds.map((id) => scene.requireObject(id));
   const values = new Float64Array(evaluator.outputLength);
   const matrices = new Float64Array(objects.length * 16);
+  const locals = new Float64Array(objects.length * 16);
   const index = new Map(objects.map((o, i) => [o.id, i]));
   return {
     at(frame: number) {
       evaluator.evaluate(frame, values);
-      worldMatrices(objects, values, evaluator.objectOffsets, matrices);
+      worldMatrices(objects, values, evaluator.objectOffsets, matrices, locals);
       return {
         world: (o: SceneObject) => new Matrix4().fromArray(matrices, index.get(o.id)! * 16),
+        /** The object's node's translation, rotation (x, y, z, w) and scale: its own matrix split (nodePose.ts). */
+        node: (o: SceneObject) => {
+          const m = index.get(o.id)! * 16;
+          const at = propertyOffset(o.type, 'scale');
+          const signs = [0, 1, 2].map((k) => (at !== undefined && values[evaluator.offsetOf(o.id) + at + k]! < 0 ? -1 : 1));
+          const [translation, rotation, scale] = [[0, 0, 0], [0, 0, 0, 0], [0, 0, 0]];
+          nodeTranslation(locals, m, o.localPivot, translation, 0);
+          nodeRotation(locals, m, signs, rotation, 0);
+          nodeScale(locals, m, signs, scale, 0);
+          return [translation, rotation, scale] as const;
+        },
         value: (o: SceneObject, property: PropertyName, component = 0) =>
           clampToProperty(PROPERTIES[property], values[evaluator.offsetOf(o.id) + propertyOffset(o.type, property)! + component]!),
       };
@@ -94,4 +107,49 @@ export function editorFrames(scene: Scene) {
 export function linearColour(frame: ReturnType<ReturnType<typeof editorFrames>['at']>, object: SceneObject): number[] {
   const c = new Color().setRGB(frame.value(object, 'color', 0), frame.value(object, 'color', 1), frame.value(object, 'color', 2), SRGBColorSpace);
   return [c.r, c.g, c.b];
+}
+
+/**
+ * The largest difference of a node's translation, rotation and scale as an engine played them from the editor's
+ * (`now.node`), relative beyond 1 as the export's tolerance is; a quaternion and its negation are one rotation.
+ */
+export function trsError(played: readonly (readonly number[])[], editor: readonly (readonly number[])[]): number {
+  const sign = played[1]!.reduce((sum, q, k) => sum + q * editor[1]![k]!, 0) < 0 ? -1 : 1;
+  let worst = 0;
+  played.forEach((values, part) =>
+    values.forEach((v, k) => {
+      const truth = editor[part]![k]! * (part === 1 ? sign : 1);
+      worst = Math.max(worst, Math.abs(v - truth) / Math.max(1, Math.abs(truth)));
+    }),
+  );
+  return worst;
+}
+
+/**
+ * What takes a glTF sampler to its limits, one of each: a wheel spinning 281° a frame (linear extrapolation), a
+ * REPEAT cycle jumping back at every boundary beside REPEAT_OFFSET cycles that end after two, held steps beside a
+ * BOUNCE, an ELASTIC segment, and a Bezier handle standing nearly vertical on a whole frame.
+ */
+export function samplerExtremes(): Scene {
+  const scene = new Scene();
+  scene.setTime({ frameStart: 0, frameEnd: 30, framesPerSecond: 24 });
+  const key = (frame: number, value: number, interpolation: Interpolation = 'BEZIER', outTangent?: { x: number; y: number }) =>
+    createKeyframe(scene.allocateId(), frame, value, { interpolation, ...(outTangent ? { handle: 'FREE' as const, outTangent } : {}) });
+  const add = (name: string, type: ObjectType, channels: Partial<Record<ChannelType, ReturnType<typeof createChannel>>>) => {
+    const object = new SceneObject(scene.allocateId(), type, { name }, kindChannels(type).map((slot) => channels[slot.type] ?? null));
+    scene.insertObject(object);
+    return object;
+  };
+  add('Wheel', 'Cube', { ROTATE_Z: createChannel('ROTATE_Z', [key(0, 0, 'LINEAR'), key(1, 281, 'LINEAR')], 'LINEAR') });
+  add('Cycler', 'Cube', {
+    TRANSLATE_X: createChannel('TRANSLATE_X', [key(0, 0), key(6, 2)], 'CONSTANT', { before: 'REPEAT', after: 'REPEAT', beforeCount: 0, afterCount: 0 }),
+    TRANSLATE_Y: createChannel('TRANSLATE_Y', [key(0, 0), key(5, 1)], 'LINEAR', { before: 'NONE', after: 'REPEAT_OFFSET', beforeCount: 0, afterCount: 2 }),
+  });
+  add('Stepper', 'Sphere', {
+    TRANSLATE_X: createChannel('TRANSLATE_X', [key(0, 0, 'CONSTANT'), key(7, 2, 'CONSTANT'), key(13, -1, 'CONSTANT')], 'CONSTANT'),
+    TRANSLATE_Y: createChannel('TRANSLATE_Y', [key(2, 0, 'BOUNCE'), key(20, 3)], 'CONSTANT'),
+  });
+  add('Spring', 'Sphere', { TRANSLATE_Z: createChannel('TRANSLATE_Z', [key(3, 0, 'ELASTIC'), key(15, 2)], 'CONSTANT') });
+  add('Steep', 'Cube', { SCALE_Y: createChannel('SCALE_Y', [key(4, 1, 'BEZIER', { x: 0.02, y: 2 }), key(12, 1.5)], 'CONSTANT') });
+  return scene;
 }

@@ -5,17 +5,15 @@ import { AnimationMixer, LoopOnce, Matrix4 } from 'three';
 import { type GLTF, GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { describe, expect, it } from 'vitest';
 import { createChannel } from '../../src/core/Channel.js';
-import { Evaluator } from '../../src/core/Evaluator.js';
 import { propertyOffset } from '../../src/core/kinds.js';
 import { createKeyframe } from '../../src/core/Keyframe.js';
 import { Scene } from '../../src/core/Scene.js';
 import { SceneObject } from '../../src/core/SceneObject.js';
-import { INTERPOLATIONS, type Interpolation } from '../../src/core/types.js';
-import { worldMatrices } from '../../src/core/worldPose.js';
 import { readScene } from '../../src/io/readScene.js';
-import { exportGltf, type GltfExportOptions } from '../../src/three/gltf/exportGltf.js';
+import { DEFAULT_TOLERANCE, exportGltf, type GltfExportOptions } from '../../src/three/gltf/exportGltf.js';
 import { uniqueNames } from '../../src/core/uniqueNames.js';
-import { animatedScene } from '../support/animatedScene.js';
+import { animatedScene, extremeScene } from '../support/animatedScene.js';
+import { editorFrames, samplerExtremes, trsError } from '../support/gltfScene.js';
 import '../support/fastCheckSetup.js';
 
 async function validate(bytes: Uint8Array) {
@@ -35,7 +33,7 @@ function load(bytes: Uint8Array): Promise<GLTF> {
  * at each frame asked, relative to the scene's extent. An object's node is W·T(p); what it shows is placed by W.
  */
 async function compare(scene: Scene, frames: readonly number[], options: GltfExportOptions = {}) {
-  const { bytes, tracks } = exportGltf(scene, options);
+  const { bytes, tracks, sampling } = exportGltf(scene, options);
   const gltf = await load(bytes);
   const mixer = new AnimationMixer(gltf.scene);
   if (gltf.animations[0]) {
@@ -44,19 +42,23 @@ async function compare(scene: Scene, frames: readonly number[], options: GltfExp
     action.clampWhenFinished = true;
     action.play();
   }
-  const pose = editorPose(scene);
+  const editor = editorFrames(scene);
   const start = options.start ?? scene.time.frameStart;
   const exported = scene.objects.filter((o) => options.includeHidden || o.visible);
   let extent = 1;
   const differences: number[] = [];
   const expected = new Matrix4();
+  // The nodes' own translation, rotation and scale against the editor's, relative beyond 1, as the tolerance is.
+  let nodeError = 0;
   for (const frame of frames) {
     mixer.setTime((frame - start) / scene.time.framesPerSecond);
     gltf.scene.updateMatrixWorld(true);
+    const now = editor.at(frame);
     let worst = 0;
     exported.forEach((object, i) => {
       const node = gltf.scene.children[i]!;
-      const world = pose.world(frame, object);
+      const world = now.world(object);
+      nodeError = Math.max(nodeError, trsError([node.position.toArray(), node.quaternion.toArray(), node.scale.toArray()], now.node(object)));
       extent = Math.max(extent, Math.hypot(world.elements[12]!, world.elements[13]!, world.elements[14]!));
       const { x, y, z } = object.localPivot;
       expected.copy(world).multiply(new Matrix4().makeTranslation(x, y, z));
@@ -66,29 +68,8 @@ async function compare(scene: Scene, frames: readonly number[], options: GltfExp
     });
     differences.push(worst);
   }
-  pose.dispose();
-  return { worst: Math.max(0, ...differences) / extent, tracks, gltf, bytes };
-}
-
-/** The editor's world matrix of an object at a frame: the Evaluator's values through the world pose. */
-function editorPose(scene: Scene) {
-  const evaluator = new Evaluator(scene);
-  const objects = evaluator.objectIds.map((id) => scene.requireObject(id));
-  const values = new Float64Array(evaluator.outputLength);
-  const matrices = new Float64Array(objects.length * 16);
-  const index = new Map(objects.map((o, i) => [o.id, i]));
-  let posed = NaN;
-  return {
-    world(frame: number, object: SceneObject): Matrix4 {
-      if (frame !== posed) {
-        evaluator.evaluate(frame, values);
-        worldMatrices(objects, values, evaluator.objectOffsets, matrices);
-        posed = frame;
-      }
-      return new Matrix4().fromArray(matrices, index.get(object.id)! * 16);
-    },
-    dispose: () => evaluator.dispose(),
-  };
+  editor.dispose();
+  return { worst: Math.max(0, ...differences) / extent, nodeError, tracks, gltf, bytes, sampling };
 }
 
 function difference(a: Matrix4, b: Matrix4): number {
@@ -125,21 +106,19 @@ describe('glTF export', () => {
     expect(Object.values(seen).every((n) => n > 0), JSON.stringify(seen)).toBe(true);
   });
 
-  // Between frames a sampled track is as good as its samples are dense. One sample a frame follows Beziers, straight
-  // and held pieces and most easings to a few thousandths (the worst of 1,500 random scenes: 1.5e-3, a Bezier whose
-  // handles bend its time hard); one subframe brings them within 1e-4. ELASTIC's wobble (a 4.1-frame period),
-  // BOUNCE's landings and EXPO's steep end take three.
-  const steep: Interpolation[] = ['ELASTIC', 'BOUNCE', 'EXPO'];
-  const gentle = INTERPOLATIONS.filter((i) => !steep.includes(i));
+  // A handle nearly vertical bends its curve like a square root within a thousandth of a frame, which no spline
+  // follows at the narrowest interval sampling makes: those intervals are reported as unmet, and only extremes have them.
   it.each([
-    ['Bezier, linear, constant and the gentler easings, one sample a frame: within 5e-3', gentle, 0, 5e-3],
-    ['the same with 1 subframe: within 1e-3', gentle, 1, 1e-3],
-    ['ELASTIC, BOUNCE and EXPO with 3 subframes: within 1e-3', steep, 3, 1e-3],
-  ])('between frames, %s', async (_, interpolations, subframes, tolerance) => {
+    ['every curve kind and easing', animatedScene(), false],
+    ['with cycles of every mode, near-vertical handles and fast spins', extremeScene(), true],
+    ['of a spinning wheel, cycles, steps, ELASTIC and a vertical handle', fc.constant(null).map(samplerExtremes), true],
+  ])('between frames, %s: within the tolerance of the editor', async (_, scenes, extreme) => {
     await fc.assert(
-      fc.asyncProperty(animatedScene(interpolations), async (scene) => {
-        const frames = range(scene, 1).map((f) => f + 0.37).slice(0, -1);
-        expect((await compare(scene, frames, { subframes })).worst).toBeLessThan(tolerance);
+      fc.asyncProperty(scenes, async (scene) => {
+        const frames = range(scene, 1).flatMap((f) => [f + 0.13, f + 0.37, f + 0.5, f + 0.81]).slice(0, -4);
+        const { nodeError, sampling } = await compare(scene, frames);
+        expect(nodeError).toBeLessThan(DEFAULT_TOLERANCE);
+        if (!extreme) expect(sampling.unmet).toBe(0);
       }),
       { numRuns: 40 },
     );
@@ -208,9 +187,9 @@ describe('glTF export', () => {
     ]);
   });
 
-  it('refuses an empty range and subframes out of bounds, saying which', () => {
+  it('refuses an empty range and a tolerance out of bounds, saying which', () => {
     const scene = new Scene();
     expect(() => exportGltf(scene, { start: 10, end: 5 })).toThrow('the frame range 10:5 is empty: END must be after START');
-    expect(() => exportGltf(scene, { subframes: 1.5 })).toThrow('subframes must be a whole number from 0 to 15, not 1.5');
+    expect(() => exportGltf(scene, { tolerance: 0 })).toThrow('the tolerance must be from 0.000001 to 1, not 0');
   });
 });

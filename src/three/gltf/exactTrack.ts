@@ -1,4 +1,4 @@
-import { type Channel, KEY_STRIDE, KeyField, isCyclic } from '../../core/Channel.js';
+import { type Channel, KEY_STRIDE, KeyField } from '../../core/Channel.js';
 import { endSlope } from '../../core/Evaluator.js';
 import { SEGMENT_STRIDE, SegmentKind, compileSegment } from '../../core/Segment.js';
 
@@ -46,7 +46,8 @@ export function exactTrack(
   end: number,
   framesPerSecond: number,
 ): KeyTrack | 'static' | null {
-  if (channels.some((c) => isCyclic(c.cycles))) return null;
+  // Cycles repeat the keys beyond them, counted or without end: only sampling writes that.
+  if (channels.some((c) => c.keyCount > 0 && c.cycles !== null && (c.cycles.before !== 'NONE' || c.cycles.after !== 'NONE'))) return null;
   const frames = trackFrames(channels, start, end);
   const intervals = frames.length - 1;
   const kinds: PieceKind[] = [];

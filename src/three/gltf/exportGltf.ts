@@ -12,8 +12,8 @@ import { KIND_VIEWS } from '../kindViews.js';
 import { BASE_COLOR, type GltfProperty, MATERIAL_PROPERTIES, cameraProperties, lightProperties, writeAt } from './gltfProperties.js';
 import { MeshLibrary } from './MeshLibrary.js';
 import { type NodeTransform, affineNodes, nodeRotation, nodeScale, nodeTranslation } from './nodePose.js';
-import { type NodePath, type SampleRequest, type TrackTarget, gltfTime, sampleTracks } from './sampledTracks.js';
-import { isAnimated, nodeTrack, pointerTrack, propertyChannels, propertyValues, rotationChannels, scaleSigns } from './trackRequests.js';
+import { type NodePath, type SampleRequest, type SamplingReport, SamplingError, type TrackTarget, gltfTime, sampleTracks } from './sampledTracks.js';
+import { isAnimated, nodeTrack, pointerTrack, propertyChannels, propertyValues, rotationSources, scaleSigns } from './trackRequests.js';
 
 export interface GltfExportOptions {
   /** The first and last frame of the animation (default: the scene's range). glTF time 0 is `start`. */
@@ -31,27 +31,38 @@ export interface GltfExportOptions {
    * from their keys either way: every importer plays STEP and LINEAR exactly.
    */
   exactKeys?: boolean;
-  /** Sampled tracks take this many more samples between two frames (default 0: one per frame). */
-  subframes?: number;
+  /**
+   * How far glTF's own interpolation of a sampled track may stray from the editor's curves anywhere in the range
+   * (default DEFAULT_TOLERANCE): in the track's units, relative for values beyond 1. Sampling splits the frames
+   * where it must to stay within it.
+   */
+  tolerance?: number;
   /** The animation's name, usually the scene file's (default "Animation"). */
   name?: string;
   /** Width over height of the cameras' pictures (default: the scene's render settings', as its renders have). */
   aspectRatio?: number;
   /** 'glb' (binary, default) or 'gltf' (JSON with the buffer embedded). */
   format?: 'glb' | 'gltf';
+  /** Told how far sampling has come, from 0 to 1, as it goes (the rest of the export takes a fraction of its time). */
+  onProgress?: (fraction: number) => void;
 }
 
 /** What an export wrote, besides its bytes: how many tracks took which sampler. */
 export interface GltfExport {
   bytes: Uint8Array;
   tracks: { STEP: number; LINEAR: number; CUBICSPLINE: number; sampled: number };
+  /** How the sampled tracks were sampled: samples, intervals split below a frame, and any where the bound was unmet. */
+  sampling: SamplingReport;
 }
 
 /** An export that cannot be made (an empty range, options out of bounds); nothing is written. */
 export class GltfExportError extends Error {}
 
-/** At most this many samples between two frames: more only multiplies the file. */
-export const MAX_SUBFRAMES = 15;
+/** The default bound of sampled tracks: a tenth of a millimetre in a scene of metres, 0.01° of turn. */
+export const DEFAULT_TOLERANCE = 1e-4;
+
+/** The bounds of the tolerance: below 1e-6 32-bit floats no longer hold it; above 1 a track would be a sketch. */
+export const TOLERANCE_RANGE = { min: 1e-6, max: 1 } as const;
 
 /** At most this many samples a track (11.5 hours at 24 frames a second): beyond, buffers outgrow what is written. */
 export const MAX_SAMPLES = 1_000_000;
@@ -69,8 +80,8 @@ export const MAX_SAMPLES = 1_000_000;
  * exported as nodes without content. Translation and scale are written from the keys where
  * a sampler does that exactly (STEP for held values, LINEAR for straight lines, CUBICSPLINE for Beziers whose time
  * runs evenly): the node's translation is the object's plus its pivot whatever its rotation, and its scale the
- * object's. Otherwise they are sampled at every frame (and subframe) as CUBICSPLINE with the curve's own slopes, and
- * so are rotations, as quaternions (glTF has no Euler angles, and it interpolates quaternions as a whole where
+ * object's. Otherwise they are sampled as CUBICSPLINE to the tolerance (sampledTracks: every whole frame, every
+ * break and jump of the curves, and between frames where the file would stray), and so are rotations, as quaternions (glTF has no Euler angles, and it interpolates quaternions as a whole where
  * Blender's quaternion mode has a curve per component; see sampledTracks). Animated colours, light intensities, spot cones and focal lengths are
  * sampled the same way into KHR_animation_pointer channels.
  */
@@ -78,23 +89,23 @@ export function exportGltf(scene: Scene, options: GltfExportOptions = {}): GltfE
   const { frameStart, frameEnd, framesPerSecond: fps } = scene.time;
   const start = options.start ?? frameStart;
   const end = options.end ?? frameEnd;
-  const subframes = options.subframes ?? 0;
+  const tolerance = options.tolerance ?? DEFAULT_TOLERANCE;
   const aspectRatio = options.aspectRatio ?? scene.render.width / scene.render.height;
   if (!Number.isFinite(start) || !Number.isFinite(end) || end <= start) {
     // One frame makes samplers of one sample, which glTF's cubic splines cannot be.
     throw new GltfExportError(`the frame range ${start}:${end} ${end === start ? 'holds one frame' : 'is empty'}: END must be after START`);
   }
-  if (!Number.isInteger(subframes) || subframes < 0 || subframes > MAX_SUBFRAMES) {
-    throw new GltfExportError(`subframes must be a whole number from 0 to ${MAX_SUBFRAMES}, not ${subframes}`);
+  if (!(tolerance >= TOLERANCE_RANGE.min && tolerance <= TOLERANCE_RANGE.max)) {
+    throw new GltfExportError(`the tolerance must be from ${TOLERANCE_RANGE.min} to ${TOLERANCE_RANGE.max}, not ${tolerance}`);
   }
-  const samples = Math.floor((end - start) * (subframes + 1)) + 2;
+  const samples = Math.floor(end - start) + 2;
   if (samples > MAX_SAMPLES) {
-    throw new GltfExportError(`frames ${start}:${end} with ${subframes} subframes take ${samples} samples a track, more than the ${MAX_SAMPLES} a file holds here`);
+    throw new GltfExportError(`frames ${start}:${end} take ${samples} samples a track, more than the ${MAX_SAMPLES} a file holds here`);
   }
-  // Times are 32-bit floats: the last two samples must be told apart there.
+  // Times are 32-bit floats: the last two frames must be told apart there.
   const last = (end - start) / fps;
-  if (!(Math.fround(last) > Math.fround(last - 1 / ((subframes + 1) * fps)))) {
-    throw new GltfExportError(`at ${fps} frames a second, the samples of frames ${start}:${end} are closer in time than a glTF file's 32-bit times tell apart`);
+  if (!(Math.fround(last) > Math.fround(last - 1 / fps))) {
+    throw new GltfExportError(`at ${fps} frames a second, the frames of ${start}:${end} are closer in time than a glTF file's 32-bit times tell apart`);
   }
   if (!(aspectRatio > 0) || !Number.isFinite(aspectRatio)) throw new GltfExportError(`the aspect ratio must be above 0, not ${aspectRatio}`);
 
@@ -202,7 +213,7 @@ export function exportGltf(scene: Scene, options: GltfExportOptions = {}): GltfE
         addVectorTrack(object, index, 'scale');
       }
       node.rotation = pose(nodeRotation, local, at, signs, 4);
-      if (isAnimated(rotationChannels(scene, object))) toSample.push(nodeTrack(scene, object, index, 'rotation'));
+      if (isAnimated(rotationSources(scene, object))) toSample.push(nodeTrack(scene, object, index, 'rotation'));
       if (!showsContent.has(object.id)) {
         dropIdentity(node);
         return;
@@ -274,8 +285,14 @@ export function exportGltf(scene: Scene, options: GltfExportOptions = {}): GltfE
       addChild(nodes[hangsFrom]!, index);
     });
 
+    let sampling: SamplingReport = { samples: 0, refined: 0, unmet: 0 };
     if (toSample.length > 0) {
-      const sampled = sampleTracks(scene, evaluator, toSample, { start, end, subframes, framesPerSecond: fps });
+      let sampled;
+      try {
+        ({ tracks: sampled, report: sampling } = sampleTracks(scene, evaluator, toSample, { start, end, framesPerSecond: fps, tolerance }, options.onProgress));
+      } catch (error) {
+        throw error instanceof SamplingError ? new GltfExportError(error.message) : error;
+      }
       for (const track of sampled) {
         let input = sampledInputs.get(track.times);
         if (input === undefined) {
@@ -309,7 +326,7 @@ export function exportGltf(scene: Scene, options: GltfExportOptions = {}): GltfE
     }
     const buffer = builder.bytes();
     const bytes = options.format === 'gltf' ? encodeGltfJson(json, buffer) : encodeGlb(json, buffer);
-    return { bytes, tracks };
+    return { bytes, tracks, sampling };
   } finally {
     evaluator.dispose();
   }

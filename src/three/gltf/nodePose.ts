@@ -1,4 +1,4 @@
-import type { Vec3 } from '../../core/types.js';
+import { ROTATION_ORDERS, type RotationOrder, type Vec3 } from '../../core/types.js';
 
 /**
  * An object's glTF node from its own matrix L in its parent's frame (worldPose.ts's local matrices): the node carries
@@ -82,6 +82,45 @@ function rotationQuaternion(r: Float64Array, out: Writable, o: number): void {
   const length = Math.hypot(x, y, z, w);
   out[o] = x / length; out[o + 1] = y / length; out[o + 2] = z / length; out[o + 3] = w / length;
 }
+
+/**
+ * The rotation of Euler angles in degrees applied in `order` ('XYZ': about X first, the matrix Rz·Ry·Rx as
+ * matrix.ts's eulerRotation makes it) as glTF's quaternion (x, y, z, w), from the half angles, without a matrix:
+ * the quaternion of the third axis times the second's times the first's.
+ */
+export function eulerQuaternion(angles: ArrayLike<number>, a: number, order: RotationOrder, out: Writable, o: number): void {
+  // Each axis's quaternion (x, y, z, w) in turn, multiplied onto the product from the left.
+  const axes = ORDER_AXES[order];
+  let x = 0, y = 0, z = 0, w = 1;
+  for (let k = 0; k < 3; k++) {
+    const axis = axes[k]!;
+    const half = angles[a + axis]! * HALF_DEGREE;
+    const s = Math.sin(half);
+    const c = Math.cos(half);
+    // (c + s·e) · (w + v) with e the unit axis: w' = c·w − s·v[axis], v' = c·v + s·w·e + s·(e × v).
+    const ex = axis === 0 ? s : 0, ey = axis === 1 ? s : 0, ez = axis === 2 ? s : 0;
+    const nx = c * x + ex * w + (ey * z - ez * y);
+    const ny = c * y + ey * w + (ez * x - ex * z);
+    const nz = c * z + ez * w + (ex * y - ey * x);
+    w = c * w - (ex * x + ey * y + ez * z);
+    x = nx; y = ny; z = nz;
+  }
+  out[o] = x; out[o + 1] = y; out[o + 2] = z; out[o + 3] = w;
+}
+
+/** Blender's quaternion (w, x, y, z) normalised as glTF's (x, y, z, w); a zero one is no rotation (matrix.ts). */
+export function normalisedQuaternion(q: ArrayLike<number>, a: number, out: Writable, o: number): void {
+  const length = Math.sqrt(q[a]! * q[a]! + q[a + 1]! * q[a + 1]! + q[a + 2]! * q[a + 2]! + q[a + 3]! * q[a + 3]!);
+  if (!(length > 0)) {
+    out[o] = 0; out[o + 1] = 0; out[o + 2] = 0; out[o + 3] = 1;
+    return;
+  }
+  out[o] = q[a + 1]! / length; out[o + 1] = q[a + 2]! / length; out[o + 2] = q[a + 3]! / length; out[o + 3] = q[a]! / length;
+}
+
+const HALF_DEGREE = Math.PI / 360;
+/** Each Euler order's axes in the order they apply, as indices. */
+const ORDER_AXES = Object.fromEntries(ROTATION_ORDERS.map((order) => [order, Int8Array.from(order, (axis) => 'XYZ'.indexOf(axis))])) as Record<RotationOrder, Int8Array>;
 
 /** Where results go: a plain or typed array. */
 type Writable = { [i: number]: number };

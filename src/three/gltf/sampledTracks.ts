@@ -1,15 +1,22 @@
-import { type Channel, KEY_STRIDE, KeyField, easingAt, interpolationAt } from '../../core/Channel.js';
-import { easeCorners, easeVerticals } from '../../core/easing.js';
+import { type Channel, interpolationAt } from '../../core/Channel.js';
+import { curveBreaks, curveVerticals } from '../../core/curveBreaks.js';
 import type { Evaluator } from '../../core/Evaluator.js';
 import type { Scene } from '../../core/Scene.js';
 import type { SceneObject } from '../../core/SceneObject.js';
-import { type Easing, type EasingInterpolation, isEased } from '../../core/types.js';
+import { isEased } from '../../core/types.js';
 import { withDependencies, worldMatrices } from '../../core/worldPose.js';
 
 export type NodePath = 'translation' | 'rotation' | 'scale';
 
 /** Where a track's values go: a property of a node, or a JSON pointer into the document (KHR_animation_pointer). */
 export type TrackTarget = { readonly node: number; readonly path: NodePath } | { readonly pointer: string };
+
+/** One channel of one object, as a sampler evaluates it. */
+export interface ChannelSource {
+  readonly object: SceneObject;
+  /** Its index in the object's channels. */
+  readonly index: number;
+}
 
 /** Where a pass keeps an object's values (Evaluator order) and its node's matrix. */
 export interface PassLayout {
@@ -30,16 +37,23 @@ export interface SampleRequest {
   readonly width: number;
   /** The objects whose values it reads (an aimed camera's rotation reads its target's too). */
   readonly objects: readonly SceneObject[];
-  /** Their channels whose keys shape it: where they jump, turn sharply or stand vertical, it takes samples. */
-  readonly channels: readonly Channel[];
+  /** Its channels, whose keys shape it: where they break or jump, it takes samples. */
+  readonly channels: readonly ChannelSource[];
+  /** Whether its reader reads the world pose's matrices (an aimed camera); else the values alone. */
+  readonly posed: boolean;
+  /**
+   * When its components are channels of one object plus constants (a node's translation or scale), those: value
+   * and slope are then the channels' own.
+   */
+  readonly copies?: { readonly object: SceneObject; readonly indices: readonly number[]; readonly add: readonly number[] };
   /** How it reads its value in a pass laid out as `layout`. */
-  reader(layout: PassLayout): TrackReader;
+  reader?(layout: PassLayout): TrackReader;
 }
 
 /** The samples of one track: glTF times (seconds from the first frame) and values. */
 export interface SampledTrack {
   readonly request: SampleRequest;
-  /** Tracks without a jump share one array of times: one accessor in the file. */
+  /** Tracks sampled at the whole frames alone share one array of times: one accessor in the file. */
   times: Float32Array;
   /** Per sample an in-tangent, the value and an out-tangent (per second), `width` numbers each. */
   interpolation: 'CUBICSPLINE';
@@ -49,8 +63,24 @@ export interface SampledTrack {
 export interface SampleRange {
   start: number;
   end: number;
-  subframes: number;
   framesPerSecond: number;
+  /**
+   * How far the file's own interpolation may stray from the editor's curves: in a track's units (scene units,
+   * quaternion components, a factor of scale), relative for values beyond 1.
+   */
+  tolerance: number;
+}
+
+/** What sampling did: samples written, and intervals where no sample spacing allowed met the bound. */
+export interface SamplingReport {
+  samples: number;
+  /** Intervals split below the whole frames to meet the bound. */
+  refined: number;
+  /**
+   * Intervals of MIN_INTERVAL that still miss the bound: where a curve stands vertical (CIRC's ends), which no
+   * spline follows, or turns faster than floats resolve.
+   */
+  unmet: number;
 }
 
 /** glTF's time of a frame: seconds from the first frame, rounded down to 32 bits so a key's time is never late. */
@@ -60,257 +90,616 @@ export function gltfTime(frame: number, start: number, framesPerSecond: number):
   return rounded > seconds ? previousFloat32(rounded) : rounded;
 }
 
-/** The frames of the regular samples: start, then 1 / (subframes + 1) apart, and end. */
-export function sampleFrames({ start, end, subframes }: SampleRange): number[] {
-  const perFrame = subframes + 1;
-  const steps = Math.floor((end - start) * perFrame + 1e-9);
-  const frames = Array.from({ length: steps + 1 }, (_, j) => start + j / perFrame);
-  if (frames[frames.length - 1]! < end) frames.push(end);
+/** The whole frames from start to end, with start and end themselves when they are not whole. */
+export function wholeFrames(start: number, end: number): number[] {
+  const frames = [start];
+  for (let f = Math.floor(start) + 1; f < end; f++) frames.push(f);
+  if (end > start) frames.push(end);
   return frames;
 }
 
 /**
- * Samples every requested track at every frame (and subframe) as cubic Hermite samples whose tangents are the
- * curve's own slopes on either side (from evaluations a ten-thousandth of a frame before and after), so that between
- * two frames the glTF follows the curve instead of cutting its corners. Each evaluation goes through the world pose
- * (worldMatrices), so a node's samples are the editor's matrices. Rotations are quaternions (three.js and Blender
- * normalise what they interpolate), each in the hemisphere of the one before so that playback turns the short way.
- * Where a channel may jump at a key (the end of a CONSTANT segment, or of an eased one, whose equations stop just
- * short of their end value), the track gets one more sample JUMP_LEAD before the key, holding the value from
- * before it; where it turns sharply (BOUNCE's landings) or stands vertical (CIRC) it gets a sample there.
- */
-export function sampleTracks(scene: Scene, evaluator: Evaluator, requests: readonly SampleRequest[], range: SampleRange): SampledTrack[] {
-  const baseFrames = sampleFrames(range);
-  const base = grid(baseFrames, { jumps: [], corners: [], verticals: [] }, range);
-  const sources = requests.map((request) => {
-    const { channels } = request;
-    const jumps = jumpFrames(channels, range);
-    const corners = easedFrames(channels, easeCorners, range);
-    const verticals = easedFrames(channels, easeVerticals, range);
-    // Toward a vertical slope the curve goes like a square root, which no cubic over a frame follows: samples
-    // closing in on it, each four times nearer, keep every interval's error below 1e-4 of the segment's change.
-    corners.push(...easedFrames(channels, approachesToVertical, range));
-    const own = jumps.length > 0 || corners.length > 0 || verticals.length > 0;
-    return { request, grid: own ? grid(baseFrames, { jumps, corners, verticals }, range) : base };
-  });
-
-  const tracks: SampledTrack[] = [];
-  const plain = sources.filter((s) => s.grid === base).map((s) => s.request);
-  // Tracks on the regular grid: the whole scene is evaluated once per sample and each track takes its part.
-  if (plain.length > 0) {
-    tracks.push(...samplePass(scene, evaluator, plain, base, (frame, out) => evaluator.evaluate(frame, out), range.framesPerSecond));
-  }
-  // Tracks with jumps have grids of their own: only their objects' channels are evaluated, at their times.
-  for (const source of sources) {
-    if (source.grid === base) continue;
-    const objects = passObjects(scene, [source.request]);
-    const fill = (frame: number, out: Float64Array) => {
-      for (const object of objects) {
-        const offset = evaluator.offsetOf(object.id);
-        for (let c = 0; c < object.channels.length; c++) out[offset + c] = evaluator.evaluateChannel(object.id, c, frame);
-      }
-    };
-    tracks.push(...samplePass(scene, evaluator, [source.request], source.grid, fill, range.framesPerSecond));
-  }
-  return tracks;
-}
-
-/** The objects a pass poses: those its tracks read, and what they are posed from (their parents and targets). */
-function passObjects(scene: Scene, requests: readonly SampleRequest[]): SceneObject[] {
-  const objects = new Map<number, SceneObject>();
-  for (const request of requests) for (const object of request.objects) objects.set(object.id, object);
-  return withDependencies([...objects.values()], (id) => scene.object(id));
-}
-
-/** The sample times of a track: the frames it is sampled at, their glTF times, and what happens at each. */
-interface Grid {
-  frames: number[];
-  times: Float32Array;
-  /** Per sample, JUMP, BEFORE_JUMP and VERTICAL as bits. */
-  marks: Uint8Array;
-}
-
-/** A sample that starts a new value: its in-tangent is meaningless. */
-const JUMP = 1;
-/**
- * Frames between a jump and the sample before it that holds the value from before: Blender's importer takes keys
- * closer than about 1e-4 frames for one (a sample a 32-bit step before the jump made frame 24 show the old value).
+ * Frames between a jump and the sample beside it that holds the value from its other side: Blender's importer takes
+ * keys closer than about 1e-4 frames for one (a sample a 32-bit step before a jump made frame 24 show the old
+ * value).
  */
 export const JUMP_LEAD = 1e-3;
-/** The sample JUMP_LEAD before a jump: its out-tangent is meaningless. */
+
+/**
+ * The narrowest interval sampling makes: samples never come closer than this (2.5 times the span Blender's importer
+ * takes for one key) to another, so a whole frame's sample is never read as its neighbour's.
+ */
+export const MIN_INTERVAL = 2.5e-4;
+
+/**
+ * At most this much turn between two samples of a rotation, in quaternion units (|dq/dt| × their distance; 0.5 is
+ * about 57°): beyond, the short way between the two quaternions may not be the way the object turned, and engines
+ * that slerp between samples turn it backwards.
+ */
+const MAX_TURN = 0.5;
+
+/** What happens at a sample, as bits. */
+const JUMP = 1;
+/** The sample before a jump: the interval from it to the next one is the jump, which no sample follows. */
 const BEFORE_JUMP = 2;
-/** A sample where the curve stands vertical: its tangents are bounded by the neighbouring chords. */
+/** The curve stands vertical here: the tangents are bounded by the neighbouring chords (limitTangent). */
 const VERTICAL = 4;
+/** The curve breaks here (a key, a corner, a cycle's boundary): each side's slope is its own. */
+const BREAK = 8;
 
-/** Frames beyond the regular samples that a track takes. */
-interface Features {
-  jumps: readonly number[];
-  corners: readonly number[];
-  verticals: readonly number[];
-}
+/** Which of a track's scratch values a read goes to: at the frame, or a step along the slopes ahead or behind. */
+const NOW = 0;
+const AHEAD = 1;
+const BEHIND = 2;
 
-function grid(baseFrames: readonly number[], { jumps, corners, verticals }: Features, range: SampleRange): Grid {
-  const { start, framesPerSecond: fps } = range;
-  const merged = [...new Set([...baseFrames, ...jumps, ...corners, ...verticals])].sort((a, b) => a - b);
-  const jumpSet = new Set(jumps);
-  const verticalSet = new Set(verticals);
-  const frames: number[] = [];
-  const times: number[] = [];
-  const marks: number[] = [];
-  for (const frame of merged) {
-    const time = gltfTime(frame, start, fps);
-    const vertical = verticalSet.has(frame) ? VERTICAL : 0;
-    if (jumpSet.has(frame)) {
-      const before = gltfTime(frame - JUMP_LEAD, start, fps);
-      if (times.length === 0 || before > times[times.length - 1]!) {
-        frames.push(start + before * fps);
-        times.push(before);
-        marks.push(BEFORE_JUMP | vertical);
-      }
-    }
-    // Frames closer than 32-bit times tell apart (far into a long range) keep the first one's sample.
-    if (times.length > 0 && !(time > times[times.length - 1]!)) continue;
-    frames.push(frame);
-    times.push(time);
-    marks.push((jumpSet.has(frame) ? JUMP : 0) | vertical);
-  }
-  return { frames, times: Float32Array.from(times), marks: Uint8Array.from(marks) };
-}
+/** Frames beside a break where each side's slope is taken: well inside its piece, far below any sample spacing. */
+const SIDE_STEP = 1e-9;
+/** The step of the directional differences that give a reader's slope from the channels' slopes. */
+const SLOPE_STEP = 1e-6;
 
-/** A ten-thousandth of a frame: near enough for a slope good to 1e-4 of itself, far enough for no rounding trouble. */
-const SLOPE_STEP = 1e-4;
-
-function samplePass(
+/**
+ * Samples every requested track so that glTF's own CUBICSPLINE interpolation of the file stays within
+ * `range.tolerance` of the editor's curves over the whole range, not only at the samples:
+ * - Every track has a sample at every whole frame (importers that drop CUBICSPLINE tangents, Blender's, then show
+ *   each frame as the editor does) and at every frame where its channels break (curveBreaks: keys, corners, cycle
+ *   boundaries), with the curve's own slopes on either side as its tangents: analytic from the Evaluator for a
+ *   channel, by a directional difference along them for a quaternion or a colour.
+ * - Where a channel jumps (the end of a CONSTANT segment, a REPEAT cycle's boundary, the end of counted cycles) the
+ *   jump is cut as a jump: a sample JUMP_LEAD before or after it holds the value from the other side, and the
+ *   tangents point into neither.
+ * - Then each interval is checked at its middle against the editor's value and slope there; one that strays by
+ *   more than half the bound (or a rotation that turns more than MAX_TURN across it) is split there, down to
+ *   MIN_INTERVAL.
+ * Rotations are quaternions (glTF has no Euler angles), each in the hemisphere of the one before. Where the curve
+ * stands vertical (CIRC) the tangents are bounded by the neighbouring chords (Fritsch and Carlson's bound).
+ */
+export function sampleTracks(
   scene: Scene,
   evaluator: Evaluator,
   requests: readonly SampleRequest[],
-  { frames, times, marks }: Grid,
-  fill: (frame: number, out: Float64Array) => void,
-  framesPerSecond: number,
-): SampledTrack[] {
-  const n = frames.length;
-  const objects = passObjects(scene, requests);
-  const offsets = Int32Array.from(objects, (o) => evaluator.offsetOf(o.id));
-  const matrixIndex = new Map(objects.map((o, i) => [o.id, i * 16]));
-  const layout: PassLayout = { valueOffset: (o) => evaluator.offsetOf(o.id), matrixOffset: (o) => matrixIndex.get(o.id)! };
-  const tracks = requests.map((request) => ({
-    track: { request, times, interpolation: 'CUBICSPLINE', values: new Float32Array(n * 3 * request.width) } satisfies SampledTrack,
-    read: request.reader(layout),
-    width: request.width,
-    rotation: 'path' in request.target && request.target.path === 'rotation',
-  }));
-  const length = evaluator.outputLength;
-  const [now, before, after] = [0, 1, 2].map(() => new Float64Array(length));
-  // The readers take each node's matrix in its parent's frame: the local matrices of the world pose.
-  const world = new Float64Array(objects.length * 16);
-  const [localNow, localBefore, localAfter] = [0, 1, 2].map(() => new Float64Array(objects.length * 16));
-  const [v0, vb, va] = [0, 1, 2].map(() => new Float64Array(4));
-  const pose = (frame: number, values: Float64Array, local: Float64Array) => {
-    fill(frame, values);
-    worldMatrices(objects, values, offsets, world, local);
-  };
-  const perSecond = framesPerSecond / SLOPE_STEP;
-  for (let j = 0; j < n; j++) {
-    const frame = frames[j]!;
-    pose(frame, now!, localNow!);
-    pose(frame - SLOPE_STEP, before!, localBefore!);
-    pose(frame + SLOPE_STEP, after!, localAfter!);
-    // At a jump the value is the next piece's already, so the slope coming in is meaningless there (and kept 0).
-    const into = j > 0 && (marks[j]! & JUMP) === 0 ? perSecond : 0;
-    const onward = j < n - 1 && (marks[j]! & BEFORE_JUMP) === 0 ? perSecond : 0;
-    for (const { track, read, width, rotation } of tracks) {
-      const out = track.values;
-      const k = j * 3 * width;
-      read(now!, localNow!, v0!);
-      read(before!, localBefore!, vb!);
-      read(after!, localAfter!, va!);
-      if (rotation) {
-        // Each quaternion in the hemisphere of the sample before, so that playback turns the short way; the points a
-        // slope is taken from in the hemisphere of their sample.
-        if (j > 0) alignQuaternion(v0!, out, k - 2 * width);
-        alignQuaternion(vb!, v0!, 0);
-        alignQuaternion(va!, v0!, 0);
-      }
-      for (let c = 0; c < width; c++) {
-        out[k + c] = (v0![c]! - vb![c]!) * into;
-        out[k + width + c] = v0![c]!;
-        out[k + 2 * width + c] = (va![c]! - v0![c]!) * onward;
-      }
+  range: SampleRange,
+  onProgress?: (fraction: number) => void,
+): { tracks: SampledTrack[]; report: SamplingReport } {
+  const whole = wholeFrames(range.start, range.end);
+  const report: SamplingReport = { samples: 0, refined: 0, unmet: 0 };
+  if (JUMP_VALUES.length < evaluator.outputLength) [JUMP_VALUES, JUMP_SLOPES] = [new Float64Array(evaluator.outputLength), new Float64Array(evaluator.outputLength)];
+  const plans = requests.map((request) => planTrack(evaluator, request, whole, range));
+  const plain = plans.filter((p) => p.own === null);
+  const results = new Map<SampleRequest, TrackSamples>();
+  // Progress: samples made of those planned, a whole frame of the scene's pass counting once for each of its tracks.
+  const planned = plain.length * whole.length + plans.reduce((sum, p) => sum + (p.own?.frames.length ?? 0), 0);
+  let made = 0;
+  const progress = onProgress && ((samples: number) => onProgress((made += samples) / Math.max(1, planned)));
+
+  // Tracks without jumps or breaks between the whole frames: the whole scene is evaluated once per frame and twice
+  // per interval, and each track takes its part.
+  if (plain.length > 0) {
+    const breaks = new Set(plain.flatMap((p) => p.breaks));
+    const marks = Uint8Array.from(whole, (f) => (breaks.has(f) ? BREAK : 0));
+    const pass = new Pass(scene, evaluator, plain.map((p) => p.request), true);
+    const sampled = pass.sample(whole, marks, range.tolerance, progress && (() => progress(plain.length)));
+    plain.forEach((p, t) => results.set(p.request, sampled[t]!));
+  }
+  // The others on their own frames: only their objects are evaluated.
+  for (const plan of plans) {
+    if (plan.own === null) continue;
+    const pass = new Pass(scene, evaluator, [plan.request], false);
+    results.set(plan.request, pass.sample(plan.own.frames, plan.own.marks, range.tolerance)[0]!);
+    progress?.(plan.own.frames.length);
+  }
+
+  // Intervals that missed the bound are split, track by track.
+  let shared: Float32Array | null = null;
+  const tracks: SampledTrack[] = [];
+  for (const plan of plans) {
+    const samples = results.get(plan.request)!;
+    if (samples.failed.length > 0) {
+      const pass = new Pass(scene, evaluator, [plan.request], false);
+      const counts = refine(pass, samples, range.tolerance);
+      report.refined += counts.refined;
+      report.unmet += counts.unmet;
+    }
+    const track = assemble(plan.request, samples, range);
+    // Tracks left on the whole frames share their times, and so one accessor of them.
+    if (plan.own === null && samples.frames.length === whole.length && samples.failed.length === 0) {
+      shared ??= track.times;
+      track.times = shared;
+    }
+    report.samples += track.times.length;
+    tracks.push(track);
+  }
+  return { tracks, report };
+}
+
+/** Where a track breaks and jumps, and its own frames when those are not the whole frames alone. */
+interface TrackPlan {
+  request: SampleRequest;
+  breaks: number[];
+  own: { frames: number[]; marks: Uint8Array } | null;
+}
+
+function planTrack(evaluator: Evaluator, request: SampleRequest, whole: readonly number[], range: SampleRange): TrackPlan {
+  const { start, end } = range;
+  const breaks = new Set<number>();
+  const verticals = new Set<number>();
+  const jumpsBefore = new Set<number>();
+  const jumpsAfter = new Set<number>();
+  for (const source of request.channels) {
+    const channel = source.object.channels[source.index]!;
+    if (channel.keyCount === 0) continue;
+    const frames = curveBreaks(channel, start, end, MAX_BREAKS);
+    const upright = curveVerticals(channel, start, end, MAX_BREAKS);
+    if (frames === null || upright === null) throw new SamplingError(`${source.object.name}'s ${channel.type} repeats more than ${MAX_BREAKS} times in frames ${start}:${end}`);
+    for (const frame of upright) verticals.add(frame);
+    const jumps = mayJump(channel);
+    for (const frame of frames) {
+      breaks.add(frame);
+      if (!jumps) continue;
+      const jump = jumpAt(evaluator, source, frame);
+      if (jump.before && frame > start) jumpsBefore.add(frame);
+      if (jump.after && frame < end) jumpsAfter.add(frame);
     }
   }
-  const result = tracks.map((t) => t.track);
-  for (const track of result) limitTangents(track, marks);
-  return result;
+  const wholeSet = new Set(whole);
+  // An aimed track is posed through the world pose: in the whole scene's pass it would pose every object.
+  const plain = !request.posed && jumpsBefore.size === 0 && jumpsAfter.size === 0 && verticals.size === 0 && [...breaks].every((f) => wholeSet.has(f));
+  if (plain) return { request, breaks: [...breaks], own: null };
+
+  const marks = new Map<number, number>();
+  const mark = (frame: number, bits: number) => {
+    if (frame < start || frame > end) return;
+    marks.set(frame, (marks.get(frame) ?? 0) | bits);
+  };
+  for (const frame of whole) mark(frame, 0);
+  for (const frame of breaks) mark(frame, BREAK);
+  for (const frame of verticals) mark(frame, VERTICAL | BREAK);
+  for (const frame of jumpsBefore) {
+    mark(frame, JUMP);
+    mark(frame - JUMP_LEAD, BEFORE_JUMP);
+  }
+  for (const frame of jumpsAfter) {
+    mark(frame, BEFORE_JUMP);
+    mark(frame + JUMP_LEAD, JUMP);
+  }
+  const frames = [...marks.keys()].sort((a, b) => a - b);
+  return { request, breaks: [...breaks], own: { frames, marks: Uint8Array.from(frames, (f) => marks.get(f)!) } };
+}
+
+/** More breaks than this a track (a short cycle over a long range) is refused: as many samples as a file holds. */
+const MAX_BREAKS = 1_000_000;
+
+/** A track that cannot be sampled (too many breaks); exportGltf says it as its own error. */
+export class SamplingError extends Error {}
+
+/**
+ * Whether a channel can jump anywhere: only cycles (at their boundaries, and where counted cycles end), held steps
+ * and eased segments (whose equations may stop short of their end value) do.
+ */
+function mayJump(channel: Channel): boolean {
+  if (channel.cycles !== null) return true;
+  for (let k = 0; k + 1 < channel.keyCount; k++) {
+    const interpolation = interpolationAt(channel.data, k);
+    if (interpolation === 'CONSTANT' || isEased(interpolation)) return true;
+  }
+  return false;
 }
 
 /**
- * At a sample where the curve stands vertical, caps each tangent that runs the way its interval rises at three
- * times the interval's mean slope (Fritsch and Carlson's bound): the curve's own slope there is far steeper than any
- * cubic over a whole interval can follow without overshooting, and within the bound a stretch that only rises
- * between two samples also only rises in between.
+ * Whether a channel jumps at `frame`, coming in or going on: its value there against the value each side leads to,
+ * from a value and slope a little way off.
  */
-function limitTangents({ times, values, request }: SampledTrack, marks: Uint8Array): void {
-  const w = request.width;
-  const cap = (index: number, slope: number) => {
-    if (values[index]! * slope > 0 && Math.abs(values[index]!) > 3 * Math.abs(slope)) values[index] = 3 * slope;
-  };
-  for (let i = 0; i + 1 < times.length; i++) {
-    if (((marks[i]! | marks[i + 1]!) & VERTICAL) === 0) continue;
-    const dt = times[i + 1]! - times[i]!;
-    for (let c = 0; c < w; c++) {
-      const slope = (values[(i + 1) * 3 * w + w + c]! - values[i * 3 * w + w + c]!) / dt;
-      if ((marks[i]! & VERTICAL) !== 0) cap(i * 3 * w + 2 * w + c, slope);
-      if ((marks[i + 1]! & VERTICAL) !== 0) cap((i + 1) * 3 * w + c, slope);
+function jumpAt(evaluator: Evaluator, { object, index }: ChannelSource, frame: number): { before: boolean; after: boolean } {
+  const step = 1e-7 * Math.max(1, Math.abs(frame));
+  const c = evaluator.offsetOf(object.id) + index;
+  const at = [c];
+  evaluator.evaluateChannels(at, 1, frame, JUMP_VALUES, JUMP_SLOPES);
+  const value = JUMP_VALUES[c]!;
+  evaluator.evaluateChannels(at, 1, frame - step, JUMP_VALUES, JUMP_SLOPES);
+  const before = JUMP_VALUES[c]! + step * JUMP_SLOPES[c]!;
+  evaluator.evaluateChannels(at, 1, frame + step, JUMP_VALUES, JUMP_SLOPES);
+  const after = JUMP_VALUES[c]! - step * JUMP_SLOPES[c]!;
+  const apart = (a: number, b: number) => Math.abs(a - b) > 1e-9 * (1 + Math.abs(value));
+  return { before: apart(value, before), after: apart(value, after) };
+}
+
+let JUMP_VALUES = new Float64Array(0);
+let JUMP_SLOPES = new Float64Array(0);
+
+/**
+ * A track's samples while they are made: frames, and per sample the in-tangent, value and out-tangent (per frame)
+ * as glTF lays them out, and marks; and the intervals that missed the bound.
+ */
+interface TrackSamples {
+  frames: number[];
+  rows: Float64Array;
+  marks: Uint8Array;
+  width: number;
+  rotation: boolean;
+  failed: number[];
+}
+
+/**
+ * The tracks of one pass and how they are evaluated: the scene's animated channels (or only those of the tracks'
+ * objects), and the poses their readers need.
+ */
+class Pass {
+  private readonly channels: Int32Array;
+  private readonly objects: SceneObject[];
+  private readonly offsets: Int32Array;
+  private readonly values: Float64Array;
+  private readonly slopes: Float64Array;
+  private readonly before: Float64Array;
+  private readonly after: Float64Array;
+  private readonly shifted: Float64Array;
+  private readonly local: Float64Array;
+  private readonly world: Float64Array;
+  private readonly posed: boolean;
+  /** Whether any track has a reader (else all copy channels). */
+  private readonly readers: boolean;
+  private readonly tracks: {
+    width: number;
+    rotation: boolean;
+    read: TrackReader | null;
+    copies: Int32Array | null;
+    add: readonly number[];
+    now: Float64Array;
+    ahead: Float64Array;
+    behind: Float64Array;
+    /** Where `at` writes (in-tangent, value and out-tangent per frame), as the caller points it. */
+    out: Float64Array;
+    outOffset: number;
+  }[];
+
+  constructor(scene: Scene, private readonly evaluator: Evaluator, requests: readonly SampleRequest[], wholeScene: boolean) {
+    const objects = new Map<number, SceneObject>();
+    for (const request of requests) for (const object of request.objects) objects.set(object.id, object);
+    this.objects = withDependencies([...objects.values()], (id) => scene.object(id));
+    this.offsets = Int32Array.from(this.objects, (o) => evaluator.offsetOf(o.id));
+    this.channels = wholeScene
+      ? evaluator.animatedChannels()
+      : Int32Array.from(this.objects.flatMap((o, i) => o.channels.flatMap((c, k) => (c.keyCount > 0 ? [this.offsets[i]! + k] : []))));
+    const length = evaluator.outputLength;
+    [this.values, this.slopes, this.before, this.after, this.shifted] = [0, 1, 2, 3, 4].map(() => new Float64Array(length)) as [Float64Array, Float64Array, Float64Array, Float64Array, Float64Array];
+    // Channels without keys hold their static values throughout.
+    evaluator.evaluate(0, this.values);
+    this.shifted.set(this.values);
+    this.local = new Float64Array(this.objects.length * 16);
+    this.world = new Float64Array(this.objects.length * 16);
+    this.posed = requests.some((r) => r.posed);
+    this.readers = requests.some((r) => r.copies === undefined);
+    const matrixIndex = new Map(this.objects.map((o, i) => [o.id, i * 16]));
+    const layout: PassLayout = { valueOffset: (o) => evaluator.offsetOf(o.id), matrixOffset: (o) => matrixIndex.get(o.id)! };
+    this.tracks = requests.map((request) => {
+      const { copies, width } = request;
+      return {
+        width,
+        rotation: 'path' in request.target && request.target.path === 'rotation',
+        read: copies ? null : request.reader!(layout),
+        copies: copies ? Int32Array.from(copies.indices, (i) => evaluator.offsetOf(copies.object.id) + i) : null,
+        add: copies?.add ?? [],
+        now: new Float64Array(width),
+        ahead: new Float64Array(width),
+        behind: new Float64Array(width),
+        out: new Float64Array(0),
+        outOffset: 0,
+      };
+    });
+  }
+
+  /**
+   * Evaluates every track at `frame` into its `row`: each side's slope at a break, else the one slope twice. To
+   * check an interval (`valuesOnly`) a reader's value alone is read; copied channels have their slopes anyway.
+   */
+  at(frame: number, sides: boolean, valuesOnly = false): void {
+    const { evaluator, channels, values, slopes } = this;
+    const count = channels.length;
+    evaluator.evaluateChannels(channels, count, frame, values, valuesOnly ? null : slopes);
+    let left = slopes;
+    let right = slopes;
+    if (sides) {
+      // Each side's slope from just inside its piece; the values there are not needed.
+      evaluator.evaluateChannels(channels, count, frame - SIDE_STEP * Math.max(1, Math.abs(frame)), this.shifted, this.before);
+      evaluator.evaluateChannels(channels, count, frame + SIDE_STEP * Math.max(1, Math.abs(frame)), this.shifted, this.after);
+      left = this.before;
+      right = this.after;
+    }
+    const readers = this.readers;
+    if (readers) this.readAll(values, NOW);
+    if (readers && !valuesOnly) {
+      this.shift(right, SLOPE_STEP);
+      this.readAll(this.shifted, AHEAD);
+      this.shift(left, -SLOPE_STEP);
+      this.readAll(this.shifted, BEHIND);
+    }
+    for (let t = 0; t < this.tracks.length; t++) {
+      const track = this.tracks[t]!;
+      const out = track.out;
+      const o = track.outOffset;
+      const w = track.width;
+      if (track.copies !== null) {
+        for (let k = 0; k < w; k++) {
+          const c = track.copies[k]!;
+          out[o + w + k] = values[c]! + track.add[k]!;
+          if (valuesOnly) continue;
+          out[o + k] = left[c]!;
+          out[o + 2 * w + k] = right[c]!;
+        }
+        continue;
+      }
+      const { now, ahead, behind } = track;
+      if (track.rotation) {
+        alignQuaternion(ahead, now, 0);
+        alignQuaternion(behind, now, 0);
+      }
+      for (let k = 0; k < w; k++) {
+        out[o + w + k] = now[k]!;
+        if (valuesOnly) continue;
+        if (sides) {
+          out[o + k] = (now[k]! - behind[k]!) / SLOPE_STEP;
+          out[o + 2 * w + k] = (ahead[k]! - now[k]!) / SLOPE_STEP;
+        } else {
+          out[o + k] = out[o + 2 * w + k] = (ahead[k]! - behind[k]!) / (2 * SLOPE_STEP);
+        }
+      }
     }
   }
+
+  /** The values moved along `slopes` by `step` frames, into `shifted`. */
+  private shift(slopes: Float64Array, step: number): void {
+    const { channels, values, shifted } = this;
+    for (let a = 0; a < channels.length; a++) {
+      const c = channels[a]!;
+      shifted[c] = values[c]! + step * slopes[c]!;
+    }
+  }
+
+  private readAll(values: Float64Array, into: number): void {
+    if (this.posed) worldMatrices(this.objects, values, this.offsets, this.world, this.local);
+    const tracks = this.tracks;
+    for (let t = 0; t < tracks.length; t++) {
+      const track = tracks[t]!;
+      if (track.read !== null) track.read(values, this.local, into === NOW ? track.now : into === AHEAD ? track.ahead : track.behind);
+    }
+  }
+
+  /** Samples every track at `frames` and checks each interval (meets); `onFrame` after each frame. */
+  sample(frames: readonly number[], marks: Uint8Array, tolerance: number, onFrame?: () => void): TrackSamples[] {
+    const n = frames.length;
+    const tracks = this.tracks;
+    const results: TrackSamples[] = tracks.map((t) => ({
+      frames: frames as number[],
+      rows: new Float64Array(n * 3 * t.width),
+      marks,
+      width: t.width,
+      rotation: t.rotation,
+      failed: [],
+    }));
+    const quarters = tracks.map((t) => new Float64Array(3 * t.width));
+    const threeQuarters = tracks.map((t) => new Float64Array(3 * t.width));
+    const point = (into: (t: number) => Float64Array, offset: (t: number) => number) => {
+      for (let t = 0; t < tracks.length; t++) {
+        tracks[t]!.out = into(t);
+        tracks[t]!.outOffset = offset(t);
+      }
+    };
+    for (let j = 0; j < n; j++) {
+      onFrame?.();
+      point((t) => results[t]!.rows, (t) => j * 3 * tracks[t]!.width);
+      this.at(frames[j]!, (marks[j]! & BREAK) !== 0);
+      if (j === 0 || isJump(marks, j - 1)) continue;
+      const f0 = frames[j - 1]!;
+      const dt = frames[j]! - f0;
+      point((t) => quarters[t]!, () => 0);
+      this.at(f0 + dt / 4, false, true);
+      point((t) => threeQuarters[t]!, () => 0);
+      this.at(f0 + (3 * dt) / 4, false, true);
+      for (let t = 0; t < tracks.length; t++) {
+        if (!meets(results[t]!, j - 1, quarters[t]!, threeQuarters[t]!, tolerance)) results[t]!.failed.push(j - 1);
+      }
+    }
+    return results;
+  }
+
+  /** One track's values at `frame` (a pass of one track), as its row's middle, to check an interval. */
+  valueOne(frame: number, out: Float64Array): void {
+    this.tracks[0]!.out = out;
+    this.tracks[0]!.outOffset = 0;
+    this.at(frame, false, true);
+  }
+
+  /** One track's sample at `frame` (a pass of one track). */
+  sampleOne(frame: number, out: Float64Array): void {
+    this.tracks[0]!.out = out;
+    this.tracks[0]!.outOffset = 0;
+    this.at(frame, false);
+  }
+}
+
+function isJump(marks: Uint8Array, interval: number): boolean {
+  return (marks[interval]! & BEFORE_JUMP) !== 0 && (marks[interval + 1]! & JUMP) !== 0;
+}
+
+/**
+ * Whether glTF's interpolation of interval i of a track meets the bound: the Hermite cubic's values at a quarter and
+ * three quarters of the interval against the curve's there (the values of rows `quarter` and `threeQuarters`,
+ * laid out as samples are), within half the bound each; and a rotation turns at most MAX_TURN across it.
+ */
+function meets(samples: TrackSamples, i: number, quarter: Float64Array, threeQuarters: Float64Array, tolerance: number): boolean {
+  const { frames, rows, width: w, rotation } = samples;
+  const dt = frames[i + 1]! - frames[i]!;
+  const a = i * 3 * w;
+  const b = (i + 1) * 3 * w;
+  // The next sample in this one's hemisphere, as playback takes it (assemble aligns them so).
+  const sign = rotation && dot4(rows, a + w, rows, b + w) < 0 ? -1 : 1;
+  const [m0, m1] = tangents(samples, i);
+  if (rotation) {
+    // Squared, as Math.hypot is slow on this path.
+    const turn = Math.max(dot4(m0, 0, m0, 0), dot4(m1, 0, m1, 0)) * dt * dt;
+    if (turn > MAX_TURN * MAX_TURN) return false;
+  }
+  return meetsAt(QUARTER, rows, a, b, w, dt, sign, m0, m1, quarter, rotation, tolerance)
+    && meetsAt(THREE_QUARTERS, rows, a, b, w, dt, sign, m0, m1, threeQuarters, rotation, tolerance);
+}
+
+/** The cubic Hermite basis (h00, h10, h01, h11) at a quarter and at three quarters of an interval. */
+const hermiteBasis = (s: number) => [(1 + 2 * s) * (1 - s) * (1 - s), s * (1 - s) * (1 - s), s * s * (3 - 2 * s), s * s * (s - 1)] as const;
+const QUARTER = hermiteBasis(0.25);
+const THREE_QUARTERS = hermiteBasis(0.75);
+
+function meetsAt(
+  [h00, h10, h01, h11]: readonly number[],
+  rows: Float64Array,
+  a: number,
+  b: number,
+  w: number,
+  dt: number,
+  sign: number,
+  m0: Float64Array,
+  m1: Float64Array,
+  truth: Float64Array,
+  rotation: boolean,
+  tolerance: number,
+): boolean {
+  for (let k = 0; k < w; k++) HERMITE[k] = h00! * rows[a + w + k]! + h10! * dt * m0[k]! + sign * (h01! * rows[b + w + k]! + h11! * dt * m1[k]!);
+  // Engines normalise the quaternion they interpolate; the curve's is taken in the cubic's hemisphere.
+  const length = rotation ? Math.sqrt(dot4(HERMITE, 0, HERMITE, 0)) : 1;
+  const flip = rotation && dot4(HERMITE, 0, truth, w) < 0 ? -1 : 1;
+  for (let k = 0; k < w; k++) {
+    const value = flip * truth[w + k]!;
+    if (!(Math.abs(HERMITE[k]! / length - value) <= (tolerance / 2) * Math.max(1, Math.abs(value)))) return false;
+  }
+  return true;
+}
+
+const HERMITE = new Float64Array(4);
+const TANGENT_OUT = new Float64Array(4);
+const TANGENT_IN = new Float64Array(4);
+
+/**
+ * The out-tangent of sample i and the in-tangent of sample i + 1 (per frame) as the file has them: none into or out
+ * of a jump, and at a vertical sample at most three times the interval's chord (Fritsch and Carlson's bound), so
+ * that a stretch that only rises between two samples also only rises in between.
+ */
+function tangents({ frames, rows, marks, width: w }: TrackSamples, i: number): [Float64Array, Float64Array] {
+  const dt = frames[i + 1]! - frames[i]!;
+  const a = i * 3 * w;
+  const b = (i + 1) * 3 * w;
+  for (let k = 0; k < w; k++) {
+    TANGENT_OUT[k] = (marks[i]! & BEFORE_JUMP) !== 0 ? 0 : rows[a + 2 * w + k]!;
+    TANGENT_IN[k] = (marks[i + 1]! & JUMP) !== 0 ? 0 : rows[b + k]!;
+    if (((marks[i]! | marks[i + 1]!) & VERTICAL) === 0) continue;
+    const chord = (rows[b + w + k]! - rows[a + w + k]!) / dt;
+    if ((marks[i]! & VERTICAL) !== 0) TANGENT_OUT[k] = bounded(TANGENT_OUT[k]!, chord);
+    if ((marks[i + 1]! & VERTICAL) !== 0) TANGENT_IN[k] = bounded(TANGENT_IN[k]!, chord);
+  }
+  return [TANGENT_OUT, TANGENT_IN];
+}
+
+function bounded(tangent: number, chord: number): number {
+  return tangent * chord > 0 && Math.abs(tangent) > 3 * Math.abs(chord) ? 3 * chord : tangent;
+}
+
+/**
+ * Splits each interval of a track that missed the bound in the middle, whose sample becomes the track's, and checks
+ * the halves the same way, down to MIN_INTERVAL. Returns how many intervals were split and how many stayed unmet.
+ */
+function refine(pass: Pass, samples: TrackSamples, tolerance: number): { refined: number; unmet: number } {
+  const w = samples.width;
+  const w3 = 3 * w;
+  const frames: number[] = [];
+  const rows: number[] = [];
+  const marks: number[] = [];
+  let refined = 0;
+  let unmet = 0;
+  const push = (frame: number, row: ArrayLike<number>, mark: number) => {
+    frames.push(frame);
+    for (let k = 0; k < w3; k++) rows.push(row[k]!);
+    marks.push(mark);
+  };
+  // Two samples as a track of their own, for meets().
+  const piece: TrackSamples = { frames: [0, 0], rows: new Float64Array(2 * w3), marks: new Uint8Array(2), width: w, rotation: samples.rotation, failed: [] };
+  const [quarter, threeQuarters] = [new Float64Array(w3), new Float64Array(w3)];
+  const check = (f0: number, r0: Float64Array, m0: number, f1: number, r1: Float64Array, m1: number) => {
+    piece.frames = [f0, f1];
+    piece.rows.set(r0, 0);
+    piece.rows.set(r1, w3);
+    piece.marks[0] = m0;
+    piece.marks[1] = m1;
+    pass.valueOne(f0 + (f1 - f0) / 4, quarter);
+    pass.valueOne(f0 + (3 * (f1 - f0)) / 4, threeQuarters);
+    return meets(piece, 0, quarter, threeQuarters, tolerance);
+  };
+  const split = (f0: number, r0: Float64Array, m0: number, f1: number, r1: Float64Array, m1: number) => {
+    if (f1 - f0 < 2 * MIN_INTERVAL) {
+      unmet++;
+      return;
+    }
+    refined++;
+    const mid = (f0 + f1) / 2;
+    const middle = new Float64Array(w3);
+    pass.sampleOne(mid, middle);
+    if (!check(f0, r0, m0, mid, middle, 0)) split(f0, r0, m0, mid, middle, 0);
+    push(mid, middle, 0);
+    if (!check(mid, middle, 0, f1, r1, m1)) split(mid, middle, 0, f1, r1, m1);
+  };
+  const failed = new Set(samples.failed);
+  for (let j = 0; j < samples.frames.length; j++) {
+    const row = samples.rows.subarray(j * w3, (j + 1) * w3);
+    push(samples.frames[j]!, row, samples.marks[j]!);
+    if (failed.has(j)) {
+      split(samples.frames[j]!, row.slice(), samples.marks[j]!, samples.frames[j + 1]!, samples.rows.slice((j + 1) * w3, (j + 2) * w3), samples.marks[j + 1]!);
+    }
+  }
+  samples.frames = frames;
+  samples.rows = Float64Array.from(rows);
+  samples.marks = Uint8Array.from(marks);
+  return { refined, unmet };
+}
+
+/**
+ * A track as the file holds it: 32-bit times, tangents per second as `tangents` gives them, each quaternion in the
+ * hemisphere of the one before. Samples closer than 32-bit times tell apart (far into a long range) keep the first.
+ */
+function assemble(request: SampleRequest, samples: TrackSamples, { start, framesPerSecond: fps }: SampleRange): SampledTrack {
+  const { frames, rows, width: w, rotation } = samples;
+  const n = frames.length;
+  const w3 = 3 * w;
+  if (rotation) {
+    for (let j = 1; j < n; j++) {
+      if (dot4(rows, j * w3 + w, rows, (j - 1) * w3 + w) >= 0) continue;
+      for (let k = 0; k < w3; k++) rows[j * w3 + k] = -rows[j * w3 + k]!;
+    }
+  }
+  const times = new Float32Array(n);
+  const values = new Float32Array(n * w3);
+  let kept = 0;
+  for (let j = 0; j < n; j++) {
+    const time = gltfTime(frames[j]!, start, fps);
+    if (kept > 0 && !(time > times[kept - 1]!)) continue;
+    times[kept] = time;
+    const o = kept * w3;
+    const into = j > 0 ? tangents(samples, j - 1)[1] : null;
+    for (let k = 0; k < w; k++) values[o + k] = into === null ? 0 : into[k]! * fps;
+    for (let k = 0; k < w; k++) values[o + w + k] = rows[j * w3 + w + k]!;
+    const onward = j < n - 1 ? tangents(samples, j)[0] : null;
+    for (let k = 0; k < w; k++) values[o + 2 * w + k] = onward === null ? 0 : onward[k]! * fps;
+    kept++;
+  }
+  return {
+    request,
+    times: kept === n ? times : times.slice(0, kept),
+    interpolation: 'CUBICSPLINE',
+    values: kept === n ? values : values.slice(0, kept * w3),
+  };
+}
+
+function dot4(a: ArrayLike<number>, i: number, b: ArrayLike<number>, j: number): number {
+  return a[i]! * b[j]! + a[i + 1]! * b[j + 1]! + a[i + 2]! * b[j + 2]! + a[i + 3]! * b[j + 3]!;
 }
 
 /** Negates quaternion `q` when it lies in the other hemisphere from the one at `reference[offset]`. */
 function alignQuaternion(q: Float64Array, reference: ArrayLike<number>, offset: number): void {
-  const dot = q[0]! * reference[offset]! + q[1]! * reference[offset + 1]! + q[2]! * reference[offset + 2]! + q[3]! * reference[offset + 3]!;
-  if (dot < 0) for (let c = 0; c < 4; c++) q[c] = -q[c]!;
-}
-
-/** The frames inside (start, end] where a channel may jump: keys that end a CONSTANT segment or an eased one. */
-function jumpFrames(channels: readonly Channel[], { start, end }: SampleRange): number[] {
-  const frames: number[] = [];
-  for (const channel of channels) {
-    const data = channel.data;
-    for (let k = 1; k < channel.keyCount; k++) {
-      const frame = channel.frame(k);
-      if (frame <= start || frame > end) continue;
-      const interpolation = interpolationAt(data, k - 1);
-      const held = interpolation === 'CONSTANT' && data[k * KEY_STRIDE + KeyField.value] !== data[(k - 1) * KEY_STRIDE + KeyField.value];
-      if (held || isEased(interpolation)) frames.push(frame);
-    }
-  }
-  return frames;
-}
-
-const APPROACH_STEPS = Array.from({ length: 10 }, (_, k) => 0.5 / 4 ** (k + 1));
-
-/** Fractions of a segment closing in on each vertical slope from inside the segment. */
-function approachesToVertical(interpolation: EasingInterpolation, easing: Easing): number[] {
-  return easeVerticals(interpolation, easing).flatMap((v) => APPROACH_STEPS.flatMap((d) => [v - d, v + d].filter((f) => f > 0 && f < 1)));
-}
-
-/** The frames inside (start, end) of the points `at` finds in eased segments (easeCorners, easeVerticals). */
-function easedFrames(channels: readonly Channel[], at: (i: EasingInterpolation, e: Easing) => readonly number[], { start, end }: SampleRange): number[] {
-  const frames: number[] = [];
-  for (const channel of channels) {
-    const data = channel.data;
-    for (let k = 0; k < channel.keyCount - 1; k++) {
-      const interpolation = interpolationAt(data, k);
-      if (!isEased(interpolation)) continue;
-      const from = channel.frame(k);
-      const duration = channel.frame(k + 1) - from;
-      for (const fraction of at(interpolation, easingAt(data, k))) {
-        const frame = from + fraction * duration;
-        if (frame > start && frame < end) frames.push(frame);
-      }
-    }
-  }
-  return frames;
+  if (dot4(q, 0, reference, offset) < 0) for (let c = 0; c < 4; c++) q[c] = -q[c]!;
 }
 
 const FLOAT = new Float32Array(1);

@@ -3,11 +3,11 @@ import { kind, propertyIndices, propertyOffset } from '../../core/kinds.js';
 import { PROPERTIES, type PropertyName, clampToProperty } from '../../core/properties.js';
 import type { Scene } from '../../core/Scene.js';
 import type { SceneObject } from '../../core/SceneObject.js';
-import { isEuler } from '../../core/types.js';
+import { type RotationOrder, isEuler } from '../../core/types.js';
 import { withDependencies } from '../../core/worldPose.js';
 import type { GltfProperty } from './gltfProperties.js';
-import { nodeRotation, nodeScale, nodeTranslation } from './nodePose.js';
-import type { NodePath, SampleRequest } from './sampledTracks.js';
+import { eulerQuaternion, nodeRotation, nodeScale, nodeTranslation, normalisedQuaternion } from './nodePose.js';
+import type { ChannelSource, NodePath, SampleRequest } from './sampledTracks.js';
 
 /** The object an object looks at, when its kind aims and the target is in the scene (worldPose.ts aims at it then). */
 export function aimTarget(scene: Scene, object: SceneObject): SceneObject | undefined {
@@ -19,23 +19,28 @@ export function propertyChannels(object: SceneObject, property: PropertyName): C
   return propertyIndices(object.type, property).map((c) => object.channels[c]!);
 }
 
+/** The channels of a property of an object with the object they belong to, as samplers evaluate them. */
+export function propertySources(object: SceneObject, property: PropertyName): ChannelSource[] {
+  return propertyIndices(object.type, property).map((index) => ({ object, index }));
+}
+
 /**
  * The channels an object's rotation follows: for an aimed object, the transforms of it, its target and every parent
  * above either (where they are decides the aim); else the channels of its rotation mode (Euler angles or the
  * quaternion).
  */
-export function rotationChannels(scene: Scene, object: SceneObject): Channel[] {
+export function rotationSources(scene: Scene, object: SceneObject): ChannelSource[] {
   const target = aimTarget(scene, object);
-  if (!target) return propertyChannels(object, isEuler(object.rotationMode) ? 'rotation' : 'quaternion');
+  if (!target) return propertySources(object, isEuler(object.rotationMode) ? 'rotation' : 'quaternion');
   const posedFrom = withDependencies([object, target], (id) => scene.object(id));
-  return posedFrom.flatMap((o) => TRANSFORM.flatMap((p) => propertyChannels(o, p)));
+  return posedFrom.flatMap((o) => TRANSFORM.flatMap((p) => propertySources(o, p)));
 }
 
 /** The properties of an object's own transform. */
 const TRANSFORM: readonly PropertyName[] = ['translation', 'rotation', 'quaternion', 'scale'];
 
-export function isAnimated(channels: readonly Channel[]): boolean {
-  return channels.some((c) => c.keyCount > 0);
+export function isAnimated(channels: readonly (Channel | ChannelSource)[]): boolean {
+  return channels.some((c) => ('keyCount' in c ? c : c.object.channels[c.index]!).keyCount > 0);
 }
 
 /**
@@ -51,23 +56,48 @@ export function scaleSigns(object: SceneObject): (values: Float64Array, offset: 
   };
 }
 
-/** A node's translation, rotation or scale, sampled from the world pose's matrix of it in its parent's frame. */
+/**
+ * A node's translation, rotation or scale, sampled. A node carries its object's own matrix in its parent's frame
+ * (nodePose.ts), so it reads the object's values alone: its translation plus its pivot, its scale, the quaternion of
+ * its rotation; only an aimed object's rotation and place come from the world pose, which turns it to its target.
+ */
 export function nodeTrack(scene: Scene, object: SceneObject, node: number, path: NodePath): SampleRequest {
   const target = aimTarget(scene, object);
-  const channels = path === 'rotation' ? rotationChannels(scene, object) : propertyChannels(object, path);
+  const channels = path === 'rotation' ? rotationSources(scene, object) : propertySources(object, path);
+  const request = { target: { node, path }, width: path === 'rotation' ? 4 : 3, channels };
+  if (target) {
+    return {
+      ...request,
+      objects: [object, target],
+      posed: true,
+      reader: (layout) => {
+        const m = layout.matrixOffset(object);
+        const offset = layout.valueOffset(object);
+        const signsOf = scaleSigns(object);
+        const signs = new Float64Array(3);
+        if (path === 'translation') return (_values, matrices, out) => nodeTranslation(matrices, m, object.localPivot, out, 0);
+        const split = path === 'rotation' ? nodeRotation : nodeScale;
+        return (values, matrices, out) => split(matrices, m, signsOf(values, offset, signs), out, 0);
+      },
+    };
+  }
+  if (path !== 'rotation') {
+    const p = object.pivot;
+    return { ...request, objects: [object], posed: false, copies: { object, indices: propertyIndices(object.type, path), add: path === 'translation' ? [p.x, p.y, p.z] : [0, 0, 0] } };
+  }
+  const euler = isEuler(object.rotationMode);
+  const at = propertyOffset(object.type, euler ? 'rotation' : 'quaternion');
+  const order = object.rotationMode as RotationOrder;
   return {
-    target: { node, path },
-    width: path === 'rotation' ? 4 : 3,
-    objects: [object, ...(path === 'rotation' && target ? [target] : [])],
-    channels,
+    ...request,
+    objects: [object],
+    posed: false,
     reader: (layout) => {
-      const m = layout.matrixOffset(object);
-      if (path === 'translation') return (_values, matrices, out) => nodeTranslation(matrices, m, object.localPivot, out, 0);
       const offset = layout.valueOffset(object);
-      const signsOf = scaleSigns(object);
-      const signs = new Float64Array(3);
-      const split = path === 'rotation' ? nodeRotation : nodeScale;
-      return (values, matrices, out) => split(matrices, m, signsOf(values, offset, signs), out, 0);
+      if (at === undefined) return (_values, _matrices, out) => out.set([0, 0, 0, 1]);
+      return euler
+        ? (values, _matrices, out) => eulerQuaternion(values, offset + at, order, out, 0)
+        : (values, _matrices, out) => normalisedQuaternion(values, offset + at, out, 0);
     },
   };
 }
@@ -81,7 +111,8 @@ export function pointerTrack(object: SceneObject, pointer: string, property: Glt
     target: { pointer },
     width: property.width,
     objects: [object],
-    channels: property.properties.flatMap((p) => propertyChannels(object, p)),
+    channels: property.properties.flatMap((p) => propertySources(object, p)),
+    posed: false,
     reader: (layout) => {
       const value = propertyValues(object, layout.valueOffset(object));
       return (values, _matrices, out) => property.compute(value(values), out);
