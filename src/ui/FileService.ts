@@ -1,10 +1,9 @@
 import { Scene } from '../core/Scene.js';
 import { readScene } from '../io/readScene.js';
 import { SceneFileError } from '../io/SceneFileError.js';
-import { ReadCancelled, type ReadProgress, type Reading, readSceneFile, sceneFile } from './backgroundFiles.js';
+import { ExportCancelled, type Exporting, ReadCancelled, type ReadProgress, type Reading, exportGltfInBackground, readSceneFile, sceneFile } from './backgroundFiles.js';
 import { type RecentFile, rememberFile } from './recentFiles.js';
 import type { EditorSession } from '../editor/EditorSession.js';
-import { exportGltf } from '../three/gltf/exportGltf.js';
 
 const FILE_TYPES = [{ description: 'Animation Playground scene', accept: { 'application/xml': ['.apg.xml', '.xml'] } }];
 const GLB_TYPES = [{ description: 'glTF binary', accept: { 'model/gltf-binary': ['.glb'] } }];
@@ -44,11 +43,20 @@ export interface Opening extends ReadProgress {
   readonly name: string;
 }
 
+/** A glTF file being exported, for the progress bar: its name and the fraction done. */
+export interface ExportProgress {
+  readonly name: string;
+  readonly fraction: number;
+}
+
 export class FileService {
   private handle: FileSystemFileHandle | null = null;
   private reading: Reading | null = null;
   private openingState: Opening | null = null;
-  private readonly openingListeners = new Set<() => void>();
+  private exporting: Exporting | null = null;
+  private exportState: ExportProgress | null = null;
+  /** Listeners to the files being opened and exported. */
+  private readonly progressListeners = new Set<() => void>();
 
   constructor(
     private readonly session: EditorSession,
@@ -108,9 +116,15 @@ export class FileService {
     return this.openingState;
   }
 
-  subscribeOpening(listener: () => void): () => void {
-    this.openingListeners.add(listener);
-    return () => this.openingListeners.delete(listener);
+  /** The glTF file being exported, or null. */
+  get exportProgress(): ExportProgress | null {
+    return this.exportState;
+  }
+
+  /** Hears when the file being opened or exported, or how far it has come, changes. */
+  subscribeProgress(listener: () => void): () => void {
+    this.progressListeners.add(listener);
+    return () => this.progressListeners.delete(listener);
   }
 
   /**
@@ -167,7 +181,17 @@ export class FileService {
 
   private setOpening(opening: Opening | null): void {
     this.openingState = opening;
-    for (const listener of this.openingListeners) listener();
+    for (const listener of this.progressListeners) listener();
+  }
+
+  private setExportProgress(progress: ExportProgress | null): void {
+    this.exportState = progress;
+    for (const listener of this.progressListeners) listener();
+  }
+
+  /** Stops the glTF export under way; nothing is written. */
+  cancelExport(): void {
+    this.exporting?.cancel();
   }
 
   /** Reads scene text and makes it the open scene; reports the error and keeps the scene otherwise. */
@@ -206,9 +230,10 @@ export class FileService {
   }
 
   /**
-   * File → Export glTF Binary: the scene's range, hidden objects left out, cameras with the view's aspect. Like Save,
-   * through the save picker where the browser has one (a cancel does nothing), otherwise as a download; a failure
-   * is reported and leaves no file.
+   * File → Export glTF Binary: the scene's range, hidden objects left out, cameras with the render settings'
+   * aspect. Like Save, through the save picker where the browser has one (a cancel does nothing), otherwise as a
+   * download. The export runs in a worker with progress and Cancel, while the editor stays usable; it exports the
+   * scene as it was when asked. A failure is reported, and a failed or cancelled export leaves no file.
    */
   async exportGltf(): Promise<void> {
     const name = `${(this.session.fileName ?? 'scene').replace(/(\.apg)?\.xml$/i, '')}.glb`;
@@ -217,13 +242,23 @@ export class FileService {
       handle = await pick(() => pickers().showSaveFilePicker!({ suggestedName: name, types: GLB_TYPES }), this.report, 'Cannot export');
       if (!handle) return;
     }
+    this.cancelExport();
+    const exporting = exportGltfInBackground(this.session.scene, name.slice(0, -4), (fraction) => {
+      if (this.exporting === exporting) this.setExportProgress({ name, fraction });
+    });
+    this.exporting = exporting;
+    this.setExportProgress({ name, fraction: 0 });
     let file: Blob;
     try {
-      const { bytes } = exportGltf(this.session.scene, { name: name.slice(0, -4) });
-      file = new Blob([bytes as Uint8Array<ArrayBuffer>], { type: 'model/gltf-binary' });
+      file = new Blob([(await exporting.bytes) as Uint8Array<ArrayBuffer>], { type: 'model/gltf-binary' });
     } catch (error) {
-      this.report('Export failed', error instanceof Error ? error.message : String(error));
+      if (!(error instanceof ExportCancelled)) this.report('Export failed', error instanceof Error ? error.message : String(error));
       return;
+    } finally {
+      if (this.exporting === exporting) {
+        this.exporting = null;
+        this.setExportProgress(null);
+      }
     }
     if (!handle) {
       download(file, name);

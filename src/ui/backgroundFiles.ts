@@ -70,6 +70,60 @@ export function readSceneFile(file: Blob, onProgress: (progress: ReadProgress) =
   };
 }
 
+/** A glTF export under way in a worker: its bytes when it is complete, or cancel to stop at once. */
+export interface Exporting {
+  readonly bytes: Promise<Uint8Array>;
+  cancel(): void;
+}
+
+export class ExportCancelled extends Error {
+  constructor() {
+    super('the export was cancelled');
+    this.name = 'ExportCancelled';
+  }
+}
+
+/**
+ * Exports a scene as a .glb in a worker of its own, which cancel ends wherever it is: sampling a large scene takes
+ * seconds, and the page must keep answering meanwhile. `onProgress` hears the fraction done, 0 to 1.
+ */
+export function exportGltfInBackground(scene: Scene, name: string, onProgress: (fraction: number) => void): Exporting {
+  const worker = startWorker();
+  let stopped = false;
+  let settle: { resolve: (bytes: Uint8Array) => void; reject: (error: Error) => void };
+  const bytes = new Promise<Uint8Array>((resolve, reject) => (settle = { resolve, reject }));
+  const finish = () => {
+    stopped = true;
+    worker.terminate();
+  };
+  worker.onmessage = (event: MessageEvent<SceneWorkerReply>) => {
+    const reply = event.data;
+    if (reply.kind === 'export-progress') onProgress(reply.fraction);
+    else if (reply.kind === 'exported') {
+      finish();
+      settle.resolve(reply.bytes);
+    } else if (reply.kind === 'error') {
+      finish();
+      settle.reject(new Error(reply.message));
+    }
+  };
+  worker.onerror = (event) => {
+    finish();
+    settle.reject(new Error(event.message || 'the scene could not be exported'));
+  };
+  sendScene(worker, outlinedScene(scene), () => stopped, { kind: 'export-gltf', name }).catch((error: Error) => {
+    finish();
+    settle.reject(error);
+  });
+  return {
+    bytes,
+    cancel: () => {
+      finish();
+      settle.reject(new ExportCancelled());
+    },
+  };
+}
+
 /** Scenes with more keys than this are written in the worker; smaller ones faster on the page itself. */
 const BACKGROUND_WRITE_KEYS = 100_000;
 /**
@@ -113,7 +167,7 @@ export function sceneFile(scene: Scene): Promise<Blob> {
           worker.terminate();
           reject(new Error(event.message || 'the scene could not be written'));
         };
-        sendScene(worker, parts, () => failed).catch(reject);
+        sendScene(worker, parts, () => failed, { kind: 'write' }).catch(reject);
       }),
   );
   writing = result.catch(() => {});
@@ -121,10 +175,15 @@ export function sceneFile(scene: Scene): Promise<Blob> {
 }
 
 /**
- * Sends a scene to the writer worker: its outline, then its keys copied WRITE_PART_NUMBERS to a message (moved, not
- * copied again), the page drawing a frame after every WRITE_TASK_NUMBERS, then the word to write it.
+ * Sends a scene to a worker: its outline, then its keys copied WRITE_PART_NUMBERS to a message (moved, not copied
+ * again), the page drawing a frame after every WRITE_TASK_NUMBERS, then `then`, the word to write or export it.
  */
-async function sendScene(worker: Worker, { outline, keys }: ReturnType<typeof outlinedScene>, stopped: () => boolean): Promise<void> {
+async function sendScene(
+  worker: Worker,
+  { outline, keys }: ReturnType<typeof outlinedScene>,
+  stopped: () => boolean,
+  then: SceneWorkerRequest,
+): Promise<void> {
   worker.postMessage({ kind: 'write-outline', outline, lengths: keys.map((k) => k.length) } satisfies SceneWorkerRequest);
   let part = new Float64Array(WRITE_PART_NUMBERS);
   let filled = 0;
@@ -156,7 +215,7 @@ async function sendScene(worker: Worker, { outline, keys }: ReturnType<typeof ou
     }
   }
   await send();
-  worker.postMessage({ kind: 'write' } satisfies SceneWorkerRequest);
+  if (!stopped()) worker.postMessage(then);
 }
 
 /**

@@ -1,4 +1,6 @@
 import { readFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 import validator from 'gltf-validator';
 import { unzipSync } from 'fflate';
 import type { Page } from 'playwright-core';
@@ -96,4 +98,52 @@ describe('a scene leaves the editor', () => {
     expect(await pg(page, (p) => p.isModified())).toBe(false);
     expect(app.errors).toEqual([]);
   });
+
+  it('exports in the background with progress, and Cancel stops it and writes nothing', async () => {
+    const page = await app.open();
+    await pg(page, (p, text) => p.loadSceneXML(text, 'long-shot.apg.xml'), longShot());
+    let downloads = 0;
+    page.on('download', () => downloads++);
+    await page.getByRole('menuitem', { name: 'File' }).click();
+    await page.getByRole('menuitem', { name: 'Export glTF Binary (.glb)…' }).click();
+    const status = page.getByRole('status', { name: 'Exporting a file' });
+    const bar = () => page.evaluate(() => document.querySelector<HTMLProgressElement>('[aria-label="Exporting long-shot.glb"]')?.value ?? null);
+    // The bar rises, read on the page's own thread: the export runs elsewhere.
+    await expect.poll(bar, { timeout: 60_000 }).toBeGreaterThan(0.02);
+    await page.screenshot({ path: join(tmpdir(), 'export-progress.png') });
+    expect(await status.textContent()).toMatch(/^Exporting long-shot\.glb… \d+ %Cancel$/);
+    await status.getByRole('button', { name: 'Cancel' }).click();
+    await expect.poll(() => status.count()).toBe(0);
+    // Nothing arrives after the cancel, and the scene is as it was.
+    await page.waitForTimeout(500);
+    expect(downloads).toBe(0);
+    expect(await pg(page, (p) => p.isModified())).toBe(false);
+    expect(app.errors).toEqual([]);
+  });
 });
+
+/**
+ * A long shot: 60 cubes, each with a REPEAT cycle of a turn and a bounce, over 20,000 frames. Its export samples
+ * millions of frames: long enough to watch, and to cancel.
+ */
+function longShot(): string {
+  const cube = (i: number) => `
+      <Object Type="Cube" Id="${i + 1}" Name="Cube ${i}" Visible="1" RotationMode="XYZ">
+        <KeyframeIndex>
+          <Channel Type="ROTATE_Y" Extrapolation="CONSTANT">
+            <Cycles Before="REPEAT" After="REPEAT" BeforeCount="0" AfterCount="0"/>
+            <Keyframe Id="${1000 + 3 * i}" Frame="0" Value="0" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
+            <Keyframe Id="${1001 + 3 * i}" Frame="${7 + (i % 5)}" Value="${90 + i}" Handle="AUTO_CLAMPED" Interpolation="BOUNCE"/>
+            <Keyframe Id="${1002 + 3 * i}" Frame="${19 + (i % 3)}" Value="360" Handle="AUTO_CLAMPED" Interpolation="BEZIER"/>
+          </Channel>
+        </KeyframeIndex>
+      </Object>`;
+  return `<?xml version="1.0" encoding="UTF-8"?>
+<AnimationPlaygroundFile Version="6">
+  <Scene>
+    <Time FrameStart="0" FrameEnd="20000" FrameCurrent="0" FramesPerSecond="24"/>
+    <ObjectIndex>${Array.from({ length: 60 }, (_, i) => cube(i)).join('')}
+    </ObjectIndex>
+  </Scene>
+</AnimationPlaygroundFile>`;
+}

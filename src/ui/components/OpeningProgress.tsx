@@ -2,23 +2,50 @@ import { useSyncExternalStore } from 'react';
 import type { FileService } from '../FileService.js';
 
 /**
- * How far a file being opened has come, with Cancel. Not a modal dialog: the open scene stays usable until the new
- * one is complete. It fades in after a moment, so small files that open at once do not flash it.
+ * How far a file being opened, and a glTF file being exported, have come, each with Cancel. Not a modal dialog: the
+ * open scene stays usable meanwhile. They fade in after a moment, so small files that are done at once do not flash.
  */
 export function OpeningProgress({ files }: { files: FileService }) {
   const opening = useSyncExternalStore(
-    (listener) => files.subscribeOpening(listener),
+    (listener) => files.subscribeProgress(listener),
     () => files.opening,
   );
-  if (!opening) return null;
-  const percent = Math.floor(opening.fraction * 100);
+  const exporting = useSyncExternalStore(
+    (listener) => files.subscribeProgress(listener),
+    () => files.exportProgress,
+  );
   return (
-    <div className="opening" role="status" aria-label="Opening a file">
+    <>
+      {opening && (
+        <ProgressStatus
+          label="Opening a file"
+          text={`${opening.phase === 'loading' ? 'Loading' : 'Reading'} ${opening.name}…`}
+          name={`Opening ${opening.name}`}
+          fraction={opening.fraction}
+          cancel={() => files.cancelOpen()}
+        />
+      )}
+      {exporting && (
+        <ProgressStatus
+          label="Exporting a file"
+          text={`Exporting ${exporting.name}…`}
+          name={`Exporting ${exporting.name}`}
+          fraction={exporting.fraction}
+          cancel={() => files.cancelExport()}
+        />
+      )}
+    </>
+  );
+}
+
+function ProgressStatus({ label, text, name, fraction, cancel }: { label: string; text: string; name: string; fraction: number; cancel: () => void }) {
+  return (
+    <div className="opening" role="status" aria-label={label}>
       <span>
-        {opening.phase === 'loading' ? 'Loading' : 'Reading'} {opening.name}… {percent} %
+        {text} {Math.floor(fraction * 100)} %
       </span>
-      <progress max={1} value={opening.fraction} aria-label={`Opening ${opening.name}`} />
-      <button type="button" onClick={() => files.cancelOpen()}>
+      <progress max={1} value={fraction} aria-label={name} />
+      <button type="button" onClick={cancel}>
         Cancel
       </button>
     </div>
