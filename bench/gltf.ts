@@ -1,9 +1,12 @@
 /**
  * glTF export benchmark, on the evaluation benchmark's scene (10,000 cubes, every channel × 10 Bezier keys, frames 0
- * to 216): our exportGltf writing the .glb from the scene (classifying every curve, sampling what no sampler writes
- * exactly, the meshes and the JSON), beside three.js's own GLTFExporter writing a .glb of the same objects and the same animation
+ * to 216): our exportGltf writing the .glb from the scene (classifying every curve, sampling to the tolerance what
+ * no sampler writes exactly: every whole frame and break, each interval checked at two points between them, the
+ * meshes and the JSON), beside three.js's own GLTFExporter writing a .glb of the same objects and the same animation
  * given to it as an AnimationClip of sampled tracks (position, quaternion and scale per object at every frame, from
- * the world pose, sampled beforehand and not timed). Both in this process, interleaved; medians (target: ours at most theirs).
+ * the world pose). Its clip is timed apart: sampled once a frame with no check between frames, it is the floor of
+ * the work (the plainest way to put the editor's animation into a file). All in this process, interleaved; medians
+ * (target: ours at most GLTFExporter's).
  *
  * Run: npm run bench:gltf  (or node --import tsx bench/gltf.ts [objects] [rounds])
  */
@@ -93,20 +96,23 @@ function referenceScene(scene: Scene): { root: ThreeScene; clip: AnimationClip }
 const scene = buildScene(keyValues(OBJECTS));
 // The whole animation: from the first key to the last.
 scene.setTime({ frameStart: keyFrames[0]!, frameEnd: keyFrames[keyFrames.length - 1]!, framesPerSecond: 24 });
-const reference = referenceScene(scene);
 const exporter = new GLTFExporter();
 
 const ours: number[] = [];
+const clips: number[] = [];
 const theirs: number[] = [];
 let ourBytes = 0;
 let theirBytes = 0;
 for (let round = 0; round < ROUNDS; round++) {
   let t0 = performance.now();
-  const { bytes, tracks } = exportGltf(scene, { name: 'bench' });
+  const { bytes, tracks, sampling } = exportGltf(scene, { name: 'bench' });
   ours.push(performance.now() - t0);
   ourBytes = bytes.length;
-  if (round === 0) console.log(`ours: tracks ${JSON.stringify(tracks)}`);
+  if (round === 0) console.log(`ours: tracks ${JSON.stringify(tracks)}, sampling ${JSON.stringify(sampling)}`);
 
+  t0 = performance.now();
+  const reference = referenceScene(scene);
+  clips.push(performance.now() - t0);
   t0 = performance.now();
   const glb = (await exporter.parseAsync(reference.root, { binary: true, animations: [reference.clip] })) as ArrayBuffer;
   theirs.push(performance.now() - t0);
@@ -115,7 +121,9 @@ for (let round = 0; round < ROUNDS; round++) {
 
 const a = median(ours);
 const b = median(theirs);
+const c = median(clips);
 console.log(`glTF export of ${OBJECTS} objects, ${scene.time.frameEnd - scene.time.frameStart + 1} frames, ${ROUNDS} rounds`);
-console.log(`  exportGltf (from the scene)             median ${format(a)} ms   ${(ourBytes / 1e6).toFixed(1)} MB`);
-console.log(`  three.js GLTFExporter (sampled clip)    median ${format(b)} ms   ${(theirBytes / 1e6).toFixed(1)} MB`);
-console.log(`  ratio ours / theirs: ${(a / b).toFixed(2)} (target ≤ 1)`);
+console.log(`  exportGltf (from the scene, to the tolerance)     median ${format(a)} ms   ${(ourBytes / 1e6).toFixed(1)} MB`);
+console.log(`  three.js GLTFExporter (of a sampled clip)         median ${format(b)} ms   ${(theirBytes / 1e6).toFixed(1)} MB`);
+console.log(`  the clip: sampled once a frame, no check between  median ${format(c)} ms`);
+console.log(`  ratio ours / GLTFExporter: ${(a / b).toFixed(2)} (target ≤ 1); ours / (clip + GLTFExporter): ${(a / (b + c)).toFixed(2)}`);

@@ -162,14 +162,6 @@ export class Evaluator {
     }
   }
 
-  /** The indices in the output of the channels with keys: what evaluateChannels takes for the whole scene. */
-  animatedChannels(): Int32Array {
-    this.sync();
-    const count = this.offsets[this.ids.length]!;
-    if (this.animatedStale) this.collectAnimated(count);
-    return this.animated.slice(0, this.animatedCount);
-  }
-
   /** Lists the channels with keys. */
   private collectAnimated(count: number): void {
     if (this.animated.length < count) this.animated = new Int32Array(Math.max(count, this.animated.length * 2));

@@ -165,51 +165,54 @@ export function sampleTracks(
   if (JUMP_VALUES.length < evaluator.outputLength) [JUMP_VALUES, JUMP_SLOPES] = [new Float64Array(evaluator.outputLength), new Float64Array(evaluator.outputLength)];
   const plans = requests.map((request) => planTrack(evaluator, request, whole, range));
   const plain = plans.filter((p) => p.own === null);
-  const results = new Map<SampleRequest, TrackSamples>();
-  // Progress: samples made of those planned, a whole frame of the scene's pass counting once for each of its tracks.
+  // Progress: samples made of those planned.
   const planned = plain.length * whole.length + plans.reduce((sum, p) => sum + (p.own?.frames.length ?? 0), 0);
   let made = 0;
   const progress = onProgress && ((samples: number) => onProgress((made += samples) / Math.max(1, planned)));
-
-  // Tracks without jumps or breaks between the whole frames: the whole scene is evaluated once per frame and twice
-  // per interval, and each track takes its part.
-  if (plain.length > 0) {
-    const breaks = new Set(plain.flatMap((p) => p.breaks));
-    const marks = Uint8Array.from(whole, (f) => (breaks.has(f) ? BREAK : 0));
-    const pass = new Pass(scene, evaluator, plain.map((p) => p.request), true);
-    const sampled = pass.sample(whole, marks, range.tolerance, progress && (() => progress(plain.length)));
-    plain.forEach((p, t) => results.set(p.request, sampled[t]!));
-  }
-  // The others on their own frames: only their objects are evaluated.
-  for (const plan of plans) {
-    if (plan.own === null) continue;
-    const pass = new Pass(scene, evaluator, [plan.request], false);
-    results.set(plan.request, pass.sample(plan.own.frames, plan.own.marks, range.tolerance)[0]!);
-    progress?.(plan.own.frames.length);
-  }
-
-  // Intervals that missed the bound are split, track by track.
+  const scratch = new Scratch(evaluator);
+  const done = new Map<SampleRequest, SampledTrack>();
   let shared: Float32Array | null = null;
-  const tracks: SampledTrack[] = [];
-  for (const plan of plans) {
-    const samples = results.get(plan.request)!;
+  /** Splits what missed the bound, and writes the track as the file holds it. */
+  const finish = (plan: TrackPlan, samples: TrackSamples, pass: () => Pass) => {
     if (samples.failed.length > 0) {
-      const pass = new Pass(scene, evaluator, [plan.request], false);
-      const counts = refine(pass, samples, range.tolerance);
+      const counts = refine(pass(), samples, range.tolerance);
       report.refined += counts.refined;
       report.unmet += counts.unmet;
     }
     const track = assemble(plan.request, samples, range);
     // Tracks left on the whole frames share their times, and so one accessor of them.
-    if (plan.own === null && samples.frames.length === whole.length && samples.failed.length === 0) {
+    if (plan.own === null && samples.failed.length === 0) {
       shared ??= track.times;
       track.times = shared;
     }
     report.samples += track.times.length;
-    tracks.push(track);
+    done.set(plan.request, track);
+  };
+
+  // Tracks without jumps or breaks between the whole frames, PASS_TRACKS at a time: their objects are evaluated once
+  // a frame and once an interval, and each track takes its part; so few at a time that what a frame writes stays
+  // in the processor's cache.
+  for (let first = 0; first < plain.length; first += PASS_TRACKS) {
+    const chunk = plain.slice(first, first + PASS_TRACKS);
+    const breaks = new Set(chunk.flatMap((p) => p.breaks));
+    const marks = Uint8Array.from(whole, (f) => (breaks.has(f) ? BREAK : 0));
+    const pass = new Pass(scene, evaluator, chunk.map((p) => p.request), scratch);
+    const sampled = pass.sample(whole, marks, range.tolerance, progress && (() => progress(chunk.length)));
+    chunk.forEach((plan, t) => finish(plan, sampled[t]!, () => new Pass(scene, evaluator, [plan.request], scratch)));
   }
+  // The others on their own frames: only their objects are evaluated.
+  for (const plan of plans) {
+    if (plan.own === null) continue;
+    const pass = new Pass(scene, evaluator, [plan.request], scratch);
+    finish(plan, pass.sample(plan.own.frames, plan.own.marks, range.tolerance)[0]!, () => pass);
+    progress?.(plan.own.frames.length);
+  }
+  const tracks = plans.map((p) => done.get(p.request)!);
   return { tracks, report };
 }
+
+/** Tracks sampled in one pass over the whole frames (see sampleTracks). */
+const PASS_TRACKS = 768;
 
 /** Where a track breaks and jumps, and its own frames when those are not the whole frames alone. */
 interface TrackPlan {
@@ -315,13 +318,30 @@ interface TrackSamples {
   marks: Uint8Array;
   width: number;
   rotation: boolean;
-  failed: number[];
+  /** Intervals that missed the bound, with the sample of their middles. */
+  failed: { interval: number; middle: Float64Array }[];
 }
 
 /**
- * The tracks of one pass and how they are evaluated: the scene's animated channels (or only those of the tracks'
- * objects), and the poses their readers need.
+ * What every pass of one sampling evaluates into, one array each over all the scene's channels: a pass writes only
+ * its own objects' channels, and the others keep their static values, written once at the start.
  */
+class Scratch {
+  readonly values: Float64Array;
+  readonly slopes: Float64Array;
+  readonly before: Float64Array;
+  readonly after: Float64Array;
+  readonly shifted: Float64Array;
+
+  constructor(evaluator: Evaluator) {
+    const length = evaluator.outputLength;
+    [this.values, this.slopes, this.before, this.after, this.shifted] = [0, 1, 2, 3, 4].map(() => new Float64Array(length)) as [Float64Array, Float64Array, Float64Array, Float64Array, Float64Array];
+    evaluator.evaluate(0, this.values);
+    this.shifted.set(this.values);
+  }
+}
+
+/** The tracks of one pass and how they are evaluated: their objects' animated channels, and the poses they need. */
 class Pass {
   private readonly channels: Int32Array;
   private readonly objects: SceneObject[];
@@ -350,19 +370,13 @@ class Pass {
     outOffset: number;
   }[];
 
-  constructor(scene: Scene, private readonly evaluator: Evaluator, requests: readonly SampleRequest[], wholeScene: boolean) {
+  constructor(scene: Scene, private readonly evaluator: Evaluator, requests: readonly SampleRequest[], scratch: Scratch) {
     const objects = new Map<number, SceneObject>();
     for (const request of requests) for (const object of request.objects) objects.set(object.id, object);
     this.objects = withDependencies([...objects.values()], (id) => scene.object(id));
     this.offsets = Int32Array.from(this.objects, (o) => evaluator.offsetOf(o.id));
-    this.channels = wholeScene
-      ? evaluator.animatedChannels()
-      : Int32Array.from(this.objects.flatMap((o, i) => o.channels.flatMap((c, k) => (c.keyCount > 0 ? [this.offsets[i]! + k] : []))));
-    const length = evaluator.outputLength;
-    [this.values, this.slopes, this.before, this.after, this.shifted] = [0, 1, 2, 3, 4].map(() => new Float64Array(length)) as [Float64Array, Float64Array, Float64Array, Float64Array, Float64Array];
-    // Channels without keys hold their static values throughout.
-    evaluator.evaluate(0, this.values);
-    this.shifted.set(this.values);
+    this.channels = Int32Array.from(this.objects.flatMap((o, i) => o.channels.flatMap((c, k) => (c.keyCount > 0 ? [this.offsets[i]! + k] : []))));
+    ({ values: this.values, slopes: this.slopes, before: this.before, after: this.after, shifted: this.shifted } = scratch);
     this.local = new Float64Array(this.objects.length * 16);
     this.world = new Float64Array(this.objects.length * 16);
     this.posed = requests.some((r) => r.posed);
@@ -387,13 +401,13 @@ class Pass {
   }
 
   /**
-   * Evaluates every track at `frame` into its `row`: each side's slope at a break, else the one slope twice. To
-   * check an interval (`valuesOnly`) a reader's value alone is read; copied channels have their slopes anyway.
+   * Evaluates every track at `frame` into where its `out` points: each side's slope at a break, else the one slope
+   * twice.
    */
-  at(frame: number, sides: boolean, valuesOnly = false): void {
+  at(frame: number, sides: boolean): void {
     const { evaluator, channels, values, slopes } = this;
     const count = channels.length;
-    evaluator.evaluateChannels(channels, count, frame, values, valuesOnly ? null : slopes);
+    evaluator.evaluateChannels(channels, count, frame, values, slopes);
     let left = slopes;
     let right = slopes;
     if (sides) {
@@ -404,8 +418,8 @@ class Pass {
       right = this.after;
     }
     const readers = this.readers;
-    if (readers) this.readAll(values, NOW);
-    if (readers && !valuesOnly) {
+    if (readers) {
+      this.readAll(values, NOW);
       this.shift(right, SLOPE_STEP);
       this.readAll(this.shifted, AHEAD);
       this.shift(left, -SLOPE_STEP);
@@ -420,7 +434,6 @@ class Pass {
         for (let k = 0; k < w; k++) {
           const c = track.copies[k]!;
           out[o + w + k] = values[c]! + track.add[k]!;
-          if (valuesOnly) continue;
           out[o + k] = left[c]!;
           out[o + 2 * w + k] = right[c]!;
         }
@@ -433,7 +446,6 @@ class Pass {
       }
       for (let k = 0; k < w; k++) {
         out[o + w + k] = now[k]!;
-        if (valuesOnly) continue;
         if (sides) {
           out[o + k] = (now[k]! - behind[k]!) / SLOPE_STEP;
           out[o + 2 * w + k] = (ahead[k]! - now[k]!) / SLOPE_STEP;
@@ -474,37 +486,25 @@ class Pass {
       rotation: t.rotation,
       failed: [],
     }));
-    const quarters = tracks.map((t) => new Float64Array(3 * t.width));
-    const threeQuarters = tracks.map((t) => new Float64Array(3 * t.width));
-    const point = (into: (t: number) => Float64Array, offset: (t: number) => number) => {
-      for (let t = 0; t < tracks.length; t++) {
-        tracks[t]!.out = into(t);
-        tracks[t]!.outOffset = offset(t);
-      }
-    };
+    const middles = tracks.map((t) => new Float64Array(3 * t.width));
     for (let j = 0; j < n; j++) {
       onFrame?.();
-      point((t) => results[t]!.rows, (t) => j * 3 * tracks[t]!.width);
+      for (let t = 0; t < tracks.length; t++) {
+        tracks[t]!.out = results[t]!.rows;
+        tracks[t]!.outOffset = j * 3 * tracks[t]!.width;
+      }
       this.at(frames[j]!, (marks[j]! & BREAK) !== 0);
       if (j === 0 || isJump(marks, j - 1)) continue;
-      const f0 = frames[j - 1]!;
-      const dt = frames[j]! - f0;
-      point((t) => quarters[t]!, () => 0);
-      this.at(f0 + dt / 4, false, true);
-      point((t) => threeQuarters[t]!, () => 0);
-      this.at(f0 + (3 * dt) / 4, false, true);
       for (let t = 0; t < tracks.length; t++) {
-        if (!meets(results[t]!, j - 1, quarters[t]!, threeQuarters[t]!, tolerance)) results[t]!.failed.push(j - 1);
+        tracks[t]!.out = middles[t]!;
+        tracks[t]!.outOffset = 0;
+      }
+      this.at((frames[j - 1]! + frames[j]!) / 2, false);
+      for (let t = 0; t < tracks.length; t++) {
+        if (!meets(results[t]!, j - 1, middles[t]!, tolerance)) results[t]!.failed.push({ interval: j - 1, middle: middles[t]!.slice() });
       }
     }
     return results;
-  }
-
-  /** One track's values at `frame` (a pass of one track), as its row's middle, to check an interval. */
-  valueOne(frame: number, out: Float64Array): void {
-    this.tracks[0]!.out = out;
-    this.tracks[0]!.outOffset = 0;
-    this.at(frame, false, true);
   }
 
   /** One track's sample at `frame` (a pass of one track). */
@@ -520,11 +520,12 @@ function isJump(marks: Uint8Array, interval: number): boolean {
 }
 
 /**
- * Whether glTF's interpolation of interval i of a track meets the bound: the Hermite cubic's values at a quarter and
- * three quarters of the interval against the curve's there (the values of rows `quarter` and `threeQuarters`,
- * laid out as samples are), within half the bound each; and a rotation turns at most MAX_TURN across it.
+ * Whether glTF's interpolation of interval i of a track meets the bound, from the curve's sample in its middle
+ * (`middle`: in-tangent, value, out-tangent): the Hermite cubic's value there within half the bound of the curve's,
+ * and its slope there too, counted as the distance it makes over an eighth of the interval (what the lopsided part
+ * of the cubic's error reaches at its worst); and a rotation turns at most MAX_TURN across it.
  */
-function meets(samples: TrackSamples, i: number, quarter: Float64Array, threeQuarters: Float64Array, tolerance: number): boolean {
+function meets(samples: TrackSamples, i: number, middle: Float64Array, tolerance: number): boolean {
   const { frames, rows, width: w, rotation } = samples;
   const dt = frames[i + 1]! - frames[i]!;
   const a = i * 3 * w;
@@ -537,36 +538,16 @@ function meets(samples: TrackSamples, i: number, quarter: Float64Array, threeQua
     const turn = Math.max(dot4(m0, 0, m0, 0), dot4(m1, 0, m1, 0)) * dt * dt;
     if (turn > MAX_TURN * MAX_TURN) return false;
   }
-  return meetsAt(QUARTER, rows, a, b, w, dt, sign, m0, m1, quarter, rotation, tolerance)
-    && meetsAt(THREE_QUARTERS, rows, a, b, w, dt, sign, m0, m1, threeQuarters, rotation, tolerance);
-}
-
-/** The cubic Hermite basis (h00, h10, h01, h11) at a quarter and at three quarters of an interval. */
-const hermiteBasis = (s: number) => [(1 + 2 * s) * (1 - s) * (1 - s), s * (1 - s) * (1 - s), s * s * (3 - 2 * s), s * s * (s - 1)] as const;
-const QUARTER = hermiteBasis(0.25);
-const THREE_QUARTERS = hermiteBasis(0.75);
-
-function meetsAt(
-  [h00, h10, h01, h11]: readonly number[],
-  rows: Float64Array,
-  a: number,
-  b: number,
-  w: number,
-  dt: number,
-  sign: number,
-  m0: Float64Array,
-  m1: Float64Array,
-  truth: Float64Array,
-  rotation: boolean,
-  tolerance: number,
-): boolean {
-  for (let k = 0; k < w; k++) HERMITE[k] = h00! * rows[a + w + k]! + h10! * dt * m0[k]! + sign * (h01! * rows[b + w + k]! + h11! * dt * m1[k]!);
+  for (let k = 0; k < w; k++) HERMITE[k] = (rows[a + w + k]! + sign * rows[b + w + k]!) / 2 + (dt * (m0[k]! - sign * m1[k]!)) / 8;
   // Engines normalise the quaternion they interpolate; the curve's is taken in the cubic's hemisphere.
   const length = rotation ? Math.sqrt(dot4(HERMITE, 0, HERMITE, 0)) : 1;
-  const flip = rotation && dot4(HERMITE, 0, truth, w) < 0 ? -1 : 1;
+  const flip = rotation && dot4(HERMITE, 0, middle, w) < 0 ? -1 : 1;
   for (let k = 0; k < w; k++) {
-    const value = flip * truth[w + k]!;
-    if (!(Math.abs(HERMITE[k]! / length - value) <= (tolerance / 2) * Math.max(1, Math.abs(value)))) return false;
+    const value = flip * middle[w + k]!;
+    const bound = (tolerance / 2) * Math.max(1, Math.abs(value));
+    if (!(Math.abs(HERMITE[k]! / length - value) <= bound)) return false;
+    const slope = (1.5 * (sign * rows[b + w + k]! - rows[a + w + k]!)) / dt - (m0[k]! + sign * m1[k]!) / 4;
+    if (!((Math.abs(slope - flip * middle[k]!) * dt) / 8 <= bound)) return false;
   }
   return true;
 }
@@ -618,36 +599,37 @@ function refine(pass: Pass, samples: TrackSamples, tolerance: number): { refined
   };
   // Two samples as a track of their own, for meets().
   const piece: TrackSamples = { frames: [0, 0], rows: new Float64Array(2 * w3), marks: new Uint8Array(2), width: w, rotation: samples.rotation, failed: [] };
-  const [quarter, threeQuarters] = [new Float64Array(w3), new Float64Array(w3)];
-  const check = (f0: number, r0: Float64Array, m0: number, f1: number, r1: Float64Array, m1: number) => {
+  const meetsBetween = (f0: number, r0: Float64Array, m0: number, f1: number, r1: Float64Array, m1: number, middle: Float64Array) => {
     piece.frames = [f0, f1];
     piece.rows.set(r0, 0);
     piece.rows.set(r1, w3);
     piece.marks[0] = m0;
     piece.marks[1] = m1;
-    pass.valueOne(f0 + (f1 - f0) / 4, quarter);
-    pass.valueOne(f0 + (3 * (f1 - f0)) / 4, threeQuarters);
-    return meets(piece, 0, quarter, threeQuarters, tolerance);
+    return meets(piece, 0, middle, tolerance);
   };
-  const split = (f0: number, r0: Float64Array, m0: number, f1: number, r1: Float64Array, m1: number) => {
+  /** Splits the interval (f0, f1) whose middle's sample is `middle`, and its halves while they miss the bound. */
+  const split = (f0: number, r0: Float64Array, m0: number, f1: number, r1: Float64Array, m1: number, middle: Float64Array) => {
     if (f1 - f0 < 2 * MIN_INTERVAL) {
       unmet++;
       return;
     }
     refined++;
     const mid = (f0 + f1) / 2;
-    const middle = new Float64Array(w3);
-    pass.sampleOne(mid, middle);
-    if (!check(f0, r0, m0, mid, middle, 0)) split(f0, r0, m0, mid, middle, 0);
+    const left = new Float64Array(w3);
+    const right = new Float64Array(w3);
+    pass.sampleOne((f0 + mid) / 2, left);
+    pass.sampleOne((mid + f1) / 2, right);
+    if (!meetsBetween(f0, r0, m0, mid, middle, 0, left)) split(f0, r0, m0, mid, middle, 0, left);
     push(mid, middle, 0);
-    if (!check(mid, middle, 0, f1, r1, m1)) split(mid, middle, 0, f1, r1, m1);
+    if (!meetsBetween(mid, middle, 0, f1, r1, m1, right)) split(mid, middle, 0, f1, r1, m1, right);
   };
-  const failed = new Set(samples.failed);
+  const failed = new Map(samples.failed.map((f) => [f.interval, f.middle]));
   for (let j = 0; j < samples.frames.length; j++) {
     const row = samples.rows.subarray(j * w3, (j + 1) * w3);
     push(samples.frames[j]!, row, samples.marks[j]!);
-    if (failed.has(j)) {
-      split(samples.frames[j]!, row.slice(), samples.marks[j]!, samples.frames[j + 1]!, samples.rows.slice((j + 1) * w3, (j + 2) * w3), samples.marks[j + 1]!);
+    const middle = failed.get(j);
+    if (middle !== undefined) {
+      split(samples.frames[j]!, row.slice(), samples.marks[j]!, samples.frames[j + 1]!, samples.rows.slice((j + 1) * w3, (j + 2) * w3), samples.marks[j + 1]!, middle);
     }
   }
   samples.frames = frames;
