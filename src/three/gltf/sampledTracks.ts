@@ -192,12 +192,13 @@ export function sampleTracks(
   // Tracks without jumps or breaks between the whole frames, PASS_TRACKS at a time: their objects are evaluated once
   // a frame and once an interval, and each track takes its part; so few at a time that what a frame writes stays
   // in the processor's cache.
+  const pool: Float64Array[] = [];
   for (let first = 0; first < plain.length; first += PASS_TRACKS) {
     const chunk = plain.slice(first, first + PASS_TRACKS);
     const breaks = new Set(chunk.flatMap((p) => p.breaks));
     const marks = Uint8Array.from(whole, (f) => (breaks.has(f) ? BREAK : 0));
     const pass = new Pass(scene, evaluator, chunk.map((p) => p.request), scratch);
-    const sampled = pass.sample(whole, marks, range.tolerance, progress && (() => progress(chunk.length)));
+    const sampled = pass.sample(whole, marks, range.tolerance, progress && (() => progress(chunk.length)), pool);
     chunk.forEach((plan, t) => finish(plan, sampled[t]!, () => new Pass(scene, evaluator, [plan.request], scratch)));
   }
   // The others on their own frames: only their objects are evaluated.
@@ -474,13 +475,17 @@ class Pass {
     }
   }
 
-  /** Samples every track at `frames` and checks each interval (meets); `onFrame` after each frame. */
-  sample(frames: readonly number[], marks: Uint8Array, tolerance: number, onFrame?: () => void): TrackSamples[] {
+  /**
+   * Samples every track at `frames` and checks each interval (meets); `onFrame` after each frame. The rows go into
+   * the arrays of `pool` where it has them (one per track, reused pass after pass: fresh ones for every pass of a
+   * large scene kept the garbage collector busy for a tenth of the time), else into new ones, which it keeps.
+   */
+  sample(frames: readonly number[], marks: Uint8Array, tolerance: number, onFrame?: () => void, pool: Float64Array[] = []): TrackSamples[] {
     const n = frames.length;
     const tracks = this.tracks;
-    const results: TrackSamples[] = tracks.map((t) => ({
+    const results: TrackSamples[] = tracks.map((t, i) => ({
       frames: frames as number[],
-      rows: new Float64Array(n * 3 * t.width),
+      rows: pool[i]?.length === n * 3 * t.width ? pool[i]! : (pool[i] = new Float64Array(n * 3 * t.width)),
       marks,
       width: t.width,
       rotation: t.rotation,
@@ -532,7 +537,9 @@ function meets(samples: TrackSamples, i: number, middle: Float64Array, tolerance
   const b = (i + 1) * 3 * w;
   // The next sample in this one's hemisphere, as playback takes it (assemble aligns them so).
   const sign = rotation && dot4(rows, a + w, rows, b + w) < 0 ? -1 : 1;
-  const [m0, m1] = tangents(samples, i);
+  tangents(samples, i);
+  const m0 = TANGENT_OUT;
+  const m1 = TANGENT_IN;
   if (rotation) {
     // Squared, as Math.hypot is slow on this path.
     const turn = Math.max(dot4(m0, 0, m0, 0), dot4(m1, 0, m1, 0)) * dt * dt;
@@ -557,11 +564,12 @@ const TANGENT_OUT = new Float64Array(4);
 const TANGENT_IN = new Float64Array(4);
 
 /**
- * The out-tangent of sample i and the in-tangent of sample i + 1 (per frame) as the file has them: none into or out
+ * The out-tangent of sample i and the in-tangent of sample i + 1 (per frame) as the file has them, into TANGENT_OUT
+ * and TANGENT_IN (no array made: this runs for every interval of every track): none into or out
  * of a jump, and at a vertical sample at most three times the interval's chord (Fritsch and Carlson's bound), so
  * that a stretch that only rises between two samples also only rises in between.
  */
-function tangents({ frames, rows, marks, width: w }: TrackSamples, i: number): [Float64Array, Float64Array] {
+function tangents({ frames, rows, marks, width: w }: TrackSamples, i: number): void {
   const dt = frames[i + 1]! - frames[i]!;
   const a = i * 3 * w;
   const b = (i + 1) * 3 * w;
@@ -573,7 +581,6 @@ function tangents({ frames, rows, marks, width: w }: TrackSamples, i: number): [
     if ((marks[i]! & VERTICAL) !== 0) TANGENT_OUT[k] = bounded(TANGENT_OUT[k]!, chord);
     if ((marks[i + 1]! & VERTICAL) !== 0) TANGENT_IN[k] = bounded(TANGENT_IN[k]!, chord);
   }
-  return [TANGENT_OUT, TANGENT_IN];
 }
 
 function bounded(tangent: number, chord: number): number {
@@ -660,11 +667,11 @@ function assemble(request: SampleRequest, samples: TrackSamples, { start, frames
     if (kept > 0 && !(time > times[kept - 1]!)) continue;
     times[kept] = time;
     const o = kept * w3;
-    const into = j > 0 ? tangents(samples, j - 1)[1] : null;
-    for (let k = 0; k < w; k++) values[o + k] = into === null ? 0 : into[k]! * fps;
+    if (j > 0) tangents(samples, j - 1);
+    for (let k = 0; k < w; k++) values[o + k] = j > 0 ? TANGENT_IN[k]! * fps : 0;
     for (let k = 0; k < w; k++) values[o + w + k] = rows[j * w3 + w + k]!;
-    const onward = j < n - 1 ? tangents(samples, j)[0] : null;
-    for (let k = 0; k < w; k++) values[o + 2 * w + k] = onward === null ? 0 : onward[k]! * fps;
+    if (j < n - 1) tangents(samples, j);
+    for (let k = 0; k < w; k++) values[o + 2 * w + k] = j < n - 1 ? TANGENT_OUT[k]! * fps : 0;
     kept++;
   }
   return {
