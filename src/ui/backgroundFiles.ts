@@ -1,6 +1,8 @@
 import type { Scene } from '../core/Scene.js';
 import { outlinedScene, receiveScene } from '../io/sceneTransfer.js';
 import { writeSceneChunks } from '../io/writeScene.js';
+import type { GltfWorkerReply, GltfWorkerRequest } from './gltfWorker.js';
+import type { SceneMessage } from './sceneMessages.js';
 import type { SceneWorkerReply, SceneWorkerRequest } from './sceneWorker.js';
 
 /**
@@ -88,7 +90,7 @@ export class ExportCancelled extends Error {
  * seconds, and the page must keep answering meanwhile. `onProgress` hears the fraction done, 0 to 1.
  */
 export function exportGltfInBackground(scene: Scene, name: string, onProgress: (fraction: number) => void): Exporting {
-  const worker = startWorker();
+  const worker = new Worker(new URL('./gltfWorker.ts', import.meta.url), { type: 'module' });
   let stopped = false;
   let settle: { resolve: (bytes: Uint8Array) => void; reject: (error: Error) => void };
   const bytes = new Promise<Uint8Array>((resolve, reject) => (settle = { resolve, reject }));
@@ -96,7 +98,7 @@ export function exportGltfInBackground(scene: Scene, name: string, onProgress: (
     stopped = true;
     worker.terminate();
   };
-  worker.onmessage = (event: MessageEvent<SceneWorkerReply>) => {
+  worker.onmessage = (event: MessageEvent<GltfWorkerReply>) => {
     const reply = event.data;
     if (reply.kind === 'export-progress') onProgress(reply.fraction);
     else if (reply.kind === 'exported') {
@@ -182,16 +184,16 @@ async function sendScene(
   worker: Worker,
   { outline, keys }: ReturnType<typeof outlinedScene>,
   stopped: () => boolean,
-  then: SceneWorkerRequest,
+  then: Extract<SceneWorkerRequest, { kind: 'write' }> | Extract<GltfWorkerRequest, { kind: 'export-gltf' }>,
 ): Promise<void> {
-  worker.postMessage({ kind: 'write-outline', outline, lengths: keys.map((k) => k.length) } satisfies SceneWorkerRequest);
+  worker.postMessage({ kind: 'write-outline', outline, lengths: keys.map((k) => k.length) } satisfies SceneMessage);
   let part = new Float64Array(WRITE_PART_NUMBERS);
   let filled = 0;
   let runs: number[] = [];
   let sinceYield = 0;
   const send = async () => {
     if (filled === 0) return;
-    const message = { kind: 'write-keys', runs, keys: part.subarray(0, filled) } satisfies SceneWorkerRequest;
+    const message = { kind: 'write-keys', runs, keys: part.subarray(0, filled) } satisfies SceneMessage;
     worker.postMessage(message, [part.buffer]);
     sinceYield += filled;
     part = new Float64Array(WRITE_PART_NUMBERS);
