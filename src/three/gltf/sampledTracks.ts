@@ -162,14 +162,13 @@ export function sampleTracks(
 ): { tracks: SampledTrack[]; report: SamplingReport } {
   const whole = wholeFrames(range.start, range.end);
   const report: SamplingReport = { samples: 0, refined: 0, unmet: 0 };
-  if (JUMP_VALUES.length < evaluator.outputLength) [JUMP_VALUES, JUMP_SLOPES] = [new Float64Array(evaluator.outputLength), new Float64Array(evaluator.outputLength)];
-  const plans = requests.map((request) => planTrack(evaluator, request, whole, range));
+  const scratch = new Scratch(evaluator);
+  const plans = requests.map((request) => planTrack(evaluator, request, whole, range, scratch));
   const plain = plans.filter((p) => p.own === null);
   // Progress: samples made of those planned.
   const planned = plain.length * whole.length + plans.reduce((sum, p) => sum + (p.own?.frames.length ?? 0), 0);
   let made = 0;
   const progress = onProgress && ((samples: number) => onProgress((made += samples) / Math.max(1, planned)));
-  const scratch = new Scratch(evaluator);
   const done = new Map<SampleRequest, SampledTrack>();
   let shared: Float32Array | null = null;
   /** Splits what missed the bound, and writes the track as the file holds it. */
@@ -222,7 +221,7 @@ interface TrackPlan {
   own: { frames: number[]; marks: Uint8Array } | null;
 }
 
-function planTrack(evaluator: Evaluator, request: SampleRequest, whole: readonly number[], range: SampleRange): TrackPlan {
+function planTrack(evaluator: Evaluator, request: SampleRequest, whole: readonly number[], range: SampleRange, scratch: Scratch): TrackPlan {
   const { start, end } = range;
   const breaks = new Set<number>();
   const verticals = new Set<number>();
@@ -239,7 +238,7 @@ function planTrack(evaluator: Evaluator, request: SampleRequest, whole: readonly
     for (const frame of frames) {
       breaks.add(frame);
       if (!jumps) continue;
-      const jump = jumpAt(evaluator, source, frame);
+      const jump = jumpAt(evaluator, source, frame, scratch);
       if (jump.before && frame > start) jumpsBefore.add(frame);
       if (jump.after && frame < end) jumpsAfter.add(frame);
     }
@@ -290,24 +289,21 @@ function mayJump(channel: Channel): boolean {
 
 /**
  * Whether a channel jumps at `frame`, coming in or going on: its value there against the value each side leads to,
- * from a value and slope a little way off.
+ * from a value and slope a little way off (evaluated into the scratch's side buffers, which no pass reads then).
  */
-function jumpAt(evaluator: Evaluator, { object, index }: ChannelSource, frame: number): { before: boolean; after: boolean } {
+function jumpAt(evaluator: Evaluator, { object, index }: ChannelSource, frame: number, { before: values, after: slopes }: Scratch): { before: boolean; after: boolean } {
   const step = 1e-7 * Math.max(1, Math.abs(frame));
   const c = evaluator.offsetOf(object.id) + index;
   const at = [c];
-  evaluator.evaluateChannels(at, 1, frame, JUMP_VALUES, JUMP_SLOPES);
-  const value = JUMP_VALUES[c]!;
-  evaluator.evaluateChannels(at, 1, frame - step, JUMP_VALUES, JUMP_SLOPES);
-  const before = JUMP_VALUES[c]! + step * JUMP_SLOPES[c]!;
-  evaluator.evaluateChannels(at, 1, frame + step, JUMP_VALUES, JUMP_SLOPES);
-  const after = JUMP_VALUES[c]! - step * JUMP_SLOPES[c]!;
+  evaluator.evaluateChannels(at, 1, frame, values, slopes);
+  const value = values[c]!;
+  evaluator.evaluateChannels(at, 1, frame - step, values, slopes);
+  const before = values[c]! + step * slopes[c]!;
+  evaluator.evaluateChannels(at, 1, frame + step, values, slopes);
+  const after = values[c]! - step * slopes[c]!;
   const apart = (a: number, b: number) => Math.abs(a - b) > 1e-9 * (1 + Math.abs(value));
   return { before: apart(value, before), after: apart(value, after) };
 }
-
-let JUMP_VALUES = new Float64Array(0);
-let JUMP_SLOPES = new Float64Array(0);
 
 /**
  * A track's samples while they are made: frames, and per sample the in-tangent, value and out-tangent (per frame)
