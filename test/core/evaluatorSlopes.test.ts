@@ -6,20 +6,14 @@ import { Evaluator } from '../../src/core/Evaluator.js';
 import { createKeyframe } from '../../src/core/Keyframe.js';
 import { Scene } from '../../src/core/Scene.js';
 import { SceneObject } from '../../src/core/SceneObject.js';
-import { CYCLE_MODES, EASINGS, EXTRAPOLATIONS, HANDLE_TYPES, INTERPOLATIONS } from '../../src/core/types.js';
+import { EASINGS, EXTRAPOLATIONS, HANDLE_TYPES, INTERPOLATIONS } from '../../src/core/types.js';
 import '../support/fastCheckSetup.js';
+import { anyCycles } from '../support/animatedScene.js';
 
 /** Curves as animators make them (keys 2 to 12 frames apart, moderate handles), any interpolation, and cycles. */
 const curve = fc.record({
   extrapolation: fc.constantFrom(...EXTRAPOLATIONS),
-  cycles: fc.option(
-    fc.record({
-      before: fc.constantFrom(...CYCLE_MODES),
-      after: fc.constantFrom(...CYCLE_MODES),
-      beforeCount: fc.integer({ min: 0, max: 2 }),
-      afterCount: fc.integer({ min: 0, max: 2 }),
-    }),
-  ),
+  cycles: fc.option(anyCycles),
   first: fc.integer({ min: -10, max: 10 }),
   keys: fc.array(
     fc.record({
@@ -89,22 +83,24 @@ describe('slopes from the Evaluator', () => {
         const evaluator = new Evaluator(scene);
         const breaks = curveBreaks(channel, -60, 80, 10_000)!;
         // Between neighbouring breaks, slopes from the Evaluator agree with the chord of the values they integrate.
-        const pieces = [-60, ...breaks, 80];
-        for (let i = 0; i + 1 < pieces.length; i++) {
-          const a = pieces[i]!;
-          const b = pieces[i + 1]!;
+        const bounds = [-60, ...breaks, 80];
+        for (let i = 0; i + 1 < bounds.length; i++) {
+          const a = bounds[i]!;
+          const b = bounds[i + 1]!;
           if (b - a < 1e-3) continue;
           const [u, v] = [a + (b - a) * 0.25, a + (b - a) * 0.75];
           const values = new Float64Array(evaluator.outputLength);
           const slopes = new Float64Array(evaluator.outputLength);
           const c = evaluator.offsetOf(object.id);
-          // The integral of the slope over [u, v] by Simpson's rule on 64 pieces is the change of value.
+          // The integral of the slope over [u, v] by Simpson's rule on 256 pieces (ELASTIC's swings are a few frames
+          // apart) is the change of value.
+          const pieces = 256;
           let integral = 0;
-          for (let k = 0; k <= 64; k++) {
-            evaluator.evaluateChannels([c], 1, u + ((v - u) * k) / 64, values, slopes);
-            integral += slopes[c]! * (k === 0 || k === 64 ? 1 : k % 2 === 1 ? 4 : 2);
+          for (let k = 0; k <= pieces; k++) {
+            evaluator.evaluateChannels([c], 1, u + ((v - u) * k) / pieces, values, slopes);
+            integral += slopes[c]! * (k === 0 || k === pieces ? 1 : k % 2 === 1 ? 4 : 2);
           }
-          integral *= (v - u) / (3 * 64);
+          integral *= (v - u) / (3 * pieces);
           const change = evaluator.evaluateChannel(object.id, 0, v) - evaluator.evaluateChannel(object.id, 0, u);
           expect(Math.abs(integral - change), `piece ${a}..${b}`).toBeLessThan(2e-3 * (1 + Math.abs(change)));
         }

@@ -19,7 +19,6 @@ import { Scene, SceneError } from '../../src/core/Scene.js';
 import { SceneObject } from '../../src/core/SceneObject.js';
 import {
   CHANNEL_TYPES,
-  CYCLE_MODES,
   type Cycles,
   EASINGS,
   type Easing,
@@ -33,6 +32,7 @@ import {
 import { writeScene } from '../../src/io/writeScene.js';
 import { blenderReference, float32Tolerance, illConditionedInFloat32, type ReferenceKey, referenceKeyframe } from '../support/blender.js';
 import { randomScene } from '../support/randomScene.js';
+import { anyCycles } from '../support/animatedScene.js';
 
 /** A scene of one Cube holding `channel`, and an Evaluator of it. */
 function evaluatorOf(channel: Channel): (frame: number) => number {
@@ -74,14 +74,7 @@ const randomChannel = fc
       { minLength: 6, maxLength: 6 },
     ),
     extrapolation: fc.constantFrom(...EXTRAPOLATIONS),
-    cycles: fc.option(
-      fc.record({
-        before: fc.constantFrom(...CYCLE_MODES),
-        after: fc.constantFrom(...CYCLE_MODES),
-        beforeCount: fc.integer({ min: 0, max: 2 }),
-        afterCount: fc.integer({ min: 0, max: 2 }),
-      }),
-    ),
+    cycles: fc.option(anyCycles),
   })
   .map(({ first, gaps, keys, extrapolation, cycles }) => {
     const frames = [first];

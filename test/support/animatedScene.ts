@@ -94,6 +94,14 @@ export const animatedScene = (interpolations: readonly Interpolation[] = INTERPO
     return scene;
   });
 
+/** Cycles of every mode on either side, without end or counted up to two. */
+export const anyCycles = fc.record({
+  before: fc.constantFrom(...CYCLE_MODES),
+  after: fc.constantFrom(...CYCLE_MODES),
+  beforeCount: fc.integer({ min: 0, max: 2 }),
+  afterCount: fc.integer({ min: 0, max: 2 }),
+});
+
 /**
  * What takes a sampler to its limits, added to a scene's curves: cycles of every mode (REPEAT's jumps at the
  * boundaries, REPEAT_OFFSET's steps where counted cycles end), a Bezier handle standing nearly vertical, and an
@@ -102,12 +110,7 @@ export const animatedScene = (interpolations: readonly Interpolation[] = INTERPO
 const extremeSpec = fc.record({
   object: fc.nat(),
   kind: fc.constantFrom('cycles', 'cycles', 'steep', 'spin' as const),
-  cycles: fc.record({
-    before: fc.constantFrom(...CYCLE_MODES),
-    after: fc.constantFrom(...CYCLE_MODES),
-    beforeCount: fc.integer({ min: 0, max: 2 }),
-    afterCount: fc.integer({ min: 0, max: 2 }),
-  }),
+  cycles: anyCycles,
   // Degrees a frame of the spin, about the object's first rotation axis.
   speed: fc.double({ min: 190, max: 400, noNaN: true }).chain((s) => fc.constantFrom(s, -s)),
   steepness: fc.double({ min: 20, max: 200, noNaN: true }),
