@@ -7,7 +7,6 @@ import type { Keyframe } from '../core/Keyframe.js';
 import { type ChannelSlot, kind } from '../core/kinds.js';
 import { type PropertyDefinition, PROPERTIES } from '../core/properties.js';
 import { deleteKeys, duplicateKeys, pasteKeys, snapKeys } from '../core/keyEdits.js';
-import type { Scene } from '../core/Scene.js';
 import { type SceneObject, channelIndex, keyingProblem } from '../core/SceneObject.js';
 import type { ChannelType } from '../core/types.js';
 import { DopeSheetView } from './DopeSheetView.js';
@@ -87,7 +86,6 @@ export class DopeSheetSession extends Notifier {
   /** Rows expanded or collapsed by the user, by key; the others are as `isExpanded` says by default. */
   private readonly expansion = new Map<string, boolean>();
   private clipboard: ClipboardEntry[] = [];
-  private scene: Scene | null = null;
   private unsubscribeScene: (() => void) | null = null;
   /** The rows, built again when the objects shown, their names or which of their channels have keys change. */
   private tree: { summary: DopeSheetRow; objectSelection: readonly number[]; keyed: Map<number, string> } | null = null;
@@ -101,6 +99,8 @@ export class DopeSheetSession extends Notifier {
 
   constructor(readonly graph: GraphSession) {
     super();
+    this.startDocument();
+    this.session.subscribeDocument(() => this.startDocument());
   }
 
   get session(): EditorSession {
@@ -126,7 +126,6 @@ export class DopeSheetSession extends Notifier {
 
   /** The row above all others: every key of the objects shown. */
   summary(): DopeSheetRow {
-    this.followDocument();
     const selection = this.session.selection.all;
     if (this.tree === null || (this.onlySelected && this.tree.objectSelection !== selection)) this.buildTree();
     return this.tree!.summary;
@@ -318,7 +317,6 @@ export class DopeSheetSession extends Notifier {
   }
 
   get canPaste(): boolean {
-    this.followDocument();
     return this.clipboard.length > 0;
   }
 
@@ -540,11 +538,9 @@ export class DopeSheetSession extends Notifier {
   }
 
   /** Starts again with another document: its ids mean other objects and keys. */
-  private followDocument(): void {
+  private startDocument(): void {
     const scene = this.session.scene;
-    if (scene === this.scene) return;
     this.unsubscribeScene?.();
-    this.scene = scene;
     this.tree = null;
     this.shown = null;
     this.clipboard = [];

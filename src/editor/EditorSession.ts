@@ -20,6 +20,7 @@ import { type ChannelEdit, type KeyingPlan, type PropertyEdit, keyCommand, planE
 import { MotionPaths } from './MotionPaths.js';
 import { Selection } from './Selection.js';
 import { propertyChannels } from './shownProperties.js';
+import { uniqueName } from '../core/uniqueNames.js';
 
 export type Tool = 'select' | 'translate' | 'rotate' | 'scale' | 'pivot';
 
@@ -58,6 +59,8 @@ export class EditorSession {
   scene!: Scene;
   history!: History;
   evaluator!: Evaluator;
+  /** Before the parts below: they subscribe to it as they are made. */
+  private readonly documentListeners = new Set<() => void>();
   readonly selection = new Selection();
   /** The paths of the selected objects' pivots, for the viewport to draw. */
   readonly motionPaths = new MotionPaths(this);
@@ -102,7 +105,17 @@ export class EditorSession {
       this.changed();
     });
     this.unsubscribeHistory = this.history.subscribe(() => this.changed());
+    for (const listener of this.documentListeners) listener();
     this.changed();
+  }
+
+  /**
+   * Hears when another document has been opened: what the key editors, motion paths and other parts of the editor
+   * keep of the one before (selected keys, hidden curves, pinned paths) names its ids, which mean other things now.
+   */
+  subscribeDocument(listener: () => void): () => void {
+    this.documentListeners.add(listener);
+    return () => this.documentListeners.delete(listener);
   }
 
   subscribe(listener: () => void): () => void {
@@ -242,11 +255,17 @@ export class EditorSession {
     this.history.execute(command);
   }
 
-  /** Renames an object as one undo step; or, for an empty name or one the file cannot hold, says why and changes nothing. */
+  /**
+   * Renames an object as one undo step, to a name no other object has: a name taken becomes its next free number, as
+   * Blender makes it ("Ball" beside a "Ball" is "Ball.001"). For an empty name or one the file cannot hold, says why
+   * and changes nothing.
+   */
   rename(id: number, name: string): string | null {
     const problem = name.trim() === '' ? 'a name may not be empty' : nameProblem(name);
     if (problem !== null) return problem;
-    if (this.scene.requireObject(id).name !== name) this.execute(new SetObjectPropertiesCommand(id, { name }, 'Rename'));
+    const taken = new Set(this.scene.objects.filter((o) => o.id !== id).map((o) => o.name));
+    const unique = uniqueName(name, taken);
+    if (this.scene.requireObject(id).name !== unique) this.execute(new SetObjectPropertiesCommand(id, { name: unique }, 'Rename'));
     return null;
   }
 

@@ -114,7 +114,6 @@ export class GraphSession extends Notifier {
   /** Why the last edit was refused, until the next edit. */
   message: string | null = null;
   private clipboard: ClipboardEntry[] = [];
-  private scene: Scene;
   /** During a drag, what of the curves it can change; the rest is not redrawn until the drag ends. */
   moving: MovingParts | null = null;
   /** Normalisation frozen during a drag, so the curve under the pointer does not rescale while it moves. */
@@ -126,7 +125,7 @@ export class GraphSession extends Notifier {
 
   constructor(readonly session: EditorSession) {
     super();
-    this.scene = session.scene;
+    session.subscribeDocument(() => this.startDocument());
   }
 
   /**
@@ -134,7 +133,6 @@ export class GraphSession extends Notifier {
    * change too. Change it through `select`.
    */
   get selection(): ReadonlySet<number> {
-    this.followDocument();
     return this.selected;
   }
 
@@ -186,19 +184,18 @@ export class GraphSession extends Notifier {
 
   /** The selected objects whose channels the list shows. */
   objects(): SceneObject[] {
-    this.followDocument();
     return this.session.selectedObjects();
   }
 
-  /** Forgets the selection, the clipboard and the active curve when another document has been opened. */
-  private followDocument(): void {
-    if (this.scene === this.session.scene) return;
-    // Another document: its key ids mean other keys.
-    this.scene = this.session.scene;
+  /** Starts again with another document: its key ids and curves are others. */
+  private startDocument(): void {
     this.selected = new Set();
     this.selectionVersion++;
     this.clipboard = [];
     this.activeCurve = null;
+    this.hiddenCurves.clear();
+    this.lockedCurves.clear();
+    this.changed();
   }
 
   /** The curves drawn: the shown, animated channels of the selected objects. */
@@ -230,7 +227,6 @@ export class GraphSession extends Notifier {
   // Selection.
 
   select(ids: Iterable<number>, mode: 'replace' | 'add' | 'remove' | 'toggle'): void {
-    this.followDocument();
     if (mode === 'replace') this.selected = new Set(ids);
     else for (const id of ids) {
       if (mode === 'add' || (mode === 'toggle' && !this.selected.has(id))) this.selected.add(id);

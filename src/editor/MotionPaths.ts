@@ -50,7 +50,10 @@ export class MotionPaths {
   /** Paths computed since construction: what an update costs, for tests and benchmarks. */
   computed = 0;
 
-  constructor(private readonly session: EditorSession) {}
+  constructor(private readonly session: EditorSession) {
+    // Pinned ids name objects of the document they were pinned in.
+    session.subscribeDocument(() => this.pinnedIds.clear());
+  }
 
   /** Whether the selected objects show their paths (View → Motion Paths). */
   get shown(): boolean {

@@ -21,8 +21,9 @@ export const ANIMATION_FRAME_CLOCK: FrameClock = {
 };
 
 /**
- * Real-time playback at the scene's frames per second. The frame shown is computed from the time since play
- * started, never accumulated per tick, so slow frames are dropped and time does not drift.
+ * Real-time playback at the scene's frames per second over its Start–End range, as Blender plays (the visible
+ * range only frames the timeline). The frame shown is computed from the time since play started, never accumulated
+ * per tick, so slow frames are dropped and time does not drift.
  */
 export class Playback {
   private startTime = 0;
@@ -45,7 +46,7 @@ export class Playback {
 
   play(): void {
     if (this.playing) return;
-    const { start, end } = this.session.viewRange;
+    const { start, end } = this.range();
     if (this.session.frame >= end || this.session.frame < start) this.session.setFrame(start);
     this.startTime = this.clock.now();
     this.startFrame = this.session.frame;
@@ -61,15 +62,21 @@ export class Playback {
     this.session.setFrame(Math.round(this.session.frame));
   }
 
-  /** Stops and returns to the start of the visible range. */
+  /** Stops and returns to the scene's start. */
   stop(): void {
     this.pause();
-    this.session.setFrame(this.session.viewRange.start);
+    this.session.setFrame(this.range().start);
+  }
+
+  /** The frames played: the scene's Start to End. */
+  private range(): { start: number; end: number } {
+    const { frameStart, frameEnd } = this.session.scene.time;
+    return { start: frameStart, end: frameEnd };
   }
 
   /** The frame playback shows `elapsed` milliseconds after it started. */
   frameAt(elapsed: number): { frame: number; finished: boolean } {
-    const { start, end } = this.session.viewRange;
+    const { start, end } = this.range();
     const fps = this.session.scene.time.framesPerSecond;
     const advanced = Math.floor((elapsed / 1000) * fps + 1e-9);
     let frame = this.startFrame + advanced;

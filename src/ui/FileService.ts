@@ -107,8 +107,16 @@ export class FileService {
     }
     if (!this.confirmDiscard()) return;
     const handle = recent.handle as FileSystemFileHandle & { requestPermission?: (o: object) => Promise<string> };
-    if (handle.requestPermission && (await handle.requestPermission({ mode: 'readwrite' })) !== 'granted') return;
-    await this.openFile(await handle.getFile(), recent.handle);
+    let file: File;
+    try {
+      if (handle.requestPermission && (await handle.requestPermission({ mode: 'readwrite' })) !== 'granted') return;
+      file = await handle.getFile();
+    } catch (error) {
+      // Deleted or moved since, or the permission could not be asked for: said, and the open scene stays.
+      this.report(`${recent.name} could not be opened`, describeError(error));
+      return;
+    }
+    await this.openFile(file, recent.handle);
   }
 
   /** The file being opened, or null. */

@@ -5,6 +5,7 @@ import { writeScene } from '../../src/io/writeScene.js';
 import { DeleteObjectsCommand } from '../../src/core/commands/ObjectCommands.js';
 import { EditorSession } from '../../src/editor/EditorSession.js';
 import { Playback } from '../../src/editor/Playback.js';
+import { GraphSession, channelName } from '../../src/editor/GraphSession.js';
 
 const BALL = 2;
 const ball = () => new EditorSession(readScene(readFileSync('examples/bouncing-ball.apg.xml', 'utf8')), 'ball');
@@ -116,18 +117,56 @@ describe('Playback', () => {
     expect(session.frame).toBe(31);
   });
 
-  it('loops over the visible range, or stops at its end', () => {
+  it('plays Start to End whatever the timeline shows, looping or stopping at End', () => {
     const session = ball();
-    session.setViewRange(10, 20);
+    session.scene.setTime({ ...session.scene.time, frameStart: 10, frameEnd: 20 });
+    // The visible range frames the timeline only: playing it would loop over 0–12 here.
+    session.setViewRange(0, 12);
     const clock = new TestClock();
     const playback = new Playback(session, clock);
     playback.play();
     expect(session.frame).toBe(10);
-    clock.advance((12 * 1000) / 24);
+    clock.advance((6 * 1000) / 24 + 0.01);
+    expect(session.frame).toBe(16);
+    // Past End it starts again at Start: frame 21 is 10, 22 is 11.
+    clock.advance((6 * 1000) / 24);
     expect(session.frame).toBe(11);
     session.setLoop(false);
     clock.advance(1000);
     expect(session.frame).toBe(20);
     expect(session.playing).toBe(false);
+    playback.stop();
+    expect(session.frame).toBe(10);
+  });
+});
+
+describe('a new document', () => {
+  it('takes nothing of the one before: hidden and locked curves, selected keys and pinned paths start empty', () => {
+    const session = ball();
+    session.select([BALL]);
+    const graph = new GraphSession(session);
+    graph.toggleShown(channelName(BALL, 0), false);
+    graph.toggleLocked(channelName(BALL, 1));
+    graph.select([session.scene.requireObject(BALL).channel('TRANSLATE_Y').keys[0]!.id], 'replace');
+    session.motionPaths.togglePinned([BALL]);
+    expect([graph.hidden.size, graph.locked.size, graph.selection.size, session.motionPaths.isPinned(BALL)]).toEqual([1, 1, 1, true]);
+    // The teapot file has an object 2 too, and key ids of its own: none of it may carry over.
+    session.open(readScene(readFileSync('examples/teapot-turntable.apg.xml', 'utf8')), 'teapot');
+    expect([graph.hidden.size, graph.locked.size, graph.selection.size, session.motionPaths.isPinned(BALL)]).toEqual([0, 0, 0, false]);
+  });
+});
+
+describe('renaming', () => {
+  it('to a name another object has gives the next free number, as Blender does, in one undo step', () => {
+    const session = ball();
+    const other = session.scene.objects.find((o) => o.id !== BALL)!;
+    expect(session.rename(BALL, other.name)).toBeNull();
+    expect(session.scene.requireObject(BALL).name).toBe(`${other.name}.001`);
+    // Its own name again changes nothing: one undo takes it back to its first name.
+    expect(session.rename(BALL, `${other.name}.001`)).toBeNull();
+    expect(session.history.undoLabel).toBe('Rename');
+    session.history.undo();
+    expect(session.history.canUndo).toBe(false);
+    expect(session.scene.requireObject(BALL).name).not.toBe(`${other.name}.001`);
   });
 });
