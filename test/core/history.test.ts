@@ -11,7 +11,7 @@ import {
 import { SetTimeCommand } from '../../src/core/commands/SetTimeCommand.js';
 import { History } from '../../src/core/History.js';
 import * as edits from '../../src/core/keyEdits.js';
-import type { Scene } from '../../src/core/Scene.js';
+import { type Scene, SceneError } from '../../src/core/Scene.js';
 import { HANDLE_TYPES, INTERPOLATIONS, OBJECT_TYPES } from '../../src/core/types.js';
 import { writeScene } from '../../src/io/writeScene.js';
 import { randomScene } from '../support/randomScene.js';
@@ -335,6 +335,18 @@ describe('History', () => {
 });
 
 describe('object commands', () => {
+  it('refuse properties out of bounds with the scene\'s own error, and change nothing', () => {
+    const scene = fc.sample(randomScene, { numRuns: 1, seed: 11 })[0]!;
+    const history = new History(scene);
+    const cube = new CreateObjectCommand(scene, 'Cube', { name: 'Box' });
+    history.execute(cube);
+    const before = scene.requireObject(cube.objectId).properties();
+    const refused = () => history.execute(new SetObjectPropertiesCommand(cube.objectId, { name: 'Box', translation: { x: Infinity, y: 0, z: 0 } }));
+    expect(refused).toThrow(SceneError);
+    expect(scene.requireObject(cube.objectId).properties()).toEqual(before);
+    expect(history.undoLabel).toBe(cube.label);
+  });
+
   it('deleting a locator drops the target of its camera, and undo restores it', () => {
     const scene = fc.sample(randomScene, { numRuns: 1, seed: 11 })[0]!;
     const history = new History(scene);

@@ -5,7 +5,7 @@ import { kind } from '../kinds.js';
 import { transformValues } from '../localTransform.js';
 import { identityMatrix, multiplyAffine } from '../matrix.js';
 import type { Scene } from '../Scene.js';
-import { type ObjectProperties, SceneObject, propertiesProblem } from '../SceneObject.js';
+import { type ObjectProperties, SceneObject } from '../SceneObject.js';
 import { type ScenePose, scenePose } from '../scenePose.js';
 import type { ObjectType } from '../types.js';
 import { uniqueName } from '../uniqueNames.js';
@@ -209,7 +209,7 @@ export class SetObjectPropertiesCommand implements Command {
     for (const key of Object.keys(this.properties) as (keyof ObjectProperties)[]) {
       (before as Record<string, unknown>)[key] = current[key];
     }
-    checkProperties(this.properties);
+    // The scene refuses properties out of bounds (a SceneError) before it changes anything.
     scene.setObjectProperties(this.objectId, this.properties);
     this.before = before;
   }
@@ -219,7 +219,3 @@ export class SetObjectPropertiesCommand implements Command {
   }
 }
 
-function checkProperties(p: Partial<ObjectProperties>): void {
-  const problem = propertiesProblem(p);
-  if (problem !== null) throw new RangeError(problem);
-}
