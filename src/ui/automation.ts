@@ -36,7 +36,11 @@ export interface PlaygroundHandle {
   frameTiming(): { update: number; render: number };
   /** Writes the autosave now and resolves when it is stored; the newest autosave's scene file. */
   autosaveNow(): Promise<void>;
+  /** Resolves once the periodic autosave has stored the scene as it is now (without writing it sooner). */
+  autosaveSettled(): Promise<void>;
   newestAutosave(): Promise<string | null>;
+  /** Resolves when the start-up look for unsaved work is done: whether it offered any back. */
+  recoveryChecked(): Promise<boolean>;
   /** Ids of the selected keys: the graph editor's and the dope sheet's selection. */
   selectedKeys(): number[];
   selectKeys(ids: number[]): void;
@@ -69,7 +73,7 @@ export interface PlaygroundHandle {
   exportVideo(run: VideoExportRun<Exclude<VideoTarget, 'memory'>>): Promise<void>;
 }
 
-export function installAutomation(app: UiContext, autosave: Autosave): PlaygroundHandle {
+export function installAutomation(app: UiContext, autosave: Autosave, recoveryChecked: Promise<boolean>): PlaygroundHandle {
   const { session } = app;
   const handle: PlaygroundHandle = {
     getSceneXML: () => writeScene(session.scene),
@@ -87,6 +91,8 @@ export function installAutomation(app: UiContext, autosave: Autosave): Playgroun
     isPlaying: () => session.playing,
     frameTiming: () => ({ ...(app.viewport?.timing ?? { update: 0, render: 0 }) }),
     autosaveNow: () => autosave.saveNow(),
+    autosaveSettled: () => autosave.settled(),
+    recoveryChecked: () => recoveryChecked,
     newestAutosave: async () => {
       const newest = (await autosaves())[0];
       return newest ? autosaveText(newest) : null;

@@ -92,6 +92,8 @@ export class Autosave {
   private readonly statusListeners = new Set<(status: AutosaveStatus) => void>();
   /** Tabs whose work this one took over (restored or declined): their autosaves go with this tab's next one. */
   private adopted: string[] = [];
+  /** Waiting for the next write to be stored (or to fail): settled(). */
+  private readonly storedListeners = new Set<() => void>();
 
   constructor(
     private readonly session: EditorSession,
@@ -154,14 +156,38 @@ export class Autosave {
     this.adopted.push(...tabs.filter((t) => t !== this.tab));
   }
 
+  /**
+   * Resolves once the scene as it is now has been autosaved (or the write failed), without writing it sooner than
+   * the delay would: for scripts and tests that must wait for the periodic autosave rather than for a time.
+   */
+  async settled(): Promise<void> {
+    for (;;) {
+      await this.writing;
+      // Stored, or storage failing (said in the status): nothing more will come of waiting.
+      if ((this.timer === null && this.isStored(this.state())) || !this.statusState.working) return;
+      await new Promise<void>((resolve) => this.storedListeners.add(resolve));
+    }
+  }
+
+  /** What an autosave records of the session now. */
+  private state() {
+    const { history, scene, fileName } = this.session;
+    return { history, revision: history.revision, frame: scene.frameCurrent, unsaved: history.isModified, fileName };
+  }
+
+  /** Whether the last autosave started holds `state`. */
+  private isStored(state: ReturnType<Autosave['state']>): boolean {
+    const last = this.last;
+    return last !== null && (Object.keys(state) as (keyof typeof state)[]).every((k) => state[k] === last[k]);
+  }
+
   /** Writes now if the scene differs from the last autosave; resolves when IndexedDB has committed it. */
   saveNow(): Promise<void> {
     if (this.timer) clearTimeout(this.timer);
     this.timer = null;
-    const { history, scene, fileName } = this.session;
-    const state = { history, revision: history.revision, frame: scene.frameCurrent, unsaved: history.isModified, fileName };
-    const last = this.last;
-    if (last && (Object.keys(state) as (keyof typeof state)[]).every((k) => state[k] === last[k])) return this.writing;
+    const { scene, fileName } = this.session;
+    const state = this.state();
+    if (this.isStored(state)) return this.writing;
     this.last = state;
     // Started now, so a small scene's file is made at once: on pagehide, there is no later. A large one is written
     // in the worker, the page copying its keys there a part at a time. A scene too large to write fails here, and
@@ -179,6 +205,11 @@ export class Autosave {
         // Storage may be missing, refused or full: the edit stands, and the user hears that the net is gone.
         this.last = null;
         this.setStatus({ working: false, reason: storageProblem(error) });
+      })
+      .finally(() => {
+        const waiting = [...this.storedListeners];
+        this.storedListeners.clear();
+        for (const resolve of waiting) resolve();
       });
     return this.writing;
   }

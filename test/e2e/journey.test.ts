@@ -85,11 +85,11 @@ describe("a new user's journey", () => {
 
     // Play, then pause: time moves, then stands.
     await page.getByRole('button', { name: 'Play' }).click();
-    await page.waitForTimeout(600);
+    await expect.poll(() => pg(page, (p) => p.getFrame())).not.toBe(12);
     await page.getByRole('button', { name: 'Pause' }).click();
     const paused = await pg(page, (p) => p.getFrame());
-    expect(paused).not.toBe(12);
-    await page.waitForTimeout(300);
+    // Frames drawn after the pause show the same frame: playback asks for no more.
+    await page.evaluate(() => new Promise((drawn) => requestAnimationFrame(() => requestAnimationFrame(() => requestAnimationFrame(drawn)))));
     expect(await pg(page, (p) => p.getFrame())).toBe(paused);
 
     // Undo the second key and redo it.
@@ -111,7 +111,7 @@ describe("a new user's journey", () => {
     await pg(page, (p) => p.autosaveNow());
     await page.reload();
     await page.waitForFunction(() => 'playground' in window);
-    await page.waitForTimeout(300);
+    expect(await pg(page, (p) => p.recoveryChecked())).toBe(false);
     expect(await page.getByRole('dialog', { name: 'Restore unsaved work?' }).count()).toBe(0);
     await page.getByRole('menuitem', { name: 'File' }).click();
     const [chooser] = await Promise.all([page.waitForEvent('filechooser'), page.getByRole('menuitem', { name: 'Open…' }).click()]);

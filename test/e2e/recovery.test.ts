@@ -86,7 +86,8 @@ describe('autosave and recovery', () => {
     await page.getByRole('menuitem', { name: 'Create' }).click();
     await page.getByRole('menuitem', { name: 'Teapot' }).click();
     await setField(page, 'Rotate Y', 45);
-    await page.waitForTimeout(2500);
+    // The autosave of its own accord, after its delay: not written sooner.
+    await pg(page, (p) => p.autosaveSettled());
     const settled = await pg(page, (p) => p.getSceneXML());
     // One more edit right before the crash: it may or may not have been saved.
     await setField(page, 'Rotate Y', 90);
@@ -207,7 +208,7 @@ describe('autosave and recovery', () => {
     await pg(a, (p) => p.autosaveNow());
     const work = await pg(a, (p) => p.getSceneXML());
     const b = await openEditor(run.browser);
-    await b.waitForTimeout(1500);
+    expect(await pg(b, (p) => p.recoveryChecked())).toBe(false);
     expect(await b.getByRole('dialog', { name: 'Restore unsaved work?' }).count()).toBe(0);
     // B edits and undoes back to its file's state: its newest autosave is clean.
     await pg(b, (p) => p.select([2]));

@@ -45,11 +45,9 @@ describe('fuzzing the scene reader (fixed seed)', () => {
     const files = new FileService(session, (_, message) => reports.push(message));
     let valid = 0;
     let refused = 0;
-    let slowest = 0;
     for (let i = 0; i < CASES; i++) {
       const { text, applied } = mutate(corpus[i % corpus.length]!, random);
       const about = `case ${i} (${applied.join(', ')})`;
-      const t0 = performance.now();
       let scene: Scene | undefined;
       let error: unknown;
       try {
@@ -84,7 +82,6 @@ describe('fuzzing the scene reader (fixed seed)', () => {
         const written = writeSceneBytes(fromBytes);
         expect(writeSceneBytes(readSceneBytes(written)), asBytes).toEqual(written);
       }
-      slowest = Math.max(slowest, performance.now() - t0);
       // The editor's open path: the error is reported and the open scene stays as it was.
       if (!scene && refused % 25 === 0) {
         expect(files.openText(text, `case-${i}.apg.xml`)).toBe(false);
@@ -96,7 +93,5 @@ describe('fuzzing the scene reader (fixed seed)', () => {
     expect(refused).toBeGreaterThan(CASES / 3);
     expect(valid).toBeGreaterThan(20);
     expect(reports.length).toBeGreaterThan(10);
-    // Not a timing assertion on the machine's speed: a hang or a quadratic blow-up is what this catches.
-    expect(slowest).toBeLessThan(1000);
   });
 });

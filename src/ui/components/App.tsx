@@ -148,15 +148,16 @@ export function App({ session }: { session: EditorSession }) {
 
   useEffect(() => {
     const autosave = new Autosave(session);
-    installAutomation(app, autosave);
     setAutosave(autosave);
     // Work left unsaved by a crash, a killed browser or a closed tab: offer it back.
     // Only once this tab holds its lock do the others see it alive; what no live tab owns is offered back.
-    void announceTab().then(async (tab) => {
+    const checked = announceTab().then(async (tab) => {
       autosave.useTab(tab);
       const found = await recoverable(tab);
       if (found.offers.length > 0) setRecovery(found);
+      return found.offers.length > 0;
     });
+    installAutomation(app, autosave, checked);
     return () => autosave.dispose();
   }, [app, session]);
 
