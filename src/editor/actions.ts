@@ -265,6 +265,19 @@ function transform(kind: TransformKind, label: string, key: string): Action {
   };
 }
 
+/** Duplicates the selected objects and selects the copies; whether it did (a refusal is said). */
+function duplicate(app: AppContext): boolean {
+  let done = false;
+  tryEdit(app, 'Not duplicated', () => {
+    const { session } = app;
+    const command = new DuplicateObjectsCommand(session.scene, session.selection.all);
+    session.execute(command);
+    session.select(command.objectIds);
+    done = true;
+  });
+  return done;
+}
+
 /** Runs an edit; a refusal (a loop of parents, no ids left) is said in a dialog and changes nothing. */
 export function tryEdit(app: AppContext, title: string, edit: () => void): void {
   try {
@@ -395,13 +408,21 @@ export const ACTIONS: Action[] = [
     label: 'Duplicate',
     menu: 'Edit',
     shortcuts: ['Shift+D', 'Ctrl+D'],
-    run: (app) =>
-      tryEdit(app, 'Not duplicated', () => {
-        const { session } = app;
-        const command = new DuplicateObjectsCommand(session.scene, session.selection.all);
-        session.execute(command);
-        session.select(command.objectIds);
-      }),
+    // Blender's Shift+D duplicates and moves (below); a duplicate in place is on the menu there.
+    keymaps: { blender: [] },
+    run: (app) => duplicate(app),
+    enabled: hasSelection,
+  },
+  {
+    id: 'duplicate-move',
+    label: 'Duplicate and Move',
+    menu: 'Edit',
+    keymaps: { blender: ['Shift+D'] },
+    // As Blender's duplicate-move: the copies follow the pointer until a click puts them down; a cancel leaves them
+    // where the originals are.
+    run: (app) => {
+      if (duplicate(app)) app.transformObjects('move');
+    },
     enabled: hasSelection,
   },
   {

@@ -34,8 +34,14 @@ export class Manipulator {
     this.controls.addEventListener('mouseUp', () => this.end());
   }
 
+  /** Whether a handle is dragged or under the pointer: a left click there grabs it, and picks nothing behind. */
   get dragging(): boolean {
     return this.controls.dragging || this.controls.axis !== null;
+  }
+
+  /** Whether a handle is being dragged (under the pointer alone is not). */
+  get grabbing(): boolean {
+    return this.controls.dragging;
   }
 
   /**

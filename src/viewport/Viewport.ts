@@ -164,6 +164,9 @@ export class Viewport implements ViewControls {
    */
   beginTransform(how: TransformKind, clientX: number, clientY: number): ObjectTransform | null {
     if (this.session.history.dragging) return null;
+    // Objects made in this very task (a duplicate-move's copies) have no views until the session's change reaches
+    // the views at its end: made now.
+    this.sync();
     const ids = this.session
       .selectedObjects()
       .filter((o) => o.visible && this.views.has(o.id) && canTransform(o, how))
@@ -375,9 +378,10 @@ export class Viewport implements ViewControls {
     // The right button's menu: a press alone (a second button during a drag comes as a move, never as a press).
     let menuDown: { x: number; y: number } | null = null;
     element.addEventListener('pointerdown', (e) => {
-      const free = !e.altKey && !this.manipulator.dragging && !this.navigator.navigating;
-      down = e.button === 0 && free ? { x: e.clientX, y: e.clientY } : null;
-      menuDown = e.button === 2 && e.buttons === 2 && free ? { x: e.clientX, y: e.clientY } : null;
+      const free = !e.altKey && !this.navigator.navigating;
+      down = e.button === 0 && free && !this.manipulator.dragging ? { x: e.clientX, y: e.clientY } : null;
+      // Over a handle the right button still opens the menu, as anywhere in Blender: only a drag under way stops it.
+      menuDown = e.button === 2 && e.buttons === 2 && free && !this.manipulator.grabbing ? { x: e.clientX, y: e.clientY } : null;
     });
     element.addEventListener('pointermove', (e) => {
       // Another button joined the press (a chord): it is not a click of the right button any more.
@@ -387,7 +391,7 @@ export class Viewport implements ViewControls {
       const press = menuDown;
       menuDown = null;
       if (e.button !== 2 || !press || Math.hypot(e.clientX - press.x, e.clientY - press.y) > CLICK_SLOP) return;
-      if (this.manipulator.dragging || this.navigator.navigating) return;
+      if (this.manipulator.grabbing || this.navigator.navigating) return;
       this.onContextMenu?.(this.pick(e.clientX, e.clientY), e.clientX, e.clientY);
     });
     element.addEventListener('pointerup', (e) => {

@@ -131,6 +131,33 @@ describe('the help overlay', () => {
 });
 
 describe('Blender habits, with real input', () => {
+  it('Shift+D duplicates and the copy follows the pointer until a click; Escape leaves it on the original', async () => {
+    const page = await blender();
+    const cube = await newCube(page);
+    const start = await translation(page, cube);
+    const centre = await viewportCentre(page);
+    await page.mouse.move(centre.x, centre.y);
+    await page.keyboard.press('Shift+D');
+    const [copy] = await pg(page, (p) => p.selectedIds());
+    expect(copy).not.toBe(cube);
+    // The copy follows the pointer before any click.
+    await page.mouse.move(centre.x + 80, centre.y + 30, { steps: 5 });
+    await settle(page);
+    const moved = await translation(page, copy!);
+    expect(moved).not.toEqual(start);
+    await page.mouse.click(centre.x + 80, centre.y + 30);
+    expect(await translation(page, copy!)).toEqual(moved);
+    expect(await translation(page, cube)).toEqual(start);
+
+    await pg(page, (p, id) => p.select([id]), cube);
+    await page.keyboard.press('Shift+D');
+    const [second] = await pg(page, (p) => p.selectedIds());
+    await page.mouse.move(centre.x - 60, centre.y, { steps: 5 });
+    await page.keyboard.press('Escape');
+    expect(await count(page, 'Cube')).toBe(3);
+    expect(await translation(page, second!)).toEqual(start);
+  });
+
   it('G X 2 Enter moves exactly 2 along X, as one undo step; the pointer moves it before that', async () => {
     const page = await blender();
     const cube = await newCube(page);
@@ -451,6 +478,40 @@ describe('the Maya keymap works as before', () => {
     expect(await ball()).not.toEqual(before);
     expect(await openMenus(page)).toBe(0);
   });
+
+  it('on an object where the manipulator stands (its centre): the object\'s menu, as anywhere else', async () => {
+    const page = await app.open();
+    await newCube(page);
+    const centre = (await pg(page, (p) => p.handlePosition('XYZ')))!;
+    await page.mouse.move(centre.x, centre.y);
+    await page.mouse.click(centre.x, centre.y, { button: 'right' });
+    expect(await labels(page.getByRole('menu', { name: 'Cube' }))).toContain('Duplicate');
+  });
+
+  it('opened at the window\'s right and bottom edges, stay inside it, whole: the right button\'s and I\'s', async () => {
+    const page = await blender();
+    await newCube(page);
+    const viewport = (await page.locator('.viewport-host canvas').boundingBox())!;
+    const size = page.viewportSize()!;
+    // Near the viewport's bottom right corner, where a menu at the pointer would run off both edges.
+    const at = { x: viewport.x + viewport.width - 4, y: viewport.y + viewport.height - 4 };
+    await page.mouse.move(at.x, at.y);
+    await page.mouse.click(at.x, at.y, { button: 'right' });
+    await expectInside(page.getByRole('menu'), size);
+    await page.keyboard.press('Escape');
+    await page.mouse.move(size.width - 3, at.y);
+    await page.keyboard.press('i');
+    await expectInside(page.getByRole('menu'), size);
+  });
+
+  async function expectInside(menu: Locator, size: { width: number; height: number }) {
+    await menu.waitFor();
+    const box = (await menu.boundingBox())!;
+    expect(box.x + box.width).toBeLessThanOrEqual(size.width);
+    expect(box.y + box.height).toBeLessThanOrEqual(size.height);
+    expect(box.x).toBeGreaterThanOrEqual(0);
+    expect(box.y).toBeGreaterThanOrEqual(0);
+  }
 
   it('a right click during a manipulator drag opens no menu', async () => {
     const page = await app.open();

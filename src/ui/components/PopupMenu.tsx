@@ -1,4 +1,4 @@
-import { useEffect, useRef } from 'react';
+import { useEffect, useLayoutEffect, useRef } from 'react';
 import { ACTIONS, type AppContext, shortcutsOf } from '../../editor/actions.js';
 import { ariaKeys } from './ariaKeys.js';
 
@@ -23,6 +23,14 @@ export function PopupMenu({ app, popup, onClose }: { app: AppContext; popup: Pop
     window.addEventListener('pointerdown', close);
     return () => window.removeEventListener('pointerdown', close);
   }, [onClose]);
+  // Kept inside the window, measured as drawn: a menu opened near an edge opens towards the inside.
+  useLayoutEffect(() => {
+    const menu = element.current;
+    if (!menu) return;
+    const { width, height } = menu.getBoundingClientRect();
+    menu.style.left = `${Math.max(0, Math.min(popup.x, window.innerWidth - width))}px`;
+    menu.style.top = `${Math.max(0, Math.min(popup.y, window.innerHeight - height))}px`;
+  }, [popup.x, popup.y]);
   const actions = popup.actionIds.map((id) => ACTIONS.find((a) => a.id === id)!);
   const keys = actions.map((a) => shortcutsOf(a, app.session.keymap)[0]);
   return (
@@ -32,7 +40,7 @@ export function PopupMenu({ app, popup, onClose }: { app: AppContext; popup: Pop
       role="menu"
       aria-label={popup.title}
       onContextMenu={(e) => e.preventDefault()}
-      style={{ left: Math.min(popup.x, window.innerWidth - 220), top: Math.max(0, Math.min(popup.y, window.innerHeight - 40 - 28 * actions.length - 24 * actions.filter((a) => a.group).length)) }}
+      style={{ left: popup.x, top: popup.y }}
       onKeyDown={(e) => {
         e.stopPropagation();
         if (e.key === 'Escape') onClose();
