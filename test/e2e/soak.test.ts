@@ -67,8 +67,14 @@ const ACTION_LIST: [string, Action][] = [
     await drag(page, { x, y: box.y + 20 }, { x: x + (r() - 0.5) * 200, y: box.y + 20 });
   }],
   ['play', async (page, r) => {
+    // A number of frames played, not a time: a seeded run plays the same frames on any machine.
+    const from = await pg(page, (p) => p.getFrame());
+    const frames = 1 + Math.floor(r() * 4);
     await page.keyboard.press('Space');
-    await page.waitForTimeout(50 + r() * 150);
+    await expect.poll(async () => {
+      const now = await pg(page, (p) => p.getFrame());
+      return now - from >= frames || now < from;
+    }).toBe(true);
     await page.keyboard.press('Space');
   }],
 ];

@@ -76,16 +76,26 @@ describe('the editor engine without a UI', () => {
     expect(height()).toEqual([0, 12, 36, 48, 60]);
   });
 
-  it('keeps its state behind setters that tell the views', () => {
+  it('keeps its state behind setters that tell the views, each of them', async () => {
     const app = headless();
-    let heard = 0;
-    app.session.subscribe(() => heard++);
-    app.session.setViewRange(10, 20);
-    run(app, 'loop');
-    app.graph.setActive('2:1');
+    let session = 0;
+    let graph = 0;
+    app.session.subscribe(() => session++);
+    app.graph.subscribe(() => graph++);
+    /** What the views heard of one change, once the task it ran in is over (the session tells them then). */
+    const heard = async (change: () => void) => {
+      const before = [session, graph];
+      change();
+      await Promise.resolve();
+      return [session - before[0]!, graph - before[1]!];
+    };
+    expect(await heard(() => app.session.setViewRange(10, 20))).toEqual([1, 0]);
+    expect(await heard(() => run(app, 'loop'))).toEqual([1, 0]);
+    expect(await heard(() => app.graph.setActive('2:1'))).toEqual([0, 1]);
+    // The same value again tells nobody.
+    expect(await heard(() => app.graph.setActive('2:1'))).toEqual([0, 0]);
     expect(app.session.viewRange).toEqual({ start: 10, end: 20 });
     expect(app.session.loop).toBe(false);
     expect(app.graph.active).toBe('2:1');
-    return Promise.resolve().then(() => expect(heard).toBeGreaterThan(0));
   });
 });
