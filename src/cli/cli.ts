@@ -22,55 +22,12 @@ import { InputError } from './InputError.js';
 import { convertSceneFrameRate, scaleSceneKeys } from './retime.js';
 import { saveSceneFile } from './writeSceneFile.js';
 
-export const USAGE = `usage: animation-playground COMMAND ...
-  validate FILE ...             check scene files; prints a summary of each, exit 1 if one is refused
-  info FILE                     objects, their channels and key counts, frame range
-  eval FILE [--frames START:END:STEP] [--object ID ...] [--world]
-                                evaluated channels as JSON (END included; default: the scene's range, step 1);
-                                --world adds each object's world matrix per frame (WORLD: 16 numbers each,
-                                column-major, the matrix that places its shape, pivot included)
-  convert IN OUT                rewrite a scene file in the current version
-  export IN OUT.glb|OUT.gltf [--frames START:END] [--tolerance T] [--include-hidden] [--exact-keys]
-                                glTF 2.0 with the animation (default: the scene's range; sampled curves stay
-                                within --tolerance of the editor's between frames too, default 1e-4;
-                                --exact-keys: Beziers as CUBICSPLINE keys, the smallest file, for engines that
-                                honour its tangents, which Blender's importer drops)
-  retime IN OUT --scale K [--about FRAME] [--object ID ...]
-                                scale keys in time by K about FRAME (default 0; --about=-10 when negative),
-                                of all objects or those given
-  retime IN OUT --fps N         convert to N frames per second: keys, frame range and current frame scale by N / fps
-  render FILE [--frames SPEC] [--output PATTERN | --video OUT.mp4|OUT.webm] [--size WxH] [--camera NAME]
-              [--chunk-size N [--task-index K]] [--skip-existing]
-                                PNG frames with the editor's renderer in headless Chromium (CHROMIUM_PATH or
-                                /usr/bin/chromium). SPEC as render farms write it: 1-100, 1-100x5, 1,4,9-12,
-                                --frames=-10--1 (default: the scene's range). PATTERN: out/ball_####.png or
-                                out/ball_%04d.png (default: FILE's name _####.png). --chunk-size N renders the
-                                K-th run of N frames of the list (K from --task-index or JOB_COMPLETION_INDEX);
-                                --skip-existing leaves frames whose file exists. --video: one H.264 or VP9
-                                video of the frames (which follow one another) at the scene's frame rate
-options: --max-bytes N          refuse files larger than N bytes (default ${DEFAULT_MAX_BYTES})`;
-
 export class UsageError extends Error {}
 
 /** Writes to the command's output; the default writes to stdout at once (see writeStdout). */
 export type Output = (text: string) => void;
 
-/** The files each command takes: validate one or more, the others exactly as many as they use. */
-const FILES: Record<string, { readonly names: string; readonly min: number; readonly max: number }> = {
-  validate: { names: 'FILE ...', min: 1, max: Infinity },
-  info: { names: 'FILE', min: 1, max: 1 },
-  eval: { names: 'FILE', min: 1, max: 1 },
-  demo: { names: 'FILE', min: 1, max: 1 },
-  convert: { names: 'IN and OUT', min: 2, max: 2 },
-  retime: { names: 'IN and OUT', min: 2, max: 2 },
-  export: { names: 'IN and OUT', min: 2, max: 2 },
-  render: { names: 'FILE', min: 1, max: 1 },
-};
 
-/**
- * Runs the command; resolves to its exit code. Throws UsageError for a mistake in how it is called and InputError
- * (or the scene's ChannelError and SceneError) for input it cannot use; `errors` hears the files validate refuses.
- */
 /**
  * A failure as the command says it: InputError, ChannelError and SceneError say what and where, anything else as the
  * system says it; on one line of at most 500 characters, with nothing a terminal would obey (printable).
@@ -80,48 +37,60 @@ export function failureLine(error: unknown): string {
   return printable(message);
 }
 
-export async function main(argv: string[], out: Output = writeStdout, errors: Output = (t) => process.stderr.write(t)): Promise<number> {
-  const { values, positionals } = parseArgs({
-    args: argv,
-    allowPositionals: true,
-    allowNegative: false,
-    options: {
-      frames: { type: 'string' },
-      object: { type: 'string', multiple: true },
-      world: { type: 'boolean' },
-      'max-bytes': { type: 'string' },
-      scale: { type: 'string' },
-      about: { type: 'string' },
-      fps: { type: 'string' },
-      tolerance: { type: 'string' },
-      'include-hidden': { type: 'boolean' },
-      'exact-keys': { type: 'boolean' },
-      output: { type: 'string', short: 'o' },
-      size: { type: 'string' },
-      camera: { type: 'string' },
-      'chunk-size': { type: 'string' },
-      'task-index': { type: 'string' },
-      'skip-existing': { type: 'boolean' },
-      video: { type: 'string' },
-      help: { type: 'boolean', short: 'h' },
-    },
-  });
-  const [command, ...files] = positionals;
-  if (values.help || !command) {
-    out(`${USAGE}\n`);
-    return values.help ? 0 : 2;
-  }
-  const takes = FILES[command];
-  if (!takes) throw new UsageError(`unknown command "${command}"`);
-  if (files.length < takes.min || files.length > takes.max) {
-    throw new UsageError(`${command} takes ${takes.names}, not ${files.length === 0 ? 'nothing' : files.map((f) => `"${f}"`).join(' ')}`);
-  }
-  const maxBytes = values['max-bytes'] === undefined ? DEFAULT_MAX_BYTES : parseWholeNumber('--max-bytes', values['max-bytes']);
-  const load = (file: string): Scene => loadScene(file, maxBytes);
-  const [input, output] = files as [string, string];
+/** The options any command may be given (node:util parseArgs's table); each command reads those it takes. */
+const OPTIONS = {
+  frames: { type: 'string' },
+  object: { type: 'string', multiple: true },
+  world: { type: 'boolean' },
+  'max-bytes': { type: 'string' },
+  scale: { type: 'string' },
+  about: { type: 'string' },
+  fps: { type: 'string' },
+  tolerance: { type: 'string' },
+  'include-hidden': { type: 'boolean' },
+  'exact-keys': { type: 'boolean' },
+  output: { type: 'string', short: 'o' },
+  size: { type: 'string' },
+  camera: { type: 'string' },
+  'chunk-size': { type: 'string' },
+  'task-index': { type: 'string' },
+  'skip-existing': { type: 'boolean' },
+  video: { type: 'string' },
+  help: { type: 'boolean', short: 'h' },
+} as const;
 
-  switch (command) {
-    case 'validate': {
+type Values = ReturnType<typeof parseArgs<{ options: typeof OPTIONS; allowPositionals: true }>>['values'];
+
+/** What a command is run with: its files, the options, how to read a scene, and where to write. */
+interface Run {
+  readonly files: readonly string[];
+  /** The first and second files, for the commands that take IN and OUT or one FILE. */
+  readonly input: string;
+  readonly output: string;
+  readonly values: Values;
+  load(file: string): Scene;
+  out: Output;
+  errors: Output;
+}
+
+/**
+ * A command, said once: its lines of the usage (none for demo, which `npm start` runs), the files it takes
+ * (validate one or more, the others exactly as many as they use), and what it does; resolves to its exit code.
+ */
+interface Command {
+  readonly usage: string | null;
+  readonly files: { readonly names: string; readonly min: number; readonly max: number };
+  run(run: Run): number | Promise<number>;
+}
+
+const ONE_FILE = { names: 'FILE', min: 1, max: 1 } as const;
+const IN_AND_OUT = { names: 'IN and OUT', min: 2, max: 2 } as const;
+
+const COMMANDS: Record<string, Command> = {
+  validate: {
+    usage: '  validate FILE ...             check scene files; prints a summary of each, exit 1 if one is refused',
+    files: { names: 'FILE ...', min: 1, max: Infinity },
+    run: ({ files, load, out, errors }) => {
       let refused = 0;
       for (const file of files) {
         try {
@@ -133,23 +102,60 @@ export async function main(argv: string[], out: Output = writeStdout, errors: Ou
         }
       }
       return refused === 0 ? 0 : 1;
-    }
-    case 'info':
+    },
+  },
+  info: {
+    usage: '  info FILE                     objects, their channels and key counts, frame range',
+    files: ONE_FILE,
+    run: ({ input, load, out }) => {
       out(info(load(input)));
       return 0;
-    case 'eval': {
+    },
+  },
+  eval: {
+    usage: `  eval FILE [--frames START:END:STEP] [--object ID ...] [--world]
+                                evaluated channels as JSON (END included; default: the scene's range, step 1);
+                                --world adds each object's world matrix per frame (WORLD: 16 numbers each,
+                                column-major, the matrix that places its shape, pivot included)`,
+    files: ONE_FILE,
+    run: ({ input, values, load, out }) => {
       const scene = load(input);
       const frames = parseFrames(values.frames, scene);
       const ids = values.object === undefined ? scene.objects.map((o) => o.id) : values.object.map((text) => objectId(scene, text));
       writeEvaluation(scene, frames, ids, values.world ?? false, out);
       return 0;
-    }
-    case 'convert':
+    },
+  },
+  convert: {
+    usage: '  convert IN OUT                rewrite a scene file in the current version',
+    files: IN_AND_OUT,
+    run: async ({ input, output, load, out }) => {
       await saveSceneFile(load(input), output);
       // The file itself may be what standard output carries.
       if (!isStandardOutput(output)) out(`${input} → ${output}\n`);
       return 0;
-    case 'retime': {
+    },
+  },
+  export: {
+    usage: `  export IN OUT.glb|OUT.gltf [--frames START:END] [--tolerance T] [--include-hidden] [--exact-keys]
+                                glTF 2.0 with the animation (default: the scene's range; sampled curves stay
+                                within --tolerance of the editor's between frames too, default 1e-4;
+                                --exact-keys: Beziers as CUBICSPLINE keys, the smallest file, for engines that
+                                honour its tangents, which Blender's importer drops)`,
+    files: IN_AND_OUT,
+    run: async ({ input, output, values, load, out }) => {
+      const options = { frames: values.frames, tolerance: values.tolerance, includeHidden: values['include-hidden'] ?? false, exactKeys: values['exact-keys'] ?? false };
+      out(`${await exportGltfFile(load(input), input, output, options)}\n`);
+      return 0;
+    },
+  },
+  retime: {
+    usage: `  retime IN OUT --scale K [--about FRAME] [--object ID ...]
+                                scale keys in time by K about FRAME (default 0; --about=-10 when negative),
+                                of all objects or those given
+  retime IN OUT --fps N         convert to N frames per second: keys, frame range and current frame scale by N / fps`,
+    files: IN_AND_OUT,
+    run: async ({ input, output, values, load, out }) => {
       const { scale, about, fps, object } = values;
       if ((scale === undefined) === (fps === undefined)) throw new UsageError('retime needs exactly one of --scale K and --fps N');
       if (fps !== undefined && (about !== undefined || object !== undefined)) throw new UsageError('retime --fps takes no --about or --object');
@@ -158,13 +164,20 @@ export async function main(argv: string[], out: Output = writeStdout, errors: Ou
       await saveSceneFile(scene, output);
       if (!isStandardOutput(output)) out(`${input} → ${output}: ${done}\n`);
       return 0;
-    }
-    case 'export': {
-      const options = { frames: values.frames, tolerance: values.tolerance, includeHidden: values['include-hidden'] ?? false, exactKeys: values['exact-keys'] ?? false };
-      out(`${await exportGltfFile(load(input), input, output, options)}\n`);
-      return 0;
-    }
-    case 'render': {
+    },
+  },
+  render: {
+    usage: `  render FILE [--frames SPEC] [--output PATTERN | --video OUT.mp4|OUT.webm] [--size WxH] [--camera NAME]
+              [--chunk-size N [--task-index K]] [--skip-existing]
+                                PNG frames with the editor's renderer in headless Chromium (CHROMIUM_PATH or
+                                /usr/bin/chromium). SPEC as render farms write it: 1-100, 1-100x5, 1,4,9-12,
+                                --frames=-10--1 (default: the scene's range). PATTERN: out/ball_####.png or
+                                out/ball_%04d.png (default: FILE's name _####.png). --chunk-size N renders the
+                                K-th run of N frames of the list (K from --task-index or JOB_COMPLETION_INDEX);
+                                --skip-existing leaves frames whose file exists. --video: one H.264 or VP9
+                                video of the frames (which follow one another) at the scene's frame rate`,
+    files: ONE_FILE,
+    run: async ({ input, values, load }) => {
       const scene = load(input);
       const plan = planRender(scene, input, {
         frames: values.frames,
@@ -182,9 +195,13 @@ export async function main(argv: string[], out: Output = writeStdout, errors: Ou
       await renderScene(writeScene(scene), plan, (done, frame, file) => progress.frame(done, frame, file));
       progress.finish();
       return 0;
-    }
-    default: {
-      // demo (the commands are those of FILES): what `npm start` shows of the example until a browser is at hand.
+    },
+  },
+  demo: {
+    // What `npm start` shows of the example until a browser is at hand.
+    usage: null,
+    files: ONE_FILE,
+    run: ({ input, load, out }) => {
       const scene = load(input);
       out(info(scene));
       const evaluator = new Evaluator(scene);
@@ -201,8 +218,36 @@ export async function main(argv: string[], out: Output = writeStdout, errors: Ou
         out(`${String(f).padStart(5)}  ${cells.join('   ')}\n`);
       }
       return 0;
-    }
+    },
+  },
+};
+
+export const USAGE = [
+  'usage: animation-playground COMMAND ...',
+  ...Object.values(COMMANDS).flatMap((c) => (c.usage === null ? [] : [c.usage])),
+  `options: --max-bytes N          refuse files larger than N bytes (default ${DEFAULT_MAX_BYTES})`,
+].join('\n');
+
+/**
+ * Runs the command; resolves to its exit code. Throws UsageError for a mistake in how it is called and InputError
+ * (or the scene's ChannelError and SceneError) for input it cannot use; `errors` hears the files validate refuses.
+ */
+export async function main(argv: string[], out: Output = writeStdout, errors: Output = (t) => process.stderr.write(t)): Promise<number> {
+  const { values, positionals } = parseArgs({ args: argv, allowPositionals: true, allowNegative: false, options: OPTIONS });
+  const [name, ...files] = positionals;
+  if (values.help || !name) {
+    out(`${USAGE}\n`);
+    return values.help ? 0 : 2;
   }
+  const command = Object.hasOwn(COMMANDS, name) ? COMMANDS[name] : undefined;
+  if (!command) throw new UsageError(`unknown command "${name}"`);
+  const takes = command.files;
+  if (files.length < takes.min || files.length > takes.max) {
+    throw new UsageError(`${name} takes ${takes.names}, not ${files.length === 0 ? 'nothing' : files.map((f) => `"${f}"`).join(' ')}`);
+  }
+  const maxBytes = values['max-bytes'] === undefined ? DEFAULT_MAX_BYTES : parseWholeNumber('--max-bytes', values['max-bytes']);
+  const [input, output] = files as [string, string];
+  return command.run({ files, input, output, values, load: (file) => loadScene(file, maxBytes), out, errors });
 }
 
 /**
