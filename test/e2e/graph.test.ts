@@ -54,6 +54,8 @@ describe('graph editor', () => {
 
     // Past the last key (48) the curve held its value; cyclic, frame 66 repeats frame 18.
     expect(await pg(page, (p) => p.evaluate(2, 'TRANSLATE_Y', 66))).toBe(2);
+    // The graph editor's keys act where the pointer is over it (the menu it clicked in may have been elsewhere).
+    await page.mouse.move(key12.x, key12.y);
     await page.keyboard.press('Shift+C');
     const at18 = await pg(page, (p) => p.evaluate(2, 'TRANSLATE_Y', 18));
     expect(await pg(page, (p) => p.evaluate(2, 'TRANSLATE_Y', 66))).toBeCloseTo(at18, 9);
