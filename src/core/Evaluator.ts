@@ -157,7 +157,7 @@ export class Evaluator {
         if (withSlopes) slopes[c] = 0;
         continue;
       }
-      values[c] = this.special[c] === 1 ? this.specialValue(c, frame, withSlopes) : this.channelValue(c, frame, withSlopes);
+      values[c] = this.special[c] === 1 ? this.specialValue(c, frame, withSlopes) : withSlopes ? this.channelValueAndSlope(c, frame) : this.channelValue(c, frame);
       if (withSlopes) slopes[c] = this.slope[0]!;
     }
   }
@@ -184,22 +184,16 @@ export class Evaluator {
    * The value of a channel without eased segments or cycles at `frame`: its keys' segments, or beyond them its
    * extrapolation.
    */
-  private channelValue(c: number, frame: number, withSlope = false): number {
+  private channelValue(c: number, frame: number): number {
     const n = this.keyCount[c]!;
     if (n === 0) return this.staticValues[c]!;
     const frames = this.frames;
     const start = this.keyStart[c]!;
     const firstFrame = frames[start]!;
-    if (frame <= firstFrame) {
-      if (withSlope) this.slope[0] = this.leftSlope[c]!;
-      return this.segments[start * SEGMENT_STRIDE + 1]! - this.leftSlope[c]! * (firstFrame - frame);
-    }
+    if (frame <= firstFrame) return this.segments[start * SEGMENT_STRIDE + 1]! - this.leftSlope[c]! * (firstFrame - frame);
     const last = start + n - 1;
     const lastFrame = frames[last]!;
-    if (frame >= lastFrame) {
-      if (withSlope) this.slope[0] = this.rightSlope[c]!;
-      return this.segments[last * SEGMENT_STRIDE + 1]! + this.rightSlope[c]! * (frame - lastFrame);
-    }
+    if (frame >= lastFrame) return this.segments[last * SEGMENT_STRIDE + 1]! + this.rightSlope[c]! * (frame - lastFrame);
 
     let i = start + this.cursor[c]!;
     if (!(frames[i]! <= frame && frame < frames[i + 1]!)) {
@@ -210,9 +204,23 @@ export class Evaluator {
       }
       this.cursor[c] = i - start;
     }
-    const kind = this.kinds[i] as SegmentKind;
-    if (withSlope) return evaluateSegmentWithSlope(this.segments, i * SEGMENT_STRIDE, kind, frame - frames[i]!, this.slope);
-    return evaluateSegment(this.segments, i * SEGMENT_STRIDE, kind, frame - frames[i]!);
+    return evaluateSegment(this.segments, i * SEGMENT_STRIDE, this.kinds[i] as SegmentKind, frame - frames[i]!);
+  }
+
+  /**
+   * channelValue with its slope into `slope[0]`, in one solve. Apart from channelValue, whose size the JIT inlines
+   * into evaluate: with this path inside it, scrubbing took a quarter longer.
+   */
+  private channelValueAndSlope(c: number, frame: number): number {
+    const start = this.keyStart[c]!;
+    const last = start + this.keyCount[c]! - 1;
+    const frames = this.frames;
+    if (frame <= frames[start]! || frame >= frames[last]!) {
+      this.slope[0] = frame <= frames[start]! ? this.leftSlope[c]! : this.rightSlope[c]!;
+      return this.channelValue(c, frame);
+    }
+    const i = lastKeyAtOrBefore(frames, start, last, frame);
+    return evaluateSegmentWithSlope(this.segments, i * SEGMENT_STRIDE, this.kinds[i] as SegmentKind, frame - frames[i]!, this.slope);
   }
 
   /** The value of a channel with eased segments or cycles at `frame` (and its slope into `slope[0]` when asked). */
@@ -224,7 +232,8 @@ export class Evaluator {
     const offset = this.cycleOffset;
     const direction = this.cycleDirection;
     if (!(t > this.frames[start]! && t < this.frames[last]!)) {
-      const value = this.channelValue(c, t, withSlope) + offset;
+      if (!withSlope) return this.channelValue(c, t) + offset;
+      const value = this.channelValueAndSlope(c, t) + offset;
       this.slope[0] = this.slope[0]! * direction;
       return value;
     }
