@@ -102,13 +102,51 @@ export function pasteKeys(
 }
 
 /**
- * Adds copies of the keys named in `copyIds` (key id → the copy's id), shifted by `frameOffset`. Unlike a paste, a
- * copy replaces nothing: one landing on the frame of a key refuses the edit, since duplicating means adding keys.
+ * Adds copies of the keys named in `copyIds` (key id → the copy's id), shifted by `frameOffset` (and `valueOffset`).
+ * Unlike a paste, a copy replaces nothing: one landing on the frame of a key refuses the edit, since duplicating means
+ * adding keys.
  */
-export function duplicateKeys(channel: Channel, copyIds: ReadonlyMap<number, number>, frameOffset: number): Channel {
+export function duplicateKeys(channel: Channel, copyIds: ReadonlyMap<number, number>, frameOffset: number, valueOffset = 0): Channel {
   requireKeys(channel, new Set(copyIds.keys()));
-  const copies = channel.keys.filter((key) => copyIds.has(key.id)).map((key) => ({ ...key, id: copyIds.get(key.id)!, frame: key.frame + frameOffset }));
+  const copies = channel.keys
+    .filter((key) => copyIds.has(key.id))
+    .map((key) => ({ ...key, id: copyIds.get(key.id)!, frame: key.frame + frameOffset, value: key.value + valueOffset }));
   return withKeys(channel, [...channel.keys, ...copies]);
+}
+
+/** A linear map of the (frame, value) plane about a pivot, as the graph editor's scale and rotation make one. */
+export interface KeyPlacement {
+  readonly frame: number;
+  readonly value: number;
+  /** frame' - frame₀ = ff·(frame - frame₀) + fv·(value - value₀); value' - value₀ = vf·(frame - frame₀) + vv·(value - value₀). */
+  readonly ff: number;
+  readonly fv: number;
+  readonly vf: number;
+  readonly vv: number;
+}
+
+/**
+ * Moves keys by a linear map about a pivot (scaling or turning them, as the graph editor's S and R do), their
+ * tangents by the same map, so that a Bezier curve between moved keys is the same curve mapped. A map that
+ * turns a key's handles round in time (a negative time scale) swaps them, and a tangent never points backwards in
+ * time. Two keys may not end on one frame.
+ */
+export function placeKeys(channel: Channel, ids: ReadonlySet<number>, placement: KeyPlacement): Channel {
+  requireKeys(channel, ids);
+  const { frame: f0, value: v0, ff, fv, vf, vv } = placement;
+  const map = (t: Tangent): Tangent => ({ x: ff * t.x + fv * t.y, y: vf * t.x + vv * t.y });
+  return editKeys(channel, ids, (key) => {
+    let inTangent = map(key.inTangent);
+    let outTangent = map(key.outTangent);
+    if (inTangent.x > 0 && outTangent.x < 0) [inTangent, outTangent] = [outTangent, inTangent];
+    return {
+      ...key,
+      frame: f0 + ff * (key.frame - f0) + fv * (key.value - v0),
+      value: v0 + vf * (key.frame - f0) + vv * (key.value - v0),
+      inTangent: { x: Math.min(inTangent.x, 0), y: inTangent.y },
+      outTangent: { x: Math.max(outTangent.x, 0), y: outTangent.y },
+    };
+  });
 }
 
 /**

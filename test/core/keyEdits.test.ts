@@ -3,7 +3,7 @@ import { describe, expect, it } from 'vitest';
 import { type Channel, ChannelError, createChannel } from '../../src/core/Channel.js';
 import { eulerFilter } from '../../src/core/eulerFilter.js';
 import { createKeyframe } from '../../src/core/Keyframe.js';
-import { flattenTangents, frameShiftLimits, moveKeys, pasteKeys, setKeyFields, snapKeys } from '../../src/core/keyEdits.js';
+import { flattenTangents, frameShiftLimits, moveKeys, pasteKeys, placeKeys, setKeyFields, snapKeys } from '../../src/core/keyEdits.js';
 import { Evaluator } from '../../src/core/Evaluator.js';
 import { Scene } from '../../src/core/Scene.js';
 import { SceneObject } from '../../src/core/SceneObject.js';
@@ -105,5 +105,54 @@ describe('Euler filter', () => {
 
   it('refuses a channel that is not a rotation', () => {
     expect(() => eulerFilter(channelOf('TRANSLATE_X', [[0, 0]]))).toThrow(/not a rotation channel/);
+  });
+});
+
+describe('placing keys by a linear map (the graph editor’s scale and rotation)', () => {
+  it('maps the curve between FREE keys as it maps the keys: the new curve is the old one, scaled about the pivot', () => {
+    fc.assert(
+      fc.property(
+        fc.array(fc.tuple(fc.double({ min: -20, max: 20, noNaN: true }), fc.double({ min: 0.1, max: 8, noNaN: true }), fc.double({ min: 0.1, max: 8, noNaN: true })), {
+          minLength: 2,
+          maxLength: 6,
+        }),
+        fc.double({ min: 0.2, max: 5, noNaN: true }),
+        fc.double({ min: -4, max: 4, noNaN: true }),
+        fc.double({ min: -30, max: 30, noNaN: true }),
+        fc.double({ min: 0.05, max: 0.95, noNaN: true }),
+        (spec, timeScale, valueScale, pivot, along) => {
+          let frame = 0;
+          const keys = spec.map(([value, gap, handle], i) => {
+            frame += gap * 3;
+            return createKeyframe(i + 1, frame, value, { handle: 'FREE', inTangent: { x: -handle, y: value / 4 }, outTangent: { x: handle, y: -value / 5 } });
+          });
+          const before = createChannel('TRANSLATE_Y', keys, 'CONSTANT');
+          const placement = { frame: pivot, value: 1, ff: timeScale, fv: 0, vf: 0, vv: valueScale };
+          const after = placeKeys(before, new Set(keys.map((k) => k.id)), placement);
+          const f = keys[0]!.frame + along * (frame - keys[0]!.frame);
+          const mapped = evaluateChannelAt(after, pivot + timeScale * (f - pivot));
+          expect(mapped).toBeCloseTo(1 + valueScale * (evaluateChannelAt(before, f) - 1), 6);
+        },
+      ),
+    );
+  });
+
+  it('a negative time scale mirrors the keys and swaps their handles, so that no handle points backwards in time', () => {
+    const c = createChannel(
+      'TRANSLATE_Y',
+      [
+        createKeyframe(1, 0, 0, { handle: 'FREE', inTangent: { x: -1, y: 0 }, outTangent: { x: 3, y: 2 } }),
+        createKeyframe(2, 10, 5, { handle: 'FREE', inTangent: { x: -2, y: -1 }, outTangent: { x: 1, y: 0 } }),
+      ],
+      'CONSTANT',
+    );
+    const mirrored = placeKeys(c, new Set([1, 2]), { frame: 5, value: 0, ff: -1, fv: 0, vf: 0, vv: 1 });
+    expect(mirrored.keys.map((k) => [k.id, k.frame])).toEqual([
+      [2, 0],
+      [1, 10],
+    ]);
+    // Key 1's out handle (3, 2), mirrored in time, is its in handle now.
+    expect(mirrored.keys[1]!.inTangent).toEqual({ x: -3, y: 2 });
+    expect(evaluateChannelAt(mirrored, 2.5)).toBeCloseTo(evaluateChannelAt(c, 7.5), 9);
   });
 });
