@@ -22,7 +22,7 @@ import { CHANNEL_TYPES, type Interpolation } from '../../src/core/types.js';
 import { writeScene } from '../../src/io/writeScene.js';
 import { DopeSheetSession } from '../../src/editor/DopeSheetSession.js';
 import { EditorSession } from '../../src/editor/EditorSession.js';
-import { GraphSession } from '../../src/editor/GraphSession.js';
+import { KeyEditing } from '../../src/editor/KeyEditing.js';
 import { DIAMOND } from '../../src/ui/dopesheet/drawDopeSheet.js';
 import { launchBrowser, serveApp } from '../../test/e2e/browser.js';
 import { median, random } from '../stats.js';
@@ -65,7 +65,7 @@ type Handle = {
 function diamondCentres(scene: Scene, expanded: boolean, view: { frameStart: number; frameEnd: number; scrollTop: number; width: number; height: number }): number[] {
   const session = new EditorSession(scene, null);
   session.select(scene.objects.map((o) => o.id));
-  const dopeSheet = new DopeSheetSession(new GraphSession(session));
+  const dopeSheet = new DopeSheetSession(new KeyEditing(session));
   dopeSheet.setAllExpanded(expanded);
   Object.assign(dopeSheet.view, view);
   const v = dopeSheet.view;

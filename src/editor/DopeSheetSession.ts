@@ -1,17 +1,17 @@
 import { Notifier } from './Notifier.js';
-import { type Channel, ChannelError, keyIndexAtFrame } from '../core/Channel.js';
+import { type Channel, keyIndexAtFrame } from '../core/Channel.js';
 import { ChannelCommand } from '../core/commands/ChannelCommand.js';
-import { type Command, CompositeCommand } from '../core/commands/Command.js';
+import { CompositeCommand } from '../core/commands/Command.js';
 import { InsertTimeCommand, type KeySelection, MoveKeysInTimeCommand, ScaleKeysInTimeCommand } from '../core/commands/RetimeCommand.js';
-import type { Keyframe } from '../core/Keyframe.js';
 import { type ChannelSlot, kind } from '../core/kinds.js';
 import { type PropertyDefinition, PROPERTIES } from '../core/properties.js';
-import { deleteKeys, duplicateKeys, pasteKeys, snapKeys } from '../core/keyEdits.js';
+import { deleteKeys, duplicateKeys, snapKeys } from '../core/keyEdits.js';
 import { type SceneObject, channelIndex, keyingProblem } from '../core/SceneObject.js';
-import type { ChannelType } from '../core/types.js';
 import { DopeSheetView } from './DopeSheetView.js';
 import type { EditorSession } from './EditorSession.js';
-import type { GraphSession } from './GraphSession.js';
+import type { KeyDrag, KeyEditing } from './KeyEditing.js';
+import type { BegunKeyTransform, KeyTransformKind, TransformAmount } from './keyTransforms.js';
+import type { Point } from './tools/PointerTool.js';
 import { KeyColumns, SelectedColumns } from './KeyColumns.js';
 import { propertyChannels } from './shownProperties.js';
 
@@ -46,46 +46,23 @@ export interface Diamond {
   readonly ids: readonly number[];
 }
 
-/** The edits that follow the pointer: G, S, E and Shift+D. */
-export type KeyTransform = 'move' | 'scale' | 'extend' | 'duplicate';
-
-/** An edit following the pointer: one undo step when committed, nothing when cancelled. */
-export interface KeyDrag {
-  /** The pointer is over `pointerFrame`; `fine` leaves the keys where it puts them instead of on whole frames. */
-  update(pointerFrame: number, fine: boolean): void;
-  commit(): void;
-  cancel(): void;
-  /** Calls `listener` when the edit is cancelled, by its owner or by an undo in the middle of it. */
-  onCancel(listener: () => void): void;
-}
-
-interface ClipboardEntry {
-  readonly objectId: number;
-  /** By name, so that keys paste onto the same channel of objects of other kinds. */
-  readonly channel: ChannelType;
-  readonly keys: readonly Keyframe[];
-}
-
-/** What a drag update applies when it changes nothing: the scene as the drag found it. */
-const NOTHING: Command = new CompositeCommand('Nothing', []);
+/** A drag of keys in time: frames from where it started; `fine` leaves them off whole frames. */
+export type TimeDrag = KeyDrag<[frames: number, fine: boolean]>;
 
 /**
  * The state and the edits of the dope sheet, without DOM: its rows (a summary, the objects, their properties in the
  * registry's order, a group for a property of several components, and the channels), which rows are expanded, hit
  * testing in frame and row space, selecting, and every edit as a command on the session's history. The key
- * selection is the graph editor's (GraphSession), so both editors and the timeline show the same keys selected;
- * snapping is its setting too. An edit a rule refuses (two keys on one frame) changes nothing and leaves its reason
- * in `message`.
+ * selection, the clipboard and snapping are the key editors' shared ones (KeyEditing), so both editors and the
+ * timeline show the same keys selected. An edit a rule refuses (two keys on one frame) changes nothing and says why
+ * on the session's notices.
  */
 export class DopeSheetSession extends Notifier {
   readonly view = new DopeSheetView();
   /** Only the selected objects' keys, as Blender's "Only Show Selected" (on by default there too). */
   onlySelected = true;
-  /** Why the last edit was refused, until the next edit. */
-  message: string | null = null;
   /** Rows expanded or collapsed by the user, by key; the others are as `isExpanded` says by default. */
   private readonly expansion = new Map<string, boolean>();
-  private clipboard: ClipboardEntry[] = [];
   private unsubscribeScene: (() => void) | null = null;
   /** The rows, built again when the objects shown, their names or which of their channels have keys change. */
   private tree: { summary: DopeSheetRow; objectSelection: readonly number[]; keyed: Map<number, string> } | null = null;
@@ -97,14 +74,16 @@ export class DopeSheetSession extends Notifier {
   private readonly mergedColumnCache = new Map<string, { content: number; parts: readonly KeyColumns[]; columns: KeyColumns }>();
   private readonly selectedColumnCache = new Map<string, { selection: number; columns: KeyColumns; selected: SelectedColumns }>();
 
-  constructor(readonly graph: GraphSession) {
+  constructor(readonly keys: KeyEditing) {
     super();
     this.startDocument();
     this.session.subscribeDocument(() => this.startDocument());
+    // The selection decides which diamonds are drawn selected.
+    keys.subscribe(() => this.changed());
   }
 
   get session(): EditorSession {
-    return this.graph.session;
+    return this.keys.session;
   }
 
   // Rows.
@@ -189,12 +168,12 @@ export class DopeSheetSession extends Notifier {
   /** Which of a row's diamonds (and bars) are selected, kept until its keys or the key selection change. */
   selected(row: DopeSheetRow): SelectedColumns {
     const columns = this.columns(row);
-    const selection = this.graph.selectionVersion;
+    const selection = this.keys.selectionVersion;
     const cached = this.selectedColumnCache.get(row.key);
     if (cached && cached.selection === selection && cached.columns === columns) return cached.selected;
     const channels: Channel[] = [];
     forEachChannel(row, (_, __, channel) => channels.push(channel));
-    const selected = SelectedColumns.count(columns, channels, this.graph.selection);
+    const selected = SelectedColumns.count(columns, channels, this.keys.selection);
     this.selectedColumnCache.set(row.key, { selection, columns, selected });
     return selected;
   }
@@ -253,13 +232,13 @@ export class DopeSheetSession extends Notifier {
   // Selection.
 
   select(ids: Iterable<number>, mode: 'replace' | 'add' | 'remove'): void {
-    this.graph.select(ids, mode);
+    this.keys.select(ids, mode);
   }
 
   /** Shift+click on a diamond: adds its keys, or removes them if all of them are selected. */
   toggle(ids: readonly number[]): void {
-    const selection = this.graph.selection;
-    this.graph.select(ids, ids.every((id) => selection.has(id)) ? 'remove' : 'add');
+    const selection = this.keys.selection;
+    this.keys.select(ids, ids.every((id) => selection.has(id)) ? 'remove' : 'add');
   }
 
   selectAll(): void {
@@ -282,7 +261,7 @@ export class DopeSheetSession extends Notifier {
 
   /** The selected keys of the objects shown, per channel, as the retiming commands take them. */
   selectedKeys(): KeySelection[] {
-    const selection = this.graph.selection;
+    const selection = this.keys.selection;
     const result: KeySelection[] = [];
     if (selection.size === 0) return result;
     forEachChannel(this.summary(), (object, index, channel) => {
@@ -298,26 +277,26 @@ export class DopeSheetSession extends Notifier {
   deleteSelected(): void {
     const selected = this.selectedKeys();
     const commands = selected.map((s) => new ChannelCommand('Delete keys', s.objectId, s.channel, (c) => deleteKeys(c, s.keyIds)));
-    if (this.run('Delete keys', commands)) this.select(selected.flatMap((s) => [...s.keyIds]), 'remove');
+    if (this.keys.run('Delete keys', commands)) this.select(selected.flatMap((s) => [...s.keyIds]), 'remove');
   }
 
+  /** Copies the selected keys onto the key editors' one clipboard. */
   copy(): void {
-    const selected = this.selectedKeys();
-    if (selected.length === 0) return;
     const scene = this.session.scene;
-    this.clipboard = selected.map((s) => {
-      const object = scene.requireObject(s.objectId);
-      return {
-        objectId: s.objectId,
-        channel: object.slots[channelIndex(object.type, s.channel)]!.type,
-        keys: this.channelOf(s).keys.filter((k) => s.keyIds.has(k.id)),
-      };
-    });
-    this.changed();
+    this.keys.copy(
+      this.selectedKeys().map((s) => {
+        const object = scene.requireObject(s.objectId);
+        return {
+          objectId: s.objectId,
+          channel: object.slots[channelIndex(object.type, s.channel)]!.type,
+          keys: this.channelOf(s).keys.filter((k) => s.keyIds.has(k.id)),
+        };
+      }),
+    );
   }
 
   get canPaste(): boolean {
-    return this.clipboard.length > 0;
+    return this.keys.canPaste;
   }
 
   /**
@@ -326,32 +305,20 @@ export class DopeSheetSession extends Notifier {
    * keys copied from several go back onto those of them that are selected. The pasted keys become the selection.
    */
   paste(): void {
-    if (this.clipboard.length === 0) return;
-    const sources = new Set(this.clipboard.map((e) => e.objectId));
-    const first = this.clipboard.reduce((earliest, e) => Math.min(earliest, e.keys[0]!.frame), Infinity);
-    const offset = this.session.frame - first;
-    const pasted: number[] = [];
-    const commands: Command[] = [];
-    for (const target of this.session.selectedObjects()) {
-      const entries = sources.size === 1 ? this.clipboard : this.clipboard.filter((e) => e.objectId === target.id);
-      for (const entry of entries) {
+    const clipboard = this.keys.clipboard;
+    if (clipboard.length === 0) return;
+    const sources = new Set(clipboard.map((e) => e.objectId));
+    const targets = this.session.selectedObjects().flatMap((target) =>
+      (sources.size === 1 ? clipboard : clipboard.filter((e) => e.objectId === target.id))
         // An object of another kind may lack the channel (a locator has no rotation, a camera no colour).
-        if (keyingProblem(target.type, entry.channel) !== null) continue;
-        commands.push(
-          new ChannelCommand('Paste keys', target.id, entry.channel, (c, scene) => {
-            const result = pasteKeys(c, entry.keys, offset, () => scene.allocateId());
-            pasted.push(...result.ids);
-            return result.channel;
-          }),
-        );
-      }
-    }
-    if (commands.length === 0) {
-      this.message = sources.size === 1 ? 'Select the objects to paste the keys onto' : 'Select the objects the keys were copied from';
-      this.changed();
+        .filter((entry) => keyingProblem(target.type, entry.channel) === null)
+        .map((entry) => ({ entry, objectId: target.id })),
+    );
+    if (targets.length === 0) {
+      this.keys.refuse(sources.size === 1 ? 'Select the objects to paste the keys onto' : 'Select the objects the keys were copied from');
       return;
     }
-    if (this.run('Paste keys', commands)) this.select(pasted, 'replace');
+    this.keys.paste(targets);
   }
 
   /**
@@ -361,7 +328,7 @@ export class DopeSheetSession extends Notifier {
   insertTime(frames: number): void {
     const objects = this.objects().map((o) => o.id);
     if (frames === 0 || objects.length === 0) return;
-    this.run(frames < 0 ? 'Remove time' : 'Insert time', [new InsertTimeCommand(this.session.frame, frames, objects)]);
+    this.keys.run(frames < 0 ? 'Remove time' : 'Insert time', [new InsertTimeCommand(this.session.frame, frames, objects)]);
   }
 
   /** Shows every key of the objects shown, or the scene's frame range when there are none. */
@@ -375,136 +342,97 @@ export class DopeSheetSession extends Notifier {
 
   // Edits that follow the pointer, each one undo step.
 
-  /** The transform a key starts (G, S, E, Shift+D) with the pointer over `pointerFrame`; see the begin methods. */
-  beginTransform(kind: KeyTransform, pointerFrame: number, minScaleDistance: number): KeyDrag {
+  /**
+   * The transform a key starts (G, S, E, Shift+D) with the pointer at `start` (canvas pixels), in time alone; null
+   * when no key is selected or the dope sheet has no such transform (R).
+   */
+  beginTransform(kind: KeyTransformKind, start: Point): BegunKeyTransform | null {
+    if (kind === 'rotate' || !this.hasSelectedKeys()) return null;
+    const v = this.view;
+    const space = { framesPerPixel: v.framesPerPixel, valuesPerPixel: 0, pivot: { x: v.x(this.session.frame), y: start.y }, snap: this.keys.snap };
+    const offsets = (drag: TimeDrag) => ({ ...drag, update: (a: TransformAmount, fine: boolean) => drag.update(a.kind === 'offset' ? a.frames : 0, fine) });
     switch (kind) {
       case 'move':
-        return this.beginMove(pointerFrame);
-      case 'scale':
-        return this.beginScale(pointerFrame, minScaleDistance);
+        return { kind, space, drag: offsets(this.beginMove()) };
       case 'extend':
-        return this.beginExtend(pointerFrame);
+        return { kind, space, drag: offsets(this.beginExtend(v.frameAt(start.x) < this.session.frame ? 'before' : 'after')) };
       case 'duplicate':
-        return this.beginDuplicate(pointerFrame);
+        return { kind, space, drag: offsets(this.beginDuplicate()) };
+      case 'scale': {
+        const drag = this.beginScale();
+        return { kind, space, drag: { ...drag, update: (a, fine) => drag.update(a.kind === 'factor' ? a.frames : 1, fine) } };
+      }
     }
   }
 
-  /** Moves the selected keys (or `keys`) in time by the pointer's offset from `startFrame`: whole frames while snapping. */
-  beginMove(startFrame: number, keys = this.selectedKeys()): KeyDrag {
-    return this.drag((pointerFrame, fine) => {
-      const offset = this.snapOffset(pointerFrame - startFrame, fine);
+  /** Moves the selected keys (or `keys`) in time by the frames given: whole frames while snapping. */
+  beginMove(keys = this.selectedKeys()): TimeDrag {
+    return this.keys.drag((frames: number, fine: boolean) => {
+      const offset = this.snapOffset(frames, fine);
       return offset === 0 || keys.length === 0 ? null : new MoveKeysInTimeCommand({ keys }, offset);
     });
   }
 
   /**
-   * Blender's extend: moves the selected keys on the pointer's side of the current frame (those on it too), leaving
-   * the others, so that the time before or after the current frame stretches or shrinks.
+   * Blender's extend: moves the selected keys on one side of the current frame (those on it too), leaving the
+   * others, so that the time before or after the current frame stretches or shrinks.
    */
-  beginExtend(startFrame: number): KeyDrag {
+  beginExtend(side: 'before' | 'after'): TimeDrag {
     const current = this.session.frame;
-    const before = startFrame < current;
     const keys = this.selectedKeys().flatMap((s) => {
       const keyIds = new Set(
         this.channelOf(s)
-          .keys.filter((k) => s.keyIds.has(k.id) && (before ? k.frame <= current : k.frame >= current))
+          .keys.filter((k) => s.keyIds.has(k.id) && (side === 'before' ? k.frame <= current : k.frame >= current))
           .map((k) => k.id),
       );
       return keyIds.size > 0 ? [{ ...s, keyIds }] : [];
     });
-    return this.beginMove(startFrame, keys);
+    return this.beginMove(keys);
   }
 
   /**
-   * Scales the selected keys in time about the current frame, their handles with them, by the ratio of the
-   * pointer's distance from the current frame to its distance at the start (at least `minDistance` frames, so a
-   * start next to the current frame does not scale by huge steps). While snapping the keys land on whole frames.
+   * Scales the selected keys in time about the current frame by the factor given, their handles with them. While
+   * snapping the keys land on whole frames.
    */
-  beginScale(startFrame: number, minDistance: number): KeyDrag {
+  beginScale(): TimeDrag {
     const about = this.session.frame;
     const keys = this.selectedKeys();
-    const distance = startFrame - about;
-    const base = Math.abs(distance) >= minDistance ? distance : distance < 0 ? -minDistance : minDistance;
-    return this.drag((pointerFrame, fine) => {
-      const factor = (pointerFrame - about) / base;
+    return this.keys.drag((factor: number, fine: boolean) => {
       if (factor === 1 || keys.length === 0) return null;
       const scale = new ScaleKeysInTimeCommand({ keys }, factor, about);
-      if (!this.graph.snap || fine) return scale;
+      if (!this.keys.snap || fine) return scale;
       const snaps = keys.map((s) => new ChannelCommand('Snap keys', s.objectId, s.channel, (c) => snapKeys(c, s.keyIds)));
       return new CompositeCommand('Scale keys in time', [scale, ...snaps]);
     });
   }
 
   /**
-   * Copies of the selected keys that follow the pointer from `startFrame` (Blender's Shift+D); the copies become the
+   * Copies of the selected keys moved in time by the frames given (Blender's Shift+D); the copies become the
    * selection. A copy may not land on a key's frame, so until the pointer has moved a frame there are no copies.
    */
-  beginDuplicate(startFrame: number): KeyDrag {
+  beginDuplicate(): TimeDrag {
     const scene = this.session.scene;
     const copies = this.selectedKeys().map((s) => ({ ...s, copyIds: new Map([...s.keyIds].map((id) => [id, scene.allocateId()])) }));
-    const before = [...this.graph.selection];
+    const before = [...this.keys.selection];
     this.select(
       copies.flatMap((c) => [...c.copyIds.values()]),
       'replace',
     );
-    return this.drag(
-      (pointerFrame, fine) => {
-        const offset = this.snapOffset(pointerFrame - startFrame, fine);
+    return this.keys.drag(
+      (frames: number, fine: boolean) => {
+        const offset = this.snapOffset(frames, fine);
         if (offset === 0 || copies.length === 0) return null;
         const parts = copies.map((c) => new ChannelCommand('Duplicate keys', c.objectId, c.channel, (ch) => duplicateKeys(ch, c.copyIds, offset)));
         return new CompositeCommand('Duplicate keys', parts);
       },
-      () => this.select(before, 'replace'),
+      { restore: () => this.select(before, 'replace') },
     );
   }
 
   // Helpers.
 
   private snapOffset(offset: number, fine: boolean): number {
-    return this.graph.snap && !fine ? Math.round(offset) : offset;
-  }
-
-  /**
-   * A drag on the history whose updates `build` makes from the pointer (null: as at the start). Committed without a
-   * change, it is cancelled, so that a click leaves nothing to undo; `restore` undoes what the drag did beside the
-   * document (the selection of copies) when it ends that way.
-   */
-  private drag(build: (pointerFrame: number, fine: boolean) => Command | null, restore?: () => void): KeyDrag {
-    this.message = null;
-    const drag = this.session.history.beginDrag();
-    let changes = false;
-    // However it is cancelled (Escape, a click that moved nothing, or an undo in the middle of it).
-    drag.onCancel(() => {
-      restore?.();
-      this.changed();
-    });
-    const commit = () => {
-      if (!changes) {
-        drag.cancel();
-        return;
-      }
-      drag.commit();
-      this.changed();
-    };
-    return {
-      update: (pointerFrame, fine) => {
-        const command = build(pointerFrame, fine);
-        const message = this.message;
-        try {
-          drag.update(command ?? NOTHING);
-          changes = command !== null;
-          this.message = null;
-        } catch (error) {
-          // The previous update stays; the reason shows until an update goes through.
-          if (!(error instanceof ChannelError)) throw error;
-          this.message = error.message;
-        }
-        if (this.message !== message) this.changed();
-      },
-      commit,
-      cancel: () => drag.cancel(),
-      onCancel: (listener) => drag.onCancel(listener),
-    };
+    return this.keys.snap && !fine ? Math.round(offset) : offset;
   }
 
   /** The ids of the keys a row stands for whose frame passes `test`. */
@@ -521,29 +449,12 @@ export class DopeSheetSession extends Notifier {
     return object.channels[channelIndex(object.type, selection.channel)]!;
   }
 
-  /** Runs commands as one undo step; a refused edit changes nothing and sets `message`. */
-  private run(label: string, commands: Command[]): boolean {
-    this.message = null;
-    try {
-      if (commands.length === 0) return false;
-      this.session.execute(commands.length === 1 ? commands[0]! : new CompositeCommand(label, commands));
-      return true;
-    } catch (error) {
-      if (!(error instanceof ChannelError)) throw error;
-      this.message = error.message;
-      return false;
-    } finally {
-      this.changed();
-    }
-  }
-
   /** Starts again with another document: its ids mean other objects and keys. */
   private startDocument(): void {
     const scene = this.session.scene;
     this.unsubscribeScene?.();
     this.tree = null;
     this.shown = null;
-    this.clipboard = [];
     this.expansion.clear();
     this.channelColumnCache.clear();
     this.mergedColumnCache.clear();

@@ -19,6 +19,7 @@ import type { Keymap } from './keymap.js';
 import { type ChannelEdit, type KeyingPlan, type PropertyEdit, keyCommand, planEdit } from './keying.js';
 import { MotionPaths } from './MotionPaths.js';
 import { Selection } from './Selection.js';
+import { Notices } from './Notices.js';
 import { propertyChannels } from './shownProperties.js';
 import { uniqueName } from '../core/uniqueNames.js';
 
@@ -62,6 +63,8 @@ export class EditorSession {
   /** Before the parts below: they subscribe to it as they are made. */
   private readonly documentListeners = new Set<() => void>();
   readonly selection = new Selection();
+  /** Every error and refusal the editor says, for the views to show. */
+  readonly notices = new Notices();
   /** The paths of the selected objects' pivots, for the viewport to draw. */
   readonly motionPaths = new MotionPaths(this);
   private state: EditorState = { tool: 'translate', autoKey: false, orientation: 'global', playing: false, loop: true, fileName: null, viewRange: { start: 0, end: 48 }, keymap: 'maya' };

@@ -1,18 +1,18 @@
 import { Notifier } from './Notifier.js';
-import { ChannelError, DEFAULT_CYCLES, type Channel, KEY_STRIDE, KeyField, interpolationAt, keyIndexAtFrame } from '../core/Channel.js';
+import { DEFAULT_CYCLES, type Channel, KEY_STRIDE, KeyField, interpolationAt, keyIndexAtFrame } from '../core/Channel.js';
 import { ChannelCommand } from '../core/commands/ChannelCommand.js';
 import { type Command, CompositeCommand } from '../core/commands/Command.js';
 import { eulerFilter } from '../core/eulerFilter.js';
-import type { Drag } from '../core/History.js';
 import type { Keyframe } from '../core/Keyframe.js';
 import {
   deleteKeys,
+  duplicateKeys,
   flattenTangents,
   frameShiftLimits,
   insertKey,
   insertKeyOnCurve,
   moveKeys,
-  pasteKeys,
+  placeKeys,
   setCycles,
   setEasing,
   setExtrapolation,
@@ -24,9 +24,12 @@ import {
 } from '../core/keyEdits.js';
 import type { Scene } from '../core/Scene.js';
 import type { ValueRange } from '../core/Segment.js';
-import type { SceneObject } from '../core/SceneObject.js';
+import { type SceneObject, channelIndex } from '../core/SceneObject.js';
 import type { Cycles, Extrapolation, HandleType, Interpolation } from '../core/types.js';
 import type { EditorSession } from './EditorSession.js';
+import type { DragHooks, KeyDrag, KeyEditing } from './KeyEditing.js';
+import type { BegunKeyTransform, KeyTransformKind, TransformAmount } from './keyTransforms.js';
+import type { Point } from './tools/PointerTool.js';
 import { segmentRanges } from './curveDrawing.js';
 import { GraphView } from './GraphView.js';
 import { type MovingParts, movingKeys } from './MovingParts.js';
@@ -51,15 +54,11 @@ export type Hit =
   | { kind: 'key'; curve: CurveRef; key: Keyframe }
   | { kind: 'handle'; curve: CurveRef; key: Keyframe; side: 'in' | 'out' };
 
-/** A drag of keys or of a handle: updates with the pointer, then one undo step, or nothing if cancelled. */
-export interface GraphDrag {
-  /** Key drags take offsets in frames and screen values; handle drags the point in frames and screen values. */
-  update(a: number, b: number): void;
-  commit(): void;
-  cancel(): void;
-  /** Calls `listener` when the drag is cancelled, by its owner or by an undo in the middle of it. */
-  onCancel(listener: () => void): void;
-}
+/**
+ * A drag of keys or of a handle: updates with the pointer, then one undo step, or nothing if cancelled. Key drags
+ * take offsets in frames and screen values; handle drags the point in frames and screen values.
+ */
+export type GraphDrag = KeyDrag<[a: number, b: number]>;
 
 /** Keys of one curve, as a selection or the clipboard holds them. */
 interface CurveKeys {
@@ -70,12 +69,6 @@ interface CurveKeys {
 /** The selected keys of one curve, with their ids as the key edits take them. */
 interface SelectedKeys extends CurveKeys {
   readonly ids: ReadonlySet<number>;
-}
-
-interface ClipboardEntry {
-  readonly objectId: number;
-  readonly channel: number;
-  readonly keys: readonly Keyframe[];
 }
 
 /** Pixels from a key or handle within which the pointer hits it. */
@@ -94,26 +87,17 @@ export function isEulerCurve(curve: CurveRef): boolean {
 }
 
 /**
- * The state and the edits of the interpolation editor, without DOM: which curves show, which are locked, the view,
- * the selected keys (by key id, unique in a scene), the clipboard; and every edit as a command on the session's
- * history. An edit a rule refuses (two keys on one frame) changes nothing and leaves its reason in `message`.
+ * The state and the edits of the interpolation editor, without DOM: which curves show, which are locked, the view;
+ * and every edit of the shared key selection (KeyEditing) as a command on the session's history.
  */
 export class GraphSession extends Notifier {
   readonly view = new GraphView();
   private readonly hiddenCurves = new Set<string>();
   private readonly lockedCurves = new Set<string>();
-  private selected = new Set<number>();
-  /** Counts changes of the key selection: views that keep what they drew of it know when to draw it again. */
-  selectionVersion = 0;
-  /** Whole frames for keys that are dragged or moved in time, here and in the dope sheet. */
-  snap = true;
   /** Handles drawn at a third of their length, as the seed's figures show them. */
   thirds = true;
   normalised = false;
   private activeCurve: string | null = null;
-  /** Why the last edit was refused, until the next edit. */
-  message: string | null = null;
-  private clipboard: ClipboardEntry[] = [];
   /** During a drag, what of the curves it can change; the rest is not redrawn until the drag ends. */
   moving: MovingParts | null = null;
   /** Normalisation frozen during a drag, so the curve under the pointer does not rescale while it moves. */
@@ -123,17 +107,20 @@ export class GraphSession extends Notifier {
   /** How many keys the curves had when they were last framed or followed. */
   private keysFramed = 0;
 
-  constructor(readonly session: EditorSession) {
+  constructor(readonly keys: KeyEditing) {
     super();
-    session.subscribeDocument(() => this.startDocument());
+    keys.session.subscribeDocument(() => this.startDocument());
+    // The selection decides what is drawn selected, and which handles show.
+    keys.subscribe(() => this.changed());
   }
 
-  /**
-   * The selected keys, by key id: the editor's one key selection, which the dope sheet and the timeline show and
-   * change too. Change it through `select`.
-   */
+  get session(): EditorSession {
+    return this.keys.session;
+  }
+
+  /** The selected keys, by key id: the key editors' one selection. Change it through `select`. */
   get selection(): ReadonlySet<number> {
-    return this.selected;
+    return this.keys.selection;
   }
 
   /** The curves hidden from the editor, by channelName. */
@@ -174,7 +161,7 @@ export class GraphSession extends Notifier {
     this.changed();
   }
 
-  set<K extends 'snap' | 'thirds' | 'normalised'>(option: K, on: boolean): void {
+  set<K extends 'thirds' | 'normalised'>(option: K, on: boolean): void {
     this.frozenMaps = null;
     this[option] = on;
     // Normalising changes every curve's scale: show them all on the new one.
@@ -189,9 +176,6 @@ export class GraphSession extends Notifier {
 
   /** Starts again with another document: its key ids and curves are others. */
   private startDocument(): void {
-    this.selected = new Set();
-    this.selectionVersion++;
-    this.clipboard = [];
     this.activeCurve = null;
     this.hiddenCurves.clear();
     this.lockedCurves.clear();
@@ -227,13 +211,15 @@ export class GraphSession extends Notifier {
   // Selection.
 
   select(ids: Iterable<number>, mode: 'replace' | 'add' | 'remove' | 'toggle'): void {
-    if (mode === 'replace') this.selected = new Set(ids);
-    else for (const id of ids) {
-      if (mode === 'add' || (mode === 'toggle' && !this.selected.has(id))) this.selected.add(id);
-      else this.selected.delete(id);
-    }
-    this.selectionVersion++;
-    this.changed();
+    this.keys.select(ids, mode);
+  }
+
+  /** Every key of the curves shown and not locked (A, or Ctrl+A). */
+  selectAll(): void {
+    this.select(
+      this.curves().flatMap((c) => (c.locked ? [] : channelOf(c).keys.map((k) => k.id))),
+      'replace',
+    );
   }
 
   /**
@@ -421,7 +407,7 @@ export class GraphSession extends Notifier {
   /** Extrapolation of the curves with selected keys, or of every curve shown when no key is selected. */
   setExtrapolation(extrapolation: Extrapolation): void {
     const curves = this.targetCurves();
-    this.run('Set extrapolation', curves.map((curve) => this.channelCommand('Set extrapolation', curve, (c) => setExtrapolation(c, extrapolation))));
+    this.keys.run('Set extrapolation', curves.map((curve) => this.channelCommand('Set extrapolation', curve, (c) => setExtrapolation(c, extrapolation))));
   }
 
   /**
@@ -432,12 +418,12 @@ export class GraphSession extends Notifier {
     const curves = this.targetCurves();
     const allCycle = curves.length > 0 && curves.every((curve) => channelOf(curve).cycles !== null);
     const cycles = allCycle ? null : DEFAULT_CYCLES;
-    this.run(allCycle ? 'Clear cycles' : 'Make cyclic', curves.map((curve) => this.channelCommand('Cycles', curve, (c) => setCycles(c, cycles))));
+    this.keys.run(allCycle ? 'Clear cycles' : 'Make cyclic', curves.map((curve) => this.channelCommand('Cycles', curve, (c) => setCycles(c, cycles))));
   }
 
   /** Sets fields of the cycles of the curves with selected keys (or every curve shown), adding cycles where none are. */
   setCycleFields(fields: Partial<Cycles>): void {
-    this.run(
+    this.keys.run(
       'Set cycles',
       this.targetCurves().map((curve) => this.channelCommand('Set cycles', curve, (c) => setCycles(c, { ...(c.cycles ?? DEFAULT_CYCLES), ...fields }))),
     );
@@ -446,46 +432,30 @@ export class GraphSession extends Notifier {
   /** Unwraps 360° jumps in the rotation curves with selected keys, or in every rotation curve shown. */
   eulerFilter(): void {
     const curves = this.targetCurves().filter(isEulerCurve);
-    this.run('Euler filter', curves.map((curve) => this.channelCommand('Euler filter', curve, (c) => eulerFilter(c))));
+    this.keys.run('Euler filter', curves.map((curve) => this.channelCommand('Euler filter', curve, (c) => eulerFilter(c))));
   }
 
+  /** Copies the selected keys onto the key editors' one clipboard. */
   copy(): void {
-    const selected = this.selectedKeys();
-    if (selected.length === 0) return;
-    this.clipboard = selected.map(({ curve, keys }) => ({ objectId: curve.object.id, channel: curve.channel, keys }));
-    this.changed();
+    this.keys.copy(
+      this.selectedKeys().map(({ curve, keys }) => ({ objectId: curve.object.id, channel: curve.object.slots[curve.channel]!.type, keys })),
+    );
   }
 
   get canPaste(): boolean {
-    return this.clipboard.length > 0;
+    return this.keys.canPaste;
   }
 
   /**
    * Pastes the copied keys onto the channels they came from, the earliest at the current frame (keys on the pasted
-   * frames are replaced); the pasted keys become the selection.
+   * frames are replaced); the pasted keys become the selection. A locked curve takes no edit, pasted keys included.
    */
   paste(): void {
-    const present = this.clipboard.filter((e) => this.session.scene.object(e.objectId));
-    // A locked curve takes no edit, pasted keys included.
-    const entries = present.filter((e) => !this.lockedCurves.has(channelName(e.objectId, e.channel)));
-    if (entries.length < present.length) {
-      this.message = entries.length === 0 ? 'The curves to paste onto are locked.' : 'Keys were not pasted onto the locked curves.';
-      this.changed();
-    }
-    if (entries.length === 0) return;
-    // Keys are sorted in each entry: the first is its earliest.
-    const first = entries.reduce((earliest, e) => Math.min(earliest, e.keys[0]!.frame), Infinity);
-    const offset = this.session.frame - first;
-    const pasted: number[] = [];
-    const commands = entries.map(
-      (e) =>
-        new ChannelCommand('Paste keys', e.objectId, e.channel, (c, scene) => {
-          const result = pasteKeys(c, e.keys, offset, () => scene.allocateId());
-          pasted.push(...result.ids);
-          return result.channel;
-        }),
-    );
-    if (this.run('Paste keys', commands, entries.length < present.length)) this.select(pasted, 'replace');
+    const scene = this.session.scene;
+    const present = this.keys.clipboard.filter((e) => scene.object(e.objectId) !== undefined);
+    const open = present.filter((e) => !this.lockedCurves.has(channelName(e.objectId, channelIndex(scene.requireObject(e.objectId).type, e.channel))));
+    this.keys.paste(open.map((entry) => ({ entry, objectId: entry.objectId })));
+    if (open.length < present.length) this.keys.refuse(open.length === 0 ? 'The curves to paste onto are locked.' : 'Keys were not pasted onto the locked curves.');
   }
 
   // Inserting keys.
@@ -495,10 +465,10 @@ export class GraphSession extends Notifier {
     const curves = this.curves();
     const near = this.curveNear(x, y, 6, curves);
     const rawFrame = this.view.frameAt(x);
-    const frame = this.snap ? Math.round(rawFrame) : Math.round(rawFrame * 1000) / 1000;
+    const frame = this.keys.snap ? Math.round(rawFrame) : Math.round(rawFrame * 1000) / 1000;
     if (near) {
       const valueAt = (f: number) => this.session.evaluator.evaluateChannel(near.object.id, near.channel, f);
-      if (this.run('Insert key', [this.channelCommand('Insert key', near, (c, scene) => insertKeyOnCurve(c, scene.allocateId(), frame, valueAt))])) {
+      if (this.keys.run('Insert key', [this.channelCommand('Insert key', near, (c, scene) => insertKeyOnCurve(c, scene.allocateId(), frame, valueAt))])) {
         this.selectKeyAt(near.object.id, near.channel, frame);
       }
       return;
@@ -511,7 +481,7 @@ export class GraphSession extends Notifier {
     const curve = curves.find((c) => c.name === name);
     const value = this.view.valueAt(y);
     const real = curve ? value / curve.scale + curve.offset : value;
-    if (this.run('Insert key', [new ChannelCommand('Insert key', objectId, channel, (c, scene) => insertKey(c, scene.allocateId(), frame, real))])) {
+    if (this.keys.run('Insert key', [new ChannelCommand('Insert key', objectId, channel, (c, scene) => insertKey(c, scene.allocateId(), frame, real))])) {
       this.selectKeyAt(objectId, channel, frame);
     }
   }
@@ -530,73 +500,145 @@ export class GraphSession extends Notifier {
    * of their unselected neighbours; with snapping the grabbed key lands on whole frames.
    */
   beginKeyDrag(grabbed: Keyframe): GraphDrag {
+    const drag = this.offsetDrag(this.selectedKeys(), grabbed.frame);
+    return { ...drag, update: (dFrame, dValue) => drag.update(dFrame, dValue, false) };
+  }
+
+  /**
+   * The transform a key starts (G, S, R, E, Shift+D) with the pointer at `start` (canvas pixels); null when no key is
+   * selected. G moves the selected keys in time and value; S scales them in time about the current frame and in
+   * value about their middle; R turns them on screen about their middle; E moves in time those on the pointer's side
+   * of the current frame; Shift+D moves copies of them.
+   */
+  beginTransform(kind: KeyTransformKind, start: Point): BegunKeyTransform | null {
     const selected = this.selectedKeys();
-    this.frozenMaps = new Map(selected.map(({ curve }) => [curve.name, { scale: curve.scale, offset: curve.offset }]));
-    this.moving = new Map(selected.map(({ curve, ids }) => [curve.name, movingKeys(channelOf(curve), ids)]));
-    let min = -Infinity;
-    let max = Infinity;
-    for (const { curve, ids } of selected) {
-      const limits = frameShiftLimits(channelOf(curve), ids);
-      min = Math.max(min, limits.min);
-      max = Math.min(max, limits.max);
+    if (selected.length === 0) return null;
+    const v = this.view;
+    const middle = selectionMiddle(selected);
+    const pivot = { x: v.x(kind === 'scale' ? this.session.frame : middle.frame), y: v.y(middle.value) };
+    const space = { framesPerPixel: v.scale.frames, valuesPerPixel: v.scale.values, pivot, snap: this.keys.snap };
+    const offsets = (drag: KeyDrag<[dFrame: number, dValue: number, fine: boolean]>) => ({
+      ...drag,
+      update: (a: TransformAmount, fine: boolean) => (a.kind === 'offset' ? drag.update(a.frames, a.values, fine) : undefined),
+    });
+    switch (kind) {
+      case 'move':
+        return { kind, space, drag: offsets(this.offsetDrag(selected, null)) };
+      case 'extend': {
+        const before = v.frameAt(start.x) < this.session.frame;
+        const current = this.session.frame;
+        const side = selected.flatMap((s) => {
+          const keys = s.keys.filter((k) => (before ? k.frame <= current : k.frame >= current));
+          return keys.length > 0 ? [{ curve: s.curve, keys, ids: new Set(keys.map((k) => k.id)) }] : [];
+        });
+        const drag = this.offsetDrag(side, null);
+        return { kind, space, drag: { ...drag, update: (a, fine) => (a.kind === 'offset' ? drag.update(a.frames, 0, fine) : undefined) } };
+      }
+      case 'duplicate':
+        return { kind, space, drag: offsets(this.duplicateDrag(selected)) };
+      case 'scale':
+      case 'rotate':
+        return { kind, space, drag: this.placementDrag(selected, kind, middle) };
     }
-    const drag = this.beginDrag();
-    return {
-      update: (dFrame, dValue) => {
-        const shift = limitShift(dFrame, min, max, this.snap ? grabbed.frame : null);
-        const parts = selected.map(({ curve, ids }) => this.channelCommand('Move keys', curve, (c) => moveKeys(c, ids, shift, dValue / curve.scale)));
-        this.updateDrag(drag, new CompositeCommand('Move keys', parts));
+  }
+
+  /** Moves keys by offsets in frames and screen values, short of their unselected neighbours; snapped as `snapFrom` says. */
+  private offsetDrag(selected: readonly SelectedKeys[], snapFrom: number | null): KeyDrag<[dFrame: number, dValue: number, fine: boolean]> {
+    const limits = shiftLimits(selected);
+    return this.beginDrag(selected, true, (dFrame: number, dValue: number, fine: boolean) => {
+      const shift = limitShift(dFrame, limits.min, limits.max, this.keys.snap && !fine ? (snapFrom ?? 0) : null);
+      if (shift === 0 && dValue === 0) return null;
+      const parts = selected.map(({ curve, ids }) => this.channelCommand('Move keys', curve, (c) => moveKeys(c, ids, shift, dValue / curve.scale)));
+      return new CompositeCommand('Move keys', parts);
+    });
+  }
+
+  /** Copies of the keys, moved by offsets in frames and screen values; the copies are the selection while they move. */
+  private duplicateDrag(selected: readonly SelectedKeys[]): KeyDrag<[dFrame: number, dValue: number, fine: boolean]> {
+    const scene = this.session.scene;
+    const copies = selected.map((s) => ({ ...s, copyIds: new Map([...s.ids].map((id) => [id, scene.allocateId()])) }));
+    const before = [...this.selection];
+    this.select(
+      copies.flatMap((c) => [...c.copyIds.values()]),
+      'replace',
+    );
+    return this.beginDrag(
+      selected,
+      false,
+      (dFrame: number, dValue: number, fine: boolean) => {
+        const shift = this.keys.snap && !fine ? Math.round(dFrame) : dFrame;
+        if (shift === 0 && dValue === 0) return null;
+        const parts = copies.map((c) =>
+          this.channelCommand('Duplicate keys', c.curve, (ch) => duplicateKeys(ch, c.copyIds, shift, dValue / c.curve.scale)),
+        );
+        return new CompositeCommand('Duplicate keys', parts);
       },
-      commit: () => this.commitDrag(drag),
-      cancel: () => drag.cancel(),
-      onCancel: (listener) => drag.onCancel(listener),
-    };
+      { restore: () => this.select(before, 'replace') },
+    );
+  }
+
+  /**
+   * Scales (about the current frame in time, the keys' middle in value) or turns (on screen, about their middle) the
+   * keys. A turn is made in pixels, so that it looks a turn however the view stretches frames against values.
+   */
+  private placementDrag(selected: readonly SelectedKeys[], kind: 'scale' | 'rotate', middle: { frame: number; value: number }): BegunKeyTransform['drag'] {
+    const about = this.session.frame;
+    const { frames: fpp, values: vpp } = this.view.scale;
+    return this.beginDrag(selected, false, (a: TransformAmount, fine: boolean) => {
+      let map: { ff: number; fv: number; vf: number; vv: number; frame: number };
+      if (kind === 'scale' && a.kind === 'factor') {
+        if (a.frames === 1 && a.values === 1) return null;
+        map = { ff: a.frames, fv: 0, vf: 0, vv: a.values, frame: about };
+      } else if (kind === 'rotate' && a.kind === 'angle') {
+        if (a.radians === 0) return null;
+        const [cos, sin] = [Math.cos(a.radians), Math.sin(a.radians)];
+        map = { ff: cos, fv: -sin * (fpp / vpp), vf: sin * (vpp / fpp), vv: cos, frame: middle.frame };
+      } else return null;
+      const snap = kind === 'scale' && this.keys.snap && !fine;
+      const parts = selected.map(({ curve, ids }) =>
+        this.channelCommand(kind === 'scale' ? 'Scale keys' : 'Rotate keys', curve, (c) => {
+          // The screen's map said in the curve's own values: a curve drawn normalised is scaled by curve.scale.
+          const placement = { ...map, fv: map.fv * curve.scale, vf: map.vf / curve.scale, value: middle.value / curve.scale + curve.offset };
+          const placed = placeKeys(c, ids, placement);
+          return snap ? snapKeys(placed, ids) : placed;
+        }),
+      );
+      return new CompositeCommand(kind === 'scale' ? 'Scale keys' : 'Rotate keys', parts);
+    });
   }
 
   /** Dragging one handle to a point given in frames and screen values. */
   beginHandleDrag(hit: Extract<Hit, { kind: 'handle' }>): GraphDrag {
     const { curve, key, side } = hit;
-    this.frozenMaps = new Map([[curve.name, { scale: curve.scale, offset: curve.offset }]]);
-    this.moving = new Map([[curve.name, movingKeys(channelOf(curve), new Set([key.id]))]]);
     const length = this.thirds ? 3 : 1;
-    const drag = this.beginDrag();
-    return {
-      update: (frame, value) => {
-        const tangent = { x: (frame - key.frame) * length, y: (value / curve.scale + curve.offset - key.value) * length };
-        this.updateDrag(drag, this.channelCommand('Drag tangent', curve, (c) => setTangent(c, key.id, side, tangent)));
+    return this.beginDrag([{ curve, keys: [key], ids: new Set([key.id]) }], true, (frame: number, value: number) => {
+      const tangent = { x: (frame - key.frame) * length, y: (value / curve.scale + curve.offset - key.value) * length };
+      return this.channelCommand('Drag tangent', curve, (c) => setTangent(c, key.id, side, tangent));
+    });
+  }
+
+  /**
+   * A drag of the keys `selected`: their curves keep the normalisation they had (so the curve under the pointer does
+   * not rescale while it moves). With `inPlace` (the keys keep their order, none is added), only what they can change
+   * is drawn again at each update.
+   */
+  private beginDrag<Args extends unknown[]>(
+    selected: readonly SelectedKeys[],
+    inPlace: boolean,
+    build: (...args: Args) => Command | null,
+    hooks: DragHooks = {},
+  ): KeyDrag<Args> {
+    this.frozenMaps = new Map(selected.map(({ curve }) => [curve.name, { scale: curve.scale, offset: curve.offset }]));
+    this.moving = inPlace ? new Map(selected.map(({ curve, ids }) => [curve.name, movingKeys(channelOf(curve), ids)])) : null;
+    return this.keys.drag(build, {
+      ...hooks,
+      ended: () => {
+        this.frozenMaps = null;
+        this.moving = null;
+        hooks.ended?.();
+        this.changed();
       },
-      commit: () => this.commitDrag(drag),
-      cancel: () => drag.cancel(),
-      onCancel: (listener) => drag.onCancel(listener),
-    };
-  }
-
-  private updateDrag(drag: Drag, command: Command): void {
-    try {
-      drag.update(command);
-    } catch (error) {
-      // The previous position stays; the reason shows until the next edit.
-      if (!(error instanceof ChannelError)) throw error;
-      this.message = error.message;
-    }
-  }
-
-  /** A drag on the history; however it is cancelled (Escape, or an undo in the middle of it), the drag state goes. */
-  private beginDrag(): Drag {
-    const drag = this.session.history.beginDrag();
-    drag.onCancel(() => this.dragEnded());
-    return drag;
-  }
-
-  private commitDrag(drag: Drag): void {
-    drag.commit();
-    this.dragEnded();
-  }
-
-  private dragEnded(): void {
-    this.frozenMaps = null;
-    this.moving = null;
-    this.changed();
+    });
   }
 
   // Helpers.
@@ -610,27 +652,11 @@ export class GraphSession extends Notifier {
 
   private editSelected(label: string, edit: (channel: Channel, ids: ReadonlySet<number>) => Channel): void {
     const commands = this.selectedKeys().map(({ curve, ids }) => this.channelCommand(label, curve, (c) => edit(c, ids)));
-    this.run(label, commands);
+    this.keys.run(label, commands);
   }
 
   private channelCommand(label: string, curve: CurveRef, edit: (channel: Channel, scene: Scene) => Channel): ChannelCommand {
     return new ChannelCommand(label, curve.object.id, curve.channel, edit);
-  }
-
-  /** Runs commands as one undo step; a refused edit changes nothing and sets `message`. */
-  private run(label: string, commands: Command[], keepMessage = false): boolean {
-    if (commands.length === 0) return false;
-    if (!keepMessage) this.message = null;
-    try {
-      this.session.execute(commands.length === 1 ? commands[0]! : new CompositeCommand(label, commands));
-      return true;
-    } catch (error) {
-      if (!(error instanceof ChannelError)) throw error;
-      this.message = error.message;
-      return false;
-    } finally {
-      this.changed();
-    }
   }
 }
 
@@ -691,4 +717,28 @@ export function limitShift(shift: number, min: number, max: number, snapFrom: nu
   if (d >= max) d = Math.ceil(snapFrom + max) - 1 - snapFrom;
   if (d <= min) d = Math.floor(snapFrom + min) + 1 - snapFrom;
   return d > min && d < max ? d : 0;
+}
+
+/** How far the keys may move in time together: the tightest of each curve's limits. */
+function shiftLimits(selected: readonly SelectedKeys[]): { min: number; max: number } {
+  let min = -Infinity;
+  let max = Infinity;
+  for (const { curve, ids } of selected) {
+    const limits = frameShiftLimits(channelOf(curve), ids);
+    min = Math.max(min, limits.min);
+    max = Math.min(max, limits.max);
+  }
+  return { min, max };
+}
+
+/** The middle of the box around the keys, in frames and values as drawn. */
+function selectionMiddle(selected: readonly SelectedKeys[]): { frame: number; value: number } {
+  let [f0, f1, v0, v1] = [Infinity, -Infinity, Infinity, -Infinity];
+  for (const { curve, keys } of selected) {
+    for (const key of keys) {
+      const value = screenValue(curve, key.value);
+      [f0, f1, v0, v1] = [Math.min(f0, key.frame), Math.max(f1, key.frame), Math.min(v0, value), Math.max(v1, value)];
+    }
+  }
+  return { frame: (f0 + f1) / 2, value: (v0 + v1) / 2 };
 }

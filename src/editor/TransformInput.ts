@@ -15,6 +15,9 @@ export class TransformInput {
   private digits = '';
   private negative = false;
 
+  /** `axes`: the constraints the transform has (a key editor's are X for time and Y for value; the dope sheet's none). */
+  constructor(private readonly axes: readonly Axis[] = ['X', 'Y', 'Z']) {}
+
   get axis(): Axis | null {
     return this.constraint;
   }
@@ -43,8 +46,8 @@ export class TransformInput {
   key(stroke: KeyStroke): boolean {
     if (stroke.ctrlKey || stroke.metaKey || stroke.altKey) return false;
     const key = stroke.key;
-    const axis = key.toUpperCase();
-    if (axis === 'X' || axis === 'Y' || axis === 'Z') {
+    const axis = key.toUpperCase() as Axis;
+    if (this.axes.some((a) => a === axis)) {
       this.constraint = this.constraint === axis ? null : axis;
       return true;
     }

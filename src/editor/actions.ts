@@ -9,10 +9,12 @@ import { sceneCameras } from '../core/RenderSettings.js';
 import { rotationProperty } from '../core/rotationModes.js';
 import type { SceneObject } from '../core/SceneObject.js';
 import { EASINGS, type Easing, type Extrapolation, type HandleType, type Interpolation, type Vec3 } from '../core/types.js';
-import type { DopeSheetSession, KeyTransform } from './DopeSheetSession.js';
+import type { DopeSheetSession } from './DopeSheetSession.js';
 import { type GraphSession, isEulerCurve } from './GraphSession.js';
 import type { EditorSession, Tool } from './EditorSession.js';
 import type { Keymap } from './keymap.js';
+import { sentence } from './Notices.js';
+import type { KeyTransformKind } from './keyTransforms.js';
 import type { Playback } from './Playback.js';
 import { propertyChannels } from './shownProperties.js';
 import type { TransformKind } from './TransformInput.js';
@@ -67,12 +69,10 @@ export interface AppContext {
   dopeSheetOpen: boolean;
   toggleDopeSheet(): void;
   dopeSheet: DopeSheetSession;
-  /** Starts an edit of the dope sheet's selected keys that follows the pointer until a click (G, S, E, Shift+D). */
-  transformKeys(kind: KeyTransform): void;
+  /** Starts an edit of a key editor's selected keys that follows the pointer until a click (G, S, R, E, Shift+D). */
+  transformKeys(editor: KeyEditorArea, kind: KeyTransformKind): void;
   /** A menu of some actions at the pointer (or at `at`, client pixels), as Blender's T and V menus are. */
   showPopup(title: string, actionIds: readonly string[], at?: { x: number; y: number }): void;
-  /** Says why something the user asked for was refused (a loop of parents), in a dialog. */
-  showError(title: string, message: string): void;
   /** Asks for a number, with `initial` filled in; null when the question is dismissed. */
   askNumber(title: string, question: string, initial: number): Promise<number | null>;
   /** Starts a move, rotation or scale of the selected objects that follows the pointer (Blender's G, R, S). */
@@ -86,8 +86,19 @@ export interface AppContext {
   toggleMaximised(): void;
 }
 
-/** The editors of the dock whose shortcuts win while the pointer or the focus is in them. */
-export type EditorScope = 'graph' | 'dopesheet';
+/**
+ * The areas of the window, each with its keys, as Blender's editors have theirs: the scene (the viewport, the
+ * outliner and the object panel, the timeline), where the letters edit objects, and the two key editors of the
+ * dock, where the same letters edit keys. The area under the pointer (or holding the focus) owns the keys.
+ */
+export type Area = 'scene' | 'graph' | 'dopesheet';
+
+/** The key editors' areas. */
+export type KeyEditorArea = Exclude<Area, 'scene'>;
+
+export const AREAS: readonly Area[] = ['scene', 'graph', 'dopesheet'];
+const EVERYWHERE = AREAS;
+const SCENE: readonly Area[] = ['scene'];
 
 /**
  * One user action: its name, menu, shortcuts and what it does. Menus, the tool bar, the keyboard and the help overlay
@@ -98,10 +109,10 @@ export interface Action {
   label: string;
   menu: (typeof MENUS)[number];
   /**
-   * The shortcuts work while the pointer or the focus is in this editor, and win there; its menu lists the action
-   * while the editor is the one in the dock.
+   * Where the shortcuts answer; by default where the menu's actions do (MENU_AREAS). An action of one key editor
+   * alone is listed in the menus while that editor is the one in the dock.
    */
-  scope?: EditorScope;
+  areas?: readonly Area[];
   /** "Ctrl+Shift+Z", "Shift+D", "Space", "?"; Ctrl also matches Cmd. The first is the one shown. */
   shortcuts?: string[];
   /** The shortcuts of a keymap where they differ from `shortcuts` (an empty list: none there). */
@@ -120,6 +131,33 @@ export interface Action {
 
 export const MENUS = ['File', 'Edit', 'Create', 'View', 'Keys', 'Channel', 'Playback', 'Render', 'Help'] as const;
 
+/**
+ * Where a menu's actions answer unless they say otherwise: files, playback, rendering and help everywhere; editing,
+ * creating and viewing the scene in the scene's areas. The key editors' menus name their editor on each action.
+ */
+const MENU_AREAS: Readonly<Record<(typeof MENUS)[number], readonly Area[]>> = {
+  File: EVERYWHERE,
+  Edit: SCENE,
+  Create: SCENE,
+  View: SCENE,
+  Keys: SCENE,
+  Channel: SCENE,
+  Playback: EVERYWHERE,
+  Render: EVERYWHERE,
+  Help: EVERYWHERE,
+};
+
+/** The areas where an action's shortcuts answer. */
+export function areasOf(action: Action): readonly Area[] {
+  return action.areas ?? MENU_AREAS[action.menu];
+}
+
+/** The key editor an action belongs to alone, or null for the scene's and everywhere's: the help lists them apart. */
+export function keyEditorOf(action: Action): KeyEditorArea | null {
+  const areas = areasOf(action);
+  return areas.length === 1 && areas[0] !== 'scene' ? areas[0]! : null;
+}
+
 const hasSelection = (app: AppContext) => app.session.selection.all.length > 0;
 const graphOpen = (app: AppContext) => app.graphEditorOpen;
 const hasSelectedKeys = (app: AppContext) => app.graphEditorOpen && app.graph.selectedKeys().length > 0;
@@ -129,7 +167,7 @@ const hasDopeSheetKeys = (app: AppContext) => app.dopeSheetOpen && app.dopeSheet
 
 /** A Keys menu action of the dope sheet: enabled while it is open (and, by default, has selected keys). */
 function dopeSheet(id: string, label: string, run: (dopeSheet: DopeSheetSession, app: AppContext) => void, extra: Partial<Action> = {}): Action {
-  return { id: `dopesheet-${id}`, label, menu: 'Keys', scope: 'dopesheet', enabled: hasDopeSheetKeys, run: (app) => run(app.dopeSheet, app), ...extra };
+  return { id: `dopesheet-${id}`, label, menu: 'Keys', areas: ['dopesheet'], enabled: hasDopeSheetKeys, run: (app) => run(app.dopeSheet, app), ...extra };
 }
 
 /** Asks how many frames to insert at the current frame, and inserts them. */
@@ -140,7 +178,7 @@ async function insertTime(app: AppContext): Promise<void> {
 
 /** A Keys menu action: works on the graph editor, enabled while it is open (and, by default, has selected keys). */
 function keys(id: string, label: string, run: (graph: GraphSession, app: AppContext) => void, extra: Partial<Action> = {}): Action {
-  return { id: `keys-${id}`, label, menu: 'Keys', scope: 'graph', enabled: hasSelectedKeys, run: (app) => run(app.graph, app), ...extra };
+  return { id: `keys-${id}`, label, menu: 'Keys', areas: ['graph'], enabled: hasSelectedKeys, run: (app) => run(app.graph, app), ...extra };
 }
 
 const titleCase = (name: string) => name[0] + name.slice(1).toLowerCase().replace(/_(\w)/g, (_, c: string) => ` ${c}`);
@@ -278,13 +316,13 @@ function duplicate(app: AppContext): boolean {
   return done;
 }
 
-/** Runs an edit; a refusal (a loop of parents, no ids left) is said in a dialog and changes nothing. */
+/** Runs an edit; a refusal (a loop of parents, no ids left) is said on the notices and changes nothing. */
 export function tryEdit(app: AppContext, title: string, edit: () => void): void {
   try {
     edit();
   } catch (error) {
     if (!(error instanceof SceneError)) throw error;
-    app.showError(title, `${error.message[0]!.toUpperCase()}${error.message.slice(1)}.`);
+    app.session.notices.sayError(title, sentence(error.message));
   }
 }
 
@@ -371,6 +409,7 @@ export const ACTIONS: Action[] = [
 
   {
     id: 'undo',
+    areas: EVERYWHERE,
     label: 'Undo',
     menu: 'Edit',
     shortcuts: ['Ctrl+Z'],
@@ -379,6 +418,7 @@ export const ACTIONS: Action[] = [
   },
   {
     id: 'redo',
+    areas: EVERYWHERE,
     label: 'Redo',
     menu: 'Edit',
     shortcuts: ['Ctrl+Shift+Z', 'Ctrl+Y'],
@@ -506,6 +546,7 @@ export const ACTIONS: Action[] = [
   },
   {
     id: 'auto-key',
+    areas: EVERYWHERE,
     label: 'Auto Key',
     menu: 'Edit',
     shortcuts: ['Shift+K'],
@@ -550,7 +591,7 @@ export const ACTIONS: Action[] = [
   selectRelated('select-parent', 'Select Parent', ({ session }) =>
     session.selectedObjects().flatMap((o) => (o.parent === null ? [] : [o.parent])),
   ),
-  { id: 'preferences', separator: true, label: 'Preferences…', menu: 'Edit', run: (app) => app.showPreferences() },
+  { id: 'preferences', separator: true, label: 'Preferences…', menu: 'Edit', areas: EVERYWHERE, run: (app) => app.showPreferences() },
 
   ...CREATABLE_TYPES.map((type, i) => create(type, i)),
   {
@@ -564,6 +605,7 @@ export const ACTIONS: Action[] = [
 
   {
     id: 'graph-editor',
+    areas: EVERYWHERE,
     label: 'Graph Editor',
     menu: 'View',
     shortcuts: ['G'],
@@ -574,6 +616,7 @@ export const ACTIONS: Action[] = [
   },
   {
     id: 'dope-sheet',
+    areas: EVERYWHERE,
     label: 'Dope Sheet',
     menu: 'View',
     shortcuts: ['Shift+G'],
@@ -643,6 +686,7 @@ export const ACTIONS: Action[] = [
   },
   {
     id: 'maximise',
+    areas: EVERYWHERE,
     separator: true,
     label: 'Maximise Area Under the Pointer',
     menu: 'View',
@@ -651,17 +695,19 @@ export const ACTIONS: Action[] = [
     checked: (app) => app.maximised,
   },
 
-  keys('frame-all', 'Frame All Curves', (g) => g.frameAll(), { shortcuts: ['Home', 'A'], enabled: graphOpen }),
+  keys('frame-all', 'Frame All Curves', (g) => g.frameAll(), { shortcuts: ['Home', 'A'], keymaps: { blender: ['Home'] }, enabled: graphOpen }),
   keys('frame-selected', 'Frame Selected Keys', (g) => g.frameSelected(), { shortcuts: ['F'], enabled: graphOpen }),
   keys('normalise', 'Normalised View', (g) => g.set('normalised', !g.normalised), {
     shortcuts: ['N'],
     enabled: graphOpen,
     checked: (app) => app.graph.normalised,
   }),
-  keys('select-all', 'Select All Keys', (g) => g.select(g.curves().flatMap((c) => c.object.channels[c.channel]!.keys.map((k) => k.id)), 'replace'), {
-    shortcuts: ['Ctrl+A'],
-    enabled: graphOpen,
-  }),
+  keys('select-all', 'Select All Keys', (g) => g.selectAll(), { shortcuts: ['Ctrl+A'], keymaps: { blender: ['A', 'Ctrl+A'] }, enabled: graphOpen }),
+  keys('move', 'Move Keys', (_, app) => app.transformKeys('graph', 'move'), { shortcuts: ['G'], separator: true }),
+  keys('scale', 'Scale Keys', (_, app) => app.transformKeys('graph', 'scale'), { shortcuts: ['S'] }),
+  keys('rotate', 'Rotate Keys', (_, app) => app.transformKeys('graph', 'rotate'), { shortcuts: ['R'] }),
+  keys('extend', 'Extend (Keys on the Pointer’s Side)', (_, app) => app.transformKeys('graph', 'extend'), { shortcuts: ['E'] }),
+  keys('duplicate', 'Duplicate Keys', (_, app) => app.transformKeys('graph', 'duplicate'), { shortcuts: ['Shift+D'] }),
   keys('delete', 'Delete Keys', (g) => g.deleteSelected(), { shortcuts: ['Delete', 'Backspace', 'X'], separator: true }),
   keys('copy', 'Copy Keys', (g) => g.copy(), { shortcuts: ['Ctrl+C'] }),
   keys('paste', 'Paste Keys at Current Frame', (g) => g.paste(), { shortcuts: ['Ctrl+V'], enabled: (app) => app.graphEditorOpen && app.graph.canPaste }),
@@ -686,21 +732,21 @@ export const ACTIONS: Action[] = [
     id: 'channel-cycles',
     label: 'Cycles (Make Cyclic)',
     menu: 'Channel',
-    scope: 'graph',
+    areas: ['graph'],
     shortcuts: ['Shift+C'],
     run: ({ graph }) => graph.toggleCycles(),
     enabled: (app) => app.graphEditorOpen && app.graph.curves().length > 0,
     checked: (app) => app.graphEditorOpen && app.graph.curves().length > 0 && app.graph.curves().every((c) => c.object.channels[c.channel]!.cycles !== null),
   },
 
-  dopeSheet('select-all', 'Select All Keys', (d) => d.selectAll(), { shortcuts: ['Ctrl+A'], enabled: dopeSheetOpen }),
+  dopeSheet('select-all', 'Select All Keys', (d) => d.selectAll(), { shortcuts: ['Ctrl+A'], keymaps: { blender: ['A', 'Ctrl+A'] }, enabled: dopeSheetOpen }),
   dopeSheet('select-before', 'Select Keys Before the Current Frame', (d) => d.selectSide('before'), { shortcuts: ['['], enabled: dopeSheetOpen }),
   dopeSheet('select-after', 'Select Keys After the Current Frame', (d) => d.selectSide('after'), { shortcuts: [']'], enabled: dopeSheetOpen }),
-  dopeSheet('frame-all', 'Frame All Keys', (d) => d.frameAll(), { shortcuts: ['Home'], enabled: dopeSheetOpen }),
-  dopeSheet('move', 'Move Keys', (_, app) => app.transformKeys('move'), { shortcuts: ['G'], separator: true }),
-  dopeSheet('scale', 'Scale Keys in Time', (_, app) => app.transformKeys('scale'), { shortcuts: ['S'] }),
-  dopeSheet('extend', 'Extend (Keys on the Pointer’s Side)', (_, app) => app.transformKeys('extend'), { shortcuts: ['E'] }),
-  dopeSheet('duplicate', 'Duplicate Keys', (_, app) => app.transformKeys('duplicate'), { shortcuts: ['Shift+D'] }),
+  dopeSheet('frame-all', 'Frame All Keys', (d) => d.frameAll(), { shortcuts: ['Home', 'A'], keymaps: { blender: ['Home'] }, enabled: dopeSheetOpen }),
+  dopeSheet('move', 'Move Keys', (_, app) => app.transformKeys('dopesheet', 'move'), { shortcuts: ['G'], separator: true }),
+  dopeSheet('scale', 'Scale Keys in Time', (_, app) => app.transformKeys('dopesheet', 'scale'), { shortcuts: ['S'] }),
+  dopeSheet('extend', 'Extend (Keys on the Pointer’s Side)', (_, app) => app.transformKeys('dopesheet', 'extend'), { shortcuts: ['E'] }),
+  dopeSheet('duplicate', 'Duplicate Keys', (_, app) => app.transformKeys('dopesheet', 'duplicate'), { shortcuts: ['Shift+D'] }),
   dopeSheet('delete', 'Delete Keys', (d) => d.deleteSelected(), { shortcuts: ['X', 'Delete', 'Backspace'] }),
   dopeSheet('copy', 'Copy Keys', (d) => d.copy(), { shortcuts: ['Ctrl+C'], separator: true }),
   dopeSheet('paste', 'Paste Keys onto Selected Objects', (d) => d.paste(), {
@@ -708,8 +754,8 @@ export const ACTIONS: Action[] = [
     enabled: (app) => app.dopeSheetOpen && app.dopeSheet.canPaste,
   }),
   dopeSheet('insert-time', 'Insert Time…', (_, app) => void insertTime(app), { enabled: dopeSheetOpen, separator: true }),
-  { id: 'dopesheet-expand-all', label: 'Expand All Channels', menu: 'Channel', scope: 'dopesheet', run: ({ dopeSheet }) => dopeSheet.setAllExpanded(true), enabled: dopeSheetOpen },
-  { id: 'dopesheet-collapse-all', label: 'Collapse All Channels', menu: 'Channel', scope: 'dopesheet', run: ({ dopeSheet }) => dopeSheet.setAllExpanded(false), enabled: dopeSheetOpen },
+  { id: 'dopesheet-expand-all', label: 'Expand All Channels', menu: 'Channel', areas: ['dopesheet'], run: ({ dopeSheet }) => dopeSheet.setAllExpanded(true), enabled: dopeSheetOpen },
+  { id: 'dopesheet-collapse-all', label: 'Collapse All Channels', menu: 'Channel', areas: ['dopesheet'], run: ({ dopeSheet }) => dopeSheet.setAllExpanded(false), enabled: dopeSheetOpen },
 
   { id: 'play', label: 'Play / Pause', menu: 'Playback', shortcuts: ['Space'], toolbar: '▶', run: ({ playback }) => playback.toggle() },
   { id: 'stop', label: 'Stop and Return to Start', menu: 'Playback', shortcuts: ['Shift+Space'], run: ({ playback }) => playback.stop() },
@@ -784,17 +830,18 @@ export function matchesShortcut(shortcut: string, event: KeyStroke): boolean {
 }
 
 /**
- * The action a key event triggers in a keymap, if any. In an editor of the dock (`scope`) its own actions win (F frames keys in
- * the graph editor, objects in the viewport); elsewhere they do not answer.
+ * The action a key event triggers in an area, in a keymap, if any: of the actions that answer there, one of that key
+ * editor's own wins (F frames keys in the graph editor, objects in the viewport).
  */
-export function actionForKey(event: KeyStroke, scope?: EditorScope, keymap: Keymap = 'maya'): Action | undefined {
-  const matching = ACTIONS.filter((a) => shortcutsOf(a, keymap).some((s) => matchesShortcut(s, event)));
-  return (scope && matching.find((a) => a.scope === scope)) || matching.find((a) => a.scope === undefined);
+export function actionForKey(event: KeyStroke, area: Area = 'scene', keymap: Keymap = 'maya'): Action | undefined {
+  const matching = ACTIONS.filter((a) => areasOf(a).includes(area) && shortcutsOf(a, keymap).some((s) => matchesShortcut(s, event)));
+  return matching.find((a) => keyEditorOf(a) !== null) ?? matching[0];
 }
 
-/** Whether the menus list an action: those of an editor of the dock while it is the one there (the graph editor's while none is). */
+/** Whether the menus list an action: those of a key editor while it is the one in the dock (the graph editor's while none is). */
 export function inMenu(action: Action, app: AppContext): boolean {
-  if (action.scope === 'dopesheet') return app.dopeSheetOpen;
-  if (action.scope === 'graph') return !app.dopeSheetOpen;
+  const editor = keyEditorOf(action);
+  if (editor === 'dopesheet') return app.dopeSheetOpen;
+  if (editor === 'graph') return !app.dopeSheetOpen;
   return true;
 }

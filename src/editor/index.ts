@@ -11,7 +11,14 @@ export { type ChannelEdit, type PropertyEdit, type KeyingPlan, planEdit, keyComm
 export { GraphSession, type CurveRef, type Hit, type GraphDrag, channelName, isEulerCurve } from './GraphSession.js';
 export { shownProperties, propertyChannels } from './shownProperties.js';
 export { GraphView } from './GraphView.js';
-export { DopeSheetSession, type DopeSheetRow, type RowKind, type Diamond, type KeyDrag, type KeyTransform } from './DopeSheetSession.js';
+export { DopeSheetSession, type DopeSheetRow, type RowKind, type Diamond, type TimeDrag } from './DopeSheetSession.js';
+export { KeyEditing, type KeyDrag, type ClipboardEntry, type PasteTarget } from './KeyEditing.js';
+export { Notices, type Notice, type NoticeKind } from './Notices.js';
+export { type KeyTransformKind, type TransformAmount, type TransformSpace, type BegunKeyTransform } from './keyTransforms.js';
+export { KeyTransformTool } from './tools/KeyTransformTool.js';
+export { GraphTool } from './tools/GraphTool.js';
+export { DopeSheetTool, type DopeSheetLayout } from './tools/DopeSheetTool.js';
+export { type PointerTool, type ToolPointer, type ToolState, type Box, type Point } from './tools/PointerTool.js';
 export { DopeSheetView } from './DopeSheetView.js';
 export { KeyColumns, SelectedColumns } from './KeyColumns.js';
 export { type MovingParts, movingKeys } from './MovingParts.js';
@@ -27,7 +34,11 @@ export {
   type FileActions,
   type KeyStroke,
   type ViewName,
-  type EditorScope,
+  type Area,
+  type KeyEditorArea,
+  AREAS,
+  areasOf,
+  keyEditorOf,
   actionForKey,
   shortcutsOf,
   inMenu,

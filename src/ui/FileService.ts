@@ -58,10 +58,12 @@ export class FileService {
   /** Listeners to the files being opened and exported. */
   private readonly progressListeners = new Set<() => void>();
 
-  constructor(
-    private readonly session: EditorSession,
-    private readonly report: (title: string, message: string) => void,
-  ) {}
+  constructor(private readonly session: EditorSession) {}
+
+  /** Says an error on the session's notices, where the editor shows it. */
+  private readonly report = (title: string, message: string): void => {
+    this.session.notices.sayError(title, message);
+  };
 
   /** Asks before throwing away unsaved changes. */
   confirmDiscard(): boolean {

@@ -1,6 +1,6 @@
 import type { Locator, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { ACTIONS, MENUS, inMenu, shortcutsOf, type AppContext } from '../../src/editor/actions.js';
+import { ACTIONS, MENUS, inMenu, keyEditorOf, shortcutsOf, type AppContext } from '../../src/editor/actions.js';
 import type { Keymap } from '../../src/editor/keymap.js';
 import { ariaKeys } from '../../src/ui/components/ariaKeys.js';
 import { chooseKeymap, drag, pg, settle, startApp } from './app.js';
@@ -85,7 +85,7 @@ describe('keymap preference', () => {
           await page.getByRole('menuitem', { name: 'View' }).click();
           await page.getByRole('menuitemcheckbox', { name: 'Dope Sheet' }).click();
         }
-        const shown = ACTIONS.filter((a) => inMenu(a, { dopeSheetOpen } as AppContext) && (!dopeSheetOpen || a.scope === 'dopesheet'));
+        const shown = ACTIONS.filter((a) => inMenu(a, { dopeSheetOpen } as AppContext) && (!dopeSheetOpen || keyEditorOf(a) === 'dopesheet'));
         for (const menu of MENUS) {
           const actions = shown.filter((a) => a.menu === menu);
           if (actions.length === 0) continue;

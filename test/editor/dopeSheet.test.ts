@@ -12,6 +12,7 @@ import { writeScene } from '../../src/io/writeScene.js';
 import { DopeSheetSession, type DopeSheetRow } from '../../src/editor/DopeSheetSession.js';
 import { EditorSession } from '../../src/editor/EditorSession.js';
 import { GraphSession } from '../../src/editor/GraphSession.js';
+import { KeyEditing } from '../../src/editor/KeyEditing.js';
 import { KeyColumns, SelectedColumns } from '../../src/editor/KeyColumns.js';
 
 const BALL = 2;
@@ -23,7 +24,7 @@ const BALL_FRAMES = [0, 9, 12, 15, 19, 24, 33, 36, 39, 43, 48];
 function ballSheet(): DopeSheetSession {
   const session = new EditorSession(readScene(readFileSync('examples/bouncing-ball.apg.xml', 'utf8')), 'ball');
   session.select([BALL]);
-  return new DopeSheetSession(new GraphSession(session));
+  return new DopeSheetSession(new KeyEditing(session));
 }
 
 const scene = (d: DopeSheetSession) => d.session.scene;
@@ -47,7 +48,7 @@ function cubeSheet(channels: Partial<Record<ChannelType, [number, number, Interp
   s.insertObject(new SceneObject(id, 'Cube', { name: 'Cube' }, built));
   const session = new EditorSession(s, 'cube');
   session.select([id]);
-  return new DopeSheetSession(new GraphSession(session));
+  return new DopeSheetSession(new KeyEditing(session));
 }
 
 describe('dope sheet rows', () => {
@@ -172,8 +173,8 @@ describe('dope sheet selection', () => {
     const d = ballSheet();
     const hit = d.diamondAt(rowIndex(d, 'Ball Translate'), 24, 0.5)!;
     d.select(hit.ids, 'replace');
-    expect(d.graph.selectedKeys().map((s) => [s.curve.name, [...s.ids]])).toEqual([['2:1', [7]]]);
-    d.graph.select([20], 'add');
+    expect(new GraphSession(d.keys).selectedKeys().map((s) => [s.curve.name, [...s.ids]])).toEqual([['2:1', [7]]]);
+    d.keys.select([20], 'add');
     const ball = scene(d).requireObject(BALL);
     expect(d.selectedKeys().map((s) => [ball.slots[s.channel as number]!.type, [...s.keyIds]])).toEqual([
       ['TRANSLATE_Y', [7]],
@@ -187,9 +188,9 @@ describe('dope sheet selection', () => {
     const twelve = d.diamondAt(rowIndex(d, 'Ball'), 12, 0.5)!.ids;
     d.select([6], 'replace');
     d.toggle(twelve);
-    expect(d.graph.selection.size).toBe(4);
+    expect(d.keys.selection.size).toBe(4);
     d.toggle(twelve);
-    expect(d.graph.selection.size).toBe(0);
+    expect(d.keys.selection.size).toBe(0);
   });
 
   it('selects by box, by column, all, and before or after the current frame', () => {
@@ -201,21 +202,21 @@ describe('dope sheet selection', () => {
     expect(sx).toBe(y + 2);
     d.select(d.keysInBox(10, 20, y + 0.3, sx + 0.7), 'replace');
     // The Scale group's row lies between them: its keys count, those of its three channels.
-    expect([...d.graph.selection].sort((a, b) => a - b)).toEqual([6, 12, 13, 14, 21, 22, 23, 30, 31, 32]);
+    expect([...d.keys.selection].sort((a, b) => a - b)).toEqual([6, 12, 13, 14, 21, 22, 23, 30, 31, 32]);
     // Rows whose middle the box misses are left out.
     expect(d.keysInBox(10, 20, y + 0.6, y + 0.9)).toEqual([]);
 
     d.setOnlySelected(false);
     expect(d.keysOnFrame(48).sort((a, b) => a - b)).toEqual([4, 9, 39, 42]);
     d.selectAll();
-    expect(d.graph.selection.size).toBe(2 + 5 + 27 + 2 + 2);
+    expect(d.keys.selection.size).toBe(2 + 5 + 27 + 2 + 2);
     d.session.setFrame(24);
     d.selectSide('before');
-    const before = [...d.graph.selection].map((id) => keyFrame(d, id));
+    const before = [...d.keys.selection].map((id) => keyFrame(d, id));
     expect(Math.max(...before)).toBe(24);
     expect(before).toHaveLength(1 + 3 + 5 * 3 + 1 + 1);
     d.selectSide('after');
-    expect(Math.min(...[...d.graph.selection].map((id) => keyFrame(d, id)))).toBe(24);
+    expect(Math.min(...[...d.keys.selection].map((id) => keyFrame(d, id)))).toBe(24);
   });
 });
 
@@ -230,15 +231,15 @@ describe('dope sheet edits', () => {
     const d = ballSheet();
     const start = writeScene(scene(d));
     d.select(d.keysInBox(9, 15, 0.2, 0.8), 'replace');
-    const drag = d.beginMove(10);
-    drag.update(12.4, false);
+    const drag = d.beginMove();
+    drag.update(2.4, false);
     expect(frames(d, BALL, 'SCALE_X')).toEqual([0, 11, 14, 17, 19, 33, 36, 39, 43]);
-    drag.update(15.3, false);
+    drag.update(5.3, false);
     expect(frames(d, BALL, 'SCALE_X')).toEqual([0, 14, 17, 20, 19, 33, 36, 39, 43].sort((a, b) => a - b));
     expect(frames(d, BALL, 'TRANSLATE_Y')).toEqual([0, 17, 24, 36, 48]);
     drag.commit();
     // Fine (Shift): where the pointer puts them.
-    const fine = d.beginMove(0);
+    const fine = d.beginMove();
     fine.update(0.25, true);
     fine.commit();
     expect(frames(d, BALL, 'TRANSLATE_Y')).toEqual([0, 17.25, 24, 36, 48]);
@@ -252,21 +253,21 @@ describe('dope sheet edits', () => {
     const d = ballSheet();
     const start = writeScene(scene(d));
     d.select([6], 'replace');
-    const drag = d.beginMove(12);
-    drag.update(24, false);
-    expect(d.message).toMatch(/Ball.*TRANSLATE_Y: two keys on frame 24/);
+    const drag = d.beginMove();
+    drag.update(12, false);
+    expect(d.keys.message).toMatch(/Ball.*TRANSLATE_Y: two keys on frame 24/);
     expect(writeScene(scene(d))).toBe(start);
-    drag.update(20, false);
-    expect(d.message).toBeNull();
-    drag.update(24, false);
+    drag.update(8, false);
+    expect(d.keys.message).toBeNull();
+    drag.update(12, false);
     expect(frames(d, BALL, 'TRANSLATE_Y')).toEqual([0, 20, 24, 36, 48]);
     drag.commit();
     d.session.history.undo();
     expect(writeScene(scene(d))).toBe(start);
 
     // Refused from the start: nothing to undo.
-    const refused = d.beginMove(12);
-    refused.update(24, false);
+    const refused = d.beginMove();
+    refused.update(12, false);
     refused.commit();
     expect(d.session.history.canUndo).toBe(false);
   });
@@ -275,12 +276,12 @@ describe('dope sheet edits', () => {
     const d = ballSheet();
     const start = writeScene(scene(d));
     d.selectAll();
-    const drag = d.beginMove(0);
+    const drag = d.beginMove();
     drag.update(7, false);
     expect(frames(d, BALL, 'TRANSLATE_Y')[0]).toBe(7);
     drag.cancel();
     expect(writeScene(scene(d))).toBe(start);
-    const back = d.beginMove(0);
+    const back = d.beginMove();
     back.update(7, false);
     back.update(0.2, false);
     back.commit();
@@ -293,24 +294,24 @@ describe('dope sheet edits', () => {
     d.session.setFrame(12);
     d.select(ids(d, BALL, 'TRANSLATE_Y'), 'replace');
     const [, k12] = scene(d).requireObject(BALL).channel('TRANSLATE_Y').keys;
-    const drag = d.beginScale(22, 1);
-    drag.update(32, false);
+    const drag = d.beginScale();
+    drag.update(2, false);
     expect(frames(d, BALL, 'TRANSLATE_Y')).toEqual([-12, 12, 36, 60, 84]);
     // The free key at 12 keeps its shape in the new timing: tangents twice as long in time, as high.
     const scaled = scene(d).requireObject(BALL).channel('TRANSLATE_Y').keys[1]!;
     expect(scaled.inTangent).toEqual({ x: k12!.inTangent.x * 2, y: k12!.inTangent.y });
-    drag.update(27, false);
+    drag.update(1.5, false);
     // 1.5 times: 0 → -6, 24 → 30, 36 → 48, 48 → 66.
     expect(frames(d, BALL, 'TRANSLATE_Y')).toEqual([-6, 12, 30, 48, 66]);
     drag.commit();
     d.session.history.undo();
 
     d.select(ids(d, BALL, 'SCALE_Y'), 'replace');
-    const snapped = d.beginScale(22, 1);
-    snapped.update(24.5, false);
+    const snapped = d.beginScale();
+    snapped.update(1.25, false);
     // 1.25 times about 12: 9 → 8.25, 15 → 15.75, 19 → 20.75, … each on its nearest frame.
     expect(frames(d, BALL, 'SCALE_Y')).toEqual([-3, 8, 12, 16, 21, 38, 42, 46, 51]);
-    snapped.update(24.5, true);
+    snapped.update(1.25, true);
     expect(frames(d, BALL, 'SCALE_Y')).toEqual([-3, 8.25, 12, 15.75, 20.75, 38.25, 42, 45.75, 50.75]);
     snapped.commit();
     expect(d.session.history.undoLabel).toBe('Scale keys in time');
@@ -320,11 +321,11 @@ describe('dope sheet edits', () => {
     const d = ballSheet();
     d.session.setFrame(24);
     d.select(ids(d, BALL, 'TRANSLATE_Y'), 'replace');
-    const drag = d.beginScale(36, 1);
-    drag.update(30, false);
+    const drag = d.beginScale();
+    drag.update(0.5, false);
     expect(frames(d, BALL, 'TRANSLATE_Y')).toEqual([12, 18, 24, 30, 36]);
-    drag.update(20, false);
-    expect(d.message).toMatch(/time scale must be a positive/);
+    drag.update(-1 / 3, false);
+    expect(d.keys.message).toMatch(/time scale must be a positive/);
     expect(frames(d, BALL, 'TRANSLATE_Y')).toEqual([12, 18, 24, 30, 36]);
     drag.cancel();
   });
@@ -333,12 +334,12 @@ describe('dope sheet edits', () => {
     const d = ballSheet();
     d.session.setFrame(24);
     d.select(ids(d, BALL, 'TRANSLATE_Y'), 'replace');
-    const after = d.beginExtend(30);
-    after.update(34, false);
+    const after = d.beginExtend('after');
+    after.update(4, false);
     expect(frames(d, BALL, 'TRANSLATE_Y')).toEqual([0, 12, 28, 40, 52]);
     after.commit();
-    const before = d.beginExtend(10);
-    before.update(7, false);
+    const before = d.beginExtend('before');
+    before.update(-3, false);
     expect(frames(d, BALL, 'TRANSLATE_Y')).toEqual([-3, 9, 28, 40, 52]);
     before.commit();
   });
@@ -347,16 +348,16 @@ describe('dope sheet edits', () => {
     const d = ballSheet();
     const start = writeScene(scene(d));
     d.select([6, 7], 'replace');
-    const drag = d.beginDuplicate(12);
-    drag.update(12.3, false);
+    const drag = d.beginDuplicate();
+    drag.update(0.3, false);
     expect(frames(d, BALL, 'TRANSLATE_Y')).toEqual([0, 12, 24, 36, 48]);
-    drag.update(14, false);
+    drag.update(2, false);
     expect(frames(d, BALL, 'TRANSLATE_Y')).toEqual([0, 12, 14, 24, 26, 36, 48]);
     const copies = ids(d, BALL, 'TRANSLATE_Y').filter((id) => id !== 6 && id !== 7 && ![5, 8, 9].includes(id));
-    expect([...d.graph.selection].sort()).toEqual(copies.sort());
+    expect([...d.keys.selection].sort()).toEqual(copies.sort());
     // Copies landing on keys are refused.
-    drag.update(24, false);
-    expect(d.message).toMatch(/two keys on frame (24|36)/);
+    drag.update(12, false);
+    expect(d.keys.message).toMatch(/two keys on frame (24|36)/);
     drag.commit();
     expect(frames(d, BALL, 'TRANSLATE_Y')).toEqual([0, 12, 14, 24, 26, 36, 48]);
     d.session.history.undo();
@@ -364,11 +365,11 @@ describe('dope sheet edits', () => {
 
     // Cancelled: no copies, and the originals are selected again.
     d.select([6, 7], 'replace');
-    const cancelled = d.beginDuplicate(12);
-    cancelled.update(15, false);
+    const cancelled = d.beginDuplicate();
+    cancelled.update(3, false);
     cancelled.cancel();
     expect(writeScene(scene(d))).toBe(start);
-    expect([...d.graph.selection]).toEqual([6, 7]);
+    expect([...d.keys.selection]).toEqual([6, 7]);
   });
 
   it('deletes the selected keys, one undo step', () => {
@@ -377,7 +378,7 @@ describe('dope sheet edits', () => {
     d.deleteSelected();
     expect(frames(d, BALL, 'TRANSLATE_Y')).toEqual([0, 24, 36, 48]);
     expect(frames(d, BALL, 'SCALE_Z')).not.toContain(12);
-    expect(d.graph.selection.size).toBe(0);
+    expect(d.keys.selection.size).toBe(0);
     d.session.history.undo();
     expect(frames(d, BALL, 'SCALE_Z')).toContain(12);
   });
@@ -392,7 +393,7 @@ describe('dope sheet edits', () => {
     // One step; a locator and a camera have no scale, so only the height is pasted, onto both.
     expect(frames(d, TARGET, 'TRANSLATE_Y')).toEqual([30, 42]);
     expect(frames(d, CAMERA, 'TRANSLATE_Y')).toEqual([30, 42]);
-    expect(d.graph.selection.size).toBe(4);
+    expect(d.keys.selection.size).toBe(4);
     d.session.history.undo();
     expect(frames(d, TARGET, 'TRANSLATE_Y')).toEqual([]);
 
@@ -407,7 +408,7 @@ describe('dope sheet edits', () => {
     expect(frames(d, BALL, 'TRANSLATE_Y')).toEqual([0, 12, 24, 36, 48]);
     d.session.select([]);
     d.paste();
-    expect(d.message).toBe('Select the objects the keys were copied from');
+    expect(d.keys.message).toBe('Select the objects the keys were copied from');
   });
 
   it('inserts time at the current frame in the objects shown; removing too much is refused', () => {
@@ -420,7 +421,7 @@ describe('dope sheet edits', () => {
     expect(frames(d, CAMERA, 'TRANSLATE_X')).toEqual([0, 48]);
     d.session.history.undo();
     d.insertTime(-15);
-    expect(d.message).toMatch(/removing 15 frames at frame 24/);
+    expect(d.keys.message).toMatch(/removing 15 frames at frame 24/);
     expect(frames(d, BALL, 'TRANSLATE_Y')).toEqual([0, 12, 24, 36, 48]);
   });
 
@@ -430,7 +431,7 @@ describe('dope sheet edits', () => {
     d.copy();
     d.session.open(readScene(readFileSync('examples/bouncing-ball.apg.xml', 'utf8')), 'again');
     expect(d.canPaste).toBe(false);
-    expect(d.graph.selection.size).toBe(0);
+    expect(d.keys.selection.size).toBe(0);
     expect(d.rows().map((r) => r.label)).toEqual(['Summary']);
   });
 });

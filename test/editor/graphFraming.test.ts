@@ -5,6 +5,7 @@ import { Scene } from '../../src/core/Scene.js';
 import { SceneObject } from '../../src/core/SceneObject.js';
 import { EditorSession } from '../../src/editor/EditorSession.js';
 import { GraphSession } from '../../src/editor/GraphSession.js';
+import { KeyEditing } from '../../src/editor/KeyEditing.js';
 
 /** A cube whose height has the given keys, selected, in a graph editor 800 × 300 pixels. */
 function cubeGraph(keys: Parameters<typeof createKeyframe>[]): GraphSession {
@@ -17,7 +18,7 @@ function cubeGraph(keys: Parameters<typeof createKeyframe>[]): GraphSession {
   scene.insertObject(cube);
   const session = new EditorSession(scene, null);
   session.select([id]);
-  const graph = new GraphSession(session);
+  const graph = new GraphSession(new KeyEditing(session));
   graph.view.width = 800;
   graph.view.height = 300;
   return graph;

@@ -3,6 +3,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { readScene } from '../../src/io/readScene.js';
 import { GraphSession, limitShift } from '../../src/editor/GraphSession.js';
+import { KeyEditing } from '../../src/editor/KeyEditing.js';
 import { EditorSession } from '../../src/editor/EditorSession.js';
 
 const BALL = 2;
@@ -10,7 +11,7 @@ const BALL = 2;
 function ballGraph(): GraphSession {
   const session = new EditorSession(readScene(readFileSync('examples/bouncing-ball.apg.xml', 'utf8')), 'ball');
   session.select([BALL]);
-  const graph = new GraphSession(session);
+  const graph = new GraphSession(new KeyEditing(session));
   graph.view.width = 800;
   graph.view.height = 300;
   graph.frameAll();
@@ -83,7 +84,7 @@ describe('GraphSession', () => {
     graph.paste();
     expect(heightKeys(graph).map((k) => k.frame)).toEqual([0, 12, 24, 36, 48]);
     expect(graph.session.history.revision).toBe(revision);
-    expect(graph.message).toBe('The curves to paste onto are locked.');
+    expect(graph.keys.message).toBe('The curves to paste onto are locked.');
   });
 
   it('Ctrl+click in empty space of the normalised view keys the first curve at the value under the pointer', () => {
@@ -104,7 +105,7 @@ describe('GraphSession', () => {
     const before = heightKeys(graph);
     graph.setFields({ frame: 5 });
     expect(heightKeys(graph)).toBe(before);
-    expect(graph.message).toMatch(/two keys on frame 5/);
+    expect(graph.keys.message).toMatch(/two keys on frame 5/);
     expect(graph.session.history.canUndo).toBe(false);
   });
 

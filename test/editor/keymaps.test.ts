@@ -1,12 +1,15 @@
 import { describe, expect, it } from 'vitest';
 import {
   ACTIONS,
+  AREAS,
   type AppContext,
   CONTEXT_MENUS,
   KEYMAPS,
   type KeyStroke,
   TransformInput,
   actionForKey,
+  areasOf,
+  keyEditorOf,
   matchesShortcut,
   shortcutsOf,
 } from '../../src/editor/index.js';
@@ -49,14 +52,17 @@ const press = (app: AppContext, text: string, scope?: 'graph' | 'dopesheet') => 
 };
 
 describe('keymaps', () => {
-  it('no key means two things in one keymap, in the editor at large or over a docked editor', () => {
+  it('no key means two things in one keymap in one area: of a key editor’s own actions, or of those that answer there too', () => {
     for (const { id: keymap } of KEYMAPS) {
-      for (const scope of [undefined, 'graph', 'dopesheet'] as const) {
-        const actions = ACTIONS.filter((a) => a.scope === scope);
-        for (const a of actions) {
-          for (const key of shortcutsOf(a, keymap)) {
-            const others = actions.filter((b) => b !== a && shortcutsOf(b, keymap).some((k) => matchesShortcut(k, stroke(key))));
-            expect(others.map((b) => b.id), `${keymap} ${scope ?? 'editor'} ${key} of ${a.id}`).toEqual([]);
+      for (const area of AREAS) {
+        const answering = ACTIONS.filter((a) => areasOf(a).includes(area));
+        for (const own of [true, false]) {
+          const actions = answering.filter((a) => (keyEditorOf(a) === area) === own);
+          for (const a of actions) {
+            for (const key of shortcutsOf(a, keymap)) {
+              const others = actions.filter((b) => b !== a && shortcutsOf(b, keymap).some((k) => matchesShortcut(k, stroke(key))));
+              expect(others.map((b) => b.id), `${keymap} ${area} ${key} of ${a.id}`).toEqual([]);
+            }
           }
         }
       }
@@ -94,6 +100,40 @@ describe('keymaps', () => {
     }
     expect(blender('x', 'graph')).toBe('keys-delete');
     expect(blender('g', 'dopesheet')).toBe('dopesheet-move');
+  });
+
+  it('the area under the pointer owns the keys: over a key editor the letters edit keys, never the objects', () => {
+    for (const keymap of ['maya', 'blender'] as const) {
+      const over = (text: string, area: 'graph' | 'dopesheet') => actionForKey(stroke(text), area, keymap)?.id;
+      expect([over('g', 'graph'), over('s', 'graph'), over('r', 'graph'), over('e', 'graph'), over('Shift+D', 'graph')]).toEqual([
+        'keys-move',
+        'keys-scale',
+        'keys-rotate',
+        'keys-extend',
+        'keys-duplicate',
+      ]);
+      expect([over('g', 'dopesheet'), over('s', 'dopesheet'), over('e', 'dopesheet'), over('Shift+D', 'dopesheet')]).toEqual([
+        'dopesheet-move',
+        'dopesheet-scale',
+        'dopesheet-extend',
+        'dopesheet-duplicate',
+      ]);
+      // What acts on objects does not answer there: no hiding, keying, parenting or deleting objects over keys.
+      for (const area of ['graph', 'dopesheet'] as const) {
+        for (const text of ['h', 'Alt+h', 'i', 'k', 'Ctrl+p', 'Shift+A', 'Delete', 'x', 'Ctrl+d', '1', 'f']) {
+          const id = over(text, area);
+          if (id !== undefined) expect(keyEditorOf(ACTIONS.find((a) => a.id === id)!), `${keymap} ${area} ${text}: ${id}`).toBe(area);
+        }
+        // What does not edit the scene answers everywhere.
+        expect([over('Ctrl+z', area), over('Space', area), over('Ctrl+s', area), over('Ctrl+Space', area)]).toEqual(['undo', 'play', 'save', 'maximise']);
+      }
+    }
+    // Blender's A selects every key over a key editor, and every object elsewhere.
+    expect(actionForKey(stroke('a'), 'dopesheet', 'blender')?.id).toBe('dopesheet-select-all');
+    expect(actionForKey(stroke('a'), 'graph', 'blender')?.id).toBe('keys-select-all');
+    expect(actionForKey(stroke('a'), 'scene', 'blender')?.id).toBe('select-all');
+    // Maya's A frames all there.
+    expect(actionForKey(stroke('a'), 'dopesheet', 'maya')?.id).toBe('dopesheet-frame-all');
   });
 
   it('the keys run what the menus run: G starts a transform, I and X open their menus, H and Alt+H hide and unhide', () => {

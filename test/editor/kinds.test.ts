@@ -9,7 +9,7 @@ import { SceneObject } from '../../src/core/SceneObject.js';
 import { ROTATION_MODES, type ChannelType, type RotationMode } from '../../src/core/types.js';
 import { worldMatrices } from '../../src/core/worldPose.js';
 import { eulerRotation, quaternionRotation } from '../../src/core/matrix.js';
-import { ACTIONS, CONTEXT_MENUS, DopeSheetSession, EditorSession, GraphSession, shownProperties } from '../../src/editor/index.js';
+import { ACTIONS, CONTEXT_MENUS, DopeSheetSession, EditorSession, KeyEditing, shownProperties } from '../../src/editor/index.js';
 import { headlessApp } from '../support/headlessApp.js';
 
 /** A scene of the objects given, with keys [frame, value] on the channels given; the objects' ids are 1, 2, … */
@@ -220,7 +220,7 @@ describe('the dope sheet of each kind', () => {
       { type: 'Camera', name: 'Cam', keys: { LENS: [[0, 35], [24, 85]] } },
     ]);
     session.select([1, 2]);
-    const d = new DopeSheetSession(new GraphSession(session));
+    const d = new DopeSheetSession(new KeyEditing(session));
     d.setAllExpanded(true);
     expect(d.rows().map((r) => r.label)).toEqual([
       'Summary',
@@ -246,7 +246,7 @@ describe('the dope sheet of each kind', () => {
       { type: 'Camera', name: 'Cam' },
     ]);
     session.select([1]);
-    const d = new DopeSheetSession(new GraphSession(session));
+    const d = new DopeSheetSession(new KeyEditing(session));
     d.selectAll();
     d.copy();
     session.select([2, 3]);

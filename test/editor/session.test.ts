@@ -6,6 +6,7 @@ import { DeleteObjectsCommand } from '../../src/core/commands/ObjectCommands.js'
 import { EditorSession } from '../../src/editor/EditorSession.js';
 import { Playback } from '../../src/editor/Playback.js';
 import { GraphSession, channelName } from '../../src/editor/GraphSession.js';
+import { KeyEditing } from '../../src/editor/KeyEditing.js';
 
 const BALL = 2;
 const ball = () => new EditorSession(readScene(readFileSync('examples/bouncing-ball.apg.xml', 'utf8')), 'ball');
@@ -144,7 +145,7 @@ describe('a new document', () => {
   it('takes nothing of the one before: hidden and locked curves, selected keys and pinned paths start empty', () => {
     const session = ball();
     session.select([BALL]);
-    const graph = new GraphSession(session);
+    const graph = new GraphSession(new KeyEditing(session));
     graph.toggleShown(channelName(BALL, 0), false);
     graph.toggleLocked(channelName(BALL, 1));
     graph.select([session.scene.requireObject(BALL).channel('TRANSLATE_Y').keys[0]!.id], 'replace');

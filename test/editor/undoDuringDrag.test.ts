@@ -5,6 +5,7 @@ import { writeScene } from '../../src/io/writeScene.js';
 import { DopeSheetSession } from '../../src/editor/DopeSheetSession.js';
 import { EditorSession } from '../../src/editor/EditorSession.js';
 import { GraphSession } from '../../src/editor/GraphSession.js';
+import { KeyEditing } from '../../src/editor/KeyEditing.js';
 import { ACTIONS, type AppContext } from '../../src/editor/actions.js';
 
 const BALL = 2;
@@ -51,7 +52,7 @@ describe('an undo during a drag cancels the drag, as Escape does', () => {
 
   it('a graph editor key drag: the keys go back and the drag state goes', () => {
     const session = ball();
-    const graph = new GraphSession(session);
+    const graph = new GraphSession(new KeyEditing(session));
     graph.view.width = 800;
     graph.view.height = 300;
     const before = heightKeys(session);
@@ -71,16 +72,16 @@ describe('an undo during a drag cancels the drag, as Escape does', () => {
 
   it('a dope sheet duplicate: the copies and their selection go', () => {
     const session = ball();
-    const dopeSheet = new DopeSheetSession(new GraphSession(session));
+    const dopeSheet = new DopeSheetSession(new KeyEditing(session));
     const start = writeScene(session.scene);
     const key = heightKeys(session)[1]!;
     dopeSheet.select([key.id], 'replace');
-    const drag = dopeSheet.beginDuplicate(key.frame);
-    drag.update(key.frame + 2, false);
+    const drag = dopeSheet.beginDuplicate();
+    drag.update(2, false);
     expect(heightKeys(session).length).toBe(6);
     pressUndo(session);
     expect(writeScene(session.scene)).toBe(start);
-    expect([...dopeSheet.graph.selection]).toEqual([key.id]);
+    expect([...dopeSheet.keys.selection]).toEqual([key.id]);
     expect(session.history.canRedo).toBe(false);
   });
 });

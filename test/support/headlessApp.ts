@@ -1,6 +1,6 @@
 import { readFileSync } from 'node:fs';
 import { readScene } from '../../src/io/readScene.js';
-import { type AppContext, DopeSheetSession, EditorSession, type FrameClock, GraphSession, Playback } from '../../src/editor/index.js';
+import { type AppContext, DopeSheetSession, EditorSession, type FrameClock, GraphSession, KeyEditing, Playback } from '../../src/editor/index.js';
 
 /**
  * A context for the actions with the bouncing ball and no viewport, no files and no dialogs: the editor driven as
@@ -10,7 +10,8 @@ export function headlessApp(parts: Partial<AppContext> = {}): AppContext {
   const session = new EditorSession(readScene(readFileSync('examples/bouncing-ball.apg.xml', 'utf8')), 'ball');
   const clock: FrameClock = { now: () => 0, request: () => 0, cancel: () => {} };
   const noFiles = async () => {};
-  const graph = new GraphSession(session);
+  const keys = new KeyEditing(session);
+  const graph = new GraphSession(keys);
   return {
     session,
     viewport: null,
@@ -19,7 +20,7 @@ export function headlessApp(parts: Partial<AppContext> = {}): AppContext {
     graph,
     graphEditorOpen: false,
     toggleGraphEditor: () => {},
-    dopeSheet: new DopeSheetSession(graph),
+    dopeSheet: new DopeSheetSession(keys),
     dopeSheetOpen: false,
     toggleDopeSheet: () => {},
     transformKeys: () => {},
@@ -28,7 +29,6 @@ export function headlessApp(parts: Partial<AppContext> = {}): AppContext {
     showRenderSettings: () => {},
     showExportVideo: () => {},
     showPopup: () => {},
-    showError: () => {},
     askNumber: async () => null,
     transformObjects: () => {},
     renameActive: () => {},

@@ -6,6 +6,7 @@ import { SceneObject } from '../../src/core/SceneObject.js';
 import { DopeSheetSession } from '../../src/editor/DopeSheetSession.js';
 import { EditorSession } from '../../src/editor/EditorSession.js';
 import { GraphSession } from '../../src/editor/GraphSession.js';
+import { KeyEditing } from '../../src/editor/KeyEditing.js';
 import { drawDopeSheet } from '../../src/ui/dopesheet/drawDopeSheet.js';
 import { drawGraph } from '../../src/ui/graph/drawGraph.js';
 
@@ -64,7 +65,7 @@ function denseGraph(count: number): GraphSession {
   scene.insertObject(new SceneObject(id, 'Cube', {}, [createChannel('TRANSLATE_X', keys, 'CONSTANT')]));
   const session = new EditorSession(scene, 'dense');
   session.select([id]);
-  const graph = new GraphSession(session);
+  const graph = new GraphSession(new KeyEditing(session));
   graph.view.width = WIDTH;
   graph.view.height = HEIGHT;
   graph.frameAll();
@@ -86,7 +87,7 @@ describe('a curve of 200,000 keys in view', () => {
   });
 
   it('draws in the dope sheet with a few shapes per pixel column in each of its rows', () => {
-    const dopeSheet = new DopeSheetSession(graph);
+    const dopeSheet = new DopeSheetSession(graph.keys);
     dopeSheet.setAllExpanded(true);
     dopeSheet.view.width = WIDTH;
     dopeSheet.view.height = HEIGHT;

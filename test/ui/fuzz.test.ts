@@ -41,8 +41,7 @@ describe('fuzzing the scene reader (fixed seed)', () => {
     const open = readScene(corpus[0]!);
     const session = new EditorSession(open, 'open.apg.xml');
     const before = writeScene(session.scene);
-    const reports: string[] = [];
-    const files = new FileService(session, (_, message) => reports.push(message));
+    const files = new FileService(session);
     let valid = 0;
     let refused = 0;
     for (let i = 0; i < CASES; i++) {
@@ -92,6 +91,6 @@ describe('fuzzing the scene reader (fixed seed)', () => {
     // Both outcomes are exercised in numbers, so the checks above are not vacuous.
     expect(refused).toBeGreaterThan(CASES / 3);
     expect(valid).toBeGreaterThan(20);
-    expect(reports.length).toBeGreaterThan(10);
+    expect(session.notices.all.filter((n) => n.kind === 'error').length).toBeGreaterThan(10);
   });
 });

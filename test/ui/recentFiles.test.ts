@@ -7,12 +7,13 @@ import { FileService } from '../../src/ui/FileService.js';
 describe('a recent file', () => {
   it('deleted on disk since is said, with its name and why, and the open scene stays', async () => {
     const session = new EditorSession(readScene(readFileSync('examples/bouncing-ball.apg.xml', 'utf8')), 'bouncing-ball.apg.xml');
-    const reports: [string, string][] = [];
-    const files = new FileService(session, (title, message) => reports.push([title, message]));
+    const files = new FileService(session);
     const gone = { kind: 'file', name: 'shot.apg.xml', getFile: () => Promise.reject(new DOMException('A requested file or directory could not be found.', 'NotFoundError')) };
     const scene = session.scene;
     await files.openRecent({ name: 'shot.apg.xml', handle: gone as unknown as FileSystemFileHandle, time: 0 });
-    expect(reports).toEqual([['shot.apg.xml could not be opened', 'NotFoundError: A requested file or directory could not be found.']]);
+    expect(session.notices.all.map((n) => [n.kind, n.title, n.message])).toEqual([
+      ['error', 'shot.apg.xml could not be opened', 'NotFoundError: A requested file or directory could not be found.'],
+    ]);
     expect(session.scene).toBe(scene);
   });
 });

@@ -1,122 +1,151 @@
-import { Suspense, lazy, useCallback, useEffect, useMemo, useRef, useState, useSyncExternalStore } from 'react';
+import { useCallback, useEffect, useMemo, useRef, useState, useSyncExternalStore } from 'react';
 import { Viewport } from '../../viewport/Viewport.js';
-import { CONTEXT_MENUS, actionForKey } from '../../editor/actions.js';
+import { type Area, CONTEXT_MENUS, type KeyEditorArea, actionForKey } from '../../editor/actions.js';
 import type { UiContext } from '../UiContext.js';
 import { installAutomation } from '../automation.js';
-import { Autosave, type Recoverable, announceTab, recoverable } from '../autosave.js';
+import { Autosave, announceTab, recoverable } from '../autosave.js';
 import { FileService } from '../FileService.js';
-import { DopeSheetSession, type KeyTransform } from '../../editor/DopeSheetSession.js';
+import { DopeSheetSession } from '../../editor/DopeSheetSession.js';
 import { GraphSession } from '../../editor/GraphSession.js';
 import type { EditorSession } from '../../editor/EditorSession.js';
+import { KeyEditing } from '../../editor/KeyEditing.js';
+import type { KeyTransformKind } from '../../editor/keyTransforms.js';
 import { Playback } from '../../editor/Playback.js';
-import { Dialog } from './Dialog.js';
+import { KeyTransformTool } from '../../editor/tools/KeyTransformTool.js';
 import { Dock, type DockedEditor } from './Dock.js';
-import { ExportDialog } from './ExportDialog.js';
-import { RenderSettingsDialog } from './RenderSettingsDialog.js';
-import { HelpOverlay } from './HelpOverlay.js';
 import { MenuBar } from './MenuBar.js';
-import { NumberQuestion, type Question } from './NumberQuestion.js';
+import { NoticeDialog } from './NoticeDialog.js';
 import { ObjectPanel } from './ObjectPanel.js';
 import { OpeningProgress } from './OpeningProgress.js';
-import { type Popup, PopupMenu } from './PopupMenu.js';
-import { PreferencesDialog } from './PreferencesDialog.js';
+import { OpenPanel, type Panel } from './panels.js';
 import { followPointerUntilClick } from './followPointer.js';
-import { RecoveryDialog } from './RecoveryDialog.js';
 import { AutosaveNotice } from './AutosaveNotice.js';
 import { Splitter } from './Splitter.js';
-import type { StillRangeSettings } from './StillRangeFields.js';
 import { Timeline } from './Timeline.js';
 import { ToolBar } from './ToolBar.js';
 import { useFrame, useSession } from './useSession.js';
 
-// The video encoder's library is loaded when the dialog first opens, not with the editor.
-const ExportVideoDialog = lazy(async () => ({ default: (await import('./ExportVideoDialog.js')).ExportVideoDialog }));
+/** The parts of the window Ctrl+Space maximises: the viewport, or the dock with the graph editor or the dope sheet. */
+type Region = 'viewport' | 'dock';
 
-/** The areas Ctrl+Space maximises: the viewport, or the dock with the graph editor or the dope sheet. */
-type Area = 'viewport' | 'dock';
-
-/** The area under a client position, if it is one that maximises. */
-function areaAt(x: number, y: number): Area | null {
+/** The part under a client position, if it is one that maximises. */
+function regionAt(x: number, y: number): Region | null {
   const under = document.elementFromPoint(x, y);
   return under?.closest('.dock') ? 'dock' : under?.closest('.viewport') ? 'viewport' : null;
 }
 
+/** Each key editor's canvas, where its transforms read the pointer. */
+const KEY_CANVASES: Readonly<Record<KeyEditorArea, string>> = { graph: 'canvas.graph-canvas', dopesheet: 'canvas.dope-sheet-canvas' };
+
+/** What a transform that follows the pointer is doing, and over which part it says so. */
+interface Transforming {
+  readonly region: Region;
+  readonly text: string;
+}
+
 /** The scene editor: menu, tool bar, viewport, object panel, timeline. */
 export function App({ session }: { session: EditorSession }) {
-  const [error, setError] = useState<{ title: string; message: string } | null>(null);
-  const [help, setHelp] = useState(false);
-  /** Export frames is open, with the settings it starts from (none: its own). */
-  const [exporting, setExporting] = useState<{ initial?: StillRangeSettings } | null>(null);
-  const [exportingVideo, setExportingVideo] = useState(false);
-  const [renderSettings, setRenderSettings] = useState(false);
   const viewportHost = useRef<HTMLDivElement>(null);
   const [viewport, setViewport] = useState<Viewport | null>(null);
   const [panelWidth, setPanelWidth] = useState(300);
-  const [recovery, setRecovery] = useState<Recoverable | null>(null);
   const [autosave, setAutosave] = useState<Autosave | null>(null);
   const [docked, setDocked] = useState<DockedEditor | null>(null);
-  const [popup, setPopup] = useState<Popup | null>(null);
-  const [question, setQuestion] = useState<Question | null>(null);
-  const [preferences, setPreferences] = useState(false);
-  const [maximised, setMaximised] = useState<Area | null>(null);
+  /** The dialog or popup menu open over the editor, if any: one at a time. */
+  const [panel, setPanel] = useState<Panel | null>(null);
+  const [maximised, setMaximised] = useState<Region | null>(null);
   /** The object whose name is being typed in the outliner (F2, double-click). */
   const [renaming, setRenaming] = useState<number | null>(null);
-  /** What a running G, R or S is doing ("Move along X: 2"), shown over the viewport. */
-  const [transforming, setTransforming] = useState<string | null>(null);
+  /** What a running G, R or S is doing ("Move along X: 2"), shown over the part it works in. */
+  const [transforming, setTransforming] = useState<Transforming | null>(null);
   const pointer = useRef({ x: 200, y: 200 });
-  const transforms = useRef<((kind: KeyTransform) => void) | null>(null);
   const viewportRef = useRef<Viewport | null>(null);
 
   const app: UiContext = useMemo(() => {
-    const files = new FileService(session, (title, message) => setError({ title, message }));
-    const graph = new GraphSession(session);
+    const files = new FileService(session);
+    const keys = new KeyEditing(session);
+    const graph = new GraphSession(keys);
+    const dopeSheet = new DopeSheetSession(keys);
     const toggle = (editor: DockedEditor) => setDocked((open) => (open === editor ? null : editor));
+    /** Runs a transform that follows the pointer until a click, saying what it does over `region` meanwhile. */
+    const follow = (region: Region, transform: { move(e: PointerEvent): void; key(e: KeyboardEvent): boolean; commit(): void; cancel(): void; readout(): string }) => {
+      const say = () => setTransforming({ region, text: transform.readout() });
+      say();
+      const end = (finish: () => void) => () => {
+        finish();
+        setTransforming(null);
+      };
+      followPointerUntilClick(
+        (m) => {
+          transform.move(m);
+          if (region === 'dock') say();
+        },
+        end(() => transform.commit()),
+        end(() => transform.cancel()),
+        (e) => {
+          if (transform.key(e)) say();
+        },
+      );
+    };
     return {
       session,
       viewport: null,
       files,
       playback: new Playback(session),
-      showHelp: () => setHelp(true),
-      showExport: () => setExporting({}),
-      showExportVideo: () => setExportingVideo(true),
-      showRenderSettings: () => setRenderSettings(true),
+      showHelp: () => setPanel({ kind: 'help' }),
+      showExport: () => setPanel({ kind: 'export-frames' }),
+      showExportVideo: () => setPanel({ kind: 'export-video' }),
+      showRenderSettings: () => setPanel({ kind: 'render-settings' }),
       graphEditorOpen: false,
       toggleGraphEditor: () => toggle('graph'),
       graph,
       dopeSheetOpen: false,
       toggleDopeSheet: () => toggle('dopesheet'),
-      dopeSheet: new DopeSheetSession(graph),
-      transformKeys: (kind: KeyTransform) => transforms.current?.(kind),
-      showPopup: (title, actionIds, at = pointer.current) => setPopup({ title, actionIds, x: at.x, y: at.y }),
-      showError: (title, message) => setError({ title, message }),
-      askNumber: (title, text, initial) => new Promise((answer) => setQuestion({ title, question: text, initial, answer })),
+      dopeSheet,
+      transformKeys: (editor: KeyEditorArea, kind: KeyTransformKind) => {
+        const canvas = document.querySelector<HTMLCanvasElement>(KEY_CANVASES[editor]);
+        if (!canvas) return;
+        const rect = canvas.getBoundingClientRect();
+        const at = (e: { clientX: number; clientY: number }) => ({ x: e.clientX - rect.left, y: e.clientY - rect.top });
+        const start = at({ clientX: pointer.current.x, clientY: pointer.current.y });
+        const begun = (editor === 'graph' ? graph : dopeSheet).beginTransform(kind, start);
+        if (!begun) return;
+        const tool = new KeyTransformTool(begun, start);
+        // Shift+D leaves Shift down for a moment: it means fine only once it has been let go and pressed again.
+        let shiftFromStart = kind === 'duplicate';
+        follow('dock', {
+          move: (m) => {
+            if (!m.shiftKey) shiftFromStart = false;
+            tool.move(at(m), m.shiftKey && !shiftFromStart);
+          },
+          key: (e) => tool.key(e),
+          commit: () => tool.commit(),
+          cancel: () => tool.cancel(),
+          readout: () => tool.readout,
+        });
+      },
+      showPopup: (title, actionIds, at = pointer.current) => setPanel({ kind: 'popup', popup: { title, actionIds, x: at.x, y: at.y } }),
+      askNumber: (title, text, initial) => new Promise((answer) => setPanel({ kind: 'question', question: { title, question: text, initial, answer } })),
       transformObjects: (kind) => {
         const transform = viewportRef.current?.beginTransform(kind, pointer.current.x, pointer.current.y);
         if (!transform) return;
-        setTransforming(transform.describe());
-        const end = (finish: () => void) => () => {
-          finish();
-          setTransforming(null);
-        };
-        followPointerUntilClick(
-          (m) => transform.move(m.clientX, m.clientY),
-          end(() => transform.commit()),
-          end(() => transform.cancel()),
-          (e) => {
-            if (transform.key(e)) setTransforming(transform.describe());
-          },
-        );
+        follow('viewport', {
+          move: (m) => transform.move(m.clientX, m.clientY),
+          key: (e) => transform.key(e),
+          commit: () => transform.commit(),
+          cancel: () => transform.cancel(),
+          readout: () => transform.describe(),
+        });
       },
       renameActive: () => {
         // The name is typed in the outliner: show it.
         setMaximised(null);
         setRenaming(session.selection.active);
       },
-      showPreferences: () => setPreferences(true),
+      showPreferences: () => setPanel({ kind: 'preferences' }),
       maximised: false,
       toggleMaximised: () => {
-        const area = areaAt(pointer.current.x, pointer.current.y);
-        setMaximised((current) => (current ? null : area));
+        const region = regionAt(pointer.current.x, pointer.current.y);
+        setMaximised((current) => (current ? null : region));
       },
     };
   }, [session]);
@@ -154,7 +183,7 @@ export function App({ session }: { session: EditorSession }) {
     const checked = announceTab().then(async (tab) => {
       autosave.useTab(tab);
       const found = await recoverable(tab);
-      if (found.offers.length > 0) setRecovery(found);
+      if (found.offers.length > 0) setPanel({ kind: 'recovery', found });
       return found.offers.length > 0;
     });
     installAutomation(app, autosave, checked);
@@ -165,11 +194,11 @@ export function App({ session }: { session: EditorSession }) {
     const onKey = (e: KeyboardEvent) => {
       const target = e.target as HTMLElement;
       if (target.closest('input, select, textarea, dialog, [role="menu"]')) return;
-      // A docked editor's shortcuts win where the pointer is over it (whatever was open or closed since), or the focus.
+      // The area under the pointer owns the keys (whatever was open or closed since), or the one holding the focus.
       const under = document.elementFromPoint(pointer.current.x, pointer.current.y);
       const within = (selector: string) => under?.closest(selector) != null || target.closest(selector) !== null;
-      const scope = app.graphEditorOpen && within('.graph-editor') ? 'graph' : app.dopeSheetOpen && within('.dope-sheet') ? 'dopesheet' : undefined;
-      const action = actionForKey(e, scope, session.keymap);
+      const area: Area = app.graphEditorOpen && within('.graph-editor') ? 'graph' : app.dopeSheetOpen && within('.dope-sheet') ? 'dopesheet' : 'scene';
+      const action = actionForKey(e, area, session.keymap);
       if (!action) return;
       // A shortcut of the editor's does not fall through to the browser (Ctrl+S to saving the page) while it is disabled.
       e.preventDefault();
@@ -206,7 +235,8 @@ export function App({ session }: { session: EditorSession }) {
     document.title = `${session.fileName ?? 'Untitled'}${session.history.isModified ? ' •' : ''} — Animation Playground`;
   });
 
-  const closePopup = useCallback(() => setPopup(null), []);
+  // Closes the panel that asks, not one opened since (a popup's entry that asks a question).
+  const closePanel = useCallback((closing: Panel) => setPanel((open) => (open === closing ? null : open)), []);
   const onDrop = useCallback(
     (e: React.DragEvent) => {
       e.preventDefault();
@@ -229,65 +259,20 @@ export function App({ session }: { session: EditorSession }) {
       <main className="viewport" aria-label="Viewport">
         <div className="viewport-host" ref={viewportHost} />
         <ViewportCorner app={app} />
-        {transforming && (
+        {transforming?.region === 'viewport' && (
           <output className="transform-status" aria-live="polite">
-            {transforming}
+            {transforming.text}
           </output>
         )}
       </main>
       <Splitter label="Resize object panel" orientation="vertical" size={panelWidth} min={220} max={640} onResize={setPanelWidth} />
       <ObjectPanel app={app} renaming={renaming} onRename={setRenaming} />
-      {docked && <Dock app={app} editor={docked} onShow={setDocked} transforms={transforms} />}
+      {docked && <Dock app={app} editor={docked} onShow={setDocked} transforming={transforming?.region === 'dock' ? transforming.text : null} />}
       <Timeline app={app} />
-      {popup && <PopupMenu app={app} popup={popup} onClose={closePopup} />}
-      {help && <HelpOverlay keymap={session.keymap} onClose={() => setHelp(false)} />}
-      {preferences && <PreferencesDialog session={session} onClose={() => setPreferences(false)} />}
-      {recovery && (
-        <RecoveryDialog
-          found={recovery}
-          onDecline={() => {
-            autosave?.adopt(recovery.offers.map((e) => e.tab ?? ''));
-            setRecovery(null);
-          }}
-          onRestore={(entry) => {
-            // The restored work lives on in this tab; the other offers stay theirs, offered again until declined.
-            autosave?.adopt([entry.tab ?? '']);
-            setRecovery(null);
-            const restore = async () => {
-              const opened = entry.file ? await app.files.openAutosaved(entry.file, entry.fileName) : app.files.openText(entry.text ?? '', entry.fileName);
-              if (opened) session.history.markUnsaved();
-            };
-            void restore();
-          }}
-        />
-      )}
       {autosave && <AutosaveNotice autosave={autosave} />}
       <OpeningProgress files={app.files} />
-      {exporting && <ExportDialog app={app} initial={exporting.initial} onClose={() => setExporting(null)} />}
-      {exportingVideo && (
-        <Suspense fallback={null}>
-          <ExportVideoDialog
-            app={app}
-            onClose={() => setExportingVideo(false)}
-            onExportFrames={(initial) => {
-              setExportingVideo(false);
-              setExporting({ initial });
-            }}
-          />
-        </Suspense>
-      )}
-      {renderSettings && <RenderSettingsDialog app={app} onClose={() => setRenderSettings(false)} />}
-      {question && <NumberQuestion question={question} onClose={() => setQuestion(null)} />}
-      {error && (
-        <Dialog title={error.title} onClose={() => setError(null)}>
-          <p role="alert" className="error-message">
-            {error.message}
-          </p>
-          <form method="dialog">
-            <button type="submit">OK</button>
-          </form>
-        </Dialog>
-      )}
+      {panel && <OpenPanel app={app} panel={panel} autosave={autosave} close={() => closePanel(panel)} open={setPanel} />}
+      <NoticeDialog notices={session.notices} />
     </div>
   );
 }

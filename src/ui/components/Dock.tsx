@@ -1,6 +1,6 @@
 import { CONTEXT_MENUS } from '../../editor/actions.js';
 import type { UiContext } from '../UiContext.js';
-import { DopeSheet, type KeyTransforms } from './DopeSheet.js';
+import { DopeSheet } from './DopeSheet.js';
 import { GraphEditor } from './GraphEditor.js';
 
 /** The editors that dock below the viewport, one at a time. */
@@ -11,8 +11,11 @@ const TABS: readonly [DockedEditor, string][] = [
   ['dopesheet', 'Dope Sheet'],
 ];
 
-/** The dock below the viewport: the graph editor or the dope sheet, switched by tabs, and a button that closes it. */
-export function Dock({ app, editor, onShow, transforms }: { app: UiContext; editor: DockedEditor; onShow: (editor: DockedEditor | null) => void; transforms: KeyTransforms }) {
+/**
+ * The dock below the viewport: the graph editor or the dope sheet, switched by tabs, and a button that closes it;
+ * `transforming` says what a transform of keys that follows the pointer is doing.
+ */
+export function Dock({ app, editor, onShow, transforming }: { app: UiContext; editor: DockedEditor; onShow: (editor: DockedEditor | null) => void; transforming: string | null }) {
   return (
     <div className="dock">
       <div className="dock-tabs">
@@ -23,6 +26,11 @@ export function Dock({ app, editor, onShow, transforms }: { app: UiContext; edit
             </button>
           ))}
         </div>
+        {transforming && (
+          <output className="key-transform-status" aria-live="polite">
+            {transforming}
+          </output>
+        )}
         <span className="spacer" />
         <button type="button" className="close" aria-label="Close the docked editor" title="Close" onClick={() => onShow(null)}>
           ×
@@ -31,7 +39,7 @@ export function Dock({ app, editor, onShow, transforms }: { app: UiContext; edit
       {editor === 'graph' ? (
         <GraphEditor graph={app.graph} onContextMenu={(x, y) => app.showPopup('Keys', CONTEXT_MENUS.keys, { x, y })} />
       ) : (
-        <DopeSheet dopeSheet={app.dopeSheet} transforms={transforms} />
+        <DopeSheet dopeSheet={app.dopeSheet} />
       )}
     </div>
   );

@@ -21,7 +21,7 @@ export const GraphChannelList = memo(
       <div className="graph-channels">
         <div className="graph-tools" role="toolbar" aria-label="Graph tools">
           <label title="Key frames snap to whole frames">
-            <input type="checkbox" checked={graph.snap} onChange={(e) => graph.set('snap', e.target.checked)} aria-label="Snap to frames" /> Snap
+            <input type="checkbox" checked={graph.keys.snap} onChange={(e) => graph.keys.setSnap(e.target.checked)} aria-label="Snap to frames" /> Snap
           </label>
           <label title="Handles drawn at a third of their length">
             <input type="checkbox" checked={graph.thirds} onChange={(e) => graph.set('thirds', e.target.checked)} aria-label="Handles at a third" /> ⅓

@@ -1,21 +1,19 @@
-import { useEffect, useRef } from 'react';
-import { type Box, clearLayer, drawGraph, drawOverlay } from '../graph/drawGraph.js';
+import { useEffect, useMemo, useRef } from 'react';
+import { clearLayer, drawGraph, drawOverlay } from '../graph/drawGraph.js';
 import type { GraphSession } from '../../editor/GraphSession.js';
 import type { MovingParts } from '../../editor/MovingParts.js';
+import { GraphTool } from '../../editor/tools/GraphTool.js';
 import { GraphChannelList, channelListSignature } from './GraphChannelList.js';
 import { KeyPanel } from './KeyPanel.js';
-import { boxMode, followBox, followPointer } from './followPointer.js';
+import { pressTool } from './followPointer.js';
 import { watchCanvasSize } from './crispCanvas.js';
 import { useSession } from './useSession.js';
 
-/** Pixels either side of the current frame line where a press grabs it. */
-const FRAME_LINE_GRIP = 5;
-
 /**
  * The interpolation editor: the channel list, the curves on a canvas and the value panel of the selected keys.
- * State and edits live in GraphSession; this component turns pointer input into its calls and draws, at most once
- * per animation frame however many changes arrive. A click of the right button alone (not during a drag) selects
- * the key under it, if it is not selected, and calls `onContextMenu` there (client pixels).
+ * State and edits live in GraphSession, what the pointer does in GraphTool; this component feeds it the pointer and
+ * draws, at most once per animation frame however many changes arrive. A click of the right button alone (not during
+ * a drag) selects the key under it, if it is not selected, and calls `onContextMenu` there (client pixels).
  */
 export function GraphEditor({ graph, onContextMenu }: { graph: GraphSession; onContextMenu: (x: number, y: number) => void }) {
   const session = graph.session;
@@ -26,7 +24,6 @@ export function GraphEditor({ graph, onContextMenu }: { graph: GraphSession; onC
   const moving = useRef<HTMLCanvasElement>(null);
   /** During a drag, the drag and the view the still parts on the main canvas were drawn for. */
   const still = useRef<{ parts: MovingParts; shown: string } | null>(null);
-  const box = useRef<Box | null>(null);
   const pending = useRef({ frame: 0, curves: false });
 
   const curves = graph.curves();
@@ -44,12 +41,8 @@ export function GraphEditor({ graph, onContextMenu }: { graph: GraphSession; onC
       p.frame = 0;
       p.curves = false;
       if (curvesToo && canvas.current && moving.current) drawCurves(canvas.current, moving.current);
-      if (overlay.current) drawOverlay(overlay.current, graph, box.current);
+      if (overlay.current) drawOverlay(overlay.current, graph, tool.box);
     });
-  };
-  const showBox = (b: Box | null) => {
-    box.current = b;
-    requestDraw('overlay');
   };
 
   /**
@@ -77,6 +70,19 @@ export function GraphEditor({ graph, onContextMenu }: { graph: GraphSession; onC
   // Resizes redraw everything, played frames the overlay alone; the handlers read the latest state on the frame.
   const latestRequest = useRef(requestDraw);
   latestRequest.current = requestDraw;
+  const latestMenu = useRef(onContextMenu);
+  latestMenu.current = onContextMenu;
+  const tool = useMemo(
+    () =>
+      new GraphTool(graph, {
+        changed: (what) => latestRequest.current(what === 'view' ? 'all' : 'overlay'),
+        contextMenu: (at) => {
+          const rect = canvas.current?.getBoundingClientRect();
+          if (rect) latestMenu.current(at.x + rect.left, at.y + rect.top);
+        },
+      }),
+    [graph],
+  );
   useEffect(() => {
     const resized = () => {
       still.current = null;
@@ -114,89 +120,7 @@ export function GraphEditor({ graph, onContextMenu }: { graph: GraphSession; onC
     const element = e.currentTarget;
     element.focus();
     element.setPointerCapture(e.pointerId);
-    const rect = element.getBoundingClientRect();
-    const x0 = e.clientX - rect.left;
-    const y0 = e.clientY - rect.top;
-    const v = graph.view;
-
-    if (e.button === 1 || (e.button === 0 && e.altKey)) {
-      let last = { x: e.clientX, y: e.clientY };
-      followPointer(element, (m) => {
-        v.pan(m.clientX - last.x, m.clientY - last.y);
-        last = { x: m.clientX, y: m.clientY };
-        requestDraw();
-      });
-      return;
-    }
-    if (e.button === 2) {
-      const hit = graph.hitTest(x0, y0);
-      if (hit?.kind === 'key' && !graph.selection.has(hit.key.id)) graph.select([hit.key.id], 'replace');
-      // At the release: the press would close at once a menu that opened with it.
-      const release = (up: PointerEvent) => {
-        if (up.button === 2) onContextMenu(up.clientX, up.clientY);
-      };
-      element.addEventListener('pointerup', release, { once: true });
-      return;
-    }
-    if (e.button !== 0) return;
-    const hit = graph.hitTest(x0, y0);
-
-    if (!hit && Math.abs(x0 - v.x(session.frame)) <= FRAME_LINE_GRIP && !e.ctrlKey && !e.metaKey && !e.shiftKey) {
-      // The current frame line: drag to scrub.
-      followPointer(element, (m) => {
-        const frame = v.frameAt(m.clientX - rect.left);
-        session.setFrame(graph.snap ? Math.round(frame) : frame);
-      });
-      return;
-    }
-
-    if (!hit && (e.ctrlKey || e.metaKey) && !e.shiftKey) {
-      graph.insertAt(x0, y0);
-      return;
-    }
-
-    if (!hit) {
-      // Box select: Shift adds, Ctrl removes.
-      const mode = boxMode(e);
-      const pointAt = (m: PointerEvent) => ({ x: m.clientX - rect.left, y: m.clientY - rect.top });
-      followBox(element, { x: x0, y: y0 }, pointAt, showBox, (b) => graph.select(graph.keysInBox(b.x0, b.y0, b.x1, b.y1), mode));
-      return;
-    }
-
-    graph.setActive(hit.curve.name);
-    if (hit.kind === 'handle') {
-      const drag = graph.beginHandleDrag(hit);
-      const stop = followPointer(
-        element,
-        (m) => drag.update(v.frameAt(m.clientX - rect.left), v.valueAt(m.clientY - rect.top)),
-        () => drag.commit(),
-        () => drag.cancel(),
-      );
-      drag.onCancel(stop);
-      return;
-    }
-
-    if (e.shiftKey) {
-      graph.select([hit.key.id], 'toggle');
-      return;
-    }
-    if (!graph.selection.has(hit.key.id)) graph.select([hit.key.id], 'replace');
-    const drag = graph.beginKeyDrag(hit.key);
-    const stop = followPointer(
-      element,
-      (m) => {
-        const dx = m.clientX - rect.left - x0;
-        const dy = m.clientY - rect.top - y0;
-        // Shift keeps to one axis: the one the pointer has moved further along, on screen.
-        const axis = m.shiftKey ? (Math.abs(dx) > Math.abs(dy) ? 'frames' : 'values') : 'both';
-        const dFrame = axis === 'values' ? 0 : dx * v.scale.frames;
-        const dValue = axis === 'frames' ? 0 : -dy * v.scale.values;
-        drag.update(dFrame, dValue);
-      },
-      () => drag.commit(),
-      () => drag.cancel(),
-    );
-    drag.onCancel(stop);
+    pressTool(tool, element, e.nativeEvent);
   };
 
   return (

@@ -1,4 +1,4 @@
-import { ACTIONS, type Action, MENUS, shortcutsOf } from '../../editor/actions.js';
+import { ACTIONS, type Action, MENUS, keyEditorOf, shortcutsOf } from '../../editor/actions.js';
 import type { Keymap } from '../../editor/keymap.js';
 import { Dialog } from './Dialog.js';
 
@@ -27,6 +27,15 @@ const VIEWPORT_MOUSE: Record<Keymap, Rows> = {
 const MODAL_TRANSFORM: Rows = [
   ['Keep to an axis (again: free)', ['X', 'Y', 'Z']],
   ['Type the amount', ['0–9', '.', '-', 'Backspace']],
+  ['Confirm', ['Enter', 'Click']],
+  ['Cancel', ['Escape', 'Right click']],
+];
+
+/** Keys while a key editor's G, S, R, E or Shift+D follows the pointer. */
+const KEY_MODAL_TRANSFORM: Rows = [
+  ['Keep to time / to value (graph editor)', ['X', 'Y']],
+  ['Type the amount (frames, factor, degrees)', ['0–9', '.', '-', 'Backspace']],
+  ['Off whole frames', ['Shift']],
   ['Confirm', ['Enter', 'Click']],
   ['Cancel', ['Escape', 'Right click']],
 ];
@@ -65,10 +74,11 @@ export function HelpOverlay({ keymap, onClose }: { keymap: Keymap; onClose: () =
       {/* Focusable, so the keyboard scrolls it too. */}
       <div className="help-columns" role="region" aria-label="Shortcuts" tabIndex={0}>
         {MENUS.map((menu) => (
-          <Section key={menu} caption={menu} rows={rows(keyed.filter((a) => a.menu === menu && a.scope === undefined))} />
+          <Section key={menu} caption={menu} rows={rows(keyed.filter((a) => a.menu === menu && keyEditorOf(a) === null))} />
         ))}
-        <Section caption="Graph editor (pointer over it)" rows={rows(keyed.filter((a) => a.scope === 'graph'))} />
-        <Section caption="Dope sheet (pointer over it)" rows={rows(keyed.filter((a) => a.scope === 'dopesheet'))} />
+        <Section caption="Graph editor (pointer over it)" rows={rows(keyed.filter((a) => keyEditorOf(a) === 'graph'))} />
+        <Section caption="Dope sheet (pointer over it)" rows={rows(keyed.filter((a) => keyEditorOf(a) === 'dopesheet'))} />
+        <Section caption="While moving, scaling, rotating keys" rows={KEY_MODAL_TRANSFORM} mouse />
         {keymap === 'blender' && <Section caption="While moving, rotating, scaling" rows={MODAL_TRANSFORM} mouse />}
         <Section caption="Mouse in the viewport" rows={VIEWPORT_MOUSE[keymap]} mouse />
         <Section caption="Mouse in the graph editor" rows={GRAPH_MOUSE} mouse />

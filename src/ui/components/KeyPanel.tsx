@@ -2,6 +2,7 @@ import type { Keyframe } from '../../core/Keyframe.js';
 import { CYCLE_MODES, type Cycles, EASINGS, EXTRAPOLATIONS, HANDLE_TYPES, INTERPOLATIONS, type Interpolation, isEased } from '../../core/types.js';
 import type { GraphSession } from '../../editor/GraphSession.js';
 import { NumberField } from './NumberField.js';
+import { Refusal } from './Refusal.js';
 
 const HANDLE_LABELS = { FREE: 'Free', ALIGNED: 'Aligned', VECTOR: 'Vector', AUTO: 'Auto', AUTO_CLAMPED: 'Auto clamped' } as const;
 const INTERPOLATION_LABELS: Record<Interpolation, string> = Object.fromEntries(
@@ -116,11 +117,7 @@ export function KeyPanel({ graph }: { graph: GraphSession }) {
             </div>
           );
         })}
-      {graph.message && (
-        <p role="alert" className="error-message">
-          {graph.message}
-        </p>
-      )}
+      <Refusal notices={graph.session.notices} />
     </aside>
   );
 }

@@ -1,5 +1,7 @@
 import { Fragment, useRef, useState } from 'react';
 import { SetObjectPropertiesCommand } from '../../core/commands/ObjectCommands.js';
+import { SceneError } from '../../core/Scene.js';
+import { sentence } from '../../editor/Notices.js';
 import { childrenByParent, descendants } from '../../core/hierarchy.js';
 import { kind } from '../../core/kinds.js';
 import { type PropertyDefinition, clampToProperty } from '../../core/properties.js';
@@ -174,7 +176,8 @@ function Properties({ app, object }: { app: AppContext; object: SceneObject }) {
     try {
       session.execute(new SetObjectPropertiesCommand(object.id, properties, label));
     } catch (error) {
-      window.alert(String((error as Error).message));
+      if (!(error instanceof SceneError)) throw error;
+      session.notices.sayError('Not changed', sentence(error.message));
     }
   };
   const { label, aims } = kind(object.type);

@@ -1,5 +1,7 @@
 import { useEffect, useRef } from 'react';
 import { SetTimeCommand } from '../../core/commands/SetTimeCommand.js';
+import { SceneError } from '../../core/Scene.js';
+import { sentence } from '../../editor/Notices.js';
 import type { AppContext } from '../../editor/actions.js';
 import { ACTIONS, shortcutsOf } from '../../editor/actions.js';
 import type { EditorSession } from '../../editor/EditorSession.js';
@@ -30,7 +32,8 @@ export function Timeline({ app }: { app: AppContext }) {
     try {
       session.execute(new SetTimeCommand(time));
     } catch (error) {
-      window.alert((error as Error).message);
+      if (!(error instanceof SceneError)) throw error;
+      session.notices.sayError('Frame range not changed', sentence(error.message));
     }
   };
   const setView = (start: number, end: number) => session.setViewRange(start, end);

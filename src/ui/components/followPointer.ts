@@ -1,4 +1,4 @@
-import type { Box } from '../graph/drawGraph.js';
+import type { PointerTool, ToolPointer } from '../../editor/tools/PointerTool.js';
 /**
  * Calls `move` for each pointer move until the button is released, then `end`. With `cancel`, Escape or the right
  * button ends the drag there instead, as in Blender, and calls `cancel`. Returns a function that stops following
@@ -134,34 +134,37 @@ function oncePerFrame(move: (e: PointerEvent) => void): { moved(e: PointerEvent)
   };
 }
 
-/** What a box does to the selection: Shift adds, Ctrl (Cmd) removes, otherwise it replaces. */
-export function boxMode(e: { shiftKey: boolean; ctrlKey: boolean; metaKey: boolean }): 'add' | 'remove' | 'replace' {
-  return e.shiftKey ? 'add' : e.ctrlKey || e.metaKey ? 'remove' : 'replace';
-}
-
 /**
- * Box select from `start`, as both key editors do it: `show` is given the box while the pointer moves and null when
- * the button is released, then `done` the final box. `pointAt` turns a pointer event into canvas pixels.
+ * Feeds a key editor's pointer tool a press on `element` and what follows it until the release, in the element's
+ * pixels: moves once per frame, Escape or a second button as a cancel. The right button's release comes to the tool
+ * too, where its menu opens.
  */
-export function followBox(
-  element: HTMLElement,
-  start: { x: number; y: number },
-  pointAt: (e: PointerEvent) => { x: number; y: number },
-  show: (box: Box | null) => void,
-  done: (box: Box) => void,
-): void {
-  let box: Box = { x0: start.x, y0: start.y, x1: start.x, y1: start.y };
-  show(box);
+export function pressTool(tool: PointerTool, element: HTMLElement, press: PointerEvent): void {
+  const rect = element.getBoundingClientRect();
+  const at = (e: PointerEvent, button = e.button): ToolPointer => ({
+    x: e.clientX - rect.left,
+    y: e.clientY - rect.top,
+    button,
+    shiftKey: e.shiftKey,
+    ctrlKey: e.ctrlKey,
+    metaKey: e.metaKey,
+    altKey: e.altKey,
+  });
+  tool.down(at(press));
+  if (press.button === 2) {
+    element.addEventListener('pointerup', (up) => tool.up(at(up)), { once: true });
+    return;
+  }
+  // A press that did all it does (a Shift+click, a Ctrl+click that inserts a key) leaves the tool idle.
+  if (tool.state === 'idle') return;
+  let last = at(press);
   followPointer(
     element,
     (m) => {
-      const p = pointAt(m);
-      box = { x0: start.x, y0: start.y, x1: p.x, y1: p.y };
-      show(box);
+      last = at(m, press.button);
+      tool.move(last);
     },
-    () => {
-      show(null);
-      done(box);
-    },
+    () => tool.up(last),
+    () => tool.cancel(),
   );
 }

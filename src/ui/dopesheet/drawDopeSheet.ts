@@ -1,4 +1,5 @@
-import { type Box, channelColour } from '../graph/drawGraph.js';
+import type { Box } from '../../editor/tools/PointerTool.js';
+import { channelColour } from '../graph/drawGraph.js';
 import type { DopeSheetRow, DopeSheetSession, RowKind } from '../../editor/DopeSheetSession.js';
 import { tickStep } from '../../editor/GraphView.js';
 import type { KeyColumns, SelectedColumns } from '../../editor/KeyColumns.js';
@@ -43,7 +44,6 @@ const ROW_TINT: Record<RowKind, string | null> = {
   channel: null,
 };
 
-export type { Box } from '../graph/drawGraph.js';
 
 /** Diamonds, bars and lines of the rows on screen, collected so that each colour is filled in a few paths. */
 interface Marks {

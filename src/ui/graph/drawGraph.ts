@@ -1,3 +1,4 @@
+import type { Box } from '../../editor/tools/PointerTool.js';
 import { KEY_STRIDE, KeyField } from '../../core/Channel.js';
 import { endSlope } from '../../core/Evaluator.js';
 import type { ChannelSlot } from '../../core/kinds.js';
@@ -28,12 +29,6 @@ const BAND_STEP = 2;
 /** Pixels between samples of a cyclic curve's repetitions, drawn point by point from the Evaluator. */
 const EASED_STEP = 2;
 
-export interface Box {
-  x0: number;
-  y0: number;
-  x1: number;
-  y1: number;
-}
 
 /**
  * What a drawing shows: everything, or during a drag the parts that stay (drawn once, when the drag begins, with the
@@ -110,7 +105,7 @@ export function drawGraph(canvas: HTMLCanvasElement, graph: GraphSession, curves
 
     // One mark per pixel column: a key's square, or where keys are closer than a pixel, the squares of all of them
     // at once, from the lowest to the highest; the selected ones over them.
-    const selected = selectedKeyRanges(channel, selection, graph.selectionVersion);
+    const selected = selectedKeyRanges(channel, selection, graph.keys.selectionVersion);
     const mark = (list: number[], column: number, low: number, high: number) => {
       const a = Math.round(y(low));
       const b = low === high ? a : Math.round(y(high));

@@ -1,0 +1,177 @@
+import type { Diamond, DopeSheetRow, DopeSheetSession } from '../DopeSheetSession.js';
+import type { KeyDrag } from '../KeyEditing.js';
+import { type Box, type PointerTool, type ToolPointer, type ToolState, beyondSlop, boxMode } from './PointerTool.js';
+
+/** The dope sheet's layout as its drawing makes it, in canvas pixels. */
+export interface DopeSheetLayout {
+  /** Half a diamond's size: a box touching a diamond selects it. */
+  readonly diamond: number;
+  /** How far beside a diamond a press still hits it. */
+  readonly reach: number;
+  /** Where a row's disclosure triangle ends: a press left of it expands or collapses the row. */
+  disclosureEnd(row: DopeSheetRow): number;
+}
+
+/**
+ * The dope sheet's pointer, as Blender's: a press on a diamond selects its keys if none of them is (a click selects
+ * them alone) and, once the pointer moves, moves the selected keys in time (Shift: off whole frames); Shift+click
+ * toggles a diamond; Alt+click selects a column; a press in empty space boxes (Shift adds, Ctrl removes); the ruler
+ * scrubs; the names select a row's keys or expand it; the middle button pans and scrolls.
+ */
+export class DopeSheetTool implements PointerTool {
+  private mode: ToolState = 'idle';
+  private start: ToolPointer | null = null;
+  private last: ToolPointer | null = null;
+  private hit: Diamond | null = null;
+  private drag: KeyDrag<[frames: number, fine: boolean]> | null = null;
+  private boxed: Box | null = null;
+  private boxSelects: 'add' | 'remove' | 'replace' = 'replace';
+
+  constructor(
+    private readonly dopeSheet: DopeSheetSession,
+    private readonly layout: DopeSheetLayout,
+    /** The view changed (a pan, a scroll), or only what the overlay shows (the box). */
+    private readonly changed: (what: 'view' | 'overlay') => void,
+  ) {}
+
+  get state(): ToolState {
+    return this.mode;
+  }
+
+  get box(): Box | null {
+    return this.boxed;
+  }
+
+  down(e: ToolPointer): void {
+    if (this.mode !== 'idle') return;
+    const d = this.dopeSheet;
+    const v = d.view;
+    this.start = e;
+    this.last = e;
+    if (e.button === 1) {
+      this.mode = 'panning';
+      return;
+    }
+    if (e.button !== 0) return;
+    if (e.y < v.headerHeight) {
+      if (e.x < v.listWidth) return;
+      this.mode = 'scrubbing';
+      this.scrub(e);
+      return;
+    }
+    const rows = d.rows();
+    const rowIndex = Math.floor(v.rowAt(e.y));
+    if (e.x < v.listWidth) {
+      const row = rows[rowIndex];
+      if (!row) return;
+      if (row.children.length > 0 && e.x < this.layout.disclosureEnd(row)) d.toggleExpanded(row);
+      else if (e.shiftKey) d.toggle(d.keysOfRow(row));
+      else d.select(d.keysOfRow(row), 'replace');
+      return;
+    }
+    const frame = v.frameAt(e.x);
+    const hit = d.diamondAt(rowIndex, frame, this.layout.reach * v.framesPerPixel);
+    if (e.altKey) {
+      // A column: every key on the frame of the diamond under the pointer (or the frame under it).
+      d.select(d.keysOnFrame(hit ? hit.frame : Math.round(frame)), e.shiftKey ? 'add' : 'replace');
+      return;
+    }
+    if (!hit) {
+      this.mode = 'boxing';
+      this.boxSelects = boxMode(e);
+      this.boxed = { x0: e.x, y0: e.y, x1: e.x, y1: e.y };
+      this.changed('overlay');
+      return;
+    }
+    if (e.shiftKey) {
+      d.toggle(hit.ids);
+      return;
+    }
+    // On a selected diamond the selection stays, to be dragged.
+    if (!hit.ids.some((id) => d.keys.selection.has(id))) d.select(hit.ids, 'replace');
+    this.hit = hit;
+    this.mode = 'pointing';
+  }
+
+  move(e: ToolPointer): void {
+    const d = this.dopeSheet;
+    const v = d.view;
+    const start = this.start;
+    if (!start) return;
+    switch (this.mode) {
+      case 'panning':
+        v.pan(e.x - this.last!.x);
+        v.scroll(this.last!.y - e.y, d.rows().length);
+        this.last = e;
+        this.changed('view');
+        return;
+      case 'scrubbing':
+        this.scrub(e);
+        return;
+      case 'boxing':
+        this.boxed = { x0: start.x, y0: start.y, x1: e.x, y1: e.y };
+        this.changed('overlay');
+        return;
+      case 'pointing':
+        if (!beyondSlop(start, e)) return;
+        this.drag = d.beginMove();
+        this.drag.onCancel(() => {
+          if (this.drag !== null) this.reset();
+        });
+        this.mode = 'dragging';
+        this.drag.update(this.offset(e), e.shiftKey);
+        return;
+      case 'dragging':
+        this.drag!.update(this.offset(e), e.shiftKey);
+        return;
+      case 'idle':
+        return;
+    }
+  }
+
+  up(): void {
+    const { mode, drag, boxed, hit } = this;
+    this.reset();
+    const d = this.dopeSheet;
+    if (mode === 'dragging') drag!.commit();
+    // A click: the diamond's keys alone become the selection.
+    if (mode === 'pointing') d.select(hit!.ids, 'replace');
+    if (mode === 'boxing') {
+      this.changed('overlay');
+      const v = d.view;
+      const m = this.layout.diamond;
+      // A diamond touched by the box counts: the box grows by a diamond's size.
+      const [left, right] = [Math.min(boxed!.x0, boxed!.x1) - m, Math.max(boxed!.x0, boxed!.x1) + m];
+      const [top, bottom] = [Math.min(boxed!.y0, boxed!.y1) - m, Math.max(boxed!.y0, boxed!.y1) + m];
+      d.select(d.keysInBox(v.frameAt(left), v.frameAt(right), v.rowAt(top), v.rowAt(bottom)), this.boxSelects);
+    }
+  }
+
+  cancel(): void {
+    const { drag, boxed } = this;
+    this.reset();
+    drag?.cancel();
+    if (boxed) this.changed('overlay');
+  }
+
+  /** Frames from the press to the pointer. */
+  private offset(e: ToolPointer): number {
+    const v = this.dopeSheet.view;
+    return v.frameAt(e.x) - v.frameAt(this.start!.x);
+  }
+
+  private scrub(e: ToolPointer): void {
+    const d = this.dopeSheet;
+    const frame = d.view.frameAt(e.x);
+    d.session.setFrame(d.keys.snap ? Math.round(frame) : frame);
+  }
+
+  private reset(): void {
+    this.mode = 'idle';
+    this.start = null;
+    this.last = null;
+    this.hit = null;
+    this.drag = null;
+    this.boxed = null;
+  }
+}

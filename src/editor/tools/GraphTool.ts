@@ -1,0 +1,176 @@
+import type { GraphDrag, GraphSession, Hit } from '../GraphSession.js';
+import { type Box, type Point, type PointerTool, type ToolPointer, type ToolState, beyondSlop, boxMode } from './PointerTool.js';
+
+/** Pixels either side of the current frame line where a press grabs it. */
+const FRAME_LINE_GRIP = 5;
+
+/** What the graph editor's canvas is told beside the session: that it should draw again, and where to open its menu. */
+export interface GraphToolHooks {
+  /** The view changed (a pan), or only what the overlay shows (the box). */
+  changed(what: 'view' | 'overlay'): void;
+  /** The right button was released over the canvas: the keys' context menu opens there. */
+  contextMenu(at: Point): void;
+}
+
+/**
+ * The graph editor's pointer, as Blender's: a press on a key selects it and, once the pointer moves, drags the
+ * selected keys (Shift keeps the drag to the axis it moves further along); a press on a handle drags it; Shift+click
+ * toggles a key; Ctrl+click in empty space inserts a key; a press in empty space boxes (Shift adds, Ctrl removes);
+ * the current frame line scrubs; the middle button or Alt pans; the right button selects the key under it and
+ * opens the menu on release.
+ */
+export class GraphTool implements PointerTool {
+  private mode: ToolState = 'idle';
+  private start: ToolPointer | null = null;
+  private last: Point | null = null;
+  private hit: Hit | null = null;
+  private drag: GraphDrag | null = null;
+  private boxed: Box | null = null;
+  private boxSelects: 'add' | 'remove' | 'replace' = 'replace';
+  private menuPending = false;
+
+  constructor(
+    private readonly graph: GraphSession,
+    private readonly hooks: GraphToolHooks,
+  ) {}
+
+  get state(): ToolState {
+    return this.mode;
+  }
+
+  get box(): Box | null {
+    return this.boxed;
+  }
+
+  down(e: ToolPointer): void {
+    if (this.mode !== 'idle') return;
+    const graph = this.graph;
+    const v = graph.view;
+    this.start = e;
+    this.last = e;
+    if (e.button === 1 || (e.button === 0 && e.altKey)) {
+      this.mode = 'panning';
+      return;
+    }
+    if (e.button === 2) {
+      const hit = graph.hitTest(e.x, e.y);
+      if (hit?.kind === 'key' && !graph.selection.has(hit.key.id)) graph.select([hit.key.id], 'replace');
+      // The menu opens at the release: the press would close at once a menu that opened with it.
+      this.menuPending = true;
+      return;
+    }
+    if (e.button !== 0) return;
+    const hit = graph.hitTest(e.x, e.y);
+    const modifiers = e.ctrlKey || e.metaKey || e.shiftKey;
+    if (!hit && Math.abs(e.x - v.x(graph.session.frame)) <= FRAME_LINE_GRIP && !modifiers) {
+      this.mode = 'scrubbing';
+      return;
+    }
+    if (!hit && (e.ctrlKey || e.metaKey) && !e.shiftKey) {
+      graph.insertAt(e.x, e.y);
+      return;
+    }
+    if (!hit) {
+      this.mode = 'boxing';
+      this.boxSelects = boxMode(e);
+      this.boxed = { x0: e.x, y0: e.y, x1: e.x, y1: e.y };
+      this.hooks.changed('overlay');
+      return;
+    }
+    graph.setActive(hit.curve.name);
+    if (hit.kind === 'key' && e.shiftKey) {
+      graph.select([hit.key.id], 'toggle');
+      return;
+    }
+    if (hit.kind === 'key' && !graph.selection.has(hit.key.id)) graph.select([hit.key.id], 'replace');
+    this.hit = hit;
+    this.mode = 'pointing';
+  }
+
+  move(e: ToolPointer): void {
+    const graph = this.graph;
+    const v = graph.view;
+    const start = this.start;
+    if (!start) return;
+    switch (this.mode) {
+      case 'panning':
+        v.pan(e.x - this.last!.x, e.y - this.last!.y);
+        this.last = e;
+        this.hooks.changed('view');
+        return;
+      case 'scrubbing': {
+        const frame = v.frameAt(e.x);
+        graph.session.setFrame(graph.keys.snap ? Math.round(frame) : frame);
+        return;
+      }
+      case 'boxing':
+        this.boxed = { x0: start.x, y0: start.y, x1: e.x, y1: e.y };
+        this.hooks.changed('overlay');
+        return;
+      case 'pointing':
+        if (!beyondSlop(start, e)) return;
+        this.beginDrag();
+        this.updateDrag(e);
+        return;
+      case 'dragging':
+        this.updateDrag(e);
+        return;
+      case 'idle':
+        return;
+    }
+  }
+
+  up(e: ToolPointer): void {
+    if (this.menuPending && e.button === 2) this.hooks.contextMenu(e);
+    this.menuPending = false;
+    const mode = this.mode;
+    const { drag, boxed } = this;
+    this.reset();
+    if (mode === 'dragging') drag!.commit();
+    if (mode === 'boxing') {
+      this.hooks.changed('overlay');
+      const b = boxed!;
+      this.graph.select(this.graph.keysInBox(b.x0, b.y0, b.x1, b.y1), this.boxSelects);
+    }
+  }
+
+  cancel(): void {
+    const { drag, boxed } = this;
+    this.reset();
+    drag?.cancel();
+    if (boxed) this.hooks.changed('overlay');
+  }
+
+  private beginDrag(): void {
+    const hit = this.hit!;
+    this.drag = hit.kind === 'handle' ? this.graph.beginHandleDrag(hit) : this.graph.beginKeyDrag(hit.key);
+    // An undo in the middle of the drag cancels it: the tool is idle again.
+    this.drag.onCancel(() => {
+      if (this.drag !== null) this.reset();
+    });
+    this.mode = 'dragging';
+  }
+
+  private updateDrag(e: ToolPointer): void {
+    const v = this.graph.view;
+    const start = this.start!;
+    if (this.hit!.kind === 'handle') {
+      this.drag!.update(v.frameAt(e.x), v.valueAt(e.y));
+      return;
+    }
+    const dx = e.x - start.x;
+    const dy = e.y - start.y;
+    // Shift keeps to one axis: the one the pointer has moved further along, on screen.
+    const axis = e.shiftKey ? (Math.abs(dx) > Math.abs(dy) ? 'frames' : 'values') : 'both';
+    this.drag!.update(axis === 'values' ? 0 : dx * v.scale.frames, axis === 'frames' ? 0 : -dy * v.scale.values);
+  }
+
+  private reset(): void {
+    this.mode = 'idle';
+    this.start = null;
+    this.last = null;
+    this.hit = null;
+    this.drag = null;
+    this.boxed = null;
+  }
+}
