@@ -260,16 +260,15 @@ export class EditorSession {
 
   /**
    * Renames an object as one undo step, to a name no other object has: a name taken becomes its next free number, as
-   * Blender makes it ("Ball" beside a "Ball" is "Ball.001"). For an empty name or one the file cannot hold, says why
-   * and changes nothing.
+   * Blender makes it ("Ball" beside a "Ball" is "Ball.001"). An empty name or one the file cannot hold is refused
+   * with a SceneError that says why, and changes nothing.
    */
-  rename(id: number, name: string): string | null {
+  rename(id: number, name: string): void {
     const problem = name.trim() === '' ? 'a name may not be empty' : nameProblem(name);
-    if (problem !== null) return problem;
+    if (problem !== null) throw new SceneError(problem);
     const taken = new Set(this.scene.objects.filter((o) => o.id !== id).map((o) => o.name));
     const unique = uniqueName(name, taken);
     if (this.scene.requireObject(id).name !== unique) this.execute(new SetObjectPropertiesCommand(id, { name: unique }, 'Rename'));
-    return null;
   }
 
   /**

@@ -7,8 +7,8 @@ import { Notifier } from './Notifier.js';
  */
 export type NoticeKind = 'error' | 'refusal';
 
-/** Where a refusal came from: the editor that shows it. */
-export type NoticeSource = 'keys';
+/** Where a refusal came from, and so where it is shown: the key editors, or the name being typed in the outliner. */
+export type NoticeSource = 'keys' | 'rename';
 
 /** A rule's message ("a name may not be empty") as a sentence of a notice. */
 export function sentence(message: string): string {

@@ -14,6 +14,7 @@ import {
   shortcutsOf,
 } from '../../src/editor/index.js';
 import { MAX_NAME_LENGTH } from '../../src/core/limits.js';
+import { SceneError } from '../../src/core/Scene.js';
 import type { ChannelType } from '../../src/core/types.js';
 import { headlessApp } from '../support/headlessApp.js';
 
@@ -221,11 +222,11 @@ describe('TransformInput: what keys mean during G, R, S', () => {
 describe('renaming', () => {
   it('renames as one undo step; an empty name or one over the limit is refused with the reason and changes nothing', () => {
     const { session } = headless();
-    expect(session.rename(BALL, 'Bouncer')).toBeNull();
+    session.rename(BALL, 'Bouncer');
     expect(session.scene.requireObject(BALL).name).toBe('Bouncer');
     const depth = session.history.savePoint().depth;
-    expect(session.rename(BALL, '   ')).toBe('a name may not be empty');
-    expect(session.rename(BALL, 'x'.repeat(MAX_NAME_LENGTH + 1))).toMatch(`at most ${MAX_NAME_LENGTH} characters`);
+    expect(() => session.rename(BALL, '   ')).toThrow(new SceneError('a name may not be empty'));
+    expect(() => session.rename(BALL, 'x'.repeat(MAX_NAME_LENGTH + 1))).toThrow(`at most ${MAX_NAME_LENGTH} characters`);
     expect(session.scene.requireObject(BALL).name).toBe('Bouncer');
     expect(session.history.savePoint().depth).toBe(depth);
     session.history.undo();

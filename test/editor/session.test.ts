@@ -161,10 +161,10 @@ describe('renaming', () => {
   it('to a name another object has gives the next free number, as Blender does, in one undo step', () => {
     const session = ball();
     const other = session.scene.objects.find((o) => o.id !== BALL)!;
-    expect(session.rename(BALL, other.name)).toBeNull();
+    session.rename(BALL, other.name);
     expect(session.scene.requireObject(BALL).name).toBe(`${other.name}.001`);
     // Its own name again changes nothing: one undo takes it back to its first name.
-    expect(session.rename(BALL, `${other.name}.001`)).toBeNull();
+    session.rename(BALL, `${other.name}.001`);
     expect(session.history.undoLabel).toBe('Rename');
     session.history.undo();
     expect(session.history.canUndo).toBe(false);

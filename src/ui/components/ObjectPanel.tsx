@@ -12,6 +12,7 @@ import type { EditDrag } from '../../editor/EditDrag.js';
 import type { EditorSession } from '../../editor/EditorSession.js';
 import { propertyChannels, shownProperties } from '../../editor/shownProperties.js';
 import { NumberField, fieldText } from './NumberField.js';
+import { Refusal } from './Refusal.js';
 import { useFrameShown, useSession } from './useSession.js';
 import { fromHex, toHex } from '../hexColor.js';
 
@@ -138,7 +139,10 @@ function treeRows(objects: readonly SceneObject[], collapsed: ReadonlySet<number
  * name that cannot be (empty, too long) is refused with the reason, and the field stays for another try.
  */
 function RenameField({ session, object, onDone }: { session: EditorSession; object: SceneObject; onDone: () => void }) {
-  const [problem, setProblem] = useState<string | null>(null);
+  const done = () => {
+    session.notices.clear('rename');
+    onDone();
+  };
   return (
     <span className="rename">
       <input
@@ -146,21 +150,21 @@ function RenameField({ session, object, onDone }: { session: EditorSession; obje
         defaultValue={object.name}
         autoFocus
         onFocus={(e) => e.currentTarget.select()}
-        onBlur={onDone}
+        onBlur={done}
         onKeyDown={(e) => {
           e.stopPropagation();
-          if (e.key === 'Escape') onDone();
+          if (e.key === 'Escape') done();
           if (e.key !== 'Enter') return;
-          const refused = session.rename(object.id, e.currentTarget.value);
-          if (refused === null) onDone();
-          else setProblem(`Not renamed: ${refused}.`);
+          try {
+            session.rename(object.id, e.currentTarget.value);
+            done();
+          } catch (error) {
+            if (!(error instanceof SceneError)) throw error;
+            session.notices.refuse('rename', `Not renamed: ${error.message}.`);
+          }
         }}
       />
-      {problem && (
-        <span role="alert" className="error-message">
-          {problem}
-        </span>
-      )}
+      <Refusal notices={session.notices} source="rename" inline />
     </span>
   );
 }

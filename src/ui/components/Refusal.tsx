@@ -1,15 +1,18 @@
-import type { Notices } from '../../editor/Notices.js';
+import type { NoticeSource, Notices } from '../../editor/Notices.js';
 import { useSession } from './useSession.js';
 
-/** Why the key editors' last edit was refused (two keys on one frame), beside them, until an edit goes through. */
-export function Refusal({ notices }: { notices: Notices }) {
+/**
+ * Why the last edit of `source` was refused (two keys on one frame, a name the file cannot hold), beside where it was
+ * made, until an edit goes through; `inline` in a line of text.
+ */
+export function Refusal({ notices, source = 'keys', inline = false }: { notices: Notices; source?: NoticeSource; inline?: boolean }) {
   useSession(notices);
-  const message = notices.refusal('keys');
+  const message = notices.refusal(source);
+  if (message === null) return null;
+  const Tag = inline ? 'span' : 'p';
   return (
-    message && (
-      <p role="alert" className="error-message">
-        {message}
-      </p>
-    )
+    <Tag role="alert" className="error-message">
+      {message}
+    </Tag>
   );
 }
