@@ -45,6 +45,8 @@ export interface PlaygroundHandle {
   selectedKeys(): number[];
   selectKeys(ids: number[]): void;
   undo(): boolean;
+  /** The name of the step Ctrl+Z would undo, or null. */
+  undoLabel(): string | null;
   /**
    * Redraws the graph editor now and returns the milliseconds it took, rasterising included (a one-pixel read
    * forces the canvas to finish); -1 when it is closed.
@@ -100,6 +102,7 @@ export function installAutomation(app: UiContext, autosave: Autosave, recoveryCh
     selectedKeys: () => [...app.graph.selection],
     selectKeys: (ids) => app.graph.select(ids, 'replace'),
     undo: () => session.history.undo(),
+    undoLabel: () => session.history.undoLabel ?? null,
     redrawGraph: () => {
       const canvas = document.querySelector<HTMLCanvasElement>('canvas.graph-canvas');
       if (!canvas) return -1;

@@ -1,6 +1,6 @@
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { drag, pg, settle, startApp } from './app.js';
+import { chooseKeymap, drag, pg, settle, startApp } from './app.js';
 
 let app: Awaited<ReturnType<typeof startApp>>;
 beforeAll(async () => {
@@ -40,6 +40,28 @@ async function ballDopeSheet(options: { expanded?: boolean } = {}): Promise<Page
 }
 
 describe('dope sheet', () => {
+  it('with Blender’s keys, A over the dope sheet selects every key, and S 2 Enter doubles them about the current frame, saying the factor', async () => {
+    const page = await ballDopeSheet({ expanded: true });
+    await chooseKeymap(page, 'Blender');
+    await pg(page, (p) => p.setFrame(12));
+    const over = await at(page, 'Ball Translate Y', 30);
+    await page.mouse.move(over.x, over.y - 4);
+    await page.keyboard.press('a');
+    expect(await selectedKeys(page)).toHaveLength(2 + 5 + 27);
+    // The objects' selection is the ball's still: A did not select every object.
+    expect(await pg(page, (p) => p.selectedIds())).toEqual([2]);
+    await pg(page, (p) => p.selectKeys([5, 6, 7, 8, 9]));
+    await page.keyboard.press('s');
+    const readout = page.getByRole('status').filter({ hasText: /^Scale/ });
+    await expect.poll(() => readout.textContent()).toBe('Scale: 1');
+    await page.keyboard.press('2');
+    await expect.poll(() => readout.textContent()).toBe('Scale: 2');
+    await page.keyboard.press('Enter');
+    expect(await frames(page, 'TRANSLATE_Y')).toEqual([-12, 12, 36, 60, 84]);
+    expect(await pg(page, (p) => p.undoLabel())).toBe('Scale keys in time');
+    expect(app.errors).toEqual([]);
+  });
+
   it('box-selects keys and drags them by 5 frames; undo restores them', async () => {
     const page = await ballDopeSheet();
     expect(await pg(page, (p) => p.dopeSheetRows())).toEqual(['Summary', 'Ball', 'Ball Translate', 'Ball Scale']);

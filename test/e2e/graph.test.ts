@@ -1,6 +1,6 @@
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { drag, graphPoint, pg, settle, startApp } from './app.js';
+import { chooseKeymap, drag, graphPoint, pg, settle, startApp } from './app.js';
 
 let app: Awaited<ReturnType<typeof startApp>>;
 beforeAll(async () => {
@@ -39,6 +39,32 @@ async function ballHeightCurve(): Promise<Page> {
 }
 
 describe('graph editor', () => {
+  it('with Blender’s keys, G over the graph editor moves the selected key, not the ball: Y keeps it to value, typed amounts are exact, a readout says it', async () => {
+    const page = await ballHeightCurve();
+    await chooseKeymap(page, 'Blender');
+    const key12 = await graphPoint(page, 12, 0.5);
+    await page.mouse.click(key12.x, key12.y);
+    await page.mouse.move(key12.x + 5, key12.y);
+    await page.keyboard.press('g');
+    const readout = page.getByRole('status').filter({ hasText: /^Move/ });
+    await expect.poll(() => readout.textContent()).toMatch(/^Move: 0 frames, value 0$/);
+    for (const key of ['y', '1', '.', '5']) await page.keyboard.press(key);
+    await expect.poll(() => readout.textContent()).toBe('Move in value: 1.5');
+    await page.keyboard.press('Enter');
+    expect(await readout.count()).toBe(0);
+    expect(await pg(page, (p) => p.keyFrames(2, 'TRANSLATE_Y'))).toEqual([0, 12, 24, 36, 48]);
+    expect(await pg(page, (p) => p.evaluate(2, 'TRANSLATE_Y', 12))).toBe(2);
+    // One step, of the keys: the ball was not moved.
+    expect(await pg(page, (p) => p.undoLabel())).toBe('Move keys');
+    // S over the graph editor scales the key in value about its own value (one key: nothing moves), R turns, E extends.
+    await page.mouse.move(key12.x, key12.y);
+    await page.keyboard.press('e');
+    await page.keyboard.press('3');
+    await page.keyboard.press('Enter');
+    expect(await pg(page, (p) => p.keyFrames(2, 'TRANSLATE_Y'))).toEqual([0, 15, 24, 36, 48]);
+    expect(app.errors).toEqual([]);
+  });
+
   it('T → Bounce gives Blender\'s bounce; Shift+C makes the curve cyclic; undo restores both', async () => {
     const page = await ballHeightCurve();
     const start = await pg(page, (p) => p.getSceneXML());
