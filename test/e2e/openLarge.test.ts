@@ -30,38 +30,32 @@ async function open(page: Page, path: string): Promise<void> {
   await (await chooser).setFiles(path);
 }
 
-/** The progress bar's value, read on the page's own thread. */
-const progress = (page: Page) =>
-  page.evaluate(() => (document.querySelector('.opening progress') as HTMLProgressElement | null)?.value ?? null);
 
 describe('opening a large file', () => {
   it('shows progress at once, keeps the page answering while parsing, and Cancel leaves the open scene as it was', async () => {
     const page = await app.open();
     const before = await pg(page, (p) => p.getSceneXML());
-    // The progress panel appears with the file, before the worker has reported anything: its first value is 0.
+    // Every value the progress bar shows, as the page draws it: the panel appears with the file, before the worker
+    // has reported anything (its first value is 0), and rises while the file is parsed.
     await page.evaluate(() => {
-      const w = window as unknown as { firstProgress?: number };
+      const w = window as unknown as { shownProgress: number[] };
+      w.shownProgress = [];
       const observer = new MutationObserver(() => {
         const bar = document.querySelector<HTMLProgressElement>('.opening progress');
-        if (!bar) return;
-        w.firstProgress = bar.value;
-        observer.disconnect();
+        if (bar && bar.value !== w.shownProgress.at(-1)) w.shownProgress.push(bar.value);
       });
-      observer.observe(document.body, { childList: true, subtree: true });
+      observer.observe(document.body, { childList: true, subtree: true, attributes: true });
     });
     await open(page, large);
-    await page.waitForFunction(() => (window as unknown as { firstProgress?: number }).firstProgress !== undefined);
-    expect(await page.evaluate(() => (window as unknown as { firstProgress: number }).firstProgress)).toBe(0);
-
-    // The page's thread reads the bar rising while the file is parsed: the parse runs elsewhere.
-    await expect.poll(() => progress(page), { timeout: 120_000 }).toBeGreaterThan(0.15);
-    const seen: number[] = [];
-    for (let i = 0; i < 200 && seen.length < 3; i++) {
-      const value = (await progress(page))!;
-      if (value < 0.8 && value > (seen.at(-1) ?? 0)) seen.push(value);
-      await page.waitForTimeout(20);
-    }
-    expect(seen.length).toBe(3);
+    const shown = () => page.evaluate(() => (window as unknown as { shownProgress: number[] }).shownProgress);
+    // The page's thread draws the bar rising, three times, while the file is parsed: the parse runs elsewhere.
+    await page.waitForFunction(() => (window as unknown as { shownProgress: number[] }).shownProgress.filter((v) => v > 0).length >= 3, undefined, {
+      timeout: 120_000,
+    });
+    const values = await shown();
+    expect(values[0]).toBe(0);
+    expect(values.slice(0, 4)).toEqual([...values.slice(0, 4)].sort((a, b) => a - b));
+    expect(values[3]).toBeLessThan(1);
     // Meanwhile the open scene is still the one shown.
     expect(await pg(page, (p) => p.getSceneXML())).toBe(before);
 

@@ -1,5 +1,5 @@
 import { type ChildProcess } from 'node:child_process';
-import { existsSync, mkdtempSync, readFileSync, readdirSync } from 'node:fs';
+import { mkdtempSync, readFileSync, readdirSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
@@ -20,6 +20,23 @@ function contents(dir: string): Map<string, Buffer> {
 }
 
 let reference: Map<string, Buffer>;
+
+/**
+ * Resolves when the render says it has written its `count`-th frame (its progress line on stderr, written once the
+ * frame's file is complete): the moment to stop it, told by the render itself rather than found by polling.
+ */
+function framesWritten(child: ChildProcess, count: number): Promise<void> {
+  return new Promise((resolve) => {
+    let said = '';
+    const heard = (data: Buffer) => {
+      said += data.toString();
+      if (!new RegExp(`\\(${count}/\\d+\\)`).test(said)) return;
+      child.stderr!.off('data', heard);
+      resolve();
+    };
+    child.stderr!.on('data', heard);
+  });
+}
 
 beforeAll(async () => {
   const r = await runCli(render(join(root, 'one')));
@@ -42,11 +59,13 @@ describe('render on a farm', () => {
   it('a task killed while rendering leaves no partial file, and its retry with --skip-existing renders only the rest', async () => {
     const out = join(root, 'killed');
     let child: ChildProcess | undefined;
-    const first = runCli(render(out), {}, (c) => (child = c));
-    // Kill it without warning once some frames, not all, are written.
-    while (!existsSync(out) || readdirSync(out).filter((n) => n.endsWith('.png')).length < 3) {
-      await new Promise((resolve) => setTimeout(resolve, 50));
-    }
+    let third: Promise<void> | undefined;
+    const first = runCli(render(out), {}, (c) => {
+      child = c;
+      third = framesWritten(c, 3);
+    });
+    // Kill it without warning the moment it says its third frame is written: some frames, not all.
+    await third;
     child!.kill('SIGKILL');
     expect((await first).signal).toBe('SIGKILL');
     const written = readdirSync(out).filter((n) => n.endsWith('.png'));
@@ -76,10 +95,12 @@ describe('render on a farm', () => {
   it('a task stopped with SIGTERM, sent to it and its browser as a farm sends it, exits 143 and leaves no partial file', async () => {
     const out = join(root, 'stopped');
     let child: ChildProcess | undefined;
-    const run = runCli(render(out), {}, (c) => (child = c), true);
-    while (!existsSync(out) || readdirSync(out).filter((n) => n.endsWith('.png')).length < 2) {
-      await new Promise((resolve) => setTimeout(resolve, 50));
-    }
+    let second: Promise<void> | undefined;
+    const run = runCli(render(out), {}, (c) => {
+      child = c;
+      second = framesWritten(c, 2);
+    }, true);
+    await second;
     process.kill(-child!.pid!, 'SIGTERM');
     const stopped = await run;
     expect([stopped.code, stopped.signal], stopped.stderr).toEqual([143, null]);
