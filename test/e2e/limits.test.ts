@@ -30,7 +30,7 @@ describe('inputs beyond what the editor can do', () => {
     expect(app.errors).toEqual([]);
   });
 
-  it('a picture wider than the browser draws is refused with the limit it has, not 0 × 0 (issue 27, finding 16)', async () => {
+  it('a picture wider than the browser draws is refused with the limit it has, not 0 × 0', async () => {
     const page = await app.open();
     const side = await page.evaluate(() => {
       const gl = document.createElement('canvas').getContext('webgl2')!;

@@ -156,7 +156,7 @@ describe('autosave and recovery', () => {
     run.process.kill('SIGKILL');
   });
 
-  it("restoring one crashed tab's work keeps the other's, offered again until declined (issue 27, finding 1)", async () => {
+  it("restoring one crashed tab's work keeps the other's, offered again until declined", async () => {
     const profile = mkdtempSync(join(tmpdir(), 'apg-profile-'));
     let run = await startChromium(profile, 9348);
     const a = await openEditor(run.browser);

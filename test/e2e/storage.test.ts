@@ -39,7 +39,7 @@ describe('when the browser keeps no autosave', () => {
     expect(await pg(page, (p) => p.shownValue(2, 'TRANSLATE_Z'))).toBe(2);
   });
 
-  it("storage filled by the tab's own autosaves: its oldest make room, and every edit is kept (issue 27, finding 6)", async () => {
+  it("storage filled by the tab's own autosaves: its oldest make room, and every edit is kept", async () => {
     // A quota of three autosaves, kept by counting what is added and deleted.
     const page = await app.open({
       initScript: `
@@ -84,7 +84,7 @@ describe('when the browser keeps no autosave', () => {
   });
 });
 
-describe('autosave of a large scene (issue 27, finding 18)', () => {
+describe('autosave of a large scene', () => {
   it('copies the keys to the writer worker a part at a time with frames drawn between, and keeps the file as a Blob, never as text on the page', async () => {
     // What the page hands the worker and does on its own thread: the key numbers in each message, the animation
     // frames drawn before each, and every reading of a Blob's text.

@@ -88,7 +88,7 @@ describe('motion paths', () => {
   });
 });
 
-describe('motion paths of many objects (issue 27, finding 12)', () => {
+describe('motion paths of many objects', () => {
   /** 2,000 cubes, each with a key or two, over a scene range of 10,000 frames. */
   const crowd = () => {
     const scene = new Scene();
