@@ -1,4 +1,4 @@
-import type { Command } from './commands/Command.js';
+import { type Command, CompositeCommand } from './commands/Command.js';
 import type { Scene } from './Scene.js';
 
 /** A state of the undo stack: its depth and the command on top. */
@@ -123,6 +123,21 @@ export class History {
     });
     this.activeDrag = drag;
     return drag;
+  }
+
+  /**
+   * Makes the last `count` steps one, under `label`, as an edit of several parts is one in Blender (a duplicate and
+   * the move of its copies). A save between them leaves no state of the history saved.
+   */
+  join(count: number, label: string): void {
+    this.assertNoDrag();
+    if (!Number.isInteger(count) || count < 2 || count > this.done.length) throw new RangeError(`cannot join ${count} of ${this.done.length} steps`);
+    const depth = this.done.length;
+    const parts = this.done.splice(depth - count, count);
+    this.done.push(new CompositeCommand(label, parts));
+    if (this.savedDepth > depth - count && this.savedDepth < depth) this.savedDepth = -1;
+    else if (this.savedDepth === depth) this.savedDepth = this.done.length;
+    this.notify();
   }
 
   private push(command: Command): void {

@@ -75,8 +75,11 @@ export interface AppContext {
   showPopup(title: string, actionIds: readonly string[], at?: { x: number; y: number }): void;
   /** Asks for a number, with `initial` filled in; null when the question is dismissed. */
   askNumber(title: string, question: string, initial: number): Promise<number | null>;
-  /** Starts a move, rotation or scale of the selected objects that follows the pointer (Blender's G, R, S). */
-  transformObjects(kind: TransformKind): void;
+  /**
+   * Starts a move, rotation or scale of the selected objects that follows the pointer (Blender's G, R, S); resolves
+   * when it ends, to whether it was committed (false when cancelled, or when none could start).
+   */
+  transformObjects(kind: TransformKind): Promise<boolean>;
   /** Lets the active object's name be typed (F2). */
   renameActive(): void;
   showPreferences(): void;
@@ -298,7 +301,7 @@ function transform(kind: TransformKind, label: string, key: string): Action {
     label,
     menu: 'Edit',
     keymaps: { blender: [key] },
-    run: (app) => app.transformObjects(kind),
+    run: (app) => void app.transformObjects(kind),
     enabled: hasSelection,
   };
 }
@@ -458,10 +461,12 @@ export const ACTIONS: Action[] = [
     label: 'Duplicate and Move',
     menu: 'Edit',
     keymaps: { blender: ['Shift+D'] },
-    // As Blender's duplicate-move: the copies follow the pointer until a click puts them down; a cancel leaves them
-    // where the originals are.
-    run: (app) => {
-      if (duplicate(app)) app.transformObjects('move');
+    // As Blender's duplicate-move: the copies follow the pointer until a click puts them down, one undo step with
+    // the duplicate; a cancel leaves them where the originals are.
+    run: async (app) => {
+      if (!duplicate(app)) return;
+      const depth = app.session.history.savePoint().depth;
+      if ((await app.transformObjects('move')) && app.session.history.savePoint().depth === depth + 1) app.session.history.join(2, 'Duplicate and move');
     },
     enabled: hasSelection,
   },

@@ -45,6 +45,7 @@ export interface PlaygroundHandle {
   selectedKeys(): number[];
   selectKeys(ids: number[]): void;
   undo(): boolean;
+  redo(): boolean;
   /** The name of the step Ctrl+Z would undo, or null. */
   undoLabel(): string | null;
   /**
@@ -102,6 +103,7 @@ export function installAutomation(app: UiContext, autosave: Autosave, recoveryCh
     selectedKeys: () => [...app.graph.selection],
     selectKeys: (ids) => app.graph.select(ids, 'replace'),
     undo: () => session.history.undo(),
+    redo: () => session.history.redo(),
     undoLabel: () => session.history.undoLabel ?? null,
     redrawGraph: () => {
       const canvas = document.querySelector<HTMLCanvasElement>('canvas.graph-canvas');

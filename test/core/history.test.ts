@@ -11,7 +11,8 @@ import {
 import { SetTimeCommand } from '../../src/core/commands/SetTimeCommand.js';
 import { History } from '../../src/core/History.js';
 import * as edits from '../../src/core/keyEdits.js';
-import { type Scene, SceneError } from '../../src/core/Scene.js';
+import { Scene, SceneError } from '../../src/core/Scene.js';
+import { SceneObject } from '../../src/core/SceneObject.js';
 import { HANDLE_TYPES, INTERPOLATIONS, OBJECT_TYPES } from '../../src/core/types.js';
 import { writeScene } from '../../src/io/writeScene.js';
 import { randomScene } from '../support/randomScene.js';
@@ -372,5 +373,37 @@ describe('object commands', () => {
     expect(scene.indexOf(dup.objectIds[0]!)).toBe(scene.indexOf(cube.objectId) + 1);
     const ids = scene.objects.flatMap((o) => [o.id, ...o.channels.flatMap((c) => c.keys.map((k) => k.id))]);
     expect(new Set(ids).size).toBe(ids.length);
+  });
+});
+
+describe('joining steps', () => {
+  it('makes the last steps one: one undo takes them back together, one redo repeats them; a save between them is no longer a saved state', () => {
+    const scene = new Scene();
+    scene.insertObject(new SceneObject(scene.allocateId(), 'Cube'));
+    const history = new History(scene);
+    const start = writeScene(scene);
+    const first = scene.objects[0]!.id;
+    history.execute(new DuplicateObjectsCommand(scene, [first]));
+    const copy = scene.objects.at(-1)!.id;
+    history.markSaved();
+    history.execute(new SetObjectPropertiesCommand(copy, { translation: { x: 4, y: 5, z: 6 } }, 'Move'));
+    const end = writeScene(scene);
+    history.join(2, 'Duplicate and move');
+    expect(history.undoLabel).toBe('Duplicate and move');
+    expect(history.isModified).toBe(true);
+    history.undo();
+    expect(writeScene(scene)).toBe(start);
+    expect(history.canUndo).toBe(false);
+    // The state saved (the copy, not yet moved) is on no stack now.
+    expect(history.isModified).toBe(true);
+    history.redo();
+    expect(writeScene(scene)).toBe(end);
+    history.markSaved();
+    history.execute(new SetObjectPropertiesCommand(copy, { name: 'Copy' }, 'Rename'));
+    history.execute(new SetObjectPropertiesCommand(copy, { visible: false }, 'Hide'));
+    history.join(2, 'Rename and hide');
+    history.undo();
+    expect(history.isModified).toBe(false);
+    expect(() => history.join(3, 'Too many')).toThrow(RangeError);
   });
 });

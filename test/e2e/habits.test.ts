@@ -148,6 +148,12 @@ describe('Blender habits, with real input', () => {
     await page.mouse.click(centre.x + 80, centre.y + 30);
     expect(await translation(page, copy!)).toEqual(moved);
     expect(await translation(page, cube)).toEqual(start);
+    // One step, as Blender's: an undo takes the copy and its move away together.
+    await expect.poll(() => pg(page, (p) => p.undoLabel())).toBe('Duplicate and move');
+    await pg(page, (p) => p.undo());
+    expect(await count(page, 'Cube')).toBe(1);
+    await pg(page, (p) => p.redo());
+    expect(await translation(page, copy!)).toEqual(moved);
 
     await pg(page, (p, id) => p.select([id]), cube);
     await page.keyboard.press('Shift+D');

@@ -41,7 +41,10 @@ function headless() {
   const transforms: string[] = [];
   const app = headlessApp({
     showPopup: (title, ids) => popups.push({ title, ids }),
-    transformObjects: (kind) => transforms.push(kind),
+    transformObjects: async (kind) => {
+      transforms.push(kind);
+      return false;
+    },
   });
   return { app, session: app.session, popups, transforms };
 }

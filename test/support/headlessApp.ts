@@ -30,7 +30,7 @@ export function headlessApp(parts: Partial<AppContext> = {}): AppContext {
     showExportVideo: () => {},
     showPopup: () => {},
     askNumber: async () => null,
-    transformObjects: () => {},
+    transformObjects: async () => false,
     renameActive: () => {},
     showPreferences: () => {},
     maximised: false,

@@ -66,26 +66,31 @@ export function App({ session }: { session: EditorSession }) {
     const graph = new GraphSession(keys);
     const dopeSheet = new DopeSheetSession(keys);
     const toggle = (editor: DockedEditor) => setDocked((open) => (open === editor ? null : editor));
-    /** Runs a transform that follows the pointer until a click, saying what it does over `region` meanwhile. */
-    const follow = (region: Region, transform: { move(e: PointerEvent): void; key(e: KeyboardEvent): boolean; commit(): void; cancel(): void; readout(): string }) => {
-      const say = () => setTransforming({ region, text: transform.readout() });
-      say();
-      const end = (finish: () => void) => () => {
-        finish();
-        setTransforming(null);
-      };
-      followPointerUntilClick(
-        (m) => {
-          transform.move(m);
-          if (region === 'dock') say();
-        },
-        end(() => transform.commit()),
-        end(() => transform.cancel()),
-        (e) => {
-          if (transform.key(e)) say();
-        },
-      );
-    };
+    /**
+     * Runs a transform that follows the pointer until a click, saying what it does over `region` meanwhile; resolves
+     * to whether it was committed.
+     */
+    const follow = (region: Region, transform: { move(e: PointerEvent): void; key(e: KeyboardEvent): boolean; commit(): void; cancel(): void; readout(): string }) =>
+      new Promise<boolean>((ended) => {
+        const say = () => setTransforming({ region, text: transform.readout() });
+        say();
+        const end = (finish: () => void, committed: boolean) => () => {
+          finish();
+          setTransforming(null);
+          ended(committed);
+        };
+        followPointerUntilClick(
+          (m) => {
+            transform.move(m);
+            if (region === 'dock') say();
+          },
+          end(() => transform.commit(), true),
+          end(() => transform.cancel(), false),
+          (e) => {
+            if (transform.key(e)) say();
+          },
+        );
+      });
     return {
       session,
       viewport: null,
@@ -112,7 +117,7 @@ export function App({ session }: { session: EditorSession }) {
         const tool = new KeyTransformTool(begun, start);
         // Shift+D leaves Shift down for a moment: it means fine only once it has been let go and pressed again.
         let shiftFromStart = kind === 'duplicate';
-        follow('dock', {
+        void follow('dock', {
           move: (m) => {
             if (!m.shiftKey) shiftFromStart = false;
             tool.move(at(m), m.shiftKey && !shiftFromStart);
@@ -127,8 +132,8 @@ export function App({ session }: { session: EditorSession }) {
       askNumber: (title, text, initial) => new Promise((answer) => setPanel({ kind: 'question', question: { title, question: text, initial, answer } })),
       transformObjects: (kind) => {
         const transform = viewportRef.current?.beginTransform(kind, pointer.current.x, pointer.current.y);
-        if (!transform) return;
-        follow('viewport', {
+        if (!transform) return Promise.resolve(false);
+        return follow('viewport', {
           move: (m) => transform.move(m.clientX, m.clientY),
           key: (e) => transform.key(e),
           commit: () => transform.commit(),
