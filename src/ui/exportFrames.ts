@@ -1,7 +1,6 @@
 import { zipSync } from 'fflate';
 import { framePatternName } from '../core/framePattern.js';
-import type { Viewport } from '../viewport/Viewport.js';
-import { canvasPng, renderStills, type StillRange, stillRangeProblem } from './stills.js';
+import { canvasPng, renderStills, type StillRange, type StillSource, stillRangeProblem } from './stills.js';
 
 export interface FrameExportOptions extends StillRange {
   /** '#' runs become the zero-padded absolute frame number: "ball_####.png" → "ball_0012.png". */
@@ -30,7 +29,7 @@ export function frameFileName(pattern: string, frame: number): string {
  * and stops when `signal` aborts (the promise then rejects with an AbortError). The editor is untouched afterwards.
  */
 export async function exportFrames(
-  viewport: Viewport,
+  stills: StillSource,
   options: FrameExportOptions,
   onProgress: (done: number, total: number) => void,
   signal: AbortSignal,
@@ -38,7 +37,7 @@ export async function exportFrames(
   const problem = frameExportProblem(options);
   if (problem) throw new Error(problem);
   const files: Record<string, Uint8Array> = {};
-  for await (const { canvas, frame, done, total } of renderStills(viewport, options, signal)) {
+  for await (const { canvas, frame, done, total } of renderStills(stills, options, signal)) {
     files[frameFileName(options.pattern, frame)] = await canvasPng(canvas);
     onProgress(done, total);
   }

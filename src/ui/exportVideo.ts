@@ -11,8 +11,7 @@ import {
   WebMOutputFormat,
   canEncodeVideo,
 } from 'mediabunny';
-import type { Viewport } from '../viewport/Viewport.js';
-import { renderStills, type StillRange, stillRangeProblem } from './stills.js';
+import { renderStills, type StillRange, type StillSource, stillRangeProblem } from './stills.js';
 
 /** The videos the editor writes: H.264 in MP4, VP9 in WebM. */
 export const VIDEO_FORMATS = {
@@ -107,14 +106,14 @@ export async function checkVideoExport(options: VideoExportOptions): Promise<voi
 }
 
 /**
- * Renders frames start..end with the editor's still renderer and encodes them into a video (WebCodecs, through
+ * Renders frames start..end offscreen from `stills` and encodes them into a video (WebCodecs, through
  * mediabunny): into memory, resolving with the file as a Blob, or into a stream (see VideoTarget). Rejects with
  * VideoEncoderMissing when the browser has no encoder for the codec, with an Error for options it cannot export,
  * with an AbortError when `signal` aborts; then nothing is returned and a stream target is aborted.
  */
-export async function exportVideo(viewport: Viewport, run: VideoExportRun<'memory'>): Promise<Blob>;
-export async function exportVideo(viewport: Viewport, run: VideoExportRun<WritableStream<StreamTargetChunk>>): Promise<void>;
-export async function exportVideo(viewport: Viewport, run: VideoExportRun<VideoTarget>): Promise<Blob | void> {
+export async function exportVideo(stills: StillSource, run: VideoExportRun<'memory'>): Promise<Blob>;
+export async function exportVideo(stills: StillSource, run: VideoExportRun<WritableStream<StreamTargetChunk>>): Promise<void>;
+export async function exportVideo(stills: StillSource, run: VideoExportRun<VideoTarget>): Promise<Blob | void> {
   const { target, onProgress, signal, fps, codec, quality } = run;
   // mediabunny closes its stream when cancelled too, which would keep half a file: it writes into a stream of its
   // own that passes the chunks on, and the caller's is closed only once the video is complete, aborted otherwise.
@@ -127,7 +126,7 @@ export async function exportVideo(viewport: Viewport, run: VideoExportRun<VideoT
     });
     try {
       let source: CanvasSource | null = null;
-      for await (const { canvas, done, total } of renderStills(viewport, run, signal)) {
+      for await (const { canvas, done, total } of renderStills(stills, run, signal)) {
         if (!source) {
           source = new CanvasSource(canvas, { codec, quality: new Quality(quality) });
           output.addVideoTrack(source, { frameRate: fps });

@@ -1,15 +1,15 @@
 /**
- * The page the command-line renderer drives in headless Chromium: the editor's viewport and frame renderer without
- * the editor around them, so that a frame rendered here is the editor's export of that frame, pixel for pixel.
+ * The page the command-line renderer drives in headless Chromium: the editor's frame renderer with a SceneRenderer
+ * of the scene alone, without the editor or its viewport, and the scene drawn as the editor's exports draw it, so
+ * that a frame rendered here is the editor's export of that frame, pixel for pixel.
  * The command line loads a scene with `load`, then asks for frames one by one (see src/cli/render.ts).
  */
 import { renderCamera } from '../core/RenderSettings.js';
-import { EditorSession } from '../editor/EditorSession.js';
 import { readScene } from '../io/readScene.js';
-import { Viewport } from '../viewport/Viewport.js';
+import { SceneRenderer } from '../three/SceneRenderer.js';
 import type { StreamTargetChunk } from 'mediabunny';
 import { type VideoCodecChoice, exportVideo } from './exportVideo.js';
-import { type StillRenderer, canvasPng, openStillRenderer } from './stills.js';
+import { type StillRenderer, type StillSource, canvasPng, openStillRenderer } from './stills.js';
 
 /** What the page offers on `window.renderPage`. Messages of thrown errors are the command's error lines. */
 export interface RenderPage {
@@ -31,7 +31,7 @@ interface VideoOutlet {
   videoProgress(done: number, total: number): Promise<void>;
 }
 
-let viewport: Viewport | null = null;
+let stills: StillSource | null = null;
 let renderer: StillRenderer | null = null;
 let camera: number | null = null;
 let fps = 24;
@@ -40,13 +40,9 @@ const page: RenderPage = {
   load(text) {
     const scene = readScene(text);
     renderer?.dispose();
-    viewport?.dispose();
-    const host = document.createElement('div');
-    host.style.cssText = 'width: 320px; height: 240px';
-    document.body.append(host);
-    viewport = new Viewport(host, new EditorSession(scene));
+    stills = { createStillScene: () => new SceneRenderer(scene, scene.render.helpers) };
     const { width, height } = scene.render;
-    renderer = openStillRenderer(viewport, width, height);
+    renderer = openStillRenderer(stills, width, height);
     camera = renderCamera(scene);
     fps = scene.time.framesPerSecond;
     return { width, height, camera };
@@ -57,12 +53,12 @@ const page: RenderPage = {
     return toBase64(await canvasPng(renderer.canvas));
   },
   async video(start, end, codec) {
-    if (!viewport || !renderer) throw new Error('no scene is loaded');
+    if (!stills || !renderer) throw new Error('no scene is loaded');
     const outlet = window as unknown as VideoOutlet;
     const { width, height } = renderer.canvas;
     const target = new WritableStream<StreamTargetChunk>({ write: ({ data, position }) => outlet.writeVideoChunk(position, toBase64(data)) });
     const options = { start, end, width, height, cameraId: camera, fps, codec, quality: 'high' as const };
-    await exportVideo(viewport, { ...options, target, onProgress: (done, total) => void outlet.videoProgress(done, total) });
+    await exportVideo(stills, { ...options, target, onProgress: (done, total) => void outlet.videoProgress(done, total) });
   },
 };
 

@@ -1,5 +1,8 @@
+import { WebGLRenderer } from 'three';
 import { MAX_FRAME } from '../core/limits.js';
-import type { Viewport } from '../viewport/Viewport.js';
+import type { RenderSettings } from '../core/RenderSettings.js';
+import type { SceneRenderer } from '../three/SceneRenderer.js';
+import { enableShadows } from '../three/stage.js';
 
 /** Which frames to render as pictures, how large, and through which camera. */
 export interface StillRange {
@@ -35,6 +38,15 @@ export interface Still {
   total: number;
 }
 
+/**
+ * What stills are rendered from: the editor's viewport, or a page with a scene alone. Each still renderer draws with
+ * a SceneRenderer of its own, so that rendering never changes what a view of the scene shows.
+ */
+export interface StillSource {
+  /** A SceneRenderer of the scene as its render settings say, for the caller alone, who disposes it. */
+  createStillScene(): SceneRenderer;
+}
+
 /** A still renderer of one size with the scene's render settings: the canvas holds the frame last rendered. */
 export interface StillRenderer {
   readonly canvas: HTMLCanvasElement;
@@ -44,16 +56,24 @@ export interface StillRenderer {
 }
 
 /** Opens a still renderer of `width` × `height`; refuses a size the browser cannot draw. */
-export function openStillRenderer(viewport: Viewport, width: number, height: number): StillRenderer {
+export function openStillRenderer(source: StillSource, width: number, height: number): StillRenderer {
   // Asked of a small context first: a picture larger than the browser draws loses its own, which then says nothing.
   const side = largestSide();
   if (side !== null && (width > side || height > side)) {
     throw new Error(`This browser draws pictures of at most ${side} pixels a side here, not ${width} × ${height}.`);
   }
-  const renderer = viewport.createStillRenderer(width, height);
+  const sceneRenderer = source.createStillScene();
+  let renderer: WebGLRenderer;
+  try {
+    renderer = createRenderer(sceneRenderer.scene.render, width, height);
+  } catch (error) {
+    sceneRenderer.dispose();
+    throw error;
+  }
   const dispose = () => {
     renderer.dispose();
     renderer.forceContextLoss();
+    sceneRenderer.dispose();
   };
   // The browser draws no larger than its limits and says nothing: a smaller picture than asked is refused.
   const gl = renderer.getContext();
@@ -64,9 +84,18 @@ export function openStillRenderer(viewport: Viewport, width: number, height: num
   }
   return {
     canvas: renderer.domElement,
-    render: (frame, cameraId) => viewport.renderStill(renderer, frame, cameraId),
+    render: (frame, cameraId) => sceneRenderer.renderStill(renderer, frame, cameraId),
     dispose,
   };
+}
+
+/** A renderer of its own for stills, apart from any on screen, with the render settings' antialiasing and shadows. */
+function createRenderer({ antialias, shadows }: RenderSettings, width: number, height: number): WebGLRenderer {
+  const renderer = new WebGLRenderer({ antialias, preserveDrawingBuffer: true });
+  renderer.setPixelRatio(1);
+  renderer.setSize(width, height, false);
+  enableShadows(renderer, shadows);
+  return renderer;
 }
 
 /** The longest side of a picture this browser draws (its largest renderbuffer and viewport), or null without WebGL 2. */
@@ -93,9 +122,9 @@ export async function canvasPng(canvas: HTMLCanvasElement): Promise<Uint8Array> 
  * live. An aborted `signal` ends the run with an AbortError before the next frame; the renderer is released however
  * the run ends, and the editor is untouched afterwards.
  */
-export async function* renderStills(viewport: Viewport, range: StillRange, signal?: AbortSignal): AsyncGenerator<Still, void, undefined> {
+export async function* renderStills(source: StillSource, range: StillRange, signal?: AbortSignal): AsyncGenerator<Still, void, undefined> {
   const { start, end, width, height, cameraId } = range;
-  const still = openStillRenderer(viewport, width, height);
+  const still = openStillRenderer(source, width, height);
   try {
     const total = end - start + 1;
     for (let frame = start; frame <= end; frame++) {

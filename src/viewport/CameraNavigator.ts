@@ -1,7 +1,8 @@
-import { type Camera, OrthographicCamera, PerspectiveCamera, Spherical, Vector3 } from 'three';
+import { type Camera, OrthographicCamera, Spherical, Vector3 } from 'three';
 
 import type { ViewName } from '../editor/actions.js';
 import type { Keymap } from '../editor/keymap.js';
+import { OPENING_VIEW, aimView, createViewCamera } from '../three/viewCamera.js';
 
 /**
  * What Blender's viewport calls each view in its corner: the front, side and top views are orthographic, and the
@@ -22,14 +23,14 @@ export const VIEW_LABELS: Record<ViewName, string> = {
  * Front, side and top are orthographic; orbiting from them returns to perspective, as Blender does.
  */
 export class CameraNavigator {
-  readonly perspective = new PerspectiveCamera(40, 1, 0.05, 2000);
+  readonly perspective = createViewCamera();
   readonly orthographic = new OrthographicCamera(-1, 1, 1, -1, -1000, 1000);
   view: ViewName = 'perspective';
   /** The keymap in use: the viewport keeps it the session's. */
   keymap: Keymap = 'maya';
   /** The orbit centre; new objects appear here. */
-  readonly target = new Vector3(0, 1, 0);
-  private readonly spherical = new Spherical(16, 1.15, 0.5);
+  readonly target = new Vector3(OPENING_VIEW.target.x, OPENING_VIEW.target.y, OPENING_VIEW.target.z);
+  private readonly spherical = new Spherical(OPENING_VIEW.radius, OPENING_VIEW.phi, OPENING_VIEW.theta);
   private aspect = 1;
   private drag: { mode: 'orbit' | 'pan' | 'dolly'; x: number; y: number } | null = null;
 
@@ -167,13 +168,7 @@ export class CameraNavigator {
   }
 
   private update(): void {
-    const offset = new Vector3().setFromSpherical(this.spherical);
-    for (const camera of [this.perspective, this.orthographic]) {
-      camera.position.copy(this.target).add(offset);
-      camera.up.set(0, 1, 0);
-      camera.lookAt(this.target);
-      camera.updateMatrixWorld();
-    }
+    for (const camera of [this.perspective, this.orthographic]) aimView(camera, this.target, this.spherical);
     this.perspective.aspect = this.aspect;
     this.perspective.updateProjectionMatrix();
     const h = this.worldHeight() / 2;

@@ -1,6 +1,6 @@
 import { Box3, Box3Helper, Color, type LineSegments, type Mesh, type Object3D } from 'three';
 import type { SceneObject } from '../core/SceneObject.js';
-import { type ObjectType, kind } from '../core/kinds.js';
+import type { ObjectType } from '../core/kinds.js';
 import { ObjectNode } from '../three/ObjectNode.js';
 
 const SELECTED = new Color(1, 0.55, 0.1);
@@ -22,9 +22,6 @@ export class ObjectView extends ObjectNode {
     this.outline = selectionOutline(this.body);
     this.outline.visible = false;
     this.body.add(this.outline);
-    // A plane on the ground lies where the grid and the axes are drawn: pushed back in depth by a hair, it lets
-    // their lines show on it whole, instead of fighting them for the same depth (dashed lines on the floor).
-    if (kind(type).floor && this.parts.surface) Object.assign(this.parts.surface, { polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1 });
   }
 
   updateProperties(object: SceneObject, selected: boolean): void {

@@ -1,42 +1,18 @@
-import {
-  AxesHelper,
-  BufferGeometry,
-  type Camera,
-  Color,
-  GridHelper,
-  Line,
-  LineBasicMaterial,
-  Mesh,
-  type PerspectiveCamera,
-  Raycaster,
-  Scene as ThreeScene,
-  Box3,
-  Vector2,
-  Vector3,
-  WebGLRenderer,
-} from 'three';
-import { kind } from '../core/kinds.js';
-import type { Scene } from '../core/Scene.js';
+import { type Camera, Mesh, Raycaster, Box3, Vector2, Vector3, WebGLRenderer } from 'three';
 import type { Vec3 } from '../core/types.js';
 import type { EditorSession } from '../editor/EditorSession.js';
 import type { ViewControls, ViewName } from '../editor/actions.js';
 import type { TransformKind } from '../editor/TransformInput.js';
 import { CameraNavigator, VIEW_LABELS } from './CameraNavigator.js';
 import { Manipulator } from './Manipulator.js';
-import { MotionPathView } from './MotionPathView.js';
 import { ObjectTransform } from './ObjectTransform.js';
-import { ObjectView } from './ObjectView.js';
 import { canTransform } from './poseEdits.js';
+import { SessionScene } from './SessionScene.js';
 import { LensCamera } from '../three/LensCamera.js';
-import { poseNodes } from '../three/ObjectNode.js';
-import { BACKGROUND, backgroundColor, createLights, enableShadows, fitShadows, hasSceneLights, lightStage } from '../three/stage.js';
+import { BACKGROUND, enableShadows } from '../three/stage.js';
 
 /** Pixels a press may wander and still be a click (a pick, or the right button's menu). */
 const CLICK_SLOP = 4;
-
-/** Scratch for the target lines, drawn every frame. */
-const EYE = new Vector3();
-const AT = new Vector3();
 
 /** Milliseconds of the last frame's work, for the benchmark and the curious. */
 export interface FrameTiming {
@@ -46,13 +22,12 @@ export interface FrameTiming {
 }
 
 /**
- * The 3D view of the session's scene. Each frame takes every value from the core's Evaluator in one call and writes
- * it into the three.js objects; React is not involved per frame. Renders on demand (a change, a frame, a drag).
+ * The 3D view of the session's scene, with its helpers, that the animator navigates, picks in and manipulates.
+ * Each frame takes every value from the core's Evaluator in one call and writes it into the three.js objects; React
+ * is not involved per frame. Renders on demand (a change, a frame, a drag).
  */
-export class Viewport implements ViewControls {
+export class Viewport extends SessionScene implements ViewControls {
   readonly renderer: WebGLRenderer;
-  readonly scene3d = new ThreeScene();
-  readonly views = new Map<number, ObjectView>();
   readonly navigator: CameraNavigator;
   readonly manipulator: Manipulator;
   readonly timing: FrameTiming = { update: 0, render: 0 };
@@ -65,16 +40,6 @@ export class Viewport implements ViewControls {
   onContextMenu: ((objectId: number | null, clientX: number, clientY: number) => void) | null = null;
   /** The view through the scene camera looked through, at the viewport's aspect. */
   private readonly sceneCamera = new LensCamera();
-  private readonly motionPaths = new MotionPathView();
-  private readonly lights = createLights();
-  /** The render settings' background, behind stills only. */
-  private readonly stillBackground = new Color();
-  private grid!: GridHelper;
-  private axes!: AxesHelper;
-  private readonly targetLines = new Map<number, Line>();
-  private values = new Float64Array(0);
-  private matrices = new Float64Array(0);
-  private boundScene: Scene | null = null;
   private renderQueued = false;
   private readonly unsubscribe: (() => void)[] = [];
   private readonly viewListeners = new Set<() => void>();
@@ -82,22 +47,21 @@ export class Viewport implements ViewControls {
 
   constructor(
     readonly container: HTMLElement,
-    private readonly session: EditorSession,
+    session: EditorSession,
   ) {
+    super(session, true);
     this.renderer = new WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
     this.renderer.domElement.setAttribute('aria-label', '3D viewport');
     this.renderer.domElement.setAttribute('role', 'img');
     this.renderer.domElement.tabIndex = 0;
     container.appendChild(this.renderer.domElement);
-    this.scene3d.background = BACKGROUND;
-    this.addStage();
     this.navigator = new CameraNavigator(this.renderer.domElement, () => {
       this.requestRender();
       // Orbiting from the front, side or top view turns it into a perspective one.
       this.viewChanged();
     });
-    this.manipulator = new Manipulator(this.navigator.camera, this.renderer.domElement, this.scene3d, session, this.views, () => this.requestRender());
+    this.manipulator = new Manipulator(this.navigator.camera, this.renderer.domElement, this.scene3d, session, this.nodes, () => this.requestRender());
     this.listenForPicks();
     this.listenForFrameSteps();
     this.unsubscribe.push(
@@ -110,10 +74,10 @@ export class Viewport implements ViewControls {
     this.sync();
   }
 
-  dispose(): void {
+  override dispose(): void {
     this.unsubscribe.forEach((u) => u());
     this.resizeObserver.disconnect();
-    this.motionPaths.dispose();
+    super.dispose();
     this.renderer.dispose();
     this.renderer.domElement.remove();
   }
@@ -129,7 +93,7 @@ export class Viewport implements ViewControls {
   }
 
   get activeCamera(): Camera {
-    return this.lookThrough !== null && this.views.has(this.lookThrough) ? this.sceneCamera : this.navigator.camera;
+    return this.lookThrough !== null && this.nodes.has(this.lookThrough) ? this.sceneCamera : this.navigator.camera;
   }
 
   /** What the view shows, named as Blender's viewport names it: the camera looked through, or "Front Orthographic"… */
@@ -169,10 +133,10 @@ export class Viewport implements ViewControls {
     this.sync();
     const ids = this.session
       .selectedObjects()
-      .filter((o) => o.visible && this.views.has(o.id) && canTransform(o, how))
+      .filter((o) => o.visible && this.nodes.has(o.id) && canTransform(o, how))
       .map((o) => o.id);
     if (ids.length === 0) return null;
-    return new ObjectTransform(how, this.session, this.views, ids, this.activeCamera, this.renderer.domElement, clientX, clientY);
+    return new ObjectTransform(how, this.session, this.nodes, ids, this.activeCamera, this.renderer.domElement, clientX, clientY);
   }
 
   private viewChanged(): void {
@@ -181,10 +145,10 @@ export class Viewport implements ViewControls {
 
   /** Frames the selected objects, or all when none is selected or `all` is set: each object's box fills the view. */
   frameObjects(all: boolean): void {
-    const ids = all || this.session.selection.all.length === 0 ? [...this.views.keys()] : this.session.selection.all;
+    const ids = all || this.session.selection.all.length === 0 ? [...this.nodes.keys()] : this.session.selection.all;
     const corners: Vector3[] = [];
     for (const id of ids) {
-      const view = this.views.get(id);
+      const view = this.nodes.get(id);
       if (!view?.root.visible) continue;
       const { min, max } = new Box3().setFromObject(view.root);
       if (min.x > max.x) continue;
@@ -205,112 +169,34 @@ export class Viewport implements ViewControls {
   /** Brings the scene to the current frame and draws it. */
   renderNow(): void {
     const t0 = performance.now();
-    this.applyFrame(this.session.frame);
+    this.pose(this.session.frame);
+    if (this.lookThrough !== null) this.placeSceneCamera(this.lookThrough, this.sceneCamera);
     const t1 = performance.now();
-    this.motionPaths.update(this.session.motionPaths.paths(), this.session.frame);
     this.manipulator.sync();
-    if (this.renderer.shadowMap.enabled) fitShadows(this.lights, this.scene3d);
-    this.renderer.render(this.scene3d, this.activeCamera);
+    this.draw(this.renderer, this.activeCamera, BACKGROUND);
     const t2 = performance.now();
     this.timing.update = t1 - t0;
     this.timing.render = t2 - t1;
   }
 
   /**
-   * A renderer for stills (frames, video), separate from the one on screen, with the scene's render settings for
-   * antialiasing and shadows; the caller disposes it.
+   * A picture of the session's scene for stills (frames, video) of its own, as the render settings say, apart from
+   * this view, which a still then leaves as it was; without a scene camera it looks through this view's. The
+   * caller disposes it.
    */
-  createStillRenderer(width: number, height: number): WebGLRenderer {
-    const { antialias, shadows } = this.session.scene.render;
-    const renderer = new WebGLRenderer({ antialias, preserveDrawingBuffer: true });
-    renderer.setPixelRatio(1);
-    renderer.setSize(width, height, false);
-    enableShadows(renderer, shadows);
-    return renderer;
-  }
-
-  /**
-   * Renders `frame` with `renderer`, from a scene camera or the current view, as a picture: on the render settings'
-   * background, and without the editor's helpers and selection unless the settings show helpers.
-   */
-  renderStill(renderer: WebGLRenderer, frame: number, cameraId: number | null): void {
-    const settings = this.session.scene.render;
-    const { width, height } = renderer.domElement;
-    this.applyFrame(frame);
-    let camera: PerspectiveCamera = this.navigator.perspective.clone();
-    if (cameraId !== null) {
-      const through = this.sceneCamera.clone();
-      this.placeSceneCamera(cameraId, through);
-      camera = through;
-    }
-    // A lens camera's field of view follows its lens at the picture's aspect.
-    camera.aspect = width / height;
-    camera.updateProjectionMatrix();
-    const helper = this.manipulator.controls.getHelper();
-    helper.visible = false;
-    const selected = this.session.selection.all;
-    const highlight = (on: boolean) => {
-      for (const id of selected) this.views.get(id)?.updateProperties(this.session.scene.requireObject(id), on);
-    };
-    if (!settings.helpers) {
-      highlight(false);
-      this.showHelpers(false);
-    }
-    this.scene3d.background = backgroundColor(settings.background, this.stillBackground);
-    if (renderer.shadowMap.enabled) fitShadows(this.lights, this.scene3d);
-    renderer.render(this.scene3d, camera);
-    this.scene3d.background = BACKGROUND;
-    this.showHelpers(true);
-    highlight(true);
-    helper.visible = true;
-    this.applyFrame(this.session.frame);
-    this.requestRender();
-  }
-
-  /** Evaluates every channel at `frame` and poses the three.js objects from the world pose of those values. */
-  applyFrame(frame: number): void {
-    const evaluator = this.session.evaluator;
-    const objects = this.session.scene.objects;
-    if (this.values.length !== evaluator.outputLength) this.values = new Float64Array(evaluator.outputLength);
-    if (this.matrices.length !== objects.length * 16) this.matrices = new Float64Array(objects.length * 16);
-    const values = this.values;
-    evaluator.evaluate(frame, values);
-    if (frame === this.session.frame) this.session.applyOverrides(values);
-    poseNodes(objects, values, evaluator.objectOffsets, this.matrices, (id) => this.views.get(id));
-    this.drawTargetLines();
+  createStillScene(): SessionScene {
+    const still = new SessionScene(this.session, this.scene.render.helpers);
+    still.viewCamera = this.navigator.perspective;
+    return still;
   }
 
   /** Makes the three.js scene match the session's objects and their properties. */
-  private sync(): void {
+  override sync(): void {
     this.navigator.keymap = this.session.keymap;
-    const scene = this.session.scene;
-    if (scene !== this.boundScene) {
-      for (const view of this.views.values()) this.removeView(view);
-      this.boundScene = scene;
-    }
-    const present = new Set(scene.objects.map((o) => o.id));
-    for (const view of [...this.views.values()]) if (!present.has(view.id)) this.removeView(view);
+    super.sync();
     // A deleted camera cannot be looked through: back to the viewport's own camera.
-    if (this.lookThrough !== null && !present.has(this.lookThrough)) this.lookThrough = null;
-    for (const object of scene.objects) {
-      let view = this.views.get(object.id);
-      if (!view) {
-        view = new ObjectView(object.id, object.type);
-        this.views.set(object.id, view);
-        this.scene3d.add(view.root);
-      }
-      view.updateProperties(object, this.session.selection.has(object.id));
-      if (kind(object.type).aims) this.ensureTargetLine(object.id);
-    }
-    for (const [id, line] of this.targetLines) {
-      if (!present.has(id)) {
-        this.scene3d.remove(line);
-        line.geometry.dispose();
-        this.targetLines.delete(id);
-      }
-    }
-    this.showShadows(scene.render.shadows);
-    lightStage(this.lights, hasSceneLights(scene));
+    if (this.lookThrough !== null && !this.nodes.has(this.lookThrough)) this.lookThrough = null;
+    this.showShadows(this.scene.render.shadows);
     // At once, not at the next frame: a click right after a selection change must meet the right handles.
     this.manipulator.sync();
     this.requestRender();
@@ -325,51 +211,6 @@ export class Viewport implements ViewControls {
     this.scene3d.traverse((o) => {
       if (o instanceof Mesh) for (const material of [o.material].flat()) material.needsUpdate = true;
     });
-  }
-
-  private removeView(view: ObjectView): void {
-    this.scene3d.remove(view.root);
-    view.dispose();
-    this.views.delete(view.id);
-  }
-
-  private ensureTargetLine(id: number): void {
-    if (this.targetLines.has(id)) return;
-    const line = new Line(new BufferGeometry().setFromPoints([new Vector3(), new Vector3()]), new LineBasicMaterial({ color: 0x9aa0a6 }));
-    line.frustumCulled = false;
-    this.targetLines.set(id, line);
-    this.scene3d.add(line);
-  }
-
-  /** Draws the line from every camera to its target: pivot to pivot, where the world pose aims it. */
-  private drawTargetLines(): void {
-    for (const object of this.session.scene.objects) {
-      if (!kind(object.type).aims) continue;
-      const view = this.views.get(object.id);
-      const target = object.target === null ? undefined : this.views.get(object.target);
-      const line = this.targetLines.get(object.id);
-      if (!view || !line) continue;
-      line.visible = !!target && object.visible;
-      if (!target) continue;
-      const eye = view.pivotWorld(EYE);
-      const at = target.pivotWorld(AT);
-      line.geometry.attributes.position!.setXYZ(0, eye.x, eye.y, eye.z);
-      line.geometry.attributes.position!.setXYZ(1, at.x, at.y, at.z);
-      line.geometry.attributes.position!.needsUpdate = true;
-    }
-    if (this.lookThrough !== null) this.placeSceneCamera(this.lookThrough, this.sceneCamera);
-  }
-
-  /** Puts `camera` where a scene camera's view is, with its lens and clipping, keeping `camera`'s own aspect. */
-  private placeSceneCamera(id: number, camera: LensCamera): void {
-    const through = this.views.get(id)?.parts.camera;
-    if (!through) return;
-    through.matrixWorld.decompose(camera.position, camera.quaternion, camera.scale);
-    camera.lens = through.lens;
-    camera.near = through.near;
-    camera.far = through.far;
-    camera.updateProjectionMatrix();
-    camera.updateMatrixWorld();
   }
 
   private listenForPicks(): void {
@@ -424,14 +265,14 @@ export class Viewport implements ViewControls {
     const raycaster = new Raycaster();
     raycaster.params.Line = { threshold: 0.1 };
     raycaster.setFromCamera(pointer, this.activeCamera);
-    const candidates = [...this.views.values()].filter((v) => v.root.visible).flatMap((v) => v.pickables);
+    const candidates = [...this.nodes.values()].filter((v) => v.root.visible).flatMap((v) => v.pickables);
     const hit = raycaster.intersectObjects(candidates, false)[0];
     return hit ? (hit.object.userData.objectId as number) : null;
   }
 
   /** Where an object's pivot is drawn, in client pixels (for scripts, tests and tooltips). */
   screenPosition(id: number): { x: number; y: number } | null {
-    const view = this.views.get(id);
+    const view = this.nodes.get(id);
     return view ? this.project(view.pivotWorld()) : null;
   }
 
@@ -446,32 +287,6 @@ export class Viewport implements ViewControls {
     const p = world.clone().project(this.activeCamera);
     const rect = this.renderer.domElement.getBoundingClientRect();
     return { x: rect.left + ((p.x + 1) / 2) * rect.width, y: rect.top + ((1 - p.y) / 2) * rect.height };
-  }
-
-  /**
-   * The grid and the axes lie in the ground plane, on each other and on any plane there (which ObjectView pushes back
-   * in depth). Lines at one depth fight for it, and show dashed: so the grid is drawn after the objects, tested
-   * against them but writing no depth, and the axes after the grid, over it.
-   */
-  private addStage(): void {
-    this.grid = new GridHelper(40, 40, 0x5a5f68, 0x3a3e45);
-    this.grid.material.depthWrite = false;
-    this.grid.renderOrder = 1;
-    this.axes = new AxesHelper(1.5);
-    this.axes.renderOrder = 2;
-    this.scene3d.add(this.grid, this.axes, this.motionPaths.group, ...this.lights);
-  }
-
-  /**
-   * Shows or hides what only the editor draws: the grid, the axes, motion paths, camera bodies, locators, light
-   * bulbs and the lines from cameras to their targets. Renders leave them out.
-   */
-  private showHelpers(shown: boolean): void {
-    this.grid.visible = shown;
-    this.axes.visible = shown;
-    this.motionPaths.group.visible = shown;
-    for (const view of this.views.values()) view.showHelper(shown);
-    for (const line of this.targetLines.values()) line.visible = shown;
   }
 
   private resize(): void {

@@ -12,7 +12,7 @@ import { writeScene } from '../../src/io/writeScene.js';
 import { execFileSync } from 'node:child_process';
 import { decodePicture, psnr } from '../support/pictures.js';
 import { runCli } from '../support/runCli.js';
-import { pg, startApp } from './app.js';
+import { pg, settle, startApp } from './app.js';
 
 const dir = mkdtempSync(join(tmpdir(), 'apg-render-'));
 let app: Awaited<ReturnType<typeof startApp>>;
@@ -65,6 +65,68 @@ describe('render', () => {
     // Not a picture that any renderer would draw alike: the frames differ (the ball moves).
     expect(Buffer.from(decodePicture(join(out, 'bouncing-ball_0010.png')).rgb).equals(Buffer.from(decodePicture(join(out, 'bouncing-ball_0012.png')).rgb))).toBe(false);
     expect(app.errors).toEqual([]);
+  });
+
+  it('leaves the viewport as it showed the scene, helpers and selection, when an export fails in drawing a frame', async () => {
+    // Stills are drawn on canvases off the page, the viewport on one in it: drawing off it fails once asked to.
+    const page = await app.open({
+      initScript: `
+        for (const context of [WebGLRenderingContext, WebGL2RenderingContext]) {
+          for (const name of ['drawArrays', 'drawElements', 'drawArraysInstanced', 'drawElementsInstanced', 'drawRangeElements']) {
+            const draw = context.prototype[name];
+            if (!draw) continue;
+            context.prototype[name] = function (...args) {
+              if (window.failStills && !this.canvas.isConnected) throw new Error('The frame could not be drawn.');
+              return draw.apply(this, args);
+            };
+          }
+        }`,
+    });
+    const viewportPixels = async () => {
+      // Drawn afresh at the current frame: through a frame and back.
+      await pg(page, (p) => p.setFrame(p.getFrame() + 1));
+      await pg(page, (p) => p.setFrame(p.getFrame() - 1));
+      await settle(page);
+      return page.evaluate(() => {
+        const canvas = document.querySelector('.viewport-host canvas') as HTMLCanvasElement;
+        const copy = document.createElement('canvas');
+        copy.width = canvas.width;
+        copy.height = canvas.height;
+        const g = copy.getContext('2d')!;
+        g.drawImage(canvas, 0, 0);
+        const bytes = g.getImageData(0, 0, copy.width, copy.height).data;
+        let text = '';
+        for (let i = 0; i < bytes.length; i += 0x8000) text += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
+        return btoa(text);
+      });
+    };
+    const differing = (a: string, b: string) => {
+      const [x, y] = [Buffer.from(a, 'base64'), Buffer.from(b, 'base64')];
+      let count = Math.abs(x.length - y.length);
+      for (let i = 0; i < Math.min(x.length, y.length); i += 4) if (x[i] !== y[i] || x[i + 1] !== y[i + 1] || x[i + 2] !== y[i + 2]) count++;
+      return count;
+    };
+    await pg(page, (p) => p.select([2]));
+    await page.mouse.move(0, 0);
+    const before = await viewportPixels();
+
+    await page.evaluate(() => ((window as unknown as { failStills: boolean }).failStills = true));
+    await page.getByRole('menuitem', { name: 'Render' }).click();
+    await page.getByRole('menuitem', { name: 'Export Frames…' }).click();
+    const dialog = page.getByRole('dialog', { name: 'Export frames' });
+    for (const [field, value] of [['First frame', '30'], ['Last frame', '30'], ['Width', '160'], ['Height', '90']]) {
+      await dialog.getByRole('spinbutton', { name: field! }).fill(value!);
+    }
+    await dialog.getByRole('button', { name: 'Export .zip' }).click();
+    await expect.poll(() => dialog.getByRole('alert').textContent()).toBe('The frame could not be drawn.');
+    await dialog.getByRole('button', { name: 'Close' }).click();
+    await page.evaluate(() => ((window as unknown as { failStills: boolean }).failStills = false));
+    await page.mouse.move(0, 0);
+
+    const after = await viewportPixels();
+    expect(Buffer.from(before, 'base64').length).toBeGreaterThan(0);
+    expect(differing(before, after)).toBe(0);
+    expect(await pg(page, (p) => p.selectedIds())).toEqual([2]);
   });
 
   it('leaves the helpers out unless the render settings show them', async () => {
