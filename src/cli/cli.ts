@@ -7,7 +7,6 @@ import type { Channel } from '../core/Channel.js';
 import { kindChannels } from '../core/kinds.js';
 import { isEased } from '../core/types.js';
 import { worldMatrices } from '../core/worldPose.js';
-import { frameProblem } from '../core/limits.js';
 import { printable } from '../core/printable.js';
 import { DEFAULT_MAX_BYTES } from '../io/fileFormat.js';
 import { readSceneBytes } from '../io/readScene.js';
@@ -15,6 +14,7 @@ import { SceneFileError } from '../io/SceneFileError.js';
 import { writeScene } from '../io/writeScene.js';
 import { objectId, parseWholeNumber } from './arguments.js';
 import { exportGltfFile } from './exportGltfFile.js';
+import { parseFrameSpec } from './frameSpec.js';
 import { isStandardOutput, isSystemError, readFileLimited, systemReason } from './files.js';
 import { planRender, renderScene } from './render.js';
 import { RenderProgress } from './RenderProgress.js';
@@ -113,14 +113,15 @@ const COMMANDS: Record<string, Command> = {
     },
   },
   eval: {
-    usage: `  eval FILE [--frames START:END:STEP] [--object ID ...] [--world]
-                                evaluated channels as JSON (END included; default: the scene's range, step 1);
+    usage: `  eval FILE [--frames SPEC] [--object ID ...] [--world]
+                                evaluated channels as JSON at the frames of SPEC, decimals too: 0-48x0.25,
+                                --frames=-20-170x0.125, 0,12.5,24 (default: the scene's range, step 1);
                                 --world adds each object's world matrix per frame (WORLD: 16 numbers each,
                                 column-major, the matrix that places its shape, pivot included)`,
     files: ONE_FILE,
     run: ({ input, values, load, out }) => {
       const scene = load(input);
-      const frames = parseFrames(values.frames, scene);
+      const frames = evaluatedFrames(values.frames, scene);
       const ids = values.object === undefined ? scene.objects.map((o) => o.id) : values.object.map((text) => objectId(scene, text));
       writeEvaluation(scene, frames, ids, values.world ?? false, out);
       return 0;
@@ -137,8 +138,9 @@ const COMMANDS: Record<string, Command> = {
     },
   },
   export: {
-    usage: `  export IN OUT.glb|OUT.gltf [--frames START:END] [--tolerance T] [--include-hidden] [--exact-keys]
-                                glTF 2.0 with the animation (default: the scene's range; sampled curves stay
+    usage: `  export IN OUT.glb|OUT.gltf [--frames SPEC] [--tolerance T] [--include-hidden] [--exact-keys]
+                                glTF 2.0 with the animation over SPEC, one range of whole frames: 0-120,
+                                --frames=-10-120 (default: the scene's range; sampled curves stay
                                 within --tolerance of the editor's between frames too, default 1e-4;
                                 --exact-keys: Beziers as CUBICSPLINE keys, the smallest file, for engines that
                                 honour its tangents, which Blender's importer drops)`,
@@ -170,12 +172,12 @@ const COMMANDS: Record<string, Command> = {
     usage: `  render FILE [--frames SPEC] [--output PATTERN | --video OUT.mp4|OUT.webm] [--size WxH] [--camera NAME]
               [--chunk-size N [--task-index K]] [--skip-existing]
                                 PNG frames with the editor's renderer in headless Chromium (CHROMIUM_PATH or
-                                /usr/bin/chromium). SPEC as render farms write it: 1-100, 1-100x5, 1,4,9-12,
-                                --frames=-10--1 (default: the scene's range). PATTERN: out/ball_####.png or
-                                out/ball_%04d.png (default: FILE's name _####.png). --chunk-size N renders the
-                                K-th run of N frames of the list (K from --task-index or JOB_COMPLETION_INDEX);
-                                --skip-existing leaves frames whose file exists. --video: one H.264 or VP9
-                                video of the frames (which follow one another) at the scene's frame rate`,
+                                /usr/bin/chromium) at the whole frames of SPEC (default: the scene's range).
+                                PATTERN: out/ball_####.png or out/ball_%04d.png (default: FILE's name
+                                _####.png). --chunk-size N renders the K-th run of N frames of the list (K from
+                                --task-index or JOB_COMPLETION_INDEX); --skip-existing leaves frames whose file
+                                exists. --video: one H.264 or VP9 video of the frames (which follow one another)
+                                at the scene's frame rate`,
     files: ONE_FILE,
     run: async ({ input, values, load }) => {
       const scene = load(input);
@@ -226,6 +228,9 @@ export const USAGE = [
   'usage: animation-playground COMMAND ...',
   ...Object.values(COMMANDS).flatMap((c) => (c.usage === null ? [] : [c.usage])),
   `options: --max-bytes N          refuse files larger than N bytes (default ${DEFAULT_MAX_BYTES})`,
+  `         --frames SPEC          frames as render farms write them (fileseq's FrameSet): 5, 1-100, 10-1,
+                                1-100x5 (every fifth), 1-100y5 (the others), 1-100:5 (staggered), 1,4,9-12,
+                                --frames=-10--1 (negative)`,
 ].join('\n');
 
 /**
@@ -314,35 +319,22 @@ function cyclesInfo(channel: Channel): string {
   return c ? `, cycles: ${c.before}×${c.beforeCount} before, ${c.after}×${c.afterCount} after` : '';
 }
 
-/** Frames to evaluate: `count` of them from `start`, `step` apart. */
-export interface FrameRange {
-  readonly start: number;
-  readonly step: number;
-  readonly count: number;
-}
-
+/**
+ * The most frames eval evaluates. Their list is held while the values stream out (80 MB at most), and a spec with
+ * decimals is bounded by it before any frame is made, repeats included.
+ */
 const MAX_EVALUATED_FRAMES = 10_000_000;
 
-/** "START:END:STEP", END included; accepts negative and fractional frames within Blender's range. */
-export function parseFrames(spec: string | undefined, scene: Scene): FrameRange {
+/**
+ * The frames `eval` evaluates: `--frames` as every command reads it, decimals too (`-20-170x0.125`), at most
+ * MAX_EVALUATED_FRAMES; the scene's range by whole frames from its start when not given (which may be fractional).
+ */
+function evaluatedFrames(spec: string | undefined, scene: Scene): Float64Array {
+  if (spec !== undefined) return parseFrameSpec(spec, { fractions: true, maxFrames: MAX_EVALUATED_FRAMES });
   const { frameStart, frameEnd } = scene.time;
-  if (spec === undefined) return frameRange(frameStart, frameEnd, 1);
-  const parts = spec.split(':').map((p) => (p.trim() === '' ? NaN : Number(p)));
-  if (parts.length !== 3 || !parts.every(Number.isFinite) || !(parts[2]! > 0) || parts[1]! < parts[0]!) {
-    throw new UsageError(`--frames wants START:END:STEP with START <= END and STEP > 0, not "${spec}"`);
-  }
-  const problem = frameProblem('--frames: frame', parts[0]!) ?? frameProblem('--frames: frame', parts[1]!);
-  if (problem !== null) throw new InputError(problem);
-  return frameRange(parts[0]!, parts[1]!, parts[2]!);
-}
-
-function frameRange(start: number, end: number, step: number): FrameRange {
-  // Frames are start + i · step: multiplied, so that no rounding error builds up over many steps.
-  const count = Math.floor((end - start) / step + 1e-9) + 1;
-  if (count > MAX_EVALUATED_FRAMES) {
-    throw new InputError(`--frames asks for ${count} frames; ${MAX_EVALUATED_FRAMES.toLocaleString('en')} at most`);
-  }
-  return { start, step, count };
+  // A fractional range's end a rounding error short of a whole number of frames from its start is its last frame.
+  const count = Math.floor(frameEnd - frameStart + 1e-9) + 1;
+  return Float64Array.from({ length: count }, (_, i) => frameStart + i);
 }
 
 /** Characters collected before they are written out. */
@@ -351,11 +343,11 @@ const OUTPUT_PIECE = 1 << 16;
 /**
  * Writes the JSON of `eval` as it evaluates: {"frames": [...], "objects": {"ID": {"TRANSLATE_X": [...], ...}}},
  * objects in the order of their ids, as JSON.stringify orders them, each with its kind's channels. Channel after
- * channel, frame after frame, so that nothing of the size of the output is ever held: a million frames take as
- * little memory as ten. With `world`, each object also has "WORLD": [[16 numbers], ...], a matrix per frame from
- * the world pose (which needs every object's values of the frame, so the whole scene is evaluated per matrix).
+ * channel, frame after frame, so that nothing of the size of the output is ever held, only the list of frames (8 bytes
+ * a frame). With `world`, each object also has "WORLD": [[16 numbers], ...], a matrix per frame from the world pose
+ * (which needs every object's values of the frame, so the whole scene is evaluated per matrix).
  */
-function writeEvaluation(scene: Scene, frames: FrameRange, objectIds: readonly number[], world: boolean, out: Output): void {
+function writeEvaluation(scene: Scene, frames: Float64Array, objectIds: readonly number[], world: boolean, out: Output): void {
   const evaluator = new Evaluator(scene);
   let text = '{"frames":';
   const put = (piece: string) => {
@@ -365,27 +357,26 @@ function writeEvaluation(scene: Scene, frames: FrameRange, objectIds: readonly n
       text = '';
     }
   };
-  const list = (value: (i: number) => number) => {
+  const list = (value: (frame: number) => number) => {
     put('[');
-    for (let i = 0; i < frames.count; i++) put(i === 0 ? String(value(i)) : `,${value(i)}`);
+    for (let i = 0; i < frames.length; i++) put(i === 0 ? String(value(frames[i]!)) : `,${value(frames[i]!)}`);
     put(']');
   };
-  const frame = (i: number) => frames.start + i * frames.step;
-  list(frame);
+  list((frame) => frame);
   put(',"objects":{');
   [...new Set(objectIds)].sort((a, b) => a - b).forEach((id, o) => {
     put(`${o === 0 ? '' : ','}"${id}":{`);
     kindChannels(scene.requireObject(id).type).forEach((slot, c) => {
       put(`${c === 0 ? '' : ','}"${slot.type}":`);
-      list((i) => evaluator.evaluateChannel(id, c, frame(i)));
+      list((frame) => evaluator.evaluateChannel(id, c, frame));
     });
     if (world) {
       const index = scene.indexOf(id);
       const values = new Float64Array(evaluator.outputLength);
       const matrices = new Float64Array(scene.objects.length * 16);
       put(',"WORLD":[');
-      for (let i = 0; i < frames.count; i++) {
-        evaluator.evaluate(frame(i), values);
+      for (let i = 0; i < frames.length; i++) {
+        evaluator.evaluate(frames[i]!, values);
         worldMatrices(scene.objects, values, evaluator.objectOffsets, matrices);
         put(`${i === 0 ? '' : ','}[${Array.from(matrices.subarray(index * 16, index * 16 + 16)).join(',')}]`);
       }

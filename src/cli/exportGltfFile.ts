@@ -3,6 +3,7 @@ import type { Scene } from '../core/Scene.js';
 import { GltfExportError, exportGltf } from '../three/gltf/exportGltf.js';
 import { parseNumber } from './arguments.js';
 import { replaceFile } from './files.js';
+import { parseFrameSpec } from './frameSpec.js';
 import { InputError } from './InputError.js';
 
 export interface ExportOptions {
@@ -47,13 +48,21 @@ export async function exportGltfFile(scene: Scene, input: string, output: string
   return `${input} → ${output}: frames ${start}..${end}, ${result.bytes.length} bytes; tracks from keys: ${STEP} STEP, ${LINEAR} LINEAR, ${CUBICSPLINE} CUBICSPLINE; sampled: ${sampled} (${samples} samples, ${refined} intervals split to the tolerance${bound})`;
 }
 
-/** "START:END" (negative frames too: --frames=-10:20); the scene's range when not given. */
+/**
+ * The range of the animation: `--frames` as every command reads it, where export takes one range of whole frames that
+ * follow one another, at least two (a glTF sampler of one sample is refused); the scene's range when not given.
+ */
 function parseRange(spec: string | undefined, scene: Scene): { start: number; end: number } {
   if (spec === undefined) return { start: scene.time.frameStart, end: scene.time.frameEnd };
-  const parts = spec.split(':');
-  const [start, end] = parts.map((p) => (p.trim() === '' ? NaN : Number(p)));
-  if (parts.length !== 2 || !Number.isFinite(start) || !Number.isFinite(end)) {
-    throw new InputError(`--frames wants START:END, not "${spec}"`);
+  const frames = parseFrameSpec(spec, { wholeFramesBecause: 'export takes a range of whole frames' });
+  const start = frames[0]!;
+  const refuse = (why: string): never => {
+    throw new InputError(`--frames ${JSON.stringify(spec)}: ${why}`);
+  };
+  if (frames.some((frame, i) => frame !== start + i)) {
+    const [first, last] = [frames.reduce((a, b) => Math.min(a, b)), frames.reduce((a, b) => Math.max(a, b))];
+    refuse(`export takes one range of frames that follow one another, such as ${first}-${last}`);
   }
-  return { start: start!, end: end! };
+  if (frames.length === 1) refuse(`export takes a range of two frames or more, such as ${start}-${start + 1}`);
+  return { start, end: frames[frames.length - 1]! };
 }

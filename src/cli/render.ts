@@ -54,7 +54,10 @@ const VIDEO_CODECS: Record<string, 'avc' | 'vp9'> = { '.mp4': 'avc', '.webm': 'v
  * chunk of it, and the file of each frame. Every mistake is found here, before a browser is started.
  */
 export function planRender(scene: Scene, input: string, options: RenderOptions, environment = process.env): RenderPlan {
-  const all = options.frames === undefined ? range(scene.time.frameStart, scene.time.frameEnd) : parseFrameSpec(options.frames);
+  const all =
+    options.frames === undefined
+      ? range(scene.time.frameStart, scene.time.frameEnd)
+      : Array.from(parseFrameSpec(options.frames, { wholeFramesBecause: 'a render draws whole frames' }));
   const overrides = renderOverrides(scene, options);
   if (options.video !== undefined) {
     const fps = scene.time.framesPerSecond;

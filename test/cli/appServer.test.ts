@@ -17,7 +17,7 @@ function rawRequest(url: string, target: string): Promise<string> {
   });
 }
 
-describe("render's local server (issue 27, finding 9)", () => {
+describe("render's local server", () => {
   it('answers a request that is no path with 400 and goes on serving; never serves a link out of its folder', async () => {
     const root = mkdtempSync(join(tmpdir(), 'apg-served-'));
     mkdirSync(join(root, 'app'));

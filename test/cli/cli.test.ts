@@ -1,5 +1,5 @@
 import { spawnSync } from 'node:child_process';
-import { existsSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdtempSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
@@ -12,7 +12,8 @@ import { readScene } from '../../src/io/readScene.js';
 /** Runs the built command, as `npx animation-playground` does (`npm test` builds it first). */
 const BIN = 'dist/cli/main.js';
 function run(...args: string[]) {
-  const result = spawnSync(process.execPath, [BIN, ...args], { encoding: 'utf8' });
+  // A render that got past its checks would fail to start a browser here, rather than render.
+  const result = spawnSync(process.execPath, [BIN, ...args], { encoding: 'utf8', env: { ...process.env, CHROMIUM_PATH: '/nonexistent/chromium' } });
   return { code: result.status, stdout: result.stdout, stderr: result.stderr };
 }
 
@@ -64,7 +65,7 @@ describe('animation-playground command', () => {
     expect(r.code).toBe(0);
     expect(r.stdout).toMatch(/TRANSLATE_Y\s+5 keys, frames 0\.\.48, eased: BOUNCE \(EASE_IN_OUT\), cycles: NONE×0 before, MIRROR×2 after/);
     const ball = readScene(text).objects.find((o) => o.name === 'Ball')!;
-    const evaluated = run('eval', file, '--frames=0:150:0.5', `--object=${ball.id}`);
+    const evaluated = run('eval', file, '--frames=0-150x0.5', `--object=${ball.id}`);
     expect(evaluated.code).toBe(0);
     const heights: number[] = JSON.parse(evaluated.stdout).objects[ball.id].TRANSLATE_Y;
     const evaluator = new Evaluator(readScene(text));
@@ -74,7 +75,7 @@ describe('animation-playground command', () => {
   });
 
   it("eval: JSON of all the object's channels at negative and fractional frames", () => {
-    const r = run('eval', BALL, '--frames=-20:70:0.125', '--object', '2');
+    const r = run('eval', BALL, '--frames=-20-70x0.125', '--object', '2');
     expect(r.code).toBe(0);
     const json = JSON.parse(r.stdout);
     expect(json.frames[0]).toBe(-20);
@@ -91,7 +92,7 @@ describe('animation-playground command', () => {
   });
 
   it("eval --world: each object's world matrix per frame, from the one world pose", () => {
-    const r = run('eval', STAGE, '--frames=0:72:4.5', '--world');
+    const r = run('eval', STAGE, '--frames=0-72x4.5', '--world');
     expect(r.code).toBe(0);
     const json = JSON.parse(r.stdout);
     const scene = readScene(readFileSync(STAGE, 'utf8'));
@@ -114,9 +115,64 @@ describe('animation-playground command', () => {
     expect(last.slice(12, 15)).toEqual([0, 1, 0]);
   });
 
-  it('eval: a bad --frames or --object is a usage error', () => {
-    expect(run('eval', BALL, '--frames=5:1:1').code).toBe(2);
+  it('eval --frames takes the frame spec of render: a list, descending, negative, with decimals', () => {
+    const evaluator = new Evaluator(readScene(readFileSync(BALL, 'utf8')));
+    for (const [spec, frames] of [
+      ['0,12.5,24,-3', [0, 12.5, 24, -3]],
+      ['3-1,10-12x2', [3, 2, 1, 10, 12]],
+      ['-2--1x0.25', [-2, -1.75, -1.5, -1.25, -1]],
+      // Each frame as typed, not a sum's rounding error (0.30000000000000004).
+      ['0-1x0.1', [0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1]],
+      ['1-10:3', [1, 4, 7, 10, 3, 5, 9, 2, 6, 8]],
+    ] as const) {
+      const r = run('eval', BALL, `--frames=${spec}`, '--object=2');
+      expect(r.code, r.stderr).toBe(0);
+      const json = JSON.parse(r.stdout);
+      expect(json.frames).toStrictEqual(frames);
+      expect(json.objects['2'].TRANSLATE_Y).toStrictEqual(frames.map((f) => evaluator.evaluateChannel(2, 'TRANSLATE_Y', f)));
+    }
+  });
+
+  it('a bad --frames is input it cannot use, said alike by eval, export and render: exit 1, the option, the spec and the part', () => {
+    const commands = [['eval', BALL], ['export', BALL, join(dir, 'refused.glb')], ['render', BALL, '--output', join(dir, 'refused_####.png')]];
+    const cases: [string, string][] = [
+      ['1-', '"1-" is not a frame'],
+      ['1,5-1x0', '"5-1x0": the step may not be 0'],
+      ['0-2000000', `frame 2000000 in "0-2000000" lies beyond Blender's frame range ±1048574`],
+      [' , ', 'it names no frames'],
+      // The form eval took before, which every command now says in the one grammar.
+      ['5:1:1', '"5:1:1" is not a frame'],
+    ];
+    for (const command of commands) {
+      for (const [spec, said] of cases) {
+        const r = run(...command, `--frames=${spec}`);
+        expect([r.code, r.stdout], `${command[0]} --frames=${spec}`).toStrictEqual([1, '']);
+        expect(r.stderr.startsWith(`--frames "${spec}": `), r.stderr).toBe(true);
+        expect(r.stderr).toContain(said);
+        expect(r.stderr.split('\n')).toHaveLength(2);
+      }
+    }
+    expect(run('eval', BALL, '--frames=5:1:1').stderr).toMatch(/: START:END:STEP is written 5-1x1\n$/);
+    expect(readdirSync(dir).filter((f) => f.startsWith('refused'))).toStrictEqual([]);
+  });
+
+  it('eval takes decimals in --frames, as many frames as it evaluates; render refuses them, saying why', () => {
+    const fine = run('eval', BALL, '--frames=0-10x0.0000001');
+    expect([fine.code, fine.stdout, fine.stderr]).toStrictEqual([1, '', '--frames "0-10x0.0000001": "0-10x0.0000001" names 100000001 frames, 10000000 at most\n']);
+    const render = run('render', BALL, '--frames=1-2x0.5', '--output', join(dir, 'refused_####.png'));
+    expect([render.code, render.stderr]).toStrictEqual([1, '--frames "1-2x0.5": "1-2x0.5" has a fraction: a render draws whole frames\n']);
+    expect(run('render', BALL, '--frames=12.5').stderr).toBe('--frames "12.5": "12.5" has a fraction: a render draws whole frames\n');
+  });
+
+  it('eval: an --object that is not in the scene is refused', () => {
     expect(run('eval', BALL, '--object', '999').stderr).toMatch(/no object with that id/);
+  });
+
+  it('the usage gives --frames SPEC to every command that takes frames, and says what SPEC is once', () => {
+    const usage = run('--help').stdout;
+    for (const command of ['eval FILE [--frames SPEC]', 'export IN OUT.glb|OUT.gltf [--frames SPEC]', 'render FILE [--frames SPEC]']) expect(usage).toContain(command);
+    expect(usage).not.toMatch(/START:END/);
+    expect(usage).toMatch(/^ {9}--frames SPEC {10}frames as render farms write them \(fileseq's FrameSet\): 5, 1-100, 10-1,$/m);
   });
 
   it('convert: rewrites a seed file in the current version', () => {

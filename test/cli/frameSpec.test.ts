@@ -1,12 +1,15 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { InputError } from '../../src/cli/InputError.js';
-import { chunkCount, chunkOfFrames, outputPath, parseFrameSpec } from '../../src/cli/frameSpec.js';
+import { chunkCount, chunkOfFrames, type FrameSpecOptions, outputPath, parseFrameSpec } from '../../src/cli/frameSpec.js';
 import { MAX_FRAME } from '../../src/core/limits.js';
 
 /** The frames from `start` to `end` (both included) by `step`, which has the direction's sign. */
 const range = (start: number, end: number, step = start <= end ? 1 : -1): number[] =>
   Array.from({ length: Math.floor((end - start) / step) + 1 }, (_, i) => start + i * step);
+
+/** The frames of `spec` as a list, to compare with lists. */
+const frameList = (spec: string, options?: FrameSpecOptions): number[] => Array.from(parseFrameSpec(spec, options));
 
 /** The message of what `run` throws, which must be an InputError. */
 function inputError(run: () => unknown): string {
@@ -22,7 +25,7 @@ function inputError(run: () => unknown): string {
 /** The frames of `spec`, or none where it names none (which parseFrameSpec refuses). */
 function framesOrNone(spec: string): number[] {
   try {
-    return parseFrameSpec(spec);
+    return frameList(spec);
   } catch (error) {
     if (error instanceof InputError && error.message.endsWith('it names no frames')) return [];
     throw error;
@@ -138,9 +141,9 @@ const FILESEQ_REFUSES: [spec: string, part: string][] = [
 ];
 
 /**
- * Specs the command refuses where fileseq takes them: it reads fractions as subframes, drops the padding marks '#'
- * and '@', and bounds only a list's length (10 million frames: 1-999999999 it refuses for that); a render takes
- * whole frames within Blender's range.
+ * Specs the command refuses where fileseq takes them: it reads fractions as subframes (which only some commands
+ * take, not by default), drops the padding marks '#' and '@', and bounds only a list's length (10 million frames:
+ * 1-999999999 it refuses for that); a render takes whole frames within Blender's range.
  */
 const COMMAND_REFUSES: [spec: string, part: string][] = [
   ['1.5', '1.5'],
@@ -155,39 +158,39 @@ const COMMAND_REFUSES: [spec: string, part: string][] = [
 
 describe('parseFrameSpec', () => {
   it.each(FILESEQ_FRAMES)('%j gives the frames fileseq gives', (spec, frames) => {
-    expect(parseFrameSpec(spec)).toStrictEqual(frames);
+    expect(frameList(spec)).toStrictEqual(frames);
   });
 
   it.each([...FILESEQ_REFUSES, ...COMMAND_REFUSES])('refuses %j, naming it and the part %j on one line', (spec, part) => {
-    const message = inputError(() => parseFrameSpec(spec));
-    expect(message).toContain(`frame spec ${JSON.stringify(spec)}`);
+    const message = inputError(() => frameList(spec));
+    expect(message.startsWith(`--frames ${JSON.stringify(spec)}: `)).toBe(true);
     expect(message).toContain(part);
     expect(message).not.toContain('\n');
   });
 
   it('says why: a step of 0, a negative step, a fraction, a frame beyond the range', () => {
-    expect(inputError(() => parseFrameSpec('1-10x0'))).toBe('frame spec "1-10x0": "1-10x0": the step may not be 0');
-    expect(inputError(() => parseFrameSpec('1-10x-1'))).toBe('frame spec "1-10x-1": "1-10x-1": a negative step needs a descending range (10-1x-2)');
-    expect(inputError(() => parseFrameSpec('1.5'))).toBe('frame spec "1.5": "1.5" has a fraction: frames and steps are whole numbers');
-    expect(inputError(() => parseFrameSpec('1-999999999'))).toBe(
-      `frame spec "1-999999999": frame 999999999 in "1-999999999" lies beyond Blender's frame range ±${MAX_FRAME}`,
+    expect(inputError(() => frameList('1-10x0'))).toBe('--frames "1-10x0": "1-10x0": the step may not be 0');
+    expect(inputError(() => frameList('1-10x-1'))).toBe('--frames "1-10x-1": "1-10x-1": a negative step needs a descending range (10-1x-2)');
+    expect(inputError(() => frameList('1.5'))).toBe('--frames "1.5": "1.5" has a fraction: frames and steps are whole numbers here');
+    expect(inputError(() => frameList('1-999999999'))).toBe(
+      `--frames "1-999999999": frame 999999999 in "1-999999999" lies beyond Blender's frame range ±${MAX_FRAME}`,
     );
-    expect(inputError(() => parseFrameSpec('1-'))).toBe(
-      'frame spec "1-": "1-" is not a frame (5), a range (1-10) or a range with a step (1-10x2, 1-10y2, 1-10:2)',
+    expect(inputError(() => frameList('1-'))).toBe(
+      '--frames "1-": "1-" is not a frame (5), a range (1-10) or a range with a step (1-10x2, 1-10y2, 1-10:2)',
     );
   });
 
   // fileseq gives the empty set for these (y1 leaves out every frame); a render of no frames is a mistake.
   it.each(['', '   ', ',', ',,,', ' , ', '1-10y1', '5-5y2'])('refuses %j, which names no frames', (spec) => {
-    expect(inputError(() => parseFrameSpec(spec))).toBe(`frame spec ${JSON.stringify(spec)}: it names no frames`);
+    expect(inputError(() => frameList(spec))).toBe(`--frames ${JSON.stringify(spec)}: it names no frames`);
   });
 
   it('keeps a message on one line when the spec has a line break', () => {
-    expect(inputError(() => parseFrameSpec('1,\nx'))).toBe('frame spec "1,\\nx": "x" is not a frame (5), a range (1-10) or a range with a step (1-10x2, 1-10y2, 1-10:2)');
+    expect(inputError(() => frameList('1,\nx'))).toBe('--frames "1,\\nx": "x" is not a frame (5), a range (1-10) or a range with a step (1-10x2, 1-10y2, 1-10:2)');
   });
 
   it("takes the whole of Blender's range, the longest list there is: 2 × MAX_FRAME + 1 frames", () => {
-    const frames = parseFrameSpec(`-${MAX_FRAME}-${MAX_FRAME},0,${MAX_FRAME}-${-MAX_FRAME}`);
+    const frames = frameList(`-${MAX_FRAME}-${MAX_FRAME},0,${MAX_FRAME}-${-MAX_FRAME}`);
     expect(frames.length).toBe(2 * MAX_FRAME + 1);
     expect([frames[0], frames[MAX_FRAME], frames.at(-1)]).toStrictEqual([-MAX_FRAME, 0, MAX_FRAME]);
   });
@@ -197,9 +200,9 @@ describe('parseFrameSpec', () => {
       fc.property(fc.integer({ min: -60, max: 60 }), fc.integer({ min: -60, max: 60 }), fc.integer({ min: 1, max: 30 }), (start, end, step) => {
         const all = range(start, end);
         const stepped = all.filter((frame) => Math.abs(frame - start) % step === 0);
-        expect(parseFrameSpec(`${start}-${end}x${step}`)).toStrictEqual(stepped);
+        expect(frameList(`${start}-${end}x${step}`)).toStrictEqual(stepped);
         expect(framesOrNone(`${start}-${end}y${step}`)).toStrictEqual(all.filter((frame) => !stepped.includes(frame)));
-        const staggered = parseFrameSpec(`${start}-${end}:${step}`);
+        const staggered = frameList(`${start}-${end}:${step}`);
         expect(staggered.slice(0, stepped.length)).toStrictEqual(stepped);
         expect([...staggered].sort((a, b) => a - b)).toStrictEqual([...all].sort((a, b) => a - b));
       }),
@@ -223,8 +226,124 @@ describe('parseFrameSpec', () => {
   });
 });
 
+/** Where a command takes fractions: eval's reading. */
+const FRACTIONS = { fractions: true, maxFrames: 10_000_000 } as const;
+
+/**
+ * Specs with decimals and the frames fileseq's FrameSet gives for them (fileseq 3.2, Python, run on each: its
+ * testSubFrames table and a few more), in its order, its decimals read as numbers.
+ */
+const FILESEQ_SUBFRAMES: [spec: string, frames: number[]][] = [
+  ['1-2x0.25', [1, 1.25, 1.5, 1.75, 2]],
+  ['1,1.5', [1, 1.5]],
+  ['1.5,1', [1.5, 1]],
+  ['1-2,3-4x0.5', [1, 2, 3, 3.5, 4]],
+  ['1-2x0.3', [1, 1.3, 1.6, 1.9]],
+  ['4-3x0.5,2-1', [4, 3.5, 3, 2, 1]],
+  ['2-1x0.3', [2, 1.7, 1.4, 1.1]],
+  ['0.5', [0.5]],
+  ['-0.5', [-0.5]],
+  // A range with decimals steps by whole frames from its start, and stops short of an end the steps miss.
+  ['1.5-4', [1.5, 2.5, 3.5]],
+  ['1-2.5', [1, 2]],
+  ['-1.5--0.5x0.25', [-1.5, -1.25, -1, -0.75, -0.5]],
+  ['-0.25-0.25x0.125', [-0.25, -0.125, 0, 0.125, 0.25]],
+  // Each frame is the start plus a whole number of steps, exactly: the numbers as typed, not a sum's rounding error.
+  ['0-1x0.1', [0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1]],
+  ['1-2x0.333333', [1, 1.333333, 1.666666, 1.999999]],
+  ['0-1x0.1,0.35,0.3', [0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1, 0.35]],
+  ['0-2x0.5,1-3x0.5', [0, 0.5, 1, 1.5, 2, 2.5, 3]],
+  // y and ':' with whole steps from a start with decimals.
+  ['1.5-10y3', [2.5, 3.5, 5.5, 6.5, 8.5, 9.5]],
+  ['1.5-10:3', [1.5, 4.5, 7.5, 3.5, 5.5, 9.5, 2.5, 6.5, 8.5]],
+  // Zeros after the point count for nothing: "2.0" is frame 2, a whole number.
+  ['1.50', [1.5]],
+  ['2.0', [2]],
+  ['1-10x2.0', [1, 3, 5, 7, 9]],
+  ['1.5-10x99999999999.5', [1.5]],
+];
+
+/** The decimal `units / 10^decimals` as digits, which Number reads to the double nearest it. */
+function decimal(units: bigint, decimals: number): string {
+  const digits = (units < 0n ? -units : units).toString().padStart(decimals + 1, '0');
+  const point = digits.length - decimals;
+  return `${units < 0n ? '-' : ''}${digits.slice(0, point)}${decimals > 0 ? `.${digits.slice(point)}` : ''}`;
+}
+
+describe('parseFrameSpec with fractions, where a command takes them', () => {
+  it.each(FILESEQ_SUBFRAMES)('%j gives the frames fileseq gives', (spec, frames) => {
+    expect(frameList(spec, FRACTIONS)).toStrictEqual(frames);
+  });
+
+  it.each(FILESEQ_FRAMES)('%j, of whole frames, gives what it gives without them', (spec, frames) => {
+    expect(frameList(spec, FRACTIONS)).toStrictEqual(frames);
+  });
+
+  // fileseq 3.2 tells frames of overlapping ranges apart by intervals of whole frames: it leaves out 3.2 here, which
+  // -2.2-5 does not hold, and gives 4.2 to 0.2, which 7.12-0.16 does not hold. Each frame of the parts, once:
+  it('keeps each frame of the parts where ranges with decimals overlap, at its first place', () => {
+    expect(frameList('-2.2-5,-3.20,3.2', FRACTIONS)).toStrictEqual([-2.2, -1.2, -0.2, 0.8, 1.8, 2.8, 3.8, 4.8, -3.2, 3.2]);
+    expect(frameList('5.20,7.12-0.16', FRACTIONS)).toStrictEqual([5.2, 7.12, 6.12, 5.12, 4.12, 3.12, 2.12, 1.12]);
+    expect(frameList('0-1x0.25,0.5-2x0.5,1', FRACTIONS)).toStrictEqual([0, 0.25, 0.5, 0.75, 1, 1.5, 2]);
+  });
+
+  it('makes frame i of a range the decimal start + i × step, read as Number reads its digits', () => {
+    const digits = fc.integer({ min: 0, max: 3 });
+    fc.assert(
+      fc.property(fc.integer({ min: -5000, max: 5000 }), fc.integer({ min: -5000, max: 5000 }), fc.integer({ min: 1, max: 700 }), digits, (a, b, s, d) => {
+        const [start, end, step] = [decimal(BigInt(a), d), decimal(BigInt(b), d), decimal(BigInt(s), d)];
+        const frames = frameList(`${start}-${end}x${b < a ? '-' : ''}${step}`, FRACTIONS);
+        const direction = b < a ? -1n : 1n;
+        const count = Math.floor(Math.abs(b - a) / s) + 1;
+        expect(frames).toStrictEqual(Array.from({ length: count }, (_, i) => Number(decimal(BigInt(a) + direction * BigInt(i) * BigInt(s), d)) + 0));
+      }),
+    );
+  });
+
+  it('refuses what fileseq refuses: a fill or stagger by a fraction of a frame', () => {
+    expect(inputError(() => frameList('1-10y0.5', FRACTIONS))).toBe('--frames "1-10y0.5": "1-10y0.5": a fill (y) steps by whole frames');
+    expect(inputError(() => frameList('1-10:0.5', FRACTIONS))).toBe('--frames "1-10:0.5": "1-10:0.5": a stagger (:) steps by whole frames');
+  });
+
+  it('refuses frames beyond the range, decimals finer than a frame is told apart, and forms it does not read', () => {
+    expect(inputError(() => frameList('0,1048574.5', FRACTIONS))).toBe(
+      `--frames "0,1048574.5": frame 1048574.5 in "1048574.5" lies beyond Blender's frame range ±${MAX_FRAME}`,
+    );
+    expect(inputError(() => frameList('1.0000000001', FRACTIONS))).toBe('--frames "1.0000000001": "1.0000000001" has more than 9 decimals, finer than frames are told apart');
+    expect(frameList('1.000000001', FRACTIONS)).toStrictEqual([1.000000001]);
+    for (const spec of ['.5', '5.', '1e3', '1-2x.25', '1,2..3']) {
+      expect(inputError(() => frameList(spec, FRACTIONS))).toMatch(/is not a frame \(5, 0\.5\), a range \(1-10\) or a range with a step \(1-10x2, 1-2x0\.25, 1-10y2, 1-10:2\)$/);
+    }
+  });
+
+  it('says how START:END:STEP is written, for a range written with colons', () => {
+    expect(inputError(() => frameList('-20:70:0.125', FRACTIONS))).toMatch(/^--frames "-20:70:0\.125": "-20:70:0\.125" is not a frame .*: START:END:STEP is written -20-70x0\.125$/);
+    expect(inputError(() => frameList('0:48'))).toMatch(/^--frames "0:48": "0:48" is not a frame .*: START:END is written 0-48$/);
+  });
+
+  it('counts the frames before it makes one: a fine step over a long range is refused at once', () => {
+    expect(inputError(() => frameList('0-10x0.0000001', FRACTIONS))).toBe('--frames "0-10x0.0000001": "0-10x0.0000001" names 100000001 frames, 10000000 at most');
+    // 2 × 10^15 frames: made one by one, they would never end.
+    expect(inputError(() => frameList(`-${MAX_FRAME}-${MAX_FRAME}x0.000000001`, FRACTIONS))).toContain('names 2097148000000001 frames, 10000000 at most');
+    expect(frameList('0-9.9x0.1', { fractions: true, maxFrames: 100 })).toHaveLength(100);
+    expect(inputError(() => frameList('0-10x0.1', { fractions: true, maxFrames: 100 }))).toBe('--frames "0-10x0.1": "0-10x0.1" names 101 frames, 100 at most');
+    // Repeats are counted too, as the list they make before they are told apart is held.
+    expect(inputError(() => frameList('0-1x0.02,0-1x0.03', { fractions: true, maxFrames: 60 }))).toBe(
+      '--frames "0-1x0.02,0-1x0.03": its parts go through more than 60 frames, repeats included: name each frame fewer times',
+    );
+  });
+
+  it('without them, refuses a fraction saying why, and reads 2.0 as the whole frame it is', () => {
+    expect(inputError(() => frameList('1-2x0.25', { wholeFramesBecause: 'a render draws whole frames' }))).toBe(
+      '--frames "1-2x0.25": "1-2x0.25" has a fraction: a render draws whole frames',
+    );
+    expect(inputError(() => frameList('0,0.5'))).toBe('--frames "0,0.5": "0.5" has a fraction: frames and steps are whole numbers here');
+    expect(frameList('2.0-4.00x1.0')).toStrictEqual([2, 3, 4]);
+  });
+});
+
 describe('chunkOfFrames and chunkCount', () => {
-  const frames = parseFrameSpec('1-10');
+  const frames = frameList('1-10');
 
   it('splits the list into chunks of consecutive entries, the last one shorter', () => {
     expect(chunkCount(frames, 3)).toBe(4);
@@ -237,8 +356,8 @@ describe('chunkOfFrames and chunkCount', () => {
   });
 
   it("follows the list's order, so a staggered range renders every third frame first", () => {
-    expect(chunkOfFrames(parseFrameSpec('1-10:3'), 4, 0)).toStrictEqual([1, 4, 7, 10]);
-    expect(chunkOfFrames(parseFrameSpec('10-1'), 4, 2)).toStrictEqual([2, 1]);
+    expect(chunkOfFrames(frameList('1-10:3'), 4, 0)).toStrictEqual([1, 4, 7, 10]);
+    expect(chunkOfFrames(frameList('10-1'), 4, 2)).toStrictEqual([2, 1]);
   });
 
   it('refuses a task beyond the last chunk, saying how many there are', () => {
@@ -313,21 +432,21 @@ describe('outputPath', () => {
       }),
     );
     for (const p of ['b_##.png', 'b_%02d.png']) {
-      const names = parseFrameSpec('-1000-1000').map((f) => outputPath(p, f));
+      const names = frameList('-1000-1000').map((f) => outputPath(p, f));
       expect(new Set(names).size).toBe(names.length);
     }
   });
 });
 
-describe('a short spec does little work (issue 27, finding 14)', () => {
+describe('a short spec does little work', () => {
   it('reads a part written again once: the whole range 250 times is the range', () => {
     const spec = Array.from({ length: 250 }, () => `-${MAX_FRAME}-${MAX_FRAME}`).join(',');
     expect(spec.length).toBeGreaterThan(3400);
-    expect(parseFrameSpec(spec)).toHaveLength(2 * MAX_FRAME + 1);
+    expect(frameList(spec)).toHaveLength(2 * MAX_FRAME + 1);
   });
 
   it('refuses parts that go through the range more than sixteen times, repeats included', () => {
     const spec = Array.from({ length: 20 }, (_, i) => `-${MAX_FRAME - i}-${MAX_FRAME}`).join(',');
-    expect(() => parseFrameSpec(spec)).toThrow(/its parts go through more than 33554384 frames, repeats included: name each frame fewer times/);
+    expect(() => frameList(spec)).toThrow(/its parts go through more than 33554384 frames, repeats included: name each frame fewer times/);
   });
 });

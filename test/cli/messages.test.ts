@@ -6,7 +6,7 @@ import { readScene, readSceneBytes } from '../../src/io/readScene.js';
 
 /**
  * What the command line says of a failure is one line, has no character a terminal would obey (controls, escapes,
- * direction marks) and is at most 500 characters, whatever the input (issue 27, findings 10 and 11).
+ * direction marks) and is at most 500 characters, whatever the input.
  */
 // eslint-disable-next-line no-control-regex
 const OBEYED = /[\u0000-\u001f\u007f-\u009f\u202a-\u202e\u2066-\u2069]/u;

@@ -14,7 +14,7 @@ const ball = readFileSync(BALL, 'utf8');
 const dir = mkdtempSync(join(tmpdir(), 'apg-replace-'));
 const mode = (path: string) => statSync(path).mode & 0o777;
 
-describe('writing onto an existing path writes through a link and keeps the mode (finding 9)', () => {
+describe('writing onto an existing path writes through a link and keeps the mode', () => {
   beforeAll(() => {
     if (!existsSync(BIN)) throw new Error(`${BIN} is missing: run npm run build (npm test does)`);
   });
@@ -59,7 +59,7 @@ describe('writing onto an existing path writes through a link and keeps the mode
   });
 });
 
-describe('what an output path is, the kernel says (issue 27, findings 2, 5, 7 and 8)', () => {
+describe('what an output path is, the kernel says', () => {
   beforeAll(() => {
     if (!existsSync(BIN)) throw new Error(`${BIN} is missing: run npm run build (npm test does)`);
   });

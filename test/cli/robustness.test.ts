@@ -13,8 +13,8 @@ function run(args: string[], options: { nodeOptions?: string[]; stdout?: 'pipe' 
   const result = spawnSync(process.execPath, [...(options.nodeOptions ?? []), BIN, ...args], {
     encoding: 'utf8',
     stdio: ['ignore', options.stdout ?? 'pipe', 'pipe'],
-    // A hang is a failure of its own, not a test that never ends.
-    timeout: 40_000,
+    // A hang is a failure of its own, not a test that never ends; a busy machine three times slower still finishes.
+    timeout: 150_000,
     maxBuffer: 1 << 26,
   });
   return { code: result.status, signal: result.signal, stdout: result.stdout ?? '', stderr: result.stderr };
@@ -32,7 +32,7 @@ const BALL = 'examples/bouncing-ball.apg.xml';
 const dir = mkdtempSync(join(tmpdir(), 'apg-robust-'));
 const partials = () => readdirSync(dir).filter((f) => f.endsWith('.partial'));
 
-describe('the command line on hostile input and output (finding 8)', () => {
+describe('the command line on hostile input and output', () => {
   beforeAll(() => {
     if (!existsSync(BIN)) throw new Error(`${BIN} is missing: run npm run build (npm test does)`);
   });
@@ -48,16 +48,18 @@ describe('the command line on hostile input and output (finding 8)', () => {
     expectOneLine(run(['validate', '/dev/zero', '--max-bytes', '10000000']), /^\/dev\/zero: the file is larger than the limit of 10000000 bytes\n$/);
   });
 
-  it('eval streams its JSON: a million frames in little memory', () => {
-    const r = run(['eval', BALL, '--frames=0:1000000:1', '--object=2'], { nodeOptions: ['--max-old-space-size=64'], stdout: 'ignore' });
-    expect([r.code, r.signal, r.stderr]).toEqual([0, null, '']);
+  it('eval streams its JSON: a million frames in little memory, beside their list', () => {
+    for (const frames of ['--frames=0-1000000', '--frames=0-100000x0.1']) {
+      const r = run(['eval', BALL, frames, '--object=2'], { nodeOptions: ['--max-old-space-size=64'], stdout: 'ignore' });
+      expect([r.code, r.signal, r.stderr]).toEqual([0, null, '']);
+    }
     // The same JSON as before, for a range small enough to check.
-    const small = JSON.parse(run(['eval', BALL, '--frames=-2:2:0.5', '--object=2', '--object=1']).stdout);
+    const small = JSON.parse(run(['eval', BALL, '--frames=-2-2x0.5', '--object=2', '--object=1']).stdout);
     expect(Object.keys(small)).toEqual(['frames', 'objects']);
     expect(small.frames).toEqual([-2, -1.5, -1, -0.5, 0, 0.5, 1, 1.5, 2]);
     expect(Object.keys(small.objects)).toEqual(['1', '2']);
     expect(small.objects['2'].TRANSLATE_X).toHaveLength(9);
-  });
+  }, 400_000);
 
   it('says in one line what is wrong with a file it cannot read or write, naming the file', () => {
     mkdirSync(join(dir, 'a-directory'));
@@ -88,8 +90,8 @@ describe('the command line on hostile input and output (finding 8)', () => {
     expectOneLine(run(['eval', BALL, '--object=abc']), /^--object abc: no object with that id\n$/);
     const bad = join(dir, 'bad.apg.xml');
     writeFileSync(bad, readFileSync(BALL, 'utf8').replace('Value="4"', 'Value="NaN"'));
-    expectOneLine(run(['eval', '--frames=0:1:1', bad]), new RegExp(`^${bad.replace(/[.]/g, '\\.')}: line \\d+, <Keyframe>: Value="NaN" is not a finite number\n$`));
-    expectOneLine(run(['eval', BALL, '--frames=0:2000000:1']), /^--frames: frame 2000000 lies beyond Blender's frame range ±1048574\n$/);
+    expectOneLine(run(['eval', '--frames=0-1', bad]), new RegExp(`^${bad.replace(/[.]/g, '\\.')}: line \\d+, <Keyframe>: Value="NaN" is not a finite number\n$`));
+    expectOneLine(run(['eval', BALL, '--frames=0-2000000']), /^--frames "0-2000000": frame 2000000 in "0-2000000" lies beyond Blender's frame range ±1048574\n$/);
     // validate checks every file it is given, and says which ones fail.
     const both = run(['validate', BALL, bad]);
     expect(both.code).toBe(1);

@@ -4,7 +4,7 @@ import { join } from 'node:path';
 import { preview } from 'vite';
 import { describe, expect, it } from 'vitest';
 
-describe('served by vite preview, the app may not be framed (finding 12)', () => {
+describe('served by vite preview, the app may not be framed', () => {
   it("sends its Content Security Policy as a header, with frame-ancestors 'none' and form-action 'none'", async () => {
     // The server as vite.config.ts sets it up, serving a stand-in for the built app.
     const app = mkdtempSync(join(tmpdir(), 'apg-serve-'));

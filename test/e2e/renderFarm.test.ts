@@ -108,8 +108,8 @@ describe('render on a farm', () => {
   }, 120_000);
 
   it.each([
-    [['--frames', '1-10x0'], /frame spec "1-10x0".*step may not be 0/],
-    [['--frames', '1-'], /frame spec "1-"/],
+    [['--frames', '1-10x0'], /^--frames "1-10x0": .*step may not be 0/],
+    [['--frames', '1-'], /^--frames "1-": "1-" is not a frame/],
     [['--camera', 'Nobody'], /--camera "Nobody" is no camera of the scene \(its cameras: "Camera"\)/],
     [['--chunk-size', '5', '--task-index', '10'], /there is no task 10: 49 frames in chunks of 5 make 10 chunks, tasks 0 to 9/],
     [['--size', '640-480'], /--size wants WIDTHxHEIGHT/],
