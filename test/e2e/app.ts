@@ -74,6 +74,24 @@ export async function pixelAt(page: Page, x: number, y: number): Promise<[number
   );
 }
 
+/** The viewport's picture as drawn: its RGBA bytes, row by row from the top. */
+export async function viewportPixels(page: Page): Promise<Buffer> {
+  const text = await page.evaluate(() => {
+    const canvas = document.querySelector('.viewport-host canvas') as HTMLCanvasElement;
+    const copy = document.createElement('canvas');
+    copy.width = canvas.width;
+    copy.height = canvas.height;
+    const g = copy.getContext('2d')!;
+    g.drawImage(canvas, 0, 0);
+    const bytes = g.getImageData(0, 0, copy.width, copy.height).data;
+    // In pieces: a spread of a whole picture's bytes overflows the stack.
+    let binary = '';
+    for (let i = 0; i < bytes.length; i += 0x8000) binary += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
+    return btoa(binary);
+  });
+  return Buffer.from(text, 'base64');
+}
+
 /** Waits until the viewport has drawn the current state (two animation frames). */
 export async function settle(page: Page): Promise<void> {
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));

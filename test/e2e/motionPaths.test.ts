@@ -1,7 +1,7 @@
 import { readFileSync } from 'node:fs';
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { pg, settle, startApp } from './app.js';
+import { pg, settle, startApp, viewportPixels } from './app.js';
 
 const BALL = readFileSync('examples/bouncing-ball.apg.xml', 'utf8');
 let app: Awaited<ReturnType<typeof startApp>>;
@@ -12,19 +12,11 @@ beforeAll(async () => {
 afterAll(() => app?.stop());
 
 /** How many pixels of the viewport show a motion path's key dots (their orange, give or take blending). */
-function keyDotPixels(page: Page): Promise<number> {
-  return page.evaluate(() => {
-    const canvas = document.querySelector('.viewport-host canvas') as HTMLCanvasElement;
-    const copy = document.createElement('canvas');
-    copy.width = canvas.width;
-    copy.height = canvas.height;
-    const g = copy.getContext('2d')!;
-    g.drawImage(canvas, 0, 0);
-    const d = g.getImageData(0, 0, copy.width, copy.height).data;
-    let n = 0;
-    for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i]! - 255) < 12 && Math.abs(d[i + 1]! - 179) < 12 && Math.abs(d[i + 2]! - 71) < 12) n++;
-    return n;
-  });
+async function keyDotPixels(page: Page): Promise<number> {
+  const d = await viewportPixels(page);
+  let n = 0;
+  for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i]! - 255) < 12 && Math.abs(d[i + 1]! - 179) < 12 && Math.abs(d[i + 2]! - 71) < 12) n++;
+  return n;
 }
 
 describe('motion paths in the viewport', () => {

@@ -12,7 +12,7 @@ import { writeScene } from '../../src/io/writeScene.js';
 import { execFileSync } from 'node:child_process';
 import { decodePicture, psnr } from '../support/pictures.js';
 import { runCli } from '../support/runCli.js';
-import { pg, settle, startApp } from './app.js';
+import { pg, settle, startApp, viewportPixels } from './app.js';
 
 const dir = mkdtempSync(join(tmpdir(), 'apg-render-'));
 let app: Awaited<ReturnType<typeof startApp>>;
@@ -82,33 +82,21 @@ describe('render', () => {
           }
         }`,
     });
-    const viewportPixels = async () => {
+    const drawnAfresh = async () => {
       // Drawn afresh at the current frame: through a frame and back.
       await pg(page, (p) => p.setFrame(p.getFrame() + 1));
       await pg(page, (p) => p.setFrame(p.getFrame() - 1));
       await settle(page);
-      return page.evaluate(() => {
-        const canvas = document.querySelector('.viewport-host canvas') as HTMLCanvasElement;
-        const copy = document.createElement('canvas');
-        copy.width = canvas.width;
-        copy.height = canvas.height;
-        const g = copy.getContext('2d')!;
-        g.drawImage(canvas, 0, 0);
-        const bytes = g.getImageData(0, 0, copy.width, copy.height).data;
-        let text = '';
-        for (let i = 0; i < bytes.length; i += 0x8000) text += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
-        return btoa(text);
-      });
+      return viewportPixels(page);
     };
-    const differing = (a: string, b: string) => {
-      const [x, y] = [Buffer.from(a, 'base64'), Buffer.from(b, 'base64')];
+    const differing = (x: Buffer, y: Buffer) => {
       let count = Math.abs(x.length - y.length);
       for (let i = 0; i < Math.min(x.length, y.length); i += 4) if (x[i] !== y[i] || x[i + 1] !== y[i + 1] || x[i + 2] !== y[i + 2]) count++;
       return count;
     };
     await pg(page, (p) => p.select([2]));
     await page.mouse.move(0, 0);
-    const before = await viewportPixels();
+    const before = await drawnAfresh();
 
     await page.evaluate(() => ((window as unknown as { failStills: boolean }).failStills = true));
     await page.getByRole('menuitem', { name: 'Render' }).click();
@@ -123,8 +111,8 @@ describe('render', () => {
     await page.evaluate(() => ((window as unknown as { failStills: boolean }).failStills = false));
     await page.mouse.move(0, 0);
 
-    const after = await viewportPixels();
-    expect(Buffer.from(before, 'base64').length).toBeGreaterThan(0);
+    const after = await drawnAfresh();
+    expect(before.length).toBeGreaterThan(0);
     expect(differing(before, after)).toBe(0);
     expect(await pg(page, (p) => p.selectedIds())).toEqual([2]);
   });

@@ -1,6 +1,7 @@
 import type { Diamond, DopeSheetRow, DopeSheetSession } from '../DopeSheetSession.js';
 import type { KeyDrag } from '../KeyEditing.js';
-import { type Box, type PointerTool, type ToolPointer, type ToolState, beyondSlop, boxMode } from './PointerTool.js';
+import { type ToolPointer, beyondSlop } from './PointerTool.js';
+import { PressTool } from './PressTool.js';
 
 /** The dope sheet's layout as its drawing makes it, in canvas pixels. */
 export interface DopeSheetLayout {
@@ -18,36 +19,25 @@ export interface DopeSheetLayout {
  * toggles a diamond; Alt+click selects a column; a press in empty space boxes (Shift adds, Ctrl removes); the ruler
  * scrubs; the names select a row's keys or expand it; the middle button pans and scrolls.
  */
-export class DopeSheetTool implements PointerTool {
-  private mode: ToolState = 'idle';
-  private start: ToolPointer | null = null;
-  private last: ToolPointer | null = null;
-  private hit: Diamond | null = null;
-  private drag: KeyDrag<[frames: number, fine: boolean]> | null = null;
-  private boxed: Box | null = null;
-  private boxSelects: 'add' | 'remove' | 'replace' = 'replace';
-
+export class DopeSheetTool extends PressTool<Diamond, KeyDrag<[frames: number, fine: boolean]>> {
   constructor(
     private readonly dopeSheet: DopeSheetSession,
     private readonly layout: DopeSheetLayout,
     /** The view changed (a pan, a scroll), or only what the overlay shows (the box). */
-    private readonly changed: (what: 'view' | 'overlay') => void,
-  ) {}
-
-  get state(): ToolState {
-    return this.mode;
+    private readonly redraw: (what: 'view' | 'overlay') => void,
+  ) {
+    super();
   }
 
-  get box(): Box | null {
-    return this.boxed;
+  protected changed(what: 'view' | 'overlay'): void {
+    this.redraw(what);
   }
 
   down(e: ToolPointer): void {
     if (this.mode !== 'idle') return;
     const d = this.dopeSheet;
     const v = d.view;
-    this.start = e;
-    this.last = e;
+    this.pressed(e);
     if (e.button === 1) {
       this.mode = 'panning';
       return;
@@ -77,10 +67,7 @@ export class DopeSheetTool implements PointerTool {
       return;
     }
     if (!hit) {
-      this.mode = 'boxing';
-      this.boxSelects = boxMode(e);
-      this.boxed = { x0: e.x, y0: e.y, x1: e.x, y1: e.y };
-      this.changed('overlay');
+      this.beginBox(e);
       return;
     }
     if (e.shiftKey) {
@@ -109,17 +96,12 @@ export class DopeSheetTool implements PointerTool {
         this.scrub(e);
         return;
       case 'boxing':
-        this.boxed = { x0: start.x, y0: start.y, x1: e.x, y1: e.y };
-        this.changed('overlay');
+        this.growBox(e);
         return;
       case 'pointing':
         if (!beyondSlop(start, e)) return;
-        this.drag = d.beginMove();
-        this.drag.onCancel(() => {
-          if (this.drag !== null) this.reset();
-        });
-        this.mode = 'dragging';
-        this.drag.update(this.offset(e), e.shiftKey);
+        this.dragging(d.beginMove());
+        this.drag!.update(this.offset(e), e.shiftKey);
         return;
       case 'dragging':
         this.drag!.update(this.offset(e), e.shiftKey);
@@ -130,28 +112,22 @@ export class DopeSheetTool implements PointerTool {
   }
 
   up(): void {
-    const { mode, drag, boxed, hit } = this;
+    const { mode, drag, box, hit } = this;
     this.reset();
     const d = this.dopeSheet;
     if (mode === 'dragging') drag!.commit();
     // A click: the diamond's keys alone become the selection.
     if (mode === 'pointing') d.select(hit!.ids, 'replace');
     if (mode === 'boxing') {
-      this.changed('overlay');
-      const v = d.view;
-      const m = this.layout.diamond;
-      // A diamond touched by the box counts: the box grows by a diamond's size.
-      const [left, right] = [Math.min(boxed!.x0, boxed!.x1) - m, Math.max(boxed!.x0, boxed!.x1) + m];
-      const [top, bottom] = [Math.min(boxed!.y0, boxed!.y1) - m, Math.max(boxed!.y0, boxed!.y1) + m];
-      d.select(d.keysInBox(v.frameAt(left), v.frameAt(right), v.rowAt(top), v.rowAt(bottom)), this.boxSelects);
+      this.endBox(box!, (b, selects) => {
+        const v = d.view;
+        const m = this.layout.diamond;
+        // A diamond touched by the box counts: the box grows by a diamond's size.
+        const [left, right] = [Math.min(b.x0, b.x1) - m, Math.max(b.x0, b.x1) + m];
+        const [top, bottom] = [Math.min(b.y0, b.y1) - m, Math.max(b.y0, b.y1) + m];
+        d.select(d.keysInBox(v.frameAt(left), v.frameAt(right), v.rowAt(top), v.rowAt(bottom)), selects);
+      });
     }
-  }
-
-  cancel(): void {
-    const { drag, boxed } = this;
-    this.reset();
-    drag?.cancel();
-    if (boxed) this.changed('overlay');
   }
 
   /** Frames from the press to the pointer. */
@@ -166,12 +142,4 @@ export class DopeSheetTool implements PointerTool {
     d.session.setFrame(d.keys.snap ? Math.round(frame) : frame);
   }
 
-  private reset(): void {
-    this.mode = 'idle';
-    this.start = null;
-    this.last = null;
-    this.hit = null;
-    this.drag = null;
-    this.boxed = null;
-  }
 }

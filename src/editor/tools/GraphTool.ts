@@ -1,5 +1,6 @@
 import type { GraphDrag, GraphSession, Hit } from '../GraphSession.js';
-import { type Box, type Point, type PointerTool, type ToolPointer, type ToolState, beyondSlop, boxMode } from './PointerTool.js';
+import { type Point, type ToolPointer, beyondSlop } from './PointerTool.js';
+import { PressTool } from './PressTool.js';
 
 /** Pixels either side of the current frame line where a press grabs it. */
 const FRAME_LINE_GRIP = 5;
@@ -19,35 +20,25 @@ export interface GraphToolHooks {
  * the current frame line scrubs; the middle button or Alt pans; the right button selects the key under it and
  * opens the menu on release.
  */
-export class GraphTool implements PointerTool {
-  private mode: ToolState = 'idle';
-  private start: ToolPointer | null = null;
-  private last: Point | null = null;
-  private hit: Hit | null = null;
-  private drag: GraphDrag | null = null;
-  private boxed: Box | null = null;
-  private boxSelects: 'add' | 'remove' | 'replace' = 'replace';
+export class GraphTool extends PressTool<Hit, GraphDrag> {
   private menuPending = false;
 
   constructor(
     private readonly graph: GraphSession,
     private readonly hooks: GraphToolHooks,
-  ) {}
-
-  get state(): ToolState {
-    return this.mode;
+  ) {
+    super();
   }
 
-  get box(): Box | null {
-    return this.boxed;
+  protected changed(what: 'view' | 'overlay'): void {
+    this.hooks.changed(what);
   }
 
   down(e: ToolPointer): void {
     if (this.mode !== 'idle') return;
     const graph = this.graph;
     const v = graph.view;
-    this.start = e;
-    this.last = e;
+    this.pressed(e);
     if (e.button === 1 || (e.button === 0 && e.altKey)) {
       this.mode = 'panning';
       return;
@@ -71,10 +62,7 @@ export class GraphTool implements PointerTool {
       return;
     }
     if (!hit) {
-      this.mode = 'boxing';
-      this.boxSelects = boxMode(e);
-      this.boxed = { x0: e.x, y0: e.y, x1: e.x, y1: e.y };
-      this.hooks.changed('overlay');
+      this.beginBox(e);
       return;
     }
     graph.setActive(hit.curve.name);
@@ -96,7 +84,7 @@ export class GraphTool implements PointerTool {
       case 'panning':
         v.pan(e.x - this.last!.x, e.y - this.last!.y);
         this.last = e;
-        this.hooks.changed('view');
+        this.changed('view');
         return;
       case 'scrubbing': {
         const frame = v.frameAt(e.x);
@@ -104,8 +92,7 @@ export class GraphTool implements PointerTool {
         return;
       }
       case 'boxing':
-        this.boxed = { x0: start.x, y0: start.y, x1: e.x, y1: e.y };
-        this.hooks.changed('overlay');
+        this.growBox(e);
         return;
       case 'pointing':
         if (!beyondSlop(start, e)) return;
@@ -123,32 +110,15 @@ export class GraphTool implements PointerTool {
   up(e: ToolPointer): void {
     if (this.menuPending && e.button === 2) this.hooks.contextMenu(e);
     this.menuPending = false;
-    const mode = this.mode;
-    const { drag, boxed } = this;
+    const { mode, drag, box } = this;
     this.reset();
     if (mode === 'dragging') drag!.commit();
-    if (mode === 'boxing') {
-      this.hooks.changed('overlay');
-      const b = boxed!;
-      this.graph.select(this.graph.keysInBox(b.x0, b.y0, b.x1, b.y1), this.boxSelects);
-    }
-  }
-
-  cancel(): void {
-    const { drag, boxed } = this;
-    this.reset();
-    drag?.cancel();
-    if (boxed) this.hooks.changed('overlay');
+    if (mode === 'boxing') this.endBox(box!, (b, selects) => this.graph.select(this.graph.keysInBox(b.x0, b.y0, b.x1, b.y1), selects));
   }
 
   private beginDrag(): void {
     const hit = this.hit!;
-    this.drag = hit.kind === 'handle' ? this.graph.beginHandleDrag(hit) : this.graph.beginKeyDrag(hit.key);
-    // An undo in the middle of the drag cancels it: the tool is idle again.
-    this.drag.onCancel(() => {
-      if (this.drag !== null) this.reset();
-    });
-    this.mode = 'dragging';
+    this.dragging(hit.kind === 'handle' ? this.graph.beginHandleDrag(hit) : this.graph.beginKeyDrag(hit.key));
   }
 
   private updateDrag(e: ToolPointer): void {
@@ -165,12 +135,4 @@ export class GraphTool implements PointerTool {
     this.drag!.update(axis === 'values' ? 0 : dx * v.scale.frames, axis === 'frames' ? 0 : -dy * v.scale.values);
   }
 
-  private reset(): void {
-    this.mode = 'idle';
-    this.start = null;
-    this.last = null;
-    this.hit = null;
-    this.drag = null;
-    this.boxed = null;
-  }
 }
