@@ -1,6 +1,6 @@
 import type { Diamond, DopeSheetRow, DopeSheetSession } from '../DopeSheetSession.js';
 import type { KeyDrag } from '../KeyEditing.js';
-import { type ToolPointer, beyondSlop } from './PointerTool.js';
+import type { ToolPointer } from './PointerTool.js';
 import { PressTool } from './PressTool.js';
 
 /** The dope sheet's layout as its drawing makes it, in canvas pixels. */
@@ -80,37 +80,6 @@ export class DopeSheetTool extends PressTool<Diamond, KeyDrag<[frames: number, f
     this.mode = 'pointing';
   }
 
-  move(e: ToolPointer): void {
-    const d = this.dopeSheet;
-    const v = d.view;
-    const start = this.start;
-    if (!start) return;
-    switch (this.mode) {
-      case 'panning':
-        v.pan(e.x - this.last!.x);
-        v.scroll(this.last!.y - e.y, d.rows().length);
-        this.last = e;
-        this.changed('view');
-        return;
-      case 'scrubbing':
-        this.scrub(e);
-        return;
-      case 'boxing':
-        this.growBox(e);
-        return;
-      case 'pointing':
-        if (!beyondSlop(start, e)) return;
-        this.dragging(d.beginMove());
-        this.drag!.update(this.offset(e), e.shiftKey);
-        return;
-      case 'dragging':
-        this.drag!.update(this.offset(e), e.shiftKey);
-        return;
-      case 'idle':
-        return;
-    }
-  }
-
   up(): void {
     const { mode, drag, box, hit } = this;
     this.reset();
@@ -130,13 +99,23 @@ export class DopeSheetTool extends PressTool<Diamond, KeyDrag<[frames: number, f
     }
   }
 
-  /** Frames from the press to the pointer. */
-  private offset(e: ToolPointer): number {
-    const v = this.dopeSheet.view;
-    return v.frameAt(e.x) - v.frameAt(this.start!.x);
+  protected pan(dx: number, dy: number): void {
+    const d = this.dopeSheet;
+    d.view.pan(dx);
+    d.view.scroll(-dy, d.rows().length);
   }
 
-  private scrub(e: ToolPointer): void {
+  protected beginDrag(): KeyDrag<[frames: number, fine: boolean]> {
+    return this.dopeSheet.beginMove();
+  }
+
+  /** Moves the keys by the frames from the press to the pointer. */
+  protected updateDrag(e: ToolPointer): void {
+    const v = this.dopeSheet.view;
+    this.drag!.update(v.frameAt(e.x) - v.frameAt(this.start!.x), e.shiftKey);
+  }
+
+  protected scrub(e: ToolPointer): void {
     const d = this.dopeSheet;
     const frame = d.view.frameAt(e.x);
     d.session.setFrame(d.keys.snap ? Math.round(frame) : frame);

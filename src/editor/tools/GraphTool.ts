@@ -1,5 +1,5 @@
 import type { GraphDrag, GraphSession, Hit } from '../GraphSession.js';
-import { type Point, type ToolPointer, beyondSlop } from './PointerTool.js';
+import type { Point, ToolPointer } from './PointerTool.js';
 import { PressTool } from './PressTool.js';
 
 /** Pixels either side of the current frame line where a press grabs it. */
@@ -75,38 +75,6 @@ export class GraphTool extends PressTool<Hit, GraphDrag> {
     this.mode = 'pointing';
   }
 
-  move(e: ToolPointer): void {
-    const graph = this.graph;
-    const v = graph.view;
-    const start = this.start;
-    if (!start) return;
-    switch (this.mode) {
-      case 'panning':
-        v.pan(e.x - this.last!.x, e.y - this.last!.y);
-        this.last = e;
-        this.changed('view');
-        return;
-      case 'scrubbing': {
-        const frame = v.frameAt(e.x);
-        graph.session.setFrame(graph.keys.snap ? Math.round(frame) : frame);
-        return;
-      }
-      case 'boxing':
-        this.growBox(e);
-        return;
-      case 'pointing':
-        if (!beyondSlop(start, e)) return;
-        this.beginDrag();
-        this.updateDrag(e);
-        return;
-      case 'dragging':
-        this.updateDrag(e);
-        return;
-      case 'idle':
-        return;
-    }
-  }
-
   up(e: ToolPointer): void {
     if (this.menuPending && e.button === 2) this.hooks.contextMenu(e);
     this.menuPending = false;
@@ -116,12 +84,20 @@ export class GraphTool extends PressTool<Hit, GraphDrag> {
     if (mode === 'boxing') this.endBox(box!, (b, selects) => this.graph.select(this.graph.keysInBox(b.x0, b.y0, b.x1, b.y1), selects));
   }
 
-  private beginDrag(): void {
-    const hit = this.hit!;
-    this.dragging(hit.kind === 'handle' ? this.graph.beginHandleDrag(hit) : this.graph.beginKeyDrag(hit.key));
+  protected pan(dx: number, dy: number): void {
+    this.graph.view.pan(dx, dy);
   }
 
-  private updateDrag(e: ToolPointer): void {
+  protected scrub(e: ToolPointer): void {
+    const frame = this.graph.view.frameAt(e.x);
+    this.graph.session.setFrame(this.graph.keys.snap ? Math.round(frame) : frame);
+  }
+
+  protected beginDrag(hit: Hit): GraphDrag {
+    return hit.kind === 'handle' ? this.graph.beginHandleDrag(hit) : this.graph.beginKeyDrag(hit.key);
+  }
+
+  protected updateDrag(e: ToolPointer): void {
     const v = this.graph.view;
     const start = this.start!;
     if (this.hit!.kind === 'handle') {

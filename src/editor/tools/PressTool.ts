@@ -1,4 +1,4 @@
-import { type Box, type PointerTool, type ToolPointer, type ToolState, boxMode } from './PointerTool.js';
+import { type Box, type PointerTool, type ToolPointer, type ToolState, beyondSlop, boxMode } from './PointerTool.js';
 
 /** A drag a press begins: the key editors' KeyDrag, of whatever arguments. */
 interface BegunDrag {
@@ -8,9 +8,10 @@ interface BegunDrag {
 }
 
 /**
- * What the key editors' pointer tools share: where the press was and where the pointer last was, what it hit, the
- * drag it began and the box it draws; how a box grows, how a drag is taken on (an undo in the middle of it leaves the
- * tool idle) and how a press ends without its effect.
+ * What the key editors' pointer tools share: the state machine of a press (idle → pointing → dragging, or boxing,
+ * panning, scrubbing) and what it keeps: where the press was and where the pointer last was, what it hit, the drag it
+ * began and the box it draws. Each editor says what a press starts (`down`, `up`) and what a pan, a scrub, a drag
+ * does; an undo in the middle of a drag leaves the tool idle, and a cancel ends a press without its effect.
  */
 export abstract class PressTool<Hit, Drag extends BegunDrag> implements PointerTool {
   protected mode: ToolState = 'idle';
@@ -30,8 +31,45 @@ export abstract class PressTool<Hit, Drag extends BegunDrag> implements PointerT
   }
 
   abstract down(e: ToolPointer): void;
-  abstract move(e: ToolPointer): void;
   abstract up(e: ToolPointer): void;
+
+  move(e: ToolPointer): void {
+    const start = this.start;
+    if (!start) return;
+    switch (this.mode) {
+      case 'panning':
+        this.pan(e.x - this.last!.x, e.y - this.last!.y);
+        this.last = e;
+        this.changed('view');
+        return;
+      case 'scrubbing':
+        this.scrub(e);
+        return;
+      case 'boxing':
+        this.growBox(e);
+        return;
+      case 'pointing':
+        // A press that has not left its slop is still a click.
+        if (!beyondSlop(start, e)) return;
+        this.dragging(this.beginDrag(this.hit!));
+        this.updateDrag(e);
+        return;
+      case 'dragging':
+        this.updateDrag(e);
+        return;
+      case 'idle':
+        return;
+    }
+  }
+
+  /** Moves the view by the pointer's move, in pixels. */
+  protected abstract pan(dx: number, dy: number): void;
+  /** Sets the current frame to the one under the pointer. */
+  protected abstract scrub(e: ToolPointer): void;
+  /** The drag a press on `hit` begins once the pointer leaves the slop. */
+  protected abstract beginDrag(hit: Hit): Drag;
+  /** The drag follows the pointer. */
+  protected abstract updateDrag(e: ToolPointer): void;
 
   cancel(): void {
     const { drag, boxed } = this;
@@ -57,7 +95,7 @@ export abstract class PressTool<Hit, Drag extends BegunDrag> implements PointerT
     this.changed('overlay');
   }
 
-  protected growBox(e: ToolPointer): void {
+  private growBox(e: ToolPointer): void {
     this.boxed = { x0: this.start!.x, y0: this.start!.y, x1: e.x, y1: e.y };
     this.changed('overlay');
   }
@@ -70,7 +108,7 @@ export abstract class PressTool<Hit, Drag extends BegunDrag> implements PointerT
   }
 
   /** Takes on the drag the press began. However it is cancelled (an undo in the middle of it), the tool is idle again. */
-  protected dragging(drag: Drag): void {
+  private dragging(drag: Drag): void {
     this.drag = drag;
     drag.onCancel(() => {
       if (this.drag !== null) this.reset();
