@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<AnimationPlaygroundFile Version="6">
+<AnimationPlaygroundFile Version="7">
   <Scene>
     <Time FrameStart="0" FrameEnd="72" FrameCurrent="0" FramesPerSecond="24"/>
     <Render Width="1280" Height="720" Camera="25" Antialias="1" Shadows="1" Helpers="0"><Background r="0.16470588235294117" g="0.17647058823529413" b="0.2"/></Render>

@@ -295,7 +295,9 @@ function info(scene: Scene): string {
   const lines = [summary(scene)];
   for (const o of scene.objects) {
     const target = o.target === null ? '' : `, looks at ${o.target}`;
-    lines.push(`${o.id} ${o.type} "${printable(o.name, 300)}"${o.visible ? '' : ' (hidden)'}${target}`);
+    const path = o.follow === null ? '' : `, follows ${o.follow.path}`;
+    const spline = o.spline === null ? '' : `, ${o.spline.pointCount} points${o.spline.closed ? ', closed' : ''}`;
+    lines.push(`${o.id} ${o.type} "${printable(o.name, 300)}"${o.visible ? '' : ' (hidden)'}${spline}${target}${path}`);
     for (const c of o.channels) {
       if (c.keyCount === 0) continue;
       lines.push(`  ${c.type.padEnd(12)} ${c.keyCount} keys, frames ${c.frame(0)}..${c.frame(c.keyCount - 1)}${easingInfo(c)}${cyclesInfo(c)}`);

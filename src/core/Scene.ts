@@ -2,7 +2,16 @@ import type { Channel } from './Channel.js';
 import { relationProblem } from './hierarchy.js';
 import { frameProblem } from './limits.js';
 import { DEFAULT_RENDER, type RenderSettings, renderSettingsProblem } from './RenderSettings.js';
-import { type ObjectProperties, SceneObject, channelIndex, keyingProblem, propertiesProblem, targetProblem } from './SceneObject.js';
+import {
+  type ObjectProperties,
+  SceneObject,
+  channelIndex,
+  followTargetProblem,
+  keyingProblem,
+  pathPropertiesProblem,
+  propertiesProblem,
+  targetProblem,
+} from './SceneObject.js';
 
 export interface SceneTime {
   readonly frameStart: number;
@@ -98,8 +107,9 @@ export class Scene {
     const misplaced = object.slots.find((slot, i) => object.channels[i]!.type !== slot.type);
     if (misplaced) throw new SceneError(`object ${object.id}'s channel ${misplaced.index} must be ${misplaced.type}, not ${object.channels[misplaced.index]!.type}`);
     this.checkProperties(object.properties());
+    this.checkPath(object, object.properties());
     this.checkTarget(object, object.target);
-    this.checkRelations(object, object.parent, object.target);
+    this.checkRelations(object, object.parent, object.target, object.follow?.path ?? null);
     this.objectList.splice(index, 0, object);
     this.byId.set(object.id, object);
     this.reserveId(object.id);
@@ -115,6 +125,8 @@ export class Scene {
     const object = this.requireObject(id);
     const watcher = this.objectList.find((o) => o.target === id);
     if (watcher) throw new SceneError(`object ${id} is the target of camera ${watcher.id}`);
+    const follower = this.objectList.find((o) => o.follow?.path === id);
+    if (follower) throw new SceneError(`${object.name} is the path ${follower.name} follows`);
     const child = this.objectList.find((o) => o.parent === id);
     if (child) throw new SceneError(`${object.name} is the parent of ${child.name}`);
     const index = this.objectList.indexOf(object);
@@ -127,9 +139,13 @@ export class Scene {
   setObjectProperties(id: number, properties: Partial<ObjectProperties>): void {
     const object = this.requireObject(id);
     this.checkProperties(properties);
+    this.checkPath(object, properties);
     if (properties.target !== undefined) this.checkTarget(object, properties.target);
-    if (properties.parent !== undefined || properties.target !== undefined) {
-      this.checkRelations(object, properties.parent === undefined ? object.parent : properties.parent, properties.target === undefined ? object.target : properties.target);
+    if (properties.parent !== undefined || properties.target !== undefined || properties.follow !== undefined) {
+      const parent = properties.parent === undefined ? object.parent : properties.parent;
+      const target = properties.target === undefined ? object.target : properties.target;
+      const follow = properties.follow === undefined ? object.follow : properties.follow;
+      this.checkRelations(object, parent, target, follow?.path ?? null);
     }
     Object.assign(object, properties);
     this.emit({ kind: 'object', id });
@@ -181,8 +197,16 @@ export class Scene {
     if (problem !== null) throw new SceneError(problem);
   }
 
-  private checkRelations(object: SceneObject, parent: number | null, target: number | null): void {
-    const problem = relationProblem((id) => this.byId.get(id), object, parent, target);
+  /** A spline only on a Path, a follow path only on a kind that follows, and of a Path in the scene. */
+  private checkPath(object: SceneObject, properties: Partial<ObjectProperties>): void {
+    const follow = properties.follow;
+    const problem =
+      pathPropertiesProblem(object, properties) ?? (follow == null ? null : followTargetProblem(object, follow.path, this.byId.get(follow.path)));
+    if (problem !== null) throw new SceneError(problem);
+  }
+
+  private checkRelations(object: SceneObject, parent: number | null, target: number | null, path: number | null): void {
+    const problem = relationProblem((id) => this.byId.get(id), object, parent, target, path);
     if (problem !== null) throw new SceneError(problem);
   }
 

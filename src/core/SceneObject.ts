@@ -2,6 +2,8 @@ import { type Channel, DEFAULT_EXTRAPOLATION, createChannel } from './Channel.js
 import { type ChannelSlot, type ObjectType, findChannel, kind, kindChannels, kindDefault } from './kinds.js';
 import { nameProblem, valueProblem } from './limits.js';
 import { PROPERTIES, PROPERTY_NAMES } from './properties.js';
+import { type FollowPath, followProblem } from './path/FollowPath.js';
+import { PathSpline, type PathPoint } from './path/PathSpline.js';
 import type { ChannelRef, ChannelType, Color, Matrix4, Quaternion, RotationMode, Vec3 } from './types.js';
 
 /** The properties of an object that are set as a whole, without keys (the Scene replaces them through commands). */
@@ -25,6 +27,13 @@ export interface ObjectProperties {
   intensity: number;
   spotSize: number;
   spotBlend: number;
+  /** How far along the path it follows the object is, and its bank about the path (FollowPath). */
+  pathDistance: number;
+  pathBank: number;
+  /** A Path's spline, in its own frame; null for the other kinds. */
+  spline: PathSpline | null;
+  /** The path the object follows and how, or null when it follows none. */
+  follow: FollowPath | null;
   /** A Camera looks at this Locator; null for other types or a camera without target. */
   target: number | null;
   /** The object whose world the object's transform is in (worldPose.ts), or null at the top of the scene. */
@@ -56,6 +65,10 @@ export class SceneObject implements ObjectProperties {
   intensity: number;
   spotSize: number;
   spotBlend: number;
+  pathDistance: number;
+  pathBank: number;
+  spline: PathSpline | null;
+  follow: FollowPath | null;
   target: number | null;
   parent: number | null;
   parentInverse: Matrix4 | null;
@@ -85,6 +98,10 @@ export class SceneObject implements ObjectProperties {
     this.intensity = properties.intensity ?? defaults.intensity;
     this.spotSize = properties.spotSize ?? defaults.spotSize;
     this.spotBlend = properties.spotBlend ?? defaults.spotBlend;
+    this.pathDistance = properties.pathDistance ?? defaults.pathDistance;
+    this.pathBank = properties.pathBank ?? defaults.pathBank;
+    this.spline = properties.spline ?? (kind(type).isPath ? DEFAULT_SPLINE : null);
+    this.follow = properties.follow ?? null;
     this.target = properties.target ?? null;
     this.parent = properties.parent ?? null;
     this.parentInverse = properties.parentInverse ?? null;
@@ -113,18 +130,29 @@ export class SceneObject implements ObjectProperties {
 
   properties(): ObjectProperties {
     const { name, color, visible, rotationMode, pivot, translation, rotation, quaternion, scale } = this;
-    const { lens, clipStart, clipEnd, intensity, spotSize, spotBlend, target, parent, parentInverse } = this;
+    const { lens, clipStart, clipEnd, intensity, spotSize, spotBlend, pathDistance, pathBank, spline, follow, target, parent, parentInverse } = this;
     return {
       name, color, visible, rotationMode, pivot, translation, rotation, quaternion, scale,
-      lens, clipStart, clipEnd, intensity, spotSize, spotBlend, target, parent, parentInverse,
+      lens, clipStart, clipEnd, intensity, spotSize, spotBlend, pathDistance, pathBank, spline, follow, target, parent, parentInverse,
     };
   }
 }
 
 const ZERO: Vec3 = Object.freeze({ x: 0, y: 0, z: 0 });
 
+/**
+ * The spline of a new Path: Blender's Bezier curve at twice its size (our shapes are half the size of Blender's),
+ * two points with their handles along the ground in our Y-up frame: an S from (−2, 0, 0) to (2, 0, 0).
+ */
+const v = (x: number, y: number, z: number): Vec3 => ({ x, y, z });
+const DEFAULT_POINTS: readonly PathPoint[] = [
+  { position: v(-2, 0, 0), handleIn: v(-3, 0, 1), handleOut: v(-1, 0, -1) },
+  { position: v(2, 0, 0), handleIn: v(0, 0, 0), handleOut: v(4, 0, 0) },
+];
+export const DEFAULT_SPLINE = new PathSpline(DEFAULT_POINTS);
+
 /** The static values of a new object of a kind, from the kind's and the properties' defaults. */
-type SetAsAWhole = 'name' | 'visible' | 'rotationMode' | 'pivot' | 'target' | 'parent' | 'parentInverse';
+type SetAsAWhole = 'name' | 'visible' | 'rotationMode' | 'pivot' | 'spline' | 'follow' | 'target' | 'parent' | 'parentInverse';
 function defaultProperties(type: ObjectType): Omit<ObjectProperties, SetAsAWhole> {
   let values: Partial<ObjectProperties> = {};
   for (const name of PROPERTY_NAMES) values = { ...values, ...PROPERTIES[name].write(kindDefault(type, name)) };
@@ -178,6 +206,34 @@ export function targetProblem(
 ): string | null {
   if (!kind(object.type).aims) return `only a Camera has a target, not ${object.type} ${object.id}`;
   if (target === undefined || !kind(target.type).canBeTarget) return `camera ${object.id} targets ${targetId}, which is no Locator`;
+  return null;
+}
+
+/**
+ * Why an object of `type` cannot hold `spline` and `follow` (undefined when not set), or null when it can: only a
+ * Path holds a spline, and it always holds one; only a kind that follows may follow, and not itself. Whether the
+ * followed object is a Path in the scene is the scene's to check (followTargetProblem).
+ */
+export function pathPropertiesProblem(object: { readonly id: number; readonly type: ObjectType }, p: Partial<ObjectProperties>): string | null {
+  const isPath = kind(object.type).isPath === true;
+  if (p.spline !== undefined) {
+    if (p.spline !== null && !(p.spline instanceof PathSpline)) return 'a spline must be a PathSpline';
+    if (isPath && p.spline === null) return `path ${object.id} cannot be without its spline`;
+    if (!isPath && p.spline !== null) return `only a Path has a spline, not ${object.type} ${object.id}`;
+  }
+  if (p.follow !== undefined && p.follow !== null) {
+    if (!kind(object.type).follows) return `a ${object.type} cannot follow a path`;
+    const problem = followProblem(p.follow);
+    if (problem !== null) return problem;
+    if (p.follow.path === object.id) return `${object.type} ${object.id} cannot follow itself`;
+  }
+  return null;
+}
+
+/** Why `object` cannot follow the object `path` (undefined when there is none with that id), or null when it can. */
+export function followTargetProblem(object: { readonly id: number }, pathId: number, path: { readonly type: ObjectType } | undefined): string | null {
+  if (path === undefined) return `object ${object.id} follows ${pathId}, which is not in the scene`;
+  if (!kind(path.type).isPath) return `object ${object.id} follows ${pathId}, which is a ${path.type}, not a Path`;
   return null;
 }
 

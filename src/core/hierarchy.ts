@@ -10,19 +10,27 @@ import type { SceneObject } from './SceneObject.js';
 /** Finds an object by id: a Scene's `object`, or a map's `get`. */
 export type Lookup = (id: number) => SceneObject | undefined;
 
-/** What an object is posed from: its parent and the target it aims at. */
+/** What an object is posed from: its parent, the target it aims at and the path it follows. */
 function dependencies(object: SceneObject): number[] {
   const out: number[] = [];
   if (object.parent !== null) out.push(object.parent);
   if (kind(object.type).aims && object.target !== null) out.push(object.target);
+  if (object.follow !== null) out.push(object.follow.path);
   return out;
 }
 
 /**
- * Why `object` cannot have `parent` and `target` (null for none), or null when it can: a parent that is not in the
- * scene, the object itself, or one posed from the object (its child, a camera aiming through it) would close a loop.
+ * Why `object` cannot have `parent`, `target` and follow the path `path` (null for none), or null when it can: a
+ * parent that is not in the scene, the object itself, or one posed from the object (its child, a camera aiming
+ * through it, a path parented to its follower) would close a loop.
  */
-export function relationProblem(lookup: Lookup, object: SceneObject, parent: number | null, target: number | null): string | null {
+export function relationProblem(
+  lookup: Lookup,
+  object: SceneObject,
+  parent: number | null,
+  target: number | null,
+  path: number | null = object.follow?.path ?? null,
+): string | null {
   if (parent !== null) {
     const found = lookup(parent);
     if (found === undefined) return `${object.name} cannot be parented to ${parent}: there is no object with that id`;
@@ -34,6 +42,11 @@ export function relationProblem(lookup: Lookup, object: SceneObject, parent: num
     const found = lookup(target);
     const loop = found === undefined ? null : pathTo(lookup, found, object.id);
     if (loop !== null) return `${object.name} cannot look at ${found!.name}, which follows it: ${[object, ...loop].map((o) => o.name).join(' → ')}`;
+  }
+  if (path !== null) {
+    const found = lookup(path);
+    const loop = found === undefined ? null : pathTo(lookup, found, object.id);
+    if (loop !== null) return `${object.name} cannot follow ${found!.name}, which moves with it: ${[object, ...loop].map((o) => o.name).join(' → ')}`;
   }
   return null;
 }

@@ -16,7 +16,7 @@ export interface KindDefinition {
   /** As menus and the outliner say it. */
   readonly label: string;
   /** What the kind is, for the views' records and the Create menu's sections. */
-  readonly role: 'shape' | 'camera' | 'locator' | 'light';
+  readonly role: 'shape' | 'camera' | 'locator' | 'light' | 'path';
   /** Its animatable properties, in channel order. */
   readonly properties: readonly PropertyName[];
   readonly color: Color;
@@ -34,37 +34,54 @@ export interface KindDefinition {
   readonly pivot: boolean;
   /** Whether it is a floor: made on the ground, and drawn just behind the grid lines that lie on it. */
   readonly floor?: boolean;
+  /** Whether it is a path in space (it holds a spline) that other objects may follow (path/FollowPath.ts). */
+  readonly isPath?: boolean;
+  /** Whether it may follow a path: it has the distance and bank properties that place it on one. */
+  readonly follows: boolean;
 }
 
-const SHAPE = ['translation', 'rotation', 'quaternion', 'scale', 'color'] as const;
+/** What places an object on a path it follows. */
+const FOLLOW = ['pathDistance', 'pathBank'] as const;
+const SHAPE = ['translation', 'rotation', 'quaternion', 'scale', ...FOLLOW, 'color'] as const;
 /** Colours are sRGB (properties.ts); these are the greys of linear 0.8 and 0.5 that objects always had. */
 const GREY: Color = grey(srgbFromLinear(0.8));
 const DARK_GREY: Color = grey(srgbFromLinear(0.5));
 const WHITE: Color = { r: 1, g: 1, b: 1 };
 
 export const KINDS = {
-  Cube: { label: 'Cube', role: 'shape', properties: SHAPE, color: GREY, creatable: true, canBeTarget: false, aims: false, pivot: true },
-  Sphere: { label: 'Sphere', role: 'shape', properties: SHAPE, color: GREY, creatable: true, canBeTarget: false, aims: false, pivot: true },
-  Teapot: { label: 'Teapot', role: 'shape', properties: SHAPE, color: GREY, creatable: true, canBeTarget: false, aims: false, pivot: true },
-  Plane: { label: 'Plane', role: 'shape', properties: SHAPE, color: DARK_GREY, creatable: true, canBeTarget: false, aims: false, pivot: true, floor: true },
+  Cube: { label: 'Cube', role: 'shape', properties: SHAPE, color: GREY, creatable: true, canBeTarget: false, aims: false, pivot: true, follows: true },
+  Sphere: { label: 'Sphere', role: 'shape', properties: SHAPE, color: GREY, creatable: true, canBeTarget: false, aims: false, pivot: true, follows: true },
+  Teapot: { label: 'Teapot', role: 'shape', properties: SHAPE, color: GREY, creatable: true, canBeTarget: false, aims: false, pivot: true, follows: true },
+  Plane: { label: 'Plane', role: 'shape', properties: SHAPE, color: DARK_GREY, creatable: true, canBeTarget: false, aims: false, pivot: true, floor: true, follows: true },
   // Light: a camera is drawn on the editor's dark background. Without a target it turns by its rotation.
   Camera: {
-    label: 'Camera', role: 'camera', properties: ['translation', 'rotation', 'quaternion', 'lens', 'clipStart', 'clipEnd'],
-    color: GREY, creatable: true, canBeTarget: false, aims: true, pivot: false,
+    label: 'Camera', role: 'camera', properties: ['translation', 'rotation', 'quaternion', ...FOLLOW, 'lens', 'clipStart', 'clipEnd'],
+    color: GREY, creatable: true, canBeTarget: false, aims: true, pivot: false, follows: true,
   },
-  Locator: { label: 'Locator', role: 'locator', properties: ['translation'], color: { r: 1, g: 1, b: 0 }, creatable: true, canBeTarget: true, aims: false, pivot: false },
+  Locator: {
+    label: 'Locator', role: 'locator', properties: ['translation', ...FOLLOW], color: { r: 1, g: 1, b: 0 }, creatable: true, canBeTarget: true, aims: false,
+    pivot: false, follows: true,
+  },
   PointLight: {
-    label: 'Point Light', role: 'light', properties: ['translation', 'color', 'intensity'], color: WHITE,
-    creatable: true, canBeTarget: false, aims: false, pivot: false,
+    label: 'Point Light', role: 'light', properties: ['translation', ...FOLLOW, 'color', 'intensity'], color: WHITE,
+    creatable: true, canBeTarget: false, aims: false, pivot: false, follows: true,
   },
   SpotLight: {
-    label: 'Spot Light', role: 'light', properties: ['translation', 'rotation', 'quaternion', 'color', 'intensity', 'spotSize', 'spotBlend'],
-    color: WHITE, creatable: true, canBeTarget: false, aims: false, pivot: false,
+    label: 'Spot Light', role: 'light', properties: ['translation', 'rotation', 'quaternion', ...FOLLOW, 'color', 'intensity', 'spotSize', 'spotBlend'],
+    color: WHITE, creatable: true, canBeTarget: false, aims: false, pivot: false, follows: true,
   },
   /** Shines along its −Z axis; intensity in lux. */
   SunLight: {
-    label: 'Sun Light', role: 'light', properties: ['translation', 'rotation', 'quaternion', 'color', 'intensity'], color: WHITE,
-    defaults: { intensity: [2] }, creatable: true, canBeTarget: false, aims: false, pivot: false,
+    label: 'Sun Light', role: 'light', properties: ['translation', 'rotation', 'quaternion', ...FOLLOW, 'color', 'intensity'], color: WHITE,
+    defaults: { intensity: [2] }, creatable: true, canBeTarget: false, aims: false, pivot: false, follows: true,
+  },
+  /**
+   * A 3D Bezier spline that objects follow (path/): drawn in the editor and left out of pictures, as Blender leaves
+   * out curves without depth. Its transform and parent carry the spline, and the objects on it, along.
+   */
+  Path: {
+    label: 'Path', role: 'path', properties: ['translation', 'rotation', 'quaternion', 'scale'], color: { r: 0.3, g: 0.85, b: 1 },
+    creatable: true, canBeTarget: false, aims: false, pivot: false, isPath: true, follows: false,
   },
 } as const satisfies Record<string, KindDefinition>;
 

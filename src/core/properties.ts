@@ -37,7 +37,7 @@ export interface PropertyDefinition {
   write(values: readonly number[]): Partial<ObjectProperties>;
 }
 
-export const PROPERTY_GROUPS = ['Transform', 'Colour', 'Lens', 'Light'] as const;
+export const PROPERTY_GROUPS = ['Transform', 'Path', 'Colour', 'Lens', 'Light'] as const;
 export type PropertyGroup = (typeof PROPERTY_GROUPS)[number];
 
 const XYZ = ['X', 'Y', 'Z'] as const;
@@ -47,7 +47,7 @@ const vector = (key: 'translation' | 'rotation' | 'scale') => ({
   write: (v: readonly number[]) => ({ [key]: { x: v[0]!, y: v[1]!, z: v[2]! } }),
 });
 
-const scalar = (key: 'lens' | 'clipStart' | 'clipEnd' | 'intensity' | 'spotSize' | 'spotBlend') => ({
+const scalar = (key: 'lens' | 'clipStart' | 'clipEnd' | 'intensity' | 'spotSize' | 'spotBlend' | 'pathDistance' | 'pathBank') => ({
   read: (o: ObjectProperties) => [o[key]],
   write: (v: readonly number[]) => ({ [key]: v[0]! }),
 });
@@ -72,6 +72,19 @@ const DEFINITIONS = {
   scale: {
     label: 'Scale', noun: 'scale', group: 'Transform', file: 'SCALE', components: XYZ, defaults: [1, 1, 1],
     min: -MAX_VALUE, max: MAX_VALUE, step: 0.05, unit: '', keyable: true, ...vector('scale'),
+  },
+  /**
+   * How far along the path it follows an object is (path/FollowPath.ts), in the path's own units: the seed's
+   * distance-time curve is this property's channel. An open path holds it to its ends; a closed one goes round.
+   */
+  pathDistance: {
+    label: 'Distance', noun: 'distance along the path', group: 'Path', file: 'PATH_DISTANCE', components: [''], defaults: [0],
+    min: -MAX_VALUE, max: MAX_VALUE, step: 0.1, unit: '', keyable: true, ...scalar('pathDistance'),
+  },
+  /** A turn about the path's tangent, in degrees, of an object that follows a path turned along it. */
+  pathBank: {
+    label: 'Bank', noun: 'bank', group: 'Path', file: 'PATH_BANK', components: [''], defaults: [0],
+    min: -MAX_VALUE, max: MAX_VALUE, step: 1, unit: '°', keyable: true, ...scalar('pathBank'),
   },
   /** sRGB components from 0 to 1, as a colour picker shows them and the file stores them. */
   color: {

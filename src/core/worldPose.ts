@@ -1,4 +1,5 @@
 import { kind, propertyOffset } from './kinds.js';
+import { arcLengthOf, followFrame } from './path/FollowPath.js';
 import { aimRotation, composeMatrix, eulerRotation, invertAffine, multiplyAffine, quaternionRotation, transformPoint } from './matrix.js';
 import type { PropertyName } from './properties.js';
 import type { SceneObject } from './SceneObject.js';
@@ -12,15 +13,16 @@ import { isEuler } from './types.js';
  * so its eye, light or point is at the pivot. An object with a parent is in its parent's world, as Blender parents
  * objects: world = parent's world · parent inverse · L, so that a child follows its parent's whole transform, pivot
  * included; parents are posed before their children.
- * Then the constraint step: an object that looks at a target (a camera at its locator) keeps where its world matrix
- * puts it and the lengths of its axes, and has its rotation replaced by the one that points its −Z axis from there
- * at the target's pivot, +Y up. The player, the viewport, motion paths, the glTF sampler, the manipulators and `eval
+ * Then the constraints, in Blender's order: an object that follows a path has the path's frame at its distance put
+ * before its world matrix (path/FollowPath.ts); then an object that looks at a target (a camera at its locator)
+ * keeps where its world matrix puts it and the lengths of its axes, and has its rotation replaced by the one that
+ * points its −Z axis from there at the target's pivot, +Y up. The player, the viewport, motion paths, the glTF sampler, the manipulators and `eval
  * --world` all read this, so that every view of the scene agrees.
  *
  * Matrices are 16 numbers each, column-major (three.js's Matrix4.elements order), object i's at 16 · i, objects in
- * the order the values were written (Evaluator.objectIds). Every object's parent and target must be among the
+ * the order the values were written (Evaluator.objectIds). Every object's parent, target and path must be among the
  * objects (withDependencies finds them); `locals`, when given, receives each object's L, or the matrix the
- * constraint gave it in its parent's frame.
+ * constraints gave it in its parent's frame.
  */
 export function worldMatrices(
   objects: readonly SceneObject[],
@@ -31,7 +33,7 @@ export function worldMatrices(
 ): Float64Array {
   if (out.length < objects.length * 16) throw new RangeError(`the matrices need ${objects.length * 16} numbers, not ${out.length}`);
   const plan = posePlan(objects);
-  const { order, parents, targets } = plan;
+  const { order, parents, targets, paths } = plan;
   for (let n = 0; n < order.length; n++) {
     const i = order[n]!;
     const object = objects[i]!;
@@ -44,18 +46,18 @@ export function worldMatrices(
       if (inverse === null) multiplyAffine(out, parent * 16, out, o, out, o);
       else multiplyAffine(out, parent * 16, multiplyAffine(inverse, 0, out, o, SPACE, 0), 0, out, o);
     }
+    const path = paths[i]!;
+    if (path >= 0) followPath(out, o, object, values, offsets[i]!, objects[path]!, path * 16);
     const target = targets[i]!;
-    if (target >= 0) {
-      aim(out, o, objects[i]!.localPivot, objects[target]!.localPivot, target * 16);
-      if (locals !== undefined) localOfAimed(out, o, parent, object, locals);
-    }
+    if (target >= 0) aim(out, o, objects[i]!.localPivot, objects[target]!.localPivot, target * 16);
+    if (locals !== undefined && (path >= 0 || target >= 0)) localOfConstrained(out, o, parent, object, locals);
   }
   return out;
 }
 
 /**
- * The objects with all they are posed from: their parents, their parents' parents, the targets they aim at and
- * theirs, found by `lookup`; the objects given first, in their order.
+ * The objects with all they are posed from: their parents, their parents' parents, the targets they aim at, the
+ * paths they follow and theirs, found by `lookup`; the objects given first, in their order.
  */
 export function withDependencies(objects: readonly SceneObject[], lookup: (id: number) => SceneObject | undefined): SceneObject[] {
   const all = new Map<number, SceneObject>();
@@ -66,6 +68,8 @@ export function withDependencies(objects: readonly SceneObject[], lookup: (id: n
     if (parent) visit(parent);
     const target = aimsAt(object) ? lookup(object.target!) : undefined;
     if (target) visit(target);
+    const path = object.follow === null ? undefined : lookup(object.follow.path);
+    if (path) visit(path);
   };
   for (const object of objects) all.set(object.id, object);
   for (const object of objects) {
@@ -82,16 +86,18 @@ function aimsAt(object: SceneObject): boolean {
 }
 
 /**
- * The order objects are posed in (parents and targets first), each one's parent and target as indices (−1 for
- * none). It holds what it was built from, to tell when the objects changed.
+ * The order objects are posed in (parents, targets and paths first), each one's parent, target and path as indices
+ * (−1 for none). It holds what it was built from, to tell when the objects changed.
  */
 interface PosePlan {
   readonly objects: SceneObject[];
   readonly parentIds: (number | null)[];
   readonly targetIds: (number | null)[];
+  readonly pathIds: (number | null)[];
   readonly order: Int32Array;
   readonly parents: Int32Array;
   readonly targets: Int32Array;
+  readonly paths: Int32Array;
 }
 
 /**
@@ -114,6 +120,7 @@ function unchanged(plan: PosePlan, objects: readonly SceneObject[]): boolean {
   for (let i = 0; i < objects.length; i++) {
     const object = objects[i]!;
     if (plan.objects[i] !== object || plan.parentIds[i] !== object.parent || plan.targetIds[i] !== (aimsAt(object) ? object.target : null)) return false;
+    if (plan.pathIds[i] !== (object.follow?.path ?? null)) return false;
   }
   return true;
 }
@@ -124,6 +131,7 @@ function buildPlan(objects: readonly SceneObject[]): PosePlan {
   const n = objects.length;
   const parents = new Int32Array(n).fill(-1);
   const targets = new Int32Array(n).fill(-1);
+  const paths = new Int32Array(n).fill(-1);
   for (let i = 0; i < n; i++) {
     const object = objects[i]!;
     if (object.parent !== null) {
@@ -133,6 +141,8 @@ function buildPlan(objects: readonly SceneObject[]): PosePlan {
     }
     // A target not among them (a camera posed without its locator) leaves the camera turned by its rotation.
     if (aimsAt(object)) targets[i] = index.get(object.target!) ?? -1;
+    // So does a path not among them: the object stands where its own transform puts it.
+    if (object.follow !== null) paths[i] = index.get(object.follow.path) ?? -1;
   }
   // Depth first, so that an object comes after its parent and its target; the scene refuses loops, this stops them.
   const order = new Int32Array(n);
@@ -146,9 +156,9 @@ function buildPlan(objects: readonly SceneObject[]): PosePlan {
       const i = stack[stack.length - 1]!;
       if (state[i] === 0) {
         state[i] = 1;
-        for (const dependency of [parents[i]!, targets[i]!]) {
+        for (const dependency of [parents[i]!, targets[i]!, paths[i]!]) {
           if (dependency < 0) continue;
-          if (state[dependency] === 1) throw new RangeError(`${objects[i]!.name} depends on itself through its parents and targets`);
+          if (state[dependency] === 1) throw new RangeError(`${objects[i]!.name} depends on itself through its parents, targets and paths`);
           if (state[dependency] === 0) stack.push(dependency);
         }
       } else {
@@ -164,9 +174,11 @@ function buildPlan(objects: readonly SceneObject[]): PosePlan {
     objects: [...objects],
     parentIds: objects.map((o) => o.parent),
     targetIds: objects.map((o) => (aimsAt(o) ? o.target : null)),
+    pathIds: objects.map((o) => o.follow?.path ?? null),
     order,
     parents,
     targets,
+    paths,
   };
 }
 
@@ -203,8 +215,48 @@ function aim(m: Float64Array, o: number, pivot: { x: number; y: number; z: numbe
   composeMatrix(m, o, eye[0]!, eye[1]!, eye[2]!, rotation, sx, sy, sz, pivot.x, pivot.y, pivot.z);
 }
 
-/** The aimed world matrix at `o` said in the object's parent's frame (parent world · parent inverse), into `locals`. */
-function localOfAimed(world: Float64Array, o: number, parent: number, object: SceneObject, locals: Float64Array): void {
+/**
+ * Puts the frame of the path (its world matrix at `p`) at the object's distance before the object's world matrix
+ * at `o`, keeping the lengths of its axes (FollowPath.ts).
+ */
+function followPath(m: Float64Array, o: number, object: SceneObject, values: Float64Array, offset: number, path: SceneObject, p: number): void {
+  pathFrame(object, values, offset, path, m, p, PLACE, 0);
+  for (let axis = 0; axis < 3; axis++) LENGTHS[axis] = Math.hypot(m[o + axis * 4]!, m[o + axis * 4 + 1]!, m[o + axis * 4 + 2]!);
+  multiplyAffine(PLACE, 0, m, o, m, o);
+  for (let axis = 0; axis < 3; axis++) {
+    const c = o + axis * 4;
+    const length = Math.hypot(m[c]!, m[c + 1]!, m[c + 2]!);
+    if (length === 0) continue;
+    const k = LENGTHS[axis]! / length;
+    m[c] = m[c]! * k;
+    m[c + 1] = m[c + 1]! * k;
+    m[c + 2] = m[c + 2]! * k;
+  }
+}
+
+/**
+ * The world frame a follower's path puts it in at one frame, P · T(point) · O (FollowPath.ts), into `out` at `o`:
+ * what stands before its own world matrix. `object` follows `path`, whose world matrix is at `p` of `pathWorld`;
+ * its channels start at `offset` of `values`.
+ */
+export function pathFrame(
+  object: SceneObject,
+  values: Float64Array,
+  offset: number,
+  path: SceneObject,
+  pathWorld: Float64Array,
+  p: number,
+  out: Float64Array,
+  o: number,
+): Float64Array {
+  const distance = values[offset + propertyOffset(object.type, 'pathDistance')!]!;
+  const bank = values[offset + propertyOffset(object.type, 'pathBank')!]!;
+  followFrame(arcLengthOf(path.spline!), object.follow!, distance, bank, FRAME, 0);
+  return multiplyAffine(pathWorld, p, FRAME, 0, out, o);
+}
+
+/** The constrained world matrix at `o` said in the object's parent's frame (parent world · parent inverse), into `locals`. */
+function localOfConstrained(world: Float64Array, o: number, parent: number, object: SceneObject, locals: Float64Array): void {
   if (parent < 0) {
     copy(world, o, locals, o);
     return;
@@ -237,3 +289,6 @@ const AT = new Float64Array(3);
 const ROTATION = new Float64Array(9);
 const SPACE = new Float64Array(16);
 const INVERSE = new Float64Array(16);
+const FRAME = new Float64Array(16);
+const PLACE = new Float64Array(16);
+const LENGTHS = new Float64Array(3);

@@ -1,6 +1,7 @@
 import { propertyOffset } from '../core/kinds.js';
 import { transformPoint } from '../core/matrix.js';
-import { withDependencies, worldMatrices } from '../core/worldPose.js';
+import { objectPoses } from '../core/scenePose.js';
+import { withDependencies } from '../core/worldPose.js';
 import type { EditorSession } from './EditorSession.js';
 
 /** Whether two lists of what paths are computed from hold the same things. */
@@ -126,40 +127,25 @@ export class MotionPaths {
     const { scene, evaluator } = this.session;
     const out: unknown[] = [scene, evaluator, start, end];
     for (const o of withDependencies([scene.requireObject(id)], (i) => scene.object(i))) {
-      out.push(o, o.rotationMode, o.pivot, o.translation, o.rotation, o.quaternion, o.scale, o.parent, o.parentInverse, o.target, ...o.channels);
+      out.push(o, o.rotationMode, o.pivot, o.translation, o.rotation, o.quaternion, o.scale, o.parent, o.parentInverse, o.target);
+      out.push(o.follow, o.spline, o.pathDistance, o.pathBank, ...o.channels);
     }
     return out;
   }
 
   /**
-   * The path of one object over the current range: its channels (and those of its parents and target, which move
-   * and aim it) from the Evaluator, placed by the world pose, frame by frame.
+   * The path of one object over the current range: its channels (and those of its parents, target and path, which
+   * move and aim it) from the Evaluator, placed by the world pose, frame by frame.
    */
   compute(id: number, [start, end]: [number, number] = this.frames(1)): MotionPath {
     const { scene, evaluator } = this.session;
     const object = scene.requireObject(id);
-    // The world pose of the object and what it is posed from (the object first): no other object moves its pivot.
-    const objects = withDependencies([object], (id) => scene.object(id));
-    const offsets = new Int32Array(objects.length + 1);
-    objects.forEach((o, k) => (offsets[k + 1] = offsets[k]! + o.channels.length));
-    const values = new Float64Array(offsets[objects.length]!);
-    // Channels without keys hold their static values at every frame: only the animated ones are evaluated per frame.
-    const animated: { id: number; channel: number; at: number }[] = [];
-    objects.forEach((o, k) => {
-      o.channels.forEach((channel, c) => {
-        values[offsets[k]! + c] = o.staticValue(c);
-        if (channel.keyCount > 0) animated.push({ id: o.id, channel: c, at: offsets[k]! + c });
-      });
-    });
-    const matrices = new Float64Array(objects.length * 16);
+    const frames = Float64Array.from({ length: end - start + 1 }, (_, i) => start + i);
+    const { worlds } = objectPoses(scene, evaluator, object, frames);
     const at = new Float64Array(3);
-    const points = new Float64Array((end - start + 1) * 3);
+    const points = new Float64Array(frames.length * 3);
     const { x, y, z } = object.pivot;
-    for (let f = start, i = 0; f <= end; f++, i += 3) {
-      for (const a of animated) values[a.at] = evaluator.evaluateChannel(a.id, a.channel, f);
-      worldMatrices(objects, values, offsets, matrices);
-      points.set(transformPoint(matrices, 0, x, y, z, at), i);
-    }
+    for (let i = 0; i < frames.length; i++) points.set(transformPoint(worlds, i * 16, x, y, z, at), i * 3);
     const keyFrames = new Set<number>();
     const translation = propertyOffset(object.type, 'translation')!;
     for (const channel of object.channels.slice(translation, translation + 3)) {

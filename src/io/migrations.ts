@@ -37,6 +37,8 @@ const STEPS: Record<number, Step> = {
   },
   // Version 6 added parents; a version 5 file's objects have none.
   5: (_element, attributes) => attributes,
+  // Version 7 added paths and objects that follow them; a version 6 file has neither.
+  6: (_element, attributes) => attributes,
 };
 
 /**

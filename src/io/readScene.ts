@@ -3,13 +3,17 @@ import { ChannelError, DEFAULT_CYCLES, DEFAULT_EXTRAPOLATION, createChannel, key
 import { DEFAULT_AMPLITUDE, DEFAULT_BACK, DEFAULT_PERIOD } from '../core/easing.js';
 import { DEFAULT_EASING, DEFAULT_HANDLE, DEFAULT_INTERPOLATION, FLAT_TANGENT, type Keyframe } from '../core/Keyframe.js';
 import { frameProblem, nameProblem } from '../core/limits.js';
+import { DEFAULT_FOLLOW, FORWARD_AXES, type FollowPath, UP_AXES } from '../core/path/FollowPath.js';
+import { MAX_PATH_POINTS, type PathPoint, PathSpline, pathPointsProblem } from '../core/path/PathSpline.js';
 import { DEFAULT_RENDER, type RenderSettings, renderSettingsProblem } from '../core/RenderSettings.js';
 import { DEFAULT_TIME, Scene, SceneError, type SceneTime, checkTime } from '../core/Scene.js';
 import {
   type ObjectProperties,
   SceneObject,
   colorProblem,
+  followTargetProblem,
   keyingProblem,
+  pathPropertiesProblem,
   propertiesProblem,
   targetProblem,
 } from '../core/SceneObject.js';
@@ -45,7 +49,7 @@ export interface ReadOptions {
   maxBytes?: number;
   /** Refuse scenes with more objects than this. Default DEFAULT_MAX_OBJECTS. */
   maxObjects?: number;
-  /** Refuse scenes with more keys than this, all channels together. Default DEFAULT_MAX_KEYS. */
+  /** Refuse scenes with more keys and path points than this, all channels and paths together. Default DEFAULT_MAX_KEYS. */
   maxKeys?: number;
   /**
    * Told how far reading has come, about every megabyte (a worker passes it on to a progress bar): in characters
@@ -122,8 +126,15 @@ const GRAMMAR: [string, string[], string[]][] = [
   ['Render', ['Width', 'Height', 'Camera', 'Antialias', 'Shadows', 'Helpers'], ['Background']],
   ['Background', ['r', 'g', 'b'], []],
   ['ObjectIndex', [], ['Object*']],
-  ['Object', ['Type', 'Id', 'Name', 'Visible', 'RotationMode', 'Target', 'Parent'], ['Color', ...VECTOR_ELEMENTS, 'ParentInverse', 'Value*', 'KeyframeIndex']],
+  [
+    'Object',
+    ['Type', 'Id', 'Name', 'Visible', 'RotationMode', 'Target', 'Parent'],
+    ['Color', ...VECTOR_ELEMENTS, 'ParentInverse', 'FollowPath', 'Value*', 'Spline', 'KeyframeIndex'],
+  ],
   ['ParentInverse', ['m'], []],
+  ['FollowPath', ['Path', 'Offset', 'Orient', 'Forward', 'Up'], []],
+  ['Spline', ['Closed'], ['Point*']],
+  ['Point', ['x', 'y', 'z', 'InX', 'InY', 'InZ', 'OutX', 'OutY', 'OutZ'], []],
   ['Color', ['r', 'g', 'b'], []],
   ['Value', ['Channel', 'Value'], []],
   ...VECTOR_ELEMENTS.map((name): [string, string[], string[]] => [name, [], ['Vector3D!']]),
@@ -169,7 +180,17 @@ interface ObjectDraft {
   values: Map<PropertyName, number[]> | null;
   target: number | null;
   parent: number | null;
+  /** The path followed, checked once all objects are read, as the target is; and the line of its <FollowPath>. */
+  follow: FollowPath | null;
+  followLine: number;
   channels: (Channel | null)[];
+}
+
+interface SplineDraft {
+  line: number;
+  closed: boolean;
+  points: PathPoint[];
+  pointLines: number[];
 }
 
 interface ChannelDraft {
@@ -220,6 +241,7 @@ class SceneFileReader {
   private readonly ids = new IdSet();
   private object: ObjectDraft | null = null;
   private channel: ChannelDraft | null = null;
+  private spline: SplineDraft | null = null;
   private keyframe: KeyframeDraft | null = null;
   private lastClosed = '';
   /** The channels of the object being read that a <Value> gave. */
@@ -323,6 +345,15 @@ class SceneFileReader {
       case 'ParentInverse':
         this.readParentInverse(attributes);
         break;
+      case 'FollowPath':
+        this.readFollowPath(attributes);
+        break;
+      case 'Spline':
+        this.openSpline(attributes);
+        break;
+      case 'Point':
+        this.readPoint(attributes);
+        break;
       case 'Time':
         this.readTime(attributes);
         break;
@@ -367,6 +398,9 @@ class SceneFileReader {
       }
       case 'Channel':
         this.closeChannel();
+        break;
+      case 'Spline':
+        this.closeSpline();
         break;
       case 'Object':
         this.closeObject();
@@ -444,7 +478,58 @@ class SceneFileReader {
     const target = a.Target === undefined ? null : this.integer(a, 'Target');
     // So is the parent: a child may come before it.
     const parent = a.Parent === undefined ? null : this.integer(a, 'Parent');
-    this.object = { line: this.parser.line, id, type, properties, values: null, target, parent, channels: kindChannels(type).map(() => null) };
+    this.object = {
+      line: this.parser.line, id, type, properties, values: null, target, parent, follow: null, followLine: 0, channels: kindChannels(type).map(() => null),
+    };
+  }
+
+  /** `<FollowPath Path="ID" Offset="0" Orient="1" Forward="-Z" Up="Y"/>`; what is left out has DEFAULT_FOLLOW's value. */
+  private readFollowPath(a: Record<string, string>): void {
+    const object = this.object!;
+    const follow: FollowPath = {
+      path: this.integer(a, 'Path'),
+      offset: this.number(a, 'Offset', DEFAULT_FOLLOW.offset),
+      orient: a.Orient === undefined ? DEFAULT_FOLLOW.orient : this.boolean(a, 'Orient'),
+      forward: a.Forward === undefined ? DEFAULT_FOLLOW.forward : this.choice(a, 'Forward', FORWARD_AXES),
+      up: a.Up === undefined ? DEFAULT_FOLLOW.up : this.choice(a, 'Up', UP_AXES),
+    };
+    // The path itself is checked once all objects are read: a follower may come before its path.
+    const problem = pathPropertiesProblem(object, { follow });
+    if (problem !== null) this.fail(problem);
+    object.follow = follow;
+    object.followLine = this.parser.line;
+  }
+
+  /** `<Spline Closed="0">` of a Path, holding its points; an open path when Closed is left out. */
+  private openSpline(a: Record<string, string>): void {
+    const object = this.object!;
+    if (!kind(object.type).isPath) this.fail(`a ${object.type} has no <Spline>: only a Path has one`);
+    const closed = a.Closed === undefined ? false : this.boolean(a, 'Closed');
+    this.spline = { line: this.parser.line, closed, points: [], pointLines: [] };
+  }
+
+  /** `<Point x="" y="" z="" InX="" InY="" InZ="" OutX="" OutY="" OutZ=""/>`: a point and its handles, absolute. */
+  private readPoint(a: Record<string, string>): void {
+    this.spendKey();
+    const spline = this.spline!;
+    const vec = (x: string, y: string, z: string): Vec3 => ({ x: this.number(a, x), y: this.number(a, y), z: this.number(a, z) });
+    spline.points.push({ position: vec('x', 'y', 'z'), handleIn: vec('InX', 'InY', 'InZ'), handleOut: vec('OutX', 'OutY', 'OutZ') });
+    spline.pointLines.push(this.parser.line);
+    // Refused at the first point too many, rather than once up to maxKeys of them are read.
+    if (spline.points.length > MAX_PATH_POINTS) this.fail(pathPointsProblem(spline.points)!);
+  }
+
+  private closeSpline(): void {
+    const draft = this.spline!;
+    const problem = pathPointsProblem(draft.points);
+    if (problem !== null) {
+      // A problem of one point names it by its index ("point 3: …"), at whose line it is refused; too few, at the spline's.
+      const point = /^point (\d+):/.exec(problem);
+      if (point !== null) this.fail(problem, draft.pointLines[Number(point[1])]!, 'Point');
+      this.fail(problem, draft.line, 'Spline');
+    }
+    this.object!.properties.spline = new PathSpline(draft.points, draft.closed);
+    this.spline = null;
   }
 
   /** `<ParentInverse m="…"/>`: 16 numbers, column-major, an affine matrix. */
@@ -488,6 +573,7 @@ class SceneFileReader {
 
   private closeObject(): void {
     const object = this.object!;
+    if (kind(object.type).isPath && object.properties.spline === undefined) this.fail('a Path needs a <Spline> of its points', object.line, 'Object');
     for (const [name, values] of object.values ?? []) Object.assign(object.properties, PROPERTIES[name].write(values));
     this.seenComponents.clear();
     this.objects.push(object);
@@ -553,8 +639,15 @@ class SceneFileReader {
     this.channel = null;
   }
 
+  /** Counts a key or a path's point against the most a scene may have: they cost about the same, in a file and in memory. */
+  private spendKey(): void {
+    if (++this.keyCount > this.maxKeys) {
+      this.fail(`the scene has more than ${this.maxKeys.toLocaleString('en')} keys, the most a scene may have (a path's points count as keys)`);
+    }
+  }
+
   private openKeyframe(a: Record<string, string>): void {
-    if (++this.keyCount > this.maxKeys) this.fail(`the scene has more than ${this.maxKeys.toLocaleString('en')} keys, the most a scene may have`);
+    this.spendKey();
     this.keyframe = {
       id: this.id(a),
       frame: this.number(a, 'Frame'),
@@ -621,6 +714,8 @@ class SceneFileReader {
     for (const o of this.objects) {
       const problem = o.target === null ? null : targetProblem(o, o.target, byId.get(o.target));
       if (problem !== null) this.fail(problem, o.line, 'Object');
+      const pathProblem = o.follow === null ? null : followTargetProblem(o, o.follow.path, byId.get(o.follow.path));
+      if (pathProblem !== null) this.fail(pathProblem, o.followLine, 'FollowPath');
     }
     // The camera is checked once all objects are read: it may come after <Render>.
     const camera = this.render.camera;
@@ -635,16 +730,10 @@ class SceneFileReader {
       scene.setFrameCurrent(this.frameCurrent);
       for (const o of this.objects) scene.insertObject(new SceneObject(o.id, o.type, o.properties, o.channels));
       for (const o of this.objects) if (o.target !== null) scene.setObjectProperties(o.id, { target: o.target });
-      for (const o of this.objects) {
-        if (o.parent === null) continue;
-        try {
-          scene.setObjectProperties(o.id, { parent: o.parent });
-        } catch (error) {
-          // A parent that is not there, or a loop of parents, named at the object that closes it.
-          if (error instanceof SceneError) this.fail(error.message, o.line, 'Object');
-          throw error;
-        }
-      }
+      // A parent that is not there, or a loop of parents, named at the object that closes it; a loop through a path
+      // (a path parented to its follower), at the <FollowPath> that closes it.
+      for (const o of this.objects) if (o.parent !== null) this.relate(scene, o.id, { parent: o.parent }, o.line, 'Object');
+      for (const o of this.objects) if (o.follow !== null) this.relate(scene, o.id, { follow: o.follow }, o.followLine, 'FollowPath');
       scene.reserveId(this.maxId);
     } catch (error) {
       // Every rule is checked above with its line; this only catches a rule the reader missed.
@@ -652,6 +741,16 @@ class SceneFileReader {
       throw error;
     }
     return scene;
+  }
+
+  /** Gives an object a relation that the scene may refuse (a loop), the refusal named at `line`. */
+  private relate(scene: Scene, id: number, properties: Partial<ObjectProperties>, line: number, element: string): void {
+    try {
+      scene.setObjectProperties(id, properties);
+    } catch (error) {
+      if (error instanceof SceneError) this.fail(error.message, line, element);
+      throw error;
+    }
   }
 }
 

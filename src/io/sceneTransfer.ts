@@ -1,13 +1,15 @@
 import { Channel } from '../core/Channel.js';
+import { type PathPoint, PathSpline } from '../core/path/PathSpline.js';
 import type { RenderSettings } from '../core/RenderSettings.js';
 import { Scene, type SceneTime } from '../core/Scene.js';
 import { type ObjectProperties, SceneObject } from '../core/SceneObject.js';
-import type { ChannelType, Cycles, Extrapolation, ObjectType } from '../core/types.js';
+import type { ChannelType, Cycles, Extrapolation, ObjectType, Vec3 } from '../core/types.js';
 
 /**
  * A scene as plain data for another thread (postMessage's structured clone): objects as their properties, channels
- * as their packed keys, whose buffers are moved rather than copied. A worker reads a large file into a Scene and
- * sends it to the editor this way in milliseconds; the editor sends its scene to a worker to be written.
+ * as their packed keys, whose buffers are moved rather than copied, and a path's spline as its packed points. A
+ * worker reads a large file into a Scene and sends it to the editor this way in milliseconds; the editor sends its
+ * scene to a worker to be written.
  */
 export interface TransferredScene {
   readonly time: SceneTime;
@@ -19,7 +21,9 @@ export interface TransferredScene {
 interface TransferredObject {
   readonly id: number;
   readonly type: ObjectType;
-  readonly properties: ObjectProperties;
+  /** A spline is a class instance with private fields, which a structured clone does not keep: sent as its points. */
+  readonly properties: Omit<ObjectProperties, 'spline'>;
+  readonly spline: TransferredSpline | null;
   readonly channels: readonly {
     readonly type: ChannelType;
     readonly extrapolation: Extrapolation;
@@ -28,22 +32,52 @@ interface TransferredObject {
   }[];
 }
 
+/** A spline's points, POINT_STRIDE numbers each: position, in handle and out handle, x, y, z each. */
+interface TransferredSpline {
+  readonly points: Float64Array;
+  readonly closed: boolean;
+}
+
+const POINT_STRIDE = 9;
+
+function packSpline(spline: PathSpline): TransferredSpline {
+  const points = new Float64Array(spline.pointCount * POINT_STRIDE);
+  let at = 0;
+  for (const { position, handleIn, handleOut } of spline.points()) {
+    for (const v of [position, handleIn, handleOut]) {
+      points[at++] = v.x;
+      points[at++] = v.y;
+      points[at++] = v.z;
+    }
+  }
+  return { points, closed: spline.closed };
+}
+
+function unpackSpline({ points, closed }: TransferredSpline): PathSpline {
+  const vec = (at: number): Vec3 => ({ x: points[at]!, y: points[at + 1]!, z: points[at + 2]! });
+  const list: PathPoint[] = [];
+  for (let at = 0; at < points.length; at += POINT_STRIDE) list.push({ position: vec(at), handleIn: vec(at + 3), handleOut: vec(at + 6) });
+  return new PathSpline(list, closed);
+}
+
 /**
  * The scene as data, and the buffers to list as transferable when the sender gives the scene away (moving them
  * leaves the sender's channels empty: only a scene that is not used afterwards may be moved).
  */
 export function transferableScene(scene: Scene): { scene: TransferredScene; buffers: ArrayBuffer[] } {
   const buffers = new Set<ArrayBuffer>();
-  const objects = scene.objects.map((o) => ({
-    id: o.id,
-    type: o.type,
-    properties: o.properties(),
-    channels: o.channels.map((c) => {
+  const objects = scene.objects.map((o) => {
+    const { spline, ...properties } = o.properties();
+    const packed = spline === null ? null : packSpline(spline);
+    // The points are a copy of the sender's spline, which moving them leaves as it was.
+    if (packed !== null) buffers.add(packed.points.buffer as ArrayBuffer);
+    const channels = o.channels.map((c) => {
       // Channels without keys share one empty array, which may be listed once at most.
       if (c.data.byteLength > 0) buffers.add(c.data.buffer as ArrayBuffer);
       return { type: c.type, extrapolation: c.extrapolation, cycles: c.cycles, keys: c.data };
-    }),
-  }));
+    });
+    return { id: o.id, type: o.type, properties, spline: packed, channels };
+  });
   return { scene: { time: scene.time, render: scene.render, frameCurrent: scene.frameCurrent, objects }, buffers: [...buffers] };
 }
 
@@ -58,10 +92,12 @@ export function receiveScene(data: TransferredScene): Scene {
   scene.setFrameCurrent(data.frameCurrent);
   for (const o of data.objects) {
     const channels = o.channels.map((c) => new Channel(c.type, c.extrapolation, c.keys, c.cycles));
-    // Targets once every object is there: a camera may come before its locator.
-    scene.insertObject(new SceneObject(o.id, o.type, { ...o.properties, target: null }, channels));
+    const spline = o.spline === null ? null : unpackSpline(o.spline);
+    // Targets and paths once every object is there: a camera may come before its locator, a follower before its path.
+    scene.insertObject(new SceneObject(o.id, o.type, { ...o.properties, spline, target: null, follow: null }, channels));
   }
   for (const o of data.objects) if (o.properties.target !== null) scene.setObjectProperties(o.id, { target: o.properties.target });
+  for (const o of data.objects) if (o.properties.follow !== null) scene.setObjectProperties(o.id, { follow: o.properties.follow });
   return scene;
 }
 

@@ -3,6 +3,8 @@ import { kind, kindDefault } from '../core/kinds.js';
 import { PROPERTIES, channelName } from '../core/properties.js';
 import { DEFAULT_AMPLITUDE, DEFAULT_BACK, DEFAULT_PERIOD } from '../core/easing.js';
 import { DEFAULT_EASING } from '../core/Keyframe.js';
+import type { FollowPath } from '../core/path/FollowPath.js';
+import type { PathSpline } from '../core/path/PathSpline.js';
 import type { Scene } from '../core/Scene.js';
 import type { SceneObject } from '../core/SceneObject.js';
 import type { Vec3 } from '../core/types.js';
@@ -23,17 +25,22 @@ export function writeScene(scene: Scene): string {
 /** The file as UTF-8 bytes in one buffer. To save a large scene, stream writeSceneChunks instead. */
 export function writeSceneBytes(scene: Scene): Uint8Array {
   let keys = 0;
-  for (const o of scene.objects) for (const c of o.channels) keys += c.keyCount;
-  // About what a key and an object take, so that the buffer rarely has to grow (and copy).
-  const bytes = new ByteWriter(1024 + scene.objects.length * 1600 + keys * 120);
+  let points = 0;
+  for (const o of scene.objects) {
+    for (const c of o.channels) keys += c.keyCount;
+    points += o.spline?.pointCount ?? 0;
+  }
+  // About what a key, a path's point and an object take, so that the buffer rarely has to grow (and copy).
+  const bytes = new ByteWriter(1024 + scene.objects.length * 1600 + keys * 120 + points * 180);
   writeSceneChunks(scene, (chunk) => bytes.text(chunk));
   return bytes.bytes();
 }
 
 /**
- * The most characters a chunk of writeSceneChunks has: its keys are emitted in runs that stop once they pass
- * KEY_RUN characters, a key takes fewer than 500, and an object's head (its name at most MAX_NAME_LENGTH
- * characters, each escaped to at most six) fewer than 4,000.
+ * The most characters a chunk of writeSceneChunks has: its keys and a path's points are emitted in runs that stop
+ * once they pass KEY_RUN characters, a key or a point takes fewer than 500, and an object's head (its name at most
+ * MAX_NAME_LENGTH characters, each escaped to at most six), with which the first run of its points begins, fewer
+ * than 4,000.
  */
 export const MAX_CHUNK_CHARACTERS = 1 << 15;
 const KEY_RUN = 1 << 14;
@@ -56,7 +63,7 @@ export function* sceneChunks(scene: Scene): Generator<string, void, undefined> {
     renderElement(scene) +
     '    <ObjectIndex>\n';
   for (const object of scene.objects) {
-    yield objectHead(object);
+    yield* objectHead(object);
     for (const channel of object.channels) {
       // A channel without keys, cycles or an extrapolation of its own says nothing: the reader makes it again.
       if (channel.keyCount > 0 || channel.cycles !== null || channel.extrapolation !== DEFAULT_EXTRAPOLATION) yield* channelChunks(channel);
@@ -77,10 +84,11 @@ function renderElement(scene: Scene): string {
   );
 }
 
-function objectHead(o: SceneObject): string {
+/** An object up to its channels: one chunk, or for a Path the runs of its points, the head beginning the first. */
+function* objectHead(o: SceneObject): Generator<string, void, undefined> {
   const target = o.target === null ? '' : ` Target="${o.target}"`;
   const parent = o.parent === null ? '' : ` Parent="${o.parent}"`;
-  return (
+  const head =
     `      <Object Type="${o.type}" Id="${o.id}" Name="${escapeAttribute(o.name)}" Visible="${o.visible ? 1 : 0}" ` +
     `RotationMode="${o.rotationMode}"${target}${parent}>\n` +
     `        <Color r="${n(o.color.r)}" g="${n(o.color.g)}" b="${n(o.color.b)}"/>\n` +
@@ -89,9 +97,33 @@ function objectHead(o: SceneObject): string {
     vector('CurrentScale', o.scale) +
     vector('Pivot', o.pivot) +
     (o.parentInverse === null ? '' : `        <ParentInverse m="${o.parentInverse.map(n).join(' ')}"/>\n`) +
-    values(o) +
-    '        <KeyframeIndex>\n'
-  );
+    (o.follow === null ? '' : followElement(o.follow)) +
+    values(o);
+  const rest = o.spline === null ? head : yield* splineChunks(head, o.spline);
+  yield `${rest}        <KeyframeIndex>\n`;
+}
+
+function followElement(f: FollowPath): string {
+  return `        <FollowPath Path="${f.path}" Offset="${n(f.offset)}" Orient="${f.orient ? 1 : 0}" Forward="${f.forward}" Up="${f.up}"/>\n`;
+}
+
+/**
+ * A path's <Spline> after `head`, in runs as keys are (a path may have MAX_PATH_POINTS points); returns the last
+ * run, not yielded, for what follows to end it.
+ */
+function* splineChunks(head: string, spline: PathSpline): Generator<string, string, undefined> {
+  let s = `${head}        <Spline Closed="${spline.closed ? 1 : 0}">\n`;
+  // points() makes a copy: a few objects a point, fewer than the numbers' strings take.
+  for (const { position: p, handleIn: hIn, handleOut: hOut } of spline.points()) {
+    s +=
+      `          <Point x="${n(p.x)}" y="${n(p.y)}" z="${n(p.z)}" InX="${n(hIn.x)}" InY="${n(hIn.y)}" InZ="${n(hIn.z)}" ` +
+      `OutX="${n(hOut.x)}" OutY="${n(hOut.y)}" OutZ="${n(hOut.z)}"/>\n`;
+    if (s.length >= KEY_RUN) {
+      yield s;
+      s = '';
+    }
+  }
+  return `${s}        </Spline>\n`;
 }
 
 /** The static values of the kind's properties without an element of the seed's, where they differ from the kind's defaults. */

@@ -26,12 +26,13 @@ export class ObjectNode {
     this.root.add(this.body);
   }
 
-  /** Visibility, pivot, name: what changes with the object's properties, not per frame. */
+  /** Visibility, pivot, name, a path's spline: what changes with the object's properties, not per frame. */
   setProperties(object: SceneObject): void {
     this.root.visible = object.visible;
     this.pivot = object.localPivot;
     this.root.name = object.name;
     if (this.parts.camera) this.parts.camera.name = `${object.name} camera`;
+    this.parts.update?.(object);
   }
 
   /** Shows or hides what only the editor draws of the object (a camera's body, a locator, a light's bulb). */

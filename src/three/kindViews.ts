@@ -1,22 +1,27 @@
 import {
-  type BufferGeometry,
+  BufferGeometry,
   type Color,
   DirectionalLight,
   EdgesGeometry,
   Group,
   LineBasicMaterial,
+  Line,
   LineSegments,
   Mesh,
   MeshBasicMaterial,
   MeshStandardMaterial,
   type Object3D,
   PointLight,
+  Points,
+  PointsMaterial,
   SpotLight,
   SRGBColorSpace,
 } from 'three';
 import { SENSOR_SIZE } from '../core/lens.js';
 import { type ObjectType, kind, propertyOffset } from '../core/kinds.js';
+import type { PathSpline } from '../core/path/PathSpline.js';
 import { PROPERTIES, type PropertyName, clampToProperty } from '../core/properties.js';
+import type { SceneObject } from '../core/SceneObject.js';
 import { LensCamera } from './LensCamera.js';
 import {
   FRUSTUM,
@@ -28,6 +33,8 @@ import {
   coneGeometry,
   frustumGeometry,
   locatorGeometry,
+  pathCurveGeometry,
+  pathPointsGeometry,
   raysGeometry,
   shapeGeometry,
 } from './shapes.js';
@@ -68,6 +75,8 @@ export interface KindParts {
   readonly light: PointLight | SpotLight | DirectionalLight | null;
   /** Shows a frame's values of the properties other than the transform; the object's channels start at `offset`. */
   apply(values: Float64Array, offset: number): void;
+  /** Shows what the object holds beyond its channels (a path's spline), when that changes. */
+  update?(object: SceneObject): void;
 }
 
 /** The largest half angle a spot's cone is drawn with: a spot of 180° would reach sideways without end. */
@@ -138,6 +147,29 @@ export const KIND_VIEWS: Readonly<Record<ObjectType, KindView>> = {
     };
   }),
   SunLight: lightView('SunLight', 'directional', () => new DirectionalLight(), 2048, arrowGeometry),
+  Path: {
+    gltf: { content: 'none' },
+    build() {
+      const color = new LineBasicMaterial();
+      fixedColor('Path', color.color);
+      const curve = new Line(new BufferGeometry(), color);
+      const points = new Points(new BufferGeometry(), new PointsMaterial({ color: color.color, size: 6, sizeAttenuation: false }));
+      const object = new Group();
+      object.add(curve, points);
+      let shown: PathSpline | null = null;
+      return {
+        object, helper: object, surface: null, camera: null, light: null, apply() {},
+        update(o) {
+          if (o.spline === null || o.spline === shown) return;
+          shown = o.spline;
+          curve.geometry.dispose();
+          curve.geometry = pathCurveGeometry(o.spline);
+          points.geometry.dispose();
+          points.geometry = pathPointsGeometry(o.spline);
+        },
+      };
+    },
+  },
 };
 
 /**

@@ -8,6 +8,7 @@ import {
 } from 'three';
 import { TeapotGeometry } from 'three/examples/jsm/geometries/TeapotGeometry.js';
 import type { KINDS } from '../core/kinds.js';
+import type { PathSpline } from '../core/path/PathSpline.js';
 import type { ObjectType } from '../core/types.js';
 
 /** The kinds drawn as a surface (role 'shape'); cameras, locators and lights are drawn as helpers only. */
@@ -129,4 +130,35 @@ export function shapeGeometry(type: MeshType): BufferGeometry {
     case 'Plane':
       return new PlaneGeometry(1, 1).rotateX(-Math.PI / 2);
   }
+}
+
+/**
+ * A path's curve as a line strip, each segment drawn in steps of its curve parameter: enough that a bend is smooth
+ * on screen, fewer for a path of many segments, so that drawing one stays within a few hundred thousand points.
+ */
+export function pathCurveGeometry(spline: PathSpline): BufferGeometry {
+  const steps = Math.max(4, Math.min(32, Math.floor(MAX_PATH_DRAWN_POINTS / spline.segmentCount)));
+  const positions = new Float32Array((spline.segmentCount * steps + 1) * 3);
+  const point = new Float64Array(3);
+  let at = 0;
+  for (let segment = 0; segment < spline.segmentCount; segment++) {
+    for (let step = 0; step < steps; step++) {
+      spline.positionAt(segment, step / steps, point);
+      positions.set(point, at);
+      at += 3;
+    }
+  }
+  positions.set(spline.positionAt(spline.segmentCount - 1, 1, point), at);
+  return new BufferGeometry().setAttribute('position', new Float32BufferAttribute(positions, 3));
+}
+
+/** The most points a path's drawn curve has. */
+const MAX_PATH_DRAWN_POINTS = 400_000;
+
+/** A path's control points, as dots. */
+export function pathPointsGeometry(spline: PathSpline): BufferGeometry {
+  const points = spline.points();
+  const positions = new Float32Array(points.length * 3);
+  points.forEach((p, i) => positions.set([p.position.x, p.position.y, p.position.z], i * 3));
+  return new BufferGeometry().setAttribute('position', new Float32BufferAttribute(positions, 3));
 }

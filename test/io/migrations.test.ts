@@ -41,7 +41,7 @@ describe('version 4 → 5', () => {
   it('leaves out the empty channels a kind does not have, and still refuses keys on them', () => {
     const scene = readScene(V4);
     const locator = scene.objects.find((o) => o.type === 'Locator')!;
-    expect(locator.channels.map((c) => c.type)).toEqual(['TRANSLATE_X', 'TRANSLATE_Y', 'TRANSLATE_Z']);
+    expect(locator.channels.map((c) => c.type)).toEqual(['TRANSLATE_X', 'TRANSLATE_Y', 'TRANSLATE_Z', 'PATH_DISTANCE', 'PATH_BANK']);
     const keyed = V4.replace(
       /(<Object Type="Locator"[\s\S]*?)<Channel Type="SCALE_X" Extrapolation="CONSTANT"\/>/,
       '$1<Channel Type="SCALE_X"><Keyframe Id="9000" Frame="1" Value="2"/></Channel>',

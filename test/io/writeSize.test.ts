@@ -6,6 +6,8 @@ import { MAX_FRAME, MAX_NAME_LENGTH, MAX_VALUE, MIN_SPAN } from '../../src/core/
 import { Scene } from '../../src/core/Scene.js';
 import { type ObjectProperties, SceneObject } from '../../src/core/SceneObject.js';
 import { kind, kindChannels } from '../../src/core/kinds.js';
+import type { FollowPath } from '../../src/core/path/FollowPath.js';
+import { MAX_PATH_POINTS, type PathPoint, PathSpline } from '../../src/core/path/PathSpline.js';
 import { PROPERTIES, PROPERTY_NAMES, SEED_CHANNEL_TYPES } from '../../src/core/properties.js';
 import { CYCLE_MODES, EASINGS, EXTRAPOLATIONS, HANDLE_TYPES, INTERPOLATIONS, OBJECT_TYPES, ROTATION_MODES } from '../../src/core/types.js';
 import {
@@ -33,6 +35,19 @@ function channelScene(keys: Parameters<typeof createChannel>[1], cycles: Paramet
 
 /** The number with the longest shortest form: 17 digits after five zeros (fixed notation reaches down to 1e-6). */
 const LONGEST = -1.2345678901234567e-6;
+
+/** A scene of one Path with these points. */
+function pathScene(points: PathPoint[], closed = false): Scene {
+  const scene = new Scene();
+  scene.insertObject(new SceneObject(1, 'Path', { spline: new PathSpline(points, closed) }));
+  return scene;
+}
+
+/** The worst point: every number at its longest. */
+const worstPoint = (): PathPoint => {
+  const v = { x: LONGEST, y: LONGEST, z: LONGEST };
+  return { position: v, handleIn: v, handleOut: v };
+};
 
 describe('the writer writes what the reader reads, compactly and in small chunks (finding 4)', () => {
   it('leaves derived tangents out, which the reader derives exactly again: an auto key takes about 100 bytes', () => {
@@ -64,6 +79,15 @@ describe('the writer writes what the reader reads, compactly and in small chunks
     const named = new Scene();
     named.insertObject(new SceneObject(1, 'Cube', { name: '"'.repeat(MAX_NAME_LENGTH) }));
     writeSceneChunks(named, (chunk) => expect(chunk.length).toBeLessThanOrEqual(MAX_CHUNK_CHARACTERS));
+    // The longest path, its numbers the longest, after the largest head: its points are emitted in runs too.
+    const path = pathScene(Array.from({ length: MAX_PATH_POINTS }, worstPoint));
+    path.setObjectProperties(1, { name: '"'.repeat(MAX_NAME_LENGTH) });
+    let chunks = 0;
+    writeSceneChunks(path, (chunk) => {
+      chunks++;
+      expect(chunk.length).toBeLessThanOrEqual(MAX_CHUNK_CHARACTERS);
+    });
+    expect(chunks).toBeGreaterThan(1000);
   });
 
   it('the limits are one consistent set: a scene at the limits, its numbers and names the longest, writes within the read limit', () => {
@@ -84,10 +108,15 @@ describe('the writer writes what the reader reads, compactly and in small chunks
     // FREE is written; ALIGNED is three letters longer and takes the same numbers.
     const keyBytes = two - one + 'ALIGNED'.length - 'FREE'.length;
     expect(keyBytes).toBeLessThanOrEqual(WORST_KEY_BYTES);
+    // A path's point counts as a key: the worst, every number at its longest, takes no more.
+    const pointBytes = bytesOf(pathScene([worstPoint(), worstPoint(), worstPoint()], true)) - bytesOf(pathScene([worstPoint(), worstPoint()], true));
+    expect(pointBytes).toBeGreaterThan(250);
+    expect(pointBytes).toBeLessThanOrEqual(WORST_KEY_BYTES);
 
     // The worst object: of the kind that writes most, with a target where it may have one and a parent with a parent
-    // inverse of the longest numbers, the longest name of characters that escape to six bytes, the longest numbers
-    // within each property's bounds, and every channel with cycles.
+    // inverse of the longest numbers, a path it follows where it may follow one (the longest id, offset and axis),
+    // the longest name of characters that escape to six bytes, the longest numbers within each property's bounds,
+    // and every channel with cycles. A Path's points are counted as keys, above; its two here count with it.
     const cycles = { before: 'REPEAT_OFFSET', after: 'REPEAT_OFFSET', beforeCount: Number.MAX_SAFE_INTEGER, afterCount: Number.MAX_SAFE_INTEGER } as const;
     const v = { x: LONGEST, y: LONGEST, z: LONGEST };
     const scene = new Scene();
@@ -96,6 +125,8 @@ describe('the writer writes what the reader reads, compactly and in small chunks
     scene.setFrameCurrent(LONGEST);
     const around = bytesOf(scene);
     scene.insertObject(new SceneObject(Number.MAX_SAFE_INTEGER - 1, 'Locator'));
+    scene.insertObject(new SceneObject(Number.MAX_SAFE_INTEGER - 2, 'Path'));
+    const follow: FollowPath = { path: Number.MAX_SAFE_INTEGER - 2, offset: LONGEST, orient: true, forward: '-X', up: 'Y' };
     const empty = bytesOf(scene);
     let objectBytes = 0;
     for (const type of OBJECT_TYPES) {
@@ -109,7 +140,8 @@ describe('the writer writes what the reader reads, compactly and in small chunks
         Number.MAX_SAFE_INTEGER,
         type,
         { ...longest, name: '"'.repeat(MAX_NAME_LENGTH), color: { r: -LONGEST, g: -LONGEST, b: -LONGEST }, target: kind(type).aims ? Number.MAX_SAFE_INTEGER - 1 : null, pivot: v, rotationMode: 'QUATERNION',
-          parent: Number.MAX_SAFE_INTEGER - 1, parentInverse: Array.from({ length: 16 }, (_, i) => (i % 4 === 3 ? (i === 15 ? 1 : 0) : LONGEST)) },
+          parent: Number.MAX_SAFE_INTEGER - 1, parentInverse: Array.from({ length: 16 }, (_, i) => (i % 4 === 3 ? (i === 15 ? 1 : 0) : LONGEST)),
+          follow: kind(type).follows ? follow : null, spline: kind(type).isPath ? new PathSpline([worstPoint(), worstPoint()], true) : null },
         kindChannels(type).map((slot) => createChannel(slot.type, [], 'CONSTANT', cycles)),
       );
       scene.insertObject(object);

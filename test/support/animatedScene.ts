@@ -62,9 +62,8 @@ export const animatedScene = (interpolations: readonly Interpolation[] = INTERPO
       for (const c of o.channels) {
         // Rotations of ±90° at most per key and scales that stay positive: a picture, not a blur.
         const slots = kindChannels(o.type);
-        const type = SEED_CHANNEL_TYPES[c.channel % Math.min(slots.length, SEED_CHANNEL_TYPES.length)]!;
-        const index = slots.findIndex((s) => s.type === type);
-        const property = slots[index]!.property.name;
+        const seeds = slots.filter((s) => SEED_CHANNEL_TYPES.includes(s.type));
+        const { index, type, property: { name: property } } = seeds[c.channel % seeds.length]!;
         const size = property === 'translation' ? 1 : property === 'rotation' ? 20 : 0.15;
         const base = property === 'scale' ? 1 : 0;
         const frames: number[] = [];

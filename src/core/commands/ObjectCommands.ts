@@ -3,6 +3,7 @@ import { Evaluator } from '../Evaluator.js';
 import { depth, descendants, topmost } from '../hierarchy.js';
 import { kind } from '../kinds.js';
 import { transformValues } from '../localTransform.js';
+import type { FollowPath } from '../path/FollowPath.js';
 import { identityMatrix, multiplyAffine } from '../matrix.js';
 import type { Scene } from '../Scene.js';
 import { type ObjectProperties, SceneObject } from '../SceneObject.js';
@@ -37,7 +38,8 @@ export class CreateObjectCommand implements Command {
 
 /**
  * Deletes objects. A camera that looked at a deleted locator keeps its place and loses its target, as a Blender
- * constraint loses its target. A child of a deleted object keeps its place at the current frame and its animation:
+ * constraint loses its target; so does an object that followed a deleted path, which then stands where its own
+ * transform puts it. A child of a deleted object keeps its place at the current frame and its animation:
  * it goes to the nearest parent above that stays, with a parent inverse that carries what stood between them, or,
  * with none left, to the top of the scene with its transform set to where it was. Undo gives everything back.
  * `pose` is the scene's pose at the current frame as shown (the editor's); without it the scene's current frame is
@@ -47,6 +49,8 @@ export class DeleteObjectsCommand implements Command {
   readonly label: string;
   private removed: { object: SceneObject; index: number }[] = [];
   private retargeted: { id: number; target: number }[] = [];
+  /** The objects that followed a deleted path, deleted themselves or not, and how. */
+  private unfollowed: { id: number; follow: FollowPath }[] = [];
   /** Decided at the first apply, so a redo repeats it: each orphan's new parent and properties, and the old ones. */
   private adopted: { id: number; after: Partial<ObjectProperties>; before: Partial<ObjectProperties> }[] | null = null;
 
@@ -65,6 +69,8 @@ export class DeleteObjectsCommand implements Command {
       .filter((o) => o.target !== null && doomed.has(o.target) && !doomed.has(o.id))
       .map((o) => ({ id: o.id, target: o.target! }));
     for (const { id } of this.retargeted) scene.setObjectProperties(id, { target: null });
+    this.unfollowed = scene.objects.filter((o) => o.follow !== null && doomed.has(o.follow.path)).map((o) => ({ id: o.id, follow: o.follow! }));
+    for (const { id } of this.unfollowed) scene.setObjectProperties(id, { follow: null });
     for (const { id, after } of this.adopted) scene.setObjectProperties(id, after);
     // Aiming objects (cameras) first, so no removed target is still a removed camera's target; children before
     // their parents, so none is removed while it has children.
@@ -83,6 +89,7 @@ export class DeleteObjectsCommand implements Command {
     }
     for (const { id, before } of this.adopted ?? []) scene.setObjectProperties(id, before);
     for (const { id, target } of this.retargeted) scene.setObjectProperties(id, { target });
+    for (const { id, follow } of this.unfollowed) scene.setObjectProperties(id, { follow });
   }
 }
 
@@ -117,7 +124,7 @@ function adoptions(scene: Scene, doomed: ReadonlySet<number>, given: ScenePose |
 /**
  * Copies objects with their keys and everything below them in the hierarchy, with new ids, as Blender duplicates a
  * selected hierarchy: a copied child's parent is the copy of its parent, and a copied camera looks at the copy of its
- * target when both are copied. Each group of copies goes right after the last object it copies; copies are named as
+ * target, and a copied follower follows the copy of its path, when both are copied. Each group of copies goes right after the last object it copies; copies are named as
  * Blender names them ("Cube.001").
  */
 export class DuplicateObjectsCommand implements Command {
@@ -125,8 +132,8 @@ export class DuplicateObjectsCommand implements Command {
   /** The copies of the objects given, in their order (what is selected afterwards). */
   readonly objectIds: readonly number[];
   private readonly copies: { copy: SceneObject; after: number }[] = [];
-  /** Each copy's parent and target, kept while it is inserted without them. */
-  private readonly relations = new Map<number, { parent: number | null; target: number | null }>();
+  /** Each copy's parent, target and path, kept while it is inserted without them. */
+  private readonly relations = new Map<number, Relations>();
 
   constructor(scene: Scene, ids: readonly number[]) {
     const lookup = (id: number) => scene.object(id);
@@ -146,7 +153,8 @@ export class DuplicateObjectsCommand implements Command {
         taken.add(name);
         const parent = source.parent === null ? null : (newIds.get(source.parent) ?? source.parent);
         const target = source.target === null ? null : (newIds.get(source.target) ?? source.target);
-        const copy = new SceneObject(newIds.get(source.id)!, source.type, { ...source.properties(), name, parent, target }, channels);
+        const follow = source.follow === null ? null : { ...source.follow, path: newIds.get(source.follow.path) ?? source.follow.path };
+        const copy = new SceneObject(newIds.get(source.id)!, source.type, { ...source.properties(), name, parent, target, follow }, channels);
         this.copies.push({ copy, after });
         after = copy.id;
       }
@@ -157,12 +165,12 @@ export class DuplicateObjectsCommand implements Command {
 
   apply(scene: Scene): void {
     // Inserted without relations, then related: a copied child may come before its copied parent in the list, a
-    // camera before its target.
+    // camera before its target, a follower before its path.
     const inserted: SceneObject[] = [];
     try {
       for (const { copy, after } of this.copies) {
-        const related = { parent: copy.parent, target: copy.target };
-        Object.assign(copy, { parent: null, target: null });
+        const related = { parent: copy.parent, target: copy.target, follow: copy.follow };
+        Object.assign(copy, UNRELATED);
         scene.insertObject(copy, scene.indexOf(after) + 1);
         inserted.push(copy);
         this.relations.set(copy.id, related);
@@ -178,9 +186,9 @@ export class DuplicateObjectsCommand implements Command {
     this.remove(scene, this.copies.map((c) => c.copy));
   }
 
-  /** Takes the copies out, their relations first (none may be removed while it is a parent or a target). */
+  /** Takes the copies out, their relations first (none may be removed while it is a parent, a target or a path). */
   private remove(scene: Scene, copies: readonly SceneObject[]): void {
-    for (const copy of copies) if (copy.parent !== null || copy.target !== null) scene.setObjectProperties(copy.id, { parent: null, target: null });
+    for (const copy of copies) if (copy.parent !== null || copy.target !== null || copy.follow !== null) scene.setObjectProperties(copy.id, UNRELATED);
     for (const copy of [...copies].reverse()) {
       scene.removeObject(copy.id);
       // Out of the scene, the copy keeps its relations for a redo.
@@ -188,6 +196,10 @@ export class DuplicateObjectsCommand implements Command {
     }
   }
 }
+
+/** What relates an object to others. */
+type Relations = Pick<ObjectProperties, 'parent' | 'target' | 'follow'>;
+const UNRELATED: Relations = { parent: null, target: null, follow: null };
 
 /** Sets any of an object's static properties (name, colour, visibility, pivot, transform, rotation order, target). */
 export class SetObjectPropertiesCommand implements Command {

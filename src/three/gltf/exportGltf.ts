@@ -13,7 +13,7 @@ import { BASE_COLOR, type GltfProperty, MATERIAL_PROPERTIES, cameraProperties, l
 import { MeshLibrary } from './MeshLibrary.js';
 import { type NodeTransform, affineNodes, nodeRotation, nodeScale, nodeTranslation } from './nodePose.js';
 import { type NodePath, type SampleRequest, type SamplingReport, SamplingError, type TrackTarget, gltfTime, sampleTracks } from './sampledTracks.js';
-import { isAnimated, nodeTrack, pointerTrack, propertyChannels, propertyValues, rotationSources, scaleSigns } from './trackRequests.js';
+import { followedPath, isAnimated, nodeTrack, pointerTrack, propertyChannels, propertyValues, rotationSources, scaleSigns } from './trackRequests.js';
 
 export interface GltfExportOptions {
   /** The first and last frame of the animation (default: the scene's range). glTF time 0 is `start`. */
@@ -175,8 +175,15 @@ export function exportGltf(scene: Scene, options: GltfExportOptions = {}): GltfE
       tracks[track.interpolation]++;
       return true;
     };
-    /** Translation or scale from the keys where a sampler writes them exactly, else sampled; nothing when static. */
+    /**
+     * Translation or scale from the keys where a sampler writes them exactly, else sampled; nothing when static. A
+     * follower's place is the path's, never its keys' alone: always sampled.
+     */
     const addVectorTrack = (object: SceneObject, node: number, path: 'translation' | 'scale') => {
+      if (path === 'translation' && followedPath(scene, object) !== undefined) {
+        if (isAnimated(rotationSources(scene, object))) toSample.push(nodeTrack(scene, object, node, path));
+        return;
+      }
       const base = propertyOffset(object.type, path)!;
       const add = path === 'translation' ? [object.pivot.x, object.pivot.y, object.pivot.z] : [0, 0, 0];
       const value = (c: number, frame: number) => evaluator.evaluateChannel(object.id, base + c, frame) + add[c]!;

@@ -14,6 +14,16 @@ export function aimTarget(scene: Scene, object: SceneObject): SceneObject | unde
   return kind(object.type).aims && object.target !== null ? scene.object(object.target) : undefined;
 }
 
+/** The path an object follows, when it follows one in the scene (worldPose.ts places it on the path then). */
+export function followedPath(scene: Scene, object: SceneObject): SceneObject | undefined {
+  return object.follow === null ? undefined : scene.object(object.follow.path);
+}
+
+/** What a constraint poses an object from besides its own transform: the target it aims at, the path it follows. */
+function constraintTargets(scene: Scene, object: SceneObject): SceneObject[] {
+  return [aimTarget(scene, object), followedPath(scene, object)].filter((o): o is SceneObject => o !== undefined);
+}
+
 /** The channels of a property of an object, or none when its kind lacks it. */
 export function propertyChannels(object: SceneObject, property: PropertyName): Channel[] {
   return propertyIndices(object.type, property).map((c) => object.channels[c]!);
@@ -25,19 +35,25 @@ export function propertySources(object: SceneObject, property: PropertyName): Ch
 }
 
 /**
- * The channels an object's rotation follows: for an aimed object, the transforms of it, its target and every parent
- * above either (where they are decides the aim); else the channels of its rotation mode (Euler angles or the
+ * The channels an object's rotation follows: for an object a constraint poses (one that aims or follows a path),
+ * the transforms of it, its target, its path and every parent above them (where they are decides the aim and the
+ * place on the path), and its distance and bank; else the channels of its rotation mode (Euler angles or the
  * quaternion).
  */
 export function rotationSources(scene: Scene, object: SceneObject): ChannelSource[] {
-  const target = aimTarget(scene, object);
-  if (!target) return propertySources(object, isEuler(object.rotationMode) ? 'rotation' : 'quaternion');
-  const posedFrom = withDependencies([object, target], (id) => scene.object(id));
-  return posedFrom.flatMap((o) => TRANSFORM.flatMap((p) => propertySources(o, p)));
+  const targets = constraintTargets(scene, object);
+  if (targets.length === 0) return propertySources(object, isEuler(object.rotationMode) ? 'rotation' : 'quaternion');
+  return posedSources(scene, object, targets);
 }
 
-/** The properties of an object's own transform. */
-const TRANSFORM: readonly PropertyName[] = ['translation', 'rotation', 'quaternion', 'scale'];
+/** The channels of everything a constrained object is posed from (rotationSources). */
+function posedSources(scene: Scene, object: SceneObject, targets: readonly SceneObject[]): ChannelSource[] {
+  const posedFrom = withDependencies([object, ...targets], (id) => scene.object(id));
+  return posedFrom.flatMap((o) => POSED_FROM.flatMap((p) => propertySources(o, p)));
+}
+
+/** The properties that place an object in the world: its own transform, and its distance and bank on a path. */
+const POSED_FROM: readonly PropertyName[] = ['translation', 'rotation', 'quaternion', 'scale', 'pathDistance', 'pathBank'];
 
 export function isAnimated(channels: readonly (Channel | ChannelSource)[]): boolean {
   return channels.some((c) => ('keyCount' in c ? c : c.object.channels[c.index]!).keyCount > 0);
@@ -59,16 +75,17 @@ export function scaleSigns(object: SceneObject): (values: Float64Array, offset: 
 /**
  * A node's translation, rotation or scale, sampled. A node carries its object's own matrix in its parent's frame
  * (nodePose.ts), so it reads the object's values alone: its translation plus its pivot, its scale, the quaternion of
- * its rotation; only an aimed object's rotation and place come from the world pose, which turns it to its target.
+ * its rotation; only a constrained object's rotation and place come from the world pose, which turns it to its
+ * target or places it on its path.
  */
 export function nodeTrack(scene: Scene, object: SceneObject, node: number, path: NodePath): SampleRequest {
-  const target = aimTarget(scene, object);
-  const channels = path === 'rotation' ? rotationSources(scene, object) : propertySources(object, path);
+  const targets = constraintTargets(scene, object);
+  const channels = path === 'rotation' || (path === 'translation' && targets.length > 0) ? rotationSources(scene, object) : propertySources(object, path);
   const request = { target: { node, path }, width: path === 'rotation' ? 4 : 3, channels };
-  if (target) {
+  if (targets.length > 0) {
     return {
       ...request,
-      objects: [object, target],
+      objects: [object, ...targets],
       posed: true,
       reader: (layout) => {
         const m = layout.matrixOffset(object);

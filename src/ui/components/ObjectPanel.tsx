@@ -4,6 +4,8 @@ import { SceneError } from '../../core/Scene.js';
 import { sentence } from '../../editor/Notices.js';
 import { childrenByParent, descendants } from '../../core/hierarchy.js';
 import { kind } from '../../core/kinds.js';
+import { DEFAULT_FOLLOW, FORWARD_AXES, type FollowPath, type ForwardAxis, UP_AXES, type UpAxis } from '../../core/path/FollowPath.js';
+import { PathSpline } from '../../core/path/PathSpline.js';
 import { type PropertyDefinition, clampToProperty } from '../../core/properties.js';
 import type { ObjectProperties, SceneObject } from '../../core/SceneObject.js';
 import { ROTATION_MODES, type RotationMode, type Vec3 } from '../../core/types.js';
@@ -229,6 +231,8 @@ function Properties({ app, object }: { app: AppContext; object: SceneObject }) {
           </select>
         </label>
       )}
+      {kind(object.type).follows && <FollowPathRows object={object} set={set} paths={session.scene.objects.filter((o) => kind(o.type).isPath)} />}
+      {object.spline !== null && <SplineRows spline={object.spline} set={set} />}
       {properties.map((property) => (
         <Fragment key={property.name}>
           {property === firstRotation && <RotationModeRow session={session} object={object} />}
@@ -244,6 +248,95 @@ function Properties({ app, object }: { app: AppContext; object: SceneObject }) {
         <PivotRow object={object} set={(pivot) => set({ pivot }, 'Set pivot')} />
       )}
     </section>
+  );
+}
+
+/**
+ * The path the object follows and how (FollowPath.ts): none, or a Path with an offset along it and, when it turns
+ * along the path, the axes it points forward and holds up. Its distance and bank are properties of their own, keyed
+ * as any other (shownProperties shows them while it follows a path).
+ */
+function FollowPathRows({ object, set, paths }: { object: SceneObject; set: (p: Partial<ObjectProperties>, label: string) => void; paths: readonly SceneObject[] }) {
+  const follow = object.follow;
+  const change = (settings: Partial<FollowPath>, label: string) => follow && set({ follow: { ...follow, ...settings } }, label);
+  return (
+    <>
+      <label className="row">
+        <span>Follow path</span>
+        <select
+          aria-label="Follow path"
+          value={follow?.path ?? ''}
+          onChange={(e) => {
+            const value = e.target.value;
+            set({ follow: value === '' ? null : { ...DEFAULT_FOLLOW, ...follow, path: Number(value) } }, value === '' ? 'Stop following path' : 'Follow path');
+          }}
+        >
+          <option value="">none</option>
+          {paths.map((p) => (
+            <option key={p.id} value={p.id}>
+              {p.name}
+            </option>
+          ))}
+        </select>
+      </label>
+      {follow && (
+        <>
+          <label className="row">
+            <span>Path offset</span>
+            <NumberField label="Path offset" value={follow.offset} step={0.1} onCommit={(offset) => change({ offset }, 'Set path offset')} />
+          </label>
+          <label className="row">
+            <span>Follow curve</span>
+            <input type="checkbox" aria-label="Follow curve" checked={follow.orient} onChange={(e) => change({ orient: e.target.checked }, 'Set follow curve')} />
+          </label>
+          {follow.orient && (
+            <>
+              <label className="row">
+                <span>Forward axis</span>
+                <select aria-label="Forward axis" value={follow.forward} onChange={(e) => change({ forward: e.target.value as ForwardAxis }, 'Set forward axis')}>
+                  {FORWARD_AXES.filter((a) => !a.endsWith(follow.up)).map((a) => (
+                    <option key={a} value={a}>
+                      {a}
+                    </option>
+                  ))}
+                </select>
+              </label>
+              <label className="row">
+                <span>Up axis</span>
+                <select aria-label="Up axis" value={follow.up} onChange={(e) => change({ up: e.target.value as UpAxis }, 'Set up axis')}>
+                  {UP_AXES.filter((a) => !follow.forward.endsWith(a)).map((a) => (
+                    <option key={a} value={a}>
+                      {a}
+                    </option>
+                  ))}
+                </select>
+              </label>
+            </>
+          )}
+        </>
+      )}
+    </>
+  );
+}
+
+/** A path's spline: how many points it has and whether it closes. */
+function SplineRows({ spline, set }: { spline: PathSpline; set: (p: Partial<ObjectProperties>, label: string) => void }) {
+  return (
+    <>
+      <div className="row">
+        <span>Points</span>
+        <output aria-label="Points">{spline.pointCount}</output>
+      </div>
+      <label className="row">
+        <span>Closed</span>
+        <input
+          type="checkbox"
+          aria-label="Closed"
+          checked={spline.closed}
+          onChange={(e) => set({ spline: new PathSpline(spline.points(), e.target.checked) }, e.target.checked ? 'Close path' : 'Open path')}
+        />
+      </label>
+    </>
   );
 }
 
