@@ -171,6 +171,38 @@ export function frameShiftLimits(channel: Channel, ids: ReadonlySet<number>): { 
   return { min, max };
 }
 
+/**
+ * Constant speed over the selected keys, as After Effects' Rove Across Time: from the first selected key to the last,
+ * the keys between (selected or not) keep their values and move in time to where a value changing at one rate
+ * reaches them, and the segments between become LINEAR. On a path's distance curve the object then covers the same
+ * distance every frame. The values must go one way across the span (an object that turns back or stops cannot keep
+ * one speed); the first and last keys stay where they are.
+ */
+export function constantSpeed(channel: Channel, ids: ReadonlySet<number>): Channel {
+  requireKeys(channel, ids);
+  const keys = channel.keys;
+  const first = keys.findIndex((key) => ids.has(key.id));
+  const last = keys.findLastIndex((key) => ids.has(key.id));
+  if (first < 0 || first === last) throw new ChannelError(`${channel.type}: constant speed needs two keys or more, the first and the last of the span`);
+  const from = keys[first]!;
+  const to = keys[last]!;
+  const rise = to.value - from.value;
+  if (rise === 0) throw new ChannelError(`${channel.type} has the same value at frames ${from.frame} and ${to.frame}: nothing moves at any speed between them`);
+  for (let i = first + 1; i <= last; i++) {
+    const step = keys[i]!.value - keys[i - 1]!.value;
+    if (step === 0 || Math.sign(step) !== Math.sign(rise)) {
+      throw new ChannelError(`${channel.type} ${step === 0 ? 'stays' : 'turns back'} between frames ${keys[i - 1]!.frame} and ${keys[i]!.frame}: one speed cannot do that`);
+    }
+  }
+  const span = to.frame - from.frame;
+  const retimed = keys.map((key, i) => {
+    if (i < first || i > last) return key;
+    const frame = i === first ? from.frame : i === last ? to.frame : from.frame + ((key.value - from.value) / rise) * span;
+    return { ...key, frame, interpolation: i < last ? ('LINEAR' as const) : key.interpolation };
+  });
+  return withKeys(channel, retimed);
+}
+
 export function setHandleType(channel: Channel, ids: ReadonlySet<number>, handle: HandleType): Channel {
   requireKeys(channel, ids);
   return editKeys(channel, ids, (key) => ({ ...key, handle }));

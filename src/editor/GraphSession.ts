@@ -5,6 +5,7 @@ import { type Command, CompositeCommand } from '../core/commands/Command.js';
 import { eulerFilter } from '../core/eulerFilter.js';
 import type { Keyframe } from '../core/Keyframe.js';
 import {
+  constantSpeed,
   deleteKeys,
   duplicateKeys,
   flattenTangents,
@@ -384,6 +385,11 @@ export class GraphSession extends Notifier {
 
   snapSelected(): void {
     this.editSelected('Snap keys', (c, ids) => snapKeys(c, ids));
+  }
+
+  /** Constant Speed over the selected keys of each curve (keyEdits.ts): on a path's distance, one speed along it. */
+  constantSpeed(): void {
+    this.editSelected('Constant speed', (c, ids) => constantSpeed(c, ids));
   }
 
   /** Sets the frame or the value of every selected key (the value panel). */

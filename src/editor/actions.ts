@@ -1,3 +1,5 @@
+import { BakePathCommand } from '../core/commands/BakePathCommand.js';
+import { PathFromMotionCommand } from '../core/commands/PathFromMotionCommand.js';
 import { CompositeCommand } from '../core/commands/Command.js';
 import { CreateObjectCommand, DeleteObjectsCommand, DuplicateObjectsCommand, SetObjectPropertiesCommand } from '../core/commands/ObjectCommands.js';
 import { type ClearParentMode, type ParentMode } from '../core/commands/ParentCommands.js';
@@ -329,6 +331,12 @@ export function tryEdit(app: AppContext, title: string, edit: () => void): void 
   }
 }
 
+/**
+ * How far a baked place may stray from the path between frames, and a path from motion from the motion: a
+ * thousandth of a scene unit, unseen at any zoom a shot uses.
+ */
+const BAKE_TOLERANCE = 1e-3;
+
 const canParent = (app: AppContext) => app.session.selection.all.length >= 2;
 const hasParented = (app: AppContext) => app.session.selectedObjects().some((o) => o.parent !== null);
 
@@ -596,6 +604,37 @@ export const ACTIONS: Action[] = [
   selectRelated('select-parent', 'Select Parent', ({ session }) =>
     session.selectedObjects().flatMap((o) => (o.parent === null ? [] : [o.parent])),
   ),
+  {
+    id: 'bake-path',
+    separator: true,
+    label: 'Bake Path to Keys',
+    menu: 'Edit',
+    run: (app) => {
+      const { session } = app;
+      const followers = session.selectedObjects().filter((o) => o.follow !== null).map((o) => o.id);
+      const { frameStart: start, frameEnd: end } = session.scene.time;
+      tryEdit(app, 'Not baked', () => session.execute(new BakePathCommand(followers, { start, end, tolerance: BAKE_TOLERANCE })));
+    },
+    enabled: (app) => app.session.selectedObjects().some((o) => o.follow !== null),
+  },
+  {
+    id: 'path-from-motion',
+    label: 'Path from Motion',
+    menu: 'Edit',
+    run: (app) => {
+      const { session } = app;
+      const id = session.selection.active;
+      if (id === null) return;
+      tryEdit(app, 'No path made', () => {
+        const command = new PathFromMotionCommand(session.scene, id, BAKE_TOLERANCE);
+        session.execute(command);
+      });
+    },
+    enabled: (app) => {
+      const object = app.session.selection.active === null ? undefined : app.session.scene.object(app.session.selection.active);
+      return object !== undefined && object.follow === null && propertyChannels(object, PROPERTIES.translation).some((c) => object.channels[c]!.keyCount > 0);
+    },
+  },
   { id: 'preferences', separator: true, label: 'Preferences…', menu: 'Edit', areas: EVERYWHERE, run: (app) => app.showPreferences() },
 
   ...CREATABLE_TYPES.map((type, i) => create(type, i)),
@@ -724,6 +763,7 @@ export const ACTIONS: Action[] = [
   ...HANDLE_ACTIONS,
   keys('flatten', 'Flatten Tangents', (g) => g.flatten(), { separator: true }),
   keys('snap', 'Snap Keys to Frames', (g) => g.snapSelected(), { shortcuts: ['Shift+S'] }),
+  keys('constant-speed', 'Constant Speed (Rove Across Time)', (g) => g.constantSpeed()),
   keys('euler-filter', 'Euler Filter', (g) => g.eulerFilter(), {
     enabled: (app) => app.graphEditorOpen && app.graph.curves().some(isEulerCurve),
   }),
