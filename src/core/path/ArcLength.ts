@@ -30,7 +30,7 @@ import { PATH_SEGMENT_STRIDE, PathError, type PathSpline } from './PathSpline.js
  *
  * Measured against an independent adaptive Simpson reference (test/core/arcLength.test.ts), lengths and distances
  * agree to about 1e-15 of the path's length, and positions at a distance to the rounding of the coordinates.
- * pointAt, tangentAt and parameterAt with an `out` allocate nothing.
+ * pointAt, tangentAt, pointAndTangentAt and parameterAt with an `out` allocate nothing.
  */
 
 /** Where on a path: a segment and the curve parameter on it. */
@@ -319,6 +319,22 @@ export class ArcLength {
    */
   tangentAt(distance: number, out: Float64Array = new Float64Array(3), offset = 0): Float64Array {
     this.#locate(distance);
+    return this.#tangent(out, offset);
+  }
+
+  /**
+   * pointAt and tangentAt of one distance at once, the distance found once (an object that follows the path turned
+   * along it needs both, and finding the distance is most of the cost): the position into `point` at
+   * `pointOffset`, the unit tangent into `tangent` at `tangentOffset`. Allocates nothing.
+   */
+  pointAndTangentAt(distance: number, point: Float64Array, tangent: Float64Array, pointOffset = 0, tangentOffset = 0): void {
+    this.#locate(distance);
+    this.spline.positionAt(this.#segment, this.#t, point, pointOffset);
+    this.#tangent(tangent, tangentOffset);
+  }
+
+  /** The unit tangent at the place #locate found (see tangentAt), into `out` at `offset`. */
+  #tangent(out: Float64Array, offset: number): Float64Array {
     const p = this.spline.controlPoints(this.#segment, this.#controls);
     const t = this.#t;
     const mt = 1 - t;
