@@ -1,5 +1,6 @@
 import { kind, propertyOffset } from './kinds.js';
-import { arcLengthOf, followFrame } from './path/FollowPath.js';
+import { type FollowPath, arcLengthOf, followFrame } from './path/FollowPath.js';
+import type { PathSpline } from './path/PathSpline.js';
 import { aimRotation, composeMatrix, eulerRotation, invertAffine, multiplyAffine, quaternionRotation, transformPoint } from './matrix.js';
 import type { PropertyName } from './properties.js';
 import type { SceneObject } from './SceneObject.js';
@@ -47,7 +48,10 @@ export function worldMatrices(
       else multiplyAffine(out, parent * 16, multiplyAffine(inverse, 0, out, o, SPACE, 0), 0, out, o);
     }
     const path = paths[i]!;
-    if (path >= 0) followPath(out, o, object, values, offsets[i]!, objects[path]!, path * 16);
+    if (path >= 0) {
+      const v = offsets[i]!;
+      followPath(out, o, object.follow!, values[v + plan.distanceAt[i]!]!, values[v + plan.bankAt[i]!]!, objects[path]!.spline!, path * 16);
+    }
     const target = targets[i]!;
     if (target >= 0) aim(out, o, objects[i]!.localPivot, objects[target]!.localPivot, target * 16);
     if (locals !== undefined && (path >= 0 || target >= 0)) localOfConstrained(out, o, parent, object, locals);
@@ -98,6 +102,9 @@ interface PosePlan {
   readonly parents: Int32Array;
   readonly targets: Int32Array;
   readonly paths: Int32Array;
+  /** Where a follower's distance and bank are among its channels (looked up once: the pose runs every frame). */
+  readonly distanceAt: Int32Array;
+  readonly bankAt: Int32Array;
 }
 
 /**
@@ -132,6 +139,8 @@ function buildPlan(objects: readonly SceneObject[]): PosePlan {
   const parents = new Int32Array(n).fill(-1);
   const targets = new Int32Array(n).fill(-1);
   const paths = new Int32Array(n).fill(-1);
+  const distanceAt = new Int32Array(n);
+  const bankAt = new Int32Array(n);
   for (let i = 0; i < n; i++) {
     const object = objects[i]!;
     if (object.parent !== null) {
@@ -142,7 +151,11 @@ function buildPlan(objects: readonly SceneObject[]): PosePlan {
     // A target not among them (a camera posed without its locator) leaves the camera turned by its rotation.
     if (aimsAt(object)) targets[i] = index.get(object.target!) ?? -1;
     // So does a path not among them: the object stands where its own transform puts it.
-    if (object.follow !== null) paths[i] = index.get(object.follow.path) ?? -1;
+    if (object.follow !== null) {
+      paths[i] = index.get(object.follow.path) ?? -1;
+      distanceAt[i] = propertyOffset(object.type, 'pathDistance')!;
+      bankAt[i] = propertyOffset(object.type, 'pathBank')!;
+    }
   }
   // Depth first, so that an object comes after its parent and its target; the scene refuses loops, this stops them.
   const order = new Int32Array(n);
@@ -179,6 +192,8 @@ function buildPlan(objects: readonly SceneObject[]): PosePlan {
     parents,
     targets,
     paths,
+    distanceAt,
+    bankAt,
   };
 }
 
@@ -219,19 +234,31 @@ function aim(m: Float64Array, o: number, pivot: { x: number; y: number; z: numbe
  * Puts the frame of the path (its world matrix at `p`) at the object's distance before the object's world matrix
  * at `o`, keeping the lengths of its axes (FollowPath.ts).
  */
-function followPath(m: Float64Array, o: number, object: SceneObject, values: Float64Array, offset: number, path: SceneObject, p: number): void {
-  pathFrame(object, values, offset, path, m, p, PLACE, 0);
-  for (let axis = 0; axis < 3; axis++) LENGTHS[axis] = Math.hypot(m[o + axis * 4]!, m[o + axis * 4 + 1]!, m[o + axis * 4 + 2]!);
+function followPath(m: Float64Array, o: number, follow: FollowPath, distance: number, bank: number, spline: PathSpline, p: number): void {
+  followFrame(arcLengthOf(spline), follow, distance, bank, FRAME, 0);
+  multiplyAffine(m, p, FRAME, 0, PLACE, 0);
+  for (let axis = 0; axis < 3; axis++) LENGTHS[axis] = columnLength(m, o + axis * 4);
   multiplyAffine(PLACE, 0, m, o, m, o);
   for (let axis = 0; axis < 3; axis++) {
     const c = o + axis * 4;
-    const length = Math.hypot(m[c]!, m[c + 1]!, m[c + 2]!);
+    const length = columnLength(m, c);
     if (length === 0) continue;
     const k = LENGTHS[axis]! / length;
     m[c] = m[c]! * k;
     m[c + 1] = m[c + 1]! * k;
     m[c + 2] = m[c + 2]! * k;
   }
+}
+
+/**
+ * The length of the column at `c`: the square root of the sum of squares, which is what Math.hypot gives at a
+ * fraction of its cost (the pose runs for every follower every frame), but where the squares would overflow or
+ * vanish.
+ */
+function columnLength(m: Float64Array, c: number): number {
+  const x = m[c]!, y = m[c + 1]!, z = m[c + 2]!;
+  const squares = x * x + y * y + z * z;
+  return squares > 1e-290 && squares < 1e290 ? Math.sqrt(squares) : Math.hypot(x, y, z);
 }
 
 /**
