@@ -134,7 +134,7 @@ function sampleTimes(keyFrames: readonly number[]): Float64Array {
  */
 function fitPath(motion: Motion, keyFrames: readonly number[], times: Float64Array, tolerance: number) {
   const place = new Float64Array(3);
-  const velocity = new Float64Array(3);
+  const onPath = new Float64Array(3);
   // Each span of frames is one segment: from its start's place along the velocity there, to its end's.
   const knots = [...keyFrames];
   for (let pass = 0; ; pass++) {
@@ -153,7 +153,7 @@ function fitPath(motion: Motion, keyFrames: readonly number[], times: Float64Arr
       motion.at(t, place);
       u = nearest(spline, segment, place, u === 0 ? (t - knots[segment]!) / (knots[segment + 1]! - knots[segment]!) : u);
       parameterOf.push({ segment, u });
-      const on = spline.positionAt(segment, u, velocity);
+      const on = spline.positionAt(segment, u, onPath);
       if (Math.hypot(on[0]! - place[0]!, on[1]! - place[1]!, on[2]! - place[2]!) > tolerance) split.add(segment);
     }
     if (split.size === 0 || pass === MAX_SPLITS) return { spline, parameterOf };
