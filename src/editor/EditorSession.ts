@@ -17,6 +17,7 @@ import type { RotationMode } from '../core/types.js';
 import { EditDrag } from './EditDrag.js';
 import type { Keymap } from './keymap.js';
 import { type ChannelEdit, type KeyingPlan, type PropertyEdit, keyCommand, planEdit } from './keying.js';
+import { PathEditing } from './PathEditing.js';
 import { MotionPaths } from './MotionPaths.js';
 import { Selection } from './Selection.js';
 import { Notices } from './Notices.js';
@@ -67,6 +68,8 @@ export class EditorSession {
   readonly notices = new Notices();
   /** The paths of the selected objects' pivots, for the viewport to draw. */
   readonly motionPaths = new MotionPaths(this);
+  /** A path's edit mode: the path edited and its selected points and handles. */
+  readonly pathEditing = new PathEditing(this);
   private state: EditorState = { tool: 'translate', autoKey: false, orientation: 'global', playing: false, loop: true, fileName: null, viewRange: { start: 0, end: 48 }, keymap: 'maya' };
   /**
    * Values shown instead of the curve until the frame changes (Blender's behaviour without auto-key), by object id

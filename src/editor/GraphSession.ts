@@ -32,6 +32,7 @@ import type { DragHooks, KeyDrag, KeyEditing } from './KeyEditing.js';
 import type { BegunKeyTransform, KeyTransformKind, TransformAmount } from './keyTransforms.js';
 import type { Point } from './tools/PointerTool.js';
 import { segmentRanges } from './curveDrawing.js';
+import { speedPieces, speedRange } from './speedCurves.js';
 import { GraphView } from './GraphView.js';
 import { type MovingParts, movingKeys } from './MovingParts.js';
 
@@ -98,6 +99,11 @@ export class GraphSession extends Notifier {
   /** Handles drawn at a third of their length, as the seed's figures show them. */
   thirds = true;
   normalised = false;
+  /**
+   * Each curve drawn as its speed (value per second) instead of its value, read-only: keys and handles are neither
+   * drawn nor hit. It and `normalised` exclude each other, as the speeds are read in the curves' own units.
+   */
+  speed = false;
   private activeCurve: string | null = null;
   /** During a drag, what of the curves it can change; the rest is not redrawn until the drag ends. */
   moving: MovingParts | null = null;
@@ -162,11 +168,13 @@ export class GraphSession extends Notifier {
     this.changed();
   }
 
-  set<K extends 'thirds' | 'normalised'>(option: K, on: boolean): void {
+  set<K extends 'thirds' | 'normalised' | 'speed'>(option: K, on: boolean): void {
     this.frozenMaps = null;
     this[option] = on;
-    // Normalising changes every curve's scale: show them all on the new one.
-    if (option === 'normalised') this.frameAll();
+    if (on && option === 'normalised') this.speed = false;
+    if (on && option === 'speed') this.normalised = false;
+    // Normalising changes every curve's scale, speeds are other values: show them all on the new scale.
+    if (option !== 'thirds') this.frameAll();
     this.changed();
   }
 
@@ -228,6 +236,8 @@ export class GraphSession extends Notifier {
    * short handles sit on their key, and a press there means the key.
    */
   hitTest(x: number, y: number, curves = this.curves()): Hit | null {
+    // The speed view draws no keys or handles: nothing there to press.
+    if (this.speed) return null;
     const v = this.view;
     const f = this.thirds ? 1 / 3 : 1;
     let best: Hit | null = null;
@@ -259,6 +269,7 @@ export class GraphSession extends Notifier {
 
   /** The ids of the keys inside a box of canvas pixels. */
   keysInBox(x0: number, y0: number, x1: number, y1: number, curves = this.curves()): number[] {
+    if (this.speed) return [];
     const [left, right] = [Math.min(x0, x1), Math.max(x0, x1)];
     const [top, bottom] = [Math.min(y0, y1), Math.max(y0, y1)];
     const ids: number[] = [];
@@ -288,19 +299,22 @@ export class GraphSession extends Notifier {
 
   frameAll(): void {
     const curves = this.curves();
-    this.fit(curves.map((curve) => ({ curve, ids: null })));
+    const groups = curves.map((curve) => ({ curve, ids: null }));
+    if (this.speed) this.fitSpeeds(groups);
+    else this.fit(groups);
     this.framedAll = true;
     this.keysFramed = keyCount(curves);
   }
 
-  /** Frames the selected keys, or all when none is selected. */
+  /** Frames the selected keys (in the speed view, the speeds between them), or all when none is selected. */
   frameSelected(): void {
     const selected = this.selectedKeys();
     if (selected.length === 0) {
       this.frameAll();
       return;
     }
-    this.fit(selected);
+    if (this.speed) this.fitSpeeds(selected);
+    else this.fit(selected);
     this.framedAll = false;
   }
 
@@ -353,6 +367,34 @@ export class GraphSession extends Notifier {
           include(curve, frame, max);
         }
       }
+    }
+    if (f0 > f1) return;
+    this.view.fit(f0, f1, v0, v1);
+    this.changed();
+  }
+
+  /**
+   * In the speed view: the frames from the first key framed to the last, and the speeds between them, sampled about
+   * once per pixel of the view's width.
+   */
+  private fitSpeeds(groups: readonly { readonly curve: CurveRef; readonly ids: ReadonlySet<number> | null }[]): void {
+    let [f0, f1, v0, v1] = [Infinity, -Infinity, Infinity, -Infinity];
+    const fps = this.session.scene.time.framesPerSecond;
+    const samples = Math.max(SPEED_FIT_SAMPLES, Math.ceil(this.view.width));
+    for (const { curve, ids } of groups) {
+      const channel = channelOf(curve);
+      let [a, b] = [Infinity, -Infinity];
+      for (let i = 0; i < channel.keyCount; i++) {
+        if (ids !== null && !ids.has(channel.keyId(i))) continue;
+        a = Math.min(a, channel.frame(i));
+        b = Math.max(b, channel.frame(i));
+      }
+      if (a > b) continue;
+      [f0, f1] = [Math.min(f0, a), Math.max(f1, b)];
+      // One key framed alone: the speeds on either side of it, over as many frames as the view shows at the least.
+      const [from, to] = b - a < MIN_SPEED_SPAN ? [(a + b - MIN_SPEED_SPAN) / 2, (a + b + MIN_SPEED_SPAN) / 2] : [a, b];
+      const [min, max] = speedRange(speedPieces(this.session.evaluator, curve, fps, from, to, (to - from) / samples, samples));
+      [v0, v1] = [Math.min(v0, min), Math.max(v1, max)];
     }
     if (f0 > f1) return;
     this.view.fit(f0, f1, v0, v1);
@@ -468,6 +510,8 @@ export class GraphSession extends Notifier {
 
   /** Ctrl+click: a key on the curve under the point without changing its shape, else one on the active channel. */
   insertAt(x: number, y: number): void {
+    // The speed view's curves are not the values a key would take.
+    if (this.speed) return;
     const curves = this.curves();
     const near = this.curveNear(x, y, 6, curves);
     const rawFrame = this.view.frameAt(x);
@@ -518,7 +562,8 @@ export class GraphSession extends Notifier {
    */
   beginTransform(kind: KeyTransformKind, start: Point): BegunKeyTransform | null {
     const selected = this.selectedKeys();
-    if (selected.length === 0) return null;
+    // The speed view draws no keys to follow the pointer.
+    if (selected.length === 0 || this.speed) return null;
     const v = this.view;
     const middle = selectionMiddle(selected);
     const pivot = { x: v.x(kind === 'scale' ? this.session.frame : middle.frame), y: v.y(middle.value) };
@@ -667,6 +712,10 @@ export class GraphSession extends Notifier {
 }
 
 const IDENTITY = { scale: 1, offset: 0 };
+/** Speeds sampled at the least across the frames the speed view frames. */
+const SPEED_FIT_SAMPLES = 256;
+/** Frames, the fewest the view shows (GraphView.fit), over which the speeds about one key alone are framed. */
+const MIN_SPEED_SPAN = 4;
 
 function keyCount(curves: readonly CurveRef[]): number {
   return curves.reduce((n, curve) => n + channelOf(curve).keyCount, 0);

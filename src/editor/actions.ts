@@ -443,7 +443,8 @@ export const ACTIONS: Action[] = [
     menu: 'Edit',
     shortcuts: ['Delete', 'Backspace'],
     keymaps: { blender: [] },
-    run: ({ session }) => session.execute(new DeleteObjectsCommand(session.selection.all, session.pose())),
+    // In a path's edit mode, the selected points.
+    run: ({ session }) => (session.pathEditing.path !== null ? session.pathEditing.deleteSelected() : session.execute(new DeleteObjectsCommand(session.selection.all, session.pose()))),
     enabled: hasSelection,
   },
   {
@@ -451,8 +452,17 @@ export const ACTIONS: Action[] = [
     label: 'Delete…',
     menu: 'Edit',
     keymaps: { blender: ['X', 'Delete'] },
-    run: (app) => app.showPopup('Delete the selected objects?', ['delete']),
+    run: (app) => (app.session.pathEditing.path !== null ? app.session.pathEditing.deleteSelected() : app.showPopup('Delete the selected objects?', ['delete'])),
     enabled: hasSelection,
+  },
+  {
+    id: 'edit-path',
+    label: 'Edit Path Points',
+    menu: 'Edit',
+    shortcuts: ['Tab'],
+    run: ({ session }) => session.pathEditing.toggle(),
+    enabled: ({ session }) => session.pathEditing.path !== null || session.selectedObjects().at(-1)?.spline != null,
+    checked: ({ session }) => session.pathEditing.path !== null,
   },
   {
     id: 'duplicate',
@@ -746,6 +756,7 @@ export const ACTIONS: Action[] = [
     enabled: graphOpen,
     checked: (app) => app.graph.normalised,
   }),
+  keys('speed', 'Speed View', (g) => g.set('speed', !g.speed), { enabled: graphOpen, checked: (app) => app.graph.speed }),
   keys('select-all', 'Select All Keys', (g) => g.selectAll(), { shortcuts: ['Ctrl+A'], keymaps: { blender: ['A', 'Ctrl+A'] }, enabled: graphOpen }),
   keys('move', 'Move Keys', (_, app) => app.transformKeys('graph', 'move'), { shortcuts: ['G'], separator: true }),
   keys('scale', 'Scale Keys', (_, app) => app.transformKeys('graph', 'scale'), { shortcuts: ['S'] }),

@@ -1,6 +1,7 @@
 import {
   BufferGeometry,
   type Color,
+  Color as ThreeColor,
   DirectionalLight,
   EdgesGeometry,
   Group,
@@ -77,7 +78,12 @@ export interface KindParts {
   apply(values: Float64Array, offset: number): void;
   /** Shows what the object holds beyond its channels (a path's spline), when that changes. */
   update?(object: SceneObject): void;
+  /** Marks the object selected in the editor, for a kind whose lines are all it shows (a path); others get an outline. */
+  showSelected?(selected: boolean): void;
 }
+
+/** A selected path's colour: the editor's selection orange. */
+const SELECTED_PATH = new ThreeColor(1, 0.55, 0.1);
 
 /** The largest half angle a spot's cone is drawn with: a spot of 180° would reach sideways without end. */
 const MAX_DRAWN_HALF_ANGLE = (85 * Math.PI) / 180;
@@ -152,8 +158,10 @@ export const KIND_VIEWS: Readonly<Record<ObjectType, KindView>> = {
     build() {
       const color = new LineBasicMaterial();
       fixedColor('Path', color.color);
+      const own = color.color.clone();
       const curve = new Line(new BufferGeometry(), color);
-      const points = new Points(new BufferGeometry(), new PointsMaterial({ color: color.color, size: 6, sizeAttenuation: false }));
+      const dots = new PointsMaterial({ color: color.color, size: 6, sizeAttenuation: false });
+      const points = new Points(new BufferGeometry(), dots);
       const object = new Group();
       object.add(curve, points);
       let shown: PathSpline | null = null;
@@ -166,6 +174,10 @@ export const KIND_VIEWS: Readonly<Record<ObjectType, KindView>> = {
           curve.geometry = pathCurveGeometry(o.spline);
           points.geometry.dispose();
           points.geometry = pathPointsGeometry(o.spline);
+        },
+        showSelected(selected) {
+          color.color.copy(selected ? SELECTED_PATH : own);
+          dots.color.copy(color.color);
         },
       };
     },

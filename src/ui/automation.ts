@@ -30,6 +30,8 @@ export interface PlaygroundHandle {
   screenPosition(id: number): { x: number; y: number } | null;
   /** Where to grab a handle of the manipulator ('X', 'Y', 'Z'), in page pixels; null when none is shown. */
   handlePosition(axis: string): { x: number; y: number } | null;
+  /** Where a point or handle of the path in edit mode is drawn, in page pixels; null outside edit mode. */
+  pathPartPosition(point: number, part: 'position' | 'handleIn' | 'handleOut'): { x: number; y: number } | null;
   isModified(): boolean;
   isPlaying(): boolean;
   /** Milliseconds of the last viewport frame: evaluation plus update, and rendering. */
@@ -90,6 +92,7 @@ export function installAutomation(app: UiContext, autosave: Autosave, recoveryCh
     worldMatrix: (id) => Array.from(session.pose().world(id)),
     screenPosition: (id) => app.viewport?.screenPosition(id) ?? null,
     handlePosition: (axis) => app.viewport?.handleScreenPosition(axis) ?? null,
+    pathPartPosition: (point, part) => app.viewport?.pathEdit.partScreenPosition({ point, part }) ?? null,
     isModified: () => session.history.isModified,
     isPlaying: () => session.playing,
     frameTiming: () => ({ ...(app.viewport?.timing ?? { update: 0, render: 0 }) }),

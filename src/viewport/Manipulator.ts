@@ -86,7 +86,8 @@ export class Manipulator {
     const objects = this.session.selectedObjects().filter((o) => o.visible);
     const tool: Tool = this.session.tool;
     const active = objects.at(-1);
-    const usable = active && tool !== 'select' && canTransform(active, tool === 'translate' ? 'move' : tool);
+    // In a path's edit mode the points are moved, not the objects.
+    const usable = active && tool !== 'select' && this.session.pathEditing.path === null && canTransform(active, tool === 'translate' ? 'move' : tool);
     if (!usable) {
       this.controls.detach();
       return;

@@ -1,4 +1,4 @@
-import { Box3, Box3Helper, Color, type LineSegments, type Mesh, type Object3D } from 'three';
+import { Box3, Box3Helper, Color, type Line, type Mesh, type Object3D, type Points } from 'three';
 import type { SceneObject } from '../core/SceneObject.js';
 import type { ObjectType } from '../core/kinds.js';
 import { ObjectNode } from '../three/ObjectNode.js';
@@ -14,10 +14,11 @@ export class ObjectView extends ObjectNode {
 
   constructor(id: number, type: ObjectType) {
     super(id, type);
-    // A light is picked by its helper (bulb, cone, arrow), as a camera by its body and a locator by its cross.
+    // A light is picked by its helper (bulb, cone, arrow), as a camera by its body, a locator by its cross and a
+    // path by its curve and points.
     this.body.traverse((o) => {
       o.userData.objectId = id;
-      if ((o as Mesh).isMesh || (o as LineSegments).isLineSegments) this.pickables.push(o);
+      if ((o as Mesh).isMesh || (o as Line).isLine || (o as Points).isPoints) this.pickables.push(o);
     });
     this.outline = selectionOutline(this.body);
     this.outline.visible = false;
@@ -27,7 +28,8 @@ export class ObjectView extends ObjectNode {
   updateProperties(object: SceneObject, selected: boolean): void {
     this.setProperties(object);
     this.parts.surface?.emissive.copy(selected ? SELECTED : BLACK).multiplyScalar(0.25);
-    this.outline.visible = selected;
+    if (this.parts.showSelected) this.parts.showSelected(selected);
+    else this.outline.visible = selected;
   }
 }
 

@@ -4,6 +4,7 @@ import type { EditorSession } from '../editor/EditorSession.js';
 import type { ViewControls, ViewName } from '../editor/actions.js';
 import type { TransformKind } from '../editor/TransformInput.js';
 import { CameraNavigator, VIEW_LABELS } from './CameraNavigator.js';
+import { PathEditView } from './PathEditView.js';
 import { Manipulator } from './Manipulator.js';
 import { ObjectTransform } from './ObjectTransform.js';
 import { canTransform } from './poseEdits.js';
@@ -30,6 +31,8 @@ export class Viewport extends SessionScene implements ViewControls {
   readonly renderer: WebGLRenderer;
   readonly navigator: CameraNavigator;
   readonly manipulator: Manipulator;
+  /** A path's points and handles while it is edited (Tab). */
+  readonly pathEdit: PathEditView;
   readonly timing: FrameTiming = { update: 0, render: 0 };
   /** A scene camera to look through, or null for the viewport's own camera. */
   lookThrough: number | null = null;
@@ -62,6 +65,7 @@ export class Viewport extends SessionScene implements ViewControls {
       this.viewChanged();
     });
     this.manipulator = new Manipulator(this.navigator.camera, this.renderer.domElement, this.scene3d, session, this.nodes, () => this.requestRender());
+    this.pathEdit = new PathEditView(session, this.nodes, this.renderer.domElement, () => this.activeCamera, () => this.requestRender());
     this.listenForPicks();
     this.listenForFrameSteps();
     this.unsubscribe.push(
@@ -77,6 +81,7 @@ export class Viewport extends SessionScene implements ViewControls {
   override dispose(): void {
     this.unsubscribe.forEach((u) => u());
     this.resizeObserver.disconnect();
+    this.pathEdit.dispose();
     super.dispose();
     this.renderer.dispose();
     this.renderer.domElement.remove();
@@ -127,7 +132,7 @@ export class Viewport extends SessionScene implements ViewControls {
    * aimed at a target does not turn) or another drag is in progress (of a manipulator, of keys).
    */
   beginTransform(how: TransformKind, clientX: number, clientY: number): ObjectTransform | null {
-    if (this.session.history.dragging) return null;
+    if (this.session.history.dragging || this.session.pathEditing.path !== null) return null;
     // Objects made in this very task (a duplicate-move's copies) have no views until the session's change reaches
     // the views at its end: made now.
     this.sync();
@@ -199,6 +204,7 @@ export class Viewport extends SessionScene implements ViewControls {
     this.showShadows(this.scene.render.shadows);
     // At once, not at the next frame: a click right after a selection change must meet the right handles.
     this.manipulator.sync();
+    this.pathEdit.sync();
     this.requestRender();
     // The camera looked through may have been renamed or deleted.
     this.viewChanged();

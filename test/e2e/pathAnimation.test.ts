@@ -39,6 +39,43 @@ async function goTo(page: Page, frame: number): Promise<void> {
   await setField(page, 'Current frame', frame);
 }
 
+/** The distance curve's colour in the graph editor (drawGraph's colour of a property of one component). */
+const DISTANCE_COLOUR = [0xc6, 0x90, 0x26];
+/**
+ * Distances in RGB from that colour: of a pixel the curve's hairline crosses (antialiased, half covered on a slant),
+ * and above which none does (the background and the grid are about 190 and 176 from it).
+ */
+const DRAWN = 100;
+const UNDRAWN = 150;
+
+/**
+ * How near the graph editor drew the distance curve's colour to a page point: the least distance in RGB among the
+ * main canvas's pixels in the point's column, within `reach` pixels above or below it.
+ */
+async function curveColourNear(page: Page, at: { x: number; y: number }, reach = 3): Promise<number> {
+  return page.evaluate(
+    ([x, y, r, colour]) => {
+      const canvas = document.querySelector('.graph-canvas') as HTMLCanvasElement;
+      const rect = canvas.getBoundingClientRect();
+      const scale = canvas.width / rect.width;
+      const column = Math.round((x - rect.left) * scale);
+      const top = Math.round((y - rect.top - r) * scale);
+      const d = canvas.getContext('2d')!.getImageData(column, top, 1, Math.round(2 * r * scale) + 1).data;
+      let best = Infinity;
+      for (let i = 0; i < d.length; i += 4) best = Math.min(best, Math.hypot(d[i]! - colour[0]!, d[i + 1]! - colour[1]!, d[i + 2]! - colour[2]!));
+      return best;
+    },
+    [at.x, at.y, reach, DISTANCE_COLOUR] as [number, number, number, number[]],
+  );
+}
+
+/** The graph editor's window: first and last frame, lowest and highest value. */
+async function graphWindow(page: Page): Promise<[number, number, number, number]> {
+  await settle(page);
+  const view = await page.getByRole('application', { name: 'Curves' }).getAttribute('data-view');
+  return view!.split(',').map(Number) as [number, number, number, number];
+}
+
 /** A new scene with a path at the origin and a cube following it, its distance keyed from 0 at frame 0 to the path's end at 48. */
 async function followingCube(): Promise<{ page: Page; path: number; cube: number }> {
   const page = await app.open();
@@ -168,4 +205,148 @@ describe('path animation', () => {
     expect((await pg(page, (p, id) => p.keyFrames(id, 'TRANSLATE_Y'), BALL)).length).toBeGreaterThan(1);
     expect(app.errors).toEqual([]);
   });
+
+  it('Speed View draws the distance curve as the speed along the path, and Constant Speed makes it flat', async () => {
+    const { page, cube } = await followingCube();
+    await page.keyboard.press('g');
+    await page.getByRole('treeitem', { name: /Distance$/ }).click();
+    await page.getByRole('menuitem', { name: 'Keys' }).click();
+    await page.getByRole('menuitemcheckbox', { name: 'Speed View' }).click();
+    expect(await page.getByRole('checkbox', { name: 'Speed view' }).isChecked()).toBe(true);
+    // The speeds the curve means, per second at 24 fps, from the values' central differences.
+    const speeds = await pg(
+      page,
+      (p, id) => Array.from({ length: 193 }, (_, i) => ((p.evaluate(id, 'PATH_DISTANCE', i / 4 + 1e-4) - p.evaluate(id, 'PATH_DISTANCE', i / 4 - 1e-4)) / 2e-4) * 24),
+      cube,
+    );
+    const peak = Math.max(...speeds);
+    // Eased in and out (auto-clamped keys): still at both ends, fastest halfway, faster than the mean.
+    expect(speeds[1]!).toBeLessThan(0.05 * peak);
+    expect(peak).toBeCloseTo(speeds[96]!, 6);
+    expect(peak).toBeGreaterThan(1.4 * (arc.length / 2));
+    // Framed on the speeds, from standing still to the peak (with the view's margins), not on the distances.
+    const [f0, f1, v0, v1] = await graphWindow(page);
+    expect(f0).toBeLessThan(0);
+    expect(f1).toBeGreaterThan(48);
+    expect(v0).toBeLessThanOrEqual(0);
+    expect(v0).toBeGreaterThan(-0.2 * peak);
+    expect(v1).toBeGreaterThan(peak);
+    expect(v1).toBeLessThan(1.2 * peak);
+    await page.screenshot({ path: 'test-results/speed-view.png' });
+    // Drawn where the speeds are: the peak at frame 24, a quarter of the way; nothing at frame 24 standing still.
+    expect(await curveColourNear(page, await graphPoint(page, 24, peak))).toBeLessThan(DRAWN);
+    expect(await curveColourNear(page, await graphPoint(page, 12, speeds[48]!))).toBeLessThan(DRAWN);
+    expect(await curveColourNear(page, await graphPoint(page, 24, 0), 6)).toBeGreaterThan(UNDRAWN);
+    // Read-only: a drag along the speed curve moves no key and makes no undo step.
+    const undoBefore = await pg(page, (p) => p.undoLabel());
+    await drag(page, await graphPoint(page, 24, peak), await graphPoint(page, 36, peak / 2));
+    expect(await pg(page, (p, id) => p.keyFrames(id, 'PATH_DISTANCE'), cube)).toEqual([0, 48]);
+    expect(await pg(page, (p) => p.undoLabel())).toBe(undoBefore);
+
+    // Constant speed: length / 2 s all along, so a level line at that speed.
+    const canvas = page.getByRole('application', { name: 'Curves' });
+    await canvas.hover();
+    await page.keyboard.press('Control+a');
+    await page.getByRole('menuitem', { name: 'Keys' }).click();
+    await page.getByRole('menuitem', { name: /^Constant Speed/ }).click();
+    expect(await pg(page, (p) => p.undoLabel())).toBe('Constant speed');
+    const steady = arc.length / 2;
+    for (const frame of [4, 16, 24, 32, 44]) expect(await curveColourNear(page, await graphPoint(page, frame, steady))).toBeLessThan(DRAWN);
+    expect(await curveColourNear(page, await graphPoint(page, 24, peak), 2)).toBeGreaterThan(UNDRAWN);
+    await page.screenshot({ path: 'test-results/speed-view-constant.png' });
+    // Home frames the level speed from standing still: 0 .. length / 2 s with the margins.
+    await canvas.hover();
+    await page.keyboard.press('Home');
+    const [, , low, high] = await graphWindow(page);
+    expect(low).toBeCloseTo(-0.15 * steady, 6);
+    expect(high).toBeCloseTo(1.15 * steady, 6);
+    // Back to the distances, framed on them again.
+    await page.getByRole('checkbox', { name: 'Speed view' }).uncheck();
+    expect((await graphWindow(page))[3]).toBeGreaterThan(arc.length);
+    expect(app.errors).toEqual([]);
+  });
+
+  it('Tab edits a path: Ctrl+click draws a point, a point and a handle are dragged, a click on the curve inserts one, Delete removes it, each one step', async () => {
+    const page = await app.open();
+    await page.getByRole('menuitem', { name: 'File' }).click();
+    page.once('dialog', (d) => void d.accept());
+    await page.getByRole('menuitem', { name: 'New' }).click();
+    await create(page, 'Path');
+    const canvas = (await page.locator('.viewport-host canvas').boundingBox())!;
+    await page.mouse.move(canvas.x + canvas.width / 2, canvas.y + canvas.height / 2);
+    await page.keyboard.press('Tab');
+    const part = (point: number, which: 'position' | 'handleIn' | 'handleOut') => pg(page, (p, [i, w]) => p.pathPartPosition(i, w), [point, which] as [number, typeof which]);
+    expect(await part(0, 'position')).not.toBeNull();
+
+    // Draw: Ctrl+click beyond the last point adds one there.
+    const last = (await part(1, 'position'))!;
+    await page.keyboard.down('Control');
+    await page.mouse.click(last.x + 120, last.y - 60);
+    await page.keyboard.up('Control');
+    expect(await points(page)).toHaveLength(3);
+    expect(await pg(page, (p) => p.undoLabel())).toBe('Add path point');
+    const drawn = (await part(2, 'position'))!;
+    expect(Math.hypot(drawn.x - (last.x + 120), drawn.y - (last.y - 60))).toBeLessThan(2);
+
+    // A point dragged moves with its handles.
+    const before = await points(page);
+    const first = (await part(0, 'position'))!;
+    await drag(page, first, { x: first.x - 40, y: first.y + 30 });
+    const moved = await points(page);
+    expect(await pg(page, (p) => p.undoLabel())).toBe('Move path points');
+    const shift = [0, 1, 2].map((k) => moved[0]!.position[k]! - before[0]!.position[k]!);
+    expect(Math.hypot(...shift)).toBeGreaterThan(0.1);
+    for (const k of [0, 1, 2]) expect(moved[0]!.handleOut[k]! - before[0]!.handleOut[k]!).toBeCloseTo(shift[k]!, 9);
+    expect(moved.slice(1)).toEqual(before.slice(1));
+
+    // A handle dragged alone turns the other in line with it, keeping its length.
+    const handle = (await part(1, 'handleOut'))!;
+    await drag(page, handle, { x: handle.x + 10, y: handle.y - 50 });
+    const turned = (await points(page))[1]!;
+    const out = [0, 1, 2].map((k) => turned.handleOut[k]! - turned.position[k]!);
+    const into = [0, 1, 2].map((k) => turned.handleIn[k]! - turned.position[k]!);
+    const cross = [out[1]! * into[2]! - out[2]! * into[1]!, out[2]! * into[0]! - out[0]! * into[2]!, out[0]! * into[1]! - out[1]! * into[0]!];
+    expect(Math.hypot(...cross)).toBeLessThan(1e-9 * Math.hypot(...out) * Math.hypot(...into) + 1e-12);
+    expect(out[0]! * into[0]! + out[1]! * into[1]! + out[2]! * into[2]!).toBeLessThan(0);
+
+    // A click on the curve inserts a point there, the curve unchanged.
+    const a = (await part(0, 'position'))!;
+    const b = (await part(1, 'position'))!;
+    const onCurve = await page.evaluate(([from, to]) => {
+      // The curve's drawn pixel nearest the middle of the chord: scanned across it.
+      return { x: (from!.x + to!.x) / 2, y: (from!.y + to!.y) / 2 };
+    }, [a, b]);
+    const count = (await points(page)).length;
+    // Found by trying along the perpendicular of the chord until a click inserts (the curve bends away from the chord).
+    const normal = { x: -(b.y - a.y), y: b.x - a.x };
+    const length = Math.hypot(normal.x, normal.y);
+    for (let offset = 0; offset < 200 && (await points(page)).length === count; offset += 6) {
+      for (const sign of [1, -1]) {
+        if ((await points(page)).length !== count) break;
+        await page.mouse.click(onCurve.x + (sign * offset * normal.x) / length, onCurve.y + (sign * offset * normal.y) / length);
+      }
+    }
+    expect(await points(page)).toHaveLength(count + 1);
+    expect(await pg(page, (p) => p.undoLabel())).toBe('Insert path point');
+
+    // Delete takes the selected (inserted) point away again; Ctrl+Z brings it back.
+    await page.keyboard.press('Delete');
+    expect(await points(page)).toHaveLength(count);
+    await page.keyboard.press('Control+z');
+    expect(await points(page)).toHaveLength(count + 1);
+
+    await page.screenshot({ path: 'test-results/path-edit.png' });
+    await page.keyboard.press('Tab');
+    expect(await part(0, 'position')).toBeNull();
+    expect(app.errors).toEqual([]);
+  });
 });
+
+/** The points of the first path in the scene file: position, in and out handles, three numbers each. */
+async function points(page: Page): Promise<{ position: number[]; handleIn: number[]; handleOut: number[] }[]> {
+  const xml = await pg(page, (p) => p.getSceneXML());
+  return [...xml.matchAll(/<Point ([^>]*)\/>/g)].map((m) => {
+    const a = (name: string) => Number(new RegExp(` ${name}="([^"]*)"`).exec(` ${m[1]!}`)![1]);
+    return { position: [a('x'), a('y'), a('z')], handleIn: [a('InX'), a('InY'), a('InZ')], handleOut: [a('OutX'), a('OutY'), a('OutZ')] };
+  });
+}

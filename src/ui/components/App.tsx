@@ -199,15 +199,20 @@ export function App({ session }: { session: EditorSession }) {
     const onKey = (e: KeyboardEvent) => {
       const target = e.target as HTMLElement;
       if (target.closest('input, select, textarea, dialog, [role="menu"]')) return;
+      // Tab moves the focus between controls, as keyboards expect; it enters a path's edit mode from the viewport.
+      if (e.key === 'Tab' && target.closest('button, a, [tabindex]') && !target.closest('.viewport-host')) return;
       // The area under the pointer owns the keys (whatever was open or closed since), or the one holding the focus.
       const under = document.elementFromPoint(pointer.current.x, pointer.current.y);
       const within = (selector: string) => under?.closest(selector) != null || target.closest(selector) !== null;
       const area: Area = app.graphEditorOpen && within('.graph-editor') ? 'graph' : app.dopeSheetOpen && within('.dope-sheet') ? 'dopesheet' : 'scene';
       const action = actionForKey(e, area, session.keymap);
       if (!action) return;
-      // A shortcut of the editor's does not fall through to the browser (Ctrl+S to saving the page) while it is disabled.
+      // A shortcut of the editor's does not fall through to the browser (Ctrl+S to saving the page) while it is
+      // disabled; but for Tab, which then moves the focus as it always does.
+      const enabled = action.enabled?.(app) !== false;
+      if (!enabled && e.key === 'Tab') return;
       e.preventDefault();
-      if (action.enabled?.(app) === false) return;
+      if (!enabled) return;
       // A drag has the keys while it lasts, as Blender's modal tools do: only undo and redo, which cancel it, act.
       if (session.history.dragging && action.id !== 'undo' && action.id !== 'redo') return;
       action.run(app);

@@ -29,6 +29,9 @@ export const GraphChannelList = memo(
           <label title="Each curve scaled to -1..1">
             <input type="checkbox" checked={graph.normalised} onChange={(e) => graph.set('normalised', e.target.checked)} aria-label="Normalised view" /> Norm
           </label>
+          <label title="Each curve drawn as its speed, value per second (read-only)">
+            <input type="checkbox" checked={graph.speed} onChange={(e) => graph.set('speed', e.target.checked)} aria-label="Speed view" /> Speed
+          </label>
         </div>
         {/* The tree holds the channels alone: a group per object, an item per channel with its two toggles. */}
         <div role="tree" aria-label="Channels" aria-multiselectable="true">

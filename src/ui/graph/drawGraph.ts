@@ -8,6 +8,7 @@ import { crispCanvas } from '../components/crispCanvas.js';
 import { type CurveRef, type GraphSession, screenValue } from '../../editor/GraphSession.js';
 import { tickStep } from '../../editor/GraphView.js';
 import { extrapolationChanges, keyMoves, segmentChanges } from '../../editor/MovingParts.js';
+import { speedPieces } from '../../editor/speedCurves.js';
 
 /** Curve colours by component, as Blender's: X and R red, Y and G green, Z and B blue. */
 const COMPONENT_COLOURS: Readonly<Record<string, string>> = { X: '#e5534b', R: '#e5534b', Y: '#57ab5a', G: '#57ab5a', Z: '#539bf5', B: '#539bf5' };
@@ -28,6 +29,13 @@ const LEFT_MARGIN = 44;
 const BAND_STEP = 2;
 /** Pixels between samples of a cyclic curve's repetitions, drawn point by point from the Evaluator. */
 const EASED_STEP = 2;
+/** Pixels between samples of a speed curve. */
+const SPEED_STEP = 2;
+/**
+ * Pixels beyond the canvas at which speeds are cut: a speed without bound (CIRC's vertical ends) would otherwise
+ * give coordinates the rasteriser handles badly.
+ */
+const SPEED_OVERSHOOT = 10_000;
 
 
 /**
@@ -38,7 +46,8 @@ export type GraphLayer = 'all' | 'still' | 'moving';
 
 /**
  * Draws the graph editor's curves: the scene's frame range, grid and labels, each curve exactly from its Bezier
- * segments (the control points evaluation uses) with its extrapolation, keys and the handles of selected keys.
+ * segments (the control points evaluation uses) with its extrapolation, keys and the handles of selected keys; in the
+ * speed view each curve's speed instead, without keys or handles.
  */
 export function drawGraph(canvas: HTMLCanvasElement, graph: GraphSession, curves: readonly CurveRef[], layer: GraphLayer = 'all'): void {
   const { g, width, height } = crispCanvas(canvas);
@@ -81,6 +90,11 @@ export function drawGraph(canvas: HTMLCanvasElement, graph: GraphSession, curves
     if (locked) g.globalAlpha = 0.45;
     // One CSS pixel: software rasterisers draw such hairlines many times faster than wider lines.
     g.lineWidth = 1;
+    if (graph.speed) {
+      drawSpeed(g, graph, curve, width, height);
+      g.globalAlpha = 1;
+      continue;
+    }
     g.beginPath();
     const data = channel.data;
     const n = channel.keyCount;
@@ -288,10 +302,38 @@ function drawGrid(g: CanvasRenderingContext2D, graph: GraphSession, width: numbe
   for (const f of frames) g.fillText(String(Math.round(f * 1000) / 1000), Math.round(v.x(f)) + 0.5, height - 4);
   g.textAlign = 'left';
   for (const value of values) g.fillText(String(Math.round(value * 1e4) / 1e4), 4, Math.round(v.y(value)) + 4.5);
-  if (graph.normalised) {
+  if (graph.normalised || graph.speed) {
     g.textAlign = 'right';
-    g.fillText('normalised', width - 6, 14);
+    g.fillText(graph.speed ? 'speed (per second)' : 'normalised', width - 6, 14);
   }
+}
+
+/**
+ * A curve's speed across the canvas, value per second, from the Evaluator's slopes (speedCurves), each unbroken
+ * piece a line of its own. As with the values, a cyclic curve's repetitions beyond its keys are drawn lighter.
+ */
+function drawSpeed(g: CanvasRenderingContext2D, graph: GraphSession, curve: CurveRef, width: number, height: number): void {
+  const v = graph.view;
+  const channel = curve.object.channels[curve.channel]!;
+  const fps = graph.session.scene.time.framesPerSecond;
+  const columns = Math.ceil(width / SPEED_STEP);
+  const pieces = speedPieces(graph.session.evaluator, curve, fps, v.frameAt(0), v.frameAt(width), v.scale.frames * SPEED_STEP, columns);
+  const y = (speed: number) => Math.min(Math.max(v.y(speed), -SPEED_OVERSHOOT), height + SPEED_OVERSHOOT);
+  const [first, last] = [channel.frame(0), channel.frame(channel.keyCount - 1)];
+  const own = new Path2D();
+  const repeated = new Path2D();
+  for (const { points } of pieces) {
+    // Pieces end at the keys: a piece is the keys' own or a repetition's as a whole.
+    const middle = (points[0]! + points[points.length - 2]!) / 2;
+    const path = channel.cycles !== null && (middle < first || middle > last) ? repeated : own;
+    path.moveTo(v.x(points[0]!), y(points[1]!));
+    for (let i = 2; i < points.length; i += 2) path.lineTo(v.x(points[i]!), y(points[i + 1]!));
+  }
+  g.stroke(own);
+  const alpha = g.globalAlpha;
+  g.globalAlpha = alpha * 0.45;
+  g.stroke(repeated);
+  g.globalAlpha = alpha;
 }
 
 /** The curve beyond its keys as its cycles make it, sampled from the Evaluator, faded. */

@@ -1,0 +1,76 @@
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import { appendPoint, deletePoints, insertPoint, moveParts } from '../../src/core/path/pathEdits.js';
+import { type PathPoint, PathSpline } from '../../src/core/path/PathSpline.js';
+import { arcLengthOf } from '../../src/core/path/FollowPath.js';
+
+/** The edits of a path's points (edit mode): each gives a new spline and leaves the one it was given as it was. */
+
+const coordinate = fc.double({ min: -20, max: 20, noNaN: true });
+const vec = fc.record({ x: coordinate, y: coordinate, z: coordinate });
+const point = fc.record({ position: vec, handleIn: vec, handleOut: vec });
+const spline = fc.tuple(fc.array(point, { minLength: 2, maxLength: 8 }), fc.boolean()).map(([points, closed]) => new PathSpline(points as PathPoint[], closed));
+
+describe('path point edits', () => {
+  it('a point inserted on a segment leaves the curve as it was: same length, same places along it', () => {
+    fc.assert(
+      fc.property(spline, fc.nat(), fc.double({ min: 0.01, max: 0.99, noNaN: true }), (path, pick, t) => {
+        const segment = pick % path.segmentCount;
+        const split = insertPoint(path, segment, t);
+        expect(split.pointCount).toBe(path.pointCount + 1);
+        const before = arcLengthOf(path);
+        const after = arcLengthOf(split);
+        expect(Math.abs(after.length - before.length)).toBeLessThanOrEqual(1e-9 * Math.max(1, before.length));
+        for (const share of [0, 0.2, 0.5, 0.77, 1]) {
+          const a = before.pointAt(share * before.length);
+          const b = after.pointAt(share * before.length);
+          expect(Math.hypot(a[0]! - b[0]!, a[1]! - b[1]!, a[2]! - b[2]!)).toBeLessThanOrEqual(1e-6 * Math.max(1, before.length));
+        }
+        // The new point lies on the old curve at t.
+        const at = path.positionAt(segment, t);
+        const p = split.points()[segment + 1]!.position;
+        expect(Math.hypot(p.x - at[0]!, p.y - at[1]!, p.z - at[2]!)).toBeLessThanOrEqual(1e-9 * Math.max(1, before.length));
+      }),
+      { numRuns: 200 },
+    );
+  });
+
+  it('a handle moved alone turns its opposite in line, keeping that one’s length; a point carries its handles', () => {
+    fc.assert(
+      fc.property(spline, fc.nat(), vec, fc.constantFrom('handleIn' as const, 'handleOut' as const), (path, pick, delta, side) => {
+        const i = pick % path.pointCount;
+        const before = path.points()[i]!;
+        const after = moveParts(path, [{ point: i, part: side }], delta).points()[i]!;
+        const other = side === 'handleIn' ? 'handleOut' : 'handleIn';
+        const length = (p: PathPoint, h: 'handleIn' | 'handleOut') => Math.hypot(p[h].x - p.position.x, p[h].y - p.position.y, p[h].z - p.position.z);
+        const moved = { x: after[side].x - after.position.x, y: after[side].y - after.position.y, z: after[side].z - after.position.z };
+        const opposite = { x: after[other].x - after.position.x, y: after[other].y - after.position.y, z: after[other].z - after.position.z };
+        const m = Math.hypot(moved.x, moved.y, moved.z);
+        fc.pre(m > 1e-6);
+        expect(length(after, other)).toBeCloseTo(length(before, other), 9);
+        if (length(before, other) > 1e-9) {
+          // Opposite directions: the unit vectors add to nothing.
+          const o = length(after, other);
+          expect(Math.hypot(moved.x / m + opposite.x / o, moved.y / m + opposite.y / o, moved.z / m + opposite.z / o)).toBeLessThan(1e-9);
+        }
+        const carried = moveParts(path, [{ point: i, part: 'position' }], delta).points()[i]!;
+        for (const h of ['position', 'handleIn', 'handleOut'] as const) expect(carried[h].x - before[h].x).toBeCloseTo(delta.x, 9);
+      }),
+    );
+  });
+
+  it('a point appended leaves the path smooth at its old end, and deleting keeps two points at least', () => {
+    const path = new PathSpline([
+      { position: { x: 0, y: 0, z: 0 }, handleIn: { x: -1, y: 0, z: 0 }, handleOut: { x: 1, y: 0, z: 0 } },
+      { position: { x: 3, y: 0, z: 0 }, handleIn: { x: 2, y: 0, z: 0 }, handleOut: { x: 4, y: 0, z: 0 } },
+    ]);
+    const longer = appendPoint(path, { x: 6, y: 3, z: 0 });
+    expect(longer.pointCount).toBe(3);
+    const added = longer.points()[2]!;
+    expect(added.handleIn).toEqual({ x: 5, y: 2, z: 0 });
+    expect(path.pointCount).toBe(2);
+    expect(deletePoints(longer, new Set([1])).points().map((p) => p.position.x)).toEqual([0, 6]);
+    expect(() => deletePoints(longer, new Set([0, 2]))).toThrow('at least 2 points');
+    expect(() => deletePoints(longer, new Set([7]))).toThrow('no point 7');
+  });
+});
