@@ -32,6 +32,8 @@ export interface PlaygroundHandle {
   handlePosition(axis: string): { x: number; y: number } | null;
   /** Where a point or handle of the path in edit mode is drawn, in page pixels; null outside edit mode. */
   pathPartPosition(point: number, part: 'position' | 'handleIn' | 'handleOut'): { x: number; y: number } | null;
+  /** Where the dot of an object's key on a frame is drawn on its motion path, in page pixels; null when not shown. */
+  motionPathKeyPosition(id: number, frame: number): { x: number; y: number } | null;
   isModified(): boolean;
   isPlaying(): boolean;
   /** Milliseconds of the last viewport frame: evaluation plus update, and rendering. */
@@ -93,6 +95,7 @@ export function installAutomation(app: UiContext, autosave: Autosave, recoveryCh
     screenPosition: (id) => app.viewport?.screenPosition(id) ?? null,
     handlePosition: (axis) => app.viewport?.handleScreenPosition(axis) ?? null,
     pathPartPosition: (point, part) => app.viewport?.pathEdit.partScreenPosition({ point, part }) ?? null,
+    motionPathKeyPosition: (id, frame) => app.viewport?.motionPathKeys.keyScreenPosition(id, frame) ?? null,
     isModified: () => session.history.isModified,
     isPlaying: () => session.playing,
     frameTiming: () => ({ ...(app.viewport?.timing ?? { update: 0, render: 0 }) }),

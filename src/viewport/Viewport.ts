@@ -4,6 +4,7 @@ import type { EditorSession } from '../editor/EditorSession.js';
 import type { ViewControls, ViewName } from '../editor/actions.js';
 import type { TransformKind } from '../editor/TransformInput.js';
 import { CameraNavigator, VIEW_LABELS } from './CameraNavigator.js';
+import { MotionPathKeys } from './MotionPathKeys.js';
 import { PathEditView } from './PathEditView.js';
 import { Manipulator } from './Manipulator.js';
 import { ObjectTransform } from './ObjectTransform.js';
@@ -33,6 +34,8 @@ export class Viewport extends SessionScene implements ViewControls {
   readonly manipulator: Manipulator;
   /** A path's points and handles while it is edited (Tab). */
   readonly pathEdit: PathEditView;
+  /** Keys dragged in space on the motion paths. */
+  readonly motionPathKeys: MotionPathKeys;
   readonly timing: FrameTiming = { update: 0, render: 0 };
   /** A scene camera to look through, or null for the viewport's own camera. */
   lookThrough: number | null = null;
@@ -66,6 +69,7 @@ export class Viewport extends SessionScene implements ViewControls {
     });
     this.manipulator = new Manipulator(this.navigator.camera, this.renderer.domElement, this.scene3d, session, this.nodes, () => this.requestRender());
     this.pathEdit = new PathEditView(session, this.nodes, this.renderer.domElement, () => this.activeCamera, () => this.requestRender());
+    this.motionPathKeys = new MotionPathKeys(session, this.renderer.domElement, () => this.activeCamera, () => this.requestRender());
     this.listenForPicks();
     this.listenForFrameSteps();
     this.unsubscribe.push(
@@ -82,6 +86,7 @@ export class Viewport extends SessionScene implements ViewControls {
     this.unsubscribe.forEach((u) => u());
     this.resizeObserver.disconnect();
     this.pathEdit.dispose();
+    this.motionPathKeys.dispose();
     super.dispose();
     this.renderer.dispose();
     this.renderer.domElement.remove();

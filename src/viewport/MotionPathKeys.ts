@@ -1,0 +1,102 @@
+import { type Camera, Vector3 } from 'three';
+import type { EditorSession } from '../editor/EditorSession.js';
+import { MotionPathKeyDrag } from '../editor/MotionPathKeyDrag.js';
+
+/** Pixels from a key's dot within which a press takes it. */
+const PICK_PIXELS = 7;
+/** Pixels a press travels before it is a drag (a press that does not move leaves the key, and picks nothing). */
+const DRAG_SLOP = 3;
+
+/**
+ * Keys dragged on the motion paths in the viewport, as Maya's editable motion trail: a press on a key's dot and a
+ * drag moves that key in space on the view's plane (MotionPathKeyDrag), one undo step. Such presses are the paths':
+ * objects under the dot are not picked, the manipulator does not start.
+ */
+export class MotionPathKeys {
+  private press: { x: number; y: number; objectId: number; frame: number; depth: number; drag: MotionPathKeyDrag | null } | null = null;
+
+  constructor(
+    private readonly session: EditorSession,
+    private readonly element: HTMLElement,
+    private readonly camera: () => Camera,
+    private readonly redraw: () => void,
+  ) {
+    element.addEventListener('pointerdown', this.down, { capture: true });
+    element.addEventListener('pointermove', this.moveTo, { capture: true });
+    element.addEventListener('pointerup', this.up, { capture: true });
+  }
+
+  dispose(): void {
+    this.element.removeEventListener('pointerdown', this.down, { capture: true });
+    this.element.removeEventListener('pointermove', this.moveTo, { capture: true });
+    this.element.removeEventListener('pointerup', this.up, { capture: true });
+  }
+
+  /** Where the dot of an object's key on a frame is drawn, in client pixels; null when no path shown has it. */
+  keyScreenPosition(objectId: number, frame: number): { x: number; y: number } | null {
+    const path = this.session.motionPaths.paths().find((p) => p.objectId === objectId && p.keyFrames.includes(frame));
+    if (path === undefined) return null;
+    const s = this.toScreen(this.world(path.points, frame - path.start));
+    return { x: s.x, y: s.y };
+  }
+
+  private readonly down = (e: PointerEvent) => {
+    if (e.button !== 0 || e.altKey || this.session.pathEditing.path !== null || this.session.history.dragging) return;
+    const hit = this.keyAt(e.clientX, e.clientY);
+    if (hit === null) return;
+    e.stopImmediatePropagation();
+    this.press = { x: e.clientX, y: e.clientY, ...hit, drag: null };
+  };
+
+  private readonly moveTo = (e: PointerEvent) => {
+    const press = this.press;
+    if (press === null) return;
+    e.stopImmediatePropagation();
+    if (press.drag === null) {
+      if (Math.hypot(e.clientX - press.x, e.clientY - press.y) <= DRAG_SLOP) return;
+      press.drag = new MotionPathKeyDrag(this.session, press.objectId, press.frame);
+    }
+    const delta = this.onPlane(e.clientX, e.clientY, press.depth).sub(this.onPlane(press.x, press.y, press.depth));
+    press.drag.update({ x: delta.x, y: delta.y, z: delta.z });
+    this.redraw();
+  };
+
+  private readonly up = (e: PointerEvent) => {
+    const press = this.press;
+    if (press === null || e.button !== 0) return;
+    e.stopImmediatePropagation();
+    this.press = null;
+    press.drag?.commit();
+  };
+
+  /** The key dot nearest a client position within PICK_PIXELS, with its depth in the view; or null. */
+  private keyAt(x: number, y: number): { objectId: number; frame: number; depth: number } | null {
+    let best: { objectId: number; frame: number; depth: number; distance: number } | null = null;
+    for (const path of this.session.motionPaths.paths()) {
+      for (const frame of path.keyFrames) {
+        const world = this.world(path.points, frame - path.start);
+        const s = this.toScreen(world);
+        const distance = Math.hypot(s.x - x, s.y - y);
+        if (distance <= PICK_PIXELS && (best === null || distance < best.distance)) {
+          best = { objectId: path.objectId, frame, depth: world.clone().project(this.camera()).z, distance };
+        }
+      }
+    }
+    return best;
+  }
+
+  private world(points: Float64Array, i: number): Vector3 {
+    return new Vector3(points[i * 3]!, points[i * 3 + 1]!, points[i * 3 + 2]!);
+  }
+
+  private toScreen(world: Vector3): { x: number; y: number } {
+    const p = world.clone().project(this.camera());
+    const rect = this.element.getBoundingClientRect();
+    return { x: rect.left + ((p.x + 1) / 2) * rect.width, y: rect.top + ((1 - p.y) / 2) * rect.height };
+  }
+
+  private onPlane(x: number, y: number, depth: number): Vector3 {
+    const rect = this.element.getBoundingClientRect();
+    return new Vector3(((x - rect.left) / rect.width) * 2 - 1, -((y - rect.top) / rect.height) * 2 + 1, depth).unproject(this.camera());
+  }
+}
