@@ -146,8 +146,8 @@ const ZERO: Vec3 = Object.freeze({ x: 0, y: 0, z: 0 });
  */
 const v = (x: number, y: number, z: number): Vec3 => ({ x, y, z });
 const DEFAULT_POINTS: readonly PathPoint[] = [
-  { position: v(-2, 0, 0), handleIn: v(-3, 0, 1), handleOut: v(-1, 0, -1) },
-  { position: v(2, 0, 0), handleIn: v(0, 0, 0), handleOut: v(4, 0, 0) },
+  { position: v(-2, 0, 0), handleIn: v(-3, 0, 1), handleOut: v(-1, 0, -1), handle: 'ALIGNED' },
+  { position: v(2, 0, 0), handleIn: v(0, 0, 0), handleOut: v(4, 0, 0), handle: 'ALIGNED' },
 ];
 export const DEFAULT_SPLINE = new PathSpline(DEFAULT_POINTS);
 

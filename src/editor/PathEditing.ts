@@ -1,8 +1,8 @@
 import type { Drag } from '../core/History.js';
 import { SetObjectPropertiesCommand } from '../core/commands/ObjectCommands.js';
 import { kind } from '../core/kinds.js';
-import { type PathPart, appendPoint, deletePoints, insertPoint, moveParts } from '../core/path/pathEdits.js';
-import { PathError, type PathSpline } from '../core/path/PathSpline.js';
+import { type PathPart, appendPoint, deletePoints, insertPoint, moveParts, setHandleTypes, transformParts } from '../core/path/pathEdits.js';
+import { PathError, type PathHandleType, type PathSpline } from '../core/path/PathSpline.js';
 import { SceneError } from '../core/Scene.js';
 import type { SceneObject } from '../core/SceneObject.js';
 import type { Vec3 } from '../core/types.js';
@@ -73,8 +73,8 @@ export class PathEditing {
   }
 
   /**
-   * Starts moving the selected parts: `update` with an offset in the path's own frame from where they were at the
-   * start; `commit` makes it one undo step. Null outside edit mode or with nothing selected.
+   * Starts moving, turning or scaling the selected parts: `update` with a map of the path's own frame applied to
+   * where they were at the start; `commit` makes it one undo step. Null outside edit mode or with nothing selected.
    */
   beginMove(): PathMove | null {
     const path = this.path;
@@ -87,6 +87,12 @@ export class PathEditing {
     const indices = new Set(this.selected.map((p) => p.point));
     if (indices.size === 0) return;
     if (this.edit('Delete path points', (spline) => deletePoints(spline, indices))) this.select([], 'replace');
+  }
+
+  /** V: the handle type of the selected points (a handle selected stands for its point). */
+  setHandleType(handle: PathHandleType): void {
+    const indices = new Set(this.selected.map((p) => p.point));
+    if (indices.size > 0) this.edit('Set path handle type', (spline) => setHandleTypes(spline, indices, handle));
   }
 
   /** Ctrl+click: a new point after the last at `position` (the path's own frame), selected. */
@@ -121,13 +127,24 @@ export class PathMove {
   constructor(
     private readonly pathId: number,
     private readonly start: PathSpline,
-    private readonly parts: readonly PathPart[],
+    /** The parts moved, as they were selected at the start. */
+    readonly parts: readonly PathPart[],
     private readonly drag: Drag,
   ) {}
+
+  /** The spline as it was at the start. */
+  get startSpline(): PathSpline {
+    return this.start;
+  }
 
   /** Moves the parts by `delta` from where they were at the start, in the path's own frame. */
   update(delta: Vec3): void {
     this.drag.update(new SetObjectPropertiesCommand(this.pathId, { spline: moveParts(this.start, this.parts, delta) }, 'Move path points'));
+  }
+
+  /** Maps the parts from where they were at the start (a turn, a scale), in the path's own frame; `label` names the step. */
+  map(map: (v: Vec3) => Vec3, label: string): void {
+    this.drag.update(new SetObjectPropertiesCommand(this.pathId, { spline: transformParts(this.start, this.parts, map) }, label));
   }
 
   commit(): void {

@@ -6,6 +6,7 @@ import { type ClearParentMode, type ParentMode } from '../core/commands/ParentCo
 import { descendants } from '../core/hierarchy.js';
 import { SceneError } from '../core/Scene.js';
 import { CREATABLE_TYPES, OBJECT_TYPES, type ObjectType, kind } from '../core/kinds.js';
+import { PATH_HANDLE_TYPES } from '../core/path/PathSpline.js';
 import { PROPERTIES, type PropertyName } from '../core/properties.js';
 import { sceneCameras } from '../core/RenderSettings.js';
 import { rotationProperty } from '../core/rotationModes.js';
@@ -211,6 +212,14 @@ const HANDLE_ACTIONS = (
     ['AUTO_CLAMPED', 'Auto Clamped'],
   ] as const
 ).map(([h, label]: readonly [HandleType, string]) => keys(`handle-${h.toLowerCase().replace('_', '-')}`, `Handle: ${label}`, (g) => g.setHandleType(h)));
+/** The handle types of a path's points in its edit mode (Blender's V there), from the Edit menu or V's popup. */
+const PATH_HANDLE_ACTIONS: Action[] = PATH_HANDLE_TYPES.map((h) => ({
+  id: `path-handle-${h.toLowerCase()}`,
+  label: `Path Handle: ${h[0]}${h.slice(1).toLowerCase()}`,
+  menu: 'Edit',
+  run: ({ session }) => session.pathEditing.setHandleType(h),
+  enabled: ({ session }) => session.pathEditing.selected.length > 0,
+}));
 const EXTRAPOLATION_ACTIONS = (['CONSTANT', 'LINEAR'] as const).map((e: Extrapolation) =>
   keys(`extrapolation-${e.toLowerCase()}`, `Extrapolation: ${e[0]}${e.slice(1).toLowerCase()}`, (g) => g.setExtrapolation(e), {
     enabled: (app) => app.graphEditorOpen && app.graph.curves().length > 0,
@@ -464,6 +473,15 @@ export const ACTIONS: Action[] = [
     enabled: ({ session }) => session.pathEditing.path !== null || session.selectedObjects().at(-1)?.spline != null,
     checked: ({ session }) => session.pathEditing.path !== null,
   },
+  {
+    id: 'path-handle',
+    label: 'Path Handle Type…',
+    menu: 'Edit',
+    shortcuts: ['V'],
+    run: (app) => app.showPopup('Handle type', PATH_HANDLE_ACTIONS.map((a) => a.id)),
+    enabled: ({ session }) => session.pathEditing.selected.length > 0,
+  },
+  ...PATH_HANDLE_ACTIONS,
   {
     id: 'duplicate',
     label: 'Duplicate',

@@ -4,7 +4,7 @@ import { DEFAULT_AMPLITUDE, DEFAULT_BACK, DEFAULT_PERIOD } from '../core/easing.
 import { DEFAULT_EASING, DEFAULT_HANDLE, DEFAULT_INTERPOLATION, FLAT_TANGENT, type Keyframe } from '../core/Keyframe.js';
 import { frameProblem, nameProblem } from '../core/limits.js';
 import { DEFAULT_FOLLOW, FORWARD_AXES, type FollowPath, UP_AXES } from '../core/path/FollowPath.js';
-import { MAX_PATH_POINTS, type PathPoint, PathSpline, pathPointsProblem } from '../core/path/PathSpline.js';
+import { MAX_PATH_POINTS, PATH_HANDLE_TYPES, type PathPoint, PathSpline, pathPointsProblem } from '../core/path/PathSpline.js';
 import { DEFAULT_RENDER, type RenderSettings, renderSettingsProblem } from '../core/RenderSettings.js';
 import { DEFAULT_TIME, Scene, SceneError, type SceneTime, checkTime } from '../core/Scene.js';
 import {
@@ -134,7 +134,7 @@ const GRAMMAR: [string, string[], string[]][] = [
   ['ParentInverse', ['m'], []],
   ['FollowPath', ['Path', 'Offset', 'Orient', 'Forward', 'Up'], []],
   ['Spline', ['Closed'], ['Point*']],
-  ['Point', ['x', 'y', 'z', 'InX', 'InY', 'InZ', 'OutX', 'OutY', 'OutZ'], []],
+  ['Point', ['x', 'y', 'z', 'InX', 'InY', 'InZ', 'OutX', 'OutY', 'OutZ', 'Handle'], []],
   ['Color', ['r', 'g', 'b'], []],
   ['Value', ['Channel', 'Value'], []],
   ...VECTOR_ELEMENTS.map((name): [string, string[], string[]] => [name, [], ['Vector3D!']]),
@@ -508,12 +508,16 @@ class SceneFileReader {
     this.spline = { line: this.parser.line, closed, points: [], pointLines: [] };
   }
 
-  /** `<Point x="" y="" z="" InX="" InY="" InZ="" OutX="" OutY="" OutZ=""/>`: a point and its handles, absolute. */
+  /**
+   * `<Point x="" y="" z="" InX="" InY="" InZ="" OutX="" OutY="" OutZ="" Handle=""/>`: a point and its handles,
+   * absolute, and their type (FREE when left out; VECTOR and AUTO handles are derived again, whatever the file says).
+   */
   private readPoint(a: Record<string, string>): void {
     this.spendKey();
     const spline = this.spline!;
     const vec = (x: string, y: string, z: string): Vec3 => ({ x: this.number(a, x), y: this.number(a, y), z: this.number(a, z) });
-    spline.points.push({ position: vec('x', 'y', 'z'), handleIn: vec('InX', 'InY', 'InZ'), handleOut: vec('OutX', 'OutY', 'OutZ') });
+    const handle = a.Handle === undefined ? 'FREE' : this.choice(a, 'Handle', PATH_HANDLE_TYPES);
+    spline.points.push({ position: vec('x', 'y', 'z'), handleIn: vec('InX', 'InY', 'InZ'), handleOut: vec('OutX', 'OutY', 'OutZ'), handle });
     spline.pointLines.push(this.parser.line);
     // Refused at the first point too many, rather than once up to maxKeys of them are read.
     if (spline.points.length > MAX_PATH_POINTS) this.fail(pathPointsProblem(spline.points)!);

@@ -1,5 +1,5 @@
 import { Channel } from '../core/Channel.js';
-import { type PathPoint, PathSpline } from '../core/path/PathSpline.js';
+import { PATH_HANDLE_TYPES, type PathPoint, PathSpline } from '../core/path/PathSpline.js';
 import type { RenderSettings } from '../core/RenderSettings.js';
 import { Scene, type SceneTime } from '../core/Scene.js';
 import { type ObjectProperties, SceneObject } from '../core/SceneObject.js';
@@ -32,23 +32,27 @@ interface TransferredObject {
   }[];
 }
 
-/** A spline's points, POINT_STRIDE numbers each: position, in handle and out handle, x, y, z each. */
+/**
+ * A spline's points, POINT_STRIDE numbers each: position, in handle and out handle, x, y, z each, then the handle
+ * type as its index in PATH_HANDLE_TYPES.
+ */
 interface TransferredSpline {
   readonly points: Float64Array;
   readonly closed: boolean;
 }
 
-const POINT_STRIDE = 9;
+const POINT_STRIDE = 10;
 
 function packSpline(spline: PathSpline): TransferredSpline {
   const points = new Float64Array(spline.pointCount * POINT_STRIDE);
   let at = 0;
-  for (const { position, handleIn, handleOut } of spline.points()) {
+  for (const { position, handleIn, handleOut, handle } of spline.points()) {
     for (const v of [position, handleIn, handleOut]) {
       points[at++] = v.x;
       points[at++] = v.y;
       points[at++] = v.z;
     }
+    points[at++] = PATH_HANDLE_TYPES.indexOf(handle ?? 'FREE');
   }
   return { points, closed: spline.closed };
 }
@@ -56,7 +60,9 @@ function packSpline(spline: PathSpline): TransferredSpline {
 function unpackSpline({ points, closed }: TransferredSpline): PathSpline {
   const vec = (at: number): Vec3 => ({ x: points[at]!, y: points[at + 1]!, z: points[at + 2]! });
   const list: PathPoint[] = [];
-  for (let at = 0; at < points.length; at += POINT_STRIDE) list.push({ position: vec(at), handleIn: vec(at + 3), handleOut: vec(at + 6) });
+  for (let at = 0; at < points.length; at += POINT_STRIDE) {
+    list.push({ position: vec(at), handleIn: vec(at + 3), handleOut: vec(at + 6), handle: PATH_HANDLE_TYPES[points[at + 9]!]! });
+  }
   return new PathSpline(list, closed);
 }
 

@@ -114,10 +114,10 @@ function followElement(f: FollowPath): string {
 function* splineChunks(head: string, spline: PathSpline): Generator<string, string, undefined> {
   let s = `${head}        <Spline Closed="${spline.closed ? 1 : 0}">\n`;
   // points() makes a copy: a few objects a point, fewer than the numbers' strings take.
-  for (const { position: p, handleIn: hIn, handleOut: hOut } of spline.points()) {
+  for (const { position: p, handleIn: hIn, handleOut: hOut, handle } of spline.points()) {
     s +=
       `          <Point x="${n(p.x)}" y="${n(p.y)}" z="${n(p.z)}" InX="${n(hIn.x)}" InY="${n(hIn.y)}" InZ="${n(hIn.z)}" ` +
-      `OutX="${n(hOut.x)}" OutY="${n(hOut.y)}" OutZ="${n(hOut.z)}"/>\n`;
+      `OutX="${n(hOut.x)}" OutY="${n(hOut.y)}" OutZ="${n(hOut.z)}" Handle="${handle ?? 'FREE'}"/>\n`;
     if (s.length >= KEY_RUN) {
       yield s;
       s = '';

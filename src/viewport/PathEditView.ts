@@ -1,6 +1,6 @@
 import { BufferGeometry, type Camera, Float32BufferAttribute, Group, LineBasicMaterial, LineSegments, Matrix3, Points, PointsMaterial, Vector2, Vector3 } from 'three';
 import type { PathPart } from '../core/path/pathEdits.js';
-import type { PathSpline } from '../core/path/PathSpline.js';
+import type { PathHandleType, PathSpline } from '../core/path/PathSpline.js';
 import type { Vec3 } from '../core/types.js';
 import type { EditorSession } from '../editor/EditorSession.js';
 import type { PathMove } from '../editor/PathEditing.js';
@@ -13,7 +13,8 @@ const CLICK_SLOP = 4;
 /** Samples per segment when finding the point of the curve nearest a click. */
 const CURVE_SAMPLES = 64;
 const POINT_COLOUR = 0xffffff;
-const HANDLE_COLOUR = 0xd0a0ff;
+/** Handles in Blender's colours by type: aligned pink, vector green, auto yellow; free grey (Blender's black, unseen on our background). */
+const HANDLE_COLOURS: Readonly<Record<PathHandleType, number>> = { FREE: 0xa0a0a0, ALIGNED: 0xd0a0ff, VECTOR: 0x70d070, AUTO: 0xe8e050 };
 const SELECTED_COLOUR = 0xff8c1a;
 
 /**
@@ -25,7 +26,7 @@ const SELECTED_COLOUR = 0xff8c1a;
  */
 export class PathEditView {
   private readonly group = new Group();
-  private readonly lines = new LineSegments(new BufferGeometry(), new LineBasicMaterial({ color: HANDLE_COLOUR }));
+  private readonly lines = new LineSegments(new BufferGeometry(), new LineBasicMaterial({ vertexColors: true }));
   private readonly marks = new Points(new BufferGeometry(), new PointsMaterial({ size: 7, sizeAttenuation: false, vertexColors: true }));
   private shown: { spline: PathSpline; selection: readonly PathPart[] } | null = null;
   /** The press under way: where, on what (and how deep in the view it lies), with which keys, and its drag once it moves. */
@@ -67,20 +68,26 @@ export class PathEditView {
     if (this.shown?.spline === path.spline && this.shown.selection === selection) return;
     this.shown = { spline: path.spline!, selection };
     const segments: number[] = [];
+    const segmentColours: number[] = [];
     const positions: number[] = [];
     const colours: number[] = [];
     const colour = (hex: number) => [((hex >> 16) & 255) / 255, ((hex >> 8) & 255) / 255, (hex & 255) / 255];
     path.spline!.points().forEach((p, point) => {
+      const handle = colour(HANDLE_COLOURS[p.handle ?? 'FREE']);
       for (const part of PARTS) {
         const at = p[part];
         positions.push(at.x, at.y, at.z);
         const selected = this.session.pathEditing.isSelected({ point, part });
-        colours.push(...colour(selected ? SELECTED_COLOUR : part === 'position' ? POINT_COLOUR : HANDLE_COLOUR));
-        if (part !== 'position') segments.push(p.position.x, p.position.y, p.position.z, at.x, at.y, at.z);
+        colours.push(...(selected ? colour(SELECTED_COLOUR) : part === 'position' ? colour(POINT_COLOUR) : handle));
+        if (part === 'position') continue;
+        segments.push(p.position.x, p.position.y, p.position.z, at.x, at.y, at.z);
+        segmentColours.push(...handle, ...handle);
       }
     });
     this.lines.geometry.dispose();
-    this.lines.geometry = new BufferGeometry().setAttribute('position', new Float32BufferAttribute(segments, 3));
+    this.lines.geometry = new BufferGeometry()
+      .setAttribute('position', new Float32BufferAttribute(segments, 3))
+      .setAttribute('color', new Float32BufferAttribute(segmentColours, 3));
     this.marks.geometry.dispose();
     this.marks.geometry = new BufferGeometry()
       .setAttribute('position', new Float32BufferAttribute(positions, 3))

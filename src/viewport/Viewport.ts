@@ -1,11 +1,12 @@
 import { type Camera, Mesh, Raycaster, Box3, Vector2, Vector3, WebGLRenderer } from 'three';
 import type { Vec3 } from '../core/types.js';
 import type { EditorSession } from '../editor/EditorSession.js';
-import type { ViewControls, ViewName } from '../editor/actions.js';
+import type { KeyStroke, ViewControls, ViewName } from '../editor/actions.js';
 import type { TransformKind } from '../editor/TransformInput.js';
 import { CameraNavigator, VIEW_LABELS } from './CameraNavigator.js';
 import { MotionPathKeys } from './MotionPathKeys.js';
 import { PathEditView } from './PathEditView.js';
+import { PathPointsTransform } from './PathPointsTransform.js';
 import { Manipulator } from './Manipulator.js';
 import { ObjectTransform } from './ObjectTransform.js';
 import { canTransform } from './poseEdits.js';
@@ -17,6 +18,16 @@ import { BACKGROUND, enableShadows } from '../three/stage.js';
 const CLICK_SLOP = 4;
 
 /** Milliseconds of the last frame's work, for the benchmark and the curious. */
+/** A transform that follows the pointer until confirmed (Blender's G, R, S): of objects, or of a path's points. */
+export interface ModalTransform {
+  move(clientX: number, clientY: number): void;
+  /** Reads a key typed meanwhile (an axis, a number); true when it meant something. */
+  key(stroke: KeyStroke): boolean;
+  describe(): string;
+  commit(): void;
+  cancel(): void;
+}
+
 export interface FrameTiming {
   /** Evaluator plus writing the values into the three.js objects. */
   update: number;
@@ -133,11 +144,21 @@ export class Viewport extends SessionScene implements ViewControls {
 
   /**
    * Starts a move, rotation or scale of the selected visible objects that follows the pointer from a client
-   * position (Blender's G, R, S); null when none can be transformed so (a locator neither turns nor scales, a camera
-   * aimed at a target does not turn) or another drag is in progress (of a manipulator, of keys).
+   * position (Blender's G, R, S), or in a path's edit mode of its selected points and handles; null when none can be
+   * transformed so (a locator neither turns nor scales, a camera aimed at a target does not turn, no point is
+   * selected) or another drag is in progress (of a manipulator, of keys).
    */
-  beginTransform(how: TransformKind, clientX: number, clientY: number): ObjectTransform | null {
-    if (this.session.history.dragging || this.session.pathEditing.path !== null) return null;
+  beginTransform(how: TransformKind, clientX: number, clientY: number): ModalTransform | null {
+    if (this.session.history.dragging) return null;
+    const path = this.session.pathEditing.path;
+    if (path !== null) {
+      // In a path's edit mode its selected points and handles, never the objects.
+      const move = this.session.pathEditing.beginMove();
+      const view = this.nodes.get(path.id);
+      if (move === null || view === undefined) return null;
+      const points = new PathPointsTransform(how, move, view.root.matrixWorld.clone(), this.activeCamera, this.renderer.domElement, clientX, clientY);
+      return { move: (x, y) => points.follow(x, y), key: (k) => points.key(k), describe: () => points.describe(), commit: () => points.commit(), cancel: () => points.cancel() };
+    }
     // Objects made in this very task (a duplicate-move's copies) have no views until the session's change reaches
     // the views at its end: made now.
     this.sync();

@@ -8,6 +8,12 @@ import { kindChannels } from '../../src/core/kinds.js';
 import { worldMatrices } from '../../src/core/worldPose.js';
 import { FILE_VERSION } from '../../src/io/fileFormat.js';
 import { readScene } from '../../src/io/readScene.js';
+import { writeScene } from '../../src/io/writeScene.js';
+import { createChannel } from '../../src/core/Channel.js';
+import { createKeyframe } from '../../src/core/Keyframe.js';
+import { DEFAULT_FOLLOW, arcLengthOf } from '../../src/core/path/FollowPath.js';
+import { Scene } from '../../src/core/Scene.js';
+import { SceneObject } from '../../src/core/SceneObject.js';
 
 /** Runs the built command, as `npx animation-playground` does (`npm test` builds it first). */
 const BIN = 'dist/cli/main.js';
@@ -89,6 +95,32 @@ describe('animation-playground command', () => {
     json.frames.forEach((f: number, i: number) =>
       expect(json.objects['2'].TRANSLATE_Y[i]).toBe(evaluator.evaluateChannel(2, 'TRANSLATE_Y', f)),
     );
+  });
+
+  it('eval --world and info: an object on a path is where the path puts it at its keyed distance', () => {
+    const scene = new Scene();
+    scene.insertObject(new SceneObject(1, 'Path', { name: 'Rail', translation: { x: 0, y: 2, z: 0 }, rotation: { x: 0, y: 90, z: 0 } }));
+    const cart = new SceneObject(2, 'Cube', { name: 'Cart', follow: { ...DEFAULT_FOLLOW, path: 1 } });
+    scene.insertObject(cart);
+    const length = arcLengthOf(scene.requireObject(1).spline!).length;
+    scene.setChannel(2, createChannel('PATH_DISTANCE', [createKeyframe(10, 0, 0), createKeyframe(11, 48, length)], 'CONSTANT'));
+    const file = join(dir, 'rail.apg.xml');
+    writeFileSync(file, writeScene(scene));
+    expect(run('info', file).stdout).toMatch(/2 Cube "Cart", follows 1\n/);
+    const r = run('eval', file, '--frames=0-48x12', '--world', '--object', '2');
+    expect(r.code).toBe(0);
+    const json = JSON.parse(r.stdout);
+    const arc = arcLengthOf(scene.requireObject(1).spline!);
+    json.frames.forEach((f: number, i: number) => {
+      const d = json.objects['2'].PATH_DISTANCE[i];
+      const [x, , z] = arc.pointAt(d);
+      // The rail turned a quarter about Y and lifted by 2: (x, y, z) of the spline goes to (z, y + 2, −x).
+      const at = json.objects['2'].WORLD[i].slice(12, 15);
+      expect(at[0]).toBeCloseTo(z!, 12);
+      expect(at[1]).toBeCloseTo(2, 12);
+      expect(at[2]).toBeCloseTo(-x!, 12);
+      expect(f).toBe(i * 12);
+    });
   });
 
   it("eval --world: each object's world matrix per frame, from the one world pose", () => {

@@ -633,7 +633,7 @@ describe('PathSpline', () => {
   it('runs from point to point through their handles, and gives its points back', () => {
     for (const closed of [false, true]) {
       const spline = new PathSpline(points, closed);
-      expect(spline.points()).toEqual(points);
+      expect(spline.points()).toEqual(points.map((p) => ({ ...p, handle: 'FREE' })));
       for (let i = 0; i < spline.segmentCount; i++) {
         const a = points[i]!;
         const b = points[(i + 1) % points.length]!;

@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { appendPoint, deletePoints, insertPoint, moveParts } from '../../src/core/path/pathEdits.js';
+import { appendPoint, deletePoints, insertPoint, moveParts, setHandleTypes } from '../../src/core/path/pathEdits.js';
 import { type PathPoint, PathSpline } from '../../src/core/path/PathSpline.js';
 import { arcLengthOf } from '../../src/core/path/FollowPath.js';
 
@@ -35,9 +35,10 @@ describe('path point edits', () => {
     );
   });
 
-  it('a handle moved alone turns its opposite in line, keeping that one’s length; a point carries its handles', () => {
+  it('an aligned point’s handle moved alone turns its opposite in line, keeping that one’s length; a point carries its handles', () => {
     fc.assert(
-      fc.property(spline, fc.nat(), vec, fc.constantFrom('handleIn' as const, 'handleOut' as const), (path, pick, delta, side) => {
+      fc.property(spline, fc.nat(), vec, fc.constantFrom('handleIn' as const, 'handleOut' as const), (free, pick, delta, side) => {
+        const path = new PathSpline(free.points().map((p) => ({ ...p, handle: 'ALIGNED' as const })), free.closed);
         const i = pick % path.pointCount;
         const before = path.points()[i]!;
         const after = moveParts(path, [{ point: i, part: side }], delta).points()[i]!;
@@ -72,5 +73,47 @@ describe('path point edits', () => {
     expect(deletePoints(longer, new Set([1])).points().map((p) => p.position.x)).toEqual([0, 6]);
     expect(() => deletePoints(longer, new Set([0, 2]))).toThrow('at least 2 points');
     expect(() => deletePoints(longer, new Set([7]))).toThrow('no point 7');
+  });
+
+  it('handle types: VECTOR handles a third of the way to the neighbours, AUTO ones along the neighbours’ line as Blender makes them, and a moved derived handle becomes the animator’s', () => {
+    const at = (x: number, y: number, z: number) => ({ x, y, z });
+    const points: PathPoint[] = [
+      { position: at(0, 0, 0), handleIn: at(0, 0, 0), handleOut: at(1, 0, 0), handle: 'FREE' },
+      { position: at(3, 0, 0), handleIn: at(9, 9, 9), handleOut: at(9, 9, 9), handle: 'AUTO' },
+      { position: at(6, 0, 0), handleIn: at(9, 9, 9), handleOut: at(9, 9, 9), handle: 'VECTOR' },
+      { position: at(6, 3, 0), handleIn: at(6, 2, 0), handleOut: at(6, 4, 0), handle: 'ALIGNED' },
+    ];
+    const path = new PathSpline(points);
+    const [, auto, vector] = path.points();
+    // Evenly spaced and straight: 2·3 / (2 · 2.5614) of the spacing on each side, Blender's auto length.
+    expect(auto!.handleIn.x).toBeCloseTo(3 - 3 / 2.5614, 12);
+    expect(auto!.handleOut.x).toBeCloseTo(3 + 3 / 2.5614, 12);
+    expect(auto!.handleIn.y).toBe(0);
+    expect(vector!.handleIn).toEqual({ x: 5, y: 0, z: 0 });
+    expect(vector!.handleOut).toEqual({ x: 6, y: 1, z: 0 });
+    // Moved: an auto handle becomes aligned (the other follows), a vector one free (the other stays), a free one moves alone.
+    const movedAuto = moveParts(path, [{ point: 1, part: 'handleOut' }], at(0, 1, 0)).points()[1]!;
+    expect(movedAuto.handle).toBe('ALIGNED');
+    expect(movedAuto.handleIn.y).toBeLessThan(0);
+    const movedVector = moveParts(path, [{ point: 2, part: 'handleIn' }], at(0, 1, 0)).points()[2]!;
+    expect(movedVector.handle).toBe('FREE');
+    expect(movedVector.handleOut).toEqual(vector!.handleOut);
+    const movedFree = moveParts(path, [{ point: 0, part: 'handleOut' }], at(0, 1, 0)).points()[0]!;
+    expect(movedFree.handleIn).toEqual(points[0]!.handleIn);
+    // A point of an auto neighbour moved: the auto handles are derived again from where it went.
+    const shifted = moveParts(path, [{ point: 2, part: 'position' }], at(0, 3, 0)).points()[1]!;
+    expect(shifted.handleOut.y).toBeGreaterThan(0);
+    // V → Aligned puts the in handle in line with the out one, keeping its length.
+    const aligned = setHandleTypes(path, new Set([0]), 'ALIGNED').points()[0]!;
+    expect(aligned.handle).toBe('ALIGNED');
+    expect(aligned.handleIn).toEqual(points[0]!.handleIn);
+    const freeToAuto = setHandleTypes(path, new Set([3]), 'AUTO').points()[3]!;
+    expect(freeToAuto.handle).toBe('AUTO');
+    // An inserted point keeps the curve though its neighbours were derived: they become the animator's.
+    const split = insertPoint(path, 1, 0.5);
+    expect(split.points().map((p) => p.handle)).toEqual(['FREE', 'ALIGNED', 'ALIGNED', 'FREE', 'ALIGNED']);
+    const a = path.positionAt(1, 0.25);
+    const b = split.positionAt(1, 0.5);
+    expect(Math.hypot(a[0]! - b[0]!, a[1]! - b[1]!, a[2]! - b[2]!)).toBeLessThan(1e-12);
   });
 });

@@ -292,7 +292,7 @@ describe('Blender habits, with real input', () => {
     const menu = page.getByRole('menu', { name: 'Add' });
     const box = (await menu.boundingBox())!;
     expect([Math.round(box.x), Math.round(box.y)]).toEqual([at.x, at.y]);
-    expect(await labels(menu)).toEqual(['Cube', 'Sphere', 'Teapot', 'Plane', 'Camera (with locator)', 'Locator', 'Point Light', 'Spot Light', 'Sun Light']);
+    expect(await labels(menu)).toEqual(['Cube', 'Sphere', 'Teapot', 'Plane', 'Camera (with locator)', 'Locator', 'Point Light', 'Spot Light', 'Sun Light', 'Path']);
     await menu.getByRole('menuitem', { name: 'Sphere' }).click();
     expect(await count(page, 'Sphere')).toBe(spheres + 1);
   });

@@ -2,7 +2,7 @@ import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { arcLengthOf } from '../../src/core/path/FollowPath.js';
 import { DEFAULT_SPLINE } from '../../src/core/SceneObject.js';
-import { drag, graphPoint, pg, settle, startApp } from './app.js';
+import { chooseKeymap, drag, graphPoint, pg, settle, startApp } from './app.js';
 
 /**
  * Path animation with real input: a path created from the menu, a cube made to follow it in the object panel, its
@@ -309,6 +309,20 @@ describe('path animation', () => {
     expect(Math.hypot(...cross)).toBeLessThan(1e-9 * Math.hypot(...out) * Math.hypot(...into) + 1e-12);
     expect(out[0]! * into[0]! + out[1]! * into[1]! + out[2]! * into[2]!).toBeLessThan(0);
 
+    // V → Vector: the point's handles a third of the way to its neighbours, drawn again where they now are.
+    const second = (await part(1, 'position'))!;
+    await page.mouse.click(second.x, second.y);
+    await page.keyboard.press('v');
+    await page.getByRole('menuitem', { name: 'Path Handle: Vector' }).click();
+    expect(await pg(page, (p) => p.undoLabel())).toBe('Set path handle type');
+    const [p0, p1, p2] = await points(page);
+    for (const k of [0, 1, 2]) {
+      expect(p1!.handleIn[k]).toBeCloseTo(p1!.position[k]! + (p0!.position[k]! - p1!.position[k]!) / 3, 9);
+      expect(p1!.handleOut[k]).toBeCloseTo(p1!.position[k]! + (p2!.position[k]! - p1!.position[k]!) / 3, 9);
+    }
+    const vectorHandle = (await part(1, 'handleOut'))!;
+    expect(Math.hypot(vectorHandle.x - handle.x, vectorHandle.y - handle.y)).toBeGreaterThan(5);
+
     // A click on the curve inserts a point there, the curve unchanged.
     const a = (await part(0, 'position'))!;
     const b = (await part(1, 'position'))!;
@@ -338,6 +352,60 @@ describe('path animation', () => {
     await page.screenshot({ path: 'test-results/path-edit.png' });
     await page.keyboard.press('Tab');
     expect(await part(0, 'position')).toBeNull();
+    expect(app.errors).toEqual([]);
+  });
+  it('with Blender’s keys, G, R and S in a path’s edit mode move, turn and scale the selected points about their middle; X keeps to an axis, typed amounts are exact', async () => {
+    const page = await app.open();
+    await chooseKeymap(page, 'Blender');
+    await page.getByRole('menuitem', { name: 'File' }).click();
+    page.once('dialog', (d) => void d.accept());
+    await page.getByRole('menuitem', { name: 'New' }).click();
+    await create(page, 'Path');
+    const canvas = (await page.locator('.viewport-host canvas').boundingBox())!;
+    await page.mouse.move(canvas.x + canvas.width / 2, canvas.y + canvas.height / 2);
+    await page.keyboard.press('Tab');
+    const part = (point: number) => pg(page, (p, i) => p.pathPartPosition(i, 'position'), point);
+    const before = await points(page);
+    // Both points selected: a click, a Shift+click.
+    const [a, b] = [(await part(0))!, (await part(1))!];
+    await page.mouse.click(a.x, a.y);
+    await page.keyboard.down('Shift');
+    await page.mouse.click(b.x, b.y);
+    await page.keyboard.up('Shift');
+    // G X 2 Enter: two units along X, handles and all.
+    await page.mouse.move(canvas.x + canvas.width / 2 + 20, canvas.y + canvas.height / 2 + 20);
+    for (const key of ['g', 'x', '2', 'Enter']) await page.keyboard.press(key);
+    expect(await pg(page, (p) => p.undoLabel())).toBe('Move path points');
+    const moved = await points(page);
+    for (const [i, p] of moved.entries()) {
+      for (const field of ['position', 'handleIn', 'handleOut'] as const) {
+        expect(p[field][0]).toBeCloseTo(before[i]![field][0]! + 2, 9);
+        expect(p[field][1]).toBeCloseTo(before[i]![field][1]!, 9);
+        expect(p[field][2]).toBeCloseTo(before[i]![field][2]!, 9);
+      }
+    }
+    // S 0.5 Enter: half the size about their middle, which stays.
+    for (const key of ['s', '0', '.', '5', 'Enter']) await page.keyboard.press(key);
+    const scaled = await points(page);
+    const middle = (ps: typeof moved) => [0, 1, 2].map((k) => (ps[0]!.position[k]! + ps[1]!.position[k]!) / 2);
+    for (const k of [0, 1, 2]) expect(middle(scaled)[k]).toBeCloseTo(middle(moved)[k]!, 9);
+    const span = (ps: typeof moved) => Math.hypot(...[0, 1, 2].map((k) => ps[1]!.position[k]! - ps[0]!.position[k]!));
+    expect(span(scaled)).toBeCloseTo(span(moved) / 2, 9);
+    // R Y 90 Enter: a quarter turn about the world's Y through their middle (the path stands unturned).
+    for (const key of ['r', 'y', '9', '0', 'Enter']) await page.keyboard.press(key);
+    const turned = await points(page);
+    const along = (ps: typeof moved) => [0, 1, 2].map((k) => ps[1]!.position[k]! - ps[0]!.position[k]!);
+    const [x0, , z0] = along(scaled);
+    const [x1, , z1] = along(turned);
+    // +90° about +Y takes +X to −Z.
+    expect(x1).toBeCloseTo(z0!, 9);
+    expect(z1).toBeCloseTo(-x0!, 9);
+    expect(await pg(page, (p) => p.undoLabel())).toBe('Rotate path points');
+    // Escape during one leaves the points where they were.
+    await page.keyboard.press('g');
+    await page.mouse.move(canvas.x + 100, canvas.y + 100);
+    await page.keyboard.press('Escape');
+    expect(await points(page)).toEqual(turned);
     expect(app.errors).toEqual([]);
   });
 });

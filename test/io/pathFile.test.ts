@@ -22,13 +22,20 @@ const BALL = readFileSync('examples/bouncing-ball.apg.xml', 'utf8');
 
 const v = (x: number, y: number, z: number) => ({ x, y, z });
 const OPEN_POINTS: PathPoint[] = [
-  { position: v(0, 0, 0), handleIn: v(-1, 0, 0), handleOut: v(1, 0.5, 0) },
-  { position: v(4, 1.25, -2), handleIn: v(3, 1, -1), handleOut: v(5, 1.5, -3) },
-  { position: v(0.1, -0, 1e-7), handleIn: v(Math.PI, -1e15, 1e15), handleOut: v(1 / 3, 2 / 3, -0.000123) },
+  { position: v(0, 0, 0), handleIn: v(-1, 0, 0), handleOut: v(1, 0.5, 0), handle: 'FREE' },
+  { position: v(4, 1.25, -2), handleIn: v(3, 1, -1), handleOut: v(5, 1.5, -3), handle: 'FREE' },
+  { position: v(0.1, -0, 1e-7), handleIn: v(Math.PI, -1e15, 1e15), handleOut: v(1 / 3, 2 / 3, -0.000123), handle: 'FREE' },
 ];
 const CLOSED_POINTS: PathPoint[] = [
-  { position: v(-3, 0, 0), handleIn: v(-3, 0, 2), handleOut: v(-3, 0, -2) },
-  { position: v(3, 0, 0), handleIn: v(3, 0, -2), handleOut: v(3, 0, 2) },
+  { position: v(-3, 0, 0), handleIn: v(-3, 0, 2), handleOut: v(-3, 0, -2), handle: 'ALIGNED' },
+  { position: v(3, 0, 0), handleIn: v(3, 0, -2), handleOut: v(3, 0, 2), handle: 'ALIGNED' },
+];
+/** A path of every handle type: the derived ones (VECTOR, AUTO) read back as the writer wrote them. */
+const TYPED_POINTS: PathPoint[] = [
+  { position: v(0, 0, 0), handleIn: v(0, 0, 0), handleOut: v(0, 0, 0), handle: 'AUTO' },
+  { position: v(2, 1, 0), handleIn: v(0, 0, 0), handleOut: v(0, 0, 0), handle: 'VECTOR' },
+  { position: v(5, 0, 1), handleIn: v(4, 0, 1), handleOut: v(6, 0.5, 1), handle: 'ALIGNED' },
+  { position: v(7, -1, 3), handleIn: v(6, -1, 2), handleOut: v(9, 1, 3), handle: 'FREE' },
 ];
 
 /** A follower before its path, one after it, keys on the distance: all a file of paths holds. */
@@ -49,6 +56,7 @@ function pathsScene(): Scene {
   // First in the file, before the path it follows.
   scene.insertObject(cube, 0);
   scene.insertObject(new SceneObject(4, 'Camera', { name: 'Eye', pathDistance: 1.5, follow: { path: 2, offset: -0.5, orient: true, forward: '-Z', up: 'Y' } }));
+  scene.insertObject(new SceneObject(5, 'Path', { name: 'Typed', spline: new PathSpline(TYPED_POINTS) }));
   return scene;
 }
 
@@ -97,8 +105,8 @@ describe('paths and followers in the file', () => {
     const scene = pathsScene();
     const text = writeScene(scene);
     expect(text).toContain(`Version="${FILE_VERSION}"`);
-    expect(text).toContain('        <Spline Closed="0">\n          <Point x="0" y="0" z="0" InX="-1" InY="0" InZ="0" OutX="1" OutY="0.5" OutZ="0"/>\n');
-    expect(text).toContain('<Point x="0.1" y="-0" z="1e-7" InX="3.141592653589793" InY="-1000000000000000" InZ="1000000000000000" OutX="0.3333333333333333" OutY="0.6666666666666666" OutZ="-0.000123"/>');
+    expect(text).toContain('        <Spline Closed="0">\n          <Point x="0" y="0" z="0" InX="-1" InY="0" InZ="0" OutX="1" OutY="0.5" OutZ="0" Handle="FREE"/>\n');
+    expect(text).toContain('<Point x="0.1" y="-0" z="1e-7" InX="3.141592653589793" InY="-1000000000000000" InZ="1000000000000000" OutX="0.3333333333333333" OutY="0.6666666666666666" OutZ="-0.000123" Handle="FREE"/>');
     expect(text).toContain('        <Spline Closed="1">\n');
     expect(text).toContain('        <FollowPath Path="1" Offset="2.5" Orient="0" Forward="Y" Up="Z"/>\n');
     expect(text).toContain('        <FollowPath Path="2" Offset="-0.5" Orient="1" Forward="-Z" Up="Y"/>\n');
@@ -120,7 +128,12 @@ describe('paths and followers in the file', () => {
     expect(cube!.channels[findChannel('Cube', 'PATH_DISTANCE')!]!.keys).toEqual(scene.requireObject(3).channels[findChannel('Cube', 'PATH_DISTANCE')!]!.keys);
     expect(camera!.follow).toEqual({ path: 2, offset: -0.5, orient: true, forward: '-Z', up: 'Y' });
     expect(camera!.pathDistance).toBe(1.5);
-    expect(loaded.objects.map((o) => o.id)).toEqual([3, 1, 2, 4]);
+    expect(loaded.objects.map((o) => o.id)).toEqual([3, 1, 2, 4, 5]);
+    // Handle types kept, the derived handles as the spline derives them.
+    const typed = loaded.requireObject(5).spline!.points();
+    expect(typed.map((p) => p.handle)).toEqual(['AUTO', 'VECTOR', 'ALIGNED', 'FREE']);
+    expect(typed).toEqual(scene.requireObject(5).spline!.points());
+    expect(typed[1]!.handleOut).toEqual({ x: 2 + (5 - 2) / 3, y: 1 + (0 - 1) / 3, z: 0 + (1 - 0) / 3 });
   });
 
   it('reads what a follower leaves out as the defaults, and a spline without Closed as open', () => {
@@ -174,6 +187,8 @@ describe('a broken path or follower is refused with its line', () => {
     expect(refusal(far).element).toBe('Point');
     const text = file([object('Path', 1, 'P', '', spline([point(0), point(1, 'y="0" z="0" InX="abc" InY="0" InZ="0" OutX="0" OutY="0" OutZ="0"')]))]);
     expectRefused(text, '<Point x="1"', 'InX="abc" is not a finite number');
+    const typed = file([object('Path', 1, 'P', '', spline([point(0), point(1, 'y="0" z="0" InX="0" InY="0" InZ="0" OutX="0" OutY="0" OutZ="0" Handle="SMOOTH"')]))]);
+    expectRefused(typed, '<Point x="1"', /Handle.*SMOOTH/);
     const missing = file([object('Path', 1, 'P', '', spline([point(0), point(1, 'y="0" z="0" InX="0" InY="0" InZ="0" OutX="0" OutY="0"')]))]);
     expectRefused(missing, '<Point x="1"', 'attribute OutZ is missing');
     expectRefused(file([object('Path', 1, 'P', '', spline([point(0)]))]), '<Spline', 'a path needs at least 2 points, not 1');

@@ -43,10 +43,10 @@ function pathScene(points: PathPoint[], closed = false): Scene {
   return scene;
 }
 
-/** The worst point: every number at its longest. */
+/** The worst point: every number at its longest, and the longest handle type that keeps them. */
 const worstPoint = (): PathPoint => {
   const v = { x: LONGEST, y: LONGEST, z: LONGEST };
-  return { position: v, handleIn: v, handleOut: v };
+  return { position: v, handleIn: v, handleOut: v, handle: 'ALIGNED' };
 };
 
 describe('the writer writes what the reader reads, compactly and in small chunks (finding 4)', () => {

@@ -10,12 +10,29 @@ import type { Vec3 } from '../types.js';
  * The curve parameter t in [0, 1] of a segment is not distance along it: ArcLength measures that.
  */
 
-/** One control point of a path: where it lies, and its two handles (absolute positions). */
+/**
+ * How a point's handles are set, as Blender's curve handles (and the curves' keys here): FREE and ALIGNED as the
+ * animator puts them (an ALIGNED point keeps its handles in line when one is moved, pathEdits.ts); VECTOR handles
+ * point a third of the way to the neighbouring points, AUTO ones along the line between the neighbours, each as long
+ * as Blender makes them (a share of the distance to its neighbour), so that the path runs smoothly through the point.
+ * VECTOR and AUTO handles are derived: whatever a point gives for them is replaced.
+ */
+export const PATH_HANDLE_TYPES = ['FREE', 'ALIGNED', 'VECTOR', 'AUTO'] as const;
+export type PathHandleType = (typeof PATH_HANDLE_TYPES)[number];
+
+/** One control point of a path: where it lies, its two handles (absolute positions) and how they are set (FREE when not said). */
 export interface PathPoint {
   readonly position: Vec3;
   readonly handleIn: Vec3;
   readonly handleOut: Vec3;
+  readonly handle?: PathHandleType;
 }
+
+/**
+ * Blender's length of an auto handle: the distance to the neighbour on its side over this (BKE_nurb_handle_calc's
+ * 2.5614, with the direction's length folded in), near a third of it where the path runs straight.
+ */
+const AUTO_HANDLE_FACTOR = 2.5614;
 
 /**
  * The most points a path may have. A path is drawn, measured and followed in full whenever it changes, and a
@@ -86,11 +103,15 @@ export class PathSpline {
   // what was given.
   readonly #firstHandleIn: Vec3;
   readonly #lastHandleOut: Vec3;
+  /** Each point's handle type, as an index of PATH_HANDLE_TYPES. */
+  readonly #handles: Uint8Array;
 
   /** Throws a PathError naming the point and the coordinate when the points cannot make a path. */
-  constructor(points: readonly PathPoint[], closed = false) {
-    const problem = pathPointsProblem(points);
+  constructor(given: readonly PathPoint[], closed = false) {
+    const problem = pathPointsProblem(given);
     if (problem !== null) throw new PathError(problem);
+    const points = withDerivedHandles(given, closed);
+    this.#handles = Uint8Array.from(points, (p) => PATH_HANDLE_TYPES.indexOf(p.handle ?? 'FREE'));
     this.closed = closed;
     this.pointCount = points.length;
     this.segmentCount = closed ? points.length : points.length - 1;
@@ -118,7 +139,7 @@ export class PathSpline {
     return out;
   }
 
-  /** The points of the path, as they were given (a copy: the spline itself stays as it is). */
+  /** The points of the path, as they were given with the derived handles (VECTOR, AUTO) set (a copy: the spline itself stays as it is). */
   points(): PathPoint[] {
     const s = this.#segments;
     const vec = (o: number): Vec3 => ({ x: s[o]!, y: s[o + 1]!, z: s[o + 2]! });
@@ -134,6 +155,7 @@ export class PathSpline {
         position: vec(atEnd ? o + 9 : o),
         handleIn,
         handleOut: atEnd ? { ...this.#lastHandleOut } : vec(o + 3),
+        handle: PATH_HANDLE_TYPES[this.#handles[i]!]!,
       });
     }
     return points;
@@ -193,6 +215,43 @@ export class PathSpline {
     }
     return segment * PATH_SEGMENT_STRIDE;
   }
+}
+
+/**
+ * The points with their VECTOR and AUTO handles set from their neighbours (an open path's end mirrors its one
+ * neighbour), as Blender's BKE_nurb_handle_calc sets them; FREE and ALIGNED points as they are.
+ */
+function withDerivedHandles(points: readonly PathPoint[], closed: boolean): PathPoint[] {
+  const n = points.length;
+  return points.map((p, i) => {
+    if (p.handle !== 'VECTOR' && p.handle !== 'AUTO') return p;
+    const here = p.position;
+    const next = i + 1 < n ? points[i + 1]!.position : closed ? points[0]!.position : mirror(here, points[i - 1]!.position);
+    const prev = i > 0 ? points[i - 1]!.position : closed ? points[n - 1]!.position : mirror(here, points[1]!.position);
+    if (p.handle === 'VECTOR') return { ...p, handleIn: toward(here, prev, 1 / 3), handleOut: toward(here, next, 1 / 3) };
+    const a = { x: here.x - prev.x, y: here.y - prev.y, z: here.z - prev.z };
+    const b = { x: next.x - here.x, y: next.y - here.y, z: next.z - here.z };
+    const lengthA = Math.hypot(a.x, a.y, a.z) || 1;
+    const lengthB = Math.hypot(b.x, b.y, b.z) || 1;
+    const t = { x: a.x / lengthA + b.x / lengthB, y: a.y / lengthA + b.y / lengthB, z: a.z / lengthA + b.z / lengthB };
+    const length = Math.hypot(t.x, t.y, t.z) * AUTO_HANDLE_FACTOR;
+    if (length === 0) return { ...p, handleIn: here, handleOut: here };
+    const kIn = lengthA / length, kOut = lengthB / length;
+    return {
+      ...p,
+      handleIn: { x: here.x - t.x * kIn, y: here.y - t.y * kIn, z: here.z - t.z * kIn },
+      handleOut: { x: here.x + t.x * kOut, y: here.y + t.y * kOut, z: here.z + t.z * kOut },
+    };
+  });
+}
+
+/** The point as far beyond `at` as `from` lies before it: the neighbour an open path's end does not have. */
+function mirror(at: Vec3, from: Vec3): Vec3 {
+  return { x: 2 * at.x - from.x, y: 2 * at.y - from.y, z: 2 * at.z - from.z };
+}
+
+function toward(from: Vec3, to: Vec3, share: number): Vec3 {
+  return { x: from.x + (to.x - from.x) * share, y: from.y + (to.y - from.y) * share, z: from.z + (to.z - from.z) * share };
 }
 
 function put(out: Float64Array, o: number, v: Vec3): void {

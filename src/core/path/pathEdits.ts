@@ -1,5 +1,5 @@
 import type { Vec3 } from '../types.js';
-import { type PathPoint, PathError, PathSpline } from './PathSpline.js';
+import { type PathHandleType, type PathPoint, PathError, PathSpline } from './PathSpline.js';
 
 /**
  * The edits of a path's points, as Blender's curve edit mode makes them: each returns a new spline (splines never
@@ -13,11 +13,20 @@ export interface PathPart {
 }
 
 /**
- * Moves parts by `delta` (in the path's own frame). A point carries its handles along; a handle moved alone turns
- * its point's other handle to stay in line with it, keeping that one's length, as Blender's aligned handles do, so
- * that the path stays smooth through the point; both handles of a point moved together move as they are.
+ * Moves parts by `delta` (in the path's own frame): transformParts with a translation.
  */
 export function moveParts(spline: PathSpline, parts: readonly PathPart[], delta: Vec3): PathSpline {
+  return transformParts(spline, parts, (v) => add(v, delta));
+}
+
+/**
+ * Maps parts by `map` (in the path's own frame: a move, a turn or a scale about a centre). A point carries its
+ * handles along (derived ones are derived again where it lands). A handle mapped alone, as in Blender: of an
+ * ALIGNED point turns the other handle to stay in line with it, keeping that one's length, so that the path stays
+ * smooth through the point; of an AUTO point makes it ALIGNED so; of a VECTOR point makes it FREE; of a FREE point
+ * moves alone. Both handles of a point mapped together go as they are.
+ */
+export function transformParts(spline: PathSpline, parts: readonly PathPart[], map: (v: Vec3) => Vec3): PathSpline {
   const points = spline.points();
   const moved = new Map<number, Set<PathPart['part']>>();
   for (const { point, part } of parts) {
@@ -30,26 +39,46 @@ export function moveParts(spline: PathSpline, parts: readonly PathPart[], delta:
     const set = moved.get(i);
     if (set === undefined) return p;
     if (set.has('position') || (set.has('handleIn') && set.has('handleOut'))) {
-      return { position: add(p.position, delta), handleIn: add(p.handleIn, delta), handleOut: add(p.handleOut, delta) };
+      return { ...p, position: map(p.position), handleIn: map(p.handleIn), handleOut: map(p.handleOut) };
     }
     const side = set.has('handleIn') ? 'handleIn' : 'handleOut';
     const other = side === 'handleIn' ? 'handleOut' : 'handleIn';
-    const handle = add(p[side], delta);
-    return { ...p, [side]: handle, [other]: alignedOpposite(p.position, handle, p[other]) };
+    const handle = map(p[side]);
+    const type = USER_HANDLE[p.handle ?? 'FREE'];
+    return { ...p, handle: type, [side]: handle, [other]: type === 'ALIGNED' ? alignedOpposite(p.position, handle, p[other]) : p[other] };
   });
   return new PathSpline(next, spline.closed);
 }
 
+/** What a derived handle type becomes when the animator moves one of its handles (Blender's rule, as keys have it). */
+const USER_HANDLE: Readonly<Record<PathHandleType, PathHandleType>> = { FREE: 'FREE', ALIGNED: 'ALIGNED', AUTO: 'ALIGNED', VECTOR: 'FREE' };
+
 /**
- * Adds a point after the last (Blender's extrude of an end point): at `position`, its handles a third of the way
- * back to the last point and as far beyond, so the path leaves the last point as it did and arrives smoothly.
+ * Adds a point after the last (Blender's extrude of an end point): at `position`, with the last point's handle
+ * type, its handles a third of the way back to the last point and as far beyond, so the path arrives smoothly.
  */
 export function appendPoint(spline: PathSpline, position: Vec3): PathSpline {
   const points = spline.points();
   const last = points[points.length - 1]!;
   const back = scale(sub(last.position, position), 1 / 3);
-  const point: PathPoint = { position, handleIn: add(position, back), handleOut: sub(position, back) };
+  const point: PathPoint = { position, handleIn: add(position, back), handleOut: sub(position, back), handle: last.handle ?? 'FREE' };
   return new PathSpline([...points, point], spline.closed);
+}
+
+/**
+ * Sets the handle type of points (Blender's V): VECTOR and AUTO handles are derived from then on; ALIGNED turns the
+ * in handle in line with the out one, keeping its length; FREE keeps the handles where they are.
+ */
+export function setHandleTypes(spline: PathSpline, indices: ReadonlySet<number>, handle: PathHandleType): PathSpline {
+  const points = spline.points();
+  for (const i of indices) checkPoint(points, i);
+  return new PathSpline(
+    points.map((p, i) => {
+      if (!indices.has(i)) return p;
+      return handle === 'ALIGNED' ? { ...p, handle, handleIn: alignedOpposite(p.position, p.handleOut, p.handleIn) } : { ...p, handle };
+    }),
+    spline.closed,
+  );
 }
 
 /** Removes points; a path keeps at least two. */
@@ -76,9 +105,10 @@ export function insertPoint(spline: PathSpline, segment: number, t: number): Pat
   const points = spline.points();
   const start = segment;
   const end = (segment + 1) % points.length;
-  points[start] = { ...points[start]!, handleOut: a };
-  points[end] = { ...points[end]!, handleIn: d };
-  points.splice(segment + 1, 0, { position: middle, handleIn: e, handleOut: f });
+  // The neighbours' handles are the split's now, no longer derived.
+  points[start] = { ...points[start]!, handleOut: a, handle: USER_HANDLE[points[start]!.handle ?? 'FREE'] };
+  points[end] = { ...points[end]!, handleIn: d, handle: USER_HANDLE[points[end]!.handle ?? 'FREE'] };
+  points.splice(segment + 1, 0, { position: middle, handleIn: e, handleOut: f, handle: 'ALIGNED' });
   return new PathSpline(points, spline.closed);
 }
 

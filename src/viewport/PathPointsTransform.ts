@@ -1,0 +1,92 @@
+import { type Camera, Matrix4, Vector2, Vector3 } from 'three';
+import type { Vec3 } from '../core/types.js';
+import type { KeyStroke } from '../editor/actions.js';
+import type { PathMove } from '../editor/PathEditing.js';
+import { TransformInput, type TransformKind } from '../editor/TransformInput.js';
+import { ViewPointer } from './ViewPointer.js';
+
+const LABELS: Record<TransformKind, string> = { move: 'Move path points', rotate: 'Rotate path points', scale: 'Scale path points' };
+
+/**
+ * G, R and S in a path's edit mode: the selected points and handles moved, turned or scaled about their middle by
+ * the pointer (ViewPointer, as objects are), with an axis or a number typed; the world's transform is said in the
+ * path's own frame, so that under a turned, scaled path the points still go where the pointer says. One undo step;
+ * `cancel` leaves nothing.
+ */
+export class PathPointsTransform {
+  readonly input = new TransformInput();
+  private readonly view: ViewPointer;
+  private readonly toLocal: Matrix4;
+  private pointer: Vector2;
+
+  constructor(
+    private readonly kind: TransformKind,
+    private readonly move: PathMove,
+    /** The path's world matrix. */
+    private readonly world: Matrix4,
+    camera: Camera,
+    element: HTMLElement,
+    clientX: number,
+    clientY: number,
+  ) {
+    this.toLocal = world.clone().invert();
+    this.view = new ViewPointer(camera, element, middle(move, world), clientX, clientY);
+    this.pointer = new Vector2(clientX, clientY);
+  }
+
+  /** Follows the pointer (client pixels); a typed number still wins. */
+  follow(clientX: number, clientY: number): void {
+    this.pointer = new Vector2(clientX, clientY);
+    this.apply();
+  }
+
+  /** Reads a key typed during the transform (axis, number); true when it meant something. */
+  key(stroke: KeyStroke): boolean {
+    if (!this.input.key(stroke)) return false;
+    this.apply();
+    return true;
+  }
+
+  /** What it is doing, for the status line. */
+  describe(): string {
+    return this.input.describe(this.kind);
+  }
+
+  commit(): void {
+    this.move.commit();
+  }
+
+  cancel(): void {
+    this.move.cancel();
+  }
+
+  private apply(): void {
+    const t = this.view.transform(this.kind, this.input, this.pointer);
+    const c = this.view.centre;
+    // In the world: about the centre; said in the path's frame, L⁻¹ · M · L.
+    const inWorld =
+      t.kind === 'move'
+        ? new Matrix4().makeTranslation(t.offset.x, t.offset.y, t.offset.z)
+        : new Matrix4()
+            .makeTranslation(c.x, c.y, c.z)
+            .multiply(t.kind === 'rotate' ? new Matrix4().makeRotationFromQuaternion(t.turn) : new Matrix4().makeScale(t.factor.x, t.factor.y, t.factor.z))
+            .multiply(new Matrix4().makeTranslation(-c.x, -c.y, -c.z));
+    const local = this.toLocal.clone().multiply(inWorld).multiply(this.world);
+    const v = new Vector3();
+    this.move.map((p: Vec3) => {
+      v.set(p.x, p.y, p.z).applyMatrix4(local);
+      return { x: v.x, y: v.y, z: v.z };
+    }, LABELS[this.kind]);
+  }
+}
+
+/** The middle of the parts moved, in the world: what they turn and scale about. */
+function middle(move: PathMove, world: Matrix4): Vector3 {
+  const points = move.startSpline.points();
+  const sum = new Vector3();
+  for (const { point, part } of move.parts) {
+    const p = points[point]![part];
+    sum.add(new Vector3(p.x, p.y, p.z));
+  }
+  return sum.divideScalar(move.parts.length).applyMatrix4(world);
+}
