@@ -1,5 +1,5 @@
 import type { Keyframe } from './Keyframe.js';
-import type { Extrapolation, Tangent } from './types.js';
+import type { Extrapolation, HandleType, Tangent } from './types.js';
 
 /**
  * Blender's handle rules for an F-curve (blenkernel calchandles_fcurve with auto smoothing "None"), applied to a
@@ -12,8 +12,13 @@ import type { Extrapolation, Tangent } from './types.js';
  * sums with a large frame or value would lose digits.
  */
 
-/** Blender's auto-handle length constant: an x offset of about 0.39 of the neighbour distance. */
-const AUTO_HANDLE_FACTOR = 2.5614;
+/** Blender's auto-handle length constant: an x offset of about 0.39 of the neighbour distance (curves' and paths' alike). */
+export const AUTO_HANDLE_FACTOR = 2.5614;
+
+/** The handle type an edited handle keeps: derived handles become the animator's, as in Blender (keys and path points). */
+export function userHandle<H extends HandleType>(handle: H): H | 'ALIGNED' | 'FREE' {
+  return handle === 'AUTO' || handle === 'AUTO_CLAMPED' ? 'ALIGNED' : handle === 'VECTOR' ? 'FREE' : handle;
+}
 /** Auto handles never reach further than five times the other side's distance. */
 const AUTO_HANDLE_MAX_RATIO = 5;
 const ALIGN_EPSILON = 1e-5;

@@ -1,4 +1,5 @@
 import { type Channel, ChannelError, createChannel, keyIndexAtFrame, withKeys } from './Channel.js';
+import { userHandle } from './handles.js';
 import { type Keyframe, createKeyframe } from './Keyframe.js';
 import { bezierControlPoints, solveBezierX } from './Segment.js';
 import type { Cycles, Extrapolation, HandleType, Interpolation, Tangent } from './types.js';
@@ -225,11 +226,6 @@ export function setEasing(
 
 export function setExtrapolation(channel: Channel, extrapolation: Extrapolation): Channel {
   return createChannel(channel.type, channel.keys, extrapolation, channel.cycles);
-}
-
-/** The handle type an edited tangent keeps: derived handles become user handles, as in Blender. */
-function userHandle(handle: HandleType): HandleType {
-  return handle === 'AUTO' || handle === 'AUTO_CLAMPED' ? 'ALIGNED' : handle === 'VECTOR' ? 'FREE' : handle;
 }
 
 function editKeys(channel: Channel, ids: ReadonlySet<number>, edit: (key: Keyframe) => Keyframe): Channel {

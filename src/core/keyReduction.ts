@@ -1,3 +1,5 @@
+import { type Keyframe, createKeyframe } from './Keyframe.js';
+
 /**
  * Keys from samples: the fewest LINEAR keys, taken from the samples themselves, whose lines pass every sample
  * within its bound. What a bake (a path animation into translation and rotation keys) and Path from Motion (motion
@@ -11,11 +13,15 @@ export const BAKE_SUBSTEPS = 8;
 const EXACT = 1e-12;
 
 /**
- * The bounds of samples taken every 1/BAKE_SUBSTEPS of a frame from a whole frame on: at whole frames to rounding,
- * between them `tolerance`.
+ * The bounds of samples at `times`: at whole frames (and where `exact` says) to rounding, between them `tolerance`.
  */
-export function sampleBounds(values: Float64Array, tolerance: number): (j: number) => number {
-  return (j) => (j % BAKE_SUBSTEPS === 0 ? EXACT * Math.max(1, Math.abs(values[j]!)) : tolerance);
+export function sampleBounds(times: Float64Array, values: Float64Array, tolerance: number, exact: (time: number) => boolean = () => false): (j: number) => number {
+  return (j) => (Number.isInteger(times[j]!) || exact(times[j]!) ? EXACT * Math.max(1, Math.abs(values[j]!)) : tolerance);
+}
+
+/** The fewest LINEAR keys through the samples within their bounds (fewestLinearKeys), with ids from `allocateId`. */
+export function linearKeys(times: Float64Array, values: Float64Array, bound: (j: number) => number, allocateId: () => number): Keyframe[] {
+  return fewestLinearKeys(times, values, bound).map((j) => createKeyframe(allocateId(), times[j]!, values[j]!, { interpolation: 'LINEAR' }));
 }
 
 /**

@@ -61,8 +61,9 @@ export class EditorSession {
   scene!: Scene;
   history!: History;
   evaluator!: Evaluator;
-  /** Before the parts below: they subscribe to it as they are made. */
+  /** Before the parts below: they subscribe to these as they are made. */
   private readonly documentListeners = new Set<() => void>();
+  private readonly listeners = new Set<() => void>();
   readonly selection = new Selection();
   /** Every error and refusal the editor says, for the views to show. */
   readonly notices = new Notices();
@@ -76,7 +77,6 @@ export class EditorSession {
    * and then channel index.
    */
   private readonly overrides = new Map<number, Map<number, number>>();
-  private readonly listeners = new Set<() => void>();
   private readonly frameListeners = new Set<(frame: number) => void>();
   private unsubscribeScene: (() => void) | null = null;
   private unsubscribeHistory: (() => void) | null = null;

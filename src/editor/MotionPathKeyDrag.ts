@@ -4,6 +4,7 @@ import { keyIndexAtFrame } from '../core/Channel.js';
 import type { Drag } from '../core/History.js';
 import { insertKey, setKeyFields } from '../core/keyEdits.js';
 import { propertyIndices } from '../core/kinds.js';
+import { identityMatrix, invertAffine } from '../core/matrix.js';
 import { scenePose } from '../core/scenePose.js';
 import type { Vec3 } from '../core/types.js';
 import type { EditorSession } from './EditorSession.js';
@@ -18,8 +19,9 @@ import type { EditorSession } from './EditorSession.js';
  */
 export class MotionPathKeyDrag {
   private readonly drag: Drag;
-  /** The frame's linear part inverted: a world offset to an offset of the translation (3×3, column-major). */
+  /** The frame inverted: its linear part takes a world offset to an offset of the translation (4×4, column-major). */
   private readonly toFrame: Float64Array;
+  private cancelled = false;
   private readonly start: readonly number[];
   /** The frames of the object's translation keys just before and after the key's, where there are any. */
   private readonly neighbours: readonly number[];
@@ -31,8 +33,8 @@ export class MotionPathKeyDrag {
   ) {
     const { scene, evaluator } = session;
     const object = scene.requireObject(objectId);
-    const m = scenePose(scene, evaluator, frame).frame(object);
-    this.toFrame = invert3([m[0]!, m[1]!, m[2]!, m[4]!, m[5]!, m[6]!, m[8]!, m[9]!, m[10]!]);
+    // A frame scaled to nothing takes no offset anywhere: the key then moves by the offset as it is.
+    this.toFrame = invertAffine(scenePose(scene, evaluator, frame).frame(object), 0, new Float64Array(16)) ?? identityMatrix();
     const translation = propertyIndices(object.type, 'translation');
     this.start = translation.map((c) => evaluator.evaluateChannel(objectId, c, frame));
     const frames = translation.flatMap((c) => object.channels[c]!.keys.map((k) => k.frame));
@@ -40,14 +42,21 @@ export class MotionPathKeyDrag {
     const after = Math.min(...frames.filter((f) => f > frame));
     this.neighbours = [before, after].filter(Number.isFinite);
     this.drag = session.history.beginDrag();
+    this.drag.onCancel(() => (this.cancelled = true));
+  }
+
+  /** Whether it was cancelled, by its owner or by an undo in the middle of it: it then takes no more updates. */
+  get ended(): boolean {
+    return this.cancelled;
   }
 
   /** Moves the key by `delta` in the world from where it was at the start. */
   update(delta: Vec3): void {
+    if (this.cancelled) return;
     const { scene } = this.session;
     const object = scene.requireObject(this.objectId);
     const t = this.toFrame;
-    const offset = [0, 1, 2].map((r) => t[r]! * delta.x + t[3 + r]! * delta.y + t[6 + r]! * delta.z);
+    const offset = [0, 1, 2].map((r) => t[r]! * delta.x + t[4 + r]! * delta.y + t[8 + r]! * delta.z);
     const commands = propertyIndices(object.type, 'translation').map(
       (c, k) =>
         new ChannelCommand('Move key on path', this.objectId, c, (channel) => {
@@ -63,24 +72,10 @@ export class MotionPathKeyDrag {
   }
 
   commit(): void {
-    this.drag.commit();
+    if (!this.cancelled) this.drag.commit();
   }
 
   cancel(): void {
-    this.drag.cancel();
+    if (!this.cancelled) this.drag.cancel();
   }
-}
-
-/** The inverse of a 3×3 matrix (column-major); the identity for one that has none (an axis scaled to nothing). */
-function invert3(m: readonly number[]): Float64Array {
-  const [a, b, c, d, e, f, g, h, i] = m as [number, number, number, number, number, number, number, number, number];
-  const A = e * i - f * h, B = -(d * i - f * g), C = d * h - e * g;
-  const det = a * A + b * B + c * C;
-  if (det === 0 || !Number.isFinite(det)) return Float64Array.from([1, 0, 0, 0, 1, 0, 0, 0, 1]);
-  // Column-major: m = [col0 (a, b, c), col1 (d, e, f), col2 (g, h, i)].
-  return Float64Array.from([
-    A / det, -(b * i - c * h) / det, (b * f - c * e) / det,
-    B / det, (a * i - c * g) / det, -(a * f - c * d) / det,
-    C / det, -(a * h - b * g) / det, (a * e - b * d) / det,
-  ]);
 }

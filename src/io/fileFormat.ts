@@ -28,7 +28,7 @@ export const DEFAULT_MAX_OBJECTS = 20_000;
 export const DEFAULT_MAX_KEYS = 1_000_000;
 /**
  * The most bytes the writer spends on a key (every number at its longest, an ALIGNED handle, every easing
- * parameter) or on a path's <Point> (its nine numbers at their longest, about 300).
+ * parameter) or on a path's <Point> (its nine numbers at their longest and its handle type, about 320).
  */
 export const WORST_KEY_BYTES = 450;
 /**

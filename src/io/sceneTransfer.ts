@@ -52,7 +52,7 @@ function packSpline(spline: PathSpline): TransferredSpline {
       points[at++] = v.y;
       points[at++] = v.z;
     }
-    points[at++] = PATH_HANDLE_TYPES.indexOf(handle ?? 'FREE');
+    points[at++] = PATH_HANDLE_TYPES.indexOf(handle);
   }
   return { points, closed: spline.closed };
 }

@@ -117,7 +117,7 @@ function* splineChunks(head: string, spline: PathSpline): Generator<string, stri
   for (const { position: p, handleIn: hIn, handleOut: hOut, handle } of spline.points()) {
     s +=
       `          <Point x="${n(p.x)}" y="${n(p.y)}" z="${n(p.z)}" InX="${n(hIn.x)}" InY="${n(hIn.y)}" InZ="${n(hIn.z)}" ` +
-      `OutX="${n(hOut.x)}" OutY="${n(hOut.y)}" OutZ="${n(hOut.z)}" Handle="${handle ?? 'FREE'}"/>\n`;
+      `OutX="${n(hOut.x)}" OutY="${n(hOut.y)}" OutZ="${n(hOut.z)}" Handle="${handle}"/>\n`;
     if (s.length >= KEY_RUN) {
       yield s;
       s = '';

@@ -1,6 +1,7 @@
 import { type Camera, Vector3 } from 'three';
 import type { EditorSession } from '../editor/EditorSession.js';
 import { MotionPathKeyDrag } from '../editor/MotionPathKeyDrag.js';
+import { depthOf, fromClient, toClient } from './screenSpace.js';
 
 /** Pixels from a key's dot within which a press takes it. */
 const PICK_PIXELS = 7;
@@ -24,12 +25,14 @@ export class MotionPathKeys {
     element.addEventListener('pointerdown', this.down, { capture: true });
     element.addEventListener('pointermove', this.moveTo, { capture: true });
     element.addEventListener('pointerup', this.up, { capture: true });
+    element.addEventListener('pointercancel', this.lost, { capture: true });
   }
 
   dispose(): void {
     this.element.removeEventListener('pointerdown', this.down, { capture: true });
     this.element.removeEventListener('pointermove', this.moveTo, { capture: true });
     this.element.removeEventListener('pointerup', this.up, { capture: true });
+    this.element.removeEventListener('pointercancel', this.lost, { capture: true });
   }
 
   /** Where the dot of an object's key on a frame is drawn, in client pixels; null when no path shown has it. */
@@ -45,7 +48,16 @@ export class MotionPathKeys {
     const hit = this.keyAt(e.clientX, e.clientY);
     if (hit === null) return;
     e.stopImmediatePropagation();
+    // The release comes here too when it is outside the canvas.
+    this.element.setPointerCapture?.(e.pointerId);
     this.press = { x: e.clientX, y: e.clientY, ...hit, drag: null };
+  };
+
+  /** The pointer taken away: a drag under way is undone. */
+  private readonly lost = () => {
+    const press = this.press;
+    this.press = null;
+    press?.drag?.cancel();
   };
 
   private readonly moveTo = (e: PointerEvent) => {
@@ -56,6 +68,8 @@ export class MotionPathKeys {
       if (Math.hypot(e.clientX - press.x, e.clientY - press.y) <= DRAG_SLOP) return;
       press.drag = new MotionPathKeyDrag(this.session, press.objectId, press.frame);
     }
+    // An undo in the middle of the drag ended it: the rest of the press moves nothing.
+    if (press.drag.ended) return;
     const delta = this.onPlane(e.clientX, e.clientY, press.depth).sub(this.onPlane(press.x, press.y, press.depth));
     press.drag.update({ x: delta.x, y: delta.y, z: delta.z });
     this.redraw();
@@ -78,7 +92,7 @@ export class MotionPathKeys {
         const s = this.toScreen(world);
         const distance = Math.hypot(s.x - x, s.y - y);
         if (distance <= PICK_PIXELS && (best === null || distance < best.distance)) {
-          best = { objectId: path.objectId, frame, depth: world.clone().project(this.camera()).z, distance };
+          best = { objectId: path.objectId, frame, depth: depthOf(world, this.camera()), distance };
         }
       }
     }
@@ -90,13 +104,10 @@ export class MotionPathKeys {
   }
 
   private toScreen(world: Vector3): { x: number; y: number } {
-    const p = world.clone().project(this.camera());
-    const rect = this.element.getBoundingClientRect();
-    return { x: rect.left + ((p.x + 1) / 2) * rect.width, y: rect.top + ((1 - p.y) / 2) * rect.height };
+    return toClient(world, this.camera(), this.element);
   }
 
   private onPlane(x: number, y: number, depth: number): Vector3 {
-    const rect = this.element.getBoundingClientRect();
-    return new Vector3(((x - rect.left) / rect.width) * 2 - 1, -((y - rect.top) / rect.height) * 2 + 1, depth).unproject(this.camera());
+    return fromClient(x, y, depth, this.camera(), this.element);
   }
 }

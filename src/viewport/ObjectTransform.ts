@@ -6,6 +6,7 @@ import { TransformInput, type TransformKind } from '../editor/TransformInput.js'
 import type { ChannelEdit } from '../editor/keying.js';
 import type { ObjectView } from './ObjectView.js';
 import { type StartState, moveEdits, rotateEdits, scaleEdits, startStates } from './poseEdits.js';
+import type { ModalTransform } from './ModalTransform.js';
 import { ViewPointer } from './ViewPointer.js';
 
 /**
@@ -15,7 +16,7 @@ import { ViewPointer } from './ViewPointer.js';
  * keeps to that world axis; a typed number replaces the pointer's amount (units, degrees or a factor). It is one
  * edit of the session, as a manipulator drag is: `commit` makes it one undo step, `cancel` leaves nothing behind.
  */
-export class ObjectTransform {
+export class ObjectTransform implements ModalTransform {
   readonly input = new TransformInput();
   private readonly states: StartState[];
   private readonly centre: Vector3;

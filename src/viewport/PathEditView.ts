@@ -5,6 +5,7 @@ import type { Vec3 } from '../core/types.js';
 import type { EditorSession } from '../editor/EditorSession.js';
 import type { PathMove } from '../editor/PathEditing.js';
 import type { ObjectView } from './ObjectView.js';
+import { depthOf, fromClient, toClient } from './screenSpace.js';
 
 /** Pixels from a point or handle within which a press picks it, and from the curve within which a click inserts. */
 const PICK_PIXELS = 8;
@@ -28,9 +29,21 @@ export class PathEditView {
   private readonly group = new Group();
   private readonly lines = new LineSegments(new BufferGeometry(), new LineBasicMaterial({ vertexColors: true }));
   private readonly marks = new Points(new BufferGeometry(), new PointsMaterial({ size: 7, sizeAttenuation: false, vertexColors: true }));
-  private shown: { spline: PathSpline; selection: readonly PathPart[] } | null = null;
-  /** The press under way: where, on what (and how deep in the view it lies), with which keys, and its drag once it moves. */
-  private press: { x: number; y: number; part: PathPart | null; depth: number; ctrl: boolean; shift: boolean; move: PathMove | null } | null = null;
+  private shown: { spline: PathSpline; selection: number } | null = null;
+  /**
+   * The press under way: where, on what (and how deep in the view it lies), whether that was selected already, with
+   * which keys, and its drag once it moves.
+   */
+  private press: {
+    x: number;
+    y: number;
+    part: PathPart | null;
+    depth: number;
+    wasSelected: boolean;
+    ctrl: boolean;
+    shift: boolean;
+    move: PathMove | null;
+  } | null = null;
 
   constructor(
     private readonly session: EditorSession,
@@ -44,12 +57,14 @@ export class PathEditView {
     element.addEventListener('pointerdown', this.down, { capture: true });
     element.addEventListener('pointermove', this.moveTo, { capture: true });
     element.addEventListener('pointerup', this.up, { capture: true });
+    element.addEventListener('pointercancel', this.lost, { capture: true });
   }
 
   dispose(): void {
     this.element.removeEventListener('pointerdown', this.down, { capture: true });
     this.element.removeEventListener('pointermove', this.moveTo, { capture: true });
     this.element.removeEventListener('pointerup', this.up, { capture: true });
+    this.element.removeEventListener('pointercancel', this.lost, { capture: true });
     this.lines.geometry.dispose();
     this.marks.geometry.dispose();
   }
@@ -64,7 +79,7 @@ export class PathEditView {
       return;
     }
     if (this.group.parent !== view.root) view.root.add(this.group);
-    const selection = this.session.pathEditing.selected;
+    const selection = this.session.pathEditing.selectionVersion;
     if (this.shown?.spline === path.spline && this.shown.selection === selection) return;
     this.shown = { spline: path.spline!, selection };
     const segments: number[] = [];
@@ -73,7 +88,7 @@ export class PathEditView {
     const colours: number[] = [];
     const colour = (hex: number) => [((hex >> 16) & 255) / 255, ((hex >> 8) & 255) / 255, (hex & 255) / 255];
     path.spline!.points().forEach((p, point) => {
-      const handle = colour(HANDLE_COLOURS[p.handle ?? 'FREE']);
+      const handle = colour(HANDLE_COLOURS[p.handle]);
       for (const part of PARTS) {
         const at = p[part];
         positions.push(at.x, at.y, at.z);
@@ -105,11 +120,23 @@ export class PathEditView {
   private readonly down = (e: PointerEvent) => {
     if (e.button !== 0 || e.altKey || this.session.pathEditing.path === null) return;
     e.stopImmediatePropagation();
+    // The release comes here too when it is outside the canvas.
+    this.element.setPointerCapture?.(e.pointerId);
+    const editing = this.session.pathEditing;
     const part = this.partAt(e.clientX, e.clientY);
-    const spline = this.session.pathEditing.path.spline!;
-    const depth = part === null ? 0 : this.toWorld(spline.points()[part.point]![part.part]).project(this.camera()).z;
-    this.press = { x: e.clientX, y: e.clientY, part, depth, ctrl: e.ctrlKey || e.metaKey, shift: e.shiftKey, move: null };
-    if (part !== null && !this.session.pathEditing.isSelected(part)) this.session.pathEditing.select([part], this.press.shift ? 'toggle' : 'replace');
+    const spline = editing.path!.spline!;
+    const depth = part === null ? 0 : depthOf(this.toWorld(spline.points()[part.point]![part.part]), this.camera());
+    const wasSelected = part !== null && editing.isSelected(part);
+    this.press = { x: e.clientX, y: e.clientY, part, depth, wasSelected, ctrl: e.ctrlKey || e.metaKey, shift: e.shiftKey, move: null };
+    // An unselected part is selected at the press, so that a drag moves it; a selected one waits for the release.
+    if (part !== null && !wasSelected) editing.select([part], e.shiftKey ? 'toggle' : 'replace');
+  };
+
+  /** The pointer taken away (by the system, a touch turned scroll): a drag under way is undone. */
+  private readonly lost = () => {
+    const press = this.press;
+    this.press = null;
+    press?.move?.cancel();
   };
 
   private readonly moveTo = (e: PointerEvent) => {
@@ -122,6 +149,8 @@ export class PathEditView {
       press.move = this.session.pathEditing.beginMove();
       if (press.move === null) return;
     }
+    // An undo in the middle of the drag ended it: the rest of the press moves nothing.
+    if (press.move.ended) return;
     press.move.update(this.localOffset(press.depth, press, { x: e.clientX, y: e.clientY }));
     this.redraw();
   };
@@ -137,8 +166,9 @@ export class PathEditView {
     }
     const editing = this.session.pathEditing;
     if (press.part !== null) {
-      // A click on a selected part: it alone, or with Shift, it out of the selection.
-      editing.select([press.part], press.shift ? 'toggle' : 'replace');
+      // A click on a part that was selected: it alone, or with Shift, it out of the selection. One that was not
+      // was selected at the press.
+      if (press.wasSelected) editing.select([press.part], press.shift ? 'toggle' : 'replace');
       return;
     }
     if (press.ctrl) {
@@ -196,7 +226,7 @@ export class PathEditView {
     const path = this.session.pathEditing.path!;
     const points = path.spline!.points();
     const last = this.toWorld(points[points.length - 1]!.position);
-    const world = this.unproject({ x, y }, last.clone().project(this.camera()).z);
+    const world = this.unproject({ x, y }, depthOf(last, this.camera()));
     const local = this.views.get(path.id)!.root.worldToLocal(world);
     return { x: local.x, y: local.y, z: local.z };
   }
@@ -207,14 +237,11 @@ export class PathEditView {
   }
 
   private toScreen(world: Vector3): Vector2 {
-    const p = world.clone().project(this.camera());
-    const rect = this.element.getBoundingClientRect();
-    return new Vector2(rect.left + ((p.x + 1) / 2) * rect.width, rect.top + ((1 - p.y) / 2) * rect.height);
+    return toClient(world, this.camera(), this.element);
   }
 
   private unproject(client: { x: number; y: number }, depth: number): Vector3 {
-    const rect = this.element.getBoundingClientRect();
-    return new Vector3(((client.x - rect.left) / rect.width) * 2 - 1, -((client.y - rect.top) / rect.height) * 2 + 1, depth).unproject(this.camera());
+    return fromClient(client.x, client.y, depth, this.camera(), this.element);
   }
 }
 

@@ -3,8 +3,10 @@ import type { Vec3 } from '../core/types.js';
 import type { KeyStroke } from '../editor/actions.js';
 import type { PathMove } from '../editor/PathEditing.js';
 import { TransformInput, type TransformKind } from '../editor/TransformInput.js';
+import type { ModalTransform } from './ModalTransform.js';
 import { ViewPointer } from './ViewPointer.js';
 
+/** The undo step's name; a move made by dragging a point is named so too (PathMove.update). */
 const LABELS: Record<TransformKind, string> = { move: 'Move path points', rotate: 'Rotate path points', scale: 'Scale path points' };
 
 /**
@@ -13,7 +15,7 @@ const LABELS: Record<TransformKind, string> = { move: 'Move path points', rotate
  * path's own frame, so that under a turned, scaled path the points still go where the pointer says. One undo step;
  * `cancel` leaves nothing.
  */
-export class PathPointsTransform {
+export class PathPointsTransform implements ModalTransform {
   readonly input = new TransformInput();
   private readonly view: ViewPointer;
   private readonly toLocal: Matrix4;
@@ -21,7 +23,7 @@ export class PathPointsTransform {
 
   constructor(
     private readonly kind: TransformKind,
-    private readonly move: PathMove,
+    private readonly drag: PathMove,
     /** The path's world matrix. */
     private readonly world: Matrix4,
     camera: Camera,
@@ -30,34 +32,31 @@ export class PathPointsTransform {
     clientY: number,
   ) {
     this.toLocal = world.clone().invert();
-    this.view = new ViewPointer(camera, element, middle(move, world), clientX, clientY);
+    this.view = new ViewPointer(camera, element, middle(drag, world), clientX, clientY);
     this.pointer = new Vector2(clientX, clientY);
   }
 
-  /** Follows the pointer (client pixels); a typed number still wins. */
-  follow(clientX: number, clientY: number): void {
+  move(clientX: number, clientY: number): void {
     this.pointer = new Vector2(clientX, clientY);
     this.apply();
   }
 
-  /** Reads a key typed during the transform (axis, number); true when it meant something. */
   key(stroke: KeyStroke): boolean {
     if (!this.input.key(stroke)) return false;
     this.apply();
     return true;
   }
 
-  /** What it is doing, for the status line. */
   describe(): string {
     return this.input.describe(this.kind);
   }
 
   commit(): void {
-    this.move.commit();
+    this.drag.commit();
   }
 
   cancel(): void {
-    this.move.cancel();
+    this.drag.cancel();
   }
 
   private apply(): void {
@@ -73,7 +72,7 @@ export class PathPointsTransform {
             .multiply(new Matrix4().makeTranslation(-c.x, -c.y, -c.z));
     const local = this.toLocal.clone().multiply(inWorld).multiply(this.world);
     const v = new Vector3();
-    this.move.map((p: Vec3) => {
+    this.drag.map((p: Vec3) => {
       v.set(p.x, p.y, p.z).applyMatrix4(local);
       return { x: v.x, y: v.y, z: v.z };
     }, LABELS[this.kind]);

@@ -1,5 +1,6 @@
 import { type Camera, Quaternion, Vector2, Vector3 } from 'three';
 import type { Axis, TransformInput, TransformKind } from '../editor/TransformInput.js';
+import { depthOf, fromClient, toClient } from './screenSpace.js';
 
 const AXES: Record<Axis, Vector3> = { X: new Vector3(1, 0, 0), Y: new Vector3(0, 1, 0), Z: new Vector3(0, 0, 1) };
 
@@ -54,16 +55,12 @@ export class ViewPointer {
 
   /** The centre on screen, in client pixels. */
   private centreOnScreen(): Vector2 {
-    const p = this.centre.clone().project(this.camera);
-    const rect = this.element.getBoundingClientRect();
-    return new Vector2(rect.left + ((p.x + 1) / 2) * rect.width, rect.top + ((1 - p.y) / 2) * rect.height);
+    return toClient(this.centre, this.camera, this.element);
   }
 
   /** The world point under a client position at the centre's depth. */
   private onViewPlane(client: Vector2): Vector3 {
-    const rect = this.element.getBoundingClientRect();
-    const depth = this.centre.clone().project(this.camera).z;
-    return new Vector3(((client.x - rect.left) / rect.width) * 2 - 1, -((client.y - rect.top) / rect.height) * 2 + 1, depth).unproject(this.camera);
+    return fromClient(client.x, client.y, depthOf(this.centre, this.camera), this.camera, this.element);
   }
 
   /** Radians the pointer went anticlockwise round the centre, on screen, since the start. */

@@ -1,7 +1,8 @@
 import { type Camera, Mesh, Raycaster, Box3, Vector2, Vector3, WebGLRenderer } from 'three';
 import type { Vec3 } from '../core/types.js';
 import type { EditorSession } from '../editor/EditorSession.js';
-import type { KeyStroke, ViewControls, ViewName } from '../editor/actions.js';
+import type { ViewControls, ViewName } from '../editor/actions.js';
+import type { ModalTransform } from './ModalTransform.js';
 import type { TransformKind } from '../editor/TransformInput.js';
 import { CameraNavigator, VIEW_LABELS } from './CameraNavigator.js';
 import { MotionPathKeys } from './MotionPathKeys.js';
@@ -18,16 +19,6 @@ import { BACKGROUND, enableShadows } from '../three/stage.js';
 const CLICK_SLOP = 4;
 
 /** Milliseconds of the last frame's work, for the benchmark and the curious. */
-/** A transform that follows the pointer until confirmed (Blender's G, R, S): of objects, or of a path's points. */
-export interface ModalTransform {
-  move(clientX: number, clientY: number): void;
-  /** Reads a key typed meanwhile (an axis, a number); true when it meant something. */
-  key(stroke: KeyStroke): boolean;
-  describe(): string;
-  commit(): void;
-  cancel(): void;
-}
-
 export interface FrameTiming {
   /** Evaluator plus writing the values into the three.js objects. */
   update: number;
@@ -153,11 +144,10 @@ export class Viewport extends SessionScene implements ViewControls {
     const path = this.session.pathEditing.path;
     if (path !== null) {
       // In a path's edit mode its selected points and handles, never the objects.
-      const move = this.session.pathEditing.beginMove();
       const view = this.nodes.get(path.id);
-      if (move === null || view === undefined) return null;
-      const points = new PathPointsTransform(how, move, view.root.matrixWorld.clone(), this.activeCamera, this.renderer.domElement, clientX, clientY);
-      return { move: (x, y) => points.follow(x, y), key: (k) => points.key(k), describe: () => points.describe(), commit: () => points.commit(), cancel: () => points.cancel() };
+      const move = view === undefined ? null : this.session.pathEditing.beginMove();
+      if (move === null) return null;
+      return new PathPointsTransform(how, move, view!.root.matrixWorld.clone(), this.activeCamera, this.renderer.domElement, clientX, clientY);
     }
     // Objects made in this very task (a duplicate-move's copies) have no views until the session's change reaches
     // the views at its end: made now.

@@ -60,7 +60,7 @@ describe('path point edits', () => {
     );
   });
 
-  it('a point appended leaves the path smooth at its old end, and deleting keeps two points at least', () => {
+  it('a point appended arrives smoothly, along the line from the old end, and deleting keeps two points at least', () => {
     const path = new PathSpline([
       { position: { x: 0, y: 0, z: 0 }, handleIn: { x: -1, y: 0, z: 0 }, handleOut: { x: 1, y: 0, z: 0 } },
       { position: { x: 3, y: 0, z: 0 }, handleIn: { x: 2, y: 0, z: 0 }, handleOut: { x: 4, y: 0, z: 0 } },
@@ -69,6 +69,9 @@ describe('path point edits', () => {
     expect(longer.pointCount).toBe(3);
     const added = longer.points()[2]!;
     expect(added.handleIn).toEqual({ x: 5, y: 2, z: 0 });
+    expect(added.handleOut).toEqual({ x: 7, y: 4, z: 0 });
+    // The old end is as it was.
+    expect(longer.points()[1]).toEqual(path.points()[1]);
     expect(path.pointCount).toBe(2);
     expect(deletePoints(longer, new Set([1])).points().map((p) => p.position.x)).toEqual([0, 6]);
     expect(() => deletePoints(longer, new Set([0, 2]))).toThrow('at least 2 points');
@@ -104,11 +107,18 @@ describe('path point edits', () => {
     const shifted = moveParts(path, [{ point: 2, part: 'position' }], at(0, 3, 0)).points()[1]!;
     expect(shifted.handleOut.y).toBeGreaterThan(0);
     // V → Aligned puts the in handle in line with the out one, keeping its length.
-    const aligned = setHandleTypes(path, new Set([0]), 'ALIGNED').points()[0]!;
+    const bent = new PathSpline([{ ...points[0]!, handleIn: at(0, 2, 0) }, ...points.slice(1)]);
+    const aligned = setHandleTypes(bent, new Set([0]), 'ALIGNED').points()[0]!;
     expect(aligned.handle).toBe('ALIGNED');
-    expect(aligned.handleIn).toEqual(points[0]!.handleIn);
+    // The out handle points along +X, 1 long: the in handle, 2 long, along −X.
+    expect(aligned.handleIn.x).toBeCloseTo(-2, 12);
+    expect(aligned.handleIn.y).toBeCloseTo(0, 12);
+    // V → Auto derives the end point's handles from its one neighbour, mirrored: along the line to it.
     const freeToAuto = setHandleTypes(path, new Set([3]), 'AUTO').points()[3]!;
     expect(freeToAuto.handle).toBe('AUTO');
+    expect(freeToAuto.handleIn.x).toBeCloseTo(6, 12);
+    expect(freeToAuto.handleIn.y).toBeCloseTo(3 - 3 / 2.5614, 12);
+    expect(freeToAuto.handleOut.y).toBeCloseTo(3 + 3 / 2.5614, 12);
     // An inserted point keeps the curve though its neighbours were derived: they become the animator's.
     const split = insertPoint(path, 1, 0.5);
     expect(split.points().map((p) => p.handle)).toEqual(['FREE', 'ALIGNED', 'ALIGNED', 'FREE', 'ALIGNED']);

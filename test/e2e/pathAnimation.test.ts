@@ -313,7 +313,7 @@ describe('path animation', () => {
     const second = (await part(1, 'position'))!;
     await page.mouse.click(second.x, second.y);
     await page.keyboard.press('v');
-    await page.getByRole('menuitem', { name: 'Path Handle: Vector' }).click();
+    await page.getByRole('menu', { name: 'Handle type' }).getByRole('menuitem', { name: 'Vector' }).click();
     expect(await pg(page, (p) => p.undoLabel())).toBe('Set path handle type');
     const [p0, p1, p2] = await points(page);
     for (const k of [0, 1, 2]) {

@@ -1,6 +1,5 @@
 import { type Channel, createChannel } from '../Channel.js';
 import { Evaluator } from '../Evaluator.js';
-import { createKeyframe } from '../Keyframe.js';
 import { propertyIndices } from '../kinds.js';
 import { transformValues } from '../localTransform.js';
 import type { FollowPath } from '../path/FollowPath.js';
@@ -9,7 +8,7 @@ import { rotationProperty } from '../rotationModes.js';
 import { type Scene, SceneError } from '../Scene.js';
 import type { ObjectProperties, SceneObject } from '../SceneObject.js';
 import { objectPoses } from '../scenePose.js';
-import { BAKE_SUBSTEPS, fewestLinearKeys, sampleBounds } from '../keyReduction.js';
+import { BAKE_SUBSTEPS, linearKeys, sampleBounds } from '../keyReduction.js';
 import type { Command } from './Command.js';
 
 /** What a bake keeps to: the frames it covers, and how far the keys may stray between whole frames. */
@@ -44,7 +43,9 @@ export class BakePathCommand implements Command {
   ) {
     this.label = ids.length === 1 ? 'Bake path' : `Bake ${ids.length} paths`;
     const { start, end, tolerance } = options;
-    if (!(Number.isFinite(start) && Number.isFinite(end) && end >= start)) throw new SceneError(`a bake needs frames from a start to an end, not ${start} to ${end}`);
+    if (!(Number.isFinite(start) && Number.isFinite(end) && Math.floor(end) > Math.ceil(start))) {
+      throw new SceneError(`a bake needs two whole frames or more, from a start to an end, not ${start} to ${end}`);
+    }
     if (!(tolerance > 0 && Number.isFinite(tolerance))) throw new SceneError(`a bake's tolerance is a positive number, not ${tolerance}`);
   }
 
@@ -79,9 +80,9 @@ export class BakePathCommand implements Command {
         const after: Channel[] = [];
         for (const [index, values] of samples) {
           const channel = object.channels[index]!;
-          const kept = fewestLinearKeys(times, values, sampleBounds(values, toleranceOf(object.slots[index]!.property.name, this.options.tolerance)));
+          const bound = sampleBounds(times, values, toleranceOf(object.slots[index]!.property.name, this.options.tolerance));
           before.push(channel);
-          after.push(createChannel(channel.type, kept.map((j) => createKeyframe(scene.allocateId(), times[j]!, values[j]!, { interpolation: 'LINEAR' })), channel.extrapolation));
+          after.push(createChannel(channel.type, linearKeys(times, values, bound, () => scene.allocateId()), channel.extrapolation));
         }
         return { id: object.id, follow: object.follow!, before, after };
       });

@@ -1,7 +1,6 @@
 import { type Channel, createChannel } from '../Channel.js';
 import { Evaluator } from '../Evaluator.js';
-import { createKeyframe } from '../Keyframe.js';
-import { BAKE_SUBSTEPS, fewestLinearKeys } from '../keyReduction.js';
+import { BAKE_SUBSTEPS, linearKeys, sampleBounds } from '../keyReduction.js';
 import { kind, propertyIndices } from '../kinds.js';
 import { DEFAULT_FOLLOW, arcLengthOf } from '../path/FollowPath.js';
 import { type PathPoint, PathSpline } from '../path/PathSpline.js';
@@ -72,11 +71,10 @@ export class PathFromMotionCommand implements Command {
         const { segment, u } = parameterOf[j]!;
         return arc.distanceAt(segment, u);
       });
-      const start = keyFrames[0]!;
-      const bound = (j: number) => (Number.isInteger(times[j]! - start) || keyFrames.includes(times[j]!) ? 0 : this.tolerance / 2);
-      const kept = fewestLinearKeys(times, distances, bound);
+      // Exact at whole frames and at the keys (where the path's points are), within the tolerance between.
+      const bound = sampleBounds(times, distances, this.tolerance / 2, (t) => keyFrames.includes(t));
       const distanceChannel = object.channel('PATH_DISTANCE');
-      const keys = kept.map((j) => createKeyframe(scene.allocateId(), times[j]!, distances[j]!, { interpolation: 'LINEAR' }));
+      const keys = linearKeys(times, distances, bound, () => scene.allocateId());
       const before = [...translation.map((c) => object.channels[c]!), distanceChannel];
       const after = [...translation.map((c) => createChannel(object.channels[c]!.type, [], object.channels[c]!.extrapolation)), createChannel('PATH_DISTANCE', keys, 'CONSTANT')];
       const name = uniqueName(`${object.name} path`, new Set(scene.objects.map((o) => o.name)));
@@ -119,12 +117,12 @@ class Motion {
   }
 }
 
-/** Every 1/BAKE_SUBSTEPS of a frame from the first key to the last, and each key's own frame. */
+/** Every 1/BAKE_SUBSTEPS of a frame (whole frames among them) from the first key to the last, and each key's own frame. */
 function sampleTimes(keyFrames: readonly number[]): Float64Array {
   const first = keyFrames[0]!;
   const last = keyFrames[keyFrames.length - 1]!;
   const times = new Set<number>(keyFrames);
-  for (let j = 0; first + j / BAKE_SUBSTEPS < last; j++) times.add(first + j / BAKE_SUBSTEPS);
+  for (let j = Math.ceil(first * BAKE_SUBSTEPS); j / BAKE_SUBSTEPS < last; j++) times.add(j / BAKE_SUBSTEPS);
   return Float64Array.from([...times].sort((a, b) => a - b));
 }
 

@@ -50,12 +50,13 @@ export function followProblem(follow: FollowPath): string | null {
   if (typeof follow.orient !== 'boolean') return `a follow path's orient is true or false, not ${String(follow.orient)}`;
   if (!(FORWARD_AXES as readonly string[]).includes(follow.forward)) return `the forward axis is one of ${FORWARD_AXES.join(', ')}, not ${String(follow.forward)}`;
   if (!(UP_AXES as readonly string[]).includes(follow.up)) return `the up axis is one of ${UP_AXES.join(', ')}, not ${String(follow.up)}`;
-  if (axisOf(follow.forward) === axisOf(follow.up)) return `the up axis ${follow.up} cannot be the forward axis ${follow.forward}`;
+  if (sameAxis(follow.forward, follow.up)) return `the up axis ${follow.up} cannot be the forward axis ${follow.forward}`;
   return null;
 }
 
-function axisOf(axis: ForwardAxis | UpAxis): number {
-  return axis.endsWith('X') ? 0 : axis.endsWith('Y') ? 1 : 2;
+/** Whether a forward and an up axis are one axis (either way): they cannot both be held. */
+export function sameAxis(forward: ForwardAxis, up: UpAxis): boolean {
+  return AXIS[forward] === AXIS[up];
 }
 
 /**

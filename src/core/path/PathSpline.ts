@@ -1,5 +1,6 @@
 import { MAX_VALUE } from '../limits.js';
-import type { Vec3 } from '../types.js';
+import { AUTO_HANDLE_FACTOR } from '../handles.js';
+import { HANDLE_TYPES, type HandleType, type Vec3 } from '../types.js';
 
 /**
  * A path in space for objects to follow (the explicit approach of the seed's 4.3.1): a 3D cubic Bezier spline
@@ -11,14 +12,15 @@ import type { Vec3 } from '../types.js';
  */
 
 /**
- * How a point's handles are set, as Blender's curve handles (and the curves' keys here): FREE and ALIGNED as the
- * animator puts them (an ALIGNED point keeps its handles in line when one is moved, pathEdits.ts); VECTOR handles
- * point a third of the way to the neighbouring points, AUTO ones along the line between the neighbours, each as long
- * as Blender makes them (a share of the distance to its neighbour), so that the path runs smoothly through the point.
- * VECTOR and AUTO handles are derived: whatever a point gives for them is replaced.
+ * How a point's handles are set, as Blender's curve handles, the curves' keys' types but the clamped one (a path has
+ * no value axis to clamp to): FREE and ALIGNED as the animator puts them (an ALIGNED point keeps its handles in line
+ * when one is moved, pathEdits.ts); VECTOR handles point a third of the way to the neighbouring points; AUTO ones
+ * along the bisector of the directions to the neighbours, each the distance to its neighbour over Blender's
+ * AUTO_HANDLE_FACTOR long, so that the path runs smoothly through the point. VECTOR and AUTO handles are derived:
+ * whatever a point gives for them is replaced.
  */
-export const PATH_HANDLE_TYPES = ['FREE', 'ALIGNED', 'VECTOR', 'AUTO'] as const;
-export type PathHandleType = (typeof PATH_HANDLE_TYPES)[number];
+export type PathHandleType = Exclude<HandleType, 'AUTO_CLAMPED'>;
+export const PATH_HANDLE_TYPES: readonly PathHandleType[] = HANDLE_TYPES.filter((h): h is PathHandleType => h !== 'AUTO_CLAMPED');
 
 /** One control point of a path: where it lies, its two handles (absolute positions) and how they are set (FREE when not said). */
 export interface PathPoint {
@@ -28,11 +30,8 @@ export interface PathPoint {
   readonly handle?: PathHandleType;
 }
 
-/**
- * Blender's length of an auto handle: the distance to the neighbour on its side over this (BKE_nurb_handle_calc's
- * 2.5614, with the direction's length folded in), near a third of it where the path runs straight.
- */
-const AUTO_HANDLE_FACTOR = 2.5614;
+/** A point as a spline gives it back: its handle type said. */
+export type SplinePoint = Required<PathPoint>;
 
 /**
  * The most points a path may have. A path is drawn, measured and followed in full whenever it changes, and a
@@ -140,10 +139,10 @@ export class PathSpline {
   }
 
   /** The points of the path, as they were given with the derived handles (VECTOR, AUTO) set (a copy: the spline itself stays as it is). */
-  points(): PathPoint[] {
+  points(): SplinePoint[] {
     const s = this.#segments;
     const vec = (o: number): Vec3 => ({ x: s[o]!, y: s[o + 1]!, z: s[o + 2]! });
-    const points: PathPoint[] = [];
+    const points: SplinePoint[] = [];
     for (let i = 0; i < this.pointCount; i++) {
       // Point i starts segment i; the last point of an open path only ends the last segment.
       const o = Math.min(i, this.segmentCount - 1) * PATH_SEGMENT_STRIDE;
@@ -234,9 +233,11 @@ function withDerivedHandles(points: readonly PathPoint[], closed: boolean): Path
     const lengthA = Math.hypot(a.x, a.y, a.z) || 1;
     const lengthB = Math.hypot(b.x, b.y, b.z) || 1;
     const t = { x: a.x / lengthA + b.x / lengthB, y: a.y / lengthA + b.y / lengthB, z: a.z / lengthA + b.z / lengthB };
-    const length = Math.hypot(t.x, t.y, t.z) * AUTO_HANDLE_FACTOR;
-    if (length === 0) return { ...p, handleIn: here, handleOut: here };
-    const kIn = lengthA / length, kOut = lengthB / length;
+    // A point whose neighbours lie either way along one line has no direction to set its handles in: as Blender,
+    // they stay as given.
+    const length = Math.hypot(t.x, t.y, t.z);
+    if (length === 0) return p;
+    const kIn = lengthA / length / AUTO_HANDLE_FACTOR, kOut = lengthB / length / AUTO_HANDLE_FACTOR;
     return {
       ...p,
       handleIn: { x: here.x - t.x * kIn, y: here.y - t.y * kIn, z: here.z - t.z * kIn },

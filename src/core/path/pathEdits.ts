@@ -1,4 +1,5 @@
 import type { Vec3 } from '../types.js';
+import { userHandle } from '../handles.js';
 import { type PathHandleType, type PathPoint, PathError, PathSpline } from './PathSpline.js';
 
 /**
@@ -44,14 +45,11 @@ export function transformParts(spline: PathSpline, parts: readonly PathPart[], m
     const side = set.has('handleIn') ? 'handleIn' : 'handleOut';
     const other = side === 'handleIn' ? 'handleOut' : 'handleIn';
     const handle = map(p[side]);
-    const type = USER_HANDLE[p.handle ?? 'FREE'];
+    const type = userHandle(p.handle);
     return { ...p, handle: type, [side]: handle, [other]: type === 'ALIGNED' ? alignedOpposite(p.position, handle, p[other]) : p[other] };
   });
   return new PathSpline(next, spline.closed);
 }
-
-/** What a derived handle type becomes when the animator moves one of its handles (Blender's rule, as keys have it). */
-const USER_HANDLE: Readonly<Record<PathHandleType, PathHandleType>> = { FREE: 'FREE', ALIGNED: 'ALIGNED', AUTO: 'ALIGNED', VECTOR: 'FREE' };
 
 /**
  * Adds a point after the last (Blender's extrude of an end point): at `position`, with the last point's handle
@@ -61,7 +59,7 @@ export function appendPoint(spline: PathSpline, position: Vec3): PathSpline {
   const points = spline.points();
   const last = points[points.length - 1]!;
   const back = scale(sub(last.position, position), 1 / 3);
-  const point: PathPoint = { position, handleIn: add(position, back), handleOut: sub(position, back), handle: last.handle ?? 'FREE' };
+  const point: PathPoint = { position, handleIn: add(position, back), handleOut: sub(position, back), handle: last.handle };
   return new PathSpline([...points, point], spline.closed);
 }
 
@@ -106,8 +104,8 @@ export function insertPoint(spline: PathSpline, segment: number, t: number): Pat
   const start = segment;
   const end = (segment + 1) % points.length;
   // The neighbours' handles are the split's now, no longer derived.
-  points[start] = { ...points[start]!, handleOut: a, handle: USER_HANDLE[points[start]!.handle ?? 'FREE'] };
-  points[end] = { ...points[end]!, handleIn: d, handle: USER_HANDLE[points[end]!.handle ?? 'FREE'] };
+  points[start] = { ...points[start]!, handleOut: a, handle: userHandle(points[start]!.handle) };
+  points[end] = { ...points[end]!, handleIn: d, handle: userHandle(points[end]!.handle) };
   points.splice(segment + 1, 0, { position: middle, handleIn: e, handleOut: f, handle: 'ALIGNED' });
   return new PathSpline(points, spline.closed);
 }

@@ -4,7 +4,7 @@ import { SceneError } from '../../core/Scene.js';
 import { sentence } from '../../editor/Notices.js';
 import { childrenByParent, descendants } from '../../core/hierarchy.js';
 import { kind } from '../../core/kinds.js';
-import { DEFAULT_FOLLOW, FORWARD_AXES, type FollowPath, type ForwardAxis, UP_AXES, type UpAxis } from '../../core/path/FollowPath.js';
+import { DEFAULT_FOLLOW, FORWARD_AXES, type FollowPath, type ForwardAxis, UP_AXES, type UpAxis, sameAxis } from '../../core/path/FollowPath.js';
 import { PathSpline } from '../../core/path/PathSpline.js';
 import { type PropertyDefinition, clampToProperty } from '../../core/properties.js';
 import type { ObjectProperties, SceneObject } from '../../core/SceneObject.js';
@@ -294,7 +294,7 @@ function FollowPathRows({ object, set, paths }: { object: SceneObject; set: (p: 
               <label className="row">
                 <span>Forward axis</span>
                 <select aria-label="Forward axis" value={follow.forward} onChange={(e) => change({ forward: e.target.value as ForwardAxis }, 'Set forward axis')}>
-                  {FORWARD_AXES.filter((a) => !a.endsWith(follow.up)).map((a) => (
+                  {FORWARD_AXES.filter((a) => !sameAxis(a, follow.up)).map((a) => (
                     <option key={a} value={a}>
                       {a}
                     </option>
@@ -304,7 +304,7 @@ function FollowPathRows({ object, set, paths }: { object: SceneObject; set: (p: 
               <label className="row">
                 <span>Up axis</span>
                 <select aria-label="Up axis" value={follow.up} onChange={(e) => change({ up: e.target.value as UpAxis }, 'Set up axis')}>
-                  {UP_AXES.filter((a) => !follow.forward.endsWith(a)).map((a) => (
+                  {UP_AXES.filter((a) => !sameAxis(follow.forward, a)).map((a) => (
                     <option key={a} value={a}>
                       {a}
                     </option>
