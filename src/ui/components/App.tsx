@@ -198,7 +198,8 @@ export function App({ session }: { session: EditorSession }) {
   useEffect(() => {
     const onKey = (e: KeyboardEvent) => {
       const target = e.target as HTMLElement;
-      if (target.closest('input, select, textarea, dialog, [role="menu"]')) return;
+      // Keys typed into a field, an open dialog or a menu are theirs; a dialog just closed (not yet gone) keeps none.
+      if (target.closest('input, select, textarea, dialog[open], [role="menu"]')) return;
       // Tab moves the focus between controls, as keyboards expect; it enters a path's edit mode from the viewport.
       if (e.key === 'Tab' && target.closest('button, a, [tabindex]') && !target.closest('.viewport-host')) return;
       // The area under the pointer owns the keys (whatever was open or closed since), or the one holding the focus.

@@ -17,7 +17,8 @@ export function Dialog({ title, className, onClose, children }: { title: string;
     return () => dialog.removeEventListener('close', close);
   }, [onClose]);
   return (
-    <dialog ref={ref} className={className} aria-label={title} onKeyDown={(e) => e.stopPropagation()}>
+    // Its keys are its own while it is open; a closed one (between its closing and its removal) holds none back.
+    <dialog ref={ref} className={className} aria-label={title} onKeyDown={(e) => ref.current?.open && e.stopPropagation()}>
       <h2>{title}</h2>
       {children}
     </dialog>
