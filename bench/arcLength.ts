@@ -11,7 +11,7 @@
  */
 import { CubicBezierCurve3, CurvePath, Vector3 } from 'three';
 import { ArcLength } from '../src/core/path/ArcLength.js';
-import { type PathPoint, PathSpline } from '../src/core/path/PathSpline.js';
+import { randomPath } from './randomPath.js';
 import { format, median, random } from './stats.js';
 
 const POINTS = Number(process.argv[2] ?? 1000);
@@ -19,22 +19,8 @@ const ROUNDS = Number(process.argv[3] ?? 201);
 const QUERIES = 1000;
 
 const rand = random(2006);
-const points: PathPoint[] = [];
-let x = 0, y = 0, z = 0;
-for (let i = 0; i < POINTS; i++) {
-  x += 1 + 4 * rand();
-  y += 4 * rand() - 2;
-  z += 4 * rand() - 2;
-  // Aligned handles (the seed's locked tangents) of different lengths on either side.
-  const dx = 2 * rand() - 1, dy = 2 * rand() - 1, dz = 2 * rand() - 1;
-  const before = 0.3 + rand(), after = 0.3 + rand();
-  points.push({
-    position: { x, y, z },
-    handleIn: { x: x - dx * before, y: y - dy * before, z: z - dz * before },
-    handleOut: { x: x + dx * after, y: y + dy * after, z: z + dz * after },
-  });
-}
-const spline = new PathSpline(points);
+const spline = randomPath(POINTS, rand);
+const points = spline.points();
 let arc = new ArcLength(spline);
 const length = arc.length;
 

@@ -12,12 +12,13 @@
 import { createChannel } from '../src/core/Channel.js';
 import { Evaluator } from '../src/core/Evaluator.js';
 import { createKeyframe } from '../src/core/Keyframe.js';
-import { type PathPoint, PathSpline } from '../src/core/path/PathSpline.js';
+import type { PathSpline } from '../src/core/path/PathSpline.js';
 import { arcLengthOf } from '../src/core/path/FollowPath.js';
 import { Scene } from '../src/core/Scene.js';
 import { SceneObject, placeChannels } from '../src/core/SceneObject.js';
 import { worldMatrices } from '../src/core/worldPose.js';
 import { KEYS, KEY_SPACING, keyFrames } from './evaluationScene.js';
+import { randomPath } from './randomPath.js';
 import { format, median, random } from './stats.js';
 
 const OBJECTS = Number(process.argv[2] ?? 1000);
@@ -29,23 +30,6 @@ const BOUND = 2;
 
 const rand = random(2006);
 
-function randomPath(count: number): PathSpline {
-  const points: PathPoint[] = [];
-  let x = 0, y = 0, z = 0;
-  for (let i = 0; i < count; i++) {
-    x += 1 + 4 * rand();
-    y += 4 * rand() - 2;
-    z += 4 * rand() - 2;
-    const dx = 2 * rand() - 1, dy = 2 * rand() - 1, dz = 2 * rand() - 1;
-    const before = 0.3 + rand(), after = 0.3 + rand();
-    points.push({
-      position: { x, y, z },
-      handleIn: { x: x - dx * before, y: y - dy * before, z: z - dz * before },
-      handleOut: { x: x + dx * after, y: y + dy * after, z: z + dz * after },
-    });
-  }
-  return new PathSpline(points);
-}
 
 const keyed = (scene: Scene, type: 'TRANSLATE_X' | 'TRANSLATE_Y' | 'TRANSLATE_Z' | 'PATH_DISTANCE', values: readonly number[]) =>
   createChannel(type, keyFrames.map((f, k) => createKeyframe(scene.allocateId(), f, values[k]!)), 'CONSTANT');
@@ -109,7 +93,7 @@ function measure(frames: readonly number[], pose: (frame: number) => void): numb
 }
 
 const build0 = performance.now();
-const spline = randomPath(POINTS);
+const spline = randomPath(POINTS, rand);
 const arc = arcLengthOf(spline);
 const measured = performance.now() - build0;
 const translated = posing(translatedScene());

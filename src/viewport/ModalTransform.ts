@@ -1,4 +1,7 @@
+import { type Camera, Vector2, type Vector3 } from 'three';
 import type { KeyStroke } from '../editor/actions.js';
+import { TransformInput, type TransformKind } from '../editor/TransformInput.js';
+import { ViewPointer, type WorldTransform } from './ViewPointer.js';
 
 /**
  * A transform that follows the pointer until confirmed, as Blender's G, R and S: of objects (ObjectTransform) or of
@@ -15,4 +18,48 @@ export interface ModalTransform {
   commit(): void;
   /** Leaves nothing behind. */
   cancel(): void;
+}
+
+/**
+ * What both modal transforms share: the typed input, the pointer read in the world about a centre (ViewPointer),
+ * and each change shown at once; a subclass says what a world transform does to what it moves, and ends its edit.
+ */
+export abstract class PointerTransform implements ModalTransform {
+  readonly input = new TransformInput();
+  private readonly view: ViewPointer;
+  private pointer: Vector2;
+
+  constructor(
+    private readonly kind: TransformKind,
+    camera: Camera,
+    element: HTMLElement,
+    /** What it turns and scales about, in the world. */
+    protected readonly centre: Vector3,
+    clientX: number,
+    clientY: number,
+  ) {
+    this.view = new ViewPointer(camera, element, centre, clientX, clientY);
+    this.pointer = new Vector2(clientX, clientY);
+  }
+
+  move(clientX: number, clientY: number): void {
+    this.pointer = new Vector2(clientX, clientY);
+    this.show(this.view.transform(this.kind, this.input, this.pointer));
+  }
+
+  key(stroke: KeyStroke): boolean {
+    if (!this.input.key(stroke)) return false;
+    this.show(this.view.transform(this.kind, this.input, this.pointer));
+    return true;
+  }
+
+  describe(): string {
+    return this.input.describe(this.kind);
+  }
+
+  abstract commit(): void;
+  abstract cancel(): void;
+
+  /** Shows what the transform does now, from where everything was at its start. */
+  protected abstract show(transform: WorldTransform): void;
 }

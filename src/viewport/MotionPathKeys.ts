@@ -1,6 +1,7 @@
 import { type Camera, Vector3 } from 'three';
 import type { EditorSession } from '../editor/EditorSession.js';
 import { MotionPathKeyDrag } from '../editor/MotionPathKeyDrag.js';
+import { listenFirst } from './pressFirst.js';
 import { depthOf, fromClient, toClient } from './screenSpace.js';
 
 /** Pixels from a key's dot within which a press takes it. */
@@ -15,6 +16,7 @@ const DRAG_SLOP = 3;
  */
 export class MotionPathKeys {
   private press: { x: number; y: number; objectId: number; frame: number; depth: number; drag: MotionPathKeyDrag | null } | null = null;
+  private readonly stopListening: () => void;
 
   constructor(
     private readonly session: EditorSession,
@@ -22,17 +24,11 @@ export class MotionPathKeys {
     private readonly camera: () => Camera,
     private readonly redraw: () => void,
   ) {
-    element.addEventListener('pointerdown', this.down, { capture: true });
-    element.addEventListener('pointermove', this.moveTo, { capture: true });
-    element.addEventListener('pointerup', this.up, { capture: true });
-    element.addEventListener('pointercancel', this.lost, { capture: true });
+    this.stopListening = listenFirst(element, { pointerdown: this.down, pointermove: this.moveTo, pointerup: this.up, pointercancel: this.lost });
   }
 
   dispose(): void {
-    this.element.removeEventListener('pointerdown', this.down, { capture: true });
-    this.element.removeEventListener('pointermove', this.moveTo, { capture: true });
-    this.element.removeEventListener('pointerup', this.up, { capture: true });
-    this.element.removeEventListener('pointercancel', this.lost, { capture: true });
+    this.stopListening();
   }
 
   /** Where the dot of an object's key on a frame is drawn, in client pixels; null when no path shown has it. */

@@ -5,6 +5,7 @@ import type { Vec3 } from '../core/types.js';
 import type { EditorSession } from '../editor/EditorSession.js';
 import type { PathMove } from '../editor/PathEditing.js';
 import type { ObjectView } from './ObjectView.js';
+import { listenFirst } from './pressFirst.js';
 import { depthOf, fromClient, toClient } from './screenSpace.js';
 
 /** Pixels from a point or handle within which a press picks it, and from the curve within which a click inserts. */
@@ -30,6 +31,7 @@ export class PathEditView {
   private readonly lines = new LineSegments(new BufferGeometry(), new LineBasicMaterial({ vertexColors: true }));
   private readonly marks = new Points(new BufferGeometry(), new PointsMaterial({ size: 7, sizeAttenuation: false, vertexColors: true }));
   private shown: { spline: PathSpline; selection: number } | null = null;
+  private readonly stopListening: () => void;
   /**
    * The press under way: where, on what (and how deep in the view it lies), whether that was selected already, with
    * which keys, and its drag once it moves.
@@ -54,17 +56,11 @@ export class PathEditView {
   ) {
     this.group.add(this.lines, this.marks);
     this.group.renderOrder = 10;
-    element.addEventListener('pointerdown', this.down, { capture: true });
-    element.addEventListener('pointermove', this.moveTo, { capture: true });
-    element.addEventListener('pointerup', this.up, { capture: true });
-    element.addEventListener('pointercancel', this.lost, { capture: true });
+    this.stopListening = listenFirst(element, { pointerdown: this.down, pointermove: this.moveTo, pointerup: this.up, pointercancel: this.lost });
   }
 
   dispose(): void {
-    this.element.removeEventListener('pointerdown', this.down, { capture: true });
-    this.element.removeEventListener('pointermove', this.moveTo, { capture: true });
-    this.element.removeEventListener('pointerup', this.up, { capture: true });
-    this.element.removeEventListener('pointercancel', this.lost, { capture: true });
+    this.stopListening();
     this.lines.geometry.dispose();
     this.marks.geometry.dispose();
   }

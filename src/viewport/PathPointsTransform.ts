@@ -1,10 +1,9 @@
-import { type Camera, Matrix4, Vector2, Vector3 } from 'three';
+import { type Camera, Matrix4, Vector3 } from 'three';
 import type { Vec3 } from '../core/types.js';
-import type { KeyStroke } from '../editor/actions.js';
 import type { PathMove } from '../editor/PathEditing.js';
-import { TransformInput, type TransformKind } from '../editor/TransformInput.js';
-import type { ModalTransform } from './ModalTransform.js';
-import { ViewPointer } from './ViewPointer.js';
+import type { TransformKind } from '../editor/TransformInput.js';
+import { PointerTransform } from './ModalTransform.js';
+import type { WorldTransform } from './ViewPointer.js';
 
 /** The undo step's name; a move made by dragging a point is named so too (PathMove.update). */
 const LABELS: Record<TransformKind, string> = { move: 'Move path points', rotate: 'Rotate path points', scale: 'Scale path points' };
@@ -15,14 +14,11 @@ const LABELS: Record<TransformKind, string> = { move: 'Move path points', rotate
  * path's own frame, so that under a turned, scaled path the points still go where the pointer says. One undo step;
  * `cancel` leaves nothing.
  */
-export class PathPointsTransform implements ModalTransform {
-  readonly input = new TransformInput();
-  private readonly view: ViewPointer;
+export class PathPointsTransform extends PointerTransform {
   private readonly toLocal: Matrix4;
-  private pointer: Vector2;
 
   constructor(
-    private readonly kind: TransformKind,
+    private readonly transformKind: TransformKind,
     private readonly drag: PathMove,
     /** The path's world matrix. */
     private readonly world: Matrix4,
@@ -31,24 +27,8 @@ export class PathPointsTransform implements ModalTransform {
     clientX: number,
     clientY: number,
   ) {
+    super(transformKind, camera, element, middle(drag, world), clientX, clientY);
     this.toLocal = world.clone().invert();
-    this.view = new ViewPointer(camera, element, middle(drag, world), clientX, clientY);
-    this.pointer = new Vector2(clientX, clientY);
-  }
-
-  move(clientX: number, clientY: number): void {
-    this.pointer = new Vector2(clientX, clientY);
-    this.apply();
-  }
-
-  key(stroke: KeyStroke): boolean {
-    if (!this.input.key(stroke)) return false;
-    this.apply();
-    return true;
-  }
-
-  describe(): string {
-    return this.input.describe(this.kind);
   }
 
   commit(): void {
@@ -59,9 +39,8 @@ export class PathPointsTransform implements ModalTransform {
     this.drag.cancel();
   }
 
-  private apply(): void {
-    const t = this.view.transform(this.kind, this.input, this.pointer);
-    const c = this.view.centre;
+  protected show(t: WorldTransform): void {
+    const c = this.centre;
     // In the world: about the centre; said in the path's frame, L⁻¹ · M · L.
     const inWorld =
       t.kind === 'move'
@@ -75,7 +54,7 @@ export class PathPointsTransform implements ModalTransform {
     this.drag.map((p: Vec3) => {
       v.set(p.x, p.y, p.z).applyMatrix4(local);
       return { x: v.x, y: v.y, z: v.z };
-    }, LABELS[this.kind]);
+    }, LABELS[this.transformKind]);
   }
 }
 

@@ -76,12 +76,27 @@ async function graphWindow(page: Page): Promise<[number, number, number, number]
   return view!.split(',').map(Number) as [number, number, number, number];
 }
 
-/** A new scene with a path at the origin and a cube following it, its distance keyed from 0 at frame 0 to the path's end at 48. */
-async function followingCube(): Promise<{ page: Page; path: number; cube: number }> {
-  const page = await app.open();
+/** File → New, the question whether to leave the open scene answered yes. */
+async function newScene(page: Page): Promise<void> {
   await page.getByRole('menuitem', { name: 'File' }).click();
   page.once('dialog', (d) => void d.accept());
   await page.getByRole('menuitem', { name: 'New' }).click();
+}
+
+/** A new scene with a new path in its edit mode (Tab with the pointer over the viewport), and the viewport's box. */
+async function editedNewPath(page: Page): Promise<{ x: number; y: number; width: number; height: number }> {
+  await newScene(page);
+  await create(page, 'Path');
+  const canvas = (await page.locator('.viewport-host canvas').boundingBox())!;
+  await page.mouse.move(canvas.x + canvas.width / 2, canvas.y + canvas.height / 2);
+  await page.keyboard.press('Tab');
+  return canvas;
+}
+
+/** A new scene with a path at the origin and a cube following it, its distance keyed from 0 at frame 0 to the path's end at 48. */
+async function followingCube(): Promise<{ page: Page; path: number; cube: number }> {
+  const page = await app.open();
+  await newScene(page);
   const path = await create(page, 'Path');
   const cube = await create(page, 'Cube');
   // The cube stands on the path's start once it follows it: its own translation is an offset in the path's frame.
@@ -268,13 +283,7 @@ describe('path animation', () => {
 
   it('Tab edits a path: Ctrl+click draws a point, a point and a handle are dragged, a click on the curve inserts one, Delete removes it, each one step', async () => {
     const page = await app.open();
-    await page.getByRole('menuitem', { name: 'File' }).click();
-    page.once('dialog', (d) => void d.accept());
-    await page.getByRole('menuitem', { name: 'New' }).click();
-    await create(page, 'Path');
-    const canvas = (await page.locator('.viewport-host canvas').boundingBox())!;
-    await page.mouse.move(canvas.x + canvas.width / 2, canvas.y + canvas.height / 2);
-    await page.keyboard.press('Tab');
+    await editedNewPath(page);
     const part = (point: number, which: 'position' | 'handleIn' | 'handleOut') => pg(page, (p, [i, w]) => p.pathPartPosition(i, w), [point, which] as [number, typeof which]);
     expect(await part(0, 'position')).not.toBeNull();
 
@@ -357,13 +366,7 @@ describe('path animation', () => {
   it('with Blender’s keys, G, R and S in a path’s edit mode move, turn and scale the selected points about their middle; X keeps to an axis, typed amounts are exact', async () => {
     const page = await app.open();
     await chooseKeymap(page, 'Blender');
-    await page.getByRole('menuitem', { name: 'File' }).click();
-    page.once('dialog', (d) => void d.accept());
-    await page.getByRole('menuitem', { name: 'New' }).click();
-    await create(page, 'Path');
-    const canvas = (await page.locator('.viewport-host canvas').boundingBox())!;
-    await page.mouse.move(canvas.x + canvas.width / 2, canvas.y + canvas.height / 2);
-    await page.keyboard.press('Tab');
+    const canvas = await editedNewPath(page);
     const part = (point: number) => pg(page, (p, i) => p.pathPartPosition(i, 'position'), point);
     const before = await points(page);
     // Both points selected: a click, a Shift+click.
