@@ -166,6 +166,10 @@ export class Viewport extends SessionScene implements ViewControls {
 
   /** Frames the selected objects, or all when none is selected or `all` is set: each object's box fills the view. */
   frameObjects(all: boolean): void {
+    // Where the objects are now, not at the last frame drawn: an edit just made (a field's Enter) is drawn at the
+    // next animation frame, which a key pressed at once comes before.
+    this.sync();
+    this.pose(this.session.frame);
     const ids = all || this.session.selection.all.length === 0 ? [...this.nodes.keys()] : this.session.selection.all;
     const corners: Vector3[] = [];
     for (const id of ids) {
