@@ -8,10 +8,10 @@ import { Scene } from '../../src/core/Scene.js';
 import { SceneObject } from '../../src/core/SceneObject.js';
 import type { ObjectType } from '../../src/core/types.js';
 import { FILE_VERSION } from '../../src/io/fileFormat.js';
-import { SceneFileError } from '../../src/io/SceneFileError.js';
 import { readScene, readSceneBytes } from '../../src/io/readScene.js';
 import { receiveScene, transferableScene } from '../../src/io/sceneTransfer.js';
 import { writeScene, writeSceneBytes } from '../../src/io/writeScene.js';
+import { lineOf, readError } from '../support/readRefusal.js';
 
 /**
  * Paths in the scene file (version 7): a Path's points in `<Spline Closed="0|1">`, one <Point> each with its
@@ -77,25 +77,11 @@ const spline = (points: string[], closed = '0') => [`<Spline Closed="${closed}">
 const path = (id = 1, name = 'P', attributes = '') => object('Path', id, name, attributes, spline([point(0), point(1)]));
 const follower = (followPath: string, id = 2, name = 'C') => object('Cube', id, name, '', [followPath]);
 
-function lineOf(text: string, needle: string): number {
-  const at = text.indexOf(needle);
-  expect(at).toBeGreaterThanOrEqual(0);
-  return text.slice(0, at).split('\n').length;
-}
 
-function refusal(text: string, options = {}): SceneFileError {
-  try {
-    readScene(text, options);
-  } catch (error) {
-    expect(error).toBeInstanceOf(SceneFileError);
-    return error as SceneFileError;
-  }
-  throw new Error('the file was accepted');
-}
 
 /** Expects the file refused with `reason` at the line of `needle`. */
 function expectRefused(text: string, needle: string, reason: string | RegExp, options = {}): void {
-  const error = refusal(text, options);
+  const error = readError(text, options);
   expect(error.reason).toMatch(reason);
   expect(error.line).toBe(lineOf(text, needle));
 }
@@ -175,7 +161,7 @@ describe('a broken path or follower is refused with its line', () => {
   it('a Path without <Spline>, and a <Spline> on another kind', () => {
     const bare = file([object('Path', 1, 'P')]);
     expectRefused(bare, '<Object Type="Path"', 'a Path needs a <Spline> of its points');
-    expect(refusal(bare).element).toBe('Object');
+    expect(readError(bare).element).toBe('Object');
     const cube = file([object('Cube', 1, 'A', '', spline([point(0), point(1)]))]);
     expectRefused(cube, '<Spline', 'a Cube has no <Spline>: only a Path has one');
     expectRefused(file([object('Path', 1, 'P', '', [...spline([point(0), point(1)]), ...spline([point(0), point(1)], '1')])]), '<Spline Closed="1">', /a second <Spline> inside <Object>/);
@@ -184,7 +170,7 @@ describe('a broken path or follower is refused with its line', () => {
   it('a bad point, named by its index and its line', () => {
     const far = file([object('Path', 1, 'P', '', spline([point(0), point(1), point(2, 'y="0" z="0" InX="0" InY="1e16" InZ="0" OutX="0" OutY="0" OutZ="0"')]))]);
     expectRefused(far, '<Point x="2"', 'point 2: handle in y 10000000000000000 lies beyond ±1e+15, the largest coordinate');
-    expect(refusal(far).element).toBe('Point');
+    expect(readError(far).element).toBe('Point');
     const text = file([object('Path', 1, 'P', '', spline([point(0), point(1, 'y="0" z="0" InX="abc" InY="0" InZ="0" OutX="0" OutY="0" OutZ="0"')]))]);
     expectRefused(text, '<Point x="1"', 'InX="abc" is not a finite number');
     const typed = file([object('Path', 1, 'P', '', spline([point(0), point(1, 'y="0" z="0" InX="0" InY="0" InZ="0" OutX="0" OutY="0" OutZ="0" Handle="SMOOTH"')]))]);
@@ -211,7 +197,7 @@ describe('a broken path or follower is refused with its line', () => {
   it('a follower of a path that is not there or is no Path, at its <FollowPath>', () => {
     const missing = file([follower('<FollowPath Path="9"/>'), path()]);
     expectRefused(missing, '<FollowPath', 'object 2 follows 9, which is not in the scene');
-    expect(refusal(missing).element).toBe('FollowPath');
+    expect(readError(missing).element).toBe('FollowPath');
     expectRefused(file([object('Cube', 1, 'A'), follower('<FollowPath Path="1"/>')]), '<FollowPath', 'object 2 follows 1, which is a Cube, not a Path');
     expectRefused(file([object('Path', 2, 'P', '', ['<FollowPath Path="1"/>', ...spline([point(0), point(1)])]), path()]), '<FollowPath', 'a Path cannot follow a path');
     expectRefused(file([follower('<FollowPath Path="2"/>')]), '<FollowPath', 'Cube 2 cannot follow itself');

@@ -3,9 +3,9 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { readScene } from '../../src/io/readScene.js';
 import { FILE_VERSION } from '../../src/io/fileFormat.js';
-import { SceneFileError } from '../../src/io/SceneFileError.js';
 import { writeScene } from '../../src/io/writeScene.js';
 import { SEED_FILE } from '../support/fuzzCorpus.js';
+import { lineOf, readError } from '../support/readRefusal.js';
 
 const BALL = readFileSync('examples/bouncing-ball.apg.xml', 'utf8');
 
@@ -16,19 +16,6 @@ function broken(search: string | RegExp, replacement: string): string {
   return text;
 }
 
-function lineOf(text: string, needle: string): number {
-  return text.slice(0, text.indexOf(needle)).split('\n').length;
-}
-
-function readError(text: string, options = {}): SceneFileError {
-  try {
-    readScene(text, options);
-  } catch (error) {
-    expect(error).toBeInstanceOf(SceneFileError);
-    return error as SceneFileError;
-  }
-  throw new Error('the file was accepted');
-}
 
 describe('a broken file gives an error that says what and where', () => {
   const cases: [string, string, RegExp, string | null][] = [
