@@ -1,28 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { createChannel } from '../../src/core/Channel.js';
-import { createKeyframe } from '../../src/core/Keyframe.js';
-import { Scene } from '../../src/core/Scene.js';
-import { SceneObject } from '../../src/core/SceneObject.js';
-import { EditorSession } from '../../src/editor/EditorSession.js';
-import { GraphSession } from '../../src/editor/GraphSession.js';
-import { KeyEditing } from '../../src/editor/KeyEditing.js';
-
-/** A cube whose height has the given keys, selected, in a graph editor 800 × 300 pixels. */
-function cubeGraph(keys: Parameters<typeof createKeyframe>[]): GraphSession {
-  const scene = new Scene();
-  // Ids above the keys' (from 101): ids are unique across objects and keys.
-  for (let i = 0; i < 200; i++) scene.allocateId();
-  const id = scene.allocateId();
-  const cube = new SceneObject(id, 'Cube');
-  cube.channels[1] = createChannel('TRANSLATE_Y', keys.map((k) => createKeyframe(...k)), 'CONSTANT');
-  scene.insertObject(cube);
-  const session = new EditorSession(scene, null);
-  session.select([id]);
-  const graph = new GraphSession(new KeyEditing(session));
-  graph.view.width = 800;
-  graph.view.height = 300;
-  return graph;
-}
+import { cubeGraph } from '../support/cubeGraph.js';
+import type { GraphSession } from '../../src/editor/GraphSession.js';
 
 const heightKeys = (graph: GraphSession) => graph.session.selectedObjects()[0]!.channel('TRANSLATE_Y').keys;
 const inView = (graph: GraphSession, frame: number, value: number) => {

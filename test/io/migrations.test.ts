@@ -80,6 +80,23 @@ describe('version 5 → 6', () => {
   });
 });
 
+describe('version 6 → 7', () => {
+  it('a version 6 file, from before paths, reads as it was: no paths, no followers, the same curves', () => {
+    const v6 = CURRENT.replace(`Version="${FILE_VERSION}"`, 'Version="6"');
+    const scene = readScene(v6);
+    const current = readScene(CURRENT);
+    expect(scene.objects.every((o) => o.spline === null && o.follow === null)).toBe(true);
+    const [a, b] = [new Evaluator(scene), new Evaluator(current)];
+    const [va, vb] = [new Float64Array(a.outputLength), new Float64Array(b.outputLength)];
+    for (let f = -5; f <= 55; f += 0.5) {
+      a.evaluate(f, va);
+      b.evaluate(f, vb);
+      expect(va).toEqual(vb);
+    }
+    expect(writeScene(scene)).toBe(CURRENT);
+  });
+});
+
 describe('versions 3 → 4, 2 → 3 and 1 → 2', () => {
   it('a version 3 file has no <Render>: the defaults', () => {
     const v3 = V4.replace('Version="4"', 'Version="3"').replace(/ {4}<Render [^\n]*\n/, '');

@@ -1,4 +1,3 @@
-import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { createChannel } from '../../src/core/Channel.js';
 import { createKeyframe } from '../../src/core/Keyframe.js';
@@ -18,7 +17,6 @@ import { lineOf, readError } from '../support/readRefusal.js';
  * handles, and a follower's `<FollowPath Path="ID" Offset="n" Orient="0|1" Forward="-Z" Up="Y"/>`. A path that
  * is not there or is no Path, a loop through a path, a bad point or bad settings are refused with their lines.
  */
-const BALL = readFileSync('examples/bouncing-ball.apg.xml', 'utf8');
 
 const v = (x: number, y: number, z: number) => ({ x, y, z });
 const OPEN_POINTS: PathPoint[] = [
@@ -145,15 +143,6 @@ describe('paths and followers in the file', () => {
     expect(received.requireObject(2).spline).toBeInstanceOf(PathSpline);
     // The points sent were a copy: the sender's paths are as they were (its moved keys are gone, as always).
     expect(scene.requireObject(1).spline!.points()).toEqual(OPEN_POINTS);
-  });
-
-  it('reads a version 6 file, from before paths, as it was: no paths, no followers', () => {
-    const v6 = BALL.replace(/Version="\d+"/, 'Version="6"');
-    const scene = readScene(v6);
-    expect(scene.objects.length).toBeGreaterThan(0);
-    expect(scene.objects.every((o) => o.spline === null && o.follow === null)).toBe(true);
-    expect(writeScene(scene)).toBe(v6.replace('Version="6"', `Version="${FILE_VERSION}"`));
-    expect(readScene(file([object('Cube', 1, 'A')], 6)).requireObject(1).follow).toBeNull();
   });
 });
 
